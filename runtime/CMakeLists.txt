@@ -1,0 +1,1 @@
+# The headless Vulkan runtime (issue 3) lives here.
