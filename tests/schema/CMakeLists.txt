@@ -1,0 +1,4 @@
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME schema.styles COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_styles.py ${CMAKE_SOURCE_DIR}/docs/style-format.schema.json ${CMAKE_SOURCE_DIR}/styles)
+endif()
