@@ -1,0 +1,61 @@
+# The compiler library, one folder per stage (read, resolve, lower, transforms, emit, backend,
+# bake, manifest), and the stylc command line over it.
+
+set(STYLC_TEMPLATE_DIR ${CMAKE_SOURCE_DIR}/templates)
+file(GLOB_RECURSE STYLC_TEMPLATE_FILES CONFIGURE_DEPENDS ${STYLC_TEMPLATE_DIR}/*.glsl)
+set(STYLC_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_templates.cpp)
+add_custom_command(
+  OUTPUT ${STYLC_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DTEMPLATE_DIR=${STYLC_TEMPLATE_DIR} -DOUTPUT=${STYLC_EMBEDDED}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_templates.cmake
+  DEPENDS ${STYLC_TEMPLATE_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_templates.cmake
+  COMMENT "Embedding templates/")
+
+add_library(stylc_compiler STATIC
+  src/diag/source.cpp
+  src/diag/diagnostics.cpp
+  src/diag/suggest.cpp
+  src/reader/yaml_reader.cpp
+  src/expr/expr_parser.cpp
+  src/resolve/values.cpp
+  src/resolve/resolver.cpp
+  src/resolve/resolve_lights.cpp
+  src/resolve/resolve_quality.cpp
+  src/resolve/resolve_maps.cpp
+  src/resolve/resolve_noise.cpp
+  src/resolve/resolve_behavior.cpp
+  src/resolve/resolve_layers.cpp
+  src/bake/image_file.cpp
+  src/bake/map_baker.cpp
+  src/bake/atlas.cpp
+  src/ir/ir.cpp
+  src/lower/lower.cpp
+  src/analysis/requirements.cpp
+  src/transforms/map_table.cpp
+  src/transforms/fold_constants.cpp
+  src/transforms/remove_identity_maps.cpp
+  src/transforms/eliminate_common_subexpressions.cpp
+  src/transforms/eliminate_dead_code.cpp
+  src/transforms/optimize.cpp
+  src/emit/template_library.cpp
+  src/emit/std140.cpp
+  src/emit/resources.cpp
+  src/emit/glsl_writer.cpp
+  src/backend/spirv.cpp
+  src/manifest/manifest_writer.cpp
+  src/driver/compiler.cpp
+  src/driver/output.cpp
+  ${STYLC_EMBEDDED})
+target_include_directories(stylc_compiler PUBLIC include src)
+target_compile_definitions(stylc_compiler PUBLIC STYLC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(stylc_compiler
+  PUBLIC glm::glm
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::OIIO
+          glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+          SPIRV-Tools-opt SPIRV-Tools)
+set_target_properties(stylc_compiler PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(stylc cli/main.cpp)
+target_link_libraries(stylc PRIVATE stylc_compiler)
+
+add_subdirectory(tests)

@@ -1,0 +1,69 @@
+#pragma once
+// The stylc compiler as a library: read -> resolve -> lower -> transforms -> emit -> compile ->
+// bake -> manifest. The `stylc` command line and the runtime's in-process compilation both call
+// compile(); it never writes files (see stylc/output.h for that).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/requirements.h"
+#include "bake/atlas.h"
+#include "diag/diagnostics.h"
+#include "diag/source.h"
+#include "emit/resources.h"
+#include "ir/ir.h"
+#include "resolve/style.h"
+
+namespace stylc {
+
+enum class Target { Glsl, Spirv };
+
+// Command-line overrides of the style's quality section (unset: the style's value).
+struct QualityOverrides {
+  std::optional<int> map_resolution;
+  std::optional<Quality::AtlasFormat> atlas_format;
+};
+
+struct CompileOptions {
+  std::string style_path;                 // for messages, relative images and the default name
+  std::optional<std::string> style_text;  // the style itself; read from style_path when unset
+  Target target = Target::Glsl;
+  bool optimize_spirv = false;            // -O
+  std::string output_path;                // OUT.glsl or OUT.spv; siblings are named after it
+  std::string manifest_path;              // default: OUT.json
+  std::string atlas_path;                 // default: OUT.atlas.png (.exr for float32)
+  QualityOverrides quality;
+};
+
+struct CompileResult {
+  bool ok = false;
+  Diagnostics diagnostics;
+  std::optional<Source> source;
+  std::string diagnostics_text;  // formatted, ready for stderr
+
+  Style style;
+  ir::Module module;             // optimized
+  std::string ir_text;
+  Requirements requirements;
+  ResourcePlan resources;
+  std::optional<Atlas> atlas;
+  std::string glsl;
+  std::vector<uint32_t> spirv;   // always produced (validates the GLSL); optimized with -O
+  std::string manifest;
+  std::vector<std::string> dependencies;  // the style file and every image it reads
+
+  // Output paths as decided from the options.
+  std::string output_path, manifest_path, atlas_path;
+};
+
+inline constexpr size_t kMaxStyleBytes = 1 << 20;
+
+CompileResult compile(const CompileOptions& options);
+
+// "OUT.glsl OUT.json OUT.atlas.png: style.yaml ramp.png", escaped for Make.
+std::string make_depfile(const CompileResult& result);
+
+const char* version();
+
+}  // namespace stylc

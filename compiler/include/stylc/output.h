@@ -1,0 +1,41 @@
+#pragma once
+// All-or-nothing output: every file is first written beside its destination under a temporary
+// name, and only when all of them are complete are they renamed into place. On any failure the
+// temporaries are removed, so no output file is created and no existing one changes.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace stylc {
+
+struct Atlas;
+
+class OutputSet {
+ public:
+  OutputSet() = default;
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  ~OutputSet();  // removes temporaries that were not committed
+
+  void add_text(const std::string& path, const std::string& text);
+  void add_binary(const std::string& path, const std::vector<uint32_t>& words);
+  void add_atlas(const std::string& path, const Atlas& atlas);
+
+  // Writes every temporary, then renames them all. Returns false and sets `error` on failure.
+  bool commit(std::string& error);
+
+ private:
+  struct Entry {
+    std::string path;
+    std::string bytes;
+    const Atlas* atlas = nullptr;
+    std::string temp;
+  };
+  std::vector<Entry> entries_;
+  void remove_temporaries();
+};
+
+// For signal handlers: removes every temporary of every live OutputSet (async-signal-safe).
+void remove_all_temporaries_now();
+
+}  // namespace stylc

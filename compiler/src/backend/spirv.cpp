@@ -1,0 +1,93 @@
+#include "backend/spirv.h"
+
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+
+#include <mutex>
+#include <spirv-tools/libspirv.hpp>
+#include <spirv-tools/optimizer.hpp>
+
+namespace stylc {
+namespace {
+
+// glslang needs one process-wide initialization; FinalizeProcess is left to process exit so that
+// concurrent compilations in one process (the runtime, tests) never race it.
+void init_glslang() {
+  static std::once_flag once;
+  std::call_once(once, [] { glslang::InitializeProcess(); });
+}
+
+constexpr spv_target_env kEnv = SPV_ENV_VULKAN_1_0;
+
+}  // namespace
+
+std::optional<std::vector<uint32_t>> compile_glsl_fragment(const std::string& glsl, std::string& log) {
+  init_glslang();
+  glslang::TShader shader(EShLangFragment);
+  const char* text = glsl.c_str();
+  const char* name = "stylc-generated.frag";
+  shader.setStringsWithLengthsAndNames(&text, nullptr, &name, 1);
+  shader.setEnvInput(glslang::EShSourceGlsl, EShLangFragment, glslang::EShClientVulkan, 100);
+  shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
+  shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+  const EShMessages messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
+  if (!shader.parse(GetDefaultResources(), 450, false, messages)) {
+    log = shader.getInfoLog();
+    return std::nullopt;
+  }
+  glslang::TProgram program;
+  program.addShader(&shader);
+  if (!program.link(messages)) {
+    log = program.getInfoLog();
+    return std::nullopt;
+  }
+  std::vector<uint32_t> words;
+  spv::SpvBuildLogger logger;
+  glslang::SpvOptions options;
+  options.validate = false;  // SPIRV-Tools validates below, with its own messages
+  glslang::GlslangToSpv(*program.getIntermediate(EShLangFragment), words, &logger, &options);
+  log = logger.getAllMessages();
+  return words;
+}
+
+std::string validate_spirv(const std::vector<uint32_t>& words) {
+  spvtools::SpirvTools tools(kEnv);
+  std::string messages;
+  tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& pos, const char* msg) {
+    messages += "spirv-val: " + std::string(msg) + " (word " + std::to_string(pos.index) + ")\n";
+  });
+  if (tools.Validate(words)) return {};
+  return messages.empty() ? "spirv-val: invalid module\n" : messages;
+}
+
+std::optional<std::vector<uint32_t>> optimize_spirv(const std::vector<uint32_t>& words, std::string& log) {
+  spvtools::Optimizer opt(kEnv);
+  opt.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&, const char* msg) {
+    log += "spirv-opt: " + std::string(msg) + "\n";
+  });
+  opt.RegisterPerformancePasses();
+  std::vector<uint32_t> out;
+  if (!opt.Run(words.data(), words.size(), &out)) return std::nullopt;
+  return out;
+}
+
+std::string disassemble_spirv(const std::vector<uint32_t>& words) {
+  spvtools::SpirvTools tools(kEnv);
+  std::string text;
+  tools.Disassemble(words, &text, SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES);
+  return text;
+}
+
+size_t spirv_instruction_count(const std::vector<uint32_t>& words) {
+  size_t count = 0;
+  for (size_t i = 5; i < words.size();) {  // 5 header words
+    const uint32_t length = words[i] >> 16;
+    if (length == 0) break;
+    ++count;
+    i += length;
+  }
+  return count;
+}
+
+}  // namespace stylc

@@ -1,0 +1,90 @@
+#include "diag/diagnostics.h"
+
+#include <algorithm>
+
+#include "diag/source.h"
+
+namespace stylc {
+namespace {
+
+const char* severity_name(Severity s) {
+  switch (s) {
+    case Severity::Error: return "error";
+    case Severity::Warning: return "warning";
+    case Severity::Note: return "note";
+  }
+  return "error";
+}
+
+void format_one(const Source& src, const Diagnostic& d, std::string& out) {
+  out += src.path();
+  if (d.span.valid()) {
+    out += ':' + std::to_string(d.span.line) + ':' + std::to_string(d.span.column);
+  }
+  out += std::string(": ") + severity_name(d.severity) + ": " + d.message + '\n';
+  if (!d.span.valid()) return;
+  std::string_view line = src.line(d.span.line);
+  if (line.empty()) return;
+  std::string gutter = std::to_string(d.span.line);
+  out += ' ' + gutter + " | ";
+  out += line;
+  out += '\n';
+  out += ' ' + std::string(gutter.size(), ' ') + " | ";
+  // Tabs keep their width so the caret lines up under the text as the terminal shows it.
+  uint32_t col = std::min<uint32_t>(d.span.column, static_cast<uint32_t>(line.size()) + 1);
+  for (uint32_t i = 1; i < col; ++i) out += line[i - 1] == '\t' ? '\t' : ' ';
+  out += '^';
+  uint32_t len = std::max<uint32_t>(d.span.length, 1);
+  uint32_t room = static_cast<uint32_t>(line.size()) >= col ? static_cast<uint32_t>(line.size()) - col : 0;
+  out += std::string(std::min(len - 1, room), '~');
+  out += '\n';
+}
+
+}  // namespace
+
+Diagnostic& Diagnostics::error(Span span, std::string message) {
+  list_.push_back(Diagnostic{Severity::Error, span, std::move(message), {}});
+  return list_.back();
+}
+
+Diagnostic& Diagnostics::warning(Span span, std::string message) {
+  list_.push_back(Diagnostic{Severity::Warning, span, std::move(message), {}});
+  return list_.back();
+}
+
+void Diagnostics::note(Diagnostic& d, Span span, std::string message) {
+  d.notes.push_back(Diagnostic{Severity::Note, span, std::move(message), {}});
+}
+
+bool Diagnostics::has_errors() const { return error_count() > 0; }
+
+size_t Diagnostics::error_count() const {
+  return std::count_if(list_.begin(), list_.end(),
+                       [](const Diagnostic& d) { return d.severity == Severity::Error; });
+}
+
+std::string Diagnostics::format(const Source& source) const {
+  std::vector<const Diagnostic*> sorted;
+  for (const auto& d : list_) sorted.push_back(&d);
+  std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic* a, const Diagnostic* b) {
+    if (a->span.line != b->span.line) return a->span.line < b->span.line;
+    return a->span.column < b->span.column;
+  });
+  std::string out;
+  for (const Diagnostic* d : sorted) {
+    format_one(source, *d, out);
+    for (const auto& n : d->notes) format_one(source, n, out);
+  }
+  return out;
+}
+
+std::string Diagnostics::format_plain(const std::string& program) const {
+  std::string out;
+  for (const auto& d : list_) {
+    out += program + ": " + severity_name(d.severity) + ": " + d.message + '\n';
+    for (const auto& n : d.notes) out += program + ": note: " + n.message + '\n';
+  }
+  return out;
+}
+
+}  // namespace stylc

@@ -1,0 +1,117 @@
+#include "stylc/output.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+
+#include "bake/atlas.h"
+
+namespace stylc {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Temporaries of live OutputSets, for remove_all_temporaries_now(). Fixed-size C strings so a
+// signal handler can walk them without allocating.
+constexpr int kMaxTemps = 64;
+char g_temps[kMaxTemps][4096];
+std::atomic<bool> g_used[kMaxTemps];
+std::mutex g_mutex;
+
+int register_temp(const std::string& path) {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  if (path.size() >= sizeof g_temps[0]) return -1;
+  for (int i = 0; i < kMaxTemps; ++i) {
+    if (!g_used[i]) {
+      std::snprintf(g_temps[i], sizeof g_temps[i], "%s", path.c_str());
+      g_used[i] = true;
+      return i;
+    }
+  }
+  return -1;
+}
+
+void unregister_temp(const std::string& path) {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  for (int i = 0; i < kMaxTemps; ++i)
+    if (g_used[i] && path == g_temps[i]) g_used[i] = false;
+}
+
+// Beside the destination (so rename is atomic on one file system), hidden, unique per process
+// and per set, keeping the extension (OpenImageIO picks the image format from it).
+std::string temp_name(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  fs::path p(path);
+  std::string name = "." + p.stem().string() + ".tmp-" + std::to_string(getpid()) + "-" +
+                     std::to_string(counter++) + p.extension().string();
+  return (p.parent_path() / name).string();
+}
+
+}  // namespace
+
+void remove_all_temporaries_now() {
+  for (int i = 0; i < kMaxTemps; ++i)
+    if (g_used[i]) unlink(g_temps[i]);
+}
+
+OutputSet::~OutputSet() { remove_temporaries(); }
+
+void OutputSet::add_text(const std::string& path, const std::string& text) { entries_.push_back({path, text, nullptr, ""}); }
+
+void OutputSet::add_binary(const std::string& path, const std::vector<uint32_t>& words) {
+  entries_.push_back({path, std::string(reinterpret_cast<const char*>(words.data()), words.size() * 4), nullptr, ""});
+}
+
+void OutputSet::add_atlas(const std::string& path, const Atlas& atlas) { entries_.push_back({path, "", &atlas, ""}); }
+
+void OutputSet::remove_temporaries() {
+  for (auto& e : entries_) {
+    if (e.temp.empty()) continue;
+    std::error_code ec;
+    fs::remove(e.temp, ec);
+    unregister_temp(e.temp);
+    e.temp.clear();
+  }
+}
+
+bool OutputSet::commit(std::string& error) {
+  for (auto& e : entries_) {
+    e.temp = temp_name(e.path);
+    register_temp(e.temp);
+    if (e.atlas) {
+      std::string why;
+      if (!write_atlas(*e.atlas, e.temp, why)) {
+        error = "cannot write '" + e.path + "': " + why;
+        remove_temporaries();
+        return false;
+      }
+      continue;
+    }
+    std::ofstream out(e.temp, std::ios::binary | std::ios::trunc);
+    out.write(e.bytes.data(), static_cast<std::streamsize>(e.bytes.size()));
+    out.close();
+    if (!out) {
+      error = "cannot write '" + e.path + "'";
+      remove_temporaries();
+      return false;
+    }
+  }
+  for (auto& e : entries_) {
+    std::error_code ec;
+    fs::rename(e.temp, e.path, ec);
+    if (ec) {
+      error = "cannot write '" + e.path + "': " + ec.message();
+      remove_temporaries();
+      return false;
+    }
+    unregister_temp(e.temp);
+    e.temp.clear();
+  }
+  return true;
+}
+
+}  // namespace stylc

@@ -1,0 +1,206 @@
+#include "emit/glsl_writer.h"
+
+#include <charconv>
+
+#include "diag/diagnostics.h"
+
+namespace stylc {
+
+std::string glsl_float(double v) {
+  char buf[32];
+  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, static_cast<float>(v));
+  std::string s(buf, p);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+namespace {
+
+using ir::NodeId;
+using ir::Op;
+
+class Writer {
+ public:
+  Writer(const GlslInput& in, Diagnostics& diags) : in_(in), diags_(diags), emitted_(in.module.nodes.size(), false) {
+    for (size_t r = 0; in.atlas && r < in.atlas->rows.size(); ++r) {
+      if (atlas_row_.size() <= static_cast<size_t>(in.atlas->rows[r].map)) atlas_row_.resize(in.atlas->rows[r].map + 1, -1);
+      atlas_row_[in.atlas->rows[r].map] = static_cast<int>(r);
+    }
+  }
+
+  std::string write() {
+    // Inputs and layers first: they decide which library functions the shader needs.
+    const std::string input_block = inputs();
+    std::string layers;
+    for (size_t i = 0; i < in_.module.layers.size(); ++i) layers += layer(in_.module.layers[i], i);
+    std::string gbuffer;
+    for (GBuffer g : in_.requirements.gbuffer) gbuffer += std::string(gbuffer.empty() ? "" : ", ") + gbuffer_name(g);
+    return render(in_.templates.file("fragment.glsl"),
+                  {{"version", STYLC_VERSION},
+                   {"source", in_.source_name},
+                   {"style", in_.style.name},
+                   {"gbuffer", gbuffer},
+                   {"declarations", declarations()},
+                   {"functions", in_.templates.functions(functions_, {{"acos", "acos_exact"}})},
+                   {"inputs", input_block},
+                   {"layers", layers}});
+  }
+
+ private:
+  std::string tpl(const std::string& name, const std::map<std::string, std::string>& values) {
+    return render(in_.templates.node(name), values);
+  }
+
+  std::string declarations() const {
+    std::string out;
+    if (const auto& u = in_.resources.uniforms) {
+      out += "layout(std140, set = " + std::to_string(u->set) + ", binding = " + std::to_string(u->binding) + ") uniform " +
+             u->name + " {\n";
+      for (size_t i = 0; i < u->layout.members.size(); ++i) {
+        const BlockMember& m = u->layout.members[i];
+        const UniformSemantic& s = u->semantics[i];
+        std::string line = std::string("  ") + glsl_type_name(m.type) + " " + m.name + ";";
+        line.append(line.size() < 28 ? 28 - line.size() : 1, ' ');
+        line += "// offset " + std::to_string(m.offset) + ": ";
+        switch (s.kind) {
+          case UniformSemantic::Kind::Light:
+            line += "toward light '" + in_.style.lights[s.light].name + "', view space (xyz); intensity (w)";
+            break;
+          case UniformSemantic::Kind::View: line += "tan(fov/2) * (aspect, 1); orthographic flag"; break;
+          case UniformSemantic::Kind::Param: line += "params." + s.param; break;
+        }
+        out += line + "\n";
+      }
+      out += "} u;\n";
+    }
+    for (const Binding& b : in_.resources.bindings) {
+      if (b.type != Binding::Type::CombinedImageSampler) continue;
+      out += "layout(set = " + std::to_string(b.set) + ", binding = " + std::to_string(b.binding) + ") uniform sampler2D " +
+             b.glsl_name + ";\n";
+    }
+    return out;
+  }
+
+  std::string inputs() {
+    const auto& ops = in_.requirements.ops;
+    const auto& g = in_.requirements.gbuffer;
+    auto has = [&](Op op) { return ops.count(op) > 0; };
+    const bool needs_n = has(Op::Diffuse) || has(Op::Specular) || has(Op::Silhouette) || has(Op::Curvature);
+    std::vector<std::string> lines;
+    if (in_.requirements.view_vector || has(Op::Curvature)) lines.push_back("input_size");
+    lines.push_back("input_normal");
+    lines.push_back("input_coverage");
+    if (needs_n) lines.push_back("input_n");
+    if (g.count(GBuffer::Depth)) lines.push_back("input_depth");
+    if (g.count(GBuffer::BackDepth)) lines.push_back("input_back_depth");
+    if (g.count(GBuffer::Position)) lines.push_back("input_position");
+    if (in_.requirements.view_vector) {
+      lines.push_back("input_v");
+      functions_.insert("view_vector");
+    }
+    if (needs_n) functions_.insert("safe_normalize");
+    std::string out;
+    for (const auto& l : lines) out += "  " + tpl(l, {}) + "\n";
+    return out;
+  }
+
+  std::string operand(NodeId id) const {
+    const ir::Node& n = in_.module.nodes[id];
+    return n.op == Op::Const ? glsl_float(n.value) : "p" + std::to_string(id);
+  }
+
+  std::string map_lookup(const char* kind, int map, const std::string& arg) {
+    const int row = atlas_row_.at(map);
+    const AtlasRow& r = in_.atlas->rows[row];
+    const bool nearest = r.filter == MapFilter::Nearest;
+    functions_.insert(nearest ? "map_nearest" : "map_linear");
+    return tpl(std::string(kind) + (nearest ? "_nearest" : "_linear"),
+               {{"row", std::to_string(row)}, {"res", std::to_string(r.resolution)}, {"a", arg}});
+  }
+
+  std::string expression(const ir::Node& n) {
+    auto a = [&](size_t i) { return operand(n.args[i]); };
+    switch (n.op) {
+      case Op::Const: return glsl_float(n.value);
+      case Op::Diffuse:
+        functions_.insert("diffuse");
+        return tpl("diffuse", {{"light", in_.resources.light_uniform[n.ref]}});
+      case Op::Specular:
+        functions_.insert("specular");
+        return tpl("specular", {{"light", in_.resources.light_uniform[n.ref]}});
+      case Op::Silhouette: functions_.insert("silhouette"); return tpl("silhouette", {});
+      case Op::Curvature: functions_.insert("curvature"); return tpl("curvature", {});
+      case Op::Thickness: functions_.insert("thickness"); return tpl("thickness", {});
+      case Op::Noise:
+        diags_.error(n.span, "noise perturbations are not implemented by this version of stylc");
+        return "0.5";
+      case Op::Multiply: {
+        std::string s;
+        for (size_t i = 0; i < n.args.size(); ++i) s += (i ? " * " : "") + a(i);
+        return s;
+      }
+      case Op::Screen: {
+        std::string s = "1.0 - ";
+        for (size_t i = 0; i < n.args.size(); ++i) s += (i ? " * " : "") + std::string("(1.0 - ") + a(i) + ")";
+        return s;
+      }
+      case Op::Invert: return tpl("invert", {{"a", a(0)}});
+      case Op::Map: return map_lookup("map", n.ref, a(0));
+      case Op::Offset:
+        functions_.insert("offset");
+        return tpl("offset", {{"a", a(0)}, {"b", a(1)}, {"value", glsl_float(n.value)}});
+    }
+    return "0.0";
+  }
+
+  // Emits the nodes a layer needs that no earlier layer emitted, operands first.
+  void emit_needed(NodeId root, std::string& out) {
+    std::vector<bool> needed(root + 1, false);
+    needed[root] = true;
+    for (NodeId i = root + 1; i-- > 0;)
+      if (needed[i] && !emitted_[i])
+        for (NodeId a : in_.module.nodes[i].args) needed[a] = true;
+    for (NodeId i = 0; i <= root; ++i) {
+      if (!needed[i] || emitted_[i]) continue;
+      emitted_[i] = true;
+      const ir::Node& n = in_.module.nodes[i];
+      if (n.op == Op::Const) continue;  // constants are written inline
+      out += "  float p" + std::to_string(i) + " = " + expression(n) + ";\n";
+    }
+  }
+
+  std::string layer(const ir::Layer& l, size_t index) {
+    std::string out = "\n  // layer '" + l.name + "' (" + in_.source_name + ":" + std::to_string(l.span.line) + ")";
+    // The first layer composites onto transparent black, where every mode is source-over.
+    const BlendMode mode = index == 0 ? BlendMode::Normal : l.blend;
+    out += std::string(": ") + blend_name(l.blend) + " blend, opacity " + glsl_float(l.opacity) + ", color map " +
+           (l.color_map >= 0 ? "'" + in_.style.maps[l.color_map].name + "'" : std::string("grey")) + "\n";
+    emit_needed(l.behavior, out);
+    const std::string color = "c" + std::to_string(index);
+    const std::string v = operand(l.behavior);
+    out += "  vec4 " + color + " = " +
+           (l.color_map >= 0 ? map_lookup("color", l.color_map, v) : tpl("color_grey", {{"a", v}})) + ";\n";
+    functions_.insert("composite");
+    std::map<std::string, std::string> values{{"color", color}, {"opacity", glsl_float(l.opacity)}};
+    if (mode == BlendMode::Normal) {
+      out += "  " + tpl("layer_normal", values) + "\n";
+    } else {
+      values["mode"] = blend_name(mode);
+      functions_.insert(std::string("blend_") + blend_name(mode));
+      out += "  " + tpl("layer_blend", values) + "\n";
+    }
+    return out;
+  }
+
+  const GlslInput& in_;
+  Diagnostics& diags_;
+  std::vector<bool> emitted_;
+  std::vector<int> atlas_row_;  // by Style::maps index
+  std::set<std::string> functions_;
+};
+
+}  // namespace
+
+std::string write_glsl(const GlslInput& in, Diagnostics& diags) { return Writer(in, diags).write(); }
+
+}  // namespace stylc

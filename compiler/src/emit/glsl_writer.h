@@ -1,0 +1,33 @@
+#pragma once
+// Stage 5, emit: the optimized IR to one GLSL 450 fragment shader for Vulkan, assembled from the
+// snippet library. Only the inputs, functions, uniforms and atlas rows that live nodes use appear.
+#include <string>
+#include <vector>
+
+#include "analysis/requirements.h"
+#include "bake/atlas.h"
+#include "emit/resources.h"
+#include "emit/template_library.h"
+#include "ir/ir.h"
+
+namespace stylc {
+
+class Diagnostics;
+
+struct GlslInput {
+  const Style& style;
+  const ir::Module& module;
+  const Requirements& requirements;
+  const ResourcePlan& resources;
+  const Atlas* atlas;            // nullptr when the style uses no map
+  std::string source_name;       // the style file as given, for the header comment
+  const TemplateLibrary& templates;
+};
+
+// Returns the shader; reports features the writer cannot emit (as located errors).
+std::string write_glsl(const GlslInput& in, Diagnostics& diags);
+
+// A float literal GLSL parses back to the same float.
+std::string glsl_float(double v);
+
+}  // namespace stylc

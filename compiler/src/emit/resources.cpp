@@ -1,0 +1,94 @@
+#include "emit/resources.h"
+
+#include <cctype>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+namespace stylc {
+
+const char* gbuffer_format(GBuffer g) {
+  switch (g) {
+    case GBuffer::Normal: return "rgba16f";
+    case GBuffer::Depth: return "r32f";
+    case GBuffer::Position: return "rgba32f";
+    case GBuffer::Tangent: return "rgba16f";
+    case GBuffer::BackDepth: return "r32f";
+  }
+  return "?";
+}
+
+namespace {
+
+// Style names may hold '-' and runs of '_'; GLSL identifiers may not hold '-', and reserve "__".
+std::string identifier(const std::string& prefix, const std::string& name, std::set<std::string>& taken) {
+  std::string id = prefix;
+  for (char c : name) {
+    char k = (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+    if (k == '_' && !id.empty() && id.back() == '_') continue;
+    id += k;
+  }
+  while (!id.empty() && id.back() == '_') id.pop_back();
+  std::string unique = id;
+  for (int n = 2; taken.count(unique); ++n) unique = id + "_" + std::to_string(n);
+  taken.insert(unique);
+  return unique;
+}
+
+}  // namespace
+
+ResourcePlan plan_resources(const Style& style, const Requirements& req, bool has_atlas) {
+  ResourcePlan plan;
+  plan.light_uniform.resize(style.lights.size());
+  std::vector<BlockMember> members;
+  std::vector<UniformSemantic> semantics;
+  std::set<std::string> taken;
+  for (int li : req.lights) {
+    const Light& l = style.lights[li];
+    std::string name = identifier("light_", l.name, taken);
+    members.push_back(BlockMember{name, GlslType::Vec4});
+    UniformSemantic s;
+    s.kind = UniformSemantic::Kind::Light;
+    s.light = li;
+    // With no camera yet, view space is world space: the default is the world direction.
+    s.default_value = {l.direction[0], l.direction[1], l.direction[2], l.intensity};
+    semantics.push_back(s);
+    plan.light_uniform[li] = "u." + name;
+  }
+  if (req.view_vector) {
+    members.push_back(BlockMember{"view", GlslType::Vec4});
+    UniformSemantic s;
+    s.kind = UniformSemantic::Kind::View;
+    const double t = std::tan(30.0 * std::numbers::pi / 360.0);  // a 30 degree, square perspective camera
+    s.default_value = {t, t, 0, 0};
+    semantics.push_back(s);
+  }
+  auto param = [&](const char* name, double value) {
+    members.push_back(BlockMember{name, GlslType::Float});
+    UniformSemantic s;
+    s.kind = UniformSemantic::Kind::Param;
+    s.param = name;
+    s.default_value = {value, 0, 0, 0};
+    semantics.push_back(s);
+  };
+  if (req.curvature_scale) param("curvature_scale", style.curvature_scale.value);
+  if (req.thickness_range) param("thickness_range", style.thickness_range.value);
+
+  int binding = 0;
+  if (!members.empty()) {
+    UniformBlock block;
+    block.layout = layout_std140(std::move(members));
+    block.semantics = std::move(semantics);
+    block.binding = binding++;
+    plan.bindings.push_back(Binding{0, block.binding, Binding::Type::UniformBuffer, "u", "uniforms", ""});
+    plan.uniforms = std::move(block);
+  }
+  for (GBuffer g : req.gbuffer) {
+    plan.bindings.push_back(Binding{0, binding++, Binding::Type::CombinedImageSampler, std::string("g_") + gbuffer_name(g),
+                                    std::string("gbuffer:") + gbuffer_name(g), gbuffer_format(g)});
+  }
+  if (has_atlas) plan.bindings.push_back(Binding{0, binding++, Binding::Type::CombinedImageSampler, "stylc_atlas", "atlas", ""});
+  return plan;
+}
+
+}  // namespace stylc

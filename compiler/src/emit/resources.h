@@ -1,0 +1,49 @@
+#pragma once
+// The resources one compiled style binds: its uniform block (members with their meaning) and the
+// set/binding of every G-buffer image and the atlas. The GLSL writer and the manifest writer both
+// read this plan, so the shader and the manifest cannot disagree.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/requirements.h"
+#include "emit/std140.h"
+
+namespace stylc {
+
+struct UniformSemantic {
+  enum class Kind { Light, View, Param } kind = Kind::Param;
+  int light = -1;          // Style::lights index
+  std::string param;       // Param: its name
+  std::array<double, 4> default_value{0, 0, 0, 0};
+};
+
+struct UniformBlock {
+  std::string name = "StyleUniforms";
+  int set = 0;
+  int binding = 0;
+  BlockLayout layout;
+  std::vector<UniformSemantic> semantics;  // parallel to layout.members
+};
+
+struct Binding {
+  int set = 0;
+  int binding = 0;
+  enum class Type { UniformBuffer, CombinedImageSampler } type = Type::CombinedImageSampler;
+  std::string glsl_name;
+  std::string resource;  // "uniforms", "atlas", "gbuffer:normal", ...
+  std::string format;    // images: the texel format the shader expects
+};
+
+struct ResourcePlan {
+  std::optional<UniformBlock> uniforms;
+  std::vector<Binding> bindings;  // ascending binding numbers
+  std::vector<std::string> light_uniform;  // per Style::lights index: GLSL expression, or empty
+};
+
+const char* gbuffer_format(GBuffer g);
+
+ResourcePlan plan_resources(const Style& style, const Requirements& req, bool has_atlas);
+
+}  // namespace stylc

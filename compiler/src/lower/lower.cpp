@@ -1,0 +1,65 @@
+#include "lower/lower.h"
+
+namespace stylc {
+namespace {
+
+using ir::NodeId;
+using ir::Op;
+
+NodeId lower_behavior(ir::Module& m, const Behavior& b) {
+  std::vector<NodeId> args;
+  for (const Behavior& a : b.args) args.push_back(lower_behavior(m, a));
+  ir::Node n;
+  n.span = b.span;
+  switch (b.op) {
+    case Behavior::Op::Constant: n.op = Op::Const; n.value = b.value; break;
+    case Behavior::Op::Diffuse: n.op = Op::Diffuse; n.ref = b.ref; break;
+    case Behavior::Op::Specular: n.op = Op::Specular; n.ref = b.ref; break;
+    case Behavior::Op::Silhouette: n.op = Op::Silhouette; break;
+    case Behavior::Op::Curvature: n.op = Op::Curvature; break;
+    case Behavior::Op::Thickness: n.op = Op::Thickness; break;
+    case Behavior::Op::Multiply: n.op = Op::Multiply; break;
+    case Behavior::Op::Screen: n.op = Op::Screen; break;
+    case Behavior::Op::Invert: n.op = Op::Invert; break;
+    case Behavior::Op::Map: n.op = Op::Map; n.ref = b.ref; break;
+    case Behavior::Op::Offset:
+    case Behavior::Op::Texture: {
+      // Both read the noise at the pixel; the noise is its own node so two perturbations by one
+      // noise evaluate it once after CSE.
+      ir::Node d;
+      d.op = Op::Noise;
+      d.ref = b.ref;
+      d.span = b.span;
+      args.push_back(m.add(d));
+      if (b.op == Behavior::Op::Offset) {
+        n.op = Op::Offset;
+        n.value = b.value;
+      } else {
+        n.op = Op::Multiply;  // texture(a, N) = a * d_N
+      }
+      break;
+    }
+  }
+  n.args = std::move(args);
+  return m.add(std::move(n));
+}
+
+}  // namespace
+
+ir::Module lower(const Style& style) {
+  ir::Module m;
+  for (const Layer& l : style.layers) {
+    ir::Layer out;
+    out.name = l.name;
+    out.span = l.span;
+    out.behavior = lower_behavior(m, l.behavior);
+    out.color_map = l.color_map;
+    out.blend = l.blend;
+    out.opacity = l.opacity;
+    out.enabled = l.enabled;
+    m.layers.push_back(std::move(out));
+  }
+  return m;
+}
+
+}  // namespace stylc

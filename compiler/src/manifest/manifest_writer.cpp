@@ -1,0 +1,125 @@
+#include "manifest/manifest_writer.h"
+
+#include <nlohmann/json.hpp>
+
+namespace stylc {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+const char* atlas_texel_format(Quality::AtlasFormat f) {
+  switch (f) {
+    case Quality::AtlasFormat::Unorm8: return "rgba8_unorm";
+    case Quality::AtlasFormat::Unorm16: return "rgba16_unorm";
+    case Quality::AtlasFormat::Float32: return "rgba32f";
+  }
+  return "?";
+}
+
+json uniforms(const ManifestInput& in) {
+  if (!in.resources.uniforms) return nullptr;
+  const UniformBlock& u = *in.resources.uniforms;
+  json members = json::array();
+  for (size_t i = 0; i < u.layout.members.size(); ++i) {
+    const BlockMember& m = u.layout.members[i];
+    const UniformSemantic& s = u.semantics[i];
+    json j{{"name", m.name}, {"type", glsl_type_name(m.type)}, {"offset", m.offset}, {"size", m.size}};
+    switch (s.kind) {
+      case UniformSemantic::Kind::Light: {
+        const Light& l = in.style.lights[s.light];
+        j["semantic"] = "light";
+        j["light"] = l.name;
+        j["world_direction"] = {l.direction[0], l.direction[1], l.direction[2]};
+        j["intensity"] = l.intensity;
+        j["default"] = {s.default_value[0], s.default_value[1], s.default_value[2], s.default_value[3]};
+        break;
+      }
+      case UniformSemantic::Kind::View:
+        j["semantic"] = "view";
+        j["default"] = {s.default_value[0], s.default_value[1], s.default_value[2], s.default_value[3]};
+        break;
+      case UniformSemantic::Kind::Param:
+        j["semantic"] = "param";
+        j["param"] = s.param;
+        j["default"] = s.default_value[0];
+        break;
+    }
+    members.push_back(j);
+  }
+  return json{{"block", u.name}, {"set", u.set}, {"binding", u.binding}, {"size", u.layout.size}, {"members", members}};
+}
+
+json atlas(const ManifestInput& in) {
+  if (!in.atlas) return nullptr;
+  json rows = json::array();
+  for (const AtlasRow& r : in.atlas->rows) {
+    rows.push_back({{"map", in.style.maps[r.map].name},
+                    {"row", r.row},
+                    {"resolution", r.resolution},
+                    {"kind", r.kind == MapKind::Color ? "color" : "value"},
+                    {"filter", r.filter == MapFilter::Nearest ? "nearest" : "linear"}});
+  }
+  int binding = -1;
+  for (const Binding& b : in.resources.bindings)
+    if (b.resource == "atlas") binding = b.binding;
+  return json{{"file", in.atlas_file},
+              {"width", in.atlas->width},
+              {"height", in.atlas->height},
+              {"format", atlas_format_name(in.atlas->format)},
+              {"texel_format", atlas_texel_format(in.atlas->format)},
+              {"set", 0},
+              {"binding", binding},
+              {"rows", rows}};
+}
+
+json binding_json(const Binding& b, const ManifestInput& in) {
+  json j{{"set", b.set},
+         {"binding", b.binding},
+         {"type", b.type == Binding::Type::UniformBuffer ? "uniform_buffer" : "combined_image_sampler"},
+         {"name", b.glsl_name},
+         {"resource", b.resource}};
+  if (!b.format.empty()) j["format"] = b.format;
+  if (b.resource == "atlas" && in.atlas) j["format"] = atlas_texel_format(in.atlas->format);
+  return j;
+}
+
+}  // namespace
+
+std::string write_manifest(const ManifestInput& in) {
+  json gbuffer = json::array();
+  for (GBuffer g : in.requirements.gbuffer) gbuffer.push_back(gbuffer_name(g));
+  json bindings = json::array();
+  json inputs = json::array();
+  for (const Binding& b : in.resources.bindings) {
+    bindings.push_back(binding_json(b, in));
+    inputs.push_back({{"resource", b.resource}, {"binding", b.binding}});
+  }
+  json pass{{"name", "style"},
+            {"kind", "fullscreen"},
+            {"shader", in.shader_file},
+            {"language", in.shader_language},
+            {"stage", "fragment"},
+            {"entry_point", "main"},
+            {"inputs", inputs},
+            {"outputs", json::array({{{"name", "color"}, {"location", 0}, {"format", "rgba8_unorm"}, {"alpha", "straight"}}})},
+            {"spirv_instructions", in.spirv_instructions}};
+  json lights = json::array();
+  for (int li : in.requirements.lights) {
+    const Light& l = in.style.lights[li];
+    lights.push_back({{"name", l.name},
+                      {"world_direction", {l.direction[0], l.direction[1], l.direction[2]}},
+                      {"intensity", l.intensity}});
+  }
+  json out{{"stylc", 1},
+           {"generator", std::string("stylc ") + STYLC_VERSION},
+           {"style", {{"name", in.style.name}, {"description", in.style.description}, {"source", in.source}}},
+           {"gbuffer", gbuffer},
+           {"lights", lights},
+           {"passes", json::array({pass})},
+           {"uniforms", uniforms(in)},
+           {"atlas", atlas(in)},
+           {"bindings", bindings}};
+  return out.dump(2) + "\n";
+}
+
+}  // namespace stylc

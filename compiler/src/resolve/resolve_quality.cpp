@@ -1,0 +1,69 @@
+#include "resolve/keys.h"
+#include "resolve/sections.h"
+#include "resolve/values.h"
+
+namespace stylc {
+namespace {
+
+using Q = Quality;
+
+const KeyRule<Quality> kQualityKeys[] = {
+    {"map_resolution", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto x = read_integer(ctx, v, "quality.map_resolution", 16, 4096)) q.map_resolution = static_cast<int>(*x);
+     }},
+    {"atlas_format", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "atlas format", {"unorm8", "unorm16", "float32"}))
+         q.atlas_format = static_cast<Q::AtlasFormat>(*i);
+     }},
+    {"acos", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "acos mode", {"exact", "approx"})) q.acos = static_cast<Q::Acos>(*i);
+     }},
+    {"acos_degree", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto x = read_integer(ctx, v, "quality.acos_degree", 1, 7)) q.acos_degree = static_cast<int>(*x);
+     }},
+    {"precision", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "precision", {"high", "medium"})) q.precision = static_cast<Q::Precision>(*i);
+     }},
+    {"noise_octaves_max", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto x = read_integer(ctx, v, "quality.noise_octaves_max", 1, 16)) q.noise_octaves_max = static_cast<int>(*x);
+     }},
+    {"lic_steps_scale", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto x = read_number(ctx, v, "quality.lic_steps_scale", Range{0, 4, true})) q.lic_steps_scale = *x;
+     }},
+};
+
+struct Params {
+  Param* curvature_scale;
+  Param* thickness_range;
+};
+
+void read_param(ResolveContext& ctx, const SNode& v, Param& p, const char* name) {
+  if (auto x = read_number(ctx, v, std::string("params.") + name, Range{0, 1e9, true})) p = Param{*x, v.span};
+}
+
+const KeyRule<Params> kParamKeys[] = {
+    {"curvature_scale", false,
+     [](ResolveContext& ctx, const SNode& v, Params& p) { read_param(ctx, v, *p.curvature_scale, "curvature_scale"); }},
+    {"thickness_range", false,
+     [](ResolveContext& ctx, const SNode& v, Params& p) { read_param(ctx, v, *p.thickness_range, "thickness_range"); }},
+};
+
+}  // namespace
+
+void resolve_quality(ResolveContext& ctx, const SNode& node) {
+  process_keys<Quality>(ctx, node, "'quality'", kQualityKeys, ctx.style.quality);
+}
+
+void resolve_params(ResolveContext& ctx, const SNode& node) {
+  Params p{&ctx.style.curvature_scale, &ctx.style.thickness_range};
+  process_keys<Params>(ctx, node, "'params'", kParamKeys, p);
+}
+
+}  // namespace stylc

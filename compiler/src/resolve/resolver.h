@@ -1,0 +1,17 @@
+#pragma once
+// Stage 2, resolve: syntax tree to Style. Every user error in the style's text is found here.
+#include <optional>
+
+#include "reader/syntax.h"
+#include "resolve/style.h"
+
+namespace stylc {
+
+class Source;
+class Diagnostics;
+
+// `default_name` is used when the style has no `name:` (the file's stem).
+std::optional<Style> resolve_style(const Source& source, const SNode& root, const std::string& default_name,
+                                   Diagnostics& diags);
+
+}  // namespace stylc

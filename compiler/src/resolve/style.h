@@ -1,0 +1,136 @@
+#pragma once
+// Stage 2 output: a style with every name resolved, every value type- and range-checked, every
+// default filled in. Nothing after the resolver reports a user error about the style's text
+// (only images that cannot be read, found while baking, and limits of the target).
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diag/span.h"
+
+namespace stylc {
+
+using Color = std::array<double, 4>;  // RGBA in [0, 1]; value maps use [0] only
+
+struct Light {
+  std::string name;
+  Span span;
+  std::array<double, 3> direction{0, 0, 1};  // world space, unit, toward the light
+  double intensity = 1;
+};
+
+enum class MapKind { Value, Color };
+enum class Interpolation { Linear, Smooth, Constant };
+
+struct MapStop {
+  double position = 0;
+  Color value{0, 0, 0, 1};
+  Span span;
+};
+
+struct PaintOp {
+  enum class Tool { Flat, Gradient, Blur };
+  Tool tool = Tool::Flat;
+  double from_param = 0, to_param = 1;  // range: [a, b]
+  Color value{0, 0, 0, 1};               // flat
+  Color from{0, 0, 0, 1}, to{0, 0, 0, 1};  // gradient
+  double sigma = 0;                      // blur, in parameter units
+  Span span;
+};
+
+struct Map {
+  std::string name;
+  Span span;
+  MapKind kind = MapKind::Value;
+  Interpolation interpolation = Interpolation::Linear;
+  std::vector<MapStop> stops;  // empty when `image` is used
+  std::string image;           // path as written
+  std::string image_path;      // resolved against the style file's folder
+  Span image_span;
+  int row = 0;
+  std::vector<PaintOp> paint;
+  int resolution = 256;
+  bool resolution_set = false;  // false: quality.map_resolution (or the image width) applies
+};
+
+struct Lic {
+  enum class Field { Gradient, Tangent };
+  Field field = Field::Gradient;
+  int rotate = 0;
+  double length = 8;
+  int steps = 8;
+  Span span;
+};
+
+struct Noise {
+  enum class Type { Gradient, Cellular };
+  std::string name;
+  Span span;
+  Type type = Type::Gradient;
+  double frequency = 1;
+  int octaves = 1;
+  double lacunarity = 2;
+  double gain = 0.5;
+  double amplitude = 1;
+  double regularity = 0.5;
+  int seed = 0;
+  std::optional<Lic> lic;
+};
+
+struct Quality {
+  int map_resolution = 256;
+  enum class AtlasFormat { Unorm8, Unorm16, Float32 } atlas_format = AtlasFormat::Unorm8;
+  enum class Acos { Exact, Approx } acos = Acos::Exact;
+  int acos_degree = 3;
+  enum class Precision { High, Medium } precision = Precision::High;
+  int noise_octaves_max = 8;
+  double lic_steps_scale = 1.0;
+};
+
+// A resolved behavior expression (still a tree; lowering makes it a DAG).
+struct Behavior {
+  enum class Op {
+    Constant, Diffuse, Specular, Silhouette, Curvature, Thickness,
+    Multiply, Screen, Invert, Map, Offset, Texture
+  };
+  Op op = Op::Constant;
+  Span span;
+  double value = 0;  // Constant; Offset: scale
+  int ref = -1;      // Diffuse/Specular: light; Map: map; Offset/Texture: noise
+  std::vector<Behavior> args;
+};
+
+enum class BlendMode { Normal, Multiply, Screen, Overlay, Add };
+
+struct Layer {
+  std::string name;
+  Span span;           // the layer's list item
+  Behavior behavior;
+  int color_map = -1;  // -1: grey (v, v, v, 1)
+  BlendMode blend = BlendMode::Normal;
+  double opacity = 1;
+  bool enabled = true;
+};
+
+struct Param {
+  double value = 1;
+  Span span;
+};
+
+struct Style {
+  std::string name;
+  std::string description;
+  std::vector<Light> lights;
+  Param curvature_scale;
+  Param thickness_range;
+  std::vector<Map> maps;
+  std::vector<Noise> noises;
+  Quality quality;
+  std::vector<Layer> layers;
+};
+
+const char* blend_name(BlendMode m);
+const char* behavior_op_name(Behavior::Op op);
+
+}  // namespace stylc

@@ -1,0 +1,46 @@
+#pragma once
+// Stage 4, transforms: IR to IR, each a pure function in its own file with its own test.
+// All of them keep the IR's invariants (ir.h) and never change what a pixel shows, except
+// remove_identity_maps, which removes a lookup's quantization (the result gets more exact).
+#include <optional>
+#include <vector>
+
+#include "bake/map_baker.h"
+#include "ir/ir.h"
+
+namespace stylc {
+
+class Diagnostics;
+
+// Baked maps on demand, quantized as the atlas will hold them, so folding map(constant) gives
+// exactly what the shader would have read.
+class MapTable {
+ public:
+  MapTable(const Style& style, Diagnostics& diags);
+  // nullptr when baking failed (the error is reported once).
+  const BakedMap* baked(int map);
+  // The map's texels after atlas quantization.
+  const std::vector<Color>* quantized(int map);
+
+ private:
+  const Style& style_;
+  Diagnostics& diags_;
+  std::vector<std::optional<BakedMap>> baked_;
+  std::vector<std::optional<std::vector<Color>>> quantized_;
+  std::vector<bool> tried_;
+};
+
+struct TransformContext {
+  const Style& style;
+  MapTable& maps;
+};
+
+ir::Module fold_constants(const ir::Module& m, TransformContext& ctx);
+ir::Module remove_identity_maps(const ir::Module& m, TransformContext& ctx);
+ir::Module eliminate_common_subexpressions(const ir::Module& m);
+ir::Module eliminate_dead_code(const ir::Module& m, TransformContext& ctx);
+
+// fold, identity maps, fold again, CSE, DCE.
+ir::Module optimize(const ir::Module& m, TransformContext& ctx);
+
+}  // namespace stylc

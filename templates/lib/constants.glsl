@@ -1,0 +1,1 @@
+const float STYLC_INV_PI = 0.318309886183790672;

@@ -1,0 +1,28 @@
+// Expression templates, one per IR operation and per compositing step: `@name: template`.
+// {{a}}, {{b}} ... are operands, {{light}} the light's uniform, {{row}}/{{res}} the atlas row and
+// width of a map, {{value}} the constant or scale, {{noise}} the noise's function.
+@const: {{value}}
+@diffuse: stylc_diffuse(n, {{light}}.xyz)
+@specular: stylc_specular(n, {{light}}.xyz, v)
+@silhouette: stylc_silhouette(n, v)
+@curvature: stylc_curvature(px, size, n, depth, u.curvature_scale)
+@thickness: stylc_thickness(depth, back_depth, u.thickness_range)
+@noise: {{noise}}(position)
+@invert: 1.0 - {{a}}
+@map_linear: stylc_map_linear({{row}}, {{res}}, {{a}}).r
+@map_nearest: stylc_map_nearest({{row}}, {{res}}, {{a}}).r
+@offset: stylc_offset({{a}}, {{b}}, {{value}})
+@color_linear: stylc_map_linear({{row}}, {{res}}, {{a}})
+@color_nearest: stylc_map_nearest({{row}}, {{res}}, {{a}})
+@color_grey: vec4(vec3({{a}}), 1.0)
+@layer_normal: stack = stylc_source_over(stack, {{color}}.rgb, {{color}}.a * {{opacity}}, {{color}}.rgb);
+@layer_blend: stack = stylc_source_over(stack, {{color}}.rgb, {{color}}.a * {{opacity}}, mix({{color}}.rgb, stylc_blend_{{mode}}(stylc_backdrop(stack), {{color}}.rgb), stack.a));
+// G-buffer reads at the top of main(), each emitted only when a live node needs it.
+@input_size: ivec2 size = textureSize(g_normal, 0);
+@input_normal: vec4 normal_px = texelFetch(g_normal, px, 0);
+@input_coverage: if (!(normal_px.a > 0.5)) { out_color = vec4(0.0); return; }
+@input_n: vec3 n = stylc_safe_normalize(normal_px.xyz, vec3(0.0, 0.0, 1.0));
+@input_depth: float depth = texelFetch(g_depth, px, 0).r;
+@input_back_depth: float back_depth = texelFetch(g_back_depth, px, 0).r;
+@input_position: vec3 position = texelFetch(g_position, px, 0).xyz;
+@input_v: vec3 v = stylc_view_vector(px, size, depth, u.view);
