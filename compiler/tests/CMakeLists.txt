@@ -1,1 +1,25 @@
-# unit tests: see below
+# Unit tests of the compiler's stages, one file per concept, plus the golden and bad-input suites
+# (tests/ at the top level holds their data).
+include(GoogleTest)
+
+add_executable(stylc_unit_tests
+  test_util.cpp
+  suggest_test.cpp
+  diagnostics_test.cpp
+  expr_parser_test.cpp
+  resolver_test.cpp
+  map_baker_test.cpp
+  atlas_test.cpp
+  std140_test.cpp
+  template_library_test.cpp
+  fold_constants_test.cpp
+  remove_identity_maps_test.cpp
+  eliminate_common_subexpressions_test.cpp
+  eliminate_dead_code_test.cpp
+  requirements_test.cpp
+  glsl_writer_test.cpp
+  spirv_test.cpp
+  output_test.cpp)
+target_link_libraries(stylc_unit_tests PRIVATE stylc_compiler GTest::gtest_main PkgConfig::OIIO)
+target_compile_definitions(stylc_unit_tests PRIVATE STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(stylc_unit_tests TEST_PREFIX "compiler." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

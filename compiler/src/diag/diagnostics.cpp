@@ -16,13 +16,15 @@ const char* severity_name(Severity s) {
   return "error";
 }
 
-void format_one(const Source& src, const Diagnostic& d, std::string& out) {
+// A note at its error's own location repeats no source line: the caret is already above it.
+void format_one(const Source& src, const Diagnostic& d, std::string& out, const Span* parent = nullptr) {
   out += src.path();
   if (d.span.valid()) {
     out += ':' + std::to_string(d.span.line) + ':' + std::to_string(d.span.column);
   }
   out += std::string(": ") + severity_name(d.severity) + ": " + d.message + '\n';
   if (!d.span.valid()) return;
+  if (parent && parent->line == d.span.line && parent->column == d.span.column) return;
   std::string_view line = src.line(d.span.line);
   if (line.empty()) return;
   std::string gutter = std::to_string(d.span.line);
@@ -73,7 +75,7 @@ std::string Diagnostics::format(const Source& source) const {
   std::string out;
   for (const Diagnostic* d : sorted) {
     format_one(source, *d, out);
-    for (const auto& n : d->notes) format_one(source, n, out);
+    for (const auto& n : d->notes) format_one(source, n, out, &d->span);
   }
   return out;
 }

@@ -15,6 +15,7 @@ class Source {
   std::string_view line(uint32_t line) const;
   // Byte offset of line/column (1-based), or npos when out of range.
   size_t offset(uint32_t line, uint32_t column) const;
+  uint32_t line_count() const { return static_cast<uint32_t>(line_starts_.size()); }
 
  private:
   std::string path_;

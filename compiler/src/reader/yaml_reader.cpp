@@ -103,6 +103,11 @@ std::optional<SNode> read_yaml(const Source& source, Diagnostics& diags, const R
   } catch (const YAML::Exception& e) {
     Span span;
     if (e.mark.line >= 0) span = Span{static_cast<uint32_t>(e.mark.line + 1), static_cast<uint32_t>(e.mark.column + 1), 1};
+    // At the end of the file the parser points past the last line: show the last line instead.
+    while (span.line > 1 && (span.line > source.line_count() || (source.line(span.line).empty() && span.column == 1))) {
+      --span.line;
+      span.column = static_cast<uint32_t>(source.line(span.line).size()) + 1;
+    }
     diags.error(span, parser_message(e));
     return std::nullopt;
   }

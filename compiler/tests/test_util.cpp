@@ -1,0 +1,47 @@
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+#include "lower/lower.h"
+#include "reader/yaml_reader.h"
+#include "resolve/resolver.h"
+
+namespace stylc::test {
+
+CompileResult compile_text(const std::string& yaml, const std::string& path) {
+  CompileOptions o;
+  o.style_path = path;
+  o.style_text = yaml;
+  o.output_path = "/nonexistent/out.glsl";
+  return compile(o);
+}
+
+Lowered lower_text(const std::string& yaml) {
+  Diagnostics diags;
+  Source src("test.yaml", yaml);
+  auto root = read_yaml(src, diags);
+  EXPECT_TRUE(root.has_value()) << diags.format(src);
+  Lowered out;
+  if (!root) return out;
+  auto style = resolve_style(src, *root, "test", diags);
+  EXPECT_TRUE(style.has_value()) << diags.format(src);
+  if (!style) return out;
+  out.style = std::move(*style);
+  out.module = lower(out.style);
+  return out;
+}
+
+std::string ir_text(const ir::Module& m, const Style& style) { return ir::print(m, style, false); }
+
+std::string style_with(const std::string& behavior, const std::string& extra) {
+  return "stylc: 1\n"
+         "lights:\n  key: { azimuth: 0, elevation: 90 }\n"
+         "maps:\n"
+         "  toon: { stops: [[0, 0], [0.5, 0], [0.5, 1], [1, 1]] }\n"
+         "  ident: { stops: [[0, 0], [1, 1]] }\n"
+         "  warm: { stops: [[0, \"#000000\"], [1, \"#ffffff\"]] }\n"
+         "layers:\n"
+         "  - behavior: \"" + behavior + "\"\n" + extra;
+}
+
+}  // namespace stylc::test

@@ -1,0 +1,25 @@
+#pragma once
+#include <string>
+
+#include "stylc/compiler.h"
+#include "transforms/transform.h"
+
+namespace stylc::test {
+
+// Compiles style text in memory; `path` is only used in messages.
+CompileResult compile_text(const std::string& yaml, const std::string& path = "test.yaml");
+
+// Resolves and lowers style text, for transform tests. Fails the test on errors.
+struct Lowered {
+  Style style;
+  ir::Module module;
+};
+Lowered lower_text(const std::string& yaml);
+
+// The IR printed without spans, one node per line.
+std::string ir_text(const ir::Module& m, const Style& style);
+
+// A minimal valid style around one layer's behavior (light `key`, value map `toon`, color map `warm`).
+std::string style_with(const std::string& behavior, const std::string& extra_layer_keys = "");
+
+}  // namespace stylc::test
