@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtinygltf-dev libstb-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  python3 python3-jsonschema python3-yaml
 )
 
 missing=()

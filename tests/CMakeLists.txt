@@ -1,1 +1,15 @@
-# Cross-stage tests (golden files, bad inputs, CLI). Unit tests sit beside their stage.
+# Cross-stage suites: golden files (good and bad inputs, and every example style) and the command
+# line. Their data lives beside them; unit tests sit with their stage under compiler/.
+include(GoogleTest)
+
+add_executable(stylc_golden_tests golden/golden_test.cpp)
+target_link_libraries(stylc_golden_tests PRIVATE stylc_compiler GTest::gtest)
+add_test(NAME golden COMMAND stylc_golden_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+add_executable(stylc_cli_tests cli/cli_test.cpp)
+target_link_libraries(stylc_cli_tests PRIVATE stylc_compiler GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(stylc_cli_tests PRIVATE STYLC_BINARY="$<TARGET_FILE:stylc>")
+add_dependencies(stylc_cli_tests stylc)
+gtest_discover_tests(stylc_cli_tests TEST_PREFIX "cli." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(schema)

@@ -22,4 +22,6 @@ add_executable(stylc_unit_tests
   output_test.cpp)
 target_link_libraries(stylc_unit_tests PRIVATE stylc_compiler GTest::gtest_main PkgConfig::OIIO)
 target_compile_definitions(stylc_unit_tests PRIVATE STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(stylc_unit_tests TEST_PREFIX "compiler." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+# One ctest entry for the whole binary: each test takes milliseconds, while starting a process
+# that links OpenImageIO (and its ~260 shared libraries) takes a third of a second here.
+add_test(NAME compiler.unit COMMAND stylc_unit_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -2,15 +2,33 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 
 namespace stylc {
 
+namespace {
+
+// OpenImageIO's messages start upper-case and may end with a newline; diagnostics do neither.
+std::string oiio_error(std::string e) {
+  while (!e.empty() && (e.back() == '\n' || e.back() == ' ')) e.pop_back();
+  if (e.empty()) return "cannot read the image";
+  e[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(e[0])));
+  return e;
+}
+
+}  // namespace
+
 std::optional<ImageInfo> probe_image(const std::string& path, std::string& error) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    error = std::filesystem::exists(path, ec) ? "not a regular file" : "no such file";
+    return std::nullopt;
+  }
   auto in = OIIO::ImageInput::open(path);
   if (!in) {
-    error = OIIO::geterror();
-    if (error.empty()) error = "cannot open image";
+    error = oiio_error(OIIO::geterror());
     return std::nullopt;
   }
   const OIIO::ImageSpec& spec = in->spec();
@@ -25,8 +43,7 @@ std::optional<std::vector<Color>> read_image_row(const std::string& path, int ro
   config.attribute("oiio:UnassociatedAlpha", 1);
   auto in = OIIO::ImageInput::open(path, &config);
   if (!in) {
-    error = OIIO::geterror();
-    if (error.empty()) error = "cannot open image";
+    error = oiio_error(OIIO::geterror());
     return std::nullopt;
   }
   const OIIO::ImageSpec& spec = in->spec();
@@ -42,8 +59,7 @@ std::optional<std::vector<Color>> read_image_row(const std::string& path, int ro
   std::vector<float> pixels(static_cast<size_t>(spec.width) * nc);
   // Only the one row is decoded (read_scanlines), so a huge image costs one row of memory.
   if (!in->read_scanlines(0, 0, spec.y + row, spec.y + row + 1, 0, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data())) {
-    error = in->geterror();
-    if (error.empty()) error = "cannot read the image";
+    error = oiio_error(in->geterror());
     return std::nullopt;
   }
   in->close();

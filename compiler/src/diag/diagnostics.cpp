@@ -28,12 +28,23 @@ void format_one(const Source& src, const Diagnostic& d, std::string& out, const 
   std::string_view line = src.line(d.span.line);
   if (line.empty()) return;
   std::string gutter = std::to_string(d.span.line);
-  out += ' ' + gutter + " | ";
-  out += line;
-  out += '\n';
-  out += ' ' + std::string(gutter.size(), ' ') + " | ";
-  // Tabs keep their width so the caret lines up under the text as the terminal shows it.
   uint32_t col = std::min<uint32_t>(d.span.column, static_cast<uint32_t>(line.size()) + 1);
+  // A long line is shown as a window around the caret, marked with "...".
+  constexpr size_t kWidth = 100, kBefore = 40;
+  std::string prefix;
+  if (line.size() > kWidth) {
+    size_t start = col - 1 > kBefore ? col - 1 - kBefore : 0;
+    start = std::min(start, line.size() - kWidth);
+    std::string_view window = line.substr(start, kWidth);
+    prefix = start > 0 ? "..." : "";
+    out += ' ' + gutter + " | " + prefix + std::string(window) + (start + kWidth < line.size() ? "..." : "") + '\n';
+    line = std::string_view(line).substr(start, kWidth);
+    col -= static_cast<uint32_t>(start);
+  } else {
+    out += ' ' + gutter + " | " + std::string(line) + '\n';
+  }
+  out += ' ' + std::string(gutter.size(), ' ') + " | " + std::string(prefix.size(), ' ');
+  // Tabs keep their width so the caret lines up under the text as the terminal shows it.
   for (uint32_t i = 1; i < col; ++i) out += line[i - 1] == '\t' ? '\t' : ' ';
   out += '^';
   uint32_t len = std::max<uint32_t>(d.span.length, 1);

@@ -11,7 +11,7 @@ std::string SNode::describe() const {
   switch (kind) {
     case Kind::Null: return "nothing";
     case Kind::Scalar: return quoted ? "a string" : "'" + scalar + "'";
-    case Kind::Sequence: return "a list";
+    case Kind::Sequence: return items.empty() ? "an empty list" : "a list";
     case Kind::Map: return "a mapping";
   }
   return "?";
@@ -63,7 +63,8 @@ struct Converter {
         out.single_line = first != '|' && first != '>' && out.scalar.find('\n') == std::string::npos &&
                           off + out.scalar.size() <= source.text().size() &&
                           source.line(out.span.line).size() + 1 >= out.text_column + out.scalar.size();
-        out.span.length = static_cast<uint32_t>(std::max<size_t>(1, out.single_line ? out.scalar.size() : 1));
+        const size_t quotes = out.text_column > out.span.column ? 2 : 0;
+        out.span.length = static_cast<uint32_t>(std::max<size_t>(1, out.single_line ? out.scalar.size() + quotes : 1));
         break;
       }
       case YAML::NodeType::Sequence:
@@ -78,6 +79,8 @@ struct Converter {
         for (const auto& kv : node) {
           SNode key = convert(kv.first, depth + 1);
           SNode value = convert(kv.second, depth + 1);
+          // `key:` with nothing after it: yaml-cpp marks the next line; the key is what to show.
+          if (value.is_null()) value.span = key.span;
           out.entries.emplace_back(std::move(key), std::move(value));
           if (failed) break;
         }

@@ -76,7 +76,8 @@ class BehaviorResolver {
     auto& d = ctx_.diags.error(e.span, "'" + e.name + "' takes " +
                                            (lo == hi ? std::to_string(lo) : hi == SIZE_MAX ? "at least " + std::to_string(lo)
                                                                                           : std::to_string(lo) + " or " + std::to_string(hi)) +
-                                           (hi == 1 && lo <= 1 ? " argument" : " arguments") + ", got " + std::to_string(e.args.size()));
+                                           (hi == 1 || (lo == 1 && hi == SIZE_MAX) ? " argument" : " arguments") + ", got " +
+                                           std::to_string(e.args.size()));
     Diagnostics::note(d, e.span, std::string("usage: ") + shape);
     return false;
   }
@@ -159,7 +160,7 @@ class BehaviorResolver {
       const ExprSyntax* m = name_arg(e, 1, "map");
       if (!m) return std::nullopt;
       int ref = lookup(*m, ctx_.style.maps, "map");
-      if (ref < 0 || !inner) return std::nullopt;
+      if (ref < 0 || !inner || ctx_.style.maps[ref].broken) return std::nullopt;
       if (ctx_.style.maps[ref].kind != MapKind::Value) {
         auto& d = ctx_.diags.error(m->span, "'" + m->name + "' is a color map; map() takes a value map");
         Diagnostics::note(d, ctx_.style.maps[ref].span, "a layer's colors come from 'color_map: " + m->name + "'");

@@ -45,6 +45,7 @@ int map_ref(ResolveContext& ctx, const SNode& v, MapKind want, const char* key) 
   const auto& maps = ctx.style.maps;
   for (size_t i = 0; i < maps.size(); ++i) {
     if (maps[i].name != *name) continue;
+    if (maps[i].broken) return -1;
     if (maps[i].kind != want) {
       auto& d = ctx.diags.error(v.span, std::string("'") + *name + "' is a " +
                                             (maps[i].kind == MapKind::Color ? "color" : "value") + " map; '" + key +
@@ -138,23 +139,26 @@ bool apply_perturb(ResolveContext& ctx, const SNode& list, Behavior& behavior) {
   return ok;
 }
 
-void resolve_layer(ResolveContext& ctx, const SNode& item, size_t index) {
+// Names given so far, with their spans, including layers that had errors.
+using NameList = std::vector<std::pair<std::string, Span>>;
+
+void resolve_layer(ResolveContext& ctx, const SNode& item, size_t index, NameList& names) {
   LayerDraft d;
   d.layer.span = item.span;
   d.layer.name = "layer" + std::to_string(index + 1);
   const size_t errors = ctx.diags.error_count();
   if (!process_keys<LayerDraft>(ctx, item, "layer " + std::to_string(index + 1), kLayerKeys, d)) return;
   if (d.name) {
-    if (auto n = read_string(ctx, *d.name, "layer 'name'")) {
-      for (const auto& other : ctx.style.layers) {
-        if (other.name == *n) {
-          auto& diag = ctx.diags.error(d.name->span, "duplicate layer name '" + *n + "'");
-          Diagnostics::note(diag, other.span, "first used here");
-        }
-      }
-      d.layer.name = *n;
+    if (auto n = read_string(ctx, *d.name, "layer 'name'")) d.layer.name = *n;
+  }
+  for (const auto& [other, span] : names) {
+    if (other == d.layer.name) {
+      auto& diag = ctx.diags.error(d.name ? d.name->span : item.span, "duplicate layer name '" + other + "'");
+      Diagnostics::note(diag, span, "first used here");
+      break;
     }
   }
+  names.emplace_back(d.layer.name, d.name ? d.name->span : item.span);
   std::optional<Behavior> behavior;
   if (d.behavior->is_scalar()) {
     Span origin{d.behavior->span.line, d.behavior->text_column, 1};
@@ -197,7 +201,8 @@ void resolve_layers(ResolveContext& ctx, const SNode& node) {
                                    std::to_string(kMaxLayers) + ")");
     return;
   }
-  for (size_t i = 0; i < node.items.size(); ++i) resolve_layer(ctx, node.items[i], i);
+  NameList names;
+  for (size_t i = 0; i < node.items.size(); ++i) resolve_layer(ctx, node.items[i], i, names);
 }
 
 }  // namespace stylc

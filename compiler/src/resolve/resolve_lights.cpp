@@ -76,8 +76,7 @@ void resolve_lights(ResolveContext& ctx, const SNode& node) {
   }
   for (const auto& [key, value] : node.entries) {
     if (!key.is_scalar() || !is_expression_name(key.scalar)) {
-      ctx.diags.error(key.span, "a light name is a letter or '_' followed by letters, digits, '_' or '-', got " +
-                                    key.describe());
+      invalid_name(ctx, key, "light");
       continue;
     }
     if (ctx.style.lights.size() >= kMaxLights) {

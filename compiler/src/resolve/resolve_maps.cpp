@@ -218,7 +218,7 @@ void resolve_maps(ResolveContext& ctx, const SNode& node) {
   }
   for (const auto& [key, value] : node.entries) {
     if (!key.is_scalar() || !is_expression_name(key.scalar)) {
-      ctx.diags.error(key.span, "a map name is a letter or '_' followed by letters, digits, '_' or '-', got " + key.describe());
+      invalid_name(ctx, key, "map");
       continue;
     }
     if (ctx.style.maps.size() >= kMaxMaps) {
@@ -259,6 +259,7 @@ void resolve_maps(ResolveContext& ctx, const SNode& node) {
       d.map.paint.clear();
       d.map.stops.push_back(MapStop{0, Color{0, 0, 0, 1}, key.span});
       d.map.image.clear();
+      d.map.broken = true;
       ctx.style.maps.push_back(std::move(d.map));
     }
   }

@@ -95,7 +95,7 @@ void resolve_noise(ResolveContext& ctx, const SNode& node) {
   }
   for (const auto& [key, value] : node.entries) {
     if (!key.is_scalar() || !is_expression_name(key.scalar)) {
-      ctx.diags.error(key.span, "a noise name is a letter or '_' followed by letters, digits, '_' or '-', got " + key.describe());
+      invalid_name(ctx, key, "noise");
       continue;
     }
     if (ctx.style.noises.size() >= kMaxNoises) {

@@ -52,6 +52,7 @@ struct Map {
   std::vector<PaintOp> paint;
   int resolution = 256;
   bool resolution_set = false;  // false: quality.map_resolution (or the image width) applies
+  bool broken = false;          // had errors: kept so uses of its name report nothing more
 };
 
 struct Lic {

@@ -27,6 +27,7 @@ bool is_special_float(const std::string& s) {
 }  // namespace
 
 std::string format_number(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
   char buf[64];
   auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
   return ec == std::errc() ? std::string(buf, p) : std::string("?");
@@ -124,6 +125,12 @@ std::optional<size_t> read_enum(ResolveContext& ctx, const SNode& node, const st
   auto& d = ctx.diags.error(node.span, "unknown " + what + " '" + node.scalar + "'; expected " + list);
   if (auto m = closest_match(node.scalar, choices)) Diagnostics::note(d, node.span, "did you mean '" + *m + "'?");
   return std::nullopt;
+}
+
+void invalid_name(ResolveContext& ctx, const SNode& key, const char* kind) {
+  auto& d = ctx.diags.error(key.span, std::string("invalid ") + kind + " name " +
+                                          (key.is_scalar() ? "'" + key.scalar + "'" : key.describe()));
+  Diagnostics::note(d, key.span, "a name is a letter or '_' followed by letters, digits, '_' or '-'");
 }
 
 bool looks_like_color(const SNode& node) {

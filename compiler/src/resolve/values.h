@@ -31,4 +31,7 @@ std::optional<double> scalar_number(const SNode& node);
 
 std::string format_number(double v);
 
+// Reports a light/map/noise name that expressions could not refer to.
+void invalid_name(ResolveContext& ctx, const SNode& key, const char* kind);
+
 }  // namespace stylc

@@ -1,0 +1,224 @@
+// The stylc command line as a user and a build system see it: exit codes, what is written (and,
+// on any error, that nothing is), determinism, depfiles, targets, and hostile input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "backend/spirv.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+Result run_stylc(const std::string& args) {
+  Result r;
+  std::string cmd = std::string(STYLC_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  int raw = pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  return r;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+class Cli : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("stylc_cli_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string at(const std::string& name) const { return (dir_ / name).string(); }
+  size_t files() const { return static_cast<size_t>(std::distance(fs::directory_iterator(dir_), fs::directory_iterator())); }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(Cli, CompilesAStyleIntoShaderAtlasAndManifest) {
+  Result r = run_stylc("styles/toon.yaml -o " + quote(at("toon.glsl")));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(fs::exists(at("toon.glsl")));
+  EXPECT_TRUE(fs::exists(at("toon.atlas.png")));
+  auto m = nlohmann::json::parse(read(at("toon.json")));
+  EXPECT_EQ(m["stylc"], 1);
+  EXPECT_EQ(m["passes"][0]["shader"], "toon.glsl");
+  EXPECT_EQ(m["atlas"]["file"], "toon.atlas.png");
+  EXPECT_EQ(files(), 3u);
+}
+
+TEST_F(Cli, EveryBadInputGetsALocatedErrorExitOneAndNoFiles) {
+  size_t count = 0;
+  for (const auto& e : fs::directory_iterator("tests/golden/bad")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++count;
+    const std::string style = fs::relative(e.path()).generic_string();
+    Result r = run_stylc(quote(style) + " -o " + quote(at("out.glsl")) + " -MD");
+    EXPECT_EQ(r.status, 1) << style << "\n" << r.out;
+    EXPECT_EQ(r.out.rfind(style + ":", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find(": error: "), std::string::npos) << r.out;
+    EXPECT_EQ(files(), 0u) << style << " left files behind";
+  }
+  EXPECT_GE(count, 25u);
+}
+
+TEST_F(Cli, AFailedRunLeavesExistingOutputsUntouched) {
+  for (const char* f : {"s.glsl", "s.json", "s.atlas.png"}) std::ofstream(at(f)) << "previous";
+  Result r = run_stylc("tests/golden/bad/unknown_names.yaml -o " + quote(at("s.glsl")));
+  EXPECT_EQ(r.status, 1);
+  for (const char* f : {"s.glsl", "s.json", "s.atlas.png"}) EXPECT_EQ(read(at(f)), "previous") << f;
+  EXPECT_EQ(files(), 3u);
+}
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run_stylc("").status, 2);
+  EXPECT_EQ(run_stylc("styles/toon.yaml styles/cel.yaml").status, 2);
+  Result r = run_stylc("styles/toon.yaml --tagret spirv");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("did you mean '--target'?"), std::string::npos) << r.out;
+  EXPECT_EQ(run_stylc("styles/toon.yaml --target hlsl").status, 2);
+  EXPECT_EQ(run_stylc("styles/toon.yaml -o").status, 2);
+  EXPECT_EQ(run_stylc("styles/toon.yaml --map-resolution 3").status, 2);
+  EXPECT_EQ(run_stylc("styles/toon.yaml --check=yes").status, 2);
+  Result v = run_stylc("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out.rfind("stylc ", 0), 0u);
+  Result h = run_stylc("--help");
+  EXPECT_EQ(h.status, 0);
+  EXPECT_NE(h.out.find("--target glsl|spirv"), std::string::npos);
+}
+
+TEST_F(Cli, MissingOrHostileFilesAreInputErrors) {
+  EXPECT_EQ(run_stylc(quote(at("nope.yaml"))).status, 1);
+  EXPECT_EQ(run_stylc(quote(dir_.string())).status, 1);  // a directory
+  {
+    std::ofstream big(at("big.yaml"));
+    big << "stylc: 1\n# " << std::string(2 << 20, 'x') << "\n";
+  }
+  Result r = run_stylc(quote(at("big.yaml")) + " --check");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("too large"), std::string::npos) << r.out.substr(0, 300);
+  {
+    std::ofstream junk(at("junk.yaml"), std::ios::binary);
+    for (int i = 0; i < 4096; ++i) junk.put(static_cast<char>((i * 7919) % 256));
+  }
+  EXPECT_EQ(run_stylc(quote(at("junk.yaml")) + " --check").status, 1);
+  {
+    std::ofstream deep(at("deep.yaml"));
+    deep << "stylc: 1\nlayers: " << std::string(100000, '[') << "\n";
+  }
+  r = run_stylc(quote(at("deep.yaml")) + " --check");
+  EXPECT_EQ(r.status, 1) << r.out.substr(0, 300);
+}
+
+TEST_F(Cli, OutputIsDeterministic) {
+  ASSERT_EQ(run_stylc("styles/edge-light.yaml -o " + quote(at("a.glsl"))).status, 0);
+  ASSERT_EQ(run_stylc("styles/edge-light.yaml -o " + quote(at("b.glsl"))).status, 0);
+  EXPECT_EQ(read(at("a.glsl")), read(at("b.glsl")));
+  EXPECT_EQ(read(at("a.atlas.png")), read(at("b.atlas.png")));
+  std::string ma = read(at("a.json")), mb = read(at("b.json"));
+  // The manifests differ only in the file names they point at.
+  for (auto* s : {&ma, &mb})
+    for (const char* from : {"a.", "b."})
+      for (size_t at = s->find(std::string("\"") + from); at != std::string::npos; at = s->find(std::string("\"") + from, at + 1))
+        (*s)[at + 1] = 'X';
+  EXPECT_EQ(ma, mb);
+}
+
+TEST_F(Cli, ConcurrentRunsFromOneStyleDoNotInterfere) {
+  std::vector<std::thread> runs;
+  std::vector<int> status(6, -1);
+  for (int i = 0; i < 6; ++i)
+    runs.emplace_back([&, i] { status[i] = run_stylc("styles/clay.yaml -o " + quote(at("c" + std::to_string(i) + ".glsl"))).status; });
+  for (auto& t : runs) t.join();
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(status[i], 0);
+    EXPECT_EQ(read(at("c" + std::to_string(i) + ".glsl")), read(at("c0.glsl")));
+    EXPECT_EQ(read(at("c" + std::to_string(i) + ".atlas.png")), read(at("c0.atlas.png")));
+  }
+  EXPECT_EQ(files(), 18u);  // no temporaries left
+}
+
+TEST_F(Cli, CheckAndEmitIrWriteNothing) {
+  EXPECT_EQ(run_stylc("styles/toon.yaml --check -o " + quote(at("x.glsl"))).status, 0);
+  Result r = run_stylc("styles/toon.yaml --emit-ir -o " + quote(at("x.glsl")));
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("= diffuse key"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("layer '"), std::string::npos);
+  EXPECT_EQ(files(), 0u);
+}
+
+TEST_F(Cli, DepfileListsTheStyleAndItsImages) {
+  // An image map: write a one-row ramp beside a style that reads it.
+  {
+    std::ofstream style(at("ramp style.yaml"));
+    style << "stylc: 1\nmaps: { r: { image: ramp.pgm } }\nlayers: [ { behavior: \"map(silhouette, r)\" } ]\n";
+    std::ofstream img(at("ramp.pgm"), std::ios::binary);
+    img << "P5 4 1 255\n";
+    img.put(0).put(80).put(160).put(static_cast<char>(255));
+  }
+  Result r = run_stylc(quote(at("ramp style.yaml")) + " -o " + quote(at("out.glsl")) + " -MD -MF " + quote(at("out.d")));
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::string dep = read(at("out.d"));
+  EXPECT_EQ(dep, at("out.glsl") + " " + at("out.json") + " " + at("out.atlas.png") + ": " +
+                     fs::path(at("ramp\\ style.yaml")).string() + " " + at("ramp.pgm") + "\n");
+  auto m = nlohmann::json::parse(read(at("out.json")));
+  EXPECT_EQ(m["atlas"]["rows"][0]["resolution"], 4);  // an image map defaults to the image's width
+}
+
+TEST_F(Cli, SpirvTargetIsValidAndOptimizationShrinksIt) {
+  ASSERT_EQ(run_stylc("styles/edge-light.yaml --target spirv -o " + quote(at("e.spv"))).status, 0);
+  ASSERT_EQ(run_stylc("styles/edge-light.yaml --target=spirv -O -o " + quote(at("o.spv"))).status, 0);
+  auto words = [](const std::string& bytes) {
+    std::vector<uint32_t> w(bytes.size() / 4);
+    std::memcpy(w.data(), bytes.data(), w.size() * 4);
+    return w;
+  };
+  auto plain = words(read(at("e.spv"))), opt = words(read(at("o.spv")));
+  ASSERT_FALSE(plain.empty());
+  EXPECT_EQ(plain[0], 0x07230203u);
+  EXPECT_EQ(stylc::validate_spirv(plain), "");
+  EXPECT_EQ(stylc::validate_spirv(opt), "");
+  EXPECT_LT(stylc::spirv_instruction_count(opt), stylc::spirv_instruction_count(plain));
+  auto m = nlohmann::json::parse(read(at("e.json")));
+  EXPECT_EQ(m["passes"][0]["language"], "spirv");
+  EXPECT_EQ(m["passes"][0]["shader"], "e.spv");
+}
+
+TEST_F(Cli, AtlasFormatsAndPathOverrides) {
+  ASSERT_EQ(run_stylc("styles/toon.yaml --atlas-format float32 -o " + quote(at("t.glsl"))).status, 0);
+  EXPECT_TRUE(fs::exists(at("t.atlas.exr")));
+  ASSERT_EQ(run_stylc("styles/toon.yaml --atlas-format unorm16 --manifest " + quote(at("m.json")) + " --atlas " +
+                  quote(at("sub.png")) + " -o " + quote(at("u.glsl")))
+                .status,
+            0);
+  auto m = nlohmann::json::parse(read(at("m.json")));
+  EXPECT_EQ(m["atlas"]["file"], "sub.png");
+  EXPECT_EQ(m["atlas"]["format"], "unorm16");
+  EXPECT_TRUE(fs::exists(at("sub.png")));
+}

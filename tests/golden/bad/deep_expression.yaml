@@ -1,0 +1,3 @@
+stylc: 1
+layers:
+  - behavior: "invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(invert(silhouette))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))"

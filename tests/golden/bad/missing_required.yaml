@@ -1,0 +1,2 @@
+name: no version and no layers
+description: both required keys are missing

@@ -1,0 +1,2 @@
+- stylc: 1
+- layers: []

@@ -1,0 +1,3 @@
+stylc: 2
+layers:
+  - behavior: silhouette

@@ -1,0 +1,120 @@
+// Golden files. For every style in tests/golden/good/ and styles/: the optimized IR and the GLSL
+// are compared with NAME.ir and NAME.glsl; for every style in tests/golden/bad/: the full
+// diagnostic text with NAME.diag. A golden GLSL is itself compiled with glslang and validated, so
+// a regenerated golden can never bless broken code.
+//
+// Regenerate with `build/bin/stylc_golden_tests --update` (or scripts/update-goldens.sh), then
+// read the diff before committing it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "backend/spirv.h"
+#include "stylc/compiler.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool g_update = false;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+// Compares `actual` with the golden file, or rewrites it in update mode.
+void check_golden(const fs::path& golden, const std::string& actual) {
+  if (g_update) {
+    write(golden, actual);
+    return;
+  }
+  ASSERT_TRUE(fs::exists(golden)) << golden << " is missing; run stylc_golden_tests --update";
+  EXPECT_EQ(read(golden), actual) << "golden " << golden << " differs; if the change is intended, run --update";
+}
+
+stylc::CompileResult compile_file(const fs::path& style) {
+  stylc::CompileOptions o;
+  o.style_path = style.generic_string();
+  o.output_path = "out/" + style.stem().string() + ".glsl";
+  return stylc::compile(o);
+}
+
+struct Case {
+  fs::path style;
+  fs::path golden_dir;
+};
+
+std::vector<Case> cases_in(const fs::path& inputs, const fs::path& goldens) {
+  std::vector<Case> out;
+  if (!fs::exists(inputs)) return out;
+  for (const auto& e : fs::directory_iterator(inputs))
+    if (e.path().extension() == ".yaml") out.push_back({fs::relative(e.path()), goldens});
+  std::sort(out.begin(), out.end(), [](const Case& a, const Case& b) { return a.style < b.style; });
+  return out;
+}
+
+class GoodStyle : public testing::Test {
+ public:
+  explicit GoodStyle(Case c) : c_(std::move(c)) {}
+  void TestBody() override {
+    stylc::CompileResult r = compile_file(c_.style);
+    ASSERT_TRUE(r.ok) << r.diagnostics_text;
+    const fs::path base = c_.golden_dir / c_.style.stem();
+    check_golden(base.string() + ".ir", r.ir_text);
+    check_golden(base.string() + ".glsl", r.glsl);
+    const std::string golden = read(base.string() + ".glsl");
+    std::string log;
+    auto words = stylc::compile_glsl_fragment(golden, log);
+    ASSERT_TRUE(words) << base << ".glsl does not compile:\n" << log;
+    EXPECT_EQ(stylc::validate_spirv(*words), "") << base << ".glsl";
+  }
+
+ private:
+  Case c_;
+};
+
+class BadStyle : public testing::Test {
+ public:
+  explicit BadStyle(Case c) : c_(std::move(c)) {}
+  void TestBody() override {
+    stylc::CompileResult r = compile_file(c_.style);
+    EXPECT_FALSE(r.ok) << c_.style << " compiled";
+    EXPECT_TRUE(r.diagnostics.has_errors());
+    check_golden((c_.golden_dir / c_.style.stem()).string() + ".diag", r.diagnostics_text);
+  }
+
+ private:
+  Case c_;
+};
+
+std::string test_name(const fs::path& p) {
+  std::string s = p.stem().string();
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--update") g_update = true;
+  for (const Case& c : cases_in("tests/golden/good", "tests/golden/good"))
+    testing::RegisterTest("Good", test_name(c.style).c_str(), nullptr, nullptr, __FILE__, __LINE__,
+                          [c]() -> testing::Test* { return new GoodStyle(c); });
+  for (const Case& c : cases_in("styles", "tests/golden/styles"))
+    testing::RegisterTest("Example", test_name(c.style).c_str(), nullptr, nullptr, __FILE__, __LINE__,
+                          [c]() -> testing::Test* { return new GoodStyle(c); });
+  for (const Case& c : cases_in("tests/golden/bad", "tests/golden/bad"))
+    testing::RegisterTest("Bad", test_name(c.style).c_str(), nullptr, nullptr, __FILE__, __LINE__,
+                          [c]() -> testing::Test* { return new BadStyle(c); });
+  return RUN_ALL_TESTS();
+}
