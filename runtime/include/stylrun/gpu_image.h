@@ -1,0 +1,52 @@
+#pragma once
+// A 2D single-mip image with its memory and view. Colour images double as render targets and
+// sampled inputs, so one pass's output can feed the next pass without copies.
+#include <cstddef>
+#include <span>
+
+#include "stylrun/context.h"
+#include "stylrun/float_image.h"
+#include "stylrun/vk_handle.h"
+
+namespace stylrun {
+
+class GpuImage {
+ public:
+  // Between operations every colour image is in this layout (see src/sync.h for why).
+  static constexpr VkImageLayout kRestingLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+
+  // A colour attachment that can also be sampled and read back.
+  static GpuImage render_target(const Context& ctx, VkExtent2D extent, VkFormat format);
+  // A depth-test buffer (never sampled or read back).
+  static GpuImage depth_buffer(const Context& ctx, VkExtent2D extent, VkFormat format);
+  // A sampled texture filled from tightly packed rows of `format` texels, row 0 first.
+  static GpuImage texture(const Context& ctx, VkExtent2D extent, VkFormat format,
+                          std::span<const std::byte> texels);
+  // The same from floats; `image.channels` must equal the format's channel count.
+  static GpuImage texture(const Context& ctx, const FloatImage& image, VkFormat format);
+
+  VkImage image() const { return image_.get(); }
+  VkImageView view() const { return view_.get(); }
+  VkFormat format() const { return format_; }
+  VkExtent2D extent() const { return extent_; }
+  // False until something was rendered or uploaded: sampling it then would read garbage.
+  bool has_contents() const { return has_contents_; }
+  void mark_written() { has_contents_ = true; }
+
+  // Copies the image to host memory and converts it to floats (one channel per format channel).
+  FloatImage read_back() const;
+
+ private:
+  GpuImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+           VkImageAspectFlags aspect);
+
+  const Context* ctx_ = nullptr;
+  vk::Image image_;
+  vk::DeviceMemory memory_;
+  vk::ImageView view_;
+  VkFormat format_ = VK_FORMAT_UNDEFINED;
+  VkExtent2D extent_{};
+  bool has_contents_ = false;
+};
+
+}  // namespace stylrun

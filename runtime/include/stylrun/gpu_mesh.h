@@ -1,0 +1,28 @@
+#pragma once
+// A Mesh uploaded for drawing. Attributes live in separate buffers (one binding each) so a
+// G-buffer variant binds only those its shader reads.
+#include <cstdint>
+
+#include "stylrun/context.h"
+#include "stylrun/gpu_buffer.h"
+#include "stylrun/mesh.h"
+
+namespace stylrun {
+
+class GpuMesh {
+ public:
+  // The mesh must be finished (see finish_mesh): normals and tangents for every vertex.
+  GpuMesh(const Context& ctx, const Mesh& mesh);
+
+  VkBuffer positions() const { return positions_.get(); }  // vec3 per vertex
+  VkBuffer normals() const { return normals_.get(); }      // vec3 per vertex
+  VkBuffer tangents() const { return tangents_.get(); }    // vec4 per vertex
+  VkBuffer indices() const { return indices_.get(); }      // uint32 triangle list
+  uint32_t index_count() const { return index_count_; }
+
+ private:
+  GpuBuffer positions_, normals_, tangents_, indices_;
+  uint32_t index_count_ = 0;
+};
+
+}  // namespace stylrun

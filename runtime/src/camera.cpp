@@ -1,0 +1,62 @@
+#include "stylrun/camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "stylrun/error.h"
+
+namespace stylrun {
+
+glm::vec4 Camera::view_uniform() const {
+  const float t = std::tan(fov_y * 0.5f);
+  return {t * aspect, t, 0.0f, 0.0f};
+}
+
+glm::vec3 Camera::to_view_direction(const glm::vec3& world_direction) const {
+  return glm::normalize(glm::mat3(view) * world_direction);
+}
+
+Camera orbit_camera(const OrbitParams& params, const BoundingSphere& bounds, float aspect) {
+  if (!(aspect > 0.0f) || !std::isfinite(aspect)) throw Error("camera aspect ratio must be positive");
+  if (!(params.fov_y_deg > 0.0f && params.fov_y_deg < 180.0f)) {
+    throw Error("camera field of view must lie strictly between 0 and 180 degrees");
+  }
+  if (params.distance && !(*params.distance > 0.0f && std::isfinite(*params.distance))) {
+    throw Error("camera distance must be positive");
+  }
+  Camera cam;
+  cam.aspect = aspect;
+  cam.fov_y = glm::radians(params.fov_y_deg);
+  cam.target = bounds.center;
+  // A point-like mesh still needs a finite, positive framing radius.
+  const float radius = std::max(bounds.radius, 1e-6f);
+
+  if (params.distance) {
+    cam.distance = *params.distance;
+  } else {
+    // The sphere fits when its angular radius equals the smaller half field of view.
+    const float half_y = cam.fov_y * 0.5f;
+    const float half_x = std::atan(std::tan(half_y) * aspect);
+    cam.distance = params.framing_margin * radius / std::sin(std::min(half_x, half_y));
+  }
+
+  const float az = glm::radians(params.azimuth_deg), el = glm::radians(params.elevation_deg);
+  const glm::vec3 toward_eye(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+  // d(toward_eye)/d(elevation): always orthogonal to the view direction and never zero, so
+  // looking straight down or up still has a well-defined "up" (continuous in elevation).
+  const glm::vec3 up(-std::sin(el) * std::sin(az), std::cos(el), -std::sin(el) * std::cos(az));
+  cam.eye = cam.target + cam.distance * toward_eye;
+  cam.view = glm::lookAtRH(cam.eye, cam.target, up);
+
+  // Near sits halfway to the sphere (never at or behind the eye, even from inside it); far
+  // lies beyond the sphere's back.
+  cam.near_plane = std::max(0.5f * (cam.distance - radius), 1e-3f * radius);
+  cam.far_plane = cam.distance + 2.0f * radius;
+  cam.projection = glm::perspectiveRH_ZO(cam.fov_y, aspect, cam.near_plane, cam.far_plane);
+  cam.projection[1][1] *= -1.0f;  // Vulkan's framebuffer Y points down; view +Y must be up
+  return cam;
+}
+
+}  // namespace stylrun
