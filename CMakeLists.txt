@@ -35,6 +35,8 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 enable_testing()
 add_subdirectory(compiler)
+# The CPU reference needs no Vulkan: it builds (and its tests run) even without the runtime.
+add_subdirectory(runtime/reference)
 option(STYLC_WITH_RUNTIME "Build the Vulkan runtime (stylrun)" ON)
 if(STYLC_WITH_RUNTIME)
   add_subdirectory(runtime)

@@ -1,0 +1,68 @@
+#include "image_compare.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace stylrun {
+
+std::string ErrorStats::summary() const {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "max %.6f (%.2f/255) mean %.6f psnr %.1f dB, non-finite %zu, over tolerance %zu, step %zu, covered %zu",
+                max_abs, max_abs * 255, mean_abs, psnr, non_finite, over_tolerance, step_pixels, covered);
+  return buf;
+}
+
+ErrorStats compare_images(const std::vector<float>& gpu, const std::vector<const std::vector<double>*>& refs,
+                          int channels, const GBufferImages& g, double tolerance) {
+  ErrorStats s;
+  double sum = 0, sum_sq = 0;
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      const size_t p = g.pixel(x, y);
+      bool finite = true;
+      for (int c = 0; c < channels; ++c) finite = finite && std::isfinite(gpu[p * channels + c]);
+      if (!finite) {
+        ++s.non_finite;
+        continue;
+      }
+      if (!g.covered(x, y)) continue;
+      ++s.covered;
+      double best = std::numeric_limits<double>::infinity();
+      size_t best_ref = 0;
+      std::vector<double> best_err(channels, 0);
+      for (size_t r = 0; r < refs.size(); ++r) {
+        double worst = 0;
+        std::vector<double> err(channels);
+        for (int c = 0; c < channels; ++c) {
+          err[c] = std::abs(gpu[p * channels + c] - (*refs[r])[p * channels + c]);
+          worst = std::max(worst, err[c]);
+        }
+        if (worst < best) {
+          best = worst;
+          best_ref = r;
+          best_err = err;
+        }
+      }
+      if (best_ref != 0) ++s.step_pixels;
+      if (best > s.max_abs) {
+        s.max_abs = best;
+        s.worst_x = x;
+        s.worst_y = y;
+      }
+      if (best > tolerance) ++s.over_tolerance;
+      for (double e : best_err) {
+        sum += e;
+        sum_sq += e * e;
+      }
+    }
+  }
+  const double n = static_cast<double>(s.covered) * channels;
+  s.mean_abs = n > 0 ? sum / n : 0;
+  const double mse = n > 0 ? sum_sq / n : 0;
+  s.psnr = mse > 0 ? 10 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity();
+  if (s.non_finite) s.max_abs = std::numeric_limits<double>::infinity();
+  return s;
+}
+
+}  // namespace stylrun

@@ -1,0 +1,30 @@
+#pragma once
+// GPU output against the CPU reference: max and mean absolute error, PSNR and non-finite pixels
+// over the covered pixels, the numbers `stylrun --validate` prints and tests assert on.
+#include <string>
+#include <vector>
+
+#include "gbuffer_images.h"
+
+namespace stylrun {
+
+struct ErrorStats {
+  double max_abs = 0;
+  double mean_abs = 0;
+  double psnr = 0;             // dB over covered pixels and channels; infinity when identical
+  size_t covered = 0;
+  size_t non_finite = 0;       // GPU values that are NaN or Inf
+  size_t over_tolerance = 0;   // covered pixels whose worst channel exceeds the tolerance
+  size_t step_pixels = 0;      // pixels that match only the reference evaluated at +-map_bias
+  int worst_x = -1, worst_y = -1;
+
+  bool passes(double tolerance) const { return non_finite == 0 && max_abs <= tolerance; }
+  std::string summary() const;
+};
+
+// `gpu` has `channels` floats per pixel; each reference image has the same layout. A pixel's
+// error is the smallest over the references (the plain one first: step_pixels counts the others).
+ErrorStats compare_images(const std::vector<float>& gpu, const std::vector<const std::vector<double>*>& references,
+                          int channels, const GBufferImages& coverage, double tolerance);
+
+}  // namespace stylrun

@@ -1,0 +1,212 @@
+#include "reference_evaluator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "bake/map_baker.h"
+
+namespace stylrun {
+namespace {
+
+using stylc::ir::Op;
+using Vec3 = std::array<double, 3>;
+using Rgba = std::array<double, 4>;
+
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// Zero, denormal-length and NaN vectors take the fallback (the format's "safe normalize").
+Vec3 normalized(const Vec3& v, const Vec3& fallback) {
+  const double len2 = dot(v, v);
+  if (!(len2 > 1e-20)) return fallback;
+  const double inv = 1 / std::sqrt(len2);
+  return {v[0] * inv, v[1] * inv, v[2] * inv};
+}
+
+double angle(double cosine) { return std::acos(std::clamp(cosine, -1.0, 1.0)); }
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDepthJump = 0.05;  // relative depth difference that counts as a discontinuity
+
+class PixelEvaluator {
+ public:
+  PixelEvaluator(const stylc::CompileResult& c, const GBufferImages& g, const UniformValues& u, const ReferenceOptions& o)
+      : c_(c), g_(g), u_(u), o_(o), values_(c.module.nodes.size()) {
+    if (c.atlas) {
+      for (size_t r = 0; r < c.atlas->rows.size(); ++r) {
+        const int map = c.atlas->rows[r].map;
+        if (rows_.size() <= static_cast<size_t>(map)) rows_.resize(map + 1);
+        rows_[map] = {c.atlas->texels(static_cast<int>(r)), c.atlas->rows[r].filter};
+      }
+    }
+  }
+
+  // Returns false for a pixel the object does not cover.
+  bool run(int x, int y) {
+    if (!g_.covered(x, y)) return false;
+    x_ = x;
+    y_ = y;
+    const size_t p = g_.pixel(x, y);
+    n_ = normalized({g_.normal[p * 4], g_.normal[p * 4 + 1], g_.normal[p * 4 + 2]}, {0, 0, 1});
+    depth_ = g_.depth.empty() ? 0 : g_.depth[p];
+    for (size_t i = 0; i < values_.size(); ++i) values_[i] = node(c_.module.nodes[i]);
+    return true;
+  }
+
+  double value(stylc::ir::NodeId id) const { return values_[id]; }
+
+  Rgba layer_color(const stylc::ir::Layer& l) {
+    const double v = values_[l.behavior];
+    Rgba c = l.color_map >= 0 ? lookup(l.color_map, v) : Rgba{v, v, v, 1};
+    c[3] *= l.opacity;
+    return c;
+  }
+
+ private:
+  Rgba lookup(int map, double x) {
+    const auto& [texels, filter] = rows_.at(map);
+    return stylc::lookup(texels, filter, x + o_.map_bias);
+  }
+
+  Vec3 light(int index) const {
+    const auto& l = u_.lights.at(index);
+    return {l[0], l[1], l[2]};
+  }
+
+  Vec3 view_vector() const {
+    if (u_.view[2] > 0.5f) return {0, 0, 1};
+    const double ndc_x = (x_ + 0.5) / g_.width * 2 - 1;
+    const double ndc_y = 1 - (y_ + 0.5) / g_.height * 2;
+    const Vec3 p{ndc_x * u_.view[0] * depth_, ndc_y * u_.view[1] * depth_, -depth_};
+    return normalized({-p[0], -p[1], -p[2]}, {0, 0, 1});
+  }
+
+  // d n_axis / d (pixel), central where both neighbours are usable, one-sided where one is.
+  double normal_derivative(int dx, int dy, int axis) const {
+    auto usable = [&](int x, int y, double& component) {
+      if (x < 0 || y < 0 || x >= g_.width || y >= g_.height || !g_.covered(x, y)) return false;
+      const size_t q = g_.pixel(x, y);
+      if (!(std::abs(g_.depth[q] - depth_) <= kDepthJump * depth_)) return false;
+      component = normalized({g_.normal[q * 4], g_.normal[q * 4 + 1], g_.normal[q * 4 + 2]}, n_)[axis];
+      return true;
+    };
+    double a = 0, b = 0;
+    const bool ua = usable(x_ + dx, y_ + dy, a);
+    const bool ub = usable(x_ - dx, y_ - dy, b);
+    if (ua && ub) return 0.5 * (a - b);
+    if (ua) return a - n_[axis];
+    if (ub) return n_[axis] - b;
+    return 0;
+  }
+
+  double curvature() const {
+    // Mean curvature of the screen-space normal field, per unit of image height; +y is up, the
+    // row above.
+    const double kappa = 0.5 * (normal_derivative(1, 0, 0) + normal_derivative(0, -1, 1)) * g_.height;
+    return 0.5 * (1 + std::tanh(u_.curvature_scale * kappa));
+  }
+
+  double thickness() const {
+    const double back = g_.back_depth[g_.pixel(x_, y_)];
+    if (!(back > 0)) return 0;
+    return std::clamp(std::abs(depth_ - back) / std::max<double>(u_.thickness_range, 1e-6), 0.0, 1.0);
+  }
+
+  double node(const stylc::ir::Node& n) {
+    auto arg = [&](size_t i) { return values_[n.args[i]]; };
+    switch (n.op) {
+      case Op::Const: return n.value;
+      case Op::Diffuse: return 1 - angle(dot(n_, light(n.ref))) / kPi;
+      case Op::Specular: {
+        const Vec3 l = light(n.ref), v = view_vector();
+        const Vec3 h = normalized({l[0] + v[0], l[1] + v[1], l[2] + v[2]}, {0, 0, 0});
+        return 1 - angle(dot(n_, h)) / kPi;
+      }
+      case Op::Silhouette: return 1 - 2 * angle(std::max(dot(n_, view_vector()), 0.0)) / kPi;
+      case Op::Curvature: return curvature();
+      case Op::Thickness: return thickness();
+      case Op::Noise: return 0.5;  // evaluated once noise lands in the reference
+      case Op::Multiply: {
+        double p = 1;
+        for (size_t i = 0; i < n.args.size(); ++i) p *= arg(i);
+        return p;
+      }
+      case Op::Screen: {
+        double q = 1;
+        for (size_t i = 0; i < n.args.size(); ++i) q *= 1 - arg(i);
+        return 1 - q;
+      }
+      case Op::Invert: return 1 - arg(0);
+      case Op::Map: return lookup(n.ref, arg(0))[0];
+      case Op::Offset: return std::clamp(arg(0) + n.value * (arg(1) - 0.5), 0.0, 1.0);
+    }
+    return 0;
+  }
+
+  const stylc::CompileResult& c_;
+  const GBufferImages& g_;
+  const UniformValues& u_;
+  const ReferenceOptions& o_;
+  std::vector<double> values_;
+  std::vector<std::pair<std::vector<stylc::Color>, stylc::MapFilter>> rows_;  // by Style::maps index
+  int x_ = 0, y_ = 0;
+  Vec3 n_{0, 0, 1};
+  double depth_ = 0;
+};
+
+double blend(stylc::BlendMode mode, double cb, double cs) {
+  switch (mode) {
+    case stylc::BlendMode::Normal: return cs;
+    case stylc::BlendMode::Multiply: return cb * cs;
+    case stylc::BlendMode::Screen: return cb + cs - cb * cs;
+    case stylc::BlendMode::Overlay: return cb <= 0.5 ? cs * 2 * cb : cs + (2 * cb - 1) - cs * (2 * cb - 1);
+    case stylc::BlendMode::Add: return std::min(cb + cs, 1.0);
+  }
+  return cs;
+}
+
+// W3C Compositing Level 1 source-over with a separable blend mode, on straight colours.
+void composite(Rgba& backdrop, const Rgba& source, stylc::BlendMode mode) {
+  const double ab = backdrop[3], as = std::clamp(source[3], 0.0, 1.0);
+  const double ao = as + ab * (1 - as);
+  Rgba out{0, 0, 0, ao};
+  for (int c = 0; c < 3; ++c) {
+    const double cs = (1 - ab) * source[c] + ab * blend(mode, backdrop[c], source[c]);
+    const double co = as * cs + ab * backdrop[c] * (1 - as);  // premultiplied
+    out[c] = ao > 0 ? std::clamp(co / ao, 0.0, 1.0) : 0;
+  }
+  backdrop = out;
+}
+
+}  // namespace
+
+ReferenceImage evaluate_reference(const stylc::CompileResult& c, const GBufferImages& g, const UniformValues& u,
+                                  const ReferenceOptions& options, bool keep_nodes) {
+  ReferenceImage out;
+  out.width = g.width;
+  out.height = g.height;
+  const size_t pixels = static_cast<size_t>(g.width) * g.height;
+  out.color.assign(pixels * 4, 0);
+  out.behaviors.assign(c.module.layers.size(), std::vector<double>(pixels, 0));
+  if (keep_nodes) out.nodes.assign(c.module.nodes.size(), std::vector<double>(pixels, 0));
+  PixelEvaluator eval(c, g, u, options);
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      if (!eval.run(x, y)) continue;
+      const size_t p = g.pixel(x, y);
+      Rgba stack{0, 0, 0, 0};
+      for (size_t i = 0; i < c.module.layers.size(); ++i) {
+        const stylc::ir::Layer& l = c.module.layers[i];
+        out.behaviors[i][p] = eval.value(l.behavior);
+        // On transparent black every mode is source-over; the first layer's mode cannot matter.
+        composite(stack, eval.layer_color(l), i == 0 ? stylc::BlendMode::Normal : l.blend);
+      }
+      for (int ch = 0; ch < 4; ++ch) out.color[p * 4 + ch] = stack[ch];
+      for (size_t i = 0; keep_nodes && i < c.module.nodes.size(); ++i)
+        out.nodes[i][p] = eval.value(static_cast<stylc::ir::NodeId>(i));
+    }
+  }
+  return out;
+}
+
+}  // namespace stylrun

@@ -1,0 +1,47 @@
+#include "uniform_values.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace stylrun {
+
+UniformValues default_uniforms(const stylc::Style& style, const std::array<float, 9>& m, float tan_half_fov_y,
+                               float aspect) {
+  UniformValues u;
+  for (const stylc::Light& l : style.lights) {
+    const auto& d = l.direction;
+    std::array<double, 3> v{m[0] * d[0] + m[1] * d[1] + m[2] * d[2], m[3] * d[0] + m[4] * d[1] + m[5] * d[2],
+                            m[6] * d[0] + m[7] * d[1] + m[8] * d[2]};
+    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    u.lights.push_back({static_cast<float>(v[0] / len), static_cast<float>(v[1] / len), static_cast<float>(v[2] / len),
+                        static_cast<float>(l.intensity)});
+  }
+  u.view = {tan_half_fov_y * aspect, tan_half_fov_y, 0, 0};
+  u.curvature_scale = static_cast<float>(style.curvature_scale.value);
+  u.thickness_range = static_cast<float>(style.thickness_range.value);
+  return u;
+}
+
+std::vector<uint8_t> pack_uniforms(const stylc::ResourcePlan& plan, const UniformValues& values) {
+  if (!plan.uniforms) return {};
+  const stylc::UniformBlock& block = *plan.uniforms;
+  std::vector<uint8_t> bytes(block.layout.size, 0);
+  for (size_t i = 0; i < block.layout.members.size(); ++i) {
+    const stylc::BlockMember& m = block.layout.members[i];
+    const stylc::UniformSemantic& s = block.semantics[i];
+    float v[4] = {0, 0, 0, 0};
+    switch (s.kind) {
+      case stylc::UniformSemantic::Kind::Light:
+        std::memcpy(v, values.lights.at(s.light).data(), sizeof v);
+        break;
+      case stylc::UniformSemantic::Kind::View: std::memcpy(v, values.view.data(), sizeof v); break;
+      case stylc::UniformSemantic::Kind::Param:
+        v[0] = s.param == "curvature_scale" ? values.curvature_scale : values.thickness_range;
+        break;
+    }
+    std::memcpy(bytes.data() + m.offset, v, static_cast<size_t>(m.size));
+  }
+  return bytes;
+}
+
+}  // namespace stylrun
