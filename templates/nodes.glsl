@@ -26,3 +26,5 @@
 @input_back_depth: float back_depth = texelFetch(g_back_depth, px, 0).r;
 @input_position: vec3 position = texelFetch(g_position, px, 0).xyz;
 @input_v: vec3 v = stylc_view_vector(px, size, depth, u.view);
+// Debug views (stylrun --debug-views, per-layer validation): one value as opaque grey.
+@debug_view: out_color = vec4(vec3({{a}}), 1.0); return;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "backend/spirv.h"
 #include "test_util.h"
 
 namespace stylc::test {
@@ -58,6 +59,27 @@ TEST(GlslWriter, StepMapsUseNearestLookups) {
   ASSERT_TRUE(r.ok);
   EXPECT_NE(r.glsl.find("stylc_map_nearest(0, 256, p0)"), std::string::npos) << r.glsl;
   EXPECT_EQ(r.glsl.find("stylc_map_linear"), std::string::npos);
+}
+
+}  // namespace stylc::test
+
+namespace stylc::test {
+
+TEST(GlslWriter, DebugViewsOfEveryNodeCompileWithTheSameBindings) {
+  CompileResult r = compile_text(
+      "stylc: 1\nlights: { key: { azimuth: 20, elevation: 30 } }\n"
+      "maps: { t: { stops: [[0, 0], [1, 1]], interpolation: smooth }, c: { stops: [[0, \"#000000\"], [1, \"#ffffff\"]] } }\n"
+      "layers:\n  - { behavior: \"map(diffuse, t) * silhouette\", color_map: c }\n  - behavior: curvature\n");
+  ASSERT_TRUE(r.ok) << r.diagnostics_text;
+  for (ir::NodeId id = 0; id < r.module.nodes.size(); ++id) {
+    std::string error;
+    auto words = compile_debug_view(r, id, error);
+    ASSERT_TRUE(words) << id << ": " << error;
+    const std::string text = disassemble_spirv(*words);
+    EXPECT_NE(text.find("OpDecorate %g_normal Binding 1"), std::string::npos) << text.substr(0, 2000);
+  }
+  std::string error;
+  EXPECT_FALSE(compile_debug_view(r, 999, error));
 }
 
 }  // namespace stylc::test

@@ -61,6 +61,12 @@ inline constexpr size_t kMaxStyleBytes = 1 << 20;
 
 CompileResult compile(const CompileOptions& options);
 
+// A shader writing the value of one node of `compiled.module` as grey (RGB = value, A = 1) on
+// covered pixels, with the same bindings as the style's shader. Nullopt (and a message in
+// `error`) only on an internal error.
+std::optional<std::vector<uint32_t>> compile_debug_view(const CompileResult& compiled, ir::NodeId node,
+                                                        std::string& error);
+
 // "OUT.glsl OUT.json OUT.atlas.png: style.yaml ramp.png", escaped for Make.
 std::string make_depfile(const CompileResult& result);
 

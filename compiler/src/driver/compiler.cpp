@@ -182,6 +182,35 @@ CompileResult compile(const CompileOptions& options) {
   return r;
 }
 
+std::optional<std::vector<uint32_t>> compile_debug_view(const CompileResult& c, ir::NodeId node, std::string& error) {
+  if (!c.ok || node >= c.module.nodes.size()) {
+    error = "no such node";
+    return std::nullopt;
+  }
+  TemplateLibrary templates;
+  Diagnostics diags;
+  GlslInput in{c.style, c.module, c.requirements, c.resources, c.atlas ? &*c.atlas : nullptr,
+               c.source ? c.source->path() : "", templates, node};
+  std::string glsl;
+  try {
+    glsl = write_glsl(in, diags);
+  } catch (const std::exception& e) {
+    error = e.what();
+    return std::nullopt;
+  }
+  if (diags.has_errors()) {
+    error = diags.format_plain("stylc");
+    return std::nullopt;
+  }
+  auto words = compile_glsl_fragment(glsl, error);
+  if (!words) return std::nullopt;
+  if (std::string bad = validate_spirv(*words); !bad.empty()) {
+    error = bad;
+    return std::nullopt;
+  }
+  return words;
+}
+
 std::string make_depfile(const CompileResult& r) {
   std::string out = make_escape(r.output_path) + " " + make_escape(r.manifest_path);
   if (r.atlas) out += " " + make_escape(r.atlas_path);

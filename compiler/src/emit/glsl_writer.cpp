@@ -32,7 +32,15 @@ class Writer {
     // Inputs and layers first: they decide which library functions the shader needs.
     const std::string input_block = inputs();
     std::string layers;
-    for (size_t i = 0; i < in_.module.layers.size(); ++i) layers += layer(in_.module.layers[i], i);
+    if (in_.debug_node) {
+      layers = "\n  // debug view of %" + std::to_string(*in_.debug_node) + "\n";
+      emit_needed(*in_.debug_node, layers);
+      layers += "  " + tpl("debug_view", {{"a", operand(*in_.debug_node)}}) + "\n";
+      // Keep every declared resource statically used, so the interface matches the style's.
+      functions_.insert("composite");
+    } else {
+      for (size_t i = 0; i < in_.module.layers.size(); ++i) layers += layer(in_.module.layers[i], i);
+    }
     std::string gbuffer;
     for (GBuffer g : in_.requirements.gbuffer) gbuffer += std::string(gbuffer.empty() ? "" : ", ") + gbuffer_name(g);
     return render(in_.templates.file("fragment.glsl"),

@@ -1,6 +1,7 @@
 #pragma once
 // Stage 5, emit: the optimized IR to one GLSL 450 fragment shader for Vulkan, assembled from the
 // snippet library. Only the inputs, functions, uniforms and atlas rows that live nodes use appear.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct GlslInput {
   const Atlas* atlas;            // nullptr when the style uses no map
   std::string source_name;       // the style file as given, for the header comment
   const TemplateLibrary& templates;
+  // Debug views: write this node's value as grey instead of compositing the layers. The shader
+  // keeps every binding of the style's, so it runs with the same descriptor set.
+  std::optional<ir::NodeId> debug_node = std::nullopt;
 };
 
 // Returns the shader; reports features the writer cannot emit (as located errors).

@@ -1,0 +1,63 @@
+#pragma once
+// Solid procedural noise (RR-9225 sec. 6; spec "Noise"): the CPU reference of the GLSL snippets
+// templates/lib/noise_common.glsl, noise_gradient.glsl and noise_cellular.glsl. Both sides run the
+// same algorithm operation for operation (docs/noise.md lists what must match): the lattice split
+// and the hash are bit-exact between them, the interpolation agrees to a few float32 ulps.
+#include <array>
+#include <cstdint>
+
+namespace stylc {
+
+// Mirrors resolve/style.h's Noise without depending on it, so the runtime's reference evaluator
+// can use it alone.
+struct NoiseParams {
+  enum class Type { Gradient, Cellular } type = Type::Gradient;
+  float frequency = 1;
+  int octaves = 1;  // 1..16; clamped
+  float lacunarity = 2;
+  float gain = 0.5f;
+  float amplitude = 1;
+  float regularity = 0.5f;  // cellular: 1 = feature points on the cell centres
+  int32_t seed = 0;
+};
+
+// d in [0, 1] at model-space position (x, y, z), finite for every input (NaN positions count as 0).
+double evaluate_noise(const NoiseParams& p, float x, float y, float z);
+
+// The building blocks, exposed for tests and for documentation of what the GLSL must reproduce.
+namespace noise_detail {
+
+inline constexpr int kMaxOctaves = 16;
+// |position| and |frequency| are clamped to these so p * f (<= 2^124) never overflows float32.
+inline constexpr float kMaxCoordinate = 1152921504606846976.0f;  // 2^60
+inline constexpr float kMaxFrequency = 18446744073709551616.0f;  // 2^64
+
+// PCG4D (Jarzynski and Olano, "Hash Functions for GPU Rendering", JCGT 2020), wrapping uint32.
+std::array<uint32_t, 4> pcg4d(std::array<uint32_t, 4> v);
+
+// The hash key of octave k: the fourth PCG4D input next to the cell's three lattice coordinates.
+uint32_t octave_key(int32_t seed, int octave);
+
+// x * frequency split exactly into a lattice cell (mod 2^32, two's complement) and a fraction in
+// [0, 1] (1 only in a rounding corner case, where the noise is continuous anyway).
+struct LatticeCoord {
+  uint32_t cell;
+  float frac;
+};
+LatticeCoord split_lattice(float x, float frequency);
+
+float clamp_coordinate(float x);  // NaN -> 0, +-inf and beyond +-2^60 -> +-2^60
+float clamp_frequency(float f);   // NaN -> 0, beyond +-2^64 -> +-2^64
+// Octave k's frequency: frequency * lacunarity^k by repeated float32 multiplication, clamped.
+float octave_frequency(float frequency, float lacunarity, int octave);
+
+// One octave of improved Perlin noise at a split position, in about [-1, 1].
+float perlin(const std::array<uint32_t, 3>& cell, const std::array<float, 3>& frac, uint32_t key);
+// Worley F1 at a split position, in cell units (0 at a feature point).
+float worley_f1(const std::array<uint32_t, 3>& cell, const std::array<float, 3>& frac, float regularity,
+                uint32_t key);
+// fBm sum / sum of amplitudes, in about [-1, 1], before the mapping to [0, 1].
+float fbm(const NoiseParams& p, float x, float y, float z);
+
+}  // namespace noise_detail
+}  // namespace stylc
