@@ -59,4 +59,29 @@ Camera orbit_camera(const OrbitParams& params, const BoundingSphere& bounds, flo
   return cam;
 }
 
+VkRect2D screen_bounds(const Camera& camera, const BoundingSphere& sphere, uint32_t width, uint32_t height) {
+  const VkRect2D whole{{0, 0}, {width, height}};
+  const glm::vec3 center = glm::vec3(camera.view * glm::vec4(sphere.center, 1.0f));
+  const float r = sphere.radius;
+  if (-(center.z + r) <= camera.near_plane) return whole;
+  glm::vec2 lo(1.0f), hi(-1.0f);  // NDC bounds, y down as in the image
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p = center + r * glm::vec3(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
+    const glm::vec4 clip = camera.projection * glm::vec4(p, 1.0f);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    lo = glm::min(lo, ndc);
+    hi = glm::max(hi, ndc);
+  }
+  // NDC -> pixels; floor/ceil plus one pixel of slack so rasterisation rounding cannot clip.
+  const auto to_pixel = [](float ndc, uint32_t size) { return (ndc + 1.0f) * 0.5f * static_cast<float>(size); };
+  const auto x0 = static_cast<int64_t>(std::floor(to_pixel(lo.x, width))) - 1;
+  const auto y0 = static_cast<int64_t>(std::floor(to_pixel(lo.y, height))) - 1;
+  const auto x1 = static_cast<int64_t>(std::ceil(to_pixel(hi.x, width))) + 1;
+  const auto y1 = static_cast<int64_t>(std::ceil(to_pixel(hi.y, height))) + 1;
+  const int64_t cx0 = std::clamp<int64_t>(x0, 0, width), cy0 = std::clamp<int64_t>(y0, 0, height);
+  const int64_t cx1 = std::clamp<int64_t>(x1, cx0, width), cy1 = std::clamp<int64_t>(y1, cy0, height);
+  return {{static_cast<int32_t>(cx0), static_cast<int32_t>(cy0)},
+          {static_cast<uint32_t>(cx1 - cx0), static_cast<uint32_t>(cy1 - cy0)}};
+}
+
 }  // namespace stylrun

@@ -96,6 +96,21 @@ TEST(Camera, LightDirectionsGoToViewSpace) {
   EXPECT_LT(glm::distance(cam.to_view_direction(glm::vec3(2, 0, 0)), glm::vec3(0, 0, 1)), 1e-5f);
 }
 
+TEST(Camera, ScreenBoundsAreConservativeAndClipped) {
+  const Camera cam = orbit_camera(at(0, 0, 10.0f), kUnit, 1.0f);
+  const VkRect2D rect = screen_bounds(cam, kUnit, 100, 100);
+  // The silhouette spans tan(asin(0.1)) / tan(15 deg) of the half-width around the centre.
+  const float half = 50.0f * std::tan(std::asin(0.1f)) / std::tan(glm::radians(15.0f));
+  EXPECT_LE(rect.offset.x, 50.0f - half);
+  EXPECT_GE(rect.offset.x + rect.extent.width, 50.0f + half);
+  EXPECT_LT(rect.extent.width, 2.0f * half + 12.0f) << "conservative, but not wildly so";
+  // A sphere reaching behind the near plane gets the whole image.
+  const VkRect2D all = screen_bounds(orbit_camera(at(0, 0, 0.5f), kUnit, 1.0f), kUnit, 100, 80);
+  EXPECT_EQ(all.offset.x, 0);
+  EXPECT_EQ(all.extent.width, 100u);
+  EXPECT_EQ(all.extent.height, 80u);
+}
+
 TEST(Camera, RejectsInvalidParameters) {
   EXPECT_THROW(orbit_camera(at(0, 0), kUnit, 0.0f), Error);
   EXPECT_THROW(orbit_camera(at(0, 0, -1.0f), kUnit, 1.0f), Error);

@@ -185,6 +185,32 @@ TEST_F(GBufferTest, OrbitAzimuthTurnsTowardsPlusX) {
   EXPECT_NEAR(gbuffer.read_back(GBufferChannel::position).at(c, c, 1), 1.0f, 0.01f);
 }
 
+TEST_F(GBufferTest, ScreenBoundsContainEveryCoveredPixel) {
+  GBuffer gbuffer(test::gpu(), {GBufferChannel::depth}, {kSize, kSize});
+  OrbitParams params;
+  params.azimuth_deg = 40.0f;
+  params.distance = 9.0f;
+  const BoundingSphere unit{glm::vec3(0.0f), 1.0f};
+  const Camera cam = orbit_camera(params, unit, 1.0f);
+  gbuffer.render(sphere(), cam);
+  const FloatImage depth = gbuffer.read_back(GBufferChannel::depth);
+  const VkRect2D rect = screen_bounds(cam, unit, kSize, kSize);
+  EXPECT_LT(rect.extent.width, kSize * 3 / 4);
+  EXPECT_LT(rect.extent.height, kSize * 3 / 4);
+  size_t covered = 0;
+  for (uint32_t y = 0; y < kSize; ++y) {
+    for (uint32_t x = 0; x < kSize; ++x) {
+      if (depth.at(x, y) == 0.0f) continue;
+      ++covered;
+      EXPECT_GE(x, static_cast<uint32_t>(rect.offset.x));
+      EXPECT_LT(x, rect.offset.x + rect.extent.width);
+      EXPECT_GE(y, static_cast<uint32_t>(rect.offset.y));
+      EXPECT_LT(y, rect.offset.y + rect.extent.height);
+    }
+  }
+  EXPECT_GT(covered, 100u);
+}
+
 TEST_F(GBufferTest, PlaneFacesTheDefaultCamera) {
   const GpuMesh plane(test::gpu(), make_builtin("plane"));
   GBuffer gbuffer(test::gpu(), {GBufferChannel::normal, GBufferChannel::tangent}, {kSize, kSize});

@@ -6,9 +6,11 @@
 // flips Y, so +Y in view space is towards image row 0, the top row. With that flip a triangle
 // that is counter-clockwise in view space is also counter-clockwise in the image, so the
 // G-buffer pass keeps VK_FRONT_FACE_COUNTER_CLOCKWISE.
+#include <cstdint>
 #include <optional>
 
 #include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
 
 #include "stylrun/mesh.h"
 
@@ -48,5 +50,10 @@ struct Camera {
 // depth is linear view depth computed in the shader, not the depth buffer's value.
 // Throws stylrun::Error on a non-positive aspect, distance or field of view.
 Camera orbit_camera(const OrbitParams& params, const BoundingSphere& bounds, float aspect);
+
+// A pixel rectangle of a width x height image that contains every pixel the sphere can cover
+// (conservative: the projection of the sphere's view-aligned bounding box), for the scissor of
+// a style pass. The whole image when the sphere reaches behind the near plane.
+VkRect2D screen_bounds(const Camera& camera, const BoundingSphere& sphere, uint32_t width, uint32_t height);
 
 }  // namespace stylrun
