@@ -148,11 +148,12 @@ FullscreenPass::FullscreenPass(const Context& ctx, const FullscreenPassDesc& des
 
 FullscreenPass::~FullscreenPass() = default;
 
-FullscreenPass::Slot& FullscreenPass::slot(uint32_t binding, const char* expected_kind) {
+FullscreenPass::Slot& FullscreenPass::slot(uint32_t binding, SlotKind kind) {
   auto it = std::find_if(slots_.begin(), slots_.end(), [&](const Slot& s) { return s.binding == binding; });
   if (it == slots_.end()) throw Error(name_ + ": has no binding " + std::to_string(binding));
-  if (it->is_uniform() != (std::string_view(expected_kind) == "uniform")) {
-    throw Error(name_ + ": binding " + std::to_string(binding) + " is not a " + expected_kind + " binding");
+  if (it->is_uniform() != (kind == SlotKind::uniform)) {
+    throw Error(name_ + ": binding " + std::to_string(binding) + " is not " +
+                (kind == SlotKind::uniform ? "a uniform buffer" : "an image"));
   }
   return *it;
 }
@@ -170,7 +171,7 @@ void FullscreenPass::write_image_descriptor(const Slot& s) {
 }
 
 void FullscreenPass::set_uniform(uint32_t binding, std::span<const std::byte> data) {
-  Slot& s = slot(binding, "uniform");
+  Slot& s = slot(binding, SlotKind::uniform);
   if (data.size() != s.buffer->size()) {
     throw Error(name_ + ": uniform binding " + std::to_string(binding) + " holds " +
                 std::to_string(s.buffer->size()) + " bytes, not " + std::to_string(data.size()));
@@ -179,7 +180,7 @@ void FullscreenPass::set_uniform(uint32_t binding, std::span<const std::byte> da
 }
 
 void FullscreenPass::set_image(uint32_t binding, const GpuImage& image) {
-  Slot& s = slot(binding, "image");
+  Slot& s = slot(binding, SlotKind::image);
   s.image = &image;
   write_image_descriptor(s);
 }

@@ -29,11 +29,15 @@ bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, 
 }
 
 // Required extensions that do not change geometry, or that this loader handles itself
-// (KHR_mesh_quantization: integer attributes, read by read_floats below).
+// (KHR_mesh_quantization: integer attributes, converted by Reader::floats).
 bool extension_supported(const std::string& name) {
   return name == "KHR_mesh_quantization" || name == "KHR_texture_transform" ||
-         name == "KHR_materials_emissive_strength" || name.rfind("KHR_materials_", 0) == 0;
+         name.rfind("KHR_materials_", 0) == 0;
 }
+
+// A corrupt count must produce an error, not a multi-gigabyte allocation: 2^28 elements is far
+// beyond any mesh this offline renderer is meant for.
+constexpr size_t kMaxAccessorCount = size_t{1} << 28;
 
 class Reader {
  public:
@@ -86,6 +90,7 @@ class Reader {
     }
     const tinygltf::Accessor& acc = model_.accessors[index];
     if (acc.sparse.isSparse) fail(std::string(semantic) + " uses a sparse accessor, which is not supported");
+    if (acc.count > kMaxAccessorCount) fail(std::string(semantic) + " accessor count is implausibly large");
     return acc;
   }
 
@@ -290,12 +295,12 @@ Mesh merge(std::vector<Part>& parts) {
   Mesh out;
   for (Part& part : parts) {
     Mesh& m = part.mesh;
-    if (!all_uvs) m.uvs.clear();
     if (any_normals && !part.has_normals) compute_smooth_normals(m);
     if (any_tangents && !part.has_tangents) {
       if (m.normals.empty()) compute_smooth_normals(m);
-      compute_tangents(m);
+      compute_tangents(m);  // from the part's own uvs, before they may be dropped below
     }
+    if (!all_uvs) m.uvs.clear();
     const auto base = static_cast<uint32_t>(out.positions.size());
     out.positions.insert(out.positions.end(), m.positions.begin(), m.positions.end());
     out.normals.insert(out.normals.end(), m.normals.begin(), m.normals.end());

@@ -41,7 +41,7 @@ struct Camera {
 
   // The manifest's `view` uniform: (tan(fov_y/2) * aspect, tan(fov_y/2), 0, 0).
   glm::vec4 view_uniform() const;
-  // A world-space direction (e.g. towards a light) in view space, normalised.
+  // A non-zero world-space direction (e.g. towards a light) in view space, normalised.
   glm::vec3 to_view_direction(const glm::vec3& world_direction) const;
 };
 

@@ -72,7 +72,8 @@ class FullscreenPass {
 
  private:
   struct Slot;
-  Slot& slot(uint32_t binding, const char* expected_kind);
+  enum class SlotKind { uniform, image };
+  Slot& slot(uint32_t binding, SlotKind kind);
   void write_image_descriptor(const Slot& slot);
 
   const Context& ctx_;
