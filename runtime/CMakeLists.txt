@@ -132,6 +132,8 @@ foreach(tests stylc_runtime_tests stylc_runtime_io_tests)
 endforeach()
 
 include(GoogleTest)
-# PRE_TEST discovery: listing the tests needs no Vulkan at build time.
-gtest_discover_tests(stylc_runtime_tests TEST_PREFIX "runtime." DISCOVERY_MODE PRE_TEST)
-gtest_discover_tests(stylc_runtime_io_tests TEST_PREFIX "runtime." DISCOVERY_MODE PRE_TEST)
+# Discovery runs the executables at build time (listing tests touches no Vulkan). Not
+# DISCOVERY_MODE PRE_TEST: with CMake 3.25 its include file includes itself after a re-configure
+# (file(WRITE) and file(GENERATE) target the same path), and ctest then fails.
+gtest_discover_tests(stylc_runtime_tests TEST_PREFIX "runtime.")
+gtest_discover_tests(stylc_runtime_io_tests TEST_PREFIX "runtime.")
