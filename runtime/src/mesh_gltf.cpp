@@ -292,13 +292,17 @@ Mesh merge(std::vector<Part>& parts) {
   const bool all_uvs = std::all_of(parts.begin(), parts.end(), [](const Part& p) { return p.has_uvs; });
   const bool any_normals = std::any_of(parts.begin(), parts.end(), [](const Part& p) { return p.has_normals; });
   const bool any_tangents = std::any_of(parts.begin(), parts.end(), [](const Part& p) { return p.has_tangents; });
+  const bool any_uvs = std::any_of(parts.begin(), parts.end(), [](const Part& p) { return p.has_uvs; });
+  // Tangents are derived per part when some part has them, or when uvs are about to be dropped
+  // (so the parts that had uvs still get uv-derived tangents).
+  const bool part_tangents = any_tangents || (any_uvs && !all_uvs);
   Mesh out;
   for (Part& part : parts) {
     Mesh& m = part.mesh;
     if (any_normals && !part.has_normals) compute_smooth_normals(m);
-    if (any_tangents && !part.has_tangents) {
+    if (part_tangents && !part.has_tangents) {
       if (m.normals.empty()) compute_smooth_normals(m);
-      compute_tangents(m);  // from the part's own uvs, before they may be dropped below
+      compute_tangents(m);
     }
     if (!all_uvs) m.uvs.clear();
     const auto base = static_cast<uint32_t>(out.positions.size());

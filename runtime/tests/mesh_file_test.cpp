@@ -152,6 +152,38 @@ TEST(Gltf, MatrixTransformsAndStripsWork) {
   for (const glm::vec3& n : m.normals) EXPECT_LT(glm::distance(n, glm::vec3(0, 0, 1)), 1e-6f);  // both face +Z
 }
 
+TEST(Gltf, MixedPrimitivesAreCompletedPerPart) {
+  TempDir dir;
+  // Primitive 0: a +Z quad corner with NORMAL and normalised-ubyte TEXCOORD_0 (as in
+  // KHR_mesh_quantization); primitive 1: the same triangle moved, positions only.
+  const std::vector<float> floats = {0, 0, 0, 1, 0, 0, 0, 1, 0,   // positions
+                                     0, 0, 1, 0, 0, 1, 0, 0, 1};  // normals
+  std::string bin = bytes_of(floats);
+  // uv = (y, x): +u runs along +Y, where the no-uv fallback would say +X.
+  bin += std::string("\x00\x00\x00\xff\xff\x00\x00\x00", 8);  // (0,0) (0,1) (1,0), padded
+  write_file(dir / "mixed.bin", bin);
+  write_file(dir / "mixed.gltf", R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0,1]}],
+    "nodes":[{"mesh":0},{"mesh":1,"translation":[0,0,-1]}],
+    "meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1,"TEXCOORD_0":2}}]},
+              {"primitives":[{"attributes":{"POSITION":0}}]}],
+    "buffers":[{"uri":"mixed.bin","byteLength":80}],
+    "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":36},
+                   {"buffer":0,"byteOffset":72,"byteLength":6}],
+    "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+                 {"bufferView":1,"componentType":5126,"count":3,"type":"VEC3"},
+                 {"bufferView":2,"componentType":5121,"normalized":true,"count":3,"type":"VEC2"}]})");
+  const Mesh m = load_gltf(dir / "mixed.gltf");
+  ASSERT_EQ(m.triangle_count(), 2u);
+  ASSERT_EQ(m.vertex_count(), 6u);
+  EXPECT_TRUE(m.uvs.empty()) << "uvs are kept only when every primitive has them";
+  for (size_t i = 0; i < 6; ++i) EXPECT_LT(glm::distance(m.normals[i], glm::vec3(0, 0, 1)), 1e-6f) << i;
+  // The first part's tangents came from its uvs before they were dropped; the second's from the
+  // fallback rule.
+  for (size_t i = 0; i < 3; ++i) EXPECT_LT(glm::distance(glm::vec3(m.tangents[i]), glm::vec3(0, 1, 0)), 1e-6f) << i;
+  for (size_t i = 3; i < 6; ++i) EXPECT_LT(glm::distance(glm::vec3(m.tangents[i]), glm::vec3(1, 0, 0)), 1e-6f) << i;
+  EXPECT_EQ(m.positions[4], glm::vec3(1, 0, -1));
+}
+
 TEST(Gltf, CorruptAndMissingFilesGiveClearErrors) {
   TempDir dir;
   write_file(dir / "bad.gltf", "{ this is not json");

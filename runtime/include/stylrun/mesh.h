@@ -42,7 +42,8 @@ Mesh load_mesh(const std::string& source);
 // triangle primitives (lists, strips and fans; indexed or not), node transforms applied:
 // positions by the world matrix, normals by its inverse transpose, tangents by its linear
 // part; mirroring transforms flip the winding and the tangent sign so fronts stay fronts.
-// Texture coordinates are kept only when every primitive has TEXCOORD_0.
+// Texture coordinates are kept only when every primitive has TEXCOORD_0 (tangents are derived
+// from them per primitive before they are dropped).
 Mesh load_gltf(const std::filesystem::path& path);
 // Wavefront OBJ: v/vt/vn and polygonal f (fan-triangulated), negative indices allowed;
 // normals are kept only when every face corner has one, likewise uvs.
