@@ -137,3 +137,7 @@ include(GoogleTest)
 # (file(WRITE) and file(GENERATE) target the same path), and ctest then fails.
 gtest_discover_tests(stylc_runtime_tests TEST_PREFIX "runtime.")
 gtest_discover_tests(stylc_runtime_io_tests TEST_PREFIX "runtime.")
+
+# --- running compiled styles: the plan, renderer, validation, and the stylrun command line ----
+add_subdirectory(style)
+add_subdirectory(cli)

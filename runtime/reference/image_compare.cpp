@@ -1,5 +1,6 @@
 #include "image_compare.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -28,23 +29,30 @@ ErrorStats compare_images(const std::vector<float>& gpu, const std::vector<const
       }
       if (!g.covered(x, y)) continue;
       ++s.covered;
-      double best = std::numeric_limits<double>::infinity();
-      size_t best_ref = 0;
-      std::vector<double> best_err(channels, 0);
-      for (size_t r = 0; r < refs.size(); ++r) {
-        double worst = 0;
-        std::vector<double> err(channels);
-        for (int c = 0; c < channels; ++c) {
-          err[c] = std::abs(gpu[p * channels + c] - (*refs[r])[p * channels + c]);
-          worst = std::max(worst, err[c]);
+      // The plain reference decides, unless the GPU value misses it but lies within the range
+      // the references span: the colours a parameter within +-map_bias would give, which is
+      // how far GPU arithmetic may move a parameter across a hard step.
+      double plain = 0, spanned = 0;
+      std::vector<double> err(channels);
+      for (int c = 0; c < channels; ++c) {
+        const double v = gpu[p * channels + c];
+        double lo = (*refs[0])[p * channels + c], hi = lo;
+        for (const auto* r : refs) {
+          lo = std::min(lo, (*r)[p * channels + c]);
+          hi = std::max(hi, (*r)[p * channels + c]);
         }
-        if (worst < best) {
-          best = worst;
-          best_ref = r;
-          best_err = err;
-        }
+        const double e0 = std::abs(v - (*refs[0])[p * channels + c]);
+        plain = std::max(plain, e0);
+        err[c] = e0;
+        spanned = std::max({spanned, lo - v, v - hi});
       }
-      if (best_ref != 0) ++s.step_pixels;
+      const bool step = plain > tolerance && spanned <= tolerance;
+      const double best = step ? spanned : plain;
+      if (step) {
+        ++s.step_pixels;
+        for (int c = 0; c < channels; ++c) err[c] = std::min(err[c], spanned);
+      }
+      const std::vector<double>& best_err = err;
       if (best > s.max_abs) {
         s.max_abs = best;
         s.worst_x = x;

@@ -23,7 +23,9 @@ struct ErrorStats {
 };
 
 // `gpu` has `channels` floats per pixel; each reference image has the same layout. A pixel's
-// error is the smallest over the references (the plain one first: step_pixels counts the others).
+// error is against the plain reference (the first); when that misses the tolerance, against the
+// range all references span per channel (references evaluated with biased map lookups), and
+// step_pixels counts those pixels.
 ErrorStats compare_images(const std::vector<float>& gpu, const std::vector<const std::vector<double>*>& references,
                           int channels, const GBufferImages& coverage, double tolerance);
 

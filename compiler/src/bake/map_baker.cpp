@@ -84,7 +84,12 @@ Color evaluate_stops(const std::vector<MapStop>& stops, Interpolation interp, do
 std::optional<BakedMap> bake_map(const Map& map, Diagnostics& diags) {
   BakedMap out;
   out.kind = map.kind;
-  out.filter = map.interpolation == Interpolation::Constant ? MapFilter::Nearest : MapFilter::Linear;
+  // Nearest lookups keep the bands of a stepped map crisp; once a blur or a gradient made it
+  // smooth, nearest would only add a staircase, so those interpolate.
+  bool stepped = map.interpolation == Interpolation::Constant;
+  for (const PaintOp& op : map.paint)
+    if (op.tool != PaintOp::Tool::Flat) stepped = false;
+  out.filter = stepped ? MapFilter::Nearest : MapFilter::Linear;
   const int n = map.resolution;
   out.texels.resize(n);
   if (!map.image.empty()) {

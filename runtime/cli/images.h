@@ -1,0 +1,21 @@
+#pragma once
+// Turning rendered floats into the files stylrun writes: background compositing, contact
+// sheets, and false-colour PNGs of G-buffer channels and debug values.
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "stylrun/float_image.h"
+
+namespace stylrun::cli {
+
+// Straight RGBA over an opaque colour (alpha becomes 1); unchanged without one.
+FloatImage over_background(const FloatImage& rgba, const std::optional<std::array<float, 3>>& background);
+// Frames side by side in a grid, each scaled down (box filter) to at most `cell` pixels a side.
+FloatImage contact_sheet(const std::vector<FloatImage>& frames, uint32_t cell);
+// One channel of an image remapped from [lo, hi] to [0, 1] as grey (for depth and friends).
+FloatImage normalized_grey(const FloatImage& image, uint32_t channel, const FloatImage* coverage);
+// Signed vectors in [-1, 1] as colours 0.5 + 0.5 v; alpha = coverage.
+FloatImage signed_rgb(const FloatImage& image);
+
+}  // namespace stylrun::cli

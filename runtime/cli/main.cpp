@@ -1,0 +1,214 @@
+// stylrun: renders a mesh with a style on headless Vulkan and checks it against the CPU
+// reference. Exit status: 0 success, 1 errors (input, device, validation), 2 usage errors.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "images.h"
+#include "options.h"
+#include "stylc/compiler.h"
+#include "stylrun/error.h"
+#include "stylrun/image_io.h"
+#include "stylrun/mesh.h"
+#include "stylrun/style_renderer.h"
+#include "stylrun/validation.h"
+
+namespace fs = std::filesystem;
+using namespace stylrun;
+
+namespace {
+
+struct Failure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+stylc::CompileResult compile_style(const std::string& path) {
+  stylc::CompileOptions o;
+  o.style_path = path;
+  o.target = stylc::Target::Spirv;
+  o.output_path = fs::path(path).stem().string() + ".spv";
+  stylc::CompileResult r = stylc::compile(o);
+  std::cerr << r.diagnostics_text;
+  if (!r.ok) throw Failure("the style has errors");
+  return r;
+}
+
+void write_image(const fs::path& path, const FloatImage& img) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".exr") write_exr(path, img);
+  else write_png(path, img);
+}
+
+// OUT.png -> OUT_0003.png
+fs::path numbered(const fs::path& out, int i, const char* suffix = nullptr) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "_%04d", i);
+  return out.parent_path() / (out.stem().string() + (suffix ? suffix : buf) + out.extension().string());
+}
+
+std::string node_name(const stylc::CompileResult& c, const stylc::ir::Node& n) {
+  std::string s = std::string("param_") + stylc::ir::op_name(n.op);
+  if (n.op == stylc::ir::Op::Diffuse || n.op == stylc::ir::Op::Specular) s += "_" + c.style.lights[n.ref].name;
+  if (n.op == stylc::ir::Op::Noise) s += "_" + c.style.noises[n.ref].name;
+  return s;
+}
+
+nlohmann::json matrix_json(const glm::mat4& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({m[0][r], m[1][r], m[2][r], m[3][r]});  // row-major
+  return rows;
+}
+
+void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc::CompileResult* compiled,
+                       const FrameUniforms& frame) {
+  fs::create_directories(dir);
+  const GBuffer& g = renderer.gbuffer();
+  const FloatImage normal = g.read_back(GBufferChannel::normal);
+  for (GBufferChannel ch : g.channels().list()) {
+    const FloatImage img = g.read_back(ch);
+    const std::string name = std::string("gbuffer_") + channel_name(ch);
+    write_exr(dir / (name + ".exr"), img);
+    const bool vector = ch == GBufferChannel::normal || ch == GBufferChannel::tangent;
+    write_png(dir / (name + ".png"), vector ? cli::signed_rgb(img)
+                                            : ch == GBufferChannel::position ? cli::signed_rgb(img)
+                                                                             : cli::normalized_grey(img, 0, &normal));
+  }
+  if (g.channels().contains(GBufferChannel::depth)) {
+    const FloatImage depth = g.read_back(GBufferChannel::depth);
+    FloatImage p(depth.width, depth.height, 4, 0.0f);
+    for (uint32_t y = 0; y < depth.height; ++y)
+      for (uint32_t x = 0; x < depth.width; ++x) {
+        if (normal.at(x, y, 3) < 0.5f) continue;
+        const float d = depth.at(x, y), nx = (x + 0.5f) / depth.width * 2 - 1, ny = 1 - (y + 0.5f) / depth.height * 2;
+        p.at(x, y, 0) = nx * frame.view.x * d;
+        p.at(x, y, 1) = ny * frame.view.y * d;
+        p.at(x, y, 2) = -d;
+        p.at(x, y, 3) = 1;
+      }
+    write_exr(dir / "view_position.exr", p);
+    write_png(dir / "view_position.png", cli::normalized_grey(p, 2, &normal));
+  }
+  if (compiled) {
+    auto grey = [&](stylc::ir::NodeId id, const std::string& name) {
+      std::string error;
+      auto spirv = stylc::compile_debug_view(*compiled, id, error);
+      if (!spirv) throw Failure("debug view '" + name + "': " + error);
+      const FloatImage img = renderer.run_with(*spirv, name);
+      write_exr(dir / (name + ".exr"), img);
+      write_png(dir / (name + ".png"), img);
+    };
+    for (stylc::ir::NodeId id = 0; id < compiled->module.nodes.size(); ++id) {
+      const auto op = compiled->module.nodes[id].op;
+      using stylc::ir::Op;
+      if (op == Op::Diffuse || op == Op::Specular || op == Op::Silhouette || op == Op::Curvature || op == Op::Thickness ||
+          op == Op::Noise)
+        grey(id, node_name(*compiled, compiled->module.nodes[id]));
+    }
+    for (const auto& layer : compiled->module.layers) grey(layer.behavior, "layer_" + layer.name);
+  }
+  nlohmann::json view{{"view_matrix", matrix_json(frame.camera.view)},
+                      {"projection_matrix", matrix_json(frame.camera.projection)},
+                      {"matrix_layout", "row-major; the projection flips Y (row 0 is the top)"},
+                      {"eye", {frame.camera.eye.x, frame.camera.eye.y, frame.camera.eye.z}},
+                      {"target", {frame.camera.target.x, frame.camera.target.y, frame.camera.target.z}},
+                      {"fov_y_degrees", glm::degrees(frame.camera.fov_y)},
+                      {"view_uniform", {frame.view.x, frame.view.y, frame.view.z, frame.view.w}}};
+  for (const auto& [name, v] : frame.lights) view["lights"][name] = {{"view_direction", {v.x, v.y, v.z}}, {"intensity", v.w}};
+  std::ofstream(dir / "view.json") << view.dump(2) << "\n";
+}
+
+int run(const cli::Options& o) {
+  std::optional<stylc::CompileResult> compiled;
+  StylePlan plan;
+  if (!o.style.empty()) {
+    compiled = compile_style(o.style);
+    plan = plan_from(*compiled);
+  } else {
+    plan = load_plan(o.manifest);
+    if (o.validate || !o.debug_views.empty()) {
+      // The reference (and per-node debug views) need the style itself: the manifest names it.
+      std::ifstream in(o.manifest);
+      const auto m = nlohmann::json::parse(in);
+      compiled = compile_style(m.at("style").at("source").get<std::string>());
+    }
+  }
+  ContextOptions copts;
+  copts.device = o.device;
+  copts.validation = o.vulkan_validation;
+  Context ctx(copts);
+  Mesh mesh = load_mesh(o.mesh);
+  GpuMesh gpu_mesh(ctx, mesh);
+  const BoundingSphere bounds = bounding_sphere(mesh);
+  StyleRenderer renderer(ctx, plan, {o.width, o.height});
+
+  bool all_valid = true;
+  std::vector<FloatImage> frames;
+  std::vector<std::pair<fs::path, FloatImage>> outputs;
+  for (int i = 0; i < o.frames; ++i) {
+    ViewSettings view = o.view;
+    const float turn = 360.0f * static_cast<float>(i) / static_cast<float>(o.frames);
+    if (o.orbit == cli::Options::Orbit::Camera) view.orbit.azimuth_deg += turn;
+    else view.light_orbit_deg += turn;
+    const FrameUniforms frame = renderer.render(gpu_mesh, bounds, view);
+    if (o.validate) {
+      ValidationReport report = validate(renderer, *compiled, frame, o.tolerance);
+      std::cout << (o.frames > 1 ? "frame " + std::to_string(i) + "\n" : "") << report.text();
+      all_valid = all_valid && report.passed();
+    }
+    if (!o.debug_views.empty() && i == 0) write_debug_views(o.debug_views, renderer, compiled ? &*compiled : nullptr, frame);
+    if (o.repeat > 0 && i == 0) {
+      std::vector<double> ms;
+      for (int k = 0; k < o.repeat; ++k)
+        if (auto t = renderer.rerun_style()) ms.push_back(*t);
+      std::sort(ms.begin(), ms.end());
+      if (!ms.empty())
+        std::printf("gbuffer %.3f ms, style pass min %.3f median %.3f max %.3f ms over %zu runs (%ux%u, %s)\n",
+                    renderer.gbuffer_ms().value_or(0), ms.front(), ms[ms.size() / 2], ms.back(), ms.size(), o.width, o.height,
+                    ctx.device_info().name.c_str());
+    }
+    if (!o.output.empty()) {
+      FloatImage img = cli::over_background(renderer.color(), o.background);
+      outputs.emplace_back(o.frames > 1 ? numbered(o.output, i) : fs::path(o.output), img);
+      if (o.frames > 1) frames.push_back(std::move(img));
+    }
+  }
+  if (o.frames > 1 && !o.output.empty()) outputs.emplace_back(numbered(o.output, 0, "_sheet"), cli::contact_sheet(frames, 256));
+  if (ctx.validation_message_count() > 0)
+    throw Failure(std::to_string(ctx.validation_message_count()) + " Vulkan validation message(s)");
+  for (const auto& [path, img] : outputs) write_image(path, img);
+  return all_valid ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cli::Options options;
+  try {
+    options = cli::parse_options(argc, argv);
+  } catch (const cli::UsageError& e) {
+    std::cerr << "stylrun: error: " << e.what() << "\nstylrun: note: run 'stylrun --help' for usage\n";
+    return 2;
+  }
+  if (options.help) {
+    std::cout << cli::kHelp;
+    return 0;
+  }
+  if (options.version) {
+    std::cout << "stylrun " << stylc::version() << "\n";
+    return 0;
+  }
+  try {
+    if (options.list_devices) {
+      for (const DeviceInfo& d : list_devices())
+        std::cout << d.index << ": " << d.name << " (" << device_type_name(d.type) << ")\n";
+      return 0;
+    }
+    return run(options);
+  } catch (const std::exception& e) {
+    std::cerr << "stylrun: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,145 @@
+#include "options.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace stylrun::cli {
+
+const char* const kHelp = R"(usage: stylrun STYLE.yaml [options] -o OUT.png
+       stylrun --manifest OUT.json [options] -o OUT.png
+
+Renders a mesh with a compiled style on Vulkan (Mesa lavapipe by default), headless.
+
+options:
+  --mesh M                 builtin:sphere|torus|knot|plane, or a .gltf/.glb/.obj file
+  -o FILE                  output image: .png (8-bit) or .exr (float)
+  --size WxH               image size (default 1024x1024, at most 16384 a side)
+  --camera AZ,EL[,DIST]    orbit camera in degrees (default 30,20; auto-framed distance)
+  --light NAME=AZ,EL       override a light's direction (degrees, world space)
+  --background #rrggbb     composite over a colour (default: transparent background)
+  --frames N --orbit light|camera
+                           a turntable: N frames OUT_0000.png ... and OUT_sheet.png
+  --debug-views DIR        every G-buffer channel, view_position, base parametrization and
+                           layer behavior as EXR and PNG, plus view.json
+  --validate               compare with the CPU reference; exit 1 above the tolerance
+  --tolerance X            max abs error on covered pixels (default 2/255)
+  --device NAME            cpu (lavapipe, default), gpu, an index or part of a name
+  --devices                list Vulkan devices
+  --validation             enable the Khronos validation layers (messages on stderr; any
+                           message makes the run fail)
+  --repeat N               run the style pass N more times and print GPU times
+  --help, --version
+
+exit status: 0 success, 1 errors (input, device, validation), 2 usage errors
+)";
+
+namespace {
+
+float number(const std::string& s, const std::string& what) {
+  float v = 0;
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) throw UsageError("bad number '" + s + "' in " + what);
+  return v;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (true) {
+    size_t at = s.find(sep, start);
+    out.push_back(s.substr(start, at - start));
+    if (at == std::string::npos) return out;
+    start = at + 1;
+  }
+}
+
+glm::vec3 direction(float az_deg, float el_deg) {
+  const float a = glm::radians(az_deg), e = glm::radians(el_deg);
+  return {std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)};
+}
+
+}  // namespace
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  o.view.orbit.azimuth_deg = 30;
+  o.view.orbit.elevation_deg = 20;
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError("option '" + arg + "' needs a value");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") o.help = true;
+    else if (arg == "--version") o.version = true;
+    else if (arg == "--manifest") o.manifest = value();
+    else if (arg == "--mesh") o.mesh = value();
+    else if (arg == "-o") o.output = value();
+    else if (arg == "--size") {
+      auto parts = split(value(), 'x');
+      if (parts.size() != 2) throw UsageError("--size takes WxH, e.g. 1920x1080");
+      const float w = number(parts[0], "--size"), h = number(parts[1], "--size");
+      if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 16384 || h > 16384)
+        throw UsageError("--size must be whole numbers from 1 to 16384, got " + parts[0] + "x" + parts[1]);
+      o.width = static_cast<uint32_t>(w);
+      o.height = static_cast<uint32_t>(h);
+    } else if (arg == "--camera") {
+      auto parts = split(value(), ',');
+      if (parts.size() < 2 || parts.size() > 3) throw UsageError("--camera takes AZ,EL[,DIST]");
+      o.view.orbit.azimuth_deg = number(parts[0], "--camera");
+      o.view.orbit.elevation_deg = number(parts[1], "--camera");
+      if (std::abs(o.view.orbit.elevation_deg) > 90) throw UsageError("--camera elevation must be in [-90, 90]");
+      if (parts.size() == 3) {
+        o.view.orbit.distance = number(parts[2], "--camera");
+        if (!(*o.view.orbit.distance > 0)) throw UsageError("--camera distance must be positive");
+      }
+    } else if (arg == "--light") {
+      std::string v = value();
+      auto eq = v.find('=');
+      auto parts = eq == std::string::npos ? std::vector<std::string>{} : split(v.substr(eq + 1), ',');
+      if (eq == std::string::npos || eq == 0 || parts.size() != 2) throw UsageError("--light takes NAME=AZ,EL");
+      o.view.light_overrides[v.substr(0, eq)] = direction(number(parts[0], "--light"), number(parts[1], "--light"));
+    } else if (arg == "--background") {
+      std::string v = value();
+      auto hex = [&](size_t at) {
+        int x = 0;
+        auto [p, ec] = std::from_chars(v.data() + at, v.data() + at + 2, x, 16);
+        if (ec != std::errc() || p != v.data() + at + 2) throw UsageError("--background takes #rrggbb");
+        return x / 255.0f;
+      };
+      if (v.size() != 7 || v[0] != '#') throw UsageError("--background takes #rrggbb");
+      o.background = std::array<float, 3>{hex(1), hex(3), hex(5)};
+    } else if (arg == "--frames") {
+      const float n = number(value(), "--frames");
+      if (n != std::floor(n) || n < 1 || n > 1024) throw UsageError("--frames must be a whole number from 1 to 1024");
+      o.frames = static_cast<int>(n);
+    } else if (arg == "--orbit") {
+      std::string v = value();
+      if (v == "camera") o.orbit = Options::Orbit::Camera;
+      else if (v == "light") o.orbit = Options::Orbit::Light;
+      else throw UsageError("--orbit takes light or camera");
+    } else if (arg == "--debug-views") o.debug_views = value();
+    else if (arg == "--validate") o.validate = true;
+    else if (arg == "--tolerance") {
+      o.tolerance = number(value(), "--tolerance");
+      if (!(o.tolerance >= 0)) throw UsageError("--tolerance must not be negative");
+    } else if (arg == "--device") o.device = value();
+    else if (arg == "--devices") o.list_devices = true;
+    else if (arg == "--validation" || arg == "--vulkan-validation") o.vulkan_validation = true;
+    else if (arg == "--repeat") {
+      const float n = number(value(), "--repeat");
+      if (n != std::floor(n) || n < 0 || n > 10000) throw UsageError("--repeat must be a whole number from 0 to 10000");
+      o.repeat = static_cast<int>(n);
+    } else if (arg.size() > 1 && arg[0] == '-') throw UsageError("unknown option '" + arg + "'");
+    else positional.push_back(arg);
+  }
+  if (o.help || o.version || o.list_devices) return o;
+  if (positional.size() > 1) throw UsageError("more than one style given");
+  if (!positional.empty()) o.style = positional[0];
+  if (o.style.empty() == o.manifest.empty()) throw UsageError("give a STYLE.yaml or --manifest OUT.json (one of them)");
+  if (o.output.empty() && o.debug_views.empty() && !o.validate) throw UsageError("nothing to do: give -o, --debug-views or --validate");
+  return o;
+}
+
+}  // namespace stylrun::cli

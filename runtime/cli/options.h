@@ -1,0 +1,40 @@
+#pragma once
+// stylrun's command line, parsed into one struct; usage errors are exceptions with the message.
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "stylrun/style_renderer.h"
+
+namespace stylrun::cli {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::string style;     // STYLE.yaml (compiled in-process)
+  std::string manifest;  // or a compiled manifest
+  std::string mesh = "builtin:sphere";
+  std::string output;
+  uint32_t width = 1024, height = 1024;
+  ViewSettings view;
+  std::optional<std::array<float, 3>> background;
+  int frames = 1;
+  enum class Orbit { Camera, Light } orbit = Orbit::Camera;
+  std::string debug_views;
+  bool validate = false;
+  double tolerance = 2.0 / 255.0;
+  std::string device;
+  bool vulkan_validation = false;
+  bool list_devices = false;
+  int repeat = 0;  // extra style-pass runs for timing
+  bool help = false, version = false;
+};
+
+// Throws UsageError.
+Options parse_options(int argc, char** argv);
+extern const char* const kHelp;
+
+}  // namespace stylrun::cli

@@ -1,0 +1,11 @@
+# Running a compiled style: its manifest as a plan, the renderer (G-buffer + style pass with
+# uniforms from the camera) and validation against the CPU reference.
+add_library(stylc_style_runtime STATIC
+  src/style_plan.cpp
+  src/style_renderer.cpp
+  src/validation.cpp)
+target_include_directories(stylc_style_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(stylc_style_runtime
+  PUBLIC stylc_runtime stylc_compiler stylc_reference
+  PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(stylc_style_runtime PRIVATE -Wno-missing-field-initializers)

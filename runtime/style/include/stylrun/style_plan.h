@@ -1,0 +1,52 @@
+#pragma once
+// What one compiled style needs at run time, read from its manifest (docs/manifest.md), as an
+// engine would read it: the G-buffer channels, the fragment shader, the atlas, the uniform
+// block's members and every binding. `stylrun --manifest` loads it from disk; `stylrun
+// STYLE.yaml` builds the same manifest in memory and parses it the same way.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stylc/compiler.h"
+#include "stylrun/float_image.h"
+#include "stylrun/gbuffer.h"
+
+namespace stylrun {
+
+struct UniformMember {
+  std::string name;
+  std::string semantic;  // "light", "view" or "param"
+  uint32_t offset = 0;
+  uint32_t size = 0;
+  std::string light;     // light: its name
+  glm::vec3 world_direction{0, 0, 1};
+  float intensity = 1;
+  std::string param;     // param: its name
+  float default_value = 0;
+};
+
+struct StylePlan {
+  std::string name;
+  GBufferChannels gbuffer;
+  std::vector<uint32_t> fragment_spirv;
+  std::optional<uint32_t> uniform_binding;
+  uint32_t uniform_size = 0;
+  std::vector<UniformMember> uniforms;
+  std::vector<std::pair<uint32_t, GBufferChannel>> gbuffer_bindings;
+  std::optional<uint32_t> atlas_binding;
+  FloatImage atlas;  // RGBA, as the texture holds it
+  VkFormat atlas_format = VK_FORMAT_R8G8B8A8_UNORM;
+  std::vector<std::string> light_names;  // every light of the manifest, in its order
+};
+
+// Reads a manifest and the shader (SPIR-V, or GLSL compiled in-process) and atlas it names.
+// Throws stylrun::Error naming the file and the field on anything missing or malformed.
+StylePlan load_plan(const std::filesystem::path& manifest);
+
+// The plan of an in-process compilation: its manifest text, SPIR-V and atlas, from memory.
+StylePlan plan_from(const stylc::CompileResult& compiled);
+
+}  // namespace stylrun

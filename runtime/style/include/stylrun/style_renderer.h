@@ -1,0 +1,64 @@
+#pragma once
+// One style on one mesh: the G-buffer pass for exactly the style's channels, then the style's
+// full-screen pass over the screen rectangle the object covers, with uniforms filled from the
+// camera (lights turned into view space) as docs/manifest.md says an engine does.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "stylrun/camera.h"
+#include "stylrun/context.h"
+#include "stylrun/fullscreen_pass.h"
+#include "stylrun/gbuffer.h"
+#include "stylrun/gpu_mesh.h"
+#include "stylrun/style_plan.h"
+
+namespace stylrun {
+
+struct ViewSettings {
+  OrbitParams orbit;
+  std::map<std::string, glm::vec3> light_overrides;  // world direction toward the light, by name
+  float light_orbit_deg = 0;                          // turns every light about +Y
+};
+
+struct FrameUniforms {
+  Camera camera;
+  std::map<std::string, glm::vec4> lights;  // name -> view-space direction, intensity
+  std::map<std::string, float> params;
+  glm::vec4 view{0.0f};
+};
+
+class StyleRenderer {
+ public:
+  StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent);
+  ~StyleRenderer();
+
+  // Renders the G-buffer and the style; returns the uniforms it used.
+  FrameUniforms render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view);
+  // Straight RGBA floats of the last render.
+  FloatImage color() const { return pass_->read_back(); }
+  const GBuffer& gbuffer() const { return gbuffer_; }
+  std::optional<double> gbuffer_ms() const { return gbuffer_ms_; }
+  std::optional<double> style_ms() const { return style_ms_; }
+  // Runs the style pass again (same inputs) and returns its GPU time: for benchmarks.
+  std::optional<double> rerun_style();
+  // Another fragment shader with the style's bindings (a debug view) over the last G-buffer.
+  FloatImage run_with(const std::vector<uint32_t>& spirv, const std::string& name);
+
+ private:
+  std::vector<PassBinding> bindings(const std::vector<std::byte>& uniforms) const;
+  const Context& ctx_;
+  const StylePlan& plan_;
+  GBuffer gbuffer_;
+  std::optional<GpuImage> atlas_;
+  std::unique_ptr<FullscreenPass> pass_;
+  std::vector<std::byte> uniform_bytes_;
+  std::optional<VkRect2D> scissor_;
+  std::optional<double> gbuffer_ms_, style_ms_;
+};
+
+// The manifest's light directions after overrides and orbit, by name (world space).
+std::map<std::string, glm::vec3> world_lights(const StylePlan& plan, const ViewSettings& view);
+
+}  // namespace stylrun

@@ -1,0 +1,33 @@
+#pragma once
+// `stylrun --validate`: the GPU's image, and every layer's behavior (through debug-view shaders),
+// against the CPU reference evaluated on the G-buffer the GPU rendered.
+#include <string>
+#include <vector>
+
+#include "gbuffer_images.h"
+#include "image_compare.h"
+#include "reference_evaluator.h"
+#include "stylrun/style_renderer.h"
+
+namespace stylrun {
+
+struct ValidationEntry {
+  std::string what;  // "layer 'rim' behavior" or "final image"
+  ErrorStats stats;
+};
+
+struct ValidationReport {
+  double tolerance = 2.0 / 255.0;
+  std::vector<ValidationEntry> entries;  // layers first, the final image last
+  bool passed() const;
+  std::string text() const;
+};
+
+GBufferImages read_gbuffer(const GBuffer& gbuffer);
+UniformValues reference_uniforms(const stylc::Style& style, const FrameUniforms& frame);
+
+// Runs after renderer.render(); `compiled` is the style the renderer's plan came from.
+ValidationReport validate(StyleRenderer& renderer, const stylc::CompileResult& compiled, const FrameUniforms& frame,
+                          double tolerance);
+
+}  // namespace stylrun

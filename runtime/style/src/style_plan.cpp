@@ -1,0 +1,151 @@
+#include "stylrun/style_plan.h"
+
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "backend/spirv.h"
+#include "stylrun/error.h"
+#include "stylrun/image_io.h"
+
+namespace stylrun {
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+struct Loaders {
+  std::function<std::vector<uint32_t>(const std::string& file, const std::string& language)> shader;
+  std::function<FloatImage(const std::string& file)> atlas;
+};
+
+// Field access that names what is wrong, since a hand-edited manifest is a user's input.
+const json& field(const json& j, const char* key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) throw Error(where + ": missing \"" + key + "\"");
+  return j.at(key);
+}
+
+template <class T>
+T get(const json& j, const char* key, const std::string& where) {
+  try {
+    return field(j, key, where).get<T>();
+  } catch (const json::exception&) {
+    throw Error(where + ": \"" + key + "\" has the wrong type");
+  }
+}
+
+glm::vec3 vec3_of(const json& j, const std::string& where) {
+  if (!j.is_array() || j.size() != 3) throw Error(where + ": expected [x, y, z]");
+  return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
+}
+
+VkFormat atlas_format(const std::string& texel_format, const std::string& where) {
+  if (texel_format == "rgba8_unorm") return VK_FORMAT_R8G8B8A8_UNORM;
+  if (texel_format == "rgba16_unorm") return VK_FORMAT_R16G16B16A16_UNORM;
+  if (texel_format == "rgba32f") return VK_FORMAT_R32G32B32A32_SFLOAT;
+  throw Error(where + ": unknown atlas texel format \"" + texel_format + "\"");
+}
+
+StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
+  if (get<int>(m, "stylc", where) != 1) throw Error(where + ": not a stylc 1 manifest");
+  StylePlan plan;
+  plan.name = get<std::string>(field(m, "style", where), "name", where + " style");
+  plan.gbuffer = GBufferChannels::parse(get<std::vector<std::string>>(m, "gbuffer", where));
+  for (const json& l : field(m, "lights", where)) plan.light_names.push_back(get<std::string>(l, "name", where + " lights"));
+
+  const json& passes = field(m, "passes", where);
+  if (!passes.is_array() || passes.size() != 1)
+    throw Error(where + ": this stylrun runs single-pass styles; the manifest has " + std::to_string(passes.size()));
+  const json& pass = passes[0];
+  plan.fragment_spirv = load.shader(get<std::string>(pass, "shader", where + " pass"), get<std::string>(pass, "language", where + " pass"));
+
+  const json& uniforms = field(m, "uniforms", where);
+  if (!uniforms.is_null()) {
+    plan.uniform_binding = get<uint32_t>(uniforms, "binding", where + " uniforms");
+    plan.uniform_size = get<uint32_t>(uniforms, "size", where + " uniforms");
+    for (const json& u : field(uniforms, "members", where + " uniforms")) {
+      const std::string w = where + " uniform member";
+      UniformMember member;
+      member.name = get<std::string>(u, "name", w);
+      member.semantic = get<std::string>(u, "semantic", w);
+      member.offset = get<uint32_t>(u, "offset", w);
+      member.size = get<uint32_t>(u, "size", w);
+      if (member.offset + member.size > plan.uniform_size) throw Error(w + " '" + member.name + "' lies outside the block");
+      if (member.semantic == "light") {
+        member.light = get<std::string>(u, "light", w);
+        member.world_direction = vec3_of(field(u, "world_direction", w), w);
+        member.intensity = get<float>(u, "intensity", w);
+      } else if (member.semantic == "param") {
+        member.param = get<std::string>(u, "param", w);
+        member.default_value = get<float>(u, "default", w);
+      } else if (member.semantic != "view") {
+        throw Error(w + " '" + member.name + "': unknown semantic \"" + member.semantic + "\"");
+      }
+      plan.uniforms.push_back(member);
+    }
+  }
+
+  const json& atlas = field(m, "atlas", where);
+  if (!atlas.is_null()) {
+    plan.atlas_binding = get<uint32_t>(atlas, "binding", where + " atlas");
+    plan.atlas_format = atlas_format(get<std::string>(atlas, "texel_format", where + " atlas"), where);
+    plan.atlas = load.atlas(get<std::string>(atlas, "file", where + " atlas"));
+    if (plan.atlas.width != get<uint32_t>(atlas, "width", where) || plan.atlas.height != get<uint32_t>(atlas, "height", where))
+      throw Error(where + ": the atlas image's size differs from the manifest's");
+  }
+
+  for (const json& b : field(m, "bindings", where)) {
+    const std::string resource = get<std::string>(b, "resource", where + " binding");
+    const uint32_t binding = get<uint32_t>(b, "binding", where + " binding");
+    if (resource.rfind("gbuffer:", 0) == 0) plan.gbuffer_bindings.emplace_back(binding, parse_channel(resource.substr(8)));
+  }
+  return plan;
+}
+
+std::vector<uint32_t> shader_from_file(const fs::path& path, const std::string& language) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read shader '" + path.string() + "'");
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  if (language == "spirv") {
+    if (bytes.size() % 4 != 0 || bytes.size() < 20) throw Error("'" + path.string() + "' is not SPIR-V");
+    std::vector<uint32_t> words(bytes.size() / 4);
+    std::memcpy(words.data(), bytes.data(), bytes.size());
+    if (std::string bad = stylc::validate_spirv(words); !bad.empty()) throw Error("'" + path.string() + "': " + bad);
+    return words;
+  }
+  if (language != "glsl") throw Error("unknown shader language \"" + language + "\"");
+  std::string log;
+  auto words = stylc::compile_glsl_fragment(bytes, log);
+  if (!words) throw Error("'" + path.string() + "' does not compile:\n" + log);
+  return *words;
+}
+
+}  // namespace
+
+StylePlan load_plan(const fs::path& manifest) {
+  std::ifstream in(manifest);
+  if (!in) throw Error("cannot read manifest '" + manifest.string() + "'");
+  json m;
+  try {
+    m = json::parse(in);
+  } catch (const json::exception& e) {
+    throw Error("'" + manifest.string() + "' is not valid JSON: " + e.what());
+  }
+  const fs::path dir = manifest.parent_path();
+  return parse(m, manifest.string(),
+               {[&](const std::string& file, const std::string& language) { return shader_from_file(dir / file, language); },
+                [&](const std::string& file) { return read_image(dir / file); }});
+}
+
+StylePlan plan_from(const stylc::CompileResult& c) {
+  if (!c.ok) throw Error("the style did not compile");
+  return parse(json::parse(c.manifest), c.style.name + " (in memory)",
+               {[&](const std::string&, const std::string&) { return c.spirv; },
+                [&](const std::string&) {
+                  FloatImage img(static_cast<uint32_t>(c.atlas->width), static_cast<uint32_t>(c.atlas->height), 4);
+                  img.pixels = c.atlas->pixels;
+                  return img;
+                }});
+}
+
+}  // namespace stylrun

@@ -1,0 +1,91 @@
+#include "stylrun/validation.h"
+
+#include <cstdio>
+
+#include "stylrun/error.h"
+
+namespace stylrun {
+namespace {
+
+// How far GPU arithmetic may move a parameter before a map lookup. lavapipe's acos differs
+// from the double one by up to 5e-5 (measured: diffuse behaviors, 1 - acos / pi), so a
+// parameter that close to a hard step lands on either side of it.
+constexpr double kStepBias = 1e-4;
+
+std::vector<float> as_vector(const FloatImage& img) { return img.pixels; }
+
+}  // namespace
+
+bool ValidationReport::passed() const {
+  for (const auto& e : entries)
+    if (!e.stats.passes(tolerance)) return false;
+  return !entries.empty();
+}
+
+std::string ValidationReport::text() const {
+  std::string out;
+  char buf[128];
+  for (const auto& e : entries) {
+    std::snprintf(buf, sizeof buf, "%-32s ", e.what.c_str());
+    out += buf + e.stats.summary() + (e.stats.passes(tolerance) ? "" : "  FAIL") + "\n";
+  }
+  std::snprintf(buf, sizeof buf, "tolerance %.6f (%.2f/255): %s\n", tolerance, tolerance * 255, passed() ? "passed" : "FAILED");
+  return out + buf;
+}
+
+GBufferImages read_gbuffer(const GBuffer& gbuffer) {
+  GBufferImages g;
+  g.width = static_cast<int>(gbuffer.extent().width);
+  g.height = static_cast<int>(gbuffer.extent().height);
+  auto take = [&](GBufferChannel c, std::vector<float>& into) {
+    if (gbuffer.channels().contains(c)) into = gbuffer.read_back(c).pixels;
+  };
+  take(GBufferChannel::normal, g.normal);
+  take(GBufferChannel::depth, g.depth);
+  take(GBufferChannel::position, g.position);
+  take(GBufferChannel::tangent, g.tangent);
+  take(GBufferChannel::back_depth, g.back_depth);
+  return g;
+}
+
+UniformValues reference_uniforms(const stylc::Style& style, const FrameUniforms& frame) {
+  UniformValues u;
+  for (const stylc::Light& l : style.lights) {
+    auto it = frame.lights.find(l.name);
+    const glm::vec4 v = it != frame.lights.end() ? it->second : glm::vec4(0.0f);
+    u.lights.push_back({v.x, v.y, v.z, v.w});
+  }
+  u.view = {frame.view.x, frame.view.y, frame.view.z, frame.view.w};
+  if (auto it = frame.params.find("curvature_scale"); it != frame.params.end()) u.curvature_scale = it->second;
+  if (auto it = frame.params.find("thickness_range"); it != frame.params.end()) u.thickness_range = it->second;
+  return u;
+}
+
+ValidationReport validate(StyleRenderer& renderer, const stylc::CompileResult& c, const FrameUniforms& frame,
+                          double tolerance) {
+  ValidationReport report;
+  report.tolerance = tolerance;
+  const GBufferImages g = read_gbuffer(renderer.gbuffer());
+  const UniformValues u = reference_uniforms(c.style, frame);
+  const ReferenceImage ref = evaluate_reference(c, g, u);
+  const ReferenceImage below = evaluate_reference(c, g, u, {-kStepBias});
+  const ReferenceImage above = evaluate_reference(c, g, u, {+kStepBias});
+
+  for (size_t i = 0; i < c.module.layers.size(); ++i) {
+    const stylc::ir::Layer& layer = c.module.layers[i];
+    std::string error;
+    auto spirv = stylc::compile_debug_view(c, layer.behavior, error);
+    if (!spirv) throw Error("debug view of layer '" + layer.name + "': " + error);
+    const FloatImage gpu = renderer.run_with(*spirv, "behavior of layer '" + layer.name + "'");
+    // Behaviors are grey: compare the red channel against the reference's scalar.
+    std::vector<float> red(gpu.pixels.size() / 4);
+    for (size_t p = 0; p < red.size(); ++p) red[p] = gpu.pixels[p * 4];
+    ErrorStats stats = compare_images(red, {&ref.behaviors[i], &below.behaviors[i], &above.behaviors[i]}, 1, g, tolerance);
+    report.entries.push_back({"layer '" + layer.name + "' behavior", stats});
+  }
+  ErrorStats final_stats = compare_images(as_vector(renderer.color()), {&ref.color, &below.color, &above.color}, 4, g, tolerance);
+  report.entries.push_back({"final image", final_stats});
+  return report;
+}
+
+}  // namespace stylrun
