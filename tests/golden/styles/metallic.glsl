@@ -40,12 +40,6 @@ vec4 stylc_map_linear(int row, int res, float x) {
   return mix(texelFetch(stylc_atlas, ivec2(a, row), 0), texelFetch(stylc_atlas, ivec2(b, row), 0), clamp(t - f, 0.0, 1.0));
 }
 
-// Stepped maps (interpolation: constant) read the nearest texel: no ramp across the step.
-vec4 stylc_map_nearest(int row, int res, float x) {
-  int i = clamp(int(floor(clamp(x, 0.0, 1.0) * float(res - 1) + 0.5)), 0, res - 1);
-  return texelFetch(stylc_atlas, ivec2(i, row), 0);
-}
-
 // Zero-length, denormal and NaN vectors (background, degenerate triangles) take the fallback:
 // the comparison is false for NaN, so no NaN leaves this function.
 vec3 stylc_safe_normalize(vec3 v, vec3 fallback) {
@@ -95,7 +89,7 @@ void main() {
 
   // layer 'body' (styles/metallic.yaml:30): normal blend, opacity 1.0, color map 'steel'
   float p0 = stylc_silhouette(n, v);
-  vec4 c0 = stylc_map_nearest(0, 256, p0);
+  vec4 c0 = stylc_map_linear(0, 256, p0);
   stack = stylc_source_over(stack, c0.rgb, c0.a * 1.0, c0.rgb);
 
   // layer 'highlight' (styles/metallic.yaml:33): normal blend, opacity 1.0, color map 'highlight'
