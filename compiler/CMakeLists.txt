@@ -42,6 +42,7 @@ add_library(stylc_compiler STATIC
   src/emit/resources.cpp
   src/emit/glsl_writer.cpp
   src/backend/spirv.cpp
+  src/noise/solid_noise.cpp
   src/manifest/manifest_writer.cpp
   src/driver/compiler.cpp
   src/driver/output.cpp

@@ -19,6 +19,7 @@ add_executable(stylc_unit_tests
   requirements_test.cpp
   glsl_writer_test.cpp
   spirv_test.cpp
+  solid_noise_test.cpp
   output_test.cpp)
 target_link_libraries(stylc_unit_tests PRIVATE stylc_compiler GTest::gtest_main PkgConfig::OIIO)
 target_compile_definitions(stylc_unit_tests PRIVATE STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

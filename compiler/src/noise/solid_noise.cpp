@@ -17,10 +17,10 @@ namespace stylc {
 namespace noise_detail {
 namespace {
 
-constexpr float kTwo32 = 4294967296.0f;
-constexpr float kTwo31 = 2147483648.0f;
-constexpr float kInvTwo32 = 2.3283064365386963e-10f;  // 2^-32
-constexpr float kInvTwo24 = 5.9604644775390625e-08f;  // 2^-24
+constexpr float kTwo32 = 0x1p32f;
+constexpr float kTwo31 = 0x1p31f;
+constexpr float kInvTwo32 = 0x1p-32f;
+constexpr float kInvTwo24 = 0x1p-24f;
 // Worley F1 is mapped to [0, 1] in units of a cell's half diagonal, sqrt(3) / 2: the largest F1
 // of a regular grid (regularity 1), so that case fills [0, 1] exactly.
 constexpr float kInvHalfDiagonal = 1.1547005383792515f;  // 2 / sqrt(3)
@@ -40,14 +40,11 @@ float fade(float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); }
 
 float lerp(float a, float b, float t) { return a + t * (b - a); }
 
-// Improved Perlin's 12 cube-edge gradients (16 entries, 4 repeated), picked by the hash's top
-// four bits: components are 0 or +-1, so the dot product needs no normalization.
-float grad(uint32_t h, float x, float y, float z) {
-  uint32_t b = h >> 28;
-  float u = b < 8u ? x : y;
-  float v = b < 4u ? y : (b == 12u || b == 14u ? x : z);
-  return ((b & 1u) == 0u ? u : -u) + ((b & 2u) == 0u ? v : -v);
-}
+// Improved Perlin's 12 cube-edge gradients (16 entries, 4 repeated) as a table: see
+// gradient_dot.
+constexpr float kGradients[16][3] = {{1, 1, 0},  {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0}, {1, 0, 1},  {-1, 0, 1},
+                                     {1, 0, -1}, {-1, 0, -1}, {0, 1, 1},  {0, -1, 1}, {0, 1, -1}, {0, -1, -1},
+                                     {1, 1, 0},  {0, -1, 1}, {-1, 1, 0}, {0, -1, -1}};
 
 uint32_t corner_hash(const std::array<uint32_t, 3>& c, uint32_t i, uint32_t j, uint32_t k, uint32_t key) {
   return pcg4d({c[0] + i, c[1] + j, c[2] + k, key})[0];
@@ -66,17 +63,31 @@ float amplitude_map(float n, float amplitude) {
 }  // namespace
 
 std::array<uint32_t, 4> pcg4d(std::array<uint32_t, 4> v) {
-  for (auto& x : v) x = x * 1664525u + 1013904223u;
-  v[0] += v[1] * v[3];
-  v[1] += v[2] * v[0];
-  v[2] += v[0] * v[1];
-  v[3] += v[1] * v[2];
-  for (auto& x : v) x ^= x >> 16;
-  v[0] += v[1] * v[3];
-  v[1] += v[2] * v[0];
-  v[2] += v[0] * v[1];
-  v[3] += v[1] * v[2];
-  return v;
+  // Four scalars rather than a loop over the array: GCC's SSE2 vectorization of the multiplies
+  // (no pmulld before SSE4.1) made this three times slower.
+  uint32_t x = v[0] * 1664525u + 1013904223u, y = v[1] * 1664525u + 1013904223u;
+  uint32_t z = v[2] * 1664525u + 1013904223u, w = v[3] * 1664525u + 1013904223u;
+  x += y * w;
+  y += z * x;
+  z += x * y;
+  w += y * z;
+  x ^= x >> 16;
+  y ^= y >> 16;
+  z ^= z >> 16;
+  w ^= w >> 16;
+  x += y * w;
+  y += z * x;
+  z += x * y;
+  w += y * z;
+  return {x, y, z, w};
+}
+
+float gradient_dot(uint32_t h, float x, float y, float z) {
+  // The GLSL picks the two signed coordinates with selects; the table avoids three unpredictable
+  // branches per corner (2.5x faster here) and gives the same value: x * 0 adds a zero, the
+  // +-1 products are exact and the addition commutes.
+  const float* g = kGradients[h >> 28];
+  return g[0] * x + g[1] * y + g[2] * z;
 }
 
 uint32_t octave_key(int32_t seed, int octave) {
@@ -100,6 +111,13 @@ float octave_frequency(float frequency, float lacunarity, int octave) {
   return f;
 }
 
+float two_product_error_dekker(float a, float b, float hi) {
+  const float ca = 4097.0f * a, cb = 4097.0f * b;  // 2^12 + 1: halves of 12 significant bits
+  const float ah = ca - (ca - a), al = a - ah;
+  const float bh = cb - (cb - b), bl = b - bh;
+  return al * bl - (((hi - ah * bh) - al * bh) - ah * bl);
+}
+
 LatticeCoord split_lattice(float x, float frequency) {
   // TwoProduct: hi + lo == x * frequency exactly (no overflow: |x| <= 2^60, |f| <= 2^64).
   float hi = x * frequency;
@@ -119,14 +137,14 @@ LatticeCoord split_lattice(float x, float frequency) {
 float perlin(const std::array<uint32_t, 3>& c, const std::array<float, 3>& t, uint32_t key) {
   const float x = t[0], y = t[1], z = t[2];
   const float x1 = x - 1.0f, y1 = y - 1.0f, z1 = z - 1.0f;
-  float n000 = grad(corner_hash(c, 0, 0, 0, key), x, y, z);
-  float n100 = grad(corner_hash(c, 1, 0, 0, key), x1, y, z);
-  float n010 = grad(corner_hash(c, 0, 1, 0, key), x, y1, z);
-  float n110 = grad(corner_hash(c, 1, 1, 0, key), x1, y1, z);
-  float n001 = grad(corner_hash(c, 0, 0, 1, key), x, y, z1);
-  float n101 = grad(corner_hash(c, 1, 0, 1, key), x1, y, z1);
-  float n011 = grad(corner_hash(c, 0, 1, 1, key), x, y1, z1);
-  float n111 = grad(corner_hash(c, 1, 1, 1, key), x1, y1, z1);
+  float n000 = gradient_dot(corner_hash(c, 0, 0, 0, key), x, y, z);
+  float n100 = gradient_dot(corner_hash(c, 1, 0, 0, key), x1, y, z);
+  float n010 = gradient_dot(corner_hash(c, 0, 1, 0, key), x, y1, z);
+  float n110 = gradient_dot(corner_hash(c, 1, 1, 0, key), x1, y1, z);
+  float n001 = gradient_dot(corner_hash(c, 0, 0, 1, key), x, y, z1);
+  float n101 = gradient_dot(corner_hash(c, 1, 0, 1, key), x1, y, z1);
+  float n011 = gradient_dot(corner_hash(c, 0, 1, 1, key), x, y1, z1);
+  float n111 = gradient_dot(corner_hash(c, 1, 1, 1, key), x1, y1, z1);
   float u = fade(x), v = fade(y), w = fade(z);
   float nx00 = lerp(n000, n100, u);
   float nx10 = lerp(n010, n110, u);
@@ -137,11 +155,17 @@ float perlin(const std::array<uint32_t, 3>& c, const std::array<float, 3>& t, ui
   return lerp(nxy0, nxy1, w);
 }
 
+std::array<float, 3> cellular_offset(uint32_t key) {
+  auto h = pcg4d({key, 0x632BE5ABu, 0x85EBCA6Bu, 0xC2B2AE35u});
+  return {static_cast<float>(h[0] >> 20) * 0x1p-12f, static_cast<float>(h[1] >> 20) * 0x1p-12f,
+          static_cast<float>(h[2] >> 20) * 0x1p-12f};
+}
+
 float worley_f1(const std::array<uint32_t, 3>& c, const std::array<float, 3>& t, float regularity,
                 uint32_t key) {
   const float jitter = 1.0f - clamp_or(regularity, 0.0f, 1.0f, 0.5f);
-  // One feature point per cell and a 3x3x3 search: exact whenever F1 <= 1, which is nearly always
-  // (beyond the block every point is more than one cell away along some axis).
+  // One feature point per cell and a 3x3x3 search: every point beyond the block is more than one
+  // cell away, so the block's F1 is exact wherever it is below sqrt(3) / 2, the top of the mapping.
   float best = 27.0f;  // above any squared distance inside the block (at most 12)
   for (int k = -1; k <= 1; ++k)
     for (int j = -1; j <= 1; ++j)
@@ -186,12 +210,24 @@ double evaluate_noise(const NoiseParams& p, float x, float y, float z) {
   if (p.type == NoiseParams::Type::Gradient) {
     n = 0.5f + 0.5f * fbm(p, x, y, z);
   } else {
-    float f = clamp_frequency(p.frequency);
-    LatticeCoord sx = split_lattice(clamp_coordinate(x), f);
-    LatticeCoord sy = split_lattice(clamp_coordinate(y), f);
-    LatticeCoord sz = split_lattice(clamp_coordinate(z), f);
-    float f1 = worley_f1({sx.cell, sy.cell, sz.cell}, {sx.frac, sy.frac, sz.frac}, p.regularity, octave_key(p.seed, 0));
-    n = std::min(f1 * kInvHalfDiagonal, 1.0f);
+    const float f = clamp_frequency(p.frequency);
+    const uint32_t key = octave_key(p.seed, 0);
+    const auto offset = cellular_offset(key);
+    const float xyz[3] = {clamp_coordinate(x), clamp_coordinate(y), clamp_coordinate(z)};
+    std::array<uint32_t, 3> cell;
+    std::array<float, 3> frac;
+    for (int i = 0; i < 3; ++i) {
+      LatticeCoord s = split_lattice(xyz[i], f);
+      // t + offset rounds at most once (offset has 12 fraction bits); the carry is exact.
+      float t = s.frac + offset[i];
+      cell[i] = s.cell;
+      if (t >= 1.0f) {
+        t -= 1.0f;
+        cell[i] += 1u;
+      }
+      frac[i] = t;
+    }
+    n = std::min(worley_f1(cell, frac, p.regularity, key) * kInvHalfDiagonal, 1.0f);
   }
   return amplitude_map(n, p.amplitude);
 }

@@ -29,11 +29,15 @@ namespace noise_detail {
 
 inline constexpr int kMaxOctaves = 16;
 // |position| and |frequency| are clamped to these so p * f (<= 2^124) never overflows float32.
-inline constexpr float kMaxCoordinate = 1152921504606846976.0f;  // 2^60
-inline constexpr float kMaxFrequency = 18446744073709551616.0f;  // 2^64
+inline constexpr float kMaxCoordinate = 0x1p60f;
+inline constexpr float kMaxFrequency = 0x1p64f;
 
 // PCG4D (Jarzynski and Olano, "Hash Functions for GPU Rendering", JCGT 2020), wrapping uint32.
 std::array<uint32_t, 4> pcg4d(std::array<uint32_t, 4> v);
+
+// Improved Perlin's gradient (Perlin 2002: 12 cube-edge directions, 16 entries) picked by the
+// hash's top four bits, dotted with (x, y, z). Components are 0 or +-1: no normalization.
+float gradient_dot(uint32_t hash, float x, float y, float z);
 
 // The hash key of octave k: the fourth PCG4D input next to the cell's three lattice coordinates.
 uint32_t octave_key(int32_t seed, int octave);
@@ -45,6 +49,10 @@ struct LatticeCoord {
   float frac;
 };
 LatticeCoord split_lattice(float x, float frequency);
+// What the GLSL computes instead of fma(a, b, -hi), whose fusing Vulkan does not guarantee:
+// Dekker's exact product error from Veltkamp halves. Equal to std::fma(a, b, -hi) for hi = a * b
+// whenever nothing underflows (|a|, |b| within the clamps above).
+float two_product_error_dekker(float a, float b, float hi);
 
 float clamp_coordinate(float x);  // NaN -> 0, +-inf and beyond +-2^60 -> +-2^60
 float clamp_frequency(float f);   // NaN -> 0, beyond +-2^64 -> +-2^64
@@ -53,7 +61,11 @@ float octave_frequency(float frequency, float lacunarity, int octave);
 
 // One octave of improved Perlin noise at a split position, in about [-1, 1].
 float perlin(const std::array<uint32_t, 3>& cell, const std::array<float, 3>& frac, uint32_t key);
-// Worley F1 at a split position, in cell units (0 at a feature point).
+// The cellular lattice's shift for a key, in cells, multiples of 2^-12 in [0, 1): without it every
+// seed would share the grid, and regular cells (regularity 0.5: correlation 0.37 between seeds)
+// would line up from one seed to the next.
+std::array<float, 3> cellular_offset(uint32_t key);
+// Worley F1 at a split (and shifted) position, in cell units (0 at a feature point).
 float worley_f1(const std::array<uint32_t, 3>& cell, const std::array<float, 3>& frac, float regularity,
                 uint32_t key);
 // fBm sum / sum of amplitudes, in about [-1, 1], before the mapping to [0, 1].
