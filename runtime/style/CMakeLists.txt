@@ -9,3 +9,12 @@ target_link_libraries(stylc_style_runtime
   PUBLIC stylc_runtime stylc_compiler stylc_reference
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(stylc_style_runtime PRIVATE -Wno-missing-field-initializers)
+
+add_executable(stylc_style_tests
+  tests/style_test_support.cpp
+  tests/style_render_test.cpp)
+target_link_libraries(stylc_style_tests PRIVATE stylc_style_runtime stylc_runtime_test_support GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
+target_include_directories(stylc_style_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../tests)
+target_compile_definitions(stylc_style_tests PRIVATE STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(stylc_style_tests TEST_PREFIX "style." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,59 @@
+#include "style_test_support.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "stylrun/gpu_mesh.h"
+#include "stylrun/mesh.h"
+
+namespace stylrun::test {
+
+namespace {
+stylc::CompileResult compile_with(stylc::CompileOptions o) {
+  o.target = stylc::Target::Spirv;
+  o.output_path = "/nonexistent/out.spv";
+  stylc::CompileResult r = stylc::compile(o);
+  EXPECT_TRUE(r.ok) << r.diagnostics_text;
+  return r;
+}
+}  // namespace
+
+stylc::CompileResult compile_file(const std::string& path) {
+  stylc::CompileOptions o;
+  o.style_path = path;
+  return compile_with(o);
+}
+
+stylc::CompileResult compile_text(const std::string& yaml) {
+  stylc::CompileOptions o;
+  o.style_path = "test.yaml";
+  o.style_text = yaml;
+  return compile_with(o);
+}
+
+Rendered render(stylc::CompileResult compiled, const std::string& mesh_name, uint32_t size, const ViewSettings& view) {
+  Rendered r;
+  r.compiled = std::move(compiled);
+  r.plan = std::make_unique<StylePlan>(plan_from(r.compiled));
+  r.renderer = std::make_unique<StyleRenderer>(gpu(), *r.plan, VkExtent2D{size, size});
+  const Mesh mesh = load_mesh(mesh_name);
+  GpuMesh gpu_mesh(gpu(), mesh);
+  ViewSettings v = view;
+  if (view.orbit.azimuth_deg == 0 && view.orbit.elevation_deg == 0 && !view.orbit.distance) {
+    v.orbit.azimuth_deg = 30;
+    v.orbit.elevation_deg = 20;
+  }
+  r.frame = r.renderer->render(gpu_mesh, bounding_sphere(mesh), v);
+  r.color = r.renderer->color();
+  return r;
+}
+
+std::vector<std::string> example_styles() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(STYLC_SOURCE_DIR) + "/styles"))
+    if (e.path().extension() == ".yaml") out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace stylrun::test

@@ -1,0 +1,29 @@
+#pragma once
+// Rendering a style in a test: compile (from a file or text), plan, G-buffer, style pass.
+#include <memory>
+#include <string>
+
+#include "stylrun/style_renderer.h"
+#include "stylrun/validation.h"
+#include "test_support.h"
+
+namespace stylrun::test {
+
+struct Rendered {
+  stylc::CompileResult compiled;
+  std::unique_ptr<StylePlan> plan;
+  std::unique_ptr<StyleRenderer> renderer;
+  FrameUniforms frame;
+  FloatImage color;
+};
+
+stylc::CompileResult compile_file(const std::string& path);
+stylc::CompileResult compile_text(const std::string& yaml);
+
+// Renders `compiled` (moved in) on `mesh` at size x size.
+Rendered render(stylc::CompileResult compiled, const std::string& mesh, uint32_t size, const ViewSettings& view = {});
+
+// The style files of styles/, sorted.
+std::vector<std::string> example_styles();
+
+}  // namespace stylrun::test
