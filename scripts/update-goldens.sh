@@ -7,4 +7,8 @@ cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
 cmake --build "$BUILD" --target stylc_golden_tests -j "$(nproc)" >/dev/null
 "$BUILD/bin/stylc_golden_tests" --update >/dev/null
+if [ -x "$BUILD/bin/stylc_style_tests" ]; then
+  cmake --build "$BUILD" --target stylc_style_tests -j "$(nproc)" >/dev/null
+  STYLC_UPDATE_GOLDENS=1 "$BUILD/bin/stylc_style_tests" --gtest_filter='*GoldenImages*' >/dev/null
+fi
 git status --short tests/golden

@@ -368,6 +368,23 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
   vk_check(vkWaitForFences(dev, 1, &fence_handle, VK_TRUE, UINT64_MAX), "vkWaitForFences");
 }
 
+std::string Context::driver_description() const {
+  std::string out = device_info_.name;
+  uint32_t count = 0;
+  vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> extensions(count);
+  vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &count, extensions.data());
+  for (const auto& e : extensions) {
+    if (std::string(e.extensionName) != VK_KHR_DRIVER_PROPERTIES_EXTENSION_NAME) continue;
+    VkPhysicalDeviceDriverPropertiesKHR driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES_KHR};
+    VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    props.pNext = &driver;
+    vkGetPhysicalDeviceProperties2(physical_device_, &props);
+    return out + ", " + driver.driverInfo;
+  }
+  return out;
+}
+
 std::vector<DeviceInfo> list_devices() {
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "stylrun";

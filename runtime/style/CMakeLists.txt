@@ -12,7 +12,10 @@ target_compile_options(stylc_style_runtime PRIVATE -Wno-missing-field-initialize
 
 add_executable(stylc_style_tests
   tests/style_test_support.cpp
-  tests/style_render_test.cpp)
+  tests/style_render_test.cpp
+  tests/parametrization_test.cpp
+  tests/metamorphic_test.cpp
+  tests/golden_image_test.cpp)
 target_link_libraries(stylc_style_tests PRIVATE stylc_style_runtime stylc_runtime_test_support GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_include_directories(stylc_style_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../tests)

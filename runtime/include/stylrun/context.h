@@ -66,6 +66,9 @@ class Context {
   VkQueue queue() const { return queue_; }
   uint32_t queue_family() const { return queue_family_; }
   const DeviceInfo& device_info() const { return device_info_; }
+  // "llvmpipe (LLVM 15.0.6, 256 bits), Mesa 22.3.6 (LLVM 15.0.6)": the device and its driver
+  // release (VK_KHR_driver_properties where supported), for reports and golden files.
+  std::string driver_description() const;
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
 
   bool validation_enabled() const { return validation_log_ != nullptr; }
