@@ -15,9 +15,12 @@ add_executable(stylc_style_tests
   tests/style_render_test.cpp
   tests/parametrization_test.cpp
   tests/metamorphic_test.cpp
-  tests/golden_image_test.cpp)
+  tests/golden_image_test.cpp
+  tests/stylrun_cli_test.cpp)
 target_link_libraries(stylc_style_tests PRIVATE stylc_style_runtime stylc_runtime_test_support GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_include_directories(stylc_style_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../tests)
-target_compile_definitions(stylc_style_tests PRIVATE STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(stylc_style_tests PRIVATE STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           STYLRUN_BINARY="$<TARGET_FILE:stylrun>" STYLC_BINARY="$<TARGET_FILE:stylc>")
+add_dependencies(stylc_style_tests stylrun stylc)
 gtest_discover_tests(stylc_style_tests TEST_PREFIX "style." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

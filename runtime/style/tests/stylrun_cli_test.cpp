@@ -1,0 +1,134 @@
+// stylrun as a user runs it: outputs, turntables, debug views, precompiled manifests, and bad
+// input (meshes, sizes, devices) that must give a message, exit 1 and write nothing.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "stylrun/image_io.h"
+#include "test_support.h"
+
+namespace stylrun::test {
+namespace fs = std::filesystem;
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out;
+};
+
+Result run(const std::string& args, const std::string& env = "") {
+  Result r;
+  const std::string cmd = env + " " + STYLRUN_BINARY + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int raw = pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  return r;
+}
+
+size_t files_in(const fs::path& dir) {
+  return static_cast<size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+}  // namespace
+
+TEST(Stylrun, RendersValidatesAndWritesAPng) {
+  TempDir dir;
+  Result r = run("styles/toon.yaml --mesh builtin:torus --size 64x48 --validate --validation -o " + (dir / "t.png").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("final image"), std::string::npos);
+  EXPECT_NE(r.out.find("passed"), std::string::npos);
+  FloatImage img = read_image(dir / "t.png");
+  EXPECT_EQ(img.width, 64u);
+  EXPECT_EQ(img.height, 48u);
+  EXPECT_EQ(img.at(0, 0, 3), 0.0f);               // background: transparent
+  EXPECT_EQ(img.at(32, 24, 3), 1.0f);             // the torus at the centre
+}
+
+TEST(Stylrun, BackgroundTurntableAndContactSheet) {
+  TempDir dir;
+  Result r = run("styles/edge-light.yaml --mesh builtin:knot --size 40x40 --frames 4 --orbit light --background '#102030' -o " +
+                 (dir / "spin.png").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"spin_0000.png", "spin_0001.png", "spin_0002.png", "spin_0003.png", "spin_sheet.png"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  FloatImage first = read_image(dir / "spin_0000.png"), second = read_image(dir / "spin_0001.png");
+  EXPECT_NEAR(first.at(0, 0, 2), 0x30 / 255.0, 1e-6);  // composited over the background
+  EXPECT_EQ(first.at(0, 0, 3), 1.0f);
+  bool differs = false;  // the light moved
+  for (size_t i = 0; i < first.pixels.size(); ++i) differs = differs || first.pixels[i] != second.pixels[i];
+  EXPECT_TRUE(differs);
+  EXPECT_EQ(read_image(dir / "spin_sheet.png").width, 80u);  // 2 x 2 frames of 40
+}
+
+TEST(Stylrun, DebugViewsShowEveryInputAndParametrization) {
+  TempDir dir;
+  Result r = run("styles/edge-light.yaml --mesh builtin:sphere --size 32x32 --debug-views " + (dir / "views").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"gbuffer_normal.exr", "gbuffer_normal.png", "gbuffer_depth.exr", "view_position.exr",
+                        "param_diffuse_key.exr", "param_silhouette.png", "param_curvature.exr", "layer_base.exr",
+                        "layer_edge.png", "view.json"})
+    EXPECT_TRUE(fs::exists(dir / "views" / f)) << f;
+  EXPECT_FALSE(fs::exists(dir / "views" / "gbuffer_position.exr"));  // the style does not use it
+  std::ifstream in(dir / "views" / "view.json");
+  auto view = nlohmann::json::parse(in);
+  EXPECT_EQ(view["view_matrix"].size(), 4u);
+  EXPECT_TRUE(view["lights"].contains("key"));
+}
+
+TEST(Stylrun, RunsPrecompiledArtifactsLikeAnEngine) {
+  TempDir dir;
+  ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/cel.yaml --target spirv -o " + (dir / "cel.spv").string()).c_str()), 0);
+  Result r = run("--manifest " + (dir / "cel.json").string() + " --mesh builtin:sphere --size 48x48 --validate -o " +
+                 (dir / "cel.png").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "cel.png"));
+  // The GLSL target works too: the runtime compiles it in-process.
+  ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/cel.yaml -o " + (dir / "g.glsl").string()).c_str()), 0);
+  EXPECT_EQ(run("--manifest " + (dir / "g.json").string() + " --size 16x16 -o " + (dir / "g.png").string()).status, 0);
+}
+
+TEST(Stylrun, BadInputIsAMessageExitOneAndNoFile) {
+  TempDir dir;
+  write_file(dir / "corrupt.gltf", "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ { \"primitives\": [ { \"attributes\": { \"POSITION\": 7 } } ] } ] ");
+  write_file(dir / "empty.obj", "# nothing here\n");
+  write_file(dir / "flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+  write_file(dir / "nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+  write_file(dir / "bad.yaml", "stylc: 1\nlayers: [ { behavior: difuse } ]\n");
+  const std::string out = " -o " + (dir / "out.png").string();
+  struct Case {
+    std::string args, env, expect;
+  };
+  const std::vector<Case> cases = {
+      {"styles/toon.yaml --mesh " + (dir / "missing.gltf").string(), "", "missing.gltf"},
+      {"styles/toon.yaml --mesh " + (dir / "corrupt.gltf").string(), "", "corrupt.gltf"},
+      {"styles/toon.yaml --mesh " + (dir / "empty.obj").string(), "", "empty.obj"},
+      {"styles/toon.yaml --mesh " + (dir / "flat.obj").string(), "", "flat.obj"},
+      {"styles/toon.yaml --mesh " + (dir / "nan.obj").string(), "", "nan.obj"},
+      {"styles/toon.yaml --mesh builtin:teapot", "", "teapot"},
+      {(dir / "bad.yaml").string(), "", "difuse"},
+      {"styles/toon.yaml --device no-such-gpu", "", "no-such-gpu"},
+      {"styles/toon.yaml", "VK_ICD_FILENAMES=/nonexistent/icd.json VK_DRIVER_FILES=/nonexistent/icd.json", "stylrun: error:"},
+  };
+  for (const Case& c : cases) {
+    Result r = run(c.args + " --size 32x32" + out, c.env);
+    EXPECT_EQ(r.status, 1) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.args << "\n" << r.out;
+    EXPECT_EQ(r.out.find("Segmentation"), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "out.png")) << c.args;
+  }
+  for (const char* size : {"0x10", "100000x100000", "64", "axb", "-5x5"}) {
+    Result r = run(std::string("styles/toon.yaml --size ") + size + out);
+    EXPECT_EQ(r.status, 2) << size << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+  }
+  EXPECT_EQ(files_in(dir.path()), 5u);  // only the inputs written above
+}
+
+}  // namespace stylrun::test
