@@ -13,6 +13,9 @@ for style in styles/*.yaml; do
   echo "stylc: $style -> out/$name.glsl out/$name.spv out/$name.json"
 done
 if [ -x "$BUILD/bin/stylrun" ]; then
-  "$BUILD/bin/stylrun" styles/edge-light.yaml --mesh builtin:knot --size 512x512 -o out/demo.png
-  echo "stylrun: out/demo.png"
+  "$BUILD/bin/stylrun" styles/toon.yaml --mesh builtin:knot --size 512x512 --background '#26262e' --validate \
+    -o out/demo.png
+  "$BUILD/bin/stylrun" styles/metallic.yaml --mesh builtin:torus --size 192x192 --background '#26262e' \
+    --frames 8 --orbit light -o out/turntable.png
+  echo "stylrun: out/demo.png, out/turntable_sheet.png (8 frames, the light orbiting)"
 fi

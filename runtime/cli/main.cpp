@@ -120,6 +120,26 @@ void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc
   std::ofstream(dir / "view.json") << view.dump(2) << "\n";
 }
 
+// Whole frames again (G-buffer and style pass), the first one's JIT warm-up excluded: median
+// and spread, since lavapipe shares the CPU with everything else.
+void print_timing(StyleRenderer& renderer, const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view,
+                  const cli::Options& o, const Context& ctx) {
+  std::vector<double> gbuffer, style;
+  for (int k = 0; k < o.repeat; ++k) {
+    renderer.render(mesh, bounds, view);
+    if (renderer.gbuffer_ms()) gbuffer.push_back(*renderer.gbuffer_ms());
+    if (renderer.style_ms()) style.push_back(*renderer.style_ms());
+  }
+  auto line = [](const char* what, std::vector<double> ms) {
+    if (ms.empty()) return;
+    std::sort(ms.begin(), ms.end());
+    std::printf("%s ms: min %.3f median %.3f max %.3f\n", what, ms.front(), ms[ms.size() / 2], ms.back());
+  };
+  std::printf("timing: %d frames at %ux%u on %s\n", o.repeat, o.width, o.height, ctx.driver_description().c_str());
+  line("gbuffer", gbuffer);
+  line("style", style);
+}
+
 int run(const cli::Options& o) {
   std::optional<stylc::CompileResult> compiled;
   StylePlan plan;
@@ -159,16 +179,7 @@ int run(const cli::Options& o) {
       all_valid = all_valid && report.passed();
     }
     if (!o.debug_views.empty() && i == 0) write_debug_views(o.debug_views, renderer, compiled ? &*compiled : nullptr, frame);
-    if (o.repeat > 0 && i == 0) {
-      std::vector<double> ms;
-      for (int k = 0; k < o.repeat; ++k)
-        if (auto t = renderer.rerun_style()) ms.push_back(*t);
-      std::sort(ms.begin(), ms.end());
-      if (!ms.empty())
-        std::printf("gbuffer %.3f ms, style pass min %.3f median %.3f max %.3f ms over %zu runs (%ux%u, %s)\n",
-                    renderer.gbuffer_ms().value_or(0), ms.front(), ms[ms.size() / 2], ms.back(), ms.size(), o.width, o.height,
-                    ctx.device_info().name.c_str());
-    }
+    if (o.repeat > 0 && i == 0) print_timing(renderer, gpu_mesh, bounds, view, o, ctx);
     if (!o.output.empty()) {
       FloatImage img = cli::over_background(renderer.color(), o.background);
       outputs.emplace_back(o.frames > 1 ? numbered(o.output, i) : fs::path(o.output), img);

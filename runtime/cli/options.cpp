@@ -138,7 +138,8 @@ Options parse_options(int argc, char** argv) {
   if (positional.size() > 1) throw UsageError("more than one style given");
   if (!positional.empty()) o.style = positional[0];
   if (o.style.empty() == o.manifest.empty()) throw UsageError("give a STYLE.yaml or --manifest OUT.json (one of them)");
-  if (o.output.empty() && o.debug_views.empty() && !o.validate) throw UsageError("nothing to do: give -o, --debug-views or --validate");
+  if (o.output.empty() && o.debug_views.empty() && !o.validate && o.repeat == 0)
+    throw UsageError("nothing to do: give -o, --debug-views, --validate or --repeat");
   return o;
 }
 

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Renders every example style for the README (docs/images/, small PNGs) with the project's own
+# stylrun, then one overview mosaic (oiiotool, from openimageio-tools).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${BUILD:-build}
+mkdir -p docs/images
+images=()
+# The example styles, and the format contract's own complete example last.
+for style in styles/*.yaml tests/golden/good/spec_example.yaml; do
+  name=$(basename "$style" .yaml)
+  "$BUILD/bin/stylrun" "$style" --mesh builtin:knot --size 160x160 --camera 30,25 --background '#26262e' \
+    -o "docs/images/$name.png"
+  images+=("docs/images/$name.png")
+done
+oiiotool "${images[@]}" --mosaic 6x2 -o docs/images/styles.png
+rm -f "${images[@]}"
+echo "docs/images/styles.png"
