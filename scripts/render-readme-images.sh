@@ -13,6 +13,6 @@ for style in styles/*.yaml tests/golden/good/spec_example.yaml; do
     -o "docs/images/$name.png"
   images+=("docs/images/$name.png")
 done
-oiiotool "${images[@]}" --mosaic 6x2 -o docs/images/styles.png
+oiiotool "${images[@]}" --mosaic 8x2 -o docs/images/styles.png
 rm -f "${images[@]}"
 echo "docs/images/styles.png"

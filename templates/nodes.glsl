@@ -7,7 +7,8 @@
 @silhouette: stylc_silhouette(n, v)
 @curvature: stylc_curvature(px, size, n, depth, u.curvature_scale)
 @thickness: stylc_thickness(depth, back_depth, u.thickness_range)
-@noise: {{noise}}(position)
+@noise_gradient: stylc_noise_gradient(position, {{frequency}}, {{octaves}}, {{lacunarity}}, {{gain}}, {{amplitude}}, {{seed}})
+@noise_cellular: stylc_noise_cellular(position, {{frequency}}, {{regularity}}, {{amplitude}}, {{seed}})
 @invert: 1.0 - {{a}}
 @map_linear: stylc_map_linear({{row}}, {{res}}, {{a}}).r
 @map_nearest: stylc_map_nearest({{row}}, {{res}}, {{a}}).r

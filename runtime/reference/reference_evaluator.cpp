@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "bake/map_baker.h"
+#include "noise/noise_params.h"
 
 namespace stylrun {
 namespace {
@@ -125,7 +126,12 @@ class PixelEvaluator {
       case Op::Silhouette: return 1 - 2 * angle(std::max(dot(n_, view_vector()), 0.0)) / kPi;
       case Op::Curvature: return curvature();
       case Op::Thickness: return thickness();
-      case Op::Noise: return 0.5;  // evaluated once noise lands in the reference
+      case Op::Noise: {
+        // The model-space position as the G-buffer holds it (float), the same input the GPU has.
+        const size_t q = g_.pixel(x_, y_) * 4;
+        return stylc::evaluate_noise(stylc::noise_params(c_.style.noises[n.ref], c_.style.quality), g_.position[q],
+                                     g_.position[q + 1], g_.position[q + 2]);
+      }
       case Op::Multiply: {
         double p = 1;
         for (size_t i = 0; i < n.args.size(); ++i) p *= arg(i);

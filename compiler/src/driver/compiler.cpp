@@ -108,6 +108,16 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   }
   r.ir_text = ir::print(r.module, r.style);
   r.requirements = analyze(r.module);
+  // LIC needs passes of its own (neighbours of a computed image); until the pass partitioning
+  // exists a smeared noise is refused, rather than silently rendered unsmeared.
+  for (int n : r.requirements.noises) {
+    const Noise& noise = r.style.noises[n];
+    if (!noise.lic) continue;
+    auto& d = diags.error(noise.lic->span, "line integral convolution ('lic' of noise '" + noise.name +
+                                               "') is not supported by this version of stylc");
+    Diagnostics::note(d, noise.span, "without 'lic' the noise is used unsmeared");
+  }
+  if (diags.has_errors()) return false;
 
   if (!r.requirements.maps.empty()) {
     std::vector<std::pair<int, const BakedMap*>> rows;

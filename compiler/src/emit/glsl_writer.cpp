@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "diag/diagnostics.h"
+#include "noise/noise_params.h"
 
 namespace stylc {
 
@@ -126,6 +127,22 @@ class Writer {
                {{"row", std::to_string(row)}, {"res", std::to_string(r.resolution)}, {"a", arg}});
   }
 
+  // Parameters go in as literals: they are constants of the style, and the CPU reference
+  // evaluates exactly these float values (noise_params()).
+  std::string noise(const Noise& nz) {
+    const NoiseParams p = noise_params(nz, in_.style.quality);
+    const std::string seed = std::to_string(static_cast<uint32_t>(p.seed)) + "u";
+    if (p.type == NoiseParams::Type::Cellular) {
+      functions_.insert("noise_cellular");
+      return tpl("noise_cellular", {{"frequency", glsl_float(p.frequency)}, {"regularity", glsl_float(p.regularity)},
+                                    {"amplitude", glsl_float(p.amplitude)}, {"seed", seed}});
+    }
+    functions_.insert("noise_gradient");
+    return tpl("noise_gradient", {{"frequency", glsl_float(p.frequency)}, {"octaves", std::to_string(p.octaves)},
+                                  {"lacunarity", glsl_float(p.lacunarity)}, {"gain", glsl_float(p.gain)},
+                                  {"amplitude", glsl_float(p.amplitude)}, {"seed", seed}});
+  }
+
   std::string expression(const ir::Node& n) {
     auto a = [&](size_t i) { return operand(n.args[i]); };
     switch (n.op) {
@@ -139,9 +156,7 @@ class Writer {
       case Op::Silhouette: functions_.insert("silhouette"); return tpl("silhouette", {});
       case Op::Curvature: functions_.insert("curvature"); return tpl("curvature", {});
       case Op::Thickness: functions_.insert("thickness"); return tpl("thickness", {});
-      case Op::Noise:
-        diags_.error(n.span, "noise perturbations are not implemented by this version of stylc");
-        return "0.5";
+      case Op::Noise: return noise(in_.style.noises[n.ref]);
       case Op::Multiply: {
         std::string s;
         for (size_t i = 0; i < n.args.size(); ++i) s += (i ? " * " : "") + a(i);

@@ -1,0 +1,120 @@
+// Solid noise on the GPU: it sticks to the surface (two viewpoints see the same value at the same
+// surface point; a moving light leaves it in place) and agrees with the CPU reference at small
+// and very large model coordinates.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "noise/noise_params.h"
+#include "style_test_support.h"
+
+namespace stylrun::test {
+namespace {
+
+FloatImage node_view(Rendered& r, stylc::ir::Op op) {
+  for (stylc::ir::NodeId id = 0; id < r.compiled.module.nodes.size(); ++id) {
+    if (r.compiled.module.nodes[id].op != op) continue;
+    std::string error;
+    auto spirv = stylc::compile_debug_view(r.compiled, id, error);
+    EXPECT_TRUE(spirv) << error;
+    return r.renderer->run_with(*spirv, "noise");
+  }
+  ADD_FAILURE() << "no such node";
+  return {};
+}
+
+const char* kNoiseStyle =
+    "stylc: 1\nlights: { key: { azimuth: 30, elevation: 40 } }\n"
+    "noise: { grain: { type: gradient, frequency: 3, octaves: 2, seed: 42 } }\n"
+    "layers:\n  - behavior: texture(diffuse, grain)\n";
+
+}  // namespace
+
+class Noise : public GpuTest {};
+
+TEST_F(Noise, TwoNearbyViewpointsSeeTheSameValueAtTheSameSurfacePoint) {
+  ViewSettings a, b;
+  a.orbit.azimuth_deg = 30;
+  a.orbit.elevation_deg = 20;
+  b.orbit.azimuth_deg = 34;
+  b.orbit.elevation_deg = 23;
+  const uint32_t size = 128;
+  Rendered ra = render(compile_text(kNoiseStyle), "builtin:knot", size, a);
+  Rendered rb = render(compile_text(kNoiseStyle), "builtin:knot", size, b);
+  const FloatImage na = node_view(ra, stylc::ir::Op::Noise), nb = node_view(rb, stylc::ir::Op::Noise);
+  const FloatImage pa = ra.renderer->gbuffer().read_back(GBufferChannel::position);
+  const FloatImage pb = rb.renderer->gbuffer().read_back(GBufferChannel::position);
+  const stylc::NoiseParams params = stylc::noise_params(ra.compiled.style.noises[0], ra.compiled.style.quality);
+  int matched = 0;
+  for (uint32_t y = 0; y < size; y += 3) {
+    for (uint32_t x = 0; x < size; x += 3) {
+      if (pa.at(x, y, 3) < 0.5f) continue;
+      // Re-project the surface point seen at (x, y) in view a into view b.
+      const glm::vec3 p(pa.at(x, y, 0), pa.at(x, y, 1), pa.at(x, y, 2));
+      const glm::vec4 clip = rb.frame.camera.projection * rb.frame.camera.view * glm::vec4(p, 1.0f);
+      const float u = (clip.x / clip.w * 0.5f + 0.5f) * size, v = (clip.y / clip.w * 0.5f + 0.5f) * size;
+      if (u < 0 || v < 0 || u >= size || v >= size) continue;
+      const uint32_t bx = static_cast<uint32_t>(u), by = static_cast<uint32_t>(v);
+      if (pb.at(bx, by, 3) < 0.5f) continue;
+      const glm::vec3 q(pb.at(bx, by, 0), pb.at(bx, by, 1), pb.at(bx, by, 2));
+      if (glm::length(q - p) > 0.03f) continue;  // occluded in b: another surface
+      // Pixel centres of the two views never hit exactly one point, so the values differ by
+      // exactly what the noise changes between the two nearby points, and by nothing a view
+      // adds (a screen-space noise would differ by its whole range here).
+      const double expected = stylc::evaluate_noise(params, q.x, q.y, q.z) - stylc::evaluate_noise(params, p.x, p.y, p.z);
+      EXPECT_NEAR(nb.at(bx, by, 0) - na.at(x, y, 0), expected, 1e-4) << x << "," << y;
+      ++matched;
+    }
+  }
+  EXPECT_GT(matched, 100);
+}
+
+TEST_F(Noise, AMovingLightLeavesTheNoiseInPlace) {
+  ViewSettings a, b;
+  b.light_orbit_deg = 90;
+  Rendered ra = render(compile_text(kNoiseStyle), "builtin:torus", 96, a);
+  Rendered rb = render(compile_text(kNoiseStyle), "builtin:torus", 96, b);
+  const FloatImage na = node_view(ra, stylc::ir::Op::Noise), nb = node_view(rb, stylc::ir::Op::Noise);
+  EXPECT_EQ(na.pixels, nb.pixels);
+  bool shading_moved = false;
+  for (size_t i = 0; i < ra.color.pixels.size(); ++i) shading_moved = shading_moved || ra.color.pixels[i] != rb.color.pixels[i];
+  EXPECT_TRUE(shading_moved);
+}
+
+TEST_F(Noise, AgreesWithTheCpuAtLargeModelCoordinates) {
+  for (const float offset : {0.0f, 1e4f, 1e5f}) {
+    // A 2 x 2 patch of the plane, moved far from the model origin.
+    TempDir dir;
+    std::ofstream obj(dir / "far.obj");
+    obj.precision(9);
+    for (int i = 0; i < 4; ++i) obj << "v " << offset + (i & 1 ? 1 : -1) << " " << offset + (i & 2 ? 1 : -1) << " " << offset << "\n";
+    obj << "f 1 2 4\nf 1 4 3\n";
+    obj.close();
+    for (const char* type : {"type: gradient, frequency: 6, octaves: 4", "type: cellular, frequency: 9"}) {
+      const std::string style = std::string("stylc: 1\nnoise: { n: { ") + type +
+                                ", seed: 123 } }\nlayers:\n  - behavior: texture(0.9, n)\n";
+      ViewSettings front;
+      front.orbit.azimuth_deg = 0;
+      front.orbit.elevation_deg = 0.001f;
+      Rendered r = render(compile_text(style), (dir / "far.obj").string(), 64, front);
+      const FloatImage gpu = node_view(r, stylc::ir::Op::Noise);
+      const FloatImage pos = r.renderer->gbuffer().read_back(GBufferChannel::position);
+      const stylc::NoiseParams p = stylc::noise_params(r.compiled.style.noises[0], r.compiled.style.quality);
+      int covered = 0;
+      double lo = 1, hi = 0;
+      for (uint32_t y = 0; y < 64; ++y)
+        for (uint32_t x = 0; x < 64; ++x) {
+          if (pos.at(x, y, 3) < 0.5f) continue;
+          const double cpu = stylc::evaluate_noise(p, pos.at(x, y, 0), pos.at(x, y, 1), pos.at(x, y, 2));
+          ASSERT_NEAR(gpu.at(x, y, 0), cpu, 1e-5) << type << " at offset " << offset << ", pixel " << x << "," << y;
+          lo = std::min(lo, cpu);
+          hi = std::max(hi, cpu);
+          ++covered;
+        }
+      EXPECT_GT(covered, 1000) << offset;
+      EXPECT_GT(hi - lo, 0.2) << type << " at " << offset << ": the noise must not collapse";
+    }
+  }
+}
+
+}  // namespace stylrun::test
