@@ -34,10 +34,10 @@ TEST(TemplateLibrary, CyclesAreCaught) {
 
 TEST(TemplateLibrary, EmbeddedLibraryHasEveryNodeTheWriterUses) {
   TemplateLibrary lib;
-  for (const char* n : {"const", "diffuse", "specular", "silhouette", "curvature", "thickness", "noise", "invert",
+  for (const char* n : {"const", "diffuse", "specular", "silhouette", "curvature", "thickness", "noise_gradient", "noise_cellular", "invert",
                         "map_linear", "map_nearest", "offset", "color_linear", "color_nearest", "color_grey",
                         "layer_normal", "layer_blend", "input_size", "input_normal", "input_coverage", "input_n",
-                        "input_depth", "input_back_depth", "input_position", "input_v"})
+                        "input_depth", "input_back_depth", "input_position", "input_v", "debug_view"})
     EXPECT_NO_THROW(lib.node(n)) << n;
   EXPECT_NO_THROW(lib.file("fragment.glsl"));
 }

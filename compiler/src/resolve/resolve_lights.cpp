@@ -1,7 +1,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "expr/expr_parser.h"
+#include "resolve/named_entries.h"
 #include "resolve/keys.h"
 #include "resolve/sections.h"
 #include "resolve/values.h"
@@ -70,35 +70,14 @@ void resolve_direction(ResolveContext& ctx, const SNode& node, LightDraft& d) {
 }  // namespace
 
 void resolve_lights(ResolveContext& ctx, const SNode& node) {
-  if (!node.is_map()) {
-    ctx.diags.error(node.span, "expected a mapping of light names to lights for 'lights', got " + node.describe());
-    return;
-  }
-  for (const auto& [key, value] : node.entries) {
-    if (!key.is_scalar() || !is_expression_name(key.scalar)) {
-      invalid_name(ctx, key, "light");
-      continue;
-    }
-    if (ctx.style.lights.size() >= kMaxLights) {
-      ctx.diags.error(key.span, "too many lights: at most " + std::to_string(kMaxLights));
-      return;
-    }
-    bool duplicate = false;
-    for (const auto& l : ctx.style.lights) {
-      if (l.name == key.scalar) {
-        auto& d = ctx.diags.error(key.span, "duplicate light '" + key.scalar + "'");
-        Diagnostics::note(d, l.span, "first defined here");
-        duplicate = true;
-      }
-    }
-    if (duplicate) continue;
+  for_each_named_entry(ctx, node, "lights", "light", kMaxLights, ctx.style.lights, [&](const SNode& key, const SNode& value) {
     LightDraft draft;
     draft.light.name = key.scalar;
     draft.light.span = key.span;
-    if (!process_keys<LightDraft>(ctx, value, "light '" + key.scalar + "'", kLightKeys, draft)) continue;
+    if (!process_keys<LightDraft>(ctx, value, "light '" + key.scalar + "'", kLightKeys, draft)) return;
     resolve_direction(ctx, value, draft);
     ctx.style.lights.push_back(std::move(draft.light));
-  }
+  });
 }
 
 }  // namespace stylc

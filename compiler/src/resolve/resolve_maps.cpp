@@ -1,7 +1,7 @@
 #include <filesystem>
 
 #include "bake/image_file.h"
-#include "expr/expr_parser.h"
+#include "resolve/named_entries.h"
 #include "resolve/keys.h"
 #include "resolve/sections.h"
 #include "resolve/values.h"
@@ -212,35 +212,14 @@ void read_image(ResolveContext& ctx, MapDraft& d) {
 }  // namespace
 
 void resolve_maps(ResolveContext& ctx, const SNode& node) {
-  if (!node.is_map()) {
-    ctx.diags.error(node.span, "expected a mapping of map names to maps for 'maps', got " + node.describe());
-    return;
-  }
-  for (const auto& [key, value] : node.entries) {
-    if (!key.is_scalar() || !is_expression_name(key.scalar)) {
-      invalid_name(ctx, key, "map");
-      continue;
-    }
-    if (ctx.style.maps.size() >= kMaxMaps) {
-      ctx.diags.error(key.span, "too many maps: at most " + std::to_string(kMaxMaps));
-      return;
-    }
-    bool duplicate = false;
-    for (const auto& m : ctx.style.maps) {
-      if (m.name == key.scalar) {
-        auto& d = ctx.diags.error(key.span, "duplicate map '" + key.scalar + "'");
-        Diagnostics::note(d, m.span, "first defined here");
-        duplicate = true;
-      }
-    }
-    if (duplicate) continue;
+  for_each_named_entry(ctx, node, "maps", "map", kMaxMaps, ctx.style.maps, [&](const SNode& key, const SNode& value) {
     MapDraft d;
     d.map.name = key.scalar;
     d.map.span = key.span;
     const std::string what = "map '" + key.scalar + "'";
     const size_t errors = ctx.diags.error_count();
     process_keys<MapDraft>(ctx, value, what, kMapKeys, d);
-    if (!value.is_map()) continue;
+    if (!value.is_map()) return;
     if (d.stops && d.image) {
       ctx.diags.error(d.image->span, what + " gives both 'stops' and 'image'; use one");
     } else if (!d.stops && !d.image) {
@@ -262,7 +241,7 @@ void resolve_maps(ResolveContext& ctx, const SNode& node) {
       d.map.broken = true;
       ctx.style.maps.push_back(std::move(d.map));
     }
-  }
+  });
 }
 
 }  // namespace stylc

@@ -1,4 +1,4 @@
-#include "expr/expr_parser.h"
+#include "resolve/named_entries.h"
 #include "resolve/keys.h"
 #include "resolve/sections.h"
 #include "resolve/values.h"
@@ -89,28 +89,7 @@ const KeyRule<NoiseDraft> kNoiseKeys[] = {
 }  // namespace
 
 void resolve_noise(ResolveContext& ctx, const SNode& node) {
-  if (!node.is_map()) {
-    ctx.diags.error(node.span, "expected a mapping of noise names to noises for 'noise', got " + node.describe());
-    return;
-  }
-  for (const auto& [key, value] : node.entries) {
-    if (!key.is_scalar() || !is_expression_name(key.scalar)) {
-      invalid_name(ctx, key, "noise");
-      continue;
-    }
-    if (ctx.style.noises.size() >= kMaxNoises) {
-      ctx.diags.error(key.span, "too many noises: at most " + std::to_string(kMaxNoises));
-      return;
-    }
-    bool duplicate = false;
-    for (const auto& n : ctx.style.noises) {
-      if (n.name == key.scalar) {
-        auto& d = ctx.diags.error(key.span, "duplicate noise '" + key.scalar + "'");
-        Diagnostics::note(d, n.span, "first defined here");
-        duplicate = true;
-      }
-    }
-    if (duplicate) continue;
+  for_each_named_entry(ctx, node, "noise", "noise", kMaxNoises, ctx.style.noises, [&](const SNode& key, const SNode& value) {
     NoiseDraft d;
     d.noise.name = key.scalar;
     d.noise.span = key.span;
@@ -122,7 +101,7 @@ void resolve_noise(ResolveContext& ctx, const SNode& node) {
     if (d.type_set && d.noise.type == Noise::Type::Gradient && d.regularity)
       ctx.diags.warning(d.regularity->span, "'regularity' has no effect on gradient noise '" + d.noise.name + "'");
     ctx.style.noises.push_back(std::move(d.noise));
-  }
+  });
 }
 
 }  // namespace stylc

@@ -41,12 +41,6 @@ TEST_P(GoldenImages, MatchWithinTolerance) {
   EXPECT_LE(off, expected.pixels.size() / 1000) << "max difference " << worst * 255 << "/255";
 }
 
-INSTANTIATE_TEST_SUITE_P(Styles, GoldenImages, testing::ValuesIn(example_styles()),
-                         [](const testing::TestParamInfo<std::string>& info) {
-                           std::string name = std::filesystem::path(info.param).stem().string();
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Styles, GoldenImages, testing::ValuesIn(example_styles()), style_test_name);
 
 }  // namespace stylrun::test

@@ -31,12 +31,6 @@ TEST_P(EveryStyle, OnSharedMeshes) {
     render_and_validate(GetParam(), (dir / mesh).string());
 }
 
-INSTANTIATE_TEST_SUITE_P(Styles, EveryStyle, testing::ValuesIn(example_styles()),
-                         [](const testing::TestParamInfo<std::string>& info) {
-                           std::string name = std::filesystem::path(info.param).stem().string();
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Styles, EveryStyle, testing::ValuesIn(example_styles()), style_test_name);
 
 }  // namespace stylrun::test

@@ -56,4 +56,11 @@ std::vector<std::string> example_styles() {
   return out;
 }
 
+std::string style_test_name(const testing::TestParamInfo<std::string>& info) {
+  std::string name = std::filesystem::path(info.param).stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
 }  // namespace stylrun::test

@@ -26,4 +26,7 @@ Rendered render(stylc::CompileResult compiled, const std::string& mesh, uint32_t
 // The style files of styles/, sorted.
 std::vector<std::string> example_styles();
 
+// A gtest parameter name for a style file: its stem with every non-alphanumeric as '_'.
+std::string style_test_name(const testing::TestParamInfo<std::string>& info);
+
 }  // namespace stylrun::test
