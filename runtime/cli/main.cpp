@@ -186,7 +186,9 @@ int run(const cli::Options& o) {
       if (o.frames > 1) frames.push_back(std::move(img));
     }
   }
-  if (o.frames > 1 && !o.output.empty()) outputs.emplace_back(numbered(o.output, 0, "_sheet"), cli::contact_sheet(frames, 256));
+  // Empty cells of the sheet take the background too.
+  if (o.frames > 1 && !o.output.empty())
+    outputs.emplace_back(numbered(o.output, 0, "_sheet"), cli::over_background(cli::contact_sheet(frames, 256), o.background));
   if (ctx.validation_message_count() > 0)
     throw Failure(std::to_string(ctx.validation_message_count()) + " Vulkan validation message(s)");
   for (const auto& [path, img] : outputs) write_image(path, img);

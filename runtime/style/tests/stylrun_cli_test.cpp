@@ -49,6 +49,11 @@ TEST(Stylrun, RendersValidatesAndWritesAPng) {
   EXPECT_EQ(img.height, 48u);
   EXPECT_EQ(img.at(0, 0, 3), 0.0f);               // background: transparent
   EXPECT_EQ(img.at(32, 24, 3), 1.0f);             // the torus at the centre
+  // A light moved from the command line: still validated, and the shading changed.
+  r = run("styles/toon.yaml --mesh builtin:torus --size 64x48 --light key=200,-10 --validate -o " + (dir / "moved.png").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(read_image(dir / "moved.png").pixels, img.pixels);
+  EXPECT_EQ(run("styles/toon.yaml --light key=1 -o " + (dir / "x.png").string()).status, 2);
 }
 
 TEST(Stylrun, BackgroundTurntableAndContactSheet) {
