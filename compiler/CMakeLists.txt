@@ -25,7 +25,7 @@ add_library(stylc_compiler STATIC
   src/resolve/resolve_noise.cpp
   src/resolve/resolve_behavior.cpp
   src/resolve/resolve_layers.cpp
-  src/bake/image_file.cpp
+  src/image/image_file.cpp
   src/bake/map_baker.cpp
   src/bake/atlas.cpp
   src/ir/ir.cpp

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bake/image_file.h"
+#include "image/image_file.h"
 #include "diag/diagnostics.h"
 
 namespace stylc {

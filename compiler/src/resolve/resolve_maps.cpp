@@ -1,6 +1,6 @@
 #include <filesystem>
 
-#include "bake/image_file.h"
+#include "image/image_file.h"
 #include "resolve/named_entries.h"
 #include "resolve/keys.h"
 #include "resolve/sections.h"

@@ -1,4 +1,4 @@
-#include "bake/image_file.h"
+#include "image/image_file.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -37,7 +37,7 @@ std::optional<ImageInfo> probe_image(const std::string& path, std::string& error
   return info;
 }
 
-std::optional<std::vector<Color>> read_image_row(const std::string& path, int row, std::string& error) {
+std::optional<std::vector<std::array<double, 4>>> read_image_row(const std::string& path, int row, std::string& error) {
   // A map's alpha is data, not coverage: ask for the file's values without premultiplication.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
@@ -63,7 +63,7 @@ std::optional<std::vector<Color>> read_image_row(const std::string& path, int ro
     return std::nullopt;
   }
   in->close();
-  std::vector<Color> out(spec.width);
+  std::vector<std::array<double, 4>> out(spec.width);
   for (int x = 0; x < spec.width; ++x) {
     const float* p = &pixels[static_cast<size_t>(x) * nc];
     auto clean = [](float v) { return std::isfinite(v) ? std::clamp(static_cast<double>(v), 0.0, 1.0) : 0.0; };
