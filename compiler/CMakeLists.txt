@@ -43,6 +43,7 @@ add_library(stylc_compiler STATIC
   src/emit/glsl_writer.cpp
   src/backend/spirv.cpp
   src/noise/solid_noise.cpp
+  src/lic/lic_kernel.cpp
   src/manifest/manifest_writer.cpp
   src/driver/compiler.cpp
   src/driver/output.cpp

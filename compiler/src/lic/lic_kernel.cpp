@@ -1,0 +1,137 @@
+#include "lic/lic_kernel.h"
+
+#include <algorithm>
+#include <cmath>
+
+// Everything below is float32 in the order templates/lib/lic.glsl computes it: the GPU does the
+// same operations, so the two differ only by the GPU's division/sqrt ulps (docs/noise.md).
+
+namespace stylc {
+
+namespace {
+
+struct Frame {
+  const LicImages& img;
+  int x, y;
+  float zp;    // depth at the centre
+  float jump;  // kLicDepthJump * zp
+
+  size_t at(int qx, int qy) const { return static_cast<size_t>(qy) * img.width + qx; }
+  // Covered and on the centre's surface (no relative depth jump above 5%). NaN fails both tests.
+  bool same_surface(int qx, int qy) const {
+    size_t i = at(qx, qy);
+    return img.coverage[i] > 0.5f && std::fabs(img.depth[i] - zp) <= jump;
+  }
+  bool usable_neighbour(int qx, int qy) const {
+    return qx >= 0 && qx < img.width && qy >= 0 && qy < img.height && same_surface(qx, qy);
+  }
+  // Central difference of the guide along (sx, sy), one-sided where one neighbour qualifies.
+  float guide_derivative(int sx, int sy) const {
+    bool ua = usable_neighbour(x + sx, y + sy);
+    bool ub = usable_neighbour(x - sx, y - sy);
+    float c = img.guide[at(x, y)];
+    if (ua && ub) return 0.5f * (img.guide[at(x + sx, y + sy)] - img.guide[at(x - sx, y - sy)]);
+    if (ua) return img.guide[at(x + sx, y + sy)] - c;
+    if (ub) return c - img.guide[at(x - sx, y - sy)];
+    return 0.0f;
+  }
+};
+
+bool covered(const LicImages& img, int x, int y) {
+  return img.coverage[static_cast<size_t>(y) * img.width + x] > 0.5f;
+}
+
+}  // namespace
+
+float lic_hann(float u) {
+  // 0.5 (1 + cos(pi u)) = cos^2(pi u / 2); cos by its Taylor polynomial to degree 12 on
+  // [-pi/2, pi/2] (truncation 6.4e-9). Not the built-in cos: Vulkan only bounds its error by
+  // 2^-11, which would be the largest CPU/GPU difference of the whole kernel.
+  float a = 1.57079637f * u;
+  float v = a * a;
+  float c = 1.0f + v * (-0.5f + v * (0.0416666679f + v * (-0.00138888892f +
+                   v * (2.48015876e-05f + v * (-2.755732e-07f + v * 2.08767559e-09f)))));
+  return c * c;
+}
+
+bool lic_direction(const LicImages& img, const LicParams& p, int x, int y, float& dx, float& dy) {
+  if (!covered(img, x, y)) return false;
+  float gx = 0.0f, gy = 0.0f;
+  if (p.tangent_field) {
+    const float* t = img.tangent + (static_cast<size_t>(y) * img.width + x) * img.tangent_stride;
+    gx = t[0];
+    gy = -t[1];  // view +y is up, rows go down
+  } else {
+    float zp = img.depth[static_cast<size_t>(y) * img.width + x];
+    Frame f{img, x, y, zp, kLicDepthJump * zp};
+    gx = f.guide_derivative(1, 0);
+    gy = f.guide_derivative(0, 1);  // d g / d row: screen y is down
+  }
+  if (p.rotate90) {
+    float r = gx;
+    gx = -gy;
+    gy = r;
+  }
+  if (!std::isfinite(gx) || !std::isfinite(gy)) return false;
+  // Scaled by the larger component first so that neither the squares overflow nor tiny
+  // gradients underflow; m > 0 also rejects the exact zero before any division.
+  float m = std::max(std::fabs(gx), std::fabs(gy));
+  if (!(m > 0.0f)) return false;
+  float sx = gx / m, sy = gy / m;
+  float l = std::sqrt(sx * sx + sy * sy);
+  if (!(m * l >= 1e-6f)) return false;
+  dx = sx / l;
+  dy = sy / l;
+  return true;
+}
+
+double lic_at(const LicImages& img, const LicParams& p, int x, int y) {
+  const int w = img.width, h = img.height;
+  float centre = img.noise[static_cast<size_t>(y) * w + x];
+  float dx = 0, dy = 0;
+  float len = p.half_length;
+  if (!(len > 0.0f) || !std::isfinite(len) || !lic_direction(img, p, x, y, dx, dy)) return centre;
+  int steps = std::clamp(p.steps, 1, kLicMaxSteps);
+  float step = len / static_cast<float>(steps);
+  float zp = img.depth[static_cast<size_t>(y) * w + x];
+  Frame f{img, x, y, zp, kLicDepthJump * zp};
+  float sum_w = 1.0f;  // the centre, w(0) = 1, read directly
+  float sum_wn = centre;
+  for (int side = 1; side >= -1; side -= 2) {
+    for (int k = 1; k <= steps; ++k) {
+      float t = static_cast<float>(side * k) * step;
+      float qx = static_cast<float>(x) + dx * t;
+      float qy = static_cast<float>(y) + dy * t;
+      // Between the first and last pixel centres (also keeps the int conversion defined).
+      if (!(qx >= 0.0f && qx <= static_cast<float>(w - 1) && qy >= 0.0f && qy <= static_cast<float>(h - 1)))
+        break;
+      float fx = std::floor(qx), fy = std::floor(qy);
+      int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+      // On the last column/row the fraction is 0: the second texel repeats the first.
+      int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
+      if (!f.same_surface(x0, y0) || !f.same_surface(x1, y0) || !f.same_surface(x0, y1) ||
+          !f.same_surface(x1, y1))
+        break;  // the streamline ends at the silhouette or depth jump
+      float ax = qx - fx, ay = qy - fy;
+      float n00 = img.noise[f.at(x0, y0)], n10 = img.noise[f.at(x1, y0)];
+      float n01 = img.noise[f.at(x0, y1)], n11 = img.noise[f.at(x1, y1)];
+      float top = n00 + ax * (n10 - n00);
+      float bottom = n01 + ax * (n11 - n01);
+      float value = top + ay * (bottom - top);
+      float weight = lic_hann(static_cast<float>(k) / static_cast<float>(steps));
+      sum_w += weight;
+      sum_wn += weight * value;
+    }
+  }
+  return sum_wn / sum_w;
+}
+
+std::vector<float> lic_image(const LicImages& img, const LicParams& p) {
+  std::vector<float> out(static_cast<size_t>(img.width) * img.height, 0.0f);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      if (covered(img, x, y)) out[static_cast<size_t>(y) * img.width + x] = static_cast<float>(lic_at(img, p, x, y));
+  return out;
+}
+
+}  // namespace stylc

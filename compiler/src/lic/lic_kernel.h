@@ -1,0 +1,42 @@
+#pragma once
+// Line integral convolution of the noise image (RR-9225 sec. 6.1; spec "Noise", key `lic`): the
+// CPU reference of templates/lib/lic.glsl, the same algorithm operation for operation (float32,
+// same order), so the two agree to a few ulps. docs/noise.md, "Line integral convolution",
+// describes the algorithm, its approximations and its measured behaviour.
+#include <vector>
+
+namespace stylc {
+
+struct LicParams {
+  bool tangent_field = false;  // false: the guide's screen-space gradient; true: the tangent
+  bool rotate90 = false;       // (dx, dy) -> (-dy, dx)
+  float half_length = 8;       // L, in output pixels (already scaled to the resolution)
+  int steps = 8;               // S samples each way, clamped to 1..64
+};
+
+// Every image is width * height, row-major, row 0 at the top, addressed per texel (no filtering).
+struct LicImages {
+  int width = 0, height = 0;
+  const float* noise = nullptr;     // n, 1 value per pixel
+  const float* guide = nullptr;     // g, 1 value per pixel; gradient field only (may be null otherwise)
+  const float* coverage = nullptr;  // 1 value per pixel, > 0.5 = covered (normal.a)
+  const float* depth = nullptr;     // 1 value per pixel, positive linear view depth
+  const float* tangent = nullptr;   // view-space tangent xyz, `tangent_stride` floats per pixel
+  int tangent_stride = 4;
+};
+
+constexpr float kLicDepthJump = 0.05f;  // relative depth jump that ends a difference or a streamline
+constexpr int kLicMaxSteps = 64;
+
+// The unit screen direction at (x, y) (x right, y down the image), or false when there is no
+// smearing there (direction shorter than 1e-6, non-finite, or an uncovered pixel).
+bool lic_direction(const LicImages& img, const LicParams& p, int x, int y, float& dx, float& dy);
+// The Hann window 0.5 (1 + cos(pi u)) for u = t / L in [-1, 1], as the polynomial both sides
+// evaluate (within 2e-7 of the exact window).
+float lic_hann(float u);
+// One pixel: n(x, y) exactly where there is no smearing (including uncovered pixels).
+double lic_at(const LicImages& img, const LicParams& p, int x, int y);
+// Every pixel, 0 where uncovered.
+std::vector<float> lic_image(const LicImages& img, const LicParams& p);
+
+}  // namespace stylc
