@@ -31,6 +31,7 @@ add_library(stylc_compiler STATIC
   src/ir/ir.cpp
   src/lower/lower.cpp
   src/analysis/requirements.cpp
+  src/passes/partition.cpp
   src/transforms/map_table.cpp
   src/transforms/fold_constants.cpp
   src/transforms/remove_identity_maps.cpp
@@ -41,6 +42,7 @@ add_library(stylc_compiler STATIC
   src/emit/std140.cpp
   src/emit/resources.cpp
   src/emit/glsl_writer.cpp
+  src/emit/lic_writer.cpp
   src/backend/spirv.cpp
   src/noise/solid_noise.cpp
   src/lic/lic_kernel.cpp

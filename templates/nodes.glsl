@@ -13,6 +13,7 @@
 @map_linear: stylc_map_linear({{row}}, {{res}}, {{a}}).r
 @map_nearest: stylc_map_nearest({{row}}, {{res}}, {{a}}).r
 @offset: stylc_offset({{a}}, {{b}}, {{value}})
+@lic_read: texelFetch({{image}}, px, 0).r
 @color_linear: stylc_map_linear({{row}}, {{res}}, {{a}})
 @color_nearest: stylc_map_nearest({{row}}, {{res}}, {{a}})
 @color_grey: vec4(vec3({{a}}), 1.0)
@@ -21,7 +22,7 @@
 // G-buffer reads at the top of main(), each emitted only when a live node needs it.
 @input_size: ivec2 size = textureSize(g_normal, 0);
 @input_normal: vec4 normal_px = texelFetch(g_normal, px, 0);
-@input_coverage: if (!(normal_px.a > 0.5)) { out_color = vec4(0.0); return; }
+@input_coverage: if (!(normal_px.a > 0.5)) { {{clear}} return; }
 @input_n: vec3 n = stylc_safe_normalize(normal_px.xyz, vec3(0.0, 0.0, 1.0));
 @input_depth: float depth = texelFetch(g_depth, px, 0).r;
 @input_back_depth: float back_depth = texelFetch(g_back_depth, px, 0).r;

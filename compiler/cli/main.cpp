@@ -151,8 +151,11 @@ int main(int argc, char** argv) {
   if (args.check) return 0;
 
   stylc::OutputSet out;
-  if (args.compile.target == stylc::Target::Spirv) out.add_binary(result.output_path, result.spirv);
-  else out.add_text(result.output_path, result.glsl);
+  // Every pass's shader (the style pass is OUT itself; LIC styles add OUT.pre and OUT.licN).
+  for (const stylc::PassArtifact& pass : result.passes) {
+    if (args.compile.target == stylc::Target::Spirv) out.add_binary(pass.path, pass.spirv);
+    else out.add_text(pass.path, pass.glsl);
+  }
   if (result.atlas) out.add_atlas(result.atlas_path, *result.atlas);
   out.add_text(result.manifest_path, result.manifest);
   if (args.depfile) {

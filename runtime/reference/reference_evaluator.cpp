@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "bake/map_baker.h"
+#include "emit/lic_writer.h"
+#include "lic/lic_kernel.h"
 #include "noise/noise_params.h"
 
 namespace stylrun {
@@ -55,6 +58,15 @@ class PixelEvaluator {
   }
 
   double value(stylc::ir::NodeId id) const { return values_[id]; }
+
+  // LIC results by Lic node, computed before the pixels that read them.
+  void set_lic(stylc::ir::NodeId node, std::vector<float> image) { lic_[node] = std::move(image); }
+
+  double noise_at(int noise) const {
+    const size_t q = g_.pixel(x_, y_) * 4;
+    return stylc::evaluate_noise(stylc::noise_params(c_.style.noises[noise], c_.style.quality), g_.position[q],
+                                 g_.position[q + 1], g_.position[q + 2]);
+  }
 
   Rgba layer_color(const stylc::ir::Layer& l) {
     const double v = values_[l.behavior];
@@ -126,11 +138,11 @@ class PixelEvaluator {
       case Op::Silhouette: return 1 - 2 * angle(std::max(dot(n_, view_vector()), 0.0)) / kPi;
       case Op::Curvature: return curvature();
       case Op::Thickness: return thickness();
-      case Op::Noise: {
-        // The model-space position as the G-buffer holds it (float), the same input the GPU has.
-        const size_t q = g_.pixel(x_, y_) * 4;
-        return stylc::evaluate_noise(stylc::noise_params(c_.style.noises[n.ref], c_.style.quality), g_.position[q],
-                                     g_.position[q + 1], g_.position[q + 2]);
+      // The model-space position as the G-buffer holds it (float), the same input the GPU has.
+      case Op::Noise: return noise_at(n.ref);
+      case Op::Lic: {
+        auto it = lic_.find(static_cast<stylc::ir::NodeId>(&n - c_.module.nodes.data()));
+        return it == lic_.end() ? 0.0 : it->second[g_.pixel(x_, y_)];
       }
       case Op::Multiply: {
         double p = 1;
@@ -155,6 +167,7 @@ class PixelEvaluator {
   const ReferenceOptions& o_;
   std::vector<double> values_;
   std::vector<std::pair<std::vector<stylc::Color>, stylc::MapFilter>> rows_;  // by Style::maps index
+  std::map<stylc::ir::NodeId, std::vector<float>> lic_;
   int x_ = 0, y_ = 0;
   Vec3 n_{0, 0, 1};
   double depth_ = 0;
@@ -186,6 +199,44 @@ void composite(Rgba& backdrop, const Rgba& source, stylc::BlendMode mode) {
 
 }  // namespace
 
+// The LIC passes, as the GPU runs them: the pre-pass's scalars (stored as float, as the
+// RGBA32F attachments hold them, 0 where uncovered), then each LIC over those images.
+void compute_lic(const stylc::CompileResult& c, const GBufferImages& g, PixelEvaluator& eval) {
+  const stylc::PassLayout& layout = c.layout;
+  if (!layout.has_lic()) return;
+  const size_t pixels = static_cast<size_t>(g.width) * g.height;
+  std::vector<std::vector<float>> channels(layout.channels.size(), std::vector<float>(pixels, 0.0f));
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      if (!eval.run(x, y)) continue;  // Lic nodes read 0 here; no guide depends on one
+      for (size_t k = 0; k < layout.channels.size(); ++k) {
+        const stylc::PrepassChannel& ch = layout.channels[k];
+        channels[k][g.pixel(x, y)] = static_cast<float>(ch.kind == stylc::PrepassChannel::Kind::Noise ? eval.noise_at(ch.noise)
+                                                                                                     : eval.value(ch.node));
+      }
+    }
+  std::vector<float> coverage(pixels);
+  for (size_t p = 0; p < pixels; ++p) coverage[p] = g.normal[p * 4 + 3];
+  for (const stylc::LicPass& l : layout.lics) {
+    const stylc::Lic& lic = *c.style.noises[l.noise].lic;
+    stylc::LicImages img;
+    img.width = g.width;
+    img.height = g.height;
+    img.noise = channels[l.noise_channel].data();
+    img.guide = l.guide_channel >= 0 ? channels[l.guide_channel].data() : nullptr;
+    img.coverage = coverage.data();
+    img.depth = g.depth.data();
+    img.tangent = g.tangent.empty() ? nullptr : g.tangent.data();
+    stylc::LicParams params;
+    params.tangent_field = lic.field == stylc::Lic::Field::Tangent;
+    params.rotate90 = lic.rotate == 90;
+    // As lic_pass.glsl computes it, in float.
+    params.half_length = static_cast<float>(lic.length) * static_cast<float>(g.height) / 1080.0f;
+    params.steps = stylc::lic_steps(lic, c.style.quality);
+    eval.set_lic(l.node, stylc::lic_image(img, params));
+  }
+}
+
 ReferenceImage evaluate_reference(const stylc::CompileResult& c, const GBufferImages& g, const UniformValues& u,
                                   const ReferenceOptions& options, bool keep_nodes) {
   ReferenceImage out;
@@ -196,6 +247,7 @@ ReferenceImage evaluate_reference(const stylc::CompileResult& c, const GBufferIm
   out.behaviors.assign(c.module.layers.size(), std::vector<double>(pixels, 0));
   if (keep_nodes) out.nodes.assign(c.module.nodes.size(), std::vector<double>(pixels, 0));
   PixelEvaluator eval(c, g, u, options);
+  compute_lic(c, g, eval);
   for (int y = 0; y < g.height; ++y) {
     for (int x = 0; x < g.width; ++x) {
       if (!eval.run(x, y)) continue;

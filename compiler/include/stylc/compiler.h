@@ -13,6 +13,7 @@
 #include "diag/source.h"
 #include "emit/resources.h"
 #include "ir/ir.h"
+#include "passes/partition.h"
 #include "resolve/style.h"
 
 namespace stylc {
@@ -36,6 +37,17 @@ struct CompileOptions {
   QualityOverrides quality;
 };
 
+// One pass of a style, in execution order. A style without LIC has only the style pass.
+struct PassArtifact {
+  std::string name;                  // "pre", "lic0", "lic1", ..., "style"
+  std::string kind;                  // "prepass", "lic" or "style"
+  std::string glsl;
+  std::vector<uint32_t> spirv;
+  ResourcePlan resources;            // this pass's bindings (set 0)
+  std::vector<std::string> outputs;  // names of its output images ("pre0", "lic0", "color")
+  std::string path;                  // its shader file
+};
+
 struct CompileResult {
   bool ok = false;
   Diagnostics diagnostics;
@@ -52,6 +64,8 @@ struct CompileResult {
   std::vector<uint32_t> spirv;   // always produced (validates the GLSL); optimized with -O
   std::string manifest;
   std::vector<std::string> dependencies;  // the style file and every image it reads
+  PassLayout layout;                     // LIC partitioning
+  std::vector<PassArtifact> passes;      // every pass in order; the last mirrors glsl/spirv/resources
 
   // Output paths as decided from the options.
   std::string output_path, manifest_path, atlas_path;

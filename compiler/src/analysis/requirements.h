@@ -23,8 +23,15 @@ struct Requirements {
   bool thickness_range = false;
   std::set<ir::Op> ops;          // live ops, to pick shader library functions
   std::set<BlendMode> blends;    // of the layers after the first (the first composites onto nothing)
+  std::vector<ir::NodeId> lics;  // Lic nodes the pass reads as images, ascending
 };
 
+// What the style pass needs: everything the layers reach, except what Lic nodes compute in
+// passes of their own (their guides).
 Requirements analyze(const ir::Module& m);
+// What evaluating `roots` needs, for other passes (the LIC pre-pass).
+Requirements analyze_nodes(const ir::Module& m, const std::vector<ir::NodeId>& roots);
+// Both together: what the style as a whole asks of the engine (G-buffer, uniforms).
+Requirements merge(const Requirements& a, const Requirements& b);
 
 }  // namespace stylc

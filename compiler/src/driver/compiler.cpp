@@ -6,6 +6,7 @@
 
 #include "backend/spirv.h"
 #include "emit/glsl_writer.h"
+#include "emit/lic_writer.h"
 #include "lower/lower.h"
 #include "manifest/manifest_writer.h"
 #include "reader/yaml_reader.h"
@@ -74,6 +75,39 @@ void internal_error(Diagnostics& diags, const std::string& what, const std::stri
   Diagnostics::note(d, Span{}, "this is a bug in stylc; please report it with the style file");
 }
 
+// GLSL to validated (and with -O optimized) SPIR-V; a failure here is a stylc bug.
+std::optional<std::vector<uint32_t>> compile_pass(const std::string& glsl, bool optimize, Diagnostics& diags) {
+  std::string log;
+  auto words = compile_glsl_fragment(glsl, log);
+  if (!words) {
+    internal_error(diags, "the generated GLSL does not compile", log);
+    return std::nullopt;
+  }
+  if (std::string bad = validate_spirv(*words); !bad.empty()) {
+    internal_error(diags, "the generated SPIR-V does not validate", bad);
+    return std::nullopt;
+  }
+  if (!optimize) return words;
+  auto opt = optimize_spirv(*words, log);
+  if (!opt) {
+    internal_error(diags, "spirv-opt failed", log);
+    return std::nullopt;
+  }
+  if (std::string bad = validate_spirv(*opt); !bad.empty()) {
+    internal_error(diags, "the optimized SPIR-V does not validate", bad);
+    return std::nullopt;
+  }
+  return opt;
+}
+
+// OUT.glsl -> OUT, for the other passes' files (OUT.pre.glsl, OUT.lic0.glsl).
+std::string pass_base(const std::string& output) {
+  fs::path p(output);
+  const std::string e = p.extension().string();
+  if (e == ".glsl" || e == ".spv" || e == ".frag") p.replace_extension();
+  return p.string();
+}
+
 bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   Diagnostics& diags = r.diagnostics;
   std::optional<std::string> text = o.style_text;
@@ -107,64 +141,81 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
     return false;
   }
   r.ir_text = ir::print(r.module, r.style);
-  r.requirements = analyze(r.module);
-  // LIC needs passes of its own (neighbours of a computed image); until the pass partitioning
-  // exists a smeared noise is refused, rather than silently rendered unsmeared.
-  for (int n : r.requirements.noises) {
-    const Noise& noise = r.style.noises[n];
-    if (!noise.lic) continue;
-    auto& d = diags.error(noise.lic->span, "line integral convolution ('lic' of noise '" + noise.name +
-                                               "') is not supported by this version of stylc");
-    Diagnostics::note(d, noise.span, "without 'lic' the noise is used unsmeared");
-  }
+  const Requirements style_pass = analyze(r.module);
+  r.layout = partition(r.module, r.style, style_pass, diags);
   if (diags.has_errors()) return false;
+
+  // What the pre-pass evaluates: the guides, and the noises at the model-space position.
+  std::vector<ir::NodeId> guides;
+  for (const PrepassChannel& c : r.layout.channels)
+    if (c.kind == PrepassChannel::Kind::Node) guides.push_back(c.node);
+  Requirements prepass = analyze_nodes(r.module, guides);
+  Requirements lic_inputs;
+  for (const LicPass& l : r.layout.lics) {
+    prepass.gbuffer.insert(GBuffer::Position);
+    prepass.noises.push_back(l.noise);
+    lic_inputs.gbuffer.insert(GBuffer::Depth);
+    if (r.style.noises[l.noise].lic->field == Lic::Field::Tangent) lic_inputs.gbuffer.insert(GBuffer::Tangent);
+  }
+  r.requirements = r.layout.has_lic() ? merge(merge(style_pass, prepass), lic_inputs) : style_pass;
 
   if (!r.requirements.maps.empty()) {
     std::vector<std::pair<int, const BakedMap*>> rows;
     for (int m : r.requirements.maps) rows.emplace_back(m, maps.baked(m));
     r.atlas = build_atlas(rows, q.atlas_format);
   }
-  r.resources = plan_resources(r.style, r.requirements, r.atlas.has_value());
-
+  const Atlas* atlas = r.atlas ? &*r.atlas : nullptr;
   TemplateLibrary templates;
-  r.glsl = write_glsl(GlslInput{r.style, r.module, r.requirements, r.resources, r.atlas ? &*r.atlas : nullptr,
-                                o.style_path, templates},
-                      diags);
-  if (diags.has_errors()) return false;
+  const std::string base = pass_base(r.output_path);
+  const std::string ext = o.target == Target::Spirv ? ".spv" : ".glsl";
 
-  std::string log;
-  auto words = compile_glsl_fragment(r.glsl, log);
-  if (!words) {
-    internal_error(diags, "the generated GLSL does not compile", log);
-    return false;
-  }
-  if (std::string bad = validate_spirv(*words); !bad.empty()) {
-    internal_error(diags, "the generated SPIR-V does not validate", bad);
-    return false;
-  }
-  if (o.optimize_spirv) {
-    auto opt = optimize_spirv(*words, log);
-    if (!opt) {
-      internal_error(diags, "spirv-opt failed", log);
-      return false;
+  if (r.layout.has_lic()) {
+    PassArtifact pre{"pre", "prepass", "", {}, plan_resources(r.style, r.requirements, prepass, atlas != nullptr), {}, base + ".pre" + ext};
+    for (int a = 0; a < r.layout.attachments(); ++a) pre.outputs.push_back("pre" + std::to_string(a));
+    GlslInput in{r.style, r.module, prepass, pre.resources, atlas, o.style_path, templates};
+    in.passes = &r.layout;
+    in.prepass = true;
+    pre.glsl = write_glsl(in, diags);
+    r.passes.push_back(std::move(pre));
+    for (size_t i = 0; i < r.layout.lics.size(); ++i) {
+      const LicPass& l = r.layout.lics[i];
+      const Noise& noise = r.style.noises[l.noise];
+      PassArtifact lic{"lic" + std::to_string(i), "lic", "", {},
+                       plan_lic_resources(l.noise_channel / 4, l.guide_channel >= 0 ? l.guide_channel / 4 : -1,
+                                          noise.lic->field == Lic::Field::Tangent),
+                       {"lic" + std::to_string(i)}, base + ".lic" + std::to_string(i) + ext};
+      lic.glsl = write_lic_glsl(LicInput{r.style, l, lic.resources, o.style_path, templates});
+      r.passes.push_back(std::move(lic));
     }
-    if (std::string bad = validate_spirv(*opt); !bad.empty()) {
-      internal_error(diags, "the optimized SPIR-V does not validate", bad);
-      return false;
-    }
-    words = std::move(opt);
   }
-  r.spirv = std::move(*words);
+  r.resources = plan_resources(r.style, r.requirements, style_pass, atlas != nullptr, static_cast<int>(r.layout.lics.size()));
+  GlslInput in{r.style, r.module, style_pass, r.resources, atlas, o.style_path, templates};
+  in.passes = &r.layout;
+  r.glsl = write_glsl(in, diags);
+  if (diags.has_errors()) return false;
+  r.passes.push_back(PassArtifact{"style", "style", r.glsl, {}, r.resources, {"color"}, r.output_path});
+
+  for (PassArtifact& pass : r.passes) {
+    auto words = compile_pass(pass.glsl, o.optimize_spirv, diags);
+    if (!words) return false;
+    pass.spirv = std::move(*words);
+  }
+  r.spirv = r.passes.back().spirv;
 
   r.dependencies.push_back(o.style_path);
   for (int m : r.requirements.maps)
     if (!r.style.maps[m].image.empty()) r.dependencies.push_back(r.style.maps[m].image_path);
 
-  r.manifest = write_manifest(ManifestInput{r.style, r.requirements, r.resources, r.atlas ? &*r.atlas : nullptr,
-                                            o.style_path, relative_to_manifest(r.output_path, r.manifest_path),
-                                            o.target == Target::Spirv ? "spirv" : "glsl",
-                                            r.atlas ? relative_to_manifest(r.atlas_path, r.manifest_path) : "",
-                                            spirv_instruction_count(r.spirv)});
+  ManifestInput manifest{r.style, r.requirements, r.resources, atlas, o.style_path,
+                         o.target == Target::Spirv ? "spirv" : "glsl",
+                         r.atlas ? relative_to_manifest(r.atlas_path, r.manifest_path) : "", {}};
+  for (const PassArtifact& p : r.passes) {
+    ManifestPass mp{p.name, p.kind, relative_to_manifest(p.path, r.manifest_path), &p.resources, {},
+                    spirv_instruction_count(p.spirv)};
+    for (const std::string& name : p.outputs) mp.outputs.emplace_back(name, p.kind == "style" ? "rgba8_unorm" : "rgba32f");
+    manifest.passes.push_back(std::move(mp));
+  }
+  r.manifest = write_manifest(manifest);
   return true;
 }
 
@@ -199,8 +250,11 @@ std::optional<std::vector<uint32_t>> compile_debug_view(const CompileResult& c, 
   }
   TemplateLibrary templates;
   Diagnostics diags;
-  GlslInput in{c.style, c.module, c.requirements, c.resources, c.atlas ? &*c.atlas : nullptr,
+  // The style pass's view of the module: its inputs, and the LIC results it reads as images.
+  const Requirements style_pass = analyze(c.module);
+  GlslInput in{c.style, c.module, style_pass, c.resources, c.atlas ? &*c.atlas : nullptr,
                c.source ? c.source->path() : "", templates, node};
+  in.passes = &c.layout;
   std::string glsl;
   try {
     glsl = write_glsl(in, diags);
@@ -222,7 +276,9 @@ std::optional<std::vector<uint32_t>> compile_debug_view(const CompileResult& c, 
 }
 
 std::string make_depfile(const CompileResult& r) {
-  std::string out = make_escape(r.output_path) + " " + make_escape(r.manifest_path);
+  std::string out;
+  for (const PassArtifact& p : r.passes) out += make_escape(p.path) + " ";
+  out += make_escape(r.manifest_path);
   if (r.atlas) out += " " + make_escape(r.atlas_path);
   out += ":";
   for (const auto& d : r.dependencies) out += " " + make_escape(d);

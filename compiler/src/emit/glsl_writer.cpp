@@ -30,8 +30,9 @@ class Writer {
   }
 
   std::string write() {
+    if (in_.prepass) return write_prepass();
     // Inputs and layers first: they decide which library functions the shader needs.
-    const std::string input_block = inputs();
+    const std::string input_block = inputs("out_color = vec4(0.0);");
     std::string layers;
     if (in_.debug_node) {
       layers = "\n  // debug view of %" + std::to_string(*in_.debug_node) + "\n";
@@ -90,7 +91,46 @@ class Writer {
     return out;
   }
 
-  std::string inputs() {
+  // The pre-pass of the LIC passes: each channel's scalar, four to an attachment. Uncovered
+  // pixels write 0, and no value is NaN (every node is NaN-free), so the LIC filters never
+  // spread a NaN along a streak.
+  std::string write_prepass() {
+    const PassLayout& layout = *in_.passes;
+    std::string clear, outputs, body, names;
+    for (int a = 0; a < layout.attachments(); ++a) {
+      clear += "stylc_pre_" + std::to_string(a) + " = vec4(0.0); ";
+      outputs += "layout(location = " + std::to_string(a) + ") out vec4 stylc_pre_" + std::to_string(a) + ";\n";
+    }
+    const std::string input_block = inputs(clear);
+    std::vector<std::string> values;
+    for (const PrepassChannel& c : layout.channels) {
+      if (c.kind == PrepassChannel::Kind::Noise) {
+        values.push_back(noise(in_.style.noises[c.noise]));
+        names += std::string(names.empty() ? "" : ", ") + "noise '" + in_.style.noises[c.noise].name + "'";
+      } else {
+        emit_needed(c.node, body);
+        values.push_back(operand(c.node));
+        names += std::string(names.empty() ? "" : ", ") + "%" + std::to_string(c.node);
+      }
+    }
+    for (int a = 0; a < layout.attachments(); ++a) {
+      std::string v[4] = {"0.0", "0.0", "0.0", "0.0"};
+      for (int ch = 0; ch < 4 && a * 4 + ch < static_cast<int>(values.size()); ++ch) v[ch] = values[a * 4 + ch];
+      body += "  stylc_pre_" + std::to_string(a) + " = vec4(" + v[0] + ", " + v[1] + ", " + v[2] + ", " + v[3] + ");\n";
+    }
+    return render(in_.templates.file("prepass.glsl"),
+                  {{"version", STYLC_VERSION},
+                   {"source", in_.source_name},
+                   {"style", in_.style.name},
+                   {"channels", names},
+                   {"declarations", declarations()},
+                   {"outputs", outputs},
+                   {"functions", in_.templates.functions(functions_, {{"acos", "acos_exact"}})},
+                   {"inputs", input_block},
+                   {"body", body}});
+  }
+
+  std::string inputs(const std::string& clear) {
     const auto& ops = in_.requirements.ops;
     const auto& g = in_.requirements.gbuffer;
     auto has = [&](Op op) { return ops.count(op) > 0; };
@@ -109,7 +149,7 @@ class Writer {
     }
     if (needs_n) functions_.insert("safe_normalize");
     std::string out;
-    for (const auto& l : lines) out += "  " + tpl(l, {}) + "\n";
+    for (const auto& l : lines) out += "  " + tpl(l, {{"clear", clear}}) + "\n";
     return out;
   }
 
@@ -143,7 +183,8 @@ class Writer {
                                   {"amplitude", glsl_float(p.amplitude)}, {"seed", seed}});
   }
 
-  std::string expression(const ir::Node& n) {
+  std::string expression(NodeId id) {
+    const ir::Node& n = in_.module.nodes[id];
     auto a = [&](size_t i) { return operand(n.args[i]); };
     switch (n.op) {
       case Op::Const: return glsl_float(n.value);
@@ -169,6 +210,7 @@ class Writer {
       }
       case Op::Invert: return tpl("invert", {{"a", a(0)}});
       case Op::Map: return map_lookup("map", n.ref, a(0));
+      case Op::Lic: return tpl("lic_read", {{"image", "g_lic" + std::to_string(in_.passes->lic_index(id))}});
       case Op::Offset:
         functions_.insert("offset");
         return tpl("offset", {{"a", a(0)}, {"b", a(1)}, {"value", glsl_float(n.value)}});
@@ -188,7 +230,7 @@ class Writer {
       emitted_[i] = true;
       const ir::Node& n = in_.module.nodes[i];
       if (n.op == Op::Const) continue;  // constants are written inline
-      out += "  float p" + std::to_string(i) + " = " + expression(n) + ";\n";
+      out += "  float p" + std::to_string(i) + " = " + expression(i) + ";\n";
     }
   }
 

@@ -10,6 +10,7 @@
 #include "emit/resources.h"
 #include "emit/template_library.h"
 #include "ir/ir.h"
+#include "passes/partition.h"
 
 namespace stylc {
 
@@ -26,6 +27,10 @@ struct GlslInput {
   // Debug views: write this node's value as grey instead of compositing the layers. The shader
   // keeps every binding of the style's, so it runs with the same descriptor set.
   std::optional<ir::NodeId> debug_node = std::nullopt;
+  // LIC: the style pass reads Lic nodes from their passes' images; with `prepass` set, the
+  // shader is the pre-pass instead, writing the layout's channels.
+  const PassLayout* passes = nullptr;
+  bool prepass = false;
 };
 
 // Returns the shader; reports features the writer cannot emit (as located errors).

@@ -37,7 +37,8 @@ std::string identifier(const std::string& prefix, const std::string& name, std::
 
 }  // namespace
 
-ResourcePlan plan_resources(const Style& style, const Requirements& req, bool has_atlas) {
+ResourcePlan plan_resources(const Style& style, const Requirements& req, const Requirements& pass, bool has_atlas,
+                            int lic_images) {
   ResourcePlan plan;
   plan.light_uniform.resize(style.lights.size());
   std::vector<BlockMember> members;
@@ -83,11 +84,29 @@ ResourcePlan plan_resources(const Style& style, const Requirements& req, bool ha
     plan.bindings.push_back(Binding{0, block.binding, Binding::Type::UniformBuffer, "u", "uniforms", ""});
     plan.uniforms = std::move(block);
   }
-  for (GBuffer g : req.gbuffer) {
+  for (GBuffer g : pass.gbuffer) {
     plan.bindings.push_back(Binding{0, binding++, Binding::Type::CombinedImageSampler, std::string("g_") + gbuffer_name(g),
                                     std::string("gbuffer:") + gbuffer_name(g), gbuffer_format(g)});
   }
-  if (has_atlas) plan.bindings.push_back(Binding{0, binding++, Binding::Type::CombinedImageSampler, "stylc_atlas", "atlas", ""});
+  if (has_atlas && !pass.maps.empty())
+    plan.bindings.push_back(Binding{0, binding++, Binding::Type::CombinedImageSampler, "stylc_atlas", "atlas", ""});
+  for (int i = 0; i < lic_images; ++i)
+    plan.bindings.push_back(Binding{0, binding++, Binding::Type::CombinedImageSampler, "g_lic" + std::to_string(i),
+                                    "pass:lic" + std::to_string(i), "rgba32f"});
+  return plan;
+}
+
+ResourcePlan plan_lic_resources(int noise_attachment, int guide_attachment, bool tangent_field) {
+  ResourcePlan plan;
+  auto image = [&](const std::string& name, const std::string& resource, const char* format) {
+    plan.bindings.push_back(Binding{0, static_cast<int>(plan.bindings.size()), Binding::Type::CombinedImageSampler, name,
+                                    resource, format});
+  };
+  image("stylc_lic_noise", "pass:pre" + std::to_string(noise_attachment), "rgba32f");
+  if (guide_attachment >= 0) image("stylc_lic_guide", "pass:pre" + std::to_string(guide_attachment), "rgba32f");
+  image("g_normal", "gbuffer:normal", gbuffer_format(GBuffer::Normal));
+  image("g_depth", "gbuffer:depth", gbuffer_format(GBuffer::Depth));
+  if (tangent_field) image("g_tangent", "gbuffer:tangent", gbuffer_format(GBuffer::Tangent));
   return plan;
 }
 

@@ -44,6 +44,13 @@ struct ResourcePlan {
 
 const char* gbuffer_format(GBuffer g);
 
-ResourcePlan plan_resources(const Style& style, const Requirements& req, bool has_atlas);
+// One pass's plan. The uniform block is the style's, shared by all its passes (laid out from
+// `uniforms`, the needs of every pass together); the G-buffer images and the atlas are this
+// pass's own (`pass`), then `lic_images` results of LIC passes (GLSL g_lic0, g_lic1, ...).
+ResourcePlan plan_resources(const Style& style, const Requirements& uniforms, const Requirements& pass, bool has_atlas,
+                            int lic_images = 0);
+
+// A LIC pass's inputs: the pre-pass images holding its noise and its guide, then the G-buffer.
+ResourcePlan plan_lic_resources(int noise_attachment, int guide_attachment, bool tangent_field);
 
 }  // namespace stylc

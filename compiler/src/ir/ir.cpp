@@ -18,6 +18,7 @@ const char* op_name(Op op) {
     case Op::Invert: return "invert";
     case Op::Map: return "map";
     case Op::Offset: return "offset";
+    case Op::Lic: return "lic";
   }
   return "?";
 }
@@ -34,6 +35,7 @@ std::string ref_name(const Node& n, const Style& style) {
     case Op::Map:
       return n.ref >= 0 && n.ref < static_cast<int>(style.maps.size()) ? style.maps[n.ref].name : "?";
     case Op::Noise:
+    case Op::Lic:
       return n.ref >= 0 && n.ref < static_cast<int>(style.noises.size()) ? style.noises[n.ref].name : "?";
     default: return "";
   }
@@ -101,12 +103,15 @@ std::string verify(const Module& m, const Style& style) {
       case Op::Invert: want_min = want_max = 1; break;
       case Op::Map: want_min = want_max = 1; refs = static_cast<int>(style.maps.size()); break;
       case Op::Offset: want_min = want_max = 2; break;
+      case Op::Lic: want_max = 1; refs = static_cast<int>(style.noises.size()); break;
     }
     if (n.args.size() < want_min || n.args.size() > want_max)
       return bad(id, std::string(op_name(n.op)) + " with " + std::to_string(n.args.size()) + " operands");
     if (refs && (n.ref < 0 || n.ref >= refs)) return bad(id, "reference out of range");
     if (n.op == Op::Map && style.maps[n.ref].kind != MapKind::Value) return bad(id, "map of a color map");
-    if (n.op == Op::Offset && m.nodes[n.args[1]].op != Op::Noise) return bad(id, "offset of a non-noise");
+    if (n.op == Op::Offset && m.nodes[n.args[1]].op != Op::Noise && m.nodes[n.args[1]].op != Op::Lic)
+      return bad(id, "offset of a non-noise");
+    if (n.op == Op::Lic && !style.noises[n.ref].lic) return bad(id, "lic of a noise without lic");
   }
   for (const Layer& l : m.layers) {
     if (l.behavior >= m.nodes.size()) return "layer '" + l.name + "': behavior out of range";

@@ -35,6 +35,9 @@ enum class Op {
   Invert,      // 1 - a
   Map,         // ref = value map, args = {a}
   Offset,      // clamp(a + value * (d - 0.5), 0, 1), args = {a, d}
+  Lic,         // ref = noise with `lic`: its image smeared along a field; args = {guide} for
+               // field: gradient (the expression being perturbed), {} for field: tangent.
+               // Computed by passes of its own (passes/partition.h); the style pass reads it.
 };
 
 struct Node {

@@ -6,9 +6,9 @@ namespace {
 using ir::NodeId;
 using ir::Op;
 
-NodeId lower_behavior(ir::Module& m, const Behavior& b) {
+NodeId lower_behavior(ir::Module& m, const Style& style_, const Behavior& b) {
   std::vector<NodeId> args;
-  for (const Behavior& a : b.args) args.push_back(lower_behavior(m, a));
+  for (const Behavior& a : b.args) args.push_back(lower_behavior(m, style_, a));
   ir::Node n;
   n.span = b.span;
   switch (b.op) {
@@ -25,11 +25,14 @@ NodeId lower_behavior(ir::Module& m, const Behavior& b) {
     case Behavior::Op::Offset:
     case Behavior::Op::Texture: {
       // Both read the noise at the pixel; the noise is its own node so two perturbations by one
-      // noise evaluate it once after CSE.
+      // noise evaluate it once after CSE. A noise with `lic` is smeared along the gradient of
+      // the expression it perturbs (or along the tangents): that expression is its guide.
       ir::Node d;
-      d.op = Op::Noise;
-      d.ref = b.ref;
       d.span = b.span;
+      d.ref = b.ref;
+      const auto& lic = style_.noises[b.ref].lic;
+      d.op = lic ? Op::Lic : Op::Noise;
+      if (lic && lic->field == Lic::Field::Gradient) d.args.push_back(args[0]);
       args.push_back(m.add(d));
       if (b.op == Behavior::Op::Offset) {
         n.op = Op::Offset;
@@ -52,7 +55,7 @@ ir::Module lower(const Style& style) {
     ir::Layer out;
     out.name = l.name;
     out.span = l.span;
-    out.behavior = lower_behavior(m, l.behavior);
+    out.behavior = lower_behavior(m, style, l.behavior);
     out.color_map = l.color_map;
     out.blend = l.blend;
     out.opacity = l.opacity;

@@ -89,20 +89,32 @@ std::string write_manifest(const ManifestInput& in) {
   json gbuffer = json::array();
   for (GBuffer g : in.requirements.gbuffer) gbuffer.push_back(gbuffer_name(g));
   json bindings = json::array();
-  json inputs = json::array();
-  for (const Binding& b : in.resources.bindings) {
-    bindings.push_back(binding_json(b, in));
-    inputs.push_back({{"resource", b.resource}, {"binding", b.binding}});
+  json passes = json::array();
+  for (const ManifestPass& p : in.passes) {
+    json inputs = json::array();
+    for (const Binding& b : p.resources->bindings) {
+      json j = binding_json(b, in);
+      j["pass"] = p.name;
+      bindings.push_back(j);
+      inputs.push_back({{"resource", b.resource}, {"binding", b.binding}});
+    }
+    json outputs = json::array();
+    for (size_t i = 0; i < p.outputs.size(); ++i) {
+      json o{{"name", p.outputs[i].first}, {"location", i}, {"format", p.outputs[i].second}};
+      if (p.role == "style") o["alpha"] = "straight";
+      outputs.push_back(o);
+    }
+    passes.push_back({{"name", p.name},
+                      {"kind", "fullscreen"},
+                      {"role", p.role},
+                      {"shader", p.shader_file},
+                      {"language", in.shader_language},
+                      {"stage", "fragment"},
+                      {"entry_point", "main"},
+                      {"inputs", inputs},
+                      {"outputs", outputs},
+                      {"spirv_instructions", p.spirv_instructions}});
   }
-  json pass{{"name", "style"},
-            {"kind", "fullscreen"},
-            {"shader", in.shader_file},
-            {"language", in.shader_language},
-            {"stage", "fragment"},
-            {"entry_point", "main"},
-            {"inputs", inputs},
-            {"outputs", json::array({{{"name", "color"}, {"location", 0}, {"format", "rgba8_unorm"}, {"alpha", "straight"}}})},
-            {"spirv_instructions", in.spirv_instructions}};
   json lights = json::array();
   for (int li : in.requirements.lights) {
     const Light& l = in.style.lights[li];
@@ -115,7 +127,7 @@ std::string write_manifest(const ManifestInput& in) {
            {"style", {{"name", in.style.name}, {"description", in.style.description}, {"source", in.source}}},
            {"gbuffer", gbuffer},
            {"lights", lights},
-           {"passes", json::array({pass})},
+           {"passes", passes},
            {"uniforms", uniforms(in)},
            {"atlas", atlas(in)},
            {"bindings", bindings}};

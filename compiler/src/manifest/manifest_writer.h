@@ -8,16 +8,24 @@
 
 namespace stylc {
 
+struct ManifestPass {
+  std::string name;         // "pre", "lic0", ..., "style"
+  std::string role;         // "prepass", "lic" or "style"
+  std::string shader_file;  // relative to the manifest's folder
+  const ResourcePlan* resources = nullptr;
+  std::vector<std::pair<std::string, std::string>> outputs;  // name, format
+  size_t spirv_instructions = 0;
+};
+
 struct ManifestInput {
   const Style& style;
-  const Requirements& requirements;
-  const ResourcePlan& resources;
+  const Requirements& requirements;  // of the whole style (every pass)
+  const ResourcePlan& resources;     // the style pass's (its uniform block is every pass's)
   const Atlas* atlas;
-  std::string source;       // the style file as given
-  std::string shader_file;  // file names relative to the manifest's folder
+  std::string source;           // the style file as given
   std::string shader_language;  // "glsl" or "spirv"
   std::string atlas_file;
-  size_t spirv_instructions = 0;
+  std::vector<ManifestPass> passes;  // in execution order, the style pass last
 };
 
 std::string write_manifest(const ManifestInput& in);

@@ -54,14 +54,25 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
   for (const json& l : field(m, "lights", where)) plan.light_names.push_back(get<std::string>(l, "name", where + " lights"));
 
   const json& passes = field(m, "passes", where);
-  if (!passes.is_array() || passes.size() != 1)
-    throw Error(where + ": this stylrun runs single-pass styles; the manifest has " + std::to_string(passes.size()));
-  const json& pass = passes[0];
-  plan.fragment_spirv = load.shader(get<std::string>(pass, "shader", where + " pass"), get<std::string>(pass, "language", where + " pass"));
+  if (!passes.is_array() || passes.empty()) throw Error(where + ": no passes");
+  for (const json& pass : passes) {
+    const std::string w = where + " pass";
+    PassPlan p;
+    p.name = get<std::string>(pass, "name", w);
+    p.role = pass.contains("role") ? get<std::string>(pass, "role", w) : "style";
+    p.fragment_spirv = load.shader(get<std::string>(pass, "shader", w), get<std::string>(pass, "language", w));
+    for (const json& in : field(pass, "inputs", w)) p.inputs.emplace_back(get<uint32_t>(in, "binding", w), get<std::string>(in, "resource", w));
+    for (const json& out : field(pass, "outputs", w)) {
+      const std::string format = get<std::string>(out, "format", w);
+      // Every output is read back or sampled as float; 8-bit would only lose precision here.
+      if (format != "rgba32f" && format != "rgba8_unorm") throw Error(w + ": unknown output format \"" + format + "\"");
+      p.outputs.emplace_back(get<std::string>(out, "name", w), VK_FORMAT_R32G32B32A32_SFLOAT);
+    }
+    plan.passes.push_back(std::move(p));
+  }
 
   const json& uniforms = field(m, "uniforms", where);
   if (!uniforms.is_null()) {
-    plan.uniform_binding = get<uint32_t>(uniforms, "binding", where + " uniforms");
     plan.uniform_size = get<uint32_t>(uniforms, "size", where + " uniforms");
     for (const json& u : field(uniforms, "members", where + " uniforms")) {
       const std::string w = where + " uniform member";
@@ -87,18 +98,12 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
 
   const json& atlas = field(m, "atlas", where);
   if (!atlas.is_null()) {
-    plan.atlas_binding = get<uint32_t>(atlas, "binding", where + " atlas");
     plan.atlas_format = atlas_format(get<std::string>(atlas, "texel_format", where + " atlas"), where);
     plan.atlas = load.atlas(get<std::string>(atlas, "file", where + " atlas"));
     if (plan.atlas.width != get<uint32_t>(atlas, "width", where) || plan.atlas.height != get<uint32_t>(atlas, "height", where))
       throw Error(where + ": the atlas image's size differs from the manifest's");
   }
 
-  for (const json& b : field(m, "bindings", where)) {
-    const std::string resource = get<std::string>(b, "resource", where + " binding");
-    const uint32_t binding = get<uint32_t>(b, "binding", where + " binding");
-    if (resource.rfind("gbuffer:", 0) == 0) plan.gbuffer_bindings.emplace_back(binding, parse_channel(resource.substr(8)));
-  }
   return plan;
 }
 
@@ -139,8 +144,9 @@ StylePlan load_plan(const fs::path& manifest) {
 
 StylePlan plan_from(const stylc::CompileResult& c) {
   if (!c.ok) throw Error("the style did not compile");
+  size_t next = 0;  // the manifest lists the passes in the order compile() made them
   return parse(json::parse(c.manifest), c.style.name + " (in memory)",
-               {[&](const std::string&, const std::string&) { return c.spirv; },
+               {[&](const std::string&, const std::string&) { return c.passes.at(next++).spirv; },
                 [&](const std::string&) {
                   FloatImage img(static_cast<uint32_t>(c.atlas->width), static_cast<uint32_t>(c.atlas->height), 4);
                   img.pixels = c.atlas->pixels;

@@ -23,23 +23,40 @@ std::map<std::string, glm::vec3> world_lights(const StylePlan& plan, const ViewS
 
 StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent)
     : ctx_(ctx), plan_(plan), gbuffer_(ctx, plan.gbuffer, extent), uniform_bytes_(plan.uniform_size) {
-  if (plan.atlas_binding) atlas_.emplace(GpuImage::texture(ctx, plan.atlas, plan.atlas_format));
-  FullscreenPassDesc desc;
-  desc.name = "style '" + plan.name + "'";
-  desc.fragment_spirv = plan.fragment_spirv;
-  desc.bindings = bindings(uniform_bytes_);
-  desc.outputs = {VK_FORMAT_R32G32B32A32_SFLOAT};
-  desc.extent = extent;
-  pass_ = std::make_unique<FullscreenPass>(ctx, desc);
+  if (plan.atlas.width > 0) atlas_.emplace(GpuImage::texture(ctx, plan.atlas, plan.atlas_format));
+  // Passes are created in order, so each one's inputs from earlier passes already exist.
+  for (const PassPlan& p : plan.passes) {
+    FullscreenPassDesc desc;
+    desc.name = "pass '" + p.name + "' of style '" + plan.name + "'";
+    desc.fragment_spirv = p.fragment_spirv;
+    desc.bindings = bindings(p);
+    desc.outputs.clear();
+    for (const auto& [name, format] : p.outputs) desc.outputs.push_back(format);
+    desc.extent = extent;
+    passes_.push_back(std::make_unique<FullscreenPass>(ctx, desc));
+  }
 }
 
 StyleRenderer::~StyleRenderer() = default;
 
-std::vector<PassBinding> StyleRenderer::bindings(const std::vector<std::byte>& uniforms) const {
+const GpuImage& StyleRenderer::output_image(const std::string& name) const {
+  for (size_t p = 0; p < passes_.size(); ++p)
+    for (size_t o = 0; o < plan_.passes[p].outputs.size(); ++o)
+      if (plan_.passes[p].outputs[o].first == name) return passes_[p]->output(o);
+  throw Error("style '" + plan_.name + "': no pass writes \"" + name + "\" before it is read");
+}
+
+FloatImage StyleRenderer::read_output(const std::string& name) const { return output_image(name).read_back(); }
+
+std::vector<PassBinding> StyleRenderer::bindings(const PassPlan& pass) const {
   std::vector<PassBinding> out;
-  if (plan_.uniform_binding) out.push_back(UniformBinding{*plan_.uniform_binding, uniforms});
-  for (const auto& [binding, channel] : plan_.gbuffer_bindings) out.push_back(ImageBinding{binding, &gbuffer_.image(channel)});
-  if (plan_.atlas_binding) out.push_back(ImageBinding{*plan_.atlas_binding, &*atlas_});
+  for (const auto& [binding, resource] : pass.inputs) {
+    if (resource == "uniforms") out.push_back(UniformBinding{binding, uniform_bytes_});
+    else if (resource == "atlas") out.push_back(ImageBinding{binding, &*atlas_});
+    else if (resource.rfind("gbuffer:", 0) == 0) out.push_back(ImageBinding{binding, &gbuffer_.image(parse_channel(resource.substr(8)))});
+    else if (resource.rfind("pass:", 0) == 0) out.push_back(ImageBinding{binding, &output_image(resource.substr(5))});
+    else throw Error("style '" + plan_.name + "': unknown resource \"" + resource + "\"");
+  }
   return out;
 }
 
@@ -63,21 +80,30 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
     }
     std::memcpy(uniform_bytes_.data() + m.offset, v, m.size);
   }
-  if (plan_.uniform_binding) pass_->set_uniform(*plan_.uniform_binding, uniform_bytes_);
+  for (size_t p = 0; p < passes_.size(); ++p)
+    for (const auto& [binding, resource] : plan_.passes[p].inputs)
+      if (resource == "uniforms") passes_[p]->set_uniform(binding, uniform_bytes_);
   gbuffer_ms_ = gbuffer_.render(mesh, u.camera);
   // lavapipe shades masked-off pixels at full cost: draw only where the object can be.
   scissor_ = screen_bounds(u.camera, bounds, e.width, e.height);
-  style_ms_ = pass_->run(scissor_);
+  style_ms_ = rerun_style();
   return u;
 }
 
-std::optional<double> StyleRenderer::rerun_style() { return pass_->run(scissor_); }
+std::optional<double> StyleRenderer::rerun_style() {
+  std::optional<double> total = 0.0;
+  for (auto& pass : passes_) {
+    const auto ms = pass->run(scissor_);
+    total = ms && total ? std::optional<double>(*total + *ms) : std::nullopt;
+  }
+  return total;
+}
 
 FloatImage StyleRenderer::run_with(const std::vector<uint32_t>& spirv, const std::string& name) {
   FullscreenPassDesc desc;
   desc.name = name;
   desc.fragment_spirv = spirv;
-  desc.bindings = bindings(uniform_bytes_);
+  desc.bindings = bindings(plan_.passes.back());
   desc.outputs = {VK_FORMAT_R32G32B32A32_SFLOAT};
   desc.extent = gbuffer_.extent();
   FullscreenPass pass(ctx_, desc);

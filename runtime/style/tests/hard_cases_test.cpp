@@ -98,7 +98,7 @@ TEST_F(HardCases, EveryPixelIsFiniteAndMatchesTheReference) {
   images.reserve(4);
   const GpuImage* normal_image = nullptr;
   FullscreenPassDesc desc;
-  desc.fragment_spirv = c.spirv;
+  desc.fragment_spirv = c.spirv;  // the style pass (this style has no LIC)
   desc.extent = {kW, kH};
   for (const stylc::Binding& b : c.resources.bindings) {
     if (b.resource == "uniforms") {

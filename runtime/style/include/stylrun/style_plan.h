@@ -28,15 +28,22 @@ struct UniformMember {
   float default_value = 0;
 };
 
+// One full-screen pass: its shader, what each binding holds ("uniforms", "atlas",
+// "gbuffer:NAME" or "pass:OUTPUT", an earlier pass's output) and its outputs' names and formats.
+struct PassPlan {
+  std::string name;
+  std::string role;  // "prepass", "lic" or "style"
+  std::vector<uint32_t> fragment_spirv;
+  std::vector<std::pair<uint32_t, std::string>> inputs;
+  std::vector<std::pair<std::string, VkFormat>> outputs;
+};
+
 struct StylePlan {
   std::string name;
   GBufferChannels gbuffer;
-  std::vector<uint32_t> fragment_spirv;
-  std::optional<uint32_t> uniform_binding;
+  std::vector<PassPlan> passes;  // in order; the last is the style pass
   uint32_t uniform_size = 0;
   std::vector<UniformMember> uniforms;
-  std::vector<std::pair<uint32_t, GBufferChannel>> gbuffer_bindings;
-  std::optional<uint32_t> atlas_binding;
   FloatImage atlas;  // RGBA, as the texture holds it
   VkFormat atlas_format = VK_FORMAT_R8G8B8A8_UNORM;
   std::vector<std::string> light_names;  // every light of the manifest, in its order

@@ -37,22 +37,25 @@ class StyleRenderer {
   // Renders the G-buffer and the style; returns the uniforms it used.
   FrameUniforms render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view);
   // Straight RGBA floats of the last render.
-  FloatImage color() const { return pass_->read_back(); }
+  FloatImage color() const { return passes_.back()->read_back(); }
   const GBuffer& gbuffer() const { return gbuffer_; }
   std::optional<double> gbuffer_ms() const { return gbuffer_ms_; }
   std::optional<double> style_ms() const { return style_ms_; }
-  // Runs the style pass again (same inputs) and returns its GPU time: for benchmarks.
+  // Runs the style's passes again (same inputs) and returns their GPU time: for benchmarks.
   std::optional<double> rerun_style();
-  // Another fragment shader with the style's bindings (a debug view) over the last G-buffer.
+  // Another fragment shader with the style pass's bindings (a debug view) over the last frame.
   FloatImage run_with(const std::vector<uint32_t>& spirv, const std::string& name);
+  // An earlier pass's output by its manifest name ("pre0", "lic0"), as last rendered.
+  FloatImage read_output(const std::string& name) const;
 
  private:
-  std::vector<PassBinding> bindings(const std::vector<std::byte>& uniforms) const;
+  std::vector<PassBinding> bindings(const PassPlan& pass) const;
+  const GpuImage& output_image(const std::string& name) const;
   const Context& ctx_;
   const StylePlan& plan_;
   GBuffer gbuffer_;
   std::optional<GpuImage> atlas_;
-  std::unique_ptr<FullscreenPass> pass_;
+  std::vector<std::unique_ptr<FullscreenPass>> passes_;  // the plan's, in order
   std::vector<std::byte> uniform_bytes_;
   std::optional<VkRect2D> scissor_;
   std::optional<double> gbuffer_ms_, style_ms_;

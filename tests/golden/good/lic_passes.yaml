@@ -1,3 +1,4 @@
+# Two LIC noises: one used (gradient field of diffuse), one unused (no pass for it).
 stylc: 1
 lights: { key: { azimuth: 0, elevation: 30 } }
 noise:

@@ -1,0 +1,44 @@
+#include "passes/partition.h"
+
+#include "diag/diagnostics.h"
+
+namespace stylc {
+
+int PassLayout::lic_index(ir::NodeId node) const {
+  for (size_t i = 0; i < lics.size(); ++i)
+    if (lics[i].node == node) return static_cast<int>(i);
+  return -1;
+}
+
+PassLayout partition(const ir::Module& m, const Style& style, const Requirements& style_pass, Diagnostics& diags) {
+  PassLayout layout;
+  auto channel = [&](PrepassChannel c) {
+    for (size_t i = 0; i < layout.channels.size(); ++i) {
+      const PrepassChannel& e = layout.channels[i];
+      if (e.kind == c.kind && (c.kind == PrepassChannel::Kind::Noise ? e.noise == c.noise : e.node == c.node))
+        return static_cast<int>(i);
+    }
+    layout.channels.push_back(c);
+    return static_cast<int>(layout.channels.size() - 1);
+  };
+  for (ir::NodeId id : style_pass.lics) {
+    const ir::Node& n = m.nodes[id];
+    LicPass pass;
+    pass.node = id;
+    pass.noise = n.ref;
+    pass.noise_channel = channel({PrepassChannel::Kind::Noise, n.ref, 0});
+    if (!n.args.empty()) {
+      if (!analyze_nodes(m, {n.args[0]}).lics.empty()) {
+        auto& d = diags.error(n.span, "the expression smeared noise '" + style.noises[n.ref].name +
+                                          "' follows contains a smeared noise itself");
+        Diagnostics::note(d, n.span, "a lic field: gradient needs a guide without lic; use field: tangent or plain noise there");
+        continue;
+      }
+      pass.guide_channel = channel({PrepassChannel::Kind::Node, -1, n.args[0]});
+    }
+    layout.lics.push_back(pass);
+  }
+  return layout;
+}
+
+}  // namespace stylc

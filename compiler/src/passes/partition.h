@@ -1,0 +1,44 @@
+#pragma once
+// Pass partitioning. Everything fuses into the one style pass, except line integral convolution,
+// which needs neighbouring pixels of a computed image:
+//   1. a pre-pass writes every scalar the LIC passes read (each smeared noise, and the guide of
+//      each gradient field), packed four to an RGBA32F attachment;
+//   2. one LIC pass per distinct Lic node (CSE already made equal noise-and-guide pairs one);
+//   3. the style pass reads each LIC pass's result.
+// A style without LIC is the style pass alone, exactly as before.
+#include <vector>
+
+#include "analysis/requirements.h"
+#include "ir/ir.h"
+
+namespace stylc {
+
+class Diagnostics;
+
+struct PrepassChannel {
+  enum class Kind { Noise, Node } kind = Kind::Noise;
+  int noise = -1;        // Noise: Style::noises index
+  ir::NodeId node = 0;   // Node: the guide expression
+};
+
+struct LicPass {
+  ir::NodeId node = 0;  // the Lic node
+  int noise = -1;
+  int noise_channel = -1;
+  int guide_channel = -1;  // -1 for field: tangent
+};
+
+struct PassLayout {
+  std::vector<PrepassChannel> channels;
+  std::vector<LicPass> lics;  // in the order of style_pass.lics
+  bool has_lic() const { return !lics.empty(); }
+  int attachments() const { return static_cast<int>((channels.size() + 3) / 4); }
+  // Index of the LIC pass computing `node`, or -1.
+  int lic_index(ir::NodeId node) const;
+};
+
+// Reports a guide that itself contains a smeared noise (its image would need a pass of its own
+// before the pre-pass): a located error.
+PassLayout partition(const ir::Module& m, const Style& style, const Requirements& style_pass, Diagnostics& diags);
+
+}  // namespace stylc

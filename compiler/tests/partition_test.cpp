@@ -1,0 +1,95 @@
+// Pass partitioning, checked on the manifest: 1 pass without LIC; with LIC a pre-pass, one LIC
+// pass per distinct (noise, field, guide), and the style pass.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test_util.h"
+
+namespace stylc::test {
+namespace {
+
+const std::string kHead =
+    "stylc: 1\nlights: { key: { azimuth: 30, elevation: 30 } }\n"
+    "noise:\n"
+    "  plain: { type: gradient, frequency: 5 }\n"
+    "  strokes: { type: gradient, frequency: 40, lic: { field: gradient, length: 12 } }\n"
+    "  hatch: { type: gradient, frequency: 40, lic: { field: gradient, rotate: 90, length: 12 } }\n"
+    "  brushed: { type: gradient, frequency: 30, lic: { field: tangent } }\n"
+    "layers:\n";
+
+nlohmann::json passes_of(const std::string& layers) {
+  CompileResult r = compile_text(kHead + layers);
+  EXPECT_TRUE(r.ok) << r.diagnostics_text;
+  if (!r.ok) return nlohmann::json::array();
+  auto m = nlohmann::json::parse(r.manifest);
+  EXPECT_EQ(m["passes"].size(), r.passes.size());
+  return m["passes"];
+}
+
+std::vector<std::string> names(const nlohmann::json& passes) {
+  std::vector<std::string> out;
+  for (const auto& p : passes) out.push_back(p["name"]);
+  return out;
+}
+
+}  // namespace
+
+TEST(Partition, WithoutLicOnePass) {
+  auto p = passes_of("  - behavior: offset(diffuse, plain, 0.3)\n");
+  EXPECT_EQ(names(p), std::vector<std::string>{"style"});
+}
+
+TEST(Partition, OneLicMakesAPrePassALicPassAndTheStylePass) {
+  auto p = passes_of("  - behavior: texture(diffuse, strokes)\n");
+  EXPECT_EQ(names(p), (std::vector<std::string>{"pre", "lic0", "style"}));
+  EXPECT_EQ(p[0]["outputs"].size(), 1u);  // noise and guide packed into one attachment
+  EXPECT_EQ(p[1]["inputs"][0]["resource"], "pass:pre0");
+  EXPECT_EQ(p[2]["inputs"].back()["resource"], "pass:lic0");
+}
+
+TEST(Partition, TwoIdenticalUsesShareOneLicPass) {
+  auto p = passes_of("  - behavior: texture(diffuse, strokes)\n  - behavior: offset(diffuse(key), strokes, 0.4)\n    blend: multiply\n");
+  EXPECT_EQ(names(p), (std::vector<std::string>{"pre", "lic0", "style"}));
+}
+
+TEST(Partition, TwoDifferentLicsGetAPassEach) {
+  // Different noises on one guide: one pass each, the guide stored once.
+  auto p = passes_of("  - behavior: texture(diffuse, strokes) * texture(diffuse, hatch)\n");
+  EXPECT_EQ(names(p), (std::vector<std::string>{"pre", "lic0", "lic1", "style"}));
+  // One noise along two guides: two passes, the noise stored once (3 channels, 1 attachment).
+  p = passes_of("  - behavior: texture(diffuse, strokes)\n  - behavior: texture(silhouette, strokes)\n    blend: screen\n");
+  EXPECT_EQ(names(p), (std::vector<std::string>{"pre", "lic0", "lic1", "style"}));
+  EXPECT_EQ(p[0]["outputs"].size(), 1u);
+  // Five scalars need two attachments.
+  p = passes_of(
+      "  - behavior: texture(diffuse, strokes) * texture(silhouette, hatch)\n"
+      "  - behavior: texture(specular, strokes) * texture(0.5, brushed)\n    blend: screen\n");
+  EXPECT_EQ(p.size(), 6u);  // pre, 4 LICs, style
+  EXPECT_EQ(p[0]["outputs"].size(), 2u);
+}
+
+TEST(Partition, TangentFieldsNeedTangentsAndNoGuide) {
+  CompileResult r = compile_text(kHead + "  - behavior: offset(silhouette, brushed, 0.3)\n");
+  ASSERT_TRUE(r.ok) << r.diagnostics_text;
+  auto m = nlohmann::json::parse(r.manifest);
+  const auto gbuffer = m["gbuffer"].get<std::vector<std::string>>();
+  EXPECT_NE(std::find(gbuffer.begin(), gbuffer.end(), "tangent"), gbuffer.end());
+  EXPECT_NE(std::find(gbuffer.begin(), gbuffer.end(), "position"), gbuffer.end());
+  // The LIC pass reads the noise, coverage, depth and tangents; no guide binding.
+  std::vector<std::string> inputs;
+  for (const auto& in : m["passes"][1]["inputs"]) inputs.push_back(in["resource"]);
+  EXPECT_EQ(inputs, (std::vector<std::string>{"pass:pre0", "gbuffer:normal", "gbuffer:depth", "gbuffer:tangent"}));
+  // Every pass's shader compiled and validated (compile() checks each one).
+  for (const auto& pass : r.passes) EXPECT_FALSE(pass.spirv.empty()) << pass.name;
+}
+
+TEST(Partition, AStyleWithoutLicReadsNoPositionForLicPurposes) {
+  CompileResult r = compile_text(kHead + "  - behavior: diffuse\n");
+  ASSERT_TRUE(r.ok);
+  auto m = nlohmann::json::parse(r.manifest);
+  EXPECT_EQ(m["gbuffer"], nlohmann::json::array({"normal"}));
+  EXPECT_EQ(m["passes"].size(), 1u);
+}
+
+}  // namespace stylc::test
