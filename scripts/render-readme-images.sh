@@ -13,6 +13,7 @@ for style in styles/*.yaml tests/golden/good/spec_example.yaml; do
     -o "docs/images/$name.png"
   images+=("docs/images/$name.png")
 done
-oiiotool "${images[@]}" --mosaic 8x2 -o docs/images/styles.png
+# Opaque RGB: an empty cell of the grid is then dark, not transparent.
+oiiotool "${images[@]}" --mosaic 10x2 --ch R,G,B -o docs/images/styles.png
 rm -f "${images[@]}"
 echo "docs/images/styles.png"

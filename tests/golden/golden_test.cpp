@@ -68,12 +68,15 @@ class GoodStyle : public testing::Test {
     ASSERT_TRUE(r.ok) << r.diagnostics_text;
     const fs::path base = c_.golden_dir / c_.style.stem();
     check_golden(base.string() + ".ir", r.ir_text);
-    check_golden(base.string() + ".glsl", r.glsl);
-    const std::string golden = read(base.string() + ".glsl");
-    std::string log;
-    auto words = stylc::compile_glsl_fragment(golden, log);
-    ASSERT_TRUE(words) << base << ".glsl does not compile:\n" << log;
-    EXPECT_EQ(stylc::validate_spirv(*words), "") << base << ".glsl";
+    // Every pass: the style pass is NAME.glsl, a LIC style's others NAME.pre.glsl, NAME.lic0.glsl...
+    for (const stylc::PassArtifact& pass : r.passes) {
+      const std::string file = base.string() + (pass.kind == "style" ? "" : "." + pass.name) + ".glsl";
+      check_golden(file, pass.glsl);
+      std::string log;
+      auto words = stylc::compile_glsl_fragment(read(file), log);
+      ASSERT_TRUE(words) << file << " does not compile:\n" << log;
+      EXPECT_EQ(stylc::validate_spirv(*words), "") << file;
+    }
   }
 
  private:

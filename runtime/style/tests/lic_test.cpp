@@ -1,0 +1,90 @@
+// LIC on the GPU, through the runtime's pass chain: a constant image stays constant, a flat
+// guide leaves the noise unsmeared, nothing leaks in across the silhouette, and the smeared
+// image matches the CPU reference.
+#include <cmath>
+
+#include "style_test_support.h"
+
+namespace stylrun::test {
+namespace {
+
+const std::string kHead = "stylc: 1\nlights: { key: { azimuth: 60, elevation: 30 } }\nnoise:\n";
+
+struct Lic {
+  Rendered r;
+  FloatImage pre, lic, normal;
+};
+
+Lic render_lic(const std::string& noise, const std::string& behavior, uint32_t size = 96) {
+  Lic l{render(compile_text(kHead + "  n: " + noise + "\nlayers:\n  - behavior: \"" + behavior + "\"\n"), "builtin:knot", size), {}, {}, {}};
+  l.pre = l.r.renderer->read_output("pre0");
+  l.lic = l.r.renderer->read_output("lic0");
+  l.normal = l.r.renderer->gbuffer().read_back(GBufferChannel::normal);
+  return l;
+}
+
+}  // namespace
+
+class LicPasses : public GpuTest {};
+
+TEST_F(LicPasses, AConstantImageStaysConstant) {
+  // Amplitude 0: the noise is exactly 0.5 everywhere.
+  Lic l = render_lic("{ type: gradient, frequency: 30, amplitude: 0, lic: { field: gradient, length: 20 } }", "texture(diffuse, n)");
+  int covered = 0;
+  for (uint32_t y = 0; y < l.lic.height; ++y)
+    for (uint32_t x = 0; x < l.lic.width; ++x)
+      if (l.normal.at(x, y, 3) > 0.5f) {
+        ASSERT_NEAR(l.lic.at(x, y, 0), 0.5f, 1e-6f) << x << "," << y;
+        ++covered;
+      }
+  EXPECT_GT(covered, 1000);
+}
+
+TEST_F(LicPasses, AFlatGuideLeavesTheNoiseUnsmeared) {
+  // texture(0.7, n): the guide is the constant 0.7, whose gradient is zero everywhere.
+  Lic l = render_lic("{ type: gradient, frequency: 30, lic: { field: gradient, length: 20 } }", "texture(0.7, n)");
+  for (uint32_t y = 0; y < l.lic.height; ++y)
+    for (uint32_t x = 0; x < l.lic.width; ++x)
+      if (l.normal.at(x, y, 3) > 0.5f) {
+        ASSERT_TRUE(std::isfinite(l.lic.at(x, y, 0)));
+        ASSERT_EQ(l.lic.at(x, y, 0), l.pre.at(x, y, 0)) << x << "," << y;  // channel 0 is the noise
+      }
+}
+
+TEST_F(LicPasses, NothingLeaksInAcrossTheSilhouette) {
+  // Noise in [0.4, 0.6] on the object; the pre-pass holds 0 on the background. A streak that
+  // crossed the silhouette would pull values toward 0.
+  Lic l = render_lic("{ type: gradient, frequency: 25, amplitude: 0.2, lic: { field: gradient, rotate: 90, length: 30, steps: 16 } }",
+                     "texture(silhouette, n)");
+  float lo = 1, hi = 0, smeared_lo = 1;
+  for (uint32_t y = 0; y < l.lic.height; ++y)
+    for (uint32_t x = 0; x < l.lic.width; ++x)
+      if (l.normal.at(x, y, 3) > 0.5f) {
+        lo = std::min(lo, l.pre.at(x, y, 0));
+        hi = std::max(hi, l.pre.at(x, y, 0));
+        smeared_lo = std::min(smeared_lo, l.lic.at(x, y, 0));
+      }
+  EXPECT_GE(lo, 0.39f);
+  EXPECT_GE(smeared_lo, lo - 1e-5f);
+  EXPECT_LE(hi, 0.61f);
+}
+
+TEST_F(LicPasses, SmearingIsVisibleAndMatchesTheReference) {
+  Lic l = render_lic("{ type: gradient, frequency: 40, lic: { field: gradient, length: 24, steps: 12 } }", "texture(diffuse, n)", 128);
+  // Smearing lowers the noise's pixel-to-pixel variation.
+  double before = 0, after = 0;
+  int pairs = 0;
+  for (uint32_t y = 0; y < l.lic.height; ++y)
+    for (uint32_t x = 0; x + 1 < l.lic.width; ++x)
+      if (l.normal.at(x, y, 3) > 0.5f && l.normal.at(x + 1, y, 3) > 0.5f) {
+        before += std::abs(l.pre.at(x + 1, y, 0) - l.pre.at(x, y, 0));
+        after += std::abs(l.lic.at(x + 1, y, 0) - l.lic.at(x, y, 0));
+        ++pairs;
+      }
+  EXPECT_GT(pairs, 1000);
+  EXPECT_LT(after, 0.8 * before);
+  ValidationReport report = validate(*l.r.renderer, l.r.compiled, l.r.frame, 2.0 / 255.0);
+  EXPECT_TRUE(report.passed()) << report.text();
+}
+
+}  // namespace stylrun::test
