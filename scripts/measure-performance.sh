@@ -18,8 +18,9 @@ for style in styles/*.yaml; do
   s=$(sed -n 's/^style ms: min \([0-9.]*\) median \([0-9.]*\) max \([0-9.]*\)/\2 (\1 – \3)/p' <<<"$result")
   gb=$("$BUILD/bin/stylc" "$style" --emit-ir >/dev/null && python3 -c "import json,subprocess,sys; \
 subprocess.run(['$BUILD/bin/stylc','$style','--target','spirv','-o','/tmp/stylc-perf.spv'],check=True); \
-m=json.load(open('/tmp/stylc-perf.json')); print(', '.join(m['gbuffer']), '|', m['passes'][0]['spirv_instructions'])")
-  rows+="| $name | ${gb%%|*} | ${gb##*|} | $g | $s |"$'\n'
+m=json.load(open('/tmp/stylc-perf.json')); print(', '.join(m['gbuffer']), '|', len(m['passes']), '|', sum(p['spirv_instructions'] for p in m['passes']))")
+  IFS='|' read -r inputs passes instructions <<<"$gb"
+  rows+="| $name | $inputs | $passes | $instructions | $g | $s |"$'\n'
 done
 cat > "$out" <<EOT
 # Performance
@@ -35,13 +36,16 @@ Measured by \`scripts/measure-performance.sh\` (regenerate it rather than editin
 - The style pass is drawn only over the screen rectangle the object can cover (scissor), since
   lavapipe shades masked-off pixels at full cost.
 
-| style | G-buffer inputs | SPIR-V instructions (unoptimized) | G-buffer ms | style pass ms |
-|---|---|---|---|---|
+| style | G-buffer inputs | passes | SPIR-V instructions (unoptimized, all passes) | G-buffer ms | style passes ms |
+|---|---|---|---|---|---|
 $rows
 Notes:
 - The G-buffer time grows with the channels a style asks for: \`normal\` alone is one
   attachment; \`thickness\` adds a second (back-face) pass.
 - Styles with \`curvature\` pay for the neighbour fetches of the normal-derivative stencil
   (four extra normal and depth fetches per pixel); it is the most expensive parametrization.
+- Styles with \`lic\` run a pre-pass, one pass per smear and the style pass (the "passes"
+  column); their time is the sum. Each LIC pass costs about 2·steps+1 bilinear samples of the
+  noise, four texel fetches each, plus the coverage and depth checks.
 EOT
 echo "wrote $out"

@@ -52,7 +52,7 @@ fs::path numbered(const fs::path& out, int i, const char* suffix = nullptr) {
 std::string node_name(const stylc::CompileResult& c, const stylc::ir::Node& n) {
   std::string s = std::string("param_") + stylc::ir::op_name(n.op);
   if (n.op == stylc::ir::Op::Diffuse || n.op == stylc::ir::Op::Specular) s += "_" + c.style.lights[n.ref].name;
-  if (n.op == stylc::ir::Op::Noise) s += "_" + c.style.noises[n.ref].name;
+  if (n.op == stylc::ir::Op::Noise || n.op == stylc::ir::Op::Lic) s += "_" + c.style.noises[n.ref].name;
   return s;
 }
 
@@ -104,7 +104,7 @@ void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc
       const auto op = compiled->module.nodes[id].op;
       using stylc::ir::Op;
       if (op == Op::Diffuse || op == Op::Specular || op == Op::Silhouette || op == Op::Curvature || op == Op::Thickness ||
-          op == Op::Noise)
+          op == Op::Noise || op == Op::Lic)
         grey(id, node_name(*compiled, compiled->module.nodes[id]));
     }
     for (const auto& layer : compiled->module.layers) grey(layer.behavior, "layer_" + layer.name);

@@ -108,6 +108,53 @@ std::string pass_base(const std::string& output) {
   return p.string();
 }
 
+// What the LIC pre-pass evaluates: the guides, and the smeared noises at the model-space position.
+Requirements prepass_requirements(const CompileResult& r) {
+  std::vector<ir::NodeId> guides;
+  for (const PrepassChannel& c : r.layout.channels)
+    if (c.kind == PrepassChannel::Kind::Node) guides.push_back(c.node);
+  Requirements prepass = analyze_nodes(r.module, guides);
+  for (const LicPass& l : r.layout.lics) {
+    prepass.gbuffer.insert(GBuffer::Position);
+    prepass.noises.push_back(l.noise);
+  }
+  return prepass;
+}
+
+// What the LIC passes read besides the pre-pass: coverage, depth (streaks stop at jumps), and
+// tangents for tangent fields.
+Requirements lic_pass_requirements(const CompileResult& r) {
+  Requirements lic;
+  for (const LicPass& l : r.layout.lics) {
+    lic.gbuffer.insert(GBuffer::Depth);
+    if (r.style.noises[l.noise].lic->field == Lic::Field::Tangent) lic.gbuffer.insert(GBuffer::Tangent);
+  }
+  return lic;
+}
+
+// The pre-pass and one pass per LIC, ahead of the style pass (passes/partition.h).
+void add_lic_passes(const CompileOptions& o, CompileResult& r, const Requirements& prepass, const Atlas* atlas,
+                    const TemplateLibrary& templates, const std::string& base, const std::string& ext, Diagnostics& diags) {
+  PassArtifact pre{"pre", "prepass", "", {}, plan_resources(r.style, r.requirements, prepass, atlas != nullptr), {},
+                   base + "pre" + ext};
+  for (int a = 0; a < r.layout.attachments(); ++a) pre.outputs.push_back("pre" + std::to_string(a));
+  GlslInput in{r.style, r.module, prepass, pre.resources, atlas, o.style_path, templates};
+  in.passes = &r.layout;
+  in.prepass = true;
+  pre.glsl = write_glsl(in, diags);
+  r.passes.push_back(std::move(pre));
+  for (size_t i = 0; i < r.layout.lics.size(); ++i) {
+    const LicPass& l = r.layout.lics[i];
+    const std::string name = "lic" + std::to_string(i);
+    PassArtifact lic{name, "lic", "", {},
+                     plan_lic_resources(l.noise_channel / 4, l.guide_channel >= 0 ? l.guide_channel / 4 : -1,
+                                        r.style.noises[l.noise].lic->field == Lic::Field::Tangent),
+                     {name}, base + name + ext};
+    lic.glsl = write_lic_glsl(LicInput{r.style, l, lic.resources, o.style_path, templates});
+    r.passes.push_back(std::move(lic));
+  }
+}
+
 bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   Diagnostics& diags = r.diagnostics;
   std::optional<std::string> text = o.style_text;
@@ -145,18 +192,8 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   r.layout = partition(r.module, r.style, style_pass, diags);
   if (diags.has_errors()) return false;
 
-  // What the pre-pass evaluates: the guides, and the noises at the model-space position.
-  std::vector<ir::NodeId> guides;
-  for (const PrepassChannel& c : r.layout.channels)
-    if (c.kind == PrepassChannel::Kind::Node) guides.push_back(c.node);
-  Requirements prepass = analyze_nodes(r.module, guides);
-  Requirements lic_inputs;
-  for (const LicPass& l : r.layout.lics) {
-    prepass.gbuffer.insert(GBuffer::Position);
-    prepass.noises.push_back(l.noise);
-    lic_inputs.gbuffer.insert(GBuffer::Depth);
-    if (r.style.noises[l.noise].lic->field == Lic::Field::Tangent) lic_inputs.gbuffer.insert(GBuffer::Tangent);
-  }
+  const Requirements prepass = prepass_requirements(r);
+  const Requirements lic_inputs = lic_pass_requirements(r);
   r.requirements = r.layout.has_lic() ? merge(merge(style_pass, prepass), lic_inputs) : style_pass;
 
   if (!r.requirements.maps.empty()) {
@@ -169,25 +206,7 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   const std::string base = pass_base(r.output_path);
   const std::string ext = o.target == Target::Spirv ? ".spv" : ".glsl";
 
-  if (r.layout.has_lic()) {
-    PassArtifact pre{"pre", "prepass", "", {}, plan_resources(r.style, r.requirements, prepass, atlas != nullptr), {}, base + ".pre" + ext};
-    for (int a = 0; a < r.layout.attachments(); ++a) pre.outputs.push_back("pre" + std::to_string(a));
-    GlslInput in{r.style, r.module, prepass, pre.resources, atlas, o.style_path, templates};
-    in.passes = &r.layout;
-    in.prepass = true;
-    pre.glsl = write_glsl(in, diags);
-    r.passes.push_back(std::move(pre));
-    for (size_t i = 0; i < r.layout.lics.size(); ++i) {
-      const LicPass& l = r.layout.lics[i];
-      const Noise& noise = r.style.noises[l.noise];
-      PassArtifact lic{"lic" + std::to_string(i), "lic", "", {},
-                       plan_lic_resources(l.noise_channel / 4, l.guide_channel >= 0 ? l.guide_channel / 4 : -1,
-                                          noise.lic->field == Lic::Field::Tangent),
-                       {"lic" + std::to_string(i)}, base + ".lic" + std::to_string(i) + ext};
-      lic.glsl = write_lic_glsl(LicInput{r.style, l, lic.resources, o.style_path, templates});
-      r.passes.push_back(std::move(lic));
-    }
-  }
+  if (r.layout.has_lic()) add_lic_passes(o, r, prepass, atlas, templates, base + ".", ext, diags);
   r.resources = plan_resources(r.style, r.requirements, style_pass, atlas != nullptr, static_cast<int>(r.layout.lics.size()));
   GlslInput in{r.style, r.module, style_pass, r.resources, atlas, o.style_path, templates};
   in.passes = &r.layout;
