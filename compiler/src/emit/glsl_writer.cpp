@@ -7,6 +7,10 @@
 
 namespace stylc {
 
+std::string acos_snippet(const Quality& q) {
+  return q.acos == Quality::Acos::Approx ? "acos_approx" + std::to_string(q.acos_degree) : "acos_exact";
+}
+
 std::string glsl_float(double v) {
   char buf[32];
   auto [p, ec] = std::to_chars(buf, buf + sizeof buf, static_cast<float>(v));
@@ -51,7 +55,7 @@ class Writer {
                    {"style", in_.style.name},
                    {"gbuffer", gbuffer},
                    {"declarations", declarations()},
-                   {"functions", in_.templates.functions(functions_, {{"acos", "acos_exact"}})},
+                   {"functions", in_.templates.functions(functions_, {{"acos", acos_snippet(in_.style.quality)}})},
                    {"inputs", input_block},
                    {"layers", layers}});
   }
@@ -125,7 +129,7 @@ class Writer {
                    {"channels", names},
                    {"declarations", declarations()},
                    {"outputs", outputs},
-                   {"functions", in_.templates.functions(functions_, {{"acos", "acos_exact"}})},
+                   {"functions", in_.templates.functions(functions_, {{"acos", acos_snippet(in_.style.quality)}})},
                    {"inputs", input_block},
                    {"body", body}});
   }

@@ -36,6 +36,9 @@ struct GlslInput {
 // Returns the shader; reports features the writer cannot emit (as located errors).
 std::string write_glsl(const GlslInput& in, Diagnostics& diags);
 
+// The acos implementation quality.acos picks: acos_exact, or acos_approxD (scripts/fit-acos.py).
+std::string acos_snippet(const Quality& q);
+
 // A float literal GLSL parses back to the same float.
 std::string glsl_float(double v);
 

@@ -141,3 +141,24 @@ TEST_F(Parametrizations, SphereThicknessIsLargestAtTheCentre) {
 }
 
 }  // namespace stylrun::test
+
+namespace stylrun::test {
+
+// quality.acos: approx trades a stated error for fewer instructions: on the GPU, the diffuse
+// parametrization differs from the exact reference by the bound the snippet states, divided by
+// pi (diffuse = 1 - acos / pi), and not by more.
+TEST_F(Parametrizations, ApproximateAcosCostsItsStatedError) {
+  const double stated[] = {0, 3.207e-3, 3.261e-4, 3.799e-5};
+  for (int degree : {1, 2, 3}) {
+    Rendered r = render(compile_text("stylc: 1\nquality: { acos: approx, acos_degree: " + std::to_string(degree) +
+                                     " }\nlights: { key: { azimuth: 40, elevation: 25 } }\nlayers:\n  - behavior: diffuse\n"),
+                        "builtin:sphere", 128);
+    ValidationReport report = validate(*r.renderer, r.compiled, r.frame, 1.0);
+    const double err = report.entries.front().stats.max_abs;
+    // lavapipe's own arithmetic adds up to 5e-5 on top (measured with the exact acos).
+    EXPECT_LE(err, stated[degree] / M_PI + 6e-5) << "degree " << degree;
+    if (degree == 1) EXPECT_GT(err, 0.5 * stated[degree] / M_PI) << "the approximation should be visible";
+  }
+}
+
+}  // namespace stylrun::test
