@@ -52,14 +52,13 @@ ErrorStats compare_images(const std::vector<float>& gpu, const std::vector<const
         ++s.step_pixels;
         for (int c = 0; c < channels; ++c) err[c] = std::min(err[c], spanned);
       }
-      const std::vector<double>& best_err = err;
       if (best > s.max_abs) {
         s.max_abs = best;
         s.worst_x = x;
         s.worst_y = y;
       }
       if (best > tolerance) ++s.over_tolerance;
-      for (double e : best_err) {
+      for (double e : err) {
         sum += e;
         sum_sq += e * e;
       }

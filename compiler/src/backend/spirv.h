@@ -9,11 +9,6 @@
 
 namespace stylc {
 
-struct SpirvResult {
-  std::vector<uint32_t> words;
-  std::string log;  // glslang's or the validator's messages when it failed
-};
-
 // Returns nullopt (with `log` set) when glslang rejects the GLSL.
 std::optional<std::vector<uint32_t>> compile_glsl_fragment(const std::string& glsl, std::string& log);
 // Vulkan 1.0 environment. Returns an empty string when valid.

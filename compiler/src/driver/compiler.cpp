@@ -47,14 +47,20 @@ std::optional<std::string> read_style_file(const std::string& path, Diagnostics&
   return text.str();
 }
 
+// OUT.glsl -> OUT: the stem every sibling file is named after (OUT.json, OUT.pre.glsl, ...).
+std::string pass_base(const std::string& output) {
+  fs::path p(output);
+  const std::string e = p.extension().string();
+  if (e == ".glsl" || e == ".spv" || e == ".frag") p.replace_extension();
+  return p.string();
+}
+
 void decide_paths(const CompileOptions& o, CompileResult& r, Quality::AtlasFormat format) {
   const char* ext = o.target == Target::Spirv ? ".spv" : ".glsl";
   r.output_path = o.output_path.empty() ? fs::path(o.style_path).stem().string() + ext : o.output_path;
-  fs::path base(r.output_path);
-  const std::string e = base.extension().string();
-  if (e == ".glsl" || e == ".spv" || e == ".frag") base.replace_extension();
-  r.manifest_path = o.manifest_path.empty() ? base.string() + ".json" : o.manifest_path;
-  r.atlas_path = o.atlas_path.empty() ? base.string() + ".atlas" + atlas_extension(format) : o.atlas_path;
+  const std::string base = pass_base(r.output_path);
+  r.manifest_path = o.manifest_path.empty() ? base + ".json" : o.manifest_path;
+  r.atlas_path = o.atlas_path.empty() ? base + ".atlas" + atlas_extension(format) : o.atlas_path;
 }
 
 // A path as the manifest should name it: relative to the manifest's own folder.
@@ -100,13 +106,6 @@ std::optional<std::vector<uint32_t>> compile_pass(const std::string& glsl, bool 
   return opt;
 }
 
-// OUT.glsl -> OUT, for the other passes' files (OUT.pre.glsl, OUT.lic0.glsl).
-std::string pass_base(const std::string& output) {
-  fs::path p(output);
-  const std::string e = p.extension().string();
-  if (e == ".glsl" || e == ".spv" || e == ".frag") p.replace_extension();
-  return p.string();
-}
 
 // What the LIC pre-pass evaluates: the guides, and the smeared noises at the model-space position.
 Requirements prepass_requirements(const CompileResult& r) {

@@ -6,9 +6,9 @@ namespace {
 using ir::NodeId;
 using ir::Op;
 
-NodeId lower_behavior(ir::Module& m, const Style& style_, const Behavior& b) {
+NodeId lower_behavior(ir::Module& m, const Style& style, const Behavior& b) {
   std::vector<NodeId> args;
-  for (const Behavior& a : b.args) args.push_back(lower_behavior(m, style_, a));
+  for (const Behavior& a : b.args) args.push_back(lower_behavior(m, style, a));
   ir::Node n;
   n.span = b.span;
   switch (b.op) {
@@ -30,7 +30,7 @@ NodeId lower_behavior(ir::Module& m, const Style& style_, const Behavior& b) {
       ir::Node d;
       d.span = b.span;
       d.ref = b.ref;
-      const auto& lic = style_.noises[b.ref].lic;
+      const auto& lic = style.noises[b.ref].lic;
       d.op = lic ? Op::Lic : Op::Noise;
       if (lic && lic->field == Lic::Field::Gradient) d.args.push_back(args[0]);
       args.push_back(m.add(d));
