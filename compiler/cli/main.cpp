@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "diag/suggest.h"
+#include "resolve/resolver.h"
 #include "stylc/compiler.h"
 #include "stylc/output.h"
 
@@ -29,6 +30,8 @@ options:
   -MF FILE                depfile path (implies -MD)
   --map-resolution N      override quality.map_resolution (16..4096)
   --atlas-format F        override quality.atlas_format (unorm8, unorm16, float32)
+  --quality KEY=VALUE     override one quality knob, as written in the style's quality section
+                          (repeatable; e.g. --quality acos=approx --quality acos_degree=2)
   --version               print the version
   --help                  print this help
 
@@ -51,7 +54,7 @@ int usage_error(const std::string& message, const std::string& note = "") {
 }
 
 const std::vector<std::string> kOptions = {"-o", "--target", "--manifest", "--atlas", "-O", "--check", "--emit-ir",
-                                           "-MD", "-MF", "--map-resolution", "--atlas-format", "--version", "--help"};
+                                           "-MD", "-MF", "--map-resolution", "--atlas-format", "--quality", "--version", "--help"};
 
 // Returns -1 to go on, or an exit status.
 int parse(int argc, char** argv, Args& a) {
@@ -81,7 +84,7 @@ int parse(int argc, char** argv, Args& a) {
       return 0;
     }
     if (arg == "-o" || arg == "--manifest" || arg == "--atlas" || arg == "-MF" || arg == "--target" ||
-        arg == "--map-resolution" || arg == "--atlas-format") {
+        arg == "--map-resolution" || arg == "--atlas-format" || arg == "--quality") {
       if (!take(arg.c_str())) return usage_error("option '" + arg + "' needs a value");
       if (arg == "-o") a.compile.output_path = value;
       else if (arg == "--manifest") a.compile.manifest_path = value;
@@ -93,6 +96,12 @@ int parse(int argc, char** argv, Args& a) {
         if (value == "glsl") a.compile.target = stylc::Target::Glsl;
         else if (value == "spirv") a.compile.target = stylc::Target::Spirv;
         else return usage_error("unknown target '" + value + "'", "expected glsl or spirv");
+      } else if (arg == "--quality") {
+        // Checked here, against a scratch copy, so a bad setting is a usage error (exit 2).
+        stylc::Quality scratch;
+        std::string error;
+        if (!stylc::apply_quality_setting(value, scratch, error)) return usage_error(error);
+        a.compile.quality.settings.push_back(value);
       } else if (arg == "--map-resolution") {
         int n = 0;
         try {

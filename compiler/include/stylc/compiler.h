@@ -24,6 +24,7 @@ enum class Target { Glsl, Spirv };
 struct QualityOverrides {
   std::optional<int> map_resolution;
   std::optional<Quality::AtlasFormat> atlas_format;
+  std::vector<std::string> settings;  // "key=value" as in the quality section, applied in order, last
 };
 
 struct CompileOptions {
@@ -48,6 +49,17 @@ struct PassArtifact {
   std::string path;                  // its shader file
 };
 
+// Wall time of each stage of the last compile(), in milliseconds (for bench/; never asserted).
+struct StageTimings {
+  double front_end = 0;    // read, resolve, lower, transforms, analysis, partition
+  double bake = 0;         // map baking and atlas packing
+  double emit = 0;         // GLSL writers
+  double glslang = 0;      // GLSL to SPIR-V
+  double spirv_tools = 0;  // validation, and -O
+  double manifest = 0;
+  double total = 0;
+};
+
 struct CompileResult {
   bool ok = false;
   Diagnostics diagnostics;
@@ -66,6 +78,8 @@ struct CompileResult {
   std::vector<std::string> dependencies;  // the style file and every image it reads
   PassLayout layout;                     // LIC partitioning
   std::vector<PassArtifact> passes;      // every pass in order; the last mirrors glsl/spirv/resources
+
+  StageTimings timings;
 
   // Output paths as decided from the options.
   std::string output_path, manifest_path, atlas_path;

@@ -1,5 +1,6 @@
 #include "stylc/compiler.h"
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -82,9 +83,26 @@ void internal_error(Diagnostics& diags, const std::string& what, const std::stri
 }
 
 // GLSL to validated (and with -O optimized) SPIR-V; a failure here is a stylc bug.
-std::optional<std::vector<uint32_t>> compile_pass(const std::string& glsl, bool optimize, Diagnostics& diags) {
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point& start) {
+  const Clock::time_point now = Clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - start).count();
+  start = now;
+  return ms;
+}
+
+std::optional<std::vector<uint32_t>> compile_pass(const std::string& glsl, bool optimize, Diagnostics& diags,
+                                                  StageTimings& t) {
   std::string log;
+  Clock::time_point start = Clock::now();
   auto words = compile_glsl_fragment(glsl, log);
+  t.glslang += ms_since(start);
+  struct Charge {  // SPIRV-Tools time, on every way out
+    Clock::time_point& start;
+    StageTimings& t;
+    ~Charge() { t.spirv_tools += ms_since(start); }
+  } charge{start, t};
   if (!words) {
     internal_error(diags, "the generated GLSL does not compile", log);
     return std::nullopt;
@@ -156,6 +174,8 @@ void add_lic_passes(const CompileOptions& o, CompileResult& r, const Requirement
 
 bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   Diagnostics& diags = r.diagnostics;
+  StageTimings& t = r.timings;
+  Clock::time_point start = Clock::now();
   std::optional<std::string> text = o.style_text;
   if (!text) text = read_style_file(o.style_path, diags);
   if (!text) return false;
@@ -171,11 +191,16 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   r.style = std::move(*style);
   Quality& q = r.style.quality;
   if (o.quality.atlas_format) q.atlas_format = *o.quality.atlas_format;
-  if (o.quality.map_resolution) {
-    q.map_resolution = *o.quality.map_resolution;
-    for (Map& m : r.style.maps)
-      if (!m.resolution_set && m.image.empty()) m.resolution = q.map_resolution;
+  if (o.quality.map_resolution) q.map_resolution = *o.quality.map_resolution;
+  for (const std::string& setting : o.quality.settings) {
+    std::string error;
+    if (!apply_quality_setting(setting, q, error)) {
+      diags.error(Span{}, error);
+      return false;
+    }
   }
+  for (Map& m : r.style.maps)
+    if (!m.resolution_set && m.image.empty()) m.resolution = q.map_resolution;
   decide_paths(o, r, q.atlas_format);
 
   MapTable maps(r.style, diags);
@@ -195,12 +220,14 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   const Requirements lic_inputs = lic_pass_requirements(r);
   r.requirements = r.layout.has_lic() ? merge(merge(style_pass, prepass), lic_inputs) : style_pass;
 
+  t.front_end = ms_since(start);
   if (!r.requirements.maps.empty()) {
     std::vector<std::pair<int, const BakedMap*>> rows;
     for (int m : r.requirements.maps) rows.emplace_back(m, maps.baked(m));
     r.atlas = build_atlas(rows, q.atlas_format);
   }
   const Atlas* atlas = r.atlas ? &*r.atlas : nullptr;
+  t.bake = ms_since(start);
   TemplateLibrary templates;
   const std::string base = pass_base(r.output_path);
   const std::string ext = o.target == Target::Spirv ? ".spv" : ".glsl";
@@ -212,13 +239,15 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   r.glsl = write_glsl(in, diags);
   if (diags.has_errors()) return false;
   r.passes.push_back(PassArtifact{"style", "style", r.glsl, {}, r.resources, {"color"}, r.output_path});
+  t.emit = ms_since(start);
 
   for (PassArtifact& pass : r.passes) {
-    auto words = compile_pass(pass.glsl, o.optimize_spirv, diags);
+    auto words = compile_pass(pass.glsl, o.optimize_spirv, diags, t);
     if (!words) return false;
     pass.spirv = std::move(*words);
   }
   r.spirv = r.passes.back().spirv;
+  start = Clock::now();
 
   r.dependencies.push_back(o.style_path);
   for (int m : r.requirements.maps)
@@ -234,6 +263,7 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
     manifest.passes.push_back(std::move(mp));
   }
   r.manifest = write_manifest(manifest);
+  t.manifest = ms_since(start);
   return true;
 }
 
@@ -251,6 +281,7 @@ std::string make_escape(const std::string& path) {
 
 CompileResult compile(const CompileOptions& options) {
   CompileResult r;
+  const Clock::time_point start = Clock::now();
   try {
     r.ok = run_pipeline(options, r) && !r.diagnostics.has_errors();
   } catch (const std::exception& e) {
@@ -258,6 +289,7 @@ CompileResult compile(const CompileOptions& options) {
     r.ok = false;
   }
   r.diagnostics_text = r.source ? r.diagnostics.format(*r.source) : r.diagnostics.format(Source(options.style_path, ""));
+  r.timings.total = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   return r;
 }
 

@@ -1,4 +1,6 @@
+#include "reader/yaml_reader.h"
 #include "resolve/keys.h"
+#include "resolve/resolver.h"
 #include "resolve/sections.h"
 #include "resolve/values.h"
 
@@ -59,6 +61,30 @@ const KeyRule<Params> kParamKeys[] = {
 
 void resolve_quality(ResolveContext& ctx, const SNode& node) {
   process_keys<Quality>(ctx, node, "'quality'", kQualityKeys, ctx.style.quality);
+}
+
+bool apply_quality_setting(const std::string& setting, Quality& quality, std::string& error) {
+  const size_t eq = setting.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    error = "expected KEY=VALUE, got '" + setting + "'";
+    return false;
+  }
+  // The setting as the one-entry quality section it stands for, through the same key rules, so
+  // the command line and the file accept exactly the same names and values.
+  const Source source("--quality", setting.substr(0, eq) + ": " + setting.substr(eq + 1));
+  Diagnostics diags;
+  std::optional<SNode> root = read_yaml(source, diags);
+  ResolveContext ctx{source, diags, "", {}};
+  ctx.style.quality = quality;
+  if (root) resolve_quality(ctx, *root);
+  if (diags.has_errors()) {
+    const Diagnostic& d = diags.all().front();
+    error = "--quality " + setting + ": " + d.message;
+    for (const Diagnostic& n : d.notes) error += " (" + n.message + ")";
+    return false;
+  }
+  quality = ctx.style.quality;
+  return true;
 }
 
 void resolve_params(ResolveContext& ctx, const SNode& node) {
