@@ -1,0 +1,26 @@
+#pragma once
+// The command line every bench program shares:
+//   --styles a,b   only styles whose name contains one of the words   (default: all of styles/)
+//   --size WxH     render size                                          (default: 1920x1080)
+//   --repeats N    timed rounds after the warm-up                      (default: 7)
+//   --warmup N     discarded rounds                                     (default: 1)
+//   --mesh M       builtin:knot (default), any stylrun mesh
+//   --out DIR      where the markdown fragment and PNGs go              (default: bench-out)
+#include <cstdint>
+#include <string>
+
+namespace bench {
+
+struct Options {
+  std::string styles;
+  uint32_t width = 1920, height = 1080;
+  int repeats = 7;
+  int warmup = 1;
+  std::string mesh = "builtin:knot";
+  std::string out = "bench-out";
+};
+
+// Exits with status 2 and `usage` on a bad option; --help prints `usage` and exits 0.
+Options parse_options(int argc, char** argv, const std::string& usage);
+
+}  // namespace bench

@@ -1,0 +1,27 @@
+#pragma once
+// Timing statistics. lavapipe runs on the same (shared, noisy) CPU cores as everything else,
+// so a comparison is measured in one run with the candidates interleaved (A B A B ...): drift
+// of the machine's load then hits every candidate alike.
+#include <functional>
+#include <vector>
+
+namespace bench {
+
+struct Timing {
+  double min = 0, median = 0, max = 0;  // ms
+  std::vector<double> samples;          // in measurement order
+};
+
+// Statistics of samples (median of an even count: the mean of the middle two).
+Timing summarize(std::vector<double> samples);
+
+// Calls each candidate `warmup` rounds (discarded), then `repeats` rounds, one call of every
+// candidate per round; each call returns one time in ms.
+std::vector<Timing> measure_interleaved(const std::vector<std::function<double()>>& candidates, int repeats,
+                                        int warmup = 1);
+
+// Per-round ratios b[i] / a[i] of two interleaved series (same length), summarized: a noise
+// band for the ratio of medians.
+Timing ratio_spread(const Timing& a, const Timing& b);
+
+}  // namespace bench

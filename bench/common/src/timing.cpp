@@ -1,0 +1,40 @@
+#include "bench/timing.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace bench {
+
+Timing summarize(std::vector<double> samples) {
+  Timing t;
+  t.samples = samples;
+  if (samples.empty()) return t;
+  std::sort(samples.begin(), samples.end());
+  const size_t n = samples.size();
+  t.min = samples.front();
+  t.max = samples.back();
+  t.median = n % 2 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
+  return t;
+}
+
+std::vector<Timing> measure_interleaved(const std::vector<std::function<double()>>& candidates, int repeats,
+                                        int warmup) {
+  for (int r = 0; r < warmup; ++r)
+    for (const auto& c : candidates) c();
+  std::vector<std::vector<double>> samples(candidates.size());
+  for (int r = 0; r < repeats; ++r)
+    for (size_t i = 0; i < candidates.size(); ++i) samples[i].push_back(candidates[i]());
+  std::vector<Timing> out;
+  for (auto& s : samples) out.push_back(summarize(std::move(s)));
+  return out;
+}
+
+Timing ratio_spread(const Timing& a, const Timing& b) {
+  if (a.samples.size() != b.samples.size()) throw std::invalid_argument("ratio_spread: series of different lengths");
+  std::vector<double> r;
+  for (size_t i = 0; i < a.samples.size(); ++i)
+    if (a.samples[i] > 0) r.push_back(b.samples[i] / a.samples[i]);
+  return summarize(std::move(r));
+}
+
+}  // namespace bench
