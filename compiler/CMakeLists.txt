@@ -58,6 +58,12 @@ target_link_libraries(stylc_compiler
           glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-opt SPIRV-Tools)
 set_target_properties(stylc_compiler PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Debian's glslang is built without RTTI: UBSan's vptr check needs the typeinfo of glslang's
+# classes and the sanitized build (STYLC_SANITIZE, the fuzz build) would not link. The rest of
+# UBSan stays on for this file too.
+if(STYLC_SANITIZE)
+  set_source_files_properties(src/backend/spirv.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 
 add_executable(stylc cli/main.cpp)
 target_link_libraries(stylc PRIVATE stylc_compiler)

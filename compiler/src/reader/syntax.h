@@ -9,6 +9,8 @@
 
 namespace stylc {
 
+struct SEntry;
+
 struct SNode {
   enum class Kind { Null, Scalar, Sequence, Map };
   Kind kind = Kind::Null;
@@ -18,7 +20,7 @@ struct SNode {
   uint32_t text_column = 0; // column of the scalar's first character of content (after a quote)
   bool single_line = true;  // the scalar's text sits on one source line (columns inside it are exact)
   std::vector<SNode> items;                       // Sequence
-  std::vector<std::pair<SNode, SNode>> entries;   // Map, in file order, duplicates kept
+  std::vector<SEntry> entries;                    // Map, in file order, duplicates kept
 
   bool is_scalar() const { return kind == Kind::Scalar; }
   bool is_map() const { return kind == Kind::Map; }
@@ -26,6 +28,14 @@ struct SNode {
   bool is_null() const { return kind == Kind::Null; }
   // "a string", "a list", "a mapping", "nothing": for "expected X, got Y" messages.
   std::string describe() const;
+};
+
+// One key: value of a map. Not std::pair<SNode, SNode>: a pair of a still incomplete type inside
+// SNode is undefined behaviour that libstdc++ rejects under clang (the fuzz build).
+struct SEntry {
+  SNode first;   // the key
+  SNode second;  // the value
+  SEntry(SNode key, SNode value) : first(std::move(key)), second(std::move(value)) {}
 };
 
 }  // namespace stylc
