@@ -85,7 +85,7 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
       if (resource == "uniforms") passes_[p]->set_uniform(binding, uniform_bytes_);
   gbuffer_ms_ = gbuffer_.render(mesh, u.camera);
   // lavapipe shades masked-off pixels at full cost: draw only where the object can be.
-  scissor_ = screen_bounds(u.camera, bounds, e.width, e.height);
+  scissor_ = scissor_enabled_ ? std::optional<VkRect2D>(screen_bounds(u.camera, bounds, e.width, e.height)) : std::nullopt;
   style_ms_ = rerun_style();
   return u;
 }

@@ -47,6 +47,11 @@ class StyleRenderer {
   FloatImage run_with(const std::vector<uint32_t>& spirv, const std::string& name);
   // An earlier pass's output by its manifest name ("pre0", "lic0"), as last rendered.
   FloatImage read_output(const std::string& name) const;
+  // On (the default), render() limits the style passes to the object's screen rectangle; off,
+  // they cover the whole image: for benchmarks measuring what the scissor saves.
+  void set_scissor_enabled(bool enabled) { scissor_enabled_ = enabled; }
+  // The rectangle the last render() drew the style passes over (nullopt: the whole image).
+  std::optional<VkRect2D> scissor() const { return scissor_; }
 
  private:
   std::vector<PassBinding> bindings(const PassPlan& pass) const;
@@ -58,6 +63,7 @@ class StyleRenderer {
   std::vector<std::unique_ptr<FullscreenPass>> passes_;  // the plan's, in order
   std::vector<std::byte> uniform_bytes_;
   std::optional<VkRect2D> scissor_;
+  bool scissor_enabled_ = true;
   std::optional<double> gbuffer_ms_, style_ms_;
 };
 
