@@ -32,6 +32,7 @@ struct Row {
   bool measured = false;
   Timing ratio;  // per-round ratios
   double ratio_of_medians = 0;
+  double time_ratio = 0;  // median of the per-round ratios: what the report shows
   ErrorStats error;
   size_t spirv = 0;
 };
@@ -100,9 +101,10 @@ StyleResult run_style(const Scene& scene, const std::string& path, const Options
       default_samples.insert(default_samples.end(), t[0].samples.begin(), t[0].samples.end());
       row.ratio = ratio_spread(t[0], t[1]);
       row.ratio_of_medians = t[1].median / t[0].median;
+      row.time_ratio = row.ratio.median;
       row.measured = true;
       std::fprintf(stderr, "%s %s=%s: x%.3f, max %.5f mean %.6f\n", res.name.c_str(), knob.name.c_str(),
-                   s.label.c_str(), row.ratio_of_medians, row.error.max_abs, row.error.mean_abs);
+                   s.label.c_str(), row.time_ratio, row.error.max_abs, row.error.mean_abs);
       rows.push_back(row);
     }
     if (unavailable) {
@@ -124,12 +126,12 @@ StyleResult run_style(const Scene& scene, const std::string& path, const Options
 void write_plot(const StyleResult& r, const std::string& out_dir) {
   PlotSpec spec;
   spec.title = r.name + ": knob settings (red: default)";
-  spec.x_label = "style-pass time / default's (same run, median)";
+  spec.x_label = "style-pass time / default's (same run, median of paired frames)";
   spec.y_label = "mean abs error, 8-bit output vs double reference (log)";
   spec.points.push_back({1.0, r.default_error.mean_abs, "default", true});
   for (const Row& row : r.rows)
     if (row.measured && std::isfinite(row.error.mean_abs))
-      spec.points.push_back({row.ratio_of_medians, row.error.mean_abs, row.knob + "=" + row.setting, false});
+      spec.points.push_back({row.time_ratio, row.error.mean_abs, row.knob + "=" + row.setting, false});
   write_plot_png(out_dir + "/pareto-" + r.name + ".png", spec);
 }
 
@@ -143,18 +145,18 @@ std::string style_section(const StyleResult& r, const std::string& image_prefix)
   std::vector<std::vector<std::string>> rows;
   for (const Row& row : r.rows) {
     if (!row.measured) {
-      rows.push_back({row.knob, row.setting, "", "", "", "", "", row.note});
+      rows.push_back({row.knob, row.setting, "", "", "", "", "", "", row.note});
       continue;
     }
     const std::string note = !std::isfinite(row.error.max_abs) ? std::to_string(row.error.non_finite) + " non-finite pixels"
                              : row.error.max_abs <= kBar   ? "within 1/255"
                                                            : "";
-    rows.push_back({row.knob, row.setting, fixed(row.ratio_of_medians, 3),
+    rows.push_back({row.knob, row.setting, fixed(row.time_ratio, 3),
                     fixed(row.ratio.min, 2) + " – " + fixed(row.ratio.max, 2), error_255(row.error.max_abs),
                     error_255(row.error.mean_abs), psnr_text(row.error.psnr), std::to_string(row.spirv), note});
   }
   if (!rows.empty()) {
-    md += markdown_table({"knob", "setting", "time ratio", "per-frame ratio min – max", "max abs error",
+    md += markdown_table({"knob", "setting", "time ratio", "ratio min – max", "max abs error",
                           "mean abs error", "PSNR dB", "SPIR-V", "note"},
                          rows);
     md += "\n";
@@ -175,12 +177,12 @@ std::string summary_table(const std::vector<StyleResult>& results) {
     for (const Row& row : r.rows) {
       if (!row.measured) continue;
       ++measured;
-      if (row.error.max_abs <= kBar && (!best || row.ratio_of_medians < best->ratio_of_medians)) best = &row;
+      if (row.error.max_abs <= kBar && (!best || row.time_ratio < best->time_ratio)) best = &row;
     }
     rows.push_back({r.name, ms_spread(r.default_ms.min, r.default_ms.median, r.default_ms.max),
                     std::to_string(r.default_spirv), error_255(r.default_error.max_abs), psnr_text(r.default_error.psnr),
                     std::to_string(measured),
-                    best ? best->knob + "=" + best->setting + " (x" + fixed(best->ratio_of_medians, 3) + ")" : "none"});
+                    best ? best->knob + "=" + best->setting + " (x" + fixed(best->time_ratio, 3) + ")" : "none"});
   }
   return markdown_table({"style", "default style passes ms (min – max)", "SPIR-V", "default max abs error",
                          "default PSNR dB", "settings measured", "fastest setting within 1/255"},
@@ -215,10 +217,11 @@ int run(int argc, char** argv) {
 
   std::string md = "## Accuracy knobs\n\n";
   md += "Every example style at every knob setting, `" + scene.mesh_name() + "` at " + std::to_string(opt.width) + "x" +
-        std::to_string(opt.height) + " with the default camera. **Time ratio**: median GPU time (timestamp queries) of "
-        "the style passes with the setting over the default's, the two measured interleaved in the same run (" +
+        std::to_string(opt.height) + " with the default camera. **Time ratio**: GPU time (timestamp queries) of "
+        "the style passes with the setting over the default's, the two measured interleaved in the same run, one frame "
+        "of each per round; the median of the rounds' ratios (" +
         std::to_string(opt.warmup) + " warm-up round(s) excluded, then " + std::to_string(opt.repeats) +
-        " rounds; the per-frame ratio range shows the noise). **Error**: the 8-bit output against the double-precision "
+        " rounds, odd rounds in reverse order; the range of the rounds' ratios shows the noise). **Error**: the 8-bit output against the double-precision "
         "CPU reference of the style at its default quality, evaluated on the G-buffer the GPU rendered (covered pixels; "
         "a pixel on a hard map step may take either side, as in `stylrun --validate`). The reference reads the default's "
         "atlas texels, so map and atlas settings are measured against the default's maps. **Default** is the style as "

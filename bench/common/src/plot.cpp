@@ -160,11 +160,30 @@ RgbImage render_plot(const PlotSpec& s) {
   }
   for (const auto& p : s.points)
     if (p.highlight) c.disc(m.px(p.x), m.py(p.y), 6, kDefaultRgb);
-  for (const auto& p : s.points) {
-    const int x = static_cast<int>(m.px(p.x)) + 7;
+  // Labels, the default's first; one that would overlap a label already placed tries a few
+  // positions above and below, and is left out (the table has it) when none is free.
+  struct Box {
+    int x0, y0, x1, y1;
+  };
+  std::vector<Box> placed;
+  std::vector<size_t> order(s.points.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_partition(order.begin(), order.end(), [&](size_t i) { return s.points[i].highlight; });
+  for (size_t i : order) {
+    const auto& p = s.points[i];
     const int w = text_width(p.label, 1);
-    c.text(p.label, x + w < s.width ? x : static_cast<int>(m.px(p.x)) - 7 - w, static_cast<int>(m.py(p.y)) - 10, 1,
-           p.highlight ? kDefaultRgb : kText);
+    const int right = static_cast<int>(m.px(p.x)) + 7;
+    const int x = right + w < s.width ? right : static_cast<int>(m.px(p.x)) - 7 - w;
+    for (int dy : {-10, 4, -20, 14, -30, 24}) {
+      const Box b{x - 1, static_cast<int>(m.py(p.y)) + dy - 1, x + w + 1, static_cast<int>(m.py(p.y)) + dy + kGlyphHeight + 1};
+      const bool overlaps = std::any_of(placed.begin(), placed.end(), [&](const Box& o) {
+        return b.x0 < o.x1 && o.x0 < b.x1 && b.y0 < o.y1 && o.y0 < b.y1;
+      });
+      if (overlaps) continue;
+      placed.push_back(b);
+      c.text(p.label, x, b.y0 + 1, 1, p.highlight ? kDefaultRgb : kText);
+      break;
+    }
   }
   return img;
 }

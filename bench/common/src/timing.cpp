@@ -22,8 +22,13 @@ std::vector<Timing> measure_interleaved(const std::vector<std::function<double()
   for (int r = 0; r < warmup; ++r)
     for (const auto& c : candidates) c();
   std::vector<std::vector<double>> samples(candidates.size());
+  // Odd rounds run the candidates in reverse (A B, B A, A B, ...), so a load that rises or falls
+  // steadily during a round favours none of them.
   for (int r = 0; r < repeats; ++r)
-    for (size_t i = 0; i < candidates.size(); ++i) samples[i].push_back(candidates[i]());
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      const size_t i = r % 2 ? candidates.size() - 1 - k : k;
+      samples[i].push_back(candidates[i]());
+    }
   std::vector<Timing> out;
   for (auto& s : samples) out.push_back(summarize(std::move(s)));
   return out;

@@ -69,10 +69,10 @@ TEST(Timing, InterleavesCandidatesAndDropsWarmup) {
   int calls = 0;
   const auto t = measure_interleaved({[&] { order.push_back('a'); return double(++calls); },
                                       [&] { order.push_back('b'); return double(++calls); }},
-                                     2, 1);
-  EXPECT_EQ(std::string(order.begin(), order.end()), "ababab");
-  EXPECT_EQ(t[0].samples, (std::vector<double>{3, 5}));
-  EXPECT_EQ(t[1].samples, (std::vector<double>{4, 6}));
+                                     3, 1);
+  EXPECT_EQ(std::string(order.begin(), order.end()), "ab" "ab" "ba" "ab");  // warm-up, then alternating
+  EXPECT_EQ(t[0].samples, (std::vector<double>{3, 6, 7}));
+  EXPECT_EQ(t[1].samples, (std::vector<double>{4, 5, 8}));
 }
 
 TEST(Pareto, KeepsOnlyUndominatedPointsSortedByTime) {

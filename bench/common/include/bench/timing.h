@@ -16,7 +16,8 @@ struct Timing {
 Timing summarize(std::vector<double> samples);
 
 // Calls each candidate `warmup` rounds (discarded), then `repeats` rounds, one call of every
-// candidate per round; each call returns one time in ms.
+// candidate per round, odd rounds in reverse order (A B, B A, ...); each call returns one time
+// in ms. Timing::samples[k] of every candidate come from the same round k.
 std::vector<Timing> measure_interleaved(const std::vector<std::function<double()>>& candidates, int repeats,
                                         int warmup = 1);
 
