@@ -4,10 +4,11 @@ add_library(stylc_reference STATIC
   uniform_values.cpp
   reference_evaluator.cpp
   image_compare.cpp
-  analytic_gbuffer.cpp)
+  analytic_gbuffer.cpp
+  hard_gbuffer.cpp)
 target_include_directories(stylc_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stylc_reference PUBLIC stylc_compiler)
 
-add_executable(stylc_reference_tests reference_test.cpp)
+add_executable(stylc_reference_tests reference_test.cpp hard_gbuffer_reference_test.cpp)
 target_link_libraries(stylc_reference_tests PRIVATE stylc_reference GTest::gtest_main)
 add_test(NAME reference COMMAND stylc_reference_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
