@@ -23,7 +23,8 @@ add_executable(stylc_unit_tests
   output_test.cpp
   lic_kernel_test.cpp
   partition_test.cpp
-  acos_approx_test.cpp)
+  acos_approx_test.cpp
+  quality_knobs_test.cpp)
 target_link_libraries(stylc_unit_tests PRIVATE stylc_compiler GTest::gtest_main PkgConfig::OIIO)
 target_compile_definitions(stylc_unit_tests PRIVATE STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # One ctest entry for the whole binary: each test takes milliseconds, while starting a process

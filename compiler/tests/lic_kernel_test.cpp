@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "backend/spirv.h"
+#include "emit/glsl_writer.h"
 #include "emit/template_library.h"
 
 namespace stylc {
@@ -421,7 +422,8 @@ TEST(LicGlsl, CompilesAndValidatesForBothFieldsAndSamplerLayouts) {
        "stylc_curvature(px, size, vec3(0.0, 0.0, 1.0), 1.0, 1.0)"},
   };
   for (const Case& c : cases) {
-    std::string glsl = lic_shader(c.decls, lib.functions(c.wanted), c.call);
+    const Quality q;
+    std::string glsl = lic_shader(c.decls, lib.functions(c.wanted, snippet_choices(q), snippet_values(q)), c.call);
     std::string log;
     auto words = compile_glsl_fragment(glsl, log);
     ASSERT_TRUE(words) << log << "\n" << glsl;

@@ -260,6 +260,34 @@ TEST(SolidNoise, MoreOctavesAddHighFrequencyEnergy) {
   }
 }
 
+// quality.noise_subpixel: drop: octaves fade out between a quarter and half a cycle per pixel,
+// the normalization keeps every octave (the mean stays 0.5), and footprint 0 changes nothing.
+TEST(SolidNoise, SubpixelOctavesFadeOutWithTheFootprint) {
+  EXPECT_EQ(noise_detail::subpixel_weight(4, 0), 1.0f);
+  EXPECT_EQ(noise_detail::subpixel_weight(4, 0.25f / 4), 1.0f);
+  EXPECT_EQ(noise_detail::subpixel_weight(4, 0.5f / 4), 0.0f);
+  EXPECT_NEAR(noise_detail::subpixel_weight(4, 0.375f / 4), 0.5f, 1e-6);
+  EXPECT_EQ(noise_detail::subpixel_weight(4, std::numeric_limits<float>::quiet_NaN()), 1.0f);
+  NoiseParams four;
+  four.frequency = 4;
+  four.octaves = 4;
+  NoiseParams two = four;
+  two.octaves = 2;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-3, 3);
+  for (int i = 0; i < 2000; ++i) {
+    const float x = u(rng), y = u(rng), z = u(rng);
+    EXPECT_EQ(evaluate_noise(four, x, y, z, 0), evaluate_noise(four, x, y, z));
+    // Every octave beyond Nyquist: the field is its mean.
+    EXPECT_EQ(evaluate_noise(four, x, y, z, 0.125f), 0.5);
+    // Octaves 0 and 1 kept whole (f * footprint <= 0.25), 2 and 3 dropped: the two-octave field
+    // with the four-octave normalization (1.875 against 1.5).
+    const double dropped = evaluate_noise(four, x, y, z, 0.03125f) - 0.5;
+    const double kept = evaluate_noise(two, x, y, z) - 0.5;
+    EXPECT_NEAR(dropped * 1.875, kept * 1.5, 2e-6);
+  }
+}
+
 TEST(SolidNoise, SeedsGiveUnrelatedFieldsAndTheSameSeedTheSameField) {
   for (Type type : {Type::Gradient, Type::Cellular}) {
     NoiseParams a = type == Type::Gradient ? gradient(2, 3, 0) : cellular(2, 0, 0);
@@ -483,8 +511,8 @@ const char* kTestMain =
     "layout(location = 1) flat in int octaves;\n"
     "layout(location = 0) out vec4 out_color;\n"
     "void main() {\n"
-    "  float g = stylc_noise_gradient(position, 8.0, 3, 2.0, 0.5, 1.0, 7u);\n"
-    "  float h = stylc_noise_gradient(position, 60.0, octaves, 1.9, 0.6, 2.0, uint(-5));\n"
+    "  float g = stylc_noise_gradient(position, 8.0, 3, 2.0, 0.5, 1.0, 7u, 0.0);\n"
+    "  float h = stylc_noise_gradient(position, 60.0, octaves, 1.9, 0.6, 2.0, uint(-5), 0.01);\n"
     "  float c = stylc_noise_cellular(position, 12.0, 0.5, 1.0, 3u);\n"
     "  out_color = vec4(g, h, c, 1.0);\n"
     "}\n";
@@ -511,7 +539,7 @@ TEST(SolidNoiseGlsl, RequiresLinesPullInTheCommonPart) {
         << name;
     std::string body = lib.functions({name});
     EXPECT_NE(body.find("uvec4 stylc_pcg4d("), std::string::npos) << name;
-    std::string call = std::string(name) == "noise_gradient" ? "stylc_noise_gradient(p, 4.0, 2, 2.0, 0.5, 1.0, 1u)"
+    std::string call = std::string(name) == "noise_gradient" ? "stylc_noise_gradient(p, 4.0, 2, 2.0, 0.5, 1.0, 1u, 0.0)"
                                                              : "stylc_noise_cellular(p, 4.0, 0.5, 1.0, 1u)";
     std::string glsl = "#version 450\n" + body +
                        "layout(location = 0) in vec3 p;\nlayout(location = 0) out vec4 o;\n"

@@ -64,8 +64,31 @@ class PixelEvaluator {
 
   double noise_at(int noise) const {
     const size_t q = g_.pixel(x_, y_) * 4;
-    return stylc::evaluate_noise(stylc::noise_params(c_.style.noises[noise], c_.style.quality), g_.position[q],
-                                 g_.position[q + 1], g_.position[q + 2]);
+    const stylc::NoiseParams p = stylc::noise_params(c_.style.noises[noise], c_.style.quality);
+    const bool drop = c_.style.quality.noise_subpixel == stylc::Quality::NoiseSubpixel::Drop &&
+                      p.type == stylc::NoiseParams::Type::Gradient && p.octaves > 1;
+    return stylc::evaluate_noise(p, g_.position[q], g_.position[q + 1], g_.position[q + 2],
+                                 drop ? footprint() : 0.0f);
+  }
+
+  // The model-space size of the pixel for quality.noise_subpixel: drop, as
+  // templates/lib/noise_footprint.glsl computes it (in float, like the GPU).
+  float footprint() const {
+    const size_t c = g_.pixel(x_, y_) * 4;
+    auto axis = [&](int dx, int dy) {
+      float best = -1;
+      for (int s = -1; s <= 1; s += 2) {
+        const int x = x_ + s * dx, y = y_ + s * dy;
+        if (x < 0 || y < 0 || x >= g_.width || y >= g_.height || !(g_.position[g_.pixel(x, y) * 4 + 3] > 0.5f)) continue;
+        const size_t q = g_.pixel(x, y) * 4;
+        float d2 = 0;
+        for (int i = 0; i < 3; ++i) d2 += (g_.position[q + i] - g_.position[c + i]) * (g_.position[q + i] - g_.position[c + i]);
+        const float dist = std::sqrt(d2);
+        best = best < 0 ? dist : std::min(best, dist);
+      }
+      return std::max(best, 0.0f);
+    };
+    return std::max(axis(1, 0), axis(0, 1));
   }
 
   Rgba layer_color(const stylc::ir::Layer& l) {
@@ -94,28 +117,54 @@ class PixelEvaluator {
     return normalized({-p[0], -p[1], -p[2]}, {0, 0, 1});
   }
 
-  // d n_axis / d (pixel), central where both neighbours are usable, one-sided where one is.
-  double normal_derivative(int dx, int dy, int axis) const {
-    auto usable = [&](int x, int y, double& component) {
-      if (x < 0 || y < 0 || x >= g_.width || y >= g_.height || !g_.covered(x, y)) return false;
-      const size_t q = g_.pixel(x, y);
-      if (!(std::abs(g_.depth[q] - depth_) <= kDepthJump * depth_)) return false;
-      component = normalized({g_.normal[q * 4], g_.normal[q * 4 + 1], g_.normal[q * 4 + 2]}, n_)[axis];
-      return true;
-    };
-    double a = 0, b = 0;
-    const bool ua = usable(x_ + dx, y_ + dy, a);
-    const bool ub = usable(x_ - dx, y_ - dy, b);
+  // A neighbour `dx, dy` away counts when it is in the image, covered and on the same surface;
+  // `n` is its normal, normalized toward the centre's.
+  bool neighbour(int dx, int dy, Vec3& n) const {
+    const int x = x_ + dx, y = y_ + dy;
+    if (x < 0 || y < 0 || x >= g_.width || y >= g_.height || !g_.covered(x, y)) return false;
+    const size_t q = g_.pixel(x, y);
+    if (!(std::abs(g_.depth[q] - depth_) <= kDepthJump * depth_)) return false;
+    n = normalized({g_.normal[q * 4], g_.normal[q * 4 + 1], g_.normal[q * 4 + 2]}, n_);
+    return true;
+  }
+
+  // Central where both sides are usable, one-sided where one is, per `width` pixels.
+  static double difference(double a, bool ua, double b, bool ub, double c) {
     if (ua && ub) return 0.5 * (a - b);
-    if (ua) return a - n_[axis];
-    if (ub) return n_[axis] - b;
+    if (ua) return a - c;
+    if (ub) return c - b;
     return 0;
   }
 
+  // d n.x / dx and d n.y / dy per `width` pixels with quality.curvature_stencil; +y is the row
+  // above (templates/lib/curvature_cross.glsl and curvature_box.glsl).
+  std::array<double, 2> normal_derivatives() const {
+    const stylc::Quality& q = c_.style.quality;
+    const int w = q.curvature_width;
+    Vec3 e, west, north, south;
+    const bool ue = neighbour(w, 0, e), uw = neighbour(-w, 0, west);
+    const bool un = neighbour(0, -w, north), us = neighbour(0, w, south);
+    double dx = difference(e[0], ue, west[0], uw, n_[0]);
+    double dy = difference(north[1], un, south[1], us, n_[1]);
+    if (q.curvature_stencil == stylc::Quality::CurvatureStencil::Cross) return {dx, dy};
+    Vec3 ne, nw, se, sw;
+    const bool une = neighbour(w, -w, ne), unw = neighbour(-w, -w, nw);
+    const bool use = neighbour(w, w, se), usw = neighbour(-w, w, sw);
+    double wx = 2, wy = 2;
+    dx *= 2;
+    dy *= 2;
+    if (une && unw) dx += 0.5 * (ne[0] - nw[0]), wx += 1;
+    if (use && usw) dx += 0.5 * (se[0] - sw[0]), wx += 1;
+    if (une && use) dy += 0.5 * (ne[1] - se[1]), wy += 1;
+    if (unw && usw) dy += 0.5 * (nw[1] - sw[1]), wy += 1;
+    return {dx / wx, dy / wy};
+  }
+
   double curvature() const {
-    // Mean curvature of the screen-space normal field, per unit of image height; +y is up, the
-    // row above.
-    const double kappa = 0.5 * (normal_derivative(1, 0, 0) + normal_derivative(0, -1, 1)) * g_.height;
+    // Mean curvature of the screen-space normal field, per unit of image height. The mapping is
+    // always the exact one: quality.curvature_mapping: rational is an approximation of it.
+    const auto [dx, dy] = normal_derivatives();
+    const double kappa = 0.5 * (dx + dy) / c_.style.quality.curvature_width * g_.height;
     return 0.5 * (1 + std::tanh(u_.curvature_scale * kappa));
   }
 

@@ -11,6 +11,17 @@ std::string acos_snippet(const Quality& q) {
   return q.acos == Quality::Acos::Approx ? "acos_approx" + std::to_string(q.acos_degree) : "acos_exact";
 }
 
+std::map<std::string, std::string> snippet_choices(const Quality& q) {
+  return {{"acos", acos_snippet(q)},
+          {"curvature_map", q.curvature_mapping == Quality::CurvatureMapping::Rational ? "curvature_map_rational"
+                                                                                       : "curvature_map_exact"},
+          {"curvature_stencil", q.curvature_stencil == Quality::CurvatureStencil::Box ? "curvature_box" : "curvature_cross"}};
+}
+
+std::map<std::string, std::string> snippet_values(const Quality& q) {
+  return {{"width", std::to_string(q.curvature_width)}};
+}
+
 std::string glsl_float(double v) {
   char buf[32];
   auto [p, ec] = std::to_chars(buf, buf + sizeof buf, static_cast<float>(v));
@@ -55,7 +66,7 @@ class Writer {
                    {"style", in_.style.name},
                    {"gbuffer", gbuffer},
                    {"declarations", declarations()},
-                   {"functions", in_.templates.functions(functions_, {{"acos", acos_snippet(in_.style.quality)}})},
+                   {"functions", in_.templates.functions(functions_, snippet_choices(in_.style.quality), snippet_values(in_.style.quality))},
                    {"inputs", input_block},
                    {"layers", layers}});
   }
@@ -129,7 +140,7 @@ class Writer {
                    {"channels", names},
                    {"declarations", declarations()},
                    {"outputs", outputs},
-                   {"functions", in_.templates.functions(functions_, {{"acos", acos_snippet(in_.style.quality)}})},
+                   {"functions", in_.templates.functions(functions_, snippet_choices(in_.style.quality), snippet_values(in_.style.quality))},
                    {"inputs", input_block},
                    {"body", body}});
   }
@@ -140,13 +151,18 @@ class Writer {
     auto has = [&](Op op) { return ops.count(op) > 0; };
     const bool needs_n = has(Op::Diffuse) || has(Op::Specular) || has(Op::Silhouette) || has(Op::Curvature);
     std::vector<std::string> lines;
-    if (in_.requirements.view_vector || has(Op::Curvature)) lines.push_back("input_size");
+    footprint_ = needs_footprint();
+    if (in_.requirements.view_vector || has(Op::Curvature) || footprint_) lines.push_back("input_size");
     lines.push_back("input_normal");
     lines.push_back("input_coverage");
     if (needs_n) lines.push_back("input_n");
     if (g.count(GBuffer::Depth)) lines.push_back("input_depth");
     if (g.count(GBuffer::BackDepth)) lines.push_back("input_back_depth");
     if (g.count(GBuffer::Position)) lines.push_back("input_position");
+    if (footprint_) {
+      lines.push_back("input_footprint");
+      functions_.insert("noise_footprint");
+    }
     if (in_.requirements.view_vector) {
       lines.push_back("input_v");
       functions_.insert("view_vector");
@@ -171,6 +187,16 @@ class Writer {
                {{"row", std::to_string(row)}, {"res", std::to_string(r.resolution)}, {"a", arg}});
   }
 
+  // quality.noise_subpixel: drop, and a gradient noise of several octaves in this pass.
+  bool needs_footprint() const {
+    if (in_.style.quality.noise_subpixel != Quality::NoiseSubpixel::Drop) return false;
+    for (int i : in_.requirements.noises) {
+      const NoiseParams p = noise_params(in_.style.noises[i], in_.style.quality);
+      if (p.type == NoiseParams::Type::Gradient && p.octaves > 1) return true;
+    }
+    return false;
+  }
+
   // Parameters go in as literals: they are constants of the style, and the CPU reference
   // evaluates exactly these float values (noise_params()).
   std::string noise(const Noise& nz) {
@@ -184,7 +210,8 @@ class Writer {
     functions_.insert("noise_gradient");
     return tpl("noise_gradient", {{"frequency", glsl_float(p.frequency)}, {"octaves", std::to_string(p.octaves)},
                                   {"lacunarity", glsl_float(p.lacunarity)}, {"gain", glsl_float(p.gain)},
-                                  {"amplitude", glsl_float(p.amplitude)}, {"seed", seed}});
+                                  {"amplitude", glsl_float(p.amplitude)}, {"seed", seed},
+                                  {"footprint", footprint_ && p.octaves > 1 ? "footprint" : "0.0"}});
   }
 
   std::string expression(NodeId id) {
@@ -247,7 +274,11 @@ class Writer {
     emit_needed(l.behavior, out);
     const std::string color = "c" + std::to_string(index);
     const std::string v = operand(l.behavior);
-    out += "  vec4 " + color + " = " +
+    // quality.precision: medium: a layer's color may be fp16 (RelaxedPrecision in SPIR-V): it is
+    // a map texel or a grey value bound for an 8-bit output, 11 mantissa bits are enough. The
+    // behaviors, the stack, positions, depth and noise stay 32-bit.
+    const bool medium = in_.style.quality.precision == Quality::Precision::Medium;
+    out += std::string("  ") + (medium ? "mediump " : "") + "vec4 " + color + " = " +
            (l.color_map >= 0 ? map_lookup("color", l.color_map, v) : tpl("color_grey", {{"a", v}})) + ";\n";
     functions_.insert("composite");
     std::map<std::string, std::string> values{{"color", color}, {"opacity", glsl_float(l.opacity)}};
@@ -266,6 +297,7 @@ class Writer {
   std::vector<bool> emitted_;
   std::vector<int> atlas_row_;  // by Style::maps index
   std::set<std::string> functions_;
+  bool footprint_ = false;  // the pixel footprint is computed (inputs() decides)
 };
 
 }  // namespace

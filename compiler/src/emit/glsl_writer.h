@@ -38,6 +38,9 @@ std::string write_glsl(const GlslInput& in, Diagnostics& diags);
 
 // The acos implementation quality.acos picks: acos_exact, or acos_approxD (scripts/fit-acos.py).
 std::string acos_snippet(const Quality& q);
+// Every knob-selected snippet (abstract name -> lib file) and the placeholders they take.
+std::map<std::string, std::string> snippet_choices(const Quality& q);
+std::map<std::string, std::string> snippet_values(const Quality& q);
 
 // A float literal GLSL parses back to the same float.
 std::string glsl_float(double v);

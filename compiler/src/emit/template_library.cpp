@@ -56,7 +56,8 @@ const std::string& TemplateLibrary::node(const std::string& name) const {
 }
 
 std::string TemplateLibrary::functions(const std::set<std::string>& wanted,
-                                       const std::map<std::string, std::string>& choices) const {
+                                       const std::map<std::string, std::string>& choices,
+                                       const std::map<std::string, std::string>& values) const {
   std::string out;
   std::set<std::string> done, visiting;
   std::function<void(const std::string&)> visit = [&](const std::string& abstract) {
@@ -83,7 +84,8 @@ std::string TemplateLibrary::functions(const std::set<std::string>& wanted,
     visiting.erase(name);
     done.insert(name);
     out += '\n';
-    out.append(text);
+    if (text.find("{{") == std::string_view::npos) out.append(text);
+    else out += render(text, values);
   };
   for (const auto& w : wanted) visit(w);
   return out;

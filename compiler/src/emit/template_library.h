@@ -31,9 +31,11 @@ class TemplateLibrary {
   const std::string& node(const std::string& name) const;
   // Library functions (lib/NAME.glsl) for `wanted` and everything they require, in dependency
   // order, without their `// requires:` lines. `choices` picks an implementation for an abstract
-  // name (e.g. "acos" -> "acos_exact"), which is how accuracy knobs select snippets.
+  // name (e.g. "acos" -> "acos_exact"), which is how accuracy knobs select snippets; `values`
+  // fills the {{placeholders}} of the functions that have some (e.g. a stencil's width).
   std::string functions(const std::set<std::string>& wanted,
-                        const std::map<std::string, std::string>& choices = {}) const;
+                        const std::map<std::string, std::string>& choices = {},
+                        const std::map<std::string, std::string>& values = {}) const;
 
  private:
   std::map<std::string, std::string_view> files_;

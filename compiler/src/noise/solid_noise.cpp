@@ -184,7 +184,12 @@ float worley_f1(const std::array<uint32_t, 3>& c, const std::array<float, 3>& t,
   return std::sqrt(best);
 }
 
-float fbm(const NoiseParams& p, float x, float y, float z) {
+float subpixel_weight(float frequency, float footprint) {
+  if (!(footprint > 0.0f)) return 1.0f;
+  return std::clamp(2.0f - 4.0f * (frequency * footprint), 0.0f, 1.0f);
+}
+
+float fbm(const NoiseParams& p, float x, float y, float z, float footprint) {
   x = clamp_coordinate(x);
   y = clamp_coordinate(y);
   z = clamp_coordinate(z);
@@ -193,8 +198,14 @@ float fbm(const NoiseParams& p, float x, float y, float z) {
   float f = clamp_frequency(p.frequency);
   float sum = 0.0f, norm = 0.0f, a = 1.0f;
   for (int k = 0; k < octaves; ++k) {
-    LatticeCoord sx = split_lattice(x, f), sy = split_lattice(y, f), sz = split_lattice(z, f);
-    sum += a * perlin({sx.cell, sy.cell, sz.cell}, {sx.frac, sy.frac, sz.frac}, octave_key(p.seed, k));
+    // The normalization keeps every octave, so dropping fine ones low-passes the field instead
+    // of raising its contrast. Frequencies never fall (lacunarity >= 1): once an octave's weight
+    // is 0, every later one's is too.
+    const float w = subpixel_weight(f, footprint);
+    if (w > 0.0f) {
+      LatticeCoord sx = split_lattice(x, f), sy = split_lattice(y, f), sz = split_lattice(z, f);
+      sum += (a * w) * perlin({sx.cell, sy.cell, sz.cell}, {sx.frac, sy.frac, sz.frac}, octave_key(p.seed, k));
+    }
     norm += a;
     a *= gain;
     f = clamp_frequency(f * p.lacunarity);
@@ -204,11 +215,11 @@ float fbm(const NoiseParams& p, float x, float y, float z) {
 
 }  // namespace noise_detail
 
-double evaluate_noise(const NoiseParams& p, float x, float y, float z) {
+double evaluate_noise(const NoiseParams& p, float x, float y, float z, float footprint) {
   using namespace noise_detail;
   float n;
   if (p.type == NoiseParams::Type::Gradient) {
-    n = 0.5f + 0.5f * fbm(p, x, y, z);
+    n = 0.5f + 0.5f * fbm(p, x, y, z, footprint);
   } else {
     const float f = clamp_frequency(p.frequency);
     const uint32_t key = octave_key(p.seed, 0);

@@ -22,7 +22,9 @@ struct NoiseParams {
 };
 
 // d in [0, 1] at model-space position (x, y, z), finite for every input (NaN positions count as 0).
-double evaluate_noise(const NoiseParams& p, float x, float y, float z);
+// `footprint` > 0 (quality.noise_subpixel: drop) is the model-space size of the pixel: gradient
+// octaves fade out as their frequency times it goes from 0.25 to 0.5, and finer ones are skipped.
+double evaluate_noise(const NoiseParams& p, float x, float y, float z, float footprint = 0);
 
 // The building blocks, exposed for tests and for documentation of what the GLSL must reproduce.
 namespace noise_detail {
@@ -31,6 +33,10 @@ inline constexpr int kMaxOctaves = 16;
 // |position| and |frequency| are clamped to these so p * f (<= 2^124) never overflows float32.
 inline constexpr float kMaxCoordinate = 0x1p60f;
 inline constexpr float kMaxFrequency = 0x1p64f;
+
+// An octave's weight under quality.noise_subpixel: drop: 1 up to a quarter cycle per pixel, 0
+// from half a cycle (Nyquist) on, linear between; 1 when footprint is 0 (keep every octave).
+float subpixel_weight(float frequency, float footprint);
 
 // PCG4D (Jarzynski and Olano, "Hash Functions for GPU Rendering", JCGT 2020), wrapping uint32.
 std::array<uint32_t, 4> pcg4d(std::array<uint32_t, 4> v);

@@ -39,6 +39,30 @@ const KeyRule<Quality> kQualityKeys[] = {
      [](ResolveContext& ctx, const SNode& v, Q& q) {
        if (auto x = read_number(ctx, v, "quality.lic_steps_scale", Range{0, 4, true})) q.lic_steps_scale = *x;
      }},
+    {"map_filter", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "map filter", {"auto", "nearest", "linear"}))
+         q.map_filter = static_cast<Q::MapFilter>(*i);
+     }},
+    {"curvature_mapping", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "curvature mapping", {"exact", "rational"}))
+         q.curvature_mapping = static_cast<Q::CurvatureMapping>(*i);
+     }},
+    {"curvature_stencil", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "curvature stencil", {"cross", "box"}))
+         q.curvature_stencil = static_cast<Q::CurvatureStencil>(*i);
+     }},
+    {"curvature_width", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto x = read_integer(ctx, v, "quality.curvature_width", 1, 2)) q.curvature_width = static_cast<int>(*x);
+     }},
+    {"noise_subpixel", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "noise_subpixel mode", {"keep", "drop"}))
+         q.noise_subpixel = static_cast<Q::NoiseSubpixel>(*i);
+     }},
 };
 
 struct Params {

@@ -87,6 +87,14 @@ struct Quality {
   enum class Precision { High, Medium } precision = Precision::High;
   int noise_octaves_max = 8;
   double lic_steps_scale = 1.0;
+  // Auto: nearest for stepped maps, linear otherwise.
+  enum class MapFilter { Auto, Nearest, Linear } map_filter = MapFilter::Auto;
+  // Exact: 0.5 (1 + tanh y) as a logistic; Rational: a Pade form of tanh, clamped.
+  enum class CurvatureMapping { Exact, Rational } curvature_mapping = CurvatureMapping::Exact;
+  enum class CurvatureStencil { Cross, Box } curvature_stencil = CurvatureStencil::Cross;
+  int curvature_width = 1;  // pixels between the centre and the differenced neighbours
+  // Drop: skip the noise octaves finer than the pixel footprint.
+  enum class NoiseSubpixel { Keep, Drop } noise_subpixel = NoiseSubpixel::Keep;
 };
 
 // A resolved behavior expression (still a tree; lowering makes it a DAG).

@@ -11,6 +11,10 @@ const BakedMap* MapTable::baked(int map) {
     tried_[map] = true;
     baked_[map] = bake_map(style_.maps[map], diags_);
     if (baked_[map]) {
+      // quality.map_filter overrides the baker's choice; everything downstream (folding, the
+      // writer, the manifest, the reference) reads the filter from here.
+      if (style_.quality.map_filter == Quality::MapFilter::Nearest) baked_[map]->filter = MapFilter::Nearest;
+      if (style_.quality.map_filter == Quality::MapFilter::Linear) baked_[map]->filter = MapFilter::Linear;
       std::vector<Color> q = baked_[map]->texels;
       for (Color& c : q)
         for (double& ch : c) ch = quantize(ch, style_.quality.atlas_format);

@@ -107,10 +107,11 @@ float stylc_noise_amplitude(float n, float amplitude) {
 }
 
 // float stylc_noise_gradient(vec3 p, float frequency, int octaves, float lacunarity, float gain,
-//                            float amplitude, uint seed)
+//                            float amplitude, uint seed, float footprint)
 // fBm of improved Perlin noise at model-space p, d in [0, 1] with mean 0.5 (docs/noise.md).
 // octaves is clamped to 1..16, gain to [0, 1]; seed is the style's int32 as its two's-complement
-// uint. CPU reference: stylc::evaluate_noise (compiler/src/noise/solid_noise.cpp).
+// uint. footprint > 0 (quality.noise_subpixel: drop) fades out the octaves finer than a pixel.
+// CPU reference: stylc::evaluate_noise (compiler/src/noise/solid_noise.cpp).
 
 // Improved Perlin's 12 cube-edge gradients (16 entries, 4 repeated), from the hash's top four
 // bits: components are 0 or +-1, so the dot product is exact and needs no normalization.
@@ -148,7 +149,13 @@ float stylc_noise_perlin(uvec3 c, vec3 t, uint key) {
   return nxy0 + w.z * (nxy1 - nxy0);
 }
 
-float stylc_noise_gradient(vec3 p, float frequency, int octaves, float lacunarity, float gain, float amplitude, uint seed) {
+// 1 up to a quarter cycle per pixel, 0 from half a cycle (Nyquist) on; 1 for footprint 0.
+float stylc_noise_subpixel_weight(float f, float footprint) {
+  return footprint > 0.0 ? clamp(2.0 - 4.0 * (f * footprint), 0.0, 1.0) : 1.0;
+}
+
+float stylc_noise_gradient(vec3 p, float frequency, int octaves, float lacunarity, float gain, float amplitude, uint seed,
+                           float footprint) {
   vec3 q = stylc_noise_clamp_position(p);
   int count = clamp(octaves, 1, 16);
   float g = gain >= 0.0 ? min(gain, 1.0) : 0.0;
@@ -159,10 +166,14 @@ float stylc_noise_gradient(vec3 p, float frequency, int octaves, float lacunarit
   float norm = 0.0;
   float a = 1.0;
   for (int k = 0; k < count; ++k) {
-    uvec3 cell;
-    vec3 t;
-    stylc_noise_split(q, f, cell, t);
-    sum += a * stylc_noise_perlin(cell, t, stylc_noise_octave_key(seed, k));
+    // Every octave stays in the normalization, so dropping fine ones low-passes the field.
+    float w = stylc_noise_subpixel_weight(f, footprint);
+    if (w > 0.0) {
+      uvec3 cell;
+      vec3 t;
+      stylc_noise_split(q, f, cell, t);
+      sum += (a * w) * stylc_noise_perlin(cell, t, stylc_noise_octave_key(seed, k));
+    }
     norm += a;
     a *= g;
     f = stylc_noise_clamp_frequency(f * lacunarity);
@@ -186,5 +197,5 @@ void main() {
   vec3 position = texelFetch(g_position, px, 0).xyz;
 
   float p0 = stylc_diffuse(n, u.light_key.xyz);
-  stylc_pre_0 = vec4(stylc_noise_gradient(position, 70.0, 1, 2.0, 0.5, 2.5, 4u), p0, stylc_noise_gradient(position, 70.0, 1, 2.0, 0.5, 2.5, 8u), 0.0);
+  stylc_pre_0 = vec4(stylc_noise_gradient(position, 70.0, 1, 2.0, 0.5, 2.5, 4u, 0.0), p0, stylc_noise_gradient(position, 70.0, 1, 2.0, 0.5, 2.5, 8u, 0.0), 0.0);
 }

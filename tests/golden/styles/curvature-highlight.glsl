@@ -35,6 +35,12 @@ vec4 stylc_output(vec4 stack) {
   return vec4(stylc_backdrop(stack), clamp(stack.a, 0.0, 1.0));
 }
 
+// quality.curvature_mapping: exact. 0.5 (1 + tanh y) written as the logistic 1 / (1 + exp(-2y)):
+// no tanh overflow, and the exponent is clamped so exp stays finite for any curvature scale.
+float stylc_curvature_map(float y) {
+  return 1.0 / (1.0 + exp(clamp(-2.0 * y, -80.0, 80.0)));
+}
+
 // Zero-length, denormal and NaN vectors (background, degenerate triangles) take the fallback:
 // the comparison is false for NaN, so no NaN leaves this function.
 vec3 stylc_safe_normalize(vec3 v, vec3 fallback) {
@@ -42,39 +48,53 @@ vec3 stylc_safe_normalize(vec3 v, vec3 fallback) {
   return len2 > 1e-20 ? v * inversesqrt(len2) : fallback;
 }
 
-// Screen-space mean curvature of the view-space normal field (RR-9225 sec. 5.1, [Ver+11]):
-// kappa = (d n.x / dx + d n.y / dy) / 2, x and y in units of the image height, so the value does
-// not depend on the resolution. A neighbour that is background or lies across a depth jump of
-// more than STYLC_DEPTH_JUMP (relative) is not differenced: one-sided differences, or none.
+// What every curvature stencil shares: which neighbours count, and the one-sided rule.
 const float STYLC_DEPTH_JUMP = 0.05;
 
-float stylc_normal_derivative(ivec2 px, ivec2 size, ivec2 dir, vec2 axis, vec3 n, float depth) {
-  ivec2 pa = clamp(px + dir, ivec2(0), size - 1);
-  ivec2 pb = clamp(px - dir, ivec2(0), size - 1);
-  vec4 na = texelFetch(g_normal, pa, 0);
-  vec4 nb = texelFetch(g_normal, pb, 0);
-  float za = texelFetch(g_depth, pa, 0).r;
-  float zb = texelFetch(g_depth, pb, 0).r;
-  float jump = STYLC_DEPTH_JUMP * depth;
-  bool ua = na.a > 0.5 && abs(za - depth) <= jump && pa != px;
-  bool ub = nb.a > 0.5 && abs(zb - depth) <= jump && pb != px;
-  float c = dot(n.xy, axis);
-  float a = dot(stylc_safe_normalize(na.xyz, n).xy, axis);
-  float b = dot(stylc_safe_normalize(nb.xyz, n).xy, axis);
+// A neighbour `offset` away is differenced only when it is in the image, covered, and on the same
+// surface (no relative depth jump above STYLC_DEPTH_JUMP): one-sided differences, or none.
+vec3 stylc_curvature_neighbour(ivec2 px, ivec2 size, ivec2 offset, vec3 n, float depth, out bool ok) {
+  ivec2 q = px + offset;
+  ok = false;
+  if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) return n;
+  vec4 nq = texelFetch(g_normal, q, 0);
+  float zq = texelFetch(g_depth, q, 0).r;
+  ok = nq.a > 0.5 && abs(zq - depth) <= STYLC_DEPTH_JUMP * depth;
+  return stylc_safe_normalize(nq.xyz, n);
+}
+
+// The difference across the centre c, per `width` pixels: central where both sides are usable.
+float stylc_curvature_difference(float a, bool ua, float b, bool ub, float c) {
   if (ua && ub) return 0.5 * (a - b);
   if (ua) return a - c;
   if (ub) return c - b;
   return 0.0;
 }
 
-// p = 0.5 (1 + tanh(s kappa)) = 1 / (1 + exp(-2 s kappa)): no tanh overflow, and the exponent is
-// clamped so exp stays finite for any scale.
+// The 5-tap cross (quality.curvature_stencil: cross): the four neighbours STYLC_CURVATURE_WIDTH
+// pixels away along the axes. Image rows grow downward and view-space y grows upward: +y is the
+// row above.
+const int STYLC_CURVATURE_WIDTH = 1;
+
+vec2 stylc_curvature_derivatives(ivec2 px, ivec2 size, vec3 n, float depth) {
+  const int w = STYLC_CURVATURE_WIDTH;
+  bool ue, uw, un, us;
+  vec3 e = stylc_curvature_neighbour(px, size, ivec2(w, 0), n, depth, ue);
+  vec3 west = stylc_curvature_neighbour(px, size, ivec2(-w, 0), n, depth, uw);
+  vec3 north = stylc_curvature_neighbour(px, size, ivec2(0, -w), n, depth, un);
+  vec3 south = stylc_curvature_neighbour(px, size, ivec2(0, w), n, depth, us);
+  return vec2(stylc_curvature_difference(e.x, ue, west.x, uw, n.x),
+              stylc_curvature_difference(north.y, un, south.y, us, n.y));
+}
+
+// Screen-space mean curvature of the view-space normal field (RR-9225 sec. 5.1, [Ver+11]):
+// kappa = (d n.x / dx + d n.y / dy) / 2, x and y in units of the image height, so the value does
+// not depend on the resolution. The stencil (quality.curvature_stencil, curvature_width) gives the
+// two derivatives; quality.curvature_mapping maps s kappa to [0, 1].
 float stylc_curvature(ivec2 px, ivec2 size, vec3 n, float depth, float scale) {
-  // Image rows grow downward and view-space y grows upward: +y is the row above.
-  float dx = stylc_normal_derivative(px, size, ivec2(1, 0), vec2(1.0, 0.0), n, depth);
-  float dy = stylc_normal_derivative(px, size, ivec2(0, -1), vec2(0.0, 1.0), n, depth);
-  float kappa = 0.5 * (dx + dy) * float(size.y);
-  return 1.0 / (1.0 + exp(clamp(-2.0 * scale * kappa, -80.0, 80.0)));
+  vec2 d = stylc_curvature_derivatives(px, size, n, depth);
+  float kappa = 0.5 * (d.x + d.y) / float(STYLC_CURVATURE_WIDTH) * float(size.y);
+  return stylc_curvature_map(scale * kappa);
 }
 
 const float STYLC_INV_PI = 0.318309886183790672;
