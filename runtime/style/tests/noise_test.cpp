@@ -82,7 +82,7 @@ TEST_F(Noise, AMovingLightLeavesTheNoiseInPlace) {
 }
 
 TEST_F(Noise, AgreesWithTheCpuAtLargeModelCoordinates) {
-  for (const float offset : {0.0f, 1e4f, 1e5f}) {
+  for (const float offset : {0.0f, 1e4f, 1e5f, 1e6f}) {
     // A 2 x 2 patch of the plane, moved far from the model origin.
     TempDir dir;
     std::ofstream obj(dir / "far.obj");
@@ -115,6 +115,45 @@ TEST_F(Noise, AgreesWithTheCpuAtLargeModelCoordinates) {
       EXPECT_GT(hi - lo, 0.2) << type << " at " << offset << ": the noise must not collapse";
     }
   }
+}
+
+}  // namespace stylrun::test
+
+namespace stylrun::test {
+
+// quality.noise_subpixel: drop fades out the octaves finer than a pixel: the GPU agrees with the
+// reference (which computes the same footprint), the fine octaves' energy goes, and the coarse
+// structure stays (the field moves by less than the dropped octaves' weight).
+TEST_F(Noise, DroppingSubpixelOctavesRemovesOnlyTheFineOnes) {
+  const std::string body =
+      "noise: { fine: { type: gradient, frequency: 3, octaves: 8, gain: 0.7, seed: 9 } }\n"
+      "layers:\n  - behavior: texture(0.9, fine)\n";
+  const uint32_t size = 96;
+  Rendered keep = render(compile_text("stylc: 1\n" + body), "builtin:sphere", size);
+  Rendered drop = render(compile_text("stylc: 1\nquality: { noise_subpixel: drop }\n" + body), "builtin:sphere", size);
+  ASSERT_NE(drop.compiled.glsl.find("stylc_noise_footprint(px, size, position)"), std::string::npos);
+  ASSERT_EQ(keep.compiled.glsl.find("stylc_noise_footprint"), std::string::npos) << "keep pays nothing for it";
+  ValidationReport report = validate(*drop.renderer, drop.compiled, drop.frame, 2.0 / 255.0);
+  EXPECT_TRUE(report.passed()) << report.text();
+  const FloatImage a = node_view(keep, stylc::ir::Op::Noise), b = node_view(drop, stylc::ir::Op::Noise);
+  const FloatImage pos = keep.renderer->gbuffer().read_back(GBufferChannel::position);
+  double rough_keep = 0, rough_drop = 0, moved = 0;
+  int pairs = 0;
+  for (uint32_t y = 0; y < size; ++y)
+    for (uint32_t x = 0; x + 1 < size; ++x) {
+      if (pos.at(x, y, 3) < 0.5f || pos.at(x + 1, y, 3) < 0.5f) continue;
+      ASSERT_TRUE(std::isfinite(b.at(x, y, 0)));
+      rough_keep += std::abs(a.at(x + 1, y, 0) - a.at(x, y, 0));
+      rough_drop += std::abs(b.at(x + 1, y, 0) - b.at(x, y, 0));
+      moved = std::max<double>(moved, std::abs(a.at(x, y, 0) - b.at(x, y, 0)));
+      ++pairs;
+    }
+  ASSERT_GT(pairs, 2000);
+  // Octaves 3..7 (frequencies 24..384 against a pixel of ~0.03 model units) carry most of the
+  // pixel-to-pixel change; without them the field is markedly smoother.
+  EXPECT_LT(rough_drop, 0.6 * rough_keep) << rough_drop / pairs << " vs " << rough_keep / pairs;
+  EXPECT_GT(moved, 0.01) << "the knob must change something";
+  EXPECT_LT(moved, 0.35) << "the coarse octaves stay";
 }
 
 }  // namespace stylrun::test

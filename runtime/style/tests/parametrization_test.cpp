@@ -162,3 +162,48 @@ TEST_F(Parametrizations, ApproximateAcosCostsItsStatedError) {
 }
 
 }  // namespace stylrun::test
+
+namespace stylrun::test {
+
+// Every setting of the curvature and map knobs renders what the CPU reference computes for it
+// (the reference follows the stencil, width and filter, and uses the exact mapping, so the
+// rational mapping is checked against the exact one), and precision: medium stays within the bar.
+TEST_F(Parametrizations, EveryCurvatureAndMapKnobSettingMatchesTheReference) {
+  const std::string body =
+      "lights: { key: { azimuth: 30, elevation: 35 } }\nparams: { curvature_scale: 0.2 }\n"
+      "maps:\n  bands: { stops: [[0, 0.1], [0.45, 0.5], [0.7, 0.9]], interpolation: constant, resolution: 16 }\n"
+      "  warm: { stops: [[0, \"#201008\"], [1, \"#ffd0a0\"]], resolution: 16 }\n"
+      "layers:\n  - { behavior: \"map(diffuse(key), bands)\", color_map: warm }\n"
+      "  - { behavior: curvature, blend: overlay, opacity: 0.8 }\n";
+  const char* settings[] = {"{}",
+                            "{ curvature_stencil: box }",
+                            "{ curvature_width: 2 }",
+                            "{ curvature_stencil: box, curvature_width: 2 }",
+                            "{ curvature_mapping: rational }",
+                            "{ map_filter: nearest }",
+                            "{ map_filter: linear }",
+                            "{ precision: medium }"};
+  FloatImage first;
+  for (const char* q : settings) {
+    Rendered r = render(compile_text(std::string("stylc: 1\nquality: ") + q + "\n" + body), "builtin:knot", 96);
+    ValidationReport report = validate(*r.renderer, r.compiled, r.frame, 2.0 / 255.0);
+    EXPECT_TRUE(report.passed()) << q << "\n" << report.text();
+    for (float v : r.color.pixels) ASSERT_TRUE(std::isfinite(v)) << q;
+    if (first.pixels.empty()) {
+      first = r.color;
+      continue;
+    }
+    double diff = 0;
+    for (size_t i = 0; i < first.pixels.size(); ++i) diff = std::max<double>(diff, std::abs(first.pixels[i] - r.color.pixels[i]));
+    // Stencils, widths and filters are different estimates: they must show; medium and the
+    // rational mapping stay within a few 8-bit steps of the default.
+    const std::string s = q;
+    if (s.find("medium") != std::string::npos || s.find("rational") != std::string::npos) {
+      EXPECT_LE(diff, 3.0 / 255.0) << q;
+    } else {
+      EXPECT_GT(diff, 1.5 / 255.0) << q << ": the setting changed nothing";
+    }
+  }
+}
+
+}  // namespace stylrun::test
