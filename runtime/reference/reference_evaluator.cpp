@@ -171,7 +171,8 @@ class PixelEvaluator {
   double thickness() const {
     const double back = g_.back_depth[g_.pixel(x_, y_)];
     if (!(back > 0)) return 0;
-    return std::clamp(std::abs(depth_ - back) / std::max<double>(u_.thickness_range, 1e-6), 0.0, 1.0);
+    const double t = std::abs(depth_ - back) / std::max<double>(u_.thickness_range, 1e-6);
+    return t >= 0 ? std::min(t, 1.0) : 0.0;  // NaN depth: thin, as the GLSL says
   }
 
   double node(const stylc::ir::Node& n) {

@@ -113,6 +113,30 @@ TEST_F(Cli, UsageErrorsExitTwo) {
   EXPECT_NE(h.out.find("--target glsl|spirv"), std::string::npos);
 }
 
+// --quality KEY=VALUE overrides the file's quality section through the same rules: it changes
+// the shader it names, and a bad key or value is a usage error naming the setting.
+TEST_F(Cli, QualitySettingsOverrideTheStyleAndAreChecked) {
+  Result exact = run_stylc("styles/edge-light.yaml -o " + quote(at("exact.glsl")));
+  Result approx = run_stylc("styles/edge-light.yaml -o " + quote(at("approx.glsl")) +
+                            " --quality acos=approx --quality=acos_degree=2 --quality curvature_stencil=box");
+  ASSERT_EQ(exact.status, 0) << exact.out;
+  ASSERT_EQ(approx.status, 0) << approx.out;
+  const std::string a = read(at("approx.glsl")), e = read(at("exact.glsl"));
+  EXPECT_NE(a.find("P_2(|x|)"), std::string::npos);
+  EXPECT_NE(a.find("The 3x3 box"), std::string::npos);
+  EXPECT_EQ(e.find("The 3x3 box"), std::string::npos);
+  Result typo = run_stylc("styles/toon.yaml --check --quality acos=aprox");
+  EXPECT_EQ(typo.status, 2);
+  EXPECT_NE(typo.out.find("stylc: error: --quality acos=aprox: unknown acos mode 'aprox'"), std::string::npos) << typo.out;
+  EXPECT_NE(typo.out.find("did you mean 'approx'?"), std::string::npos) << typo.out;
+  Result range = run_stylc("styles/toon.yaml --check --quality curvature_width=3");
+  EXPECT_EQ(range.status, 2);
+  EXPECT_NE(range.out.find("[1, 2]"), std::string::npos) << range.out;
+  EXPECT_EQ(run_stylc("styles/toon.yaml --check --quality acos").status, 2);
+  EXPECT_EQ(run_stylc("styles/toon.yaml --check --quality colour=1").status, 2);
+
+}
+
 TEST_F(Cli, MissingOrHostileFilesAreInputErrors) {
   EXPECT_EQ(run_stylc(quote(at("nope.yaml"))).status, 1);
   EXPECT_EQ(run_stylc(quote(dir_.string())).status, 1);  // a directory
