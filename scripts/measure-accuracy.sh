@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# Regenerates docs/accuracy-vs-time.md and docs/images/bench/: builds every bench program
-# (executables named bench_*), runs each with --out into a scratch directory, and assembles the
-# fragments they write (knobs.md, fusion.md, ladder.md, coverage.md, compile.md, artist-loop.md)
-# under a header describing the machine. Figures are measured here and now, never typed in.
+# Regenerates docs/accuracy-vs-time.md and docs/images/bench/: builds every bench program (the
+# executables named stylc_bench_*, the harness stylc_bench_common aside), runs each with --out into
+# a scratch directory, and assembles the fragments they write (knobs.md, fusion.md, ladder.md,
+# coverage.md, compile.md, artist-loop.md) under a header describing the machine. Figures are
+# measured here and now, never typed in.
 #
 #   bash scripts/measure-accuracy.sh [BUILD]      (make bench; 20-40 minutes on 2 busy cores)
 #   QUICK=1 bash scripts/measure-accuracy.sh      (480x270, 3 repeats, three styles: checks the
 #                                                  pipeline, writes BUILD/bench-quick/ instead of docs/)
 # Environment: REPEATS (default 7), SIZE (1920x1080), STYLES (comma-separated words, default all),
-# PROGRAMS (space-separated bench_* names, default all), LP_NUM_THREADS (default nproc).
+# PROGRAMS (space-separated stylc_bench_* names, default all), LP_NUM_THREADS (default nproc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-${BUILD:-build}}
@@ -24,11 +25,14 @@ fi
 
 # Every bench program the build defines (the help target lists them for Make and Ninja alike).
 if [[ -z ${PROGRAMS:-} ]]; then
-  PROGRAMS=$(cmake --build "$BUILD" --target help | grep -o 'bench_[a-z0-9_]*' | grep -v '_tests$' | sort -u | tr '\n' ' ')
+  PROGRAMS=$(cmake --build "$BUILD" --target help | grep -oE '\bstylc_bench_[a-z0-9_]+' | grep -v '^stylc_bench_common' | sort -u | tr '\n' ' ')
 fi
-[[ -n $PROGRAMS ]] || { echo "measure-accuracy: no bench_* target in $BUILD (configured with the runtime?)" >&2; exit 1; }
-# shellcheck disable=SC2086
-cmake --build "$BUILD" -j "${JOBS:-$(nproc)}" --target $PROGRAMS
+[[ -n $PROGRAMS ]] || { echo "measure-accuracy: no stylc_bench_* target in $BUILD (configured with the runtime?)" >&2; exit 1; }
+# One target at a time: a study that does not build is reported as failed, the others still run.
+built="" failed=""
+for prog in $PROGRAMS; do
+  if cmake --build "$BUILD" -j "${JOBS:-$(nproc)}" --target "$prog" >&2; then built+="$prog "; else failed+="$prog "; fi
+done
 
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/stylc-bench.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
@@ -36,8 +40,8 @@ args=(--size "$SIZE" --repeats "$REPEATS" --out "$scratch")
 [[ -n $STYLES ]] && args+=(--styles "$STYLES")
 
 start=$(date +%s)
-timings="" failed=""
-for prog in $PROGRAMS; do
+timings=""
+for prog in $built; do
   t0=$(date +%s)
   echo "== $prog ${args[*]}" >&2
   if "$BUILD/bin/$prog" "${args[@]}" 2> >(tee "$scratch/$prog.log" >&2); then
@@ -72,7 +76,7 @@ doc=$doc_dir/accuracy-vs-time.md
   if [[ -f $scratch/noise.md ]]; then echo "- How noisy: $(cat "$scratch/noise.md")"; fi
   echo "- On lavapipe \"GPU time\" is CPU time on a machine shared with other work: compare the ratios"
   echo "  measured within one run, not absolute times across runs."
-  [[ -n $failed ]] && echo "- **Failed programs** (their sections are missing): $failed"
+  if [[ -n $failed ]]; then echo "- **Failed programs** (their sections are missing): $failed"; fi
   echo
   for fragment in knobs fusion ladder coverage compile artist-loop; do
     if [[ -f $scratch/$fragment.md ]]; then

@@ -1,4 +1,4 @@
-// bench_knobs: what each accuracy knob costs and buys, per example style.
+// stylc_bench_knobs: what each accuracy knob costs and buys, per example style.
 //
 // For every style: the style at its own quality (the "default") is rendered, and the
 // double-precision reference of that default compile is evaluated on the G-buffer the GPU
@@ -21,7 +21,7 @@ namespace bench {
 namespace {
 
 const char* kUsage =
-    "usage: bench_knobs [--styles a,b] [--size WxH] [--repeats N] [--warmup N] [--mesh M] [--out DIR]\n"
+    "usage: stylc_bench_knobs [--styles a,b] [--size WxH] [--repeats N] [--warmup N] [--mesh M] [--out DIR]\n"
     "Times every knob setting of every example style against its default and measures its error\n"
     "against the double-precision reference. Writes DIR/knobs.md and DIR/pareto-STYLE.png.\n";
 
@@ -224,7 +224,8 @@ int run(int argc, char** argv) {
         " rounds, odd rounds in reverse order; the range of the rounds' ratios shows the noise). **Error**: the 8-bit output against the double-precision "
         "CPU reference of the style at its default quality, evaluated on the G-buffer the GPU rendered (covered pixels; "
         "a pixel on a hard map step may take either side, as in `stylrun --validate`). The reference reads the default's "
-        "atlas texels, so map and atlas settings are measured against the default's maps. **Default** is the style as "
+        "atlas texels, so map settings are measured against the default's maps: a finer map moves a hard step by up to "
+        "half a default texel, which shows in the max error of a few pixels (the mean error tells more there). **Default** is the style as "
         "written (its own `quality:` section). Settings that change neither SPIR-V nor atlas are not measured.\n\n";
   md += knob_legend() + "\n";
   md += "### Summary\n\n" + summary_table(results) + "\n";
@@ -251,7 +252,7 @@ int main(int argc, char** argv) {
   try {
     return bench::run(argc, argv);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_knobs: error: %s\n", e.what());
+    std::fprintf(stderr, "stylc_bench_knobs: error: %s\n", e.what());
     return 1;
   }
 }
