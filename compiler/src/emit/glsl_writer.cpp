@@ -57,6 +57,9 @@ class Writer {
       functions_.insert("composite");
     } else {
       for (size_t i = 0; i < in_.module.layers.size(); ++i) layers += layer(in_.module.layers[i], i);
+      // stylc_output() writes the stack even when no layer can show (all disabled or at opacity
+      // 0): the image is then transparent.
+      functions_.insert("composite");
     }
     std::string gbuffer;
     for (GBuffer g : in_.requirements.gbuffer) gbuffer += std::string(gbuffer.empty() ? "" : ", ") + gbuffer_name(g);
