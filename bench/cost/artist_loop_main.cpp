@@ -218,6 +218,8 @@ int main(int argc, char** argv) try {
   const double style_jit = med(true, [](const Edit& e) { return e.first_style_gpu; }) -
                            med(true, [](const Edit& e) { return bench::summarize(e.steady_style_gpu).median; });
   const double compile_ms = med(true, [](const Edit& e) { return e.compile; });
+  const double glslang_ms = med(true, [](const Edit& e) { return e.stages.glslang; });
+  const double spirv_tools_ms = med(true, [](const Edit& e) { return e.stages.spirv_tools; });
   const double setup_ms = med(true, [](const Edit& e) { return e.renderer + e.plan; });
   const double readback_ms = med(true, [](const Edit& e) { return e.read_back; });
   const bench::Timing single = ccol(cli, true, [](const CliEdit& e) { return e.stylrun_style; });
@@ -228,13 +230,13 @@ int main(int argc, char** argv) try {
      << (single.median <= kGoalMs ? "met" : "not met") << "** (" << bench::fixed(single.median, 1)
      << " ms for `stylrun STYLE`), where each run also pays for process start, the Vulkan instance and device, "
         "and writing the PNG.\n\n"
-     << "Where a shader edit's time goes (medians): compile " << bench::fixed(compile_ms, 1) << " ms (glslang and "
-     << "SPIRV-Tools validation nearly all of it), plan and renderer set-up " << bench::fixed(setup_ms, 1)
+     << "Where a shader edit's time goes (medians): compile " << bench::fixed(compile_ms, 1) << " ms (glslang "
+     << bench::fixed(glslang_ms, 1) << ", SPIRV-Tools " << bench::fixed(spirv_tools_ms, 1) << "), plan and renderer set-up " << bench::fixed(setup_ms, 1)
      << " ms, the first frame's JIT compiles — " << bench::fixed(style_jit, 1) << " ms for the style pass and "
      << bench::fixed(gbuffer_jit, 1) << " ms for the G-buffer pass (the renderer is created anew for every edit, "
      << "so its G-buffer pipelines are JIT-compiled again too; a preview that kept them when the style's G-buffer "
-     << "channels do not change would save that part) — and the read-back " << bench::fixed(readback_ms, 1)
-     << " ms. A map edit changes no shader code, yet pays the same JIT: the pipelines are recreated with the "
+     << "channels do not change would save that part) — and the read-back (staging copy of the 512x512 RGBA32F "
+     << "target and its conversion to floats) " << bench::fixed(readback_ms, 1) << " ms. A map edit changes no shader code, yet pays the same JIT: the pipelines are recreated with the "
      << "renderer; only re-uploading the atlas would avoid both.\n";
   bench::write_text_file((fs::path(opt.out) / "artist-loop.md").string(), md.str());
   std::printf("wrote %s/artist-loop.md\n", opt.out.c_str());

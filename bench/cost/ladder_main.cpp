@@ -167,11 +167,11 @@ std::string coverage(const bench::Options& opt, const std::string& style) {
   }
   // Least squares of the median time against the covered fraction: the pass's fixed cost and
   // the cost of covering the whole image.
-  auto fit = [&](size_t offset) {
+  auto fit = [&](size_t offset, bool by_rectangle = false) {
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     const double n = double(settings.size());
     for (size_t i = 0; i < settings.size(); ++i) {
-      const double x = settings[i].covered, y = t[2 * i + offset].median;
+      const double x = by_rectangle ? settings[i].scissor_area : settings[i].covered, y = t[2 * i + offset].median;
       sx += x, sy += y, sxx += x * x, sxy += x * y;
     }
     const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
@@ -179,6 +179,7 @@ std::string coverage(const bench::Options& opt, const std::string& style) {
   };
   const auto [a_on, b_on] = fit(0);
   const auto [a_off, b_off] = fit(1);
+  const auto [a_rect, b_rect] = fit(0, true);
   std::ostringstream md;
   md << "## Pay for what you use: time against covered area\n\n"
      << "Measured by `stylc_bench_ladder` (bench/cost): " << bench::machine_line(bench::describe_machine(scene.context()))
@@ -195,7 +196,9 @@ std::string coverage(const bench::Options& opt, const std::string& style) {
                               rows)
      << "\nLeast-squares fit of the medians, style ms ≈ a + b × covered fraction: scissor on a = " << bench::fixed(a_on, 2)
      << ", b = " << bench::fixed(b_on, 1) << "; scissor off a = " << bench::fixed(a_off, 2) << ", b = " << bench::fixed(b_off, 1)
-     << ".\n";
+     << ". Against the scissor rectangle's fraction instead (what lavapipe actually shades), scissor on: a = "
+     << bench::fixed(a_rect, 2) << ", b = " << bench::fixed(b_rect, 1)
+     << ". The rectangle is the bounding sphere's, so it overshoots the object (most for a round object seen whole).\n";
   return md.str();
 }
 

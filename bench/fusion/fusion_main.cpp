@@ -153,6 +153,10 @@ bool selected(const std::string& name, const std::string& filter) {
   return false;
 }
 
+std::string verdict(bool by_median, bool by_min) {
+  return by_median && by_min ? "met" : !by_median && !by_min ? "not met" : "undecided";
+}
+
 std::string diff_text(const ImageDiff& d) {
   return bench::fixed(d.max_abs * 255, 2) + "/255, " + std::to_string(d.pixels_over) + " px > 2/255";
 }
@@ -216,14 +220,18 @@ std::string report(const std::vector<Case>& cases, const bench::Options& opt, co
                                "-O image vs fused"},
                               optimized_rows)
      << "\n### Goals\n\n";
+  md << "A goal counts as **met** when both the median of the per-round ratios and the ratio of the fastest runs "
+        "(min ÷ min: the runs least disturbed by other load on this machine) meet it, **not met** when neither "
+        "does, and **undecided** (within this run's noise) otherwise.\n\n";
   for (const Case& c : cases) {
     if (c.study.goal <= 0) continue;
     const bench::Timing r = bench::ratio_spread(c.fused_ms, c.layers_ms);
+    const double by_min = c.layers_ms.min / c.fused_ms.min;
     const double extra = c.layers_ms.median - c.fused_ms.median;
-    md << "- " << c.study.goal_text << ": **" << (r.median >= c.study.goal ? "met" : "not met") << "**, "
+    md << "- " << c.study.goal_text << ": **" << verdict(r.median >= c.study.goal, by_min >= c.study.goal) << "**, "
        << bench::fixed(r.median, 2) << "x (" << bench::fixed(r.min, 2) << " – " << bench::fixed(r.max, 2)
-       << "). Per-layer takes " << bench::fixed(extra, 1) << " ms more than fused, "
-       << bench::fixed(extra / double(std::max<size_t>(1, c.layers.size() - 1)), 1)
+       << "), min ÷ min " << bench::fixed(by_min, 2) << "x. Per-layer takes " << bench::fixed(extra, 1)
+       << " ms more than fused, " << bench::fixed(extra / double(std::max<size_t>(1, c.layers.size() - 1)), 1)
        << " ms per extra pass (each one fetches the G-buffer again, rebuilds n and v, recomputes what it shares with "
           "other layers, reads the composite and writes a full target); its SPIR-V totals "
        << bench::fixed(double(c.layer_instructions) / double(c.fused_instructions), 2) << "x the fused shader's.\n";
@@ -238,9 +246,10 @@ std::string report(const std::vector<Case>& cases, const bench::Options& opt, co
   for (const Case& c : cases) {
     if (!c.hand) continue;
     const bench::Timing r = bench::ratio_spread(c.hand_ms, c.fused_ms);
-    md << "- " << c.name << ", fused within 5 % of hand-written: **" << (r.median <= 1.05 ? "met" : "not met")
+    const double by_min = c.fused_ms.min / c.hand_ms.min;
+    md << "- " << c.name << ", fused within 5 % of hand-written: **" << verdict(r.median <= 1.05, by_min <= 1.05)
        << "**: fused takes " << bench::fixed(r.median, 3) << "x the hand-written time (" << bench::fixed(r.min, 3) << " – "
-       << bench::fixed(r.max, 3) << "); SPIR-V " << c.fused_instructions << " against " << c.hand_instructions
+       << bench::fixed(r.max, 3) << "), min ÷ min " << bench::fixed(by_min, 3) << "x; SPIR-V " << c.fused_instructions << " against " << c.hand_instructions
        << " instructions.\n";
   }
   md << "\nWhere fused and hand-written differ: stylc's shader is generic where the hand-written one uses what it knows "
