@@ -1,8 +1,12 @@
 // The stylc command line as a user and a build system see it: exit codes, what is written (and,
 // on any error, that nothing is), determinism, depfiles, targets, and hostile input.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -186,6 +190,54 @@ TEST_F(Cli, ConcurrentRunsFromOneStyleDoNotInterfere) {
     EXPECT_EQ(read(at("c" + std::to_string(i) + ".atlas.png")), read(at("c0.atlas.png")));
   }
   EXPECT_EQ(files(), 18u);  // no temporaries left
+}
+
+// SIGINT or SIGTERM at any moment of a run (start-up, compiling, writing, renaming) leaves either
+// every output or none, and never a temporary.
+TEST_F(Cli, AnInterruptedRunLeavesAllOutputsOrNone) {
+  auto names = [&] {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir_)) out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const std::string out = at("w.glsl");
+  auto run = [&](std::chrono::microseconds delay, int sig) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const pid_t pid = fork();
+    if (pid == 0) {
+      execl(STYLC_BINARY, STYLC_BINARY, "styles/woven.yaml", "-o", out.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(delay);
+    if (sig) kill(pid, sig);
+    int raw = 0;
+    waitpid(pid, &raw, 0);
+    return raw;
+  };
+  // An uninterrupted run: how long it takes here, and the whole set (pre-pass, two LIC passes,
+  // style pass, manifest, atlas).
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(run(std::chrono::microseconds(0), 0), 0);
+  const auto took = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start);
+  const std::vector<std::string> whole = names();
+  ASSERT_EQ(whole.size(), 6u);
+  int complete = 0, empty = 0;
+  for (int i = 0; i <= 16; ++i) {
+    // From at once to twice the run's length, so every phase gets interrupted on some run.
+    run(took * i / 8, i % 2 ? SIGTERM : SIGINT);
+    const std::vector<std::string> left = names();
+    for (const std::string& n : left) EXPECT_EQ(n.find(".tmp-"), std::string::npos) << "temporary left: " << n;
+    if (left.empty()) {
+      ++empty;
+    } else {
+      EXPECT_EQ(left, whole) << "interrupted after " << i << "/8 of a run: a partial set";
+      ++complete;
+    }
+  }
+  EXPECT_GT(empty, 0);
+  EXPECT_GT(complete, 0);
 }
 
 TEST_F(Cli, CheckAndEmitIrWriteNothing) {

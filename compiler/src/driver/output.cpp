@@ -1,5 +1,7 @@
 #include "stylc/output.h"
 
+#include <pthread.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -100,6 +102,16 @@ bool OutputSet::commit(std::string& error) {
       return false;
     }
   }
+  // Termination signals wait until every rename is done, so an interrupted run leaves the whole
+  // set or none of it (the temporaries are removed by the handler before the renames start).
+  sigset_t block, previous;
+  sigemptyset(&block);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&block, sig);
+  pthread_sigmask(SIG_BLOCK, &block, &previous);
+  struct Restore {
+    sigset_t& mask;
+    ~Restore() { pthread_sigmask(SIG_SETMASK, &mask, nullptr); }
+  } restore{previous};
   for (auto& e : entries_) {
     std::error_code ec;
     fs::rename(e.temp, e.path, ec);
