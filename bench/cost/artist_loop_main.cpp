@@ -71,6 +71,7 @@ int main(int argc, char** argv) try {
       "stylc_bench_artist_loop [--repeats N] [--out DIR]\n"
       "Writes DIR/artist-loop.md: edit-to-image time at 512x512 (--size is ignored: the loop is defined at 512x512).");
   fs::create_directories(opt.out);
+  load_line();
   const std::string templ = read_text(fs::path(bench::source_dir()) / "bench/cost/artist-two-layer.yaml");
   const fs::path dir = fs::temp_directory_path() / ("stylc-artist-loop-" + std::to_string(getpid()));
   fs::create_directories(dir);
@@ -169,7 +170,7 @@ int main(int argc, char** argv) try {
   auto fmt = [](const bench::Timing& t) { return bench::ms_spread(t.min, t.median, t.max); };
   std::ostringstream md;
   md << "## The artist's loop\n\n"
-     << "Measured by `stylc_bench_artist_loop` (bench/cost): " << bench::machine_line(bench::describe_machine(ctx))
+     << "Measured by `stylc_bench_artist_loop` (bench/cost): " << bench::machine_line(bench::describe_machine(ctx)) << ", " << load_line()
      << ", MESA_SHADER_CACHE_DISABLE=" << std::getenv("MESA_SHADER_CACHE_DISABLE") << ". `bench/cost/artist-two-layer.yaml` "
      << "(edge-light's two layers: diffuse, and silhouette or curvature masked by the unlit side) on `builtin:knot` at "
      << kSize << "x" << kSize << ". Each edit rewrites the style file; times run from the end of the write to the new "

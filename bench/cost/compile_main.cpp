@@ -58,6 +58,7 @@ int main(int argc, char** argv) try {
   const bench::Options opt = bench::parse_options(
       argc, argv, "stylc_bench_compile [--styles a,b] [--repeats N] [--out DIR]\nWrites DIR/compile.md: stylc's compile time per stage.");
   fs::create_directories(opt.out);
+  load_line();
   const fs::path tmp = fs::temp_directory_path() / ("stylc-bench-compile-" + std::to_string(getpid()));
   fs::create_directories(tmp);
   std::vector<fs::path> styles;
@@ -105,7 +106,7 @@ int main(int argc, char** argv) try {
 
   std::ostringstream md;
   md << "## Compile cost\n\n"
-     << "Measured by `stylc_bench_compile` (bench/cost) on " << cpu_line() << ". Every example style of `styles/`, "
+     << "Measured by `stylc_bench_compile` (bench/cost) on " << cpu_line() << ", " << load_line() << ". Every example style of `styles/`, "
      << opt.repeats
      << " runs each (in-process, process and validator runs interleaved), medians in milliseconds. In-process: "
         "`stylc::compile()` to GLSL (what `stylc STYLE -o OUT.glsl` does before writing files), split by "

@@ -78,7 +78,7 @@ std::string ladder(const bench::Scene& scene, const bench::Options& opt) {
   }
   std::ostringstream md;
   md << "## Pay for what you use: the ladder\n\n"
-     << "Measured by `stylc_bench_ladder` (bench/cost): " << bench::machine_line(bench::describe_machine(scene.context()))
+     << "Measured by `stylc_bench_ladder` (bench/cost): " << bench::machine_line(bench::describe_machine(scene.context())) << ", " << load_line()
      << ". The styles of `bench/ladder/`, each adding one feature to the one before; `" << scene.mesh_name() << "` at "
      << opt.width << "x" << opt.height << ", camera (30°, 20°). " << opt.repeats << " frames per style after "
      << opt.warmup
@@ -182,7 +182,7 @@ std::string coverage(const bench::Options& opt, const std::string& style) {
   const auto [a_rect, b_rect] = fit(0, true);
   std::ostringstream md;
   md << "## Pay for what you use: time against covered area\n\n"
-     << "Measured by `stylc_bench_ladder` (bench/cost): " << bench::machine_line(bench::describe_machine(scene.context()))
+     << "Measured by `stylc_bench_ladder` (bench/cost): " << bench::machine_line(bench::describe_machine(scene.context())) << ", " << load_line()
      << ". `" << style << "` on `builtin:sphere` at " << opt.width << "x" << opt.height
      << ", the camera moved toward the sphere until it fills the image; style-pass GPU time, median (min – max) in ms "
         "of "
@@ -210,6 +210,7 @@ int main(int argc, char** argv) try {
       "stylc_bench_ladder [--size WxH] [--repeats N] [--warmup N] [--mesh M] [--out DIR]\n"
       "Writes DIR/ladder.md (the pay-for-what-you-use ladder) and DIR/coverage.md (time against covered area).");
   fs::create_directories(opt.out);
+  load_line();
   const bench::Scene scene(opt.mesh);
   bench::write_text_file((fs::path(opt.out) / "ladder.md").string(), ladder(scene, opt));
   std::printf("wrote %s/ladder.md\n", opt.out.c_str());

@@ -5,6 +5,8 @@
 // (handwritten/*.frag). All variants of all styles run interleaved over their style's one
 // G-buffer; style-pass GPU time (timestamp queries) as medians and per-round ratios; each
 // variant's image is checked against the fused one. Writes DIR/fusion.md.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -88,6 +90,7 @@ struct Case {
   std::unique_ptr<ExtraPass> hand;
   std::vector<std::vector<double>> layer_pass_ms;  // every call, warm-up rounds included
   bench::Timing fused_ms, layers_ms, hand_ms, optimized_ms;
+  bench::Timing pair_fused_ms, pair_hand_ms;  // the focused fused-against-hand-written rounds
   ImageDiff layers_diff, hand_diff, optimized_diff;
 };
 
@@ -153,8 +156,38 @@ bool selected(const std::string& name, const std::string& filter) {
   return false;
 }
 
-std::string verdict(bool by_median, bool by_min) {
-  return by_median && by_min ? "met" : !by_median && !by_min ? "not met" : "undecided";
+// The median of the per-round ratios b[i] / a[i] and a distribution-free 95 % confidence
+// interval for it (the order statistics at ranks n/2 -+ 0.98 sqrt(n)): on a machine shared with
+// other work single ratios scatter widely, their median much less.
+struct RatioCi {
+  double median = 0, lo = 0, hi = 0;
+  size_t n = 0;
+};
+
+RatioCi ratio_ci(const bench::Timing& a, const bench::Timing& b) {
+  std::vector<double> r = bench::ratio_spread(a, b).samples;
+  std::sort(r.begin(), r.end());
+  RatioCi ci;
+  ci.n = r.size();
+  if (r.empty()) return ci;
+  ci.median = bench::summarize(r).median;
+  const double half = 0.98 * std::sqrt(double(r.size()));
+  const long lo = std::max(0L, long(std::floor(double(r.size()) / 2 - half)));
+  const long hi = std::min(long(r.size()) - 1, long(std::ceil(double(r.size()) / 2 + half)) - 1);
+  ci.lo = r[size_t(lo)];
+  ci.hi = r[size_t(std::max(lo, hi))];
+  return ci;
+}
+
+std::string ci_text(const RatioCi& c, int decimals) {
+  return bench::fixed(c.median, decimals) + "x (95 % CI " + bench::fixed(c.lo, decimals) + " – " + bench::fixed(c.hi, decimals) +
+         ", " + std::to_string(c.n) + " rounds)";
+}
+
+// Met when the whole confidence interval meets the goal, not met when none of it does.
+std::string verdict(const RatioCi& c, double goal, bool at_least) {
+  const bool all = at_least ? c.lo >= goal : c.hi <= goal, none = at_least ? c.hi < goal : c.lo > goal;
+  return all ? "met" : none ? "not met" : "undecided (within this run's noise)";
 }
 
 std::string diff_text(const ImageDiff& d) {
@@ -169,7 +202,7 @@ std::string report(const std::vector<Case>& cases, const bench::Options& opt, co
   std::ostringstream md;
   md << "## Fusion: one pass against one pass per layer and against hand-written GLSL\n\n"
      << "Measured by `stylc_bench_fusion` (bench/fusion): " << bench::machine_line(bench::describe_machine(scene.context()))
-     << ". `" << scene.mesh_name() << "` at " << opt.width << "x" << opt.height
+     << ", " << load_line() << ". `" << scene.mesh_name() << "` at " << opt.width << "x" << opt.height
      << ", camera (30°, 20°); style passes only (the G-buffer is rendered once per style and shared by its variants), "
         "each drawn over the object's screen rectangle (scissor). GPU timestamps; "
      << opt.warmup << " warm-up round(s) after a first run of every variant (lavapipe JIT-compiles at the first draw), then "
@@ -220,36 +253,33 @@ std::string report(const std::vector<Case>& cases, const bench::Options& opt, co
                                "-O image vs fused"},
                               optimized_rows)
      << "\n### Goals\n\n";
-  md << "A goal counts as **met** when both the median of the per-round ratios and the ratio of the fastest runs "
-        "(min ÷ min: the runs least disturbed by other load on this machine) meet it, **not met** when neither "
-        "does, and **undecided** (within this run's noise) otherwise.\n\n";
+  md << "A goal counts as **met** when the 95 % confidence interval of the median per-round ratio lies on the goal's "
+        "side, **not met** when it lies on the other side, **undecided** when it straddles the goal.\n\n";
   for (const Case& c : cases) {
     if (c.study.goal <= 0) continue;
-    const bench::Timing r = bench::ratio_spread(c.fused_ms, c.layers_ms);
-    const double by_min = c.layers_ms.min / c.fused_ms.min;
+    const RatioCi r = ratio_ci(c.fused_ms, c.layers_ms);
     const double extra = c.layers_ms.median - c.fused_ms.median;
-    md << "- " << c.study.goal_text << ": **" << verdict(r.median >= c.study.goal, by_min >= c.study.goal) << "**, "
-       << bench::fixed(r.median, 2) << "x (" << bench::fixed(r.min, 2) << " – " << bench::fixed(r.max, 2)
-       << "), min ÷ min " << bench::fixed(by_min, 2) << "x. Per-layer takes " << bench::fixed(extra, 1)
-       << " ms more than fused, " << bench::fixed(extra / double(std::max<size_t>(1, c.layers.size() - 1)), 1)
+    md << "- " << c.study.goal_text << ": **" << verdict(r, c.study.goal, true) << "**, " << ci_text(r, 2)
+       << ". Per-layer takes " << bench::fixed(extra, 1) << " ms more than fused, "
+       << bench::fixed(extra / double(std::max<size_t>(1, c.layers.size() - 1)), 1)
        << " ms per extra pass (each one fetches the G-buffer again, rebuilds n and v, recomputes what it shares with "
           "other layers, reads the composite and writes a full target); its SPIR-V totals "
        << bench::fixed(double(c.layer_instructions) / double(c.fused_instructions), 2) << "x the fused shader's.\n";
   }
   for (const Case& c : cases)
     if (c.layers.size() == 1) {
-      const bench::Timing r = bench::ratio_spread(c.fused_ms, c.layers_ms);
       md << "- (" << c.name << " has one layer: its per-layer pass runs the fused shader itself, so its per-layer ÷ fused, "
-         << bench::fixed(r.median, 2) << " (" << bench::fixed(r.min, 2) << " – " << bench::fixed(r.max, 2)
-         << "), is this run's noise floor for the ratios.)\n";
+         << ci_text(ratio_ci(c.fused_ms, c.layers_ms), 3) << ", shows this run's noise.)\n";
     }
+  md << "\nFused against hand-written is a 5 % question, finer than the scatter of the main rounds, so it is measured "
+        "again on its own: the two alone, alternating, "
+     << 3 * opt.repeats << " rounds per style.\n\n";
   for (const Case& c : cases) {
     if (!c.hand) continue;
-    const bench::Timing r = bench::ratio_spread(c.hand_ms, c.fused_ms);
-    const double by_min = c.fused_ms.min / c.hand_ms.min;
-    md << "- " << c.name << ", fused within 5 % of hand-written: **" << verdict(r.median <= 1.05, by_min <= 1.05)
-       << "**: fused takes " << bench::fixed(r.median, 3) << "x the hand-written time (" << bench::fixed(r.min, 3) << " – "
-       << bench::fixed(r.max, 3) << "), min ÷ min " << bench::fixed(by_min, 3) << "x; SPIR-V " << c.fused_instructions << " against " << c.hand_instructions
+    const RatioCi r = ratio_ci(c.pair_hand_ms, c.pair_fused_ms);
+    md << "- " << c.name << ", fused within 5 % of hand-written: **" << verdict(r, 1.05, false) << "**: fused takes "
+       << ci_text(r, 3) << " the hand-written time; fused " << spread(c.pair_fused_ms) << " ms, hand-written "
+       << spread(c.pair_hand_ms) << " ms; SPIR-V " << c.fused_instructions << " against " << c.hand_instructions
        << " instructions.\n";
   }
   md << "\nWhere fused and hand-written differ: stylc's shader is generic where the hand-written one uses what it knows "
@@ -269,6 +299,7 @@ int main(int argc, char** argv) try {
       "stylc_bench_fusion [--styles a,b] [--size WxH] [--repeats N] [--warmup N] [--mesh M] [--out DIR]\n"
       "Writes DIR/fusion.md: fused against per-layer against hand-written style passes.");
   fs::create_directories(opt.out);
+  load_line();
   bench::Scene scene(opt.mesh);
   std::vector<Case> cases;
   for (const Study& s : kStudies) {
@@ -303,6 +334,14 @@ int main(int argc, char** argv) try {
     c.layers_ms = t[i++];
     if (c.hand) c.hand_ms = t[i++];
     c.optimized_ms = t[i++];
+  }
+  // The 5 % question: fused and hand-written alone, alternating, three times as many rounds.
+  for (Case& c : cases) {
+    if (!c.hand) continue;
+    const std::vector<bench::Timing> p = bench::measure_interleaved(
+        {[&c] { return c.fused->time_once(); }, [&c] { return value(c.hand->run(c.scissor)); }}, 3 * opt.repeats, opt.warmup);
+    c.pair_fused_ms = p[0];
+    c.pair_hand_ms = p[1];
   }
   bench::write_text_file((fs::path(opt.out) / "fusion.md").string(), report(cases, opt, scene));
   std::printf("wrote %s/fusion.md\n", opt.out.c_str());

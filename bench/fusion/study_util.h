@@ -20,4 +20,16 @@ inline std::string read_text(const std::filesystem::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+// "load average 9.8 at the start": how busy the (shared) machine was, since on lavapipe every
+// GPU time is CPU time competing with everything else running. Read at the first call (call
+// it when the program starts); later calls repeat it.
+inline const std::string& load_line() {
+  static const std::string line = [] {
+    std::ifstream in("/proc/loadavg");
+    std::string one;
+    return in >> one ? "load average " + one + " at the start" : std::string("load average unknown");
+  }();
+  return line;
+}
+
 }  // namespace stylbench
