@@ -14,3 +14,9 @@ target_include_directories(stylc_bench_fusion PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(stylc_bench_fusion PRIVATE stylc_bench_common yaml-cpp)
 target_compile_options(stylc_bench_fusion PRIVATE -Wno-missing-field-initializers)
 target_compile_definitions(stylc_bench_fusion PRIVATE STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The per-layer split rewrites generated GLSL: a unit test (no Vulkan) catches template changes.
+add_executable(stylc_bench_fusion_tests tests/layer_split_test.cpp layer_split.cpp)
+target_include_directories(stylc_bench_fusion_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stylc_bench_fusion_tests PRIVATE stylc_compiler yaml-cpp GTest::gtest_main)
+add_test(NAME bench.fusion.layer_split COMMAND stylc_bench_fusion_tests)
