@@ -1,6 +1,12 @@
 #include "reader/yaml_reader.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <sstream>
 
 #include "diag/diagnostics.h"
 #include "diag/source.h"
@@ -90,6 +96,79 @@ struct Converter {
   }
 };
 
+// Counts the documents of a file before anything is built. yaml-cpp 0.7 (Debian 12) does not
+// consume a ',' that starts a document outside any flow collection: each HandleNextDocument()
+// returns one more empty document at the same place, and YAML::LoadAll() never returns, filling
+// memory (found by the fuzzer: a style file ","). A document that starts where the previous one
+// started is that stall (each of those documents holds one null node, so nodes tell nothing).
+struct DocumentCounter : YAML::EventHandler {
+  size_t documents = 0;
+  YAML::Mark start, second_root;  // where the last document starts; the second's first node
+  bool has_node = false, stalled = false;
+
+  void OnDocumentStart(const YAML::Mark& m) override {
+    if (documents > 0 && m.pos == start.pos) stalled = true;
+    ++documents;
+    start = m;
+    has_node = false;
+  }
+  void OnDocumentEnd() override {}
+  void node(const YAML::Mark& m) {
+    if (!has_node && documents == 2) second_root = m;
+    has_node = true;
+  }
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { node(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+};
+
+// The offset of the first byte that is not part of well-formed UTF-8 (no overlong forms, no
+// surrogates, nothing above U+10FFFF), or npos. yaml-cpp passes such bytes through into scalars,
+// and the manifest's JSON writer then throws (found by the fuzzer: a name with byte 0xFD).
+size_t first_invalid_utf8(const std::string& text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
+  for (size_t i = 0; i < n;) {
+    const unsigned char c = s[i];
+    size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+    if (c < 0x80) len = 1;
+    else if (c >= 0xC2 && c <= 0xDF) len = 2;
+    else if (c >= 0xE0 && c <= 0xEF) len = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+    else if (c >= 0xF0 && c <= 0xF4) len = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+    else return i;
+    if (i + len > n) return i;
+    for (size_t k = 1; k < len; ++k) {
+      const unsigned char b = s[i + k];
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return i;
+    }
+    i += len;
+  }
+  return std::string::npos;
+}
+
+// 1-based line and byte column of an offset.
+Span span_at(const std::string& text, size_t offset) {
+  Span span{1, 1, 1};
+  for (size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++span.line;
+      span.column = 1;
+    } else {
+      ++span.column;
+    }
+  }
+  return span;
+}
+
 std::string parser_message(const YAML::Exception& e) {
   // yaml-cpp prefixes "yaml-cpp: error at line L, column C: "; keep only the message.
   std::string msg = e.msg;
@@ -100,9 +179,22 @@ std::string parser_message(const YAML::Exception& e) {
 }  // namespace
 
 std::optional<SNode> read_yaml(const Source& source, Diagnostics& diags, const ReadLimits& limits) {
-  std::vector<YAML::Node> docs;
+  if (size_t bad = first_invalid_utf8(source.text()); bad != std::string::npos) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(source.text()[bad]));
+    diags.error(span_at(source.text(), bad), std::string("a style file is UTF-8 text; byte ") + hex +
+                                                 " here is not valid UTF-8");
+    return std::nullopt;
+  }
+  DocumentCounter counter;
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(source.text());
+    std::istringstream in(source.text());
+    YAML::Parser parser(in);
+    while (!counter.stalled && parser.HandleNextDocument(counter)) {
+    }
+    // Only now is it safe to build nodes: one document (or none), and no stall.
+    if (counter.documents == 1) doc = YAML::Load(source.text());
   } catch (const YAML::Exception& e) {
     Span span;
     if (e.mark.line >= 0) span = Span{static_cast<uint32_t>(e.mark.line + 1), static_cast<uint32_t>(e.mark.column + 1), 1};
@@ -114,19 +206,28 @@ std::optional<SNode> read_yaml(const Source& source, Diagnostics& diags, const R
     diags.error(span, parser_message(e));
     return std::nullopt;
   }
-  if (docs.empty()) {
+  Converter c{source, diags, limits};
+  if (counter.stalled) {
+    const size_t at = static_cast<size_t>(std::max(counter.start.pos, 0));
+    const char what = at < source.text().size() ? source.text()[at] : ' ';
+    std::string message = "malformed YAML: unexpected ";
+    message += std::isgraph(static_cast<unsigned char>(what)) ? "'" + std::string(1, what) + "'" : "character";
+    if (what == ',') message += " outside a flow collection ([...] or {...})";
+    diags.error(c.span_of(counter.start), message);
+    return std::nullopt;
+  }
+  if (counter.documents == 0) {
     diags.error(Span{1, 1, 1}, "empty style file: expected a mapping with 'stylc: 1' and 'layers'");
     return std::nullopt;
   }
-  if (docs.size() > 1) {
-    Converter c{source, diags, limits};
-    diags.error(c.span_of(docs[1].Mark()), "a style file holds one YAML document, found " + std::to_string(docs.size()));
+  if (counter.documents > 1) {
+    diags.error(c.span_of(counter.second_root),
+                "a style file holds one YAML document, found " + std::to_string(counter.documents));
     return std::nullopt;
   }
-  Converter c{source, diags, limits};
   SNode root;
   try {
-    root = c.convert(docs[0], 0);
+    root = c.convert(doc, 0);
   } catch (const YAML::Exception& e) {
     diags.error(Span{}, parser_message(e));
     return std::nullopt;

@@ -1,0 +1,3 @@
+stylc: 1
+description: "caf√"
+layers: [ { behavior: silhouette } ]

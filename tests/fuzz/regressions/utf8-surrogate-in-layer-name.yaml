@@ -1,0 +1,4 @@
+stylc: 1
+layers:
+  - name: "í €"
+    behavior: silhouette

@@ -1,0 +1,3 @@
+stylc: 1
+name: "café — 🎨"
+layers: [ { behavior: silhouette } ]

@@ -1,0 +1,2 @@
+, styunorm16 la0
+- laye
