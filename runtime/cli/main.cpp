@@ -24,9 +24,10 @@ struct Failure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-stylc::CompileResult compile_style(const std::string& path) {
+stylc::CompileResult compile_style(const std::string& path, const std::vector<std::string>& quality = {}) {
   stylc::CompileOptions o;
   o.style_path = path;
+  o.quality.settings = quality;
   o.target = stylc::Target::Spirv;
   o.output_path = fs::path(path).stem().string() + ".spv";
   stylc::CompileResult r = stylc::compile(o);
@@ -144,7 +145,7 @@ int run(const cli::Options& o) {
   std::optional<stylc::CompileResult> compiled;
   StylePlan plan;
   if (!o.style.empty()) {
-    compiled = compile_style(o.style);
+    compiled = compile_style(o.style, o.quality);
     plan = plan_from(*compiled);
   } else {
     plan = load_plan(o.manifest);

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "resolve/resolver.h"
+
 namespace stylrun::cli {
 
 const char* const kHelp = R"(usage: stylrun STYLE.yaml [options] -o OUT.png
@@ -12,6 +14,8 @@ Renders a mesh with a compiled style on Vulkan (Mesa lavapipe by default), headl
 
 options:
   --mesh M                 builtin:sphere|torus|knot|plane, or a .gltf/.glb/.obj file
+  --quality KEY=VALUE      override one quality knob of STYLE.yaml, as stylc --quality does
+                           (repeatable; not with --manifest)
   -o FILE                  output image: .png (8-bit) or .exr (float)
   --size WxH               image size (default 1024x1024, at most 16384 a side)
   --camera AZ,EL[,DIST]    orbit camera in degrees (default 30,20; auto-framed distance)
@@ -119,6 +123,11 @@ Options parse_options(int argc, char** argv) {
       if (v == "camera") o.orbit = Options::Orbit::Camera;
       else if (v == "light") o.orbit = Options::Orbit::Light;
       else throw UsageError("--orbit takes light or camera");
+    } else if (arg == "--quality") {
+      std::string v = value(), error;
+      stylc::Quality scratch;
+      if (!stylc::apply_quality_setting(v, scratch, error)) throw UsageError(error);
+      o.quality.push_back(v);
     } else if (arg == "--debug-views") o.debug_views = value();
     else if (arg == "--validate") o.validate = true;
     else if (arg == "--tolerance") {
@@ -138,6 +147,8 @@ Options parse_options(int argc, char** argv) {
   if (positional.size() > 1) throw UsageError("more than one style given");
   if (!positional.empty()) o.style = positional[0];
   if (o.style.empty() == o.manifest.empty()) throw UsageError("give a STYLE.yaml or --manifest OUT.json (one of them)");
+  if (!o.quality.empty() && o.style.empty())
+    throw UsageError("--quality needs a STYLE.yaml: a manifest's shaders are already compiled");
   if (o.output.empty() && o.debug_views.empty() && !o.validate && o.repeat == 0)
     throw UsageError("nothing to do: give -o, --debug-views, --validate or --repeat");
   return o;

@@ -17,6 +17,7 @@ struct Options {
   std::string style;     // STYLE.yaml (compiled in-process)
   std::string manifest;  // or a compiled manifest
   std::string mesh = "builtin:sphere";
+  std::vector<std::string> quality;  // --quality KEY=VALUE, for the in-process compile
   std::string output;
   uint32_t width = 1024, height = 1024;
   ViewSettings view;

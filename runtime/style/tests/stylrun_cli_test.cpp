@@ -99,6 +99,22 @@ TEST(Stylrun, RunsPrecompiledArtifactsLikeAnEngine) {
   EXPECT_EQ(run("--manifest " + (dir / "g.json").string() + " --size 16x16 -o " + (dir / "g.png").string()).status, 0);
 }
 
+// --quality changes the in-process compile (the rendered image) and is validated against the
+// reference of that compile; a bad setting, or one with a precompiled manifest, is a usage error.
+TEST(Stylrun, QualitySettingsChangeTheRenderAndStayValidated) {
+  TempDir dir;
+  const std::string base = "styles/curvature-highlight.yaml --mesh builtin:knot --size 64x64 --validate -o ";
+  Result a = run(base + (dir / "cross.png").string());
+  Result b = run(base + (dir / "box.png").string() + " --quality curvature_stencil=box --quality curvature_width=2");
+  ASSERT_EQ(a.status, 0) << a.out;
+  ASSERT_EQ(b.status, 0) << b.out;
+  EXPECT_NE(read_image(dir / "cross.png").pixels, read_image(dir / "box.png").pixels);
+  Result typo = run("styles/toon.yaml --quality acos=aprox --validate");
+  EXPECT_EQ(typo.status, 2);
+  EXPECT_NE(typo.out.find("did you mean 'approx'?"), std::string::npos) << typo.out;
+  EXPECT_EQ(run("--manifest x.json --quality acos=approx --validate").status, 2);
+}
+
 TEST(Stylrun, BadInputIsAMessageExitOneAndNoFile) {
   TempDir dir;
   write_file(dir / "corrupt.gltf", "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ { \"primitives\": [ { \"attributes\": { \"POSITION\": 7 } } ] } ] ");
