@@ -12,6 +12,8 @@ packages=(
   libtinygltf-dev libstb-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   python3 python3-jsonschema python3-yaml
+  # libFuzzer and its sanitizer runtimes (scripts/fuzz.sh, make fuzz): clang 14 of Debian 12.
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -18,3 +18,9 @@ add_subdirectory(schema)
 if(STYLC_WITH_RUNTIME AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stylegen/CMakeLists.txt)
   add_subdirectory(stylegen)
 endif()
+
+# The fuzz contract's replay test over tests/fuzz/regressions (every build); with -DSTYLC_FUZZ=ON
+# the top level adds tests/fuzz itself, with its libFuzzer target.
+if(NOT STYLC_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
