@@ -87,9 +87,12 @@ struct Case {
   std::unique_ptr<ExtraPass> optimized;
   size_t optimized_instructions = 0;
   std::unique_ptr<StylePlan> hand_plan;  // the fused plan again: its bindings, uniforms, atlas
+  // The fused shader run by the same pass mechanism as the other variants (ExtraPass); the
+  // renderer's own run of it is kept as an A/A check of that mechanism.
+  std::unique_ptr<ExtraPass> fused_pass;
   std::unique_ptr<ExtraPass> hand;
   std::vector<std::vector<double>> layer_pass_ms;  // every call, warm-up rounds included
-  bench::Timing fused_ms, layers_ms, hand_ms, optimized_ms;
+  bench::Timing fused_ms, renderer_ms, layers_ms, hand_ms, optimized_ms;
   bench::Timing pair_fused_ms, pair_hand_ms;  // the focused fused-against-hand-written rounds
   ImageDiff layers_diff, hand_diff, optimized_diff;
 };
@@ -135,11 +138,17 @@ void build_case(Case& c, const bench::Scene& scene, const bench::Options& opt) {
   for (auto& l : c.layers) l->run(c.scissor);  // also the first-draw JIT, never timed
   c.layers_diff = image_diff(c.layers.back()->read_back(), fused_image, kImageTolerance);
 
+  c.hand_plan = std::make_unique<StylePlan>(plan_from(c.fused->compiled()));
+  c.fused_pass = std::make_unique<ExtraPass>(ctx, *c.hand_plan, c.fused->renderer());
+  c.fused_pass->set_frame(frame);
+  c.fused_pass->run(c.scissor);
+  if (image_diff(c.fused_pass->read_back(), fused_image, 0).max_abs > 1e-6)
+    throw std::runtime_error(c.name + ": the fused shader run outside the renderer gives another image");
+
   if (!c.study.handwritten.empty()) {
     const fs::path hand = fs::path(bench::source_dir()) / c.study.handwritten;
     const auto spirv = glsl_to_spirv(read_text(hand), c.study.handwritten.string());
     c.hand_instructions = stylc::spirv_instruction_count(spirv);
-    c.hand_plan = std::make_unique<StylePlan>(plan_from(c.fused->compiled()));
     c.hand = std::make_unique<ExtraPass>(ctx, *c.hand_plan, c.fused->renderer(), spirv);
     c.hand->set_frame(frame);
     c.hand->run(c.scissor);
@@ -209,7 +218,8 @@ std::string report(const std::vector<Case>& cases, const bench::Options& opt, co
      << opt.repeats
      << " rounds, each running every variant of every style once, so load drifts on this shared machine hit all of "
         "them alike. Times: median (min – max) in ms; ratios: median (min – max) of the per-round ratios.\n\n"
-     << "- **fused**: the single pass stylc emits.\n"
+     << "- **fused**: the single pass stylc emits, run like the other variants by the benchmark's own full-screen "
+        "pass over the renderer's G-buffer.\n"
      << "- **per-layer**: one pass per layer, as RR-9225's implementation composites (sec. 10.3). Each layer's shader "
         "is stylc's own for the style with every other layer disabled (so it computes only what that layer needs). "
         "Compositing is by ping-pong: layer k's pass reads layer k-1's output and starts its stack from it instead "
@@ -268,13 +278,17 @@ std::string report(const std::vector<Case>& cases, const bench::Options& opt, co
           "other layers, reads the composite and writes a full target); its SPIR-V totals "
        << bench::fixed(double(c.layer_instructions) / double(c.fused_instructions), 2) << "x the fused shader's.\n";
   }
+  md << "\nNoise check (A/A): every variant above runs through one pass mechanism (the benchmark's own full-screen pass "
+        "over the renderer's G-buffer); the renderer's own run of the same fused shader, in the same rounds, took ";
+  for (size_t k = 0; k < cases.size(); ++k)
+    md << (k ? ", " : "") << cases[k].name << " " << ci_text(ratio_ci(cases[k].fused_ms, cases[k].renderer_ms), 3);
+  md << " the time of the fused variant: identical work, so this is how far two runs of one shader drift apart here.\n";
   for (const Case& c : cases)
-    if (c.layers.size() == 1) {
+    if (c.layers.size() == 1)
       md << "- (" << c.name << " has one layer: its per-layer pass runs the fused shader itself, so its per-layer ÷ fused, "
-         << ci_text(ratio_ci(c.fused_ms, c.layers_ms), 3) << ", shows this run's noise.)\n";
-    }
+         << ci_text(ratio_ci(c.fused_ms, c.layers_ms), 3) << ", is another such check.)\n";
   md << "\nFused against hand-written is a 5 % question, finer than the scatter of the main rounds, so it is measured "
-        "again on its own: the two alone, alternating, "
+        "again on its own: the two alone (both through the same pass mechanism), alternating, "
      << 3 * opt.repeats << " rounds per style.\n\n";
   for (const Case& c : cases) {
     if (!c.hand) continue;
@@ -316,6 +330,7 @@ int main(int argc, char** argv) try {
   // One candidate per variant of every style, all interleaved.
   std::vector<std::function<double()>> candidates;
   for (Case& c : cases) {
+    candidates.push_back([&c] { return value(c.fused_pass->run(c.scissor)); });
     candidates.push_back([&c] { return c.fused->time_once(); });
     candidates.push_back([&c] {
       double total = 0;
@@ -333,6 +348,7 @@ int main(int argc, char** argv) try {
   size_t i = 0;
   for (Case& c : cases) {
     c.fused_ms = t[i++];
+    c.renderer_ms = t[i++];
     c.layers_ms = t[i++];
     if (c.hand) c.hand_ms = t[i++];
     c.optimized_ms = t[i++];
@@ -341,7 +357,8 @@ int main(int argc, char** argv) try {
   for (Case& c : cases) {
     if (!c.hand) continue;
     const std::vector<bench::Timing> p = bench::measure_interleaved(
-        {[&c] { return c.fused->time_once(); }, [&c] { return value(c.hand->run(c.scissor)); }}, 3 * opt.repeats, opt.warmup);
+        {[&c] { return value(c.fused_pass->run(c.scissor)); }, [&c] { return value(c.hand->run(c.scissor)); }},
+        3 * opt.repeats, opt.warmup);
     c.pair_fused_ms = p[0];
     c.pair_hand_ms = p[1];
   }
