@@ -7,6 +7,7 @@
 #
 #   bash scripts/fuzz-styles.sh [BUILD]        # BUILD defaults to build/
 #   STYLES=200 PAIRS=20 bash scripts/fuzz-styles.sh build-gen
+#   MAX_SECONDS=1800 ...                       # stop early; the report counts what ran
 #   STYLEGEN_NO_DOC=1 ...                      # do not touch docs/generated-styles.md
 #   stylegen_run --print SEED                  # the style of one seed
 set -euo pipefail
@@ -16,6 +17,8 @@ BUILD=${1:-build}
 STYLES=${STYLES:-5000}
 SEED=${SEED:-100000}
 PAIRS=${PAIRS:-500}
+MAX_SECONDS=${MAX_SECONDS:-0}   # 0: no limit; else stop after this many seconds and report what ran
+NICE=${NICE:-10}
 JOBS=${JOBS:-$(nproc)}
 
 cmake --build "$BUILD" -j "$JOBS" --target stylegen_run >/dev/null
@@ -30,6 +33,7 @@ if [[ -z ${STYLEGEN_NO_DOC:-} ]]; then report=(--report "$ROOT/docs/generated-st
 log="$BUILD/fuzz-styles.log"
 echo "fuzz-styles: $STYLES styles and $PAIRS pairs from seed $SEED; details in $log"
 status=0
-nice -n 10 "$runner" --styles "$STYLES" --seed "$SEED" --pairs "$PAIRS" "${report[@]}" 2>"$log" || status=$?
+nice -n "$NICE" "$runner" --styles "$STYLES" --seed "$SEED" --pairs "$PAIRS" --max-seconds "$MAX_SECONDS" \
+  "${report[@]}" 2>"$log" || status=$?
 grep -c '^FAIL' "$log" >/dev/null && grep '^FAIL' "$log" | head -20 || true
 exit $status

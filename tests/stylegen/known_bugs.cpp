@@ -2,13 +2,9 @@
 
 namespace stylegen {
 
-std::optional<std::string> known_bug(const StyleModel& style) {
-  // The compiler drops disabled layers and layers at opacity 0; with none left it emits GLSL
-  // that does not compile.
-  bool any_visible = false;
-  for (const Layer& l : style.layers) any_visible = any_visible || (l.enabled.value_or(true) && l.opacity.value_or(1) > 0);
-  if (!any_visible)
-    return "no layer enabled with opacity > 0: internal compiler error (regressions/no-visible-layer.yaml)";
+std::optional<std::string> known_bug(const StyleModel&) {
+  // None open. (A style with no visible layer hit an internal compiler error until bc66bad;
+  // regressions/no-visible-layer.yaml keeps it fixed.)
   return std::nullopt;
 }
 

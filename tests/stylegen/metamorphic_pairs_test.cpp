@@ -54,11 +54,13 @@ TEST_P(MetamorphicPairs, RewrittenStylesRenderTheSameImage) {
     uint32_t wx = 0, wy = 0;
     for (uint32_t y = 0; y < ra->color.height; ++y)
       for (uint32_t x = 0; x < ra->color.width; ++x) {
+        // Counted over pixels either image covers; the transparent background is compared too.
+        const bool shown = ra->color.at(x, y, 3) > 0 || rb->color.at(x, y, 3) > 0;
         if (unstable[static_cast<size_t>(y) * ra->color.width + x]) {
-          ++skipped;
+          skipped += shown;
           continue;
         }
-        ++compared;
+        compared += shown;
         for (uint32_t c = 0; c < 4; ++c) {
           const double d = std::abs(static_cast<double>(ra->color.at(x, y, c)) - rb->color.at(x, y, c));
           if (!(d <= worst)) worst = d, wx = x, wy = y;  // NaN counts as worst
@@ -71,7 +73,7 @@ TEST_P(MetamorphicPairs, RewrittenStylesRenderTheSameImage) {
                                      << yb;
   }
   EXPECT_EQ(stylrun::test::gpu().validation_message_count(), messages_before);
-  EXPECT_GT(compared, skipped) << "most pixels should be comparable";
+  EXPECT_GT(compared, 4 * skipped) << "most shown pixels should be comparable";
   std::printf(
       "shard %d: %d pairs (%d with identical SPIR-V), %zu pixels compared, %zu on steps skipped, %d pairs skipped (known "
       "stylc bugs)\n",

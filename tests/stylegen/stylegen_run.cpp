@@ -5,7 +5,8 @@
 //
 //   stylegen_run --print SEED                 the style of SEED (and its scene, as a comment)
 //   stylegen_run --check FILE [--mesh M] [--orbit AZ,EL]   one style file, the same checks
-//   stylegen_run [--styles N] [--seed S] [--pairs N] [--size PX] [--report FILE]
+//   stylegen_run [--styles N] [--seed S] [--pairs N] [--size PX] [--max-seconds T] [--report FILE]
+// --max-seconds stops early (the report then counts the styles actually tried).
 #include <unistd.h>
 
 #include <chrono>
@@ -34,7 +35,7 @@ struct Args {
   std::optional<uint64_t> print;
   std::optional<std::string> check_file;
   Scene scene{"builtin:knot", 30, 20};
-  uint64_t styles = 5000, seed = 100000, pairs = 0;
+  uint64_t styles = 5000, seed = 100000, pairs = 0, max_seconds = 0;
   uint32_t size = 40;
   std::string report;
   std::string command;
@@ -44,7 +45,7 @@ struct Args {
   std::fprintf(stderr,
                "stylegen_run: %s\nusage: stylegen_run --print SEED\n"
                "       stylegen_run --check FILE [--mesh MESH] [--orbit AZ,EL] [--size PX]\n"
-               "       stylegen_run [--styles N] [--seed S] [--pairs N] [--size PX] [--report FILE.md]\n",
+               "       stylegen_run [--styles N] [--seed S] [--pairs N] [--size PX] [--max-seconds T] [--report FILE.md]\n",
                error.c_str());
   std::exit(2);
 }
@@ -75,6 +76,7 @@ Args parse(int argc, char** argv) {
     else if (f == "--pairs") a.pairs = number(f, value());
     else if (f == "--size") a.size = static_cast<uint32_t>(number(f, value()));
     else if (f == "--report") a.report = value();
+    else if (f == "--max-seconds") a.max_seconds = number(f, value());
     else usage("unknown argument '" + f + "'");
   }
   if (a.size < 8 || a.size > 1024) usage("--size is 8..1024");
@@ -136,6 +138,7 @@ void write_report(const Args& a, const std::string& machine, uint64_t tried, uin
      << "| machine | " << machine << " |\n"
      << "| command | `" << a.command << "` |\n"
      << "| image size | " << a.size << "x" << a.size << " |\n"
+     << "| stopped early | " << (a.max_seconds && (tried < a.styles || pairs_tried < a.pairs) ? "yes, at --max-seconds " + std::to_string(a.max_seconds) : std::string("no")) << " |\n"
      << "| styles tried | " << tried << " (seeds " << a.seed << " to " << a.seed + tried - 1 << ") |\n"
      << "| compared with the reference | " << reference_checked << " |\n"
      << "| metamorphic pairs tried | " << pairs_tried << " |\n"
@@ -209,46 +212,55 @@ int main(int argc, char** argv) {
   }
 
   const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   std::vector<Failure> failures;
-  uint64_t reference_checked = 0;
-  std::map<std::string, uint64_t> known_bugs;  // skipped styles, by bug
-  for (uint64_t k = 0; k < a.styles; ++k) {
+  uint64_t tried = 0, pairs_tried = 0, reference_checked = 0;
+  std::map<std::string, uint64_t> known_bugs;  // skipped styles and pairs, by bug
+  // Pairs are interleaved with the first styles, so a run cut short by --max-seconds has both.
+  for (uint64_t k = 0; k < std::max(a.styles, a.pairs); ++k) {
+    if (a.max_seconds && elapsed() > static_cast<double>(a.max_seconds)) {
+      std::fprintf(stderr, "stopping after %.0f s (--max-seconds)\n", elapsed());
+      break;
+    }
     const uint64_t seed = a.seed + k;
     const StyleModel style = generate(seed);
-    if (auto bug = known_bug(style)) {
-      ++known_bugs[*bug];
-      continue;
+    if (k < a.styles) {
+      ++tried;
+      if (auto bug = known_bug(style)) {
+        ++known_bugs[*bug];
+      } else {
+        const std::string yaml = to_yaml(style);
+        const Scene scene = generate_scene(seed);
+        const CheckResult r = checker.check(yaml, scene, reference_exact(style));
+        reference_checked += r.reference_checked;
+        if (!r.ok) {
+          failures.push_back({seed, "style", r.stage});
+          std::fprintf(stderr, "FAIL %s\n", describe_failure(seed, scene, yaml, r).c_str());
+        }
+      }
     }
-    const std::string yaml = to_yaml(style);
-    const Scene scene = generate_scene(seed);
-    const CheckResult r = checker.check(yaml, scene, reference_exact(style));
-    reference_checked += r.reference_checked;
-    if (!r.ok) {
-      failures.push_back({seed, "style", r.stage});
-      std::fprintf(stderr, "FAIL %s\n", describe_failure(seed, scene, yaml, r).c_str());
+    if (k < a.pairs) {
+      ++pairs_tried;
+      const RewrittenStyle rewritten = rewrite(style, seed);
+      if (auto bug = known_bug(style) ? known_bug(style) : known_bug(rewritten.style)) {
+        ++known_bugs[*bug];
+      } else if (auto msg = check_pair(checker, seed)) {
+        failures.push_back({seed, "pair", "images differ"});
+        std::fprintf(stderr, "FAIL pair seed %llu: %s\n", static_cast<unsigned long long>(seed), msg->c_str());
+      }
     }
     if ((k + 1) % 100 == 0)
-      std::fprintf(stderr, "%llu styles, %zu failures\n", static_cast<unsigned long long>(k + 1), failures.size());
-  }
-  for (uint64_t k = 0; k < a.pairs; ++k) {
-    const uint64_t seed = a.seed + k;
-    if (auto bug = known_bug(generate(seed)); bug || known_bug(rewrite(generate(seed), seed).style)) {
-      ++known_bugs[bug ? *bug : *known_bug(rewrite(generate(seed), seed).style)];
-      continue;
-    }
-    if (auto msg = check_pair(checker, seed)) {
-      failures.push_back({seed, "pair", "images differ"});
-      std::fprintf(stderr, "FAIL pair seed %llu: %s\n", static_cast<unsigned long long>(seed), msg->c_str());
-    }
+      std::fprintf(stderr, "%llu styles, %llu pairs, %zu failures, %.0f s\n", static_cast<unsigned long long>(tried),
+                   static_cast<unsigned long long>(pairs_tried), failures.size(), elapsed());
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("styles tried: %llu (%llu against the reference), pairs tried: %llu, failures: %zu, wall time: %.0f s\n",
-              static_cast<unsigned long long>(a.styles), static_cast<unsigned long long>(reference_checked),
-              static_cast<unsigned long long>(a.pairs), failures.size(), seconds);
+              static_cast<unsigned long long>(tried), static_cast<unsigned long long>(reference_checked),
+              static_cast<unsigned long long>(pairs_tried), failures.size(), seconds);
   for (const auto& [bug, n] : known_bugs)
     std::printf("  skipped %llu (known stylc bug: %s)\n", static_cast<unsigned long long>(n), bug.c_str());
   for (const Failure& f : failures)
     std::printf("  failed: %s seed %llu (%s)\n", f.kind.c_str(), static_cast<unsigned long long>(f.seed), f.stage.c_str());
-  if (!a.report.empty()) write_report(a, machine_description(ctx), a.styles, reference_checked, a.pairs, known_bugs, failures, seconds);
+  if (!a.report.empty()) write_report(a, machine_description(ctx), tried, reference_checked, pairs_tried, known_bugs, failures, seconds);
   return failures.empty() ? 0 : 1;
 }
