@@ -30,11 +30,22 @@ ticks=$(getconf CLK_TCK)
 start=$(date +%s) cpu0=$(cpu)
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" -DSTYLC_SANITIZE=ON \
   -DSTYLC_WITH_RUNTIME=ON -DSTYLC_WITH_BENCH=OFF >/dev/null
-if ! cmake --build "$BUILD" -j "$JOBS" >"$BUILD/build.log" 2>&1; then
-  tail -n 40 "$BUILD/build.log"
+# gtest_discover_tests lists each test executable at build time with a 5 s limit; an ASan build
+# that links OpenImageIO can miss it on a loaded machine, mostly in the leak check at exit, which
+# a listing does not need. A failed build is tried once more (the listing then runs again).
+build() { ASAN_OPTIONS=detect_leaks=0 cmake --build "$BUILD" -j "$JOBS" -- -k >>"$BUILD/build.log" 2>&1; }
+: >"$BUILD/build.log"
+if ! build && ! build; then
+  grep -E -B2 -A12 'error|Error running' "$BUILD/build.log" | tail -n 60
   exit 1
 fi
 built=$(date +%s) cpu1=$(cpu)
+# Keep every library mapped until exit (tests/fuzz/keep_loaded.c): otherwise the loader has
+# unloaded lavapipe when LSan runs, its leaks show as "<unknown module>" and the suppressions
+# cannot tell them from stylc's. The preload comes before libasan, hence verify_asan_link_order=0.
+cc -shared -fPIC -O2 tests/fuzz/keep_loaded.c -o "$BUILD/libkeep_loaded.so"
+export LD_PRELOAD=$BUILD/libkeep_loaded.so${LD_PRELOAD:+:$LD_PRELOAD}
+export ASAN_OPTIONS=$ASAN_OPTIONS:verify_asan_link_order=0
 args=(--output-on-failure -j "$JOBS" --timeout 900)
 [ -n "${SANITIZED_TESTS:-}" ] && args+=(-R "$SANITIZED_TESTS")
 [ -n "${SANITIZED_EXCLUDE:-}" ] && args+=(-E "$SANITIZED_EXCLUDE")
