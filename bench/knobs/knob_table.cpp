@@ -11,7 +11,8 @@ Knob values(const std::string& name, const std::string& trades, const std::vecto
 
 std::vector<Knob> make_table() {
   std::vector<Knob> t;
-  Knob acos{"acos", "exact clamped acos against minimax sqrt(1-x) P_d(x) of degree d", {{"exact", {"acos=exact"}}}};
+  Knob acos{"acos", "exact (the degree-7 fit, float32-accurate) against the driver's clamped acos and minimax sqrt(1-x) P_d(x) of degree d",
+            {{"exact", {"acos=exact"}}, {"builtin", {"acos=builtin"}}}};
   for (int d = 1; d <= 7; ++d)
     acos.settings.push_back({"approx d=" + std::to_string(d), {"acos=approx", "acos_degree=" + std::to_string(d)}});
   t.push_back(acos);

@@ -63,13 +63,19 @@ TEST(AcosApprox, EveryDegreeMeetsItsStatedBoundAndBetterDegreesAreBetter) {
   }
 }
 
+// The default, exact, is the degree-7 fit (float32-accurate on every driver); builtin is the
+// driver's own acos.
 TEST(AcosApprox, TheKnobPicksTheSnippet) {
   CompileResult exact = compile_text("stylc: 1\nlights: { k: { azimuth: 0, elevation: 0 } }\nlayers: [ { behavior: diffuse } ]\n");
+  CompileResult builtin = compile_text(
+      "stylc: 1\nquality: { acos: builtin }\nlights: { k: { azimuth: 0, elevation: 0 } }\nlayers: [ { behavior: diffuse } ]\n");
   CompileResult approx = compile_text(
       "stylc: 1\nquality: { acos: approx, acos_degree: 2 }\nlights: { k: { azimuth: 0, elevation: 0 } }\n"
       "layers: [ { behavior: diffuse } ]\n");
-  ASSERT_TRUE(exact.ok && approx.ok) << approx.diagnostics_text;
-  EXPECT_NE(exact.glsl.find("return acos(clamp(x, -1.0, 1.0));"), std::string::npos);
+  ASSERT_TRUE(exact.ok && approx.ok && builtin.ok) << approx.diagnostics_text;
+  EXPECT_NE(builtin.glsl.find("return acos(clamp(x, -1.0, 1.0));"), std::string::npos);
+  EXPECT_NE(exact.glsl.find("sqrt(1 - |x|) * P_7(|x|)"), std::string::npos);
+  EXPECT_EQ(exact.glsl.find("return acos("), std::string::npos) << "the default does not use the driver's acos";
   EXPECT_NE(approx.glsl.find("sqrt(1 - |x|) * P_2(|x|)"), std::string::npos);
   EXPECT_EQ(approx.glsl.find("return acos("), std::string::npos) << "no built-in acos left";
 }

@@ -343,7 +343,7 @@ TEST(LicKernel, NonFiniteInputsGiveFiniteUnsmearedResults) {
   LicImages img = s.images();
   s.tangent[s.at(10, 10) * 4] = nan;
   s.tangent[s.at(11, 10) * 4 + 1] = inf;
-  s.tangent[s.at(12, 10) * 4] = 1e-30f;  // below 1e-6: no smearing
+  s.tangent[s.at(12, 10) * 4] = 1e-30f;  // below 1e-4: no smearing
   s.tangent[s.at(13, 10) * 4] = 3e38f;   // huge but finite: a valid direction
   s.tangent[s.at(13, 10) * 4 + 1] = 3e38f;
   for (int x : {10, 11, 12}) EXPECT_EQ(lic_at(img, LicParams{true, false, 8, 8}, x, 10), s.noise[s.at(x, 10)]);
@@ -441,7 +441,7 @@ TEST(LicGlsl, UsesTheCpuConstants) {
   std::string text(lib.file("lib/lic.glsl"));
   for (const char* c : {"1.57079637 * u", "-0.5 + v * (0.0416666679 + v * (-0.00138888892 +",
                         "v * (2.48015876e-05 + v * (-2.755732e-07 + v * 2.08767559e-09)", "return c * c;",
-                        "STYLC_LIC_DEPTH_JUMP = 0.05;", "m * l >= 1e-6", "clamp(steps, 1, 64)",
+                        "STYLC_LIC_DEPTH_JUMP = 0.05;", "m * l >= 1e-4", "clamp(steps, 1, 64)",
                         "float t = float(side * k) * step;", "float value = top + ay * (bottom - top);",
                         "stylc_lic_hann(float(k) / float(s_count))", "return sum_wn / sum_w;"})
     EXPECT_NE(text.find(c), std::string::npos) << c;

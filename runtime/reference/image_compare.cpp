@@ -11,7 +11,10 @@ std::string ErrorStats::summary() const {
   char buf[256];
   std::snprintf(buf, sizeof buf, "max %.6f (%.2f/255) mean %.6f psnr %.1f dB, non-finite %zu, over tolerance %zu, step %zu, covered %zu",
                 max_abs, max_abs * 255, mean_abs, psnr, non_finite, over_tolerance, step_pixels, covered);
-  return buf;
+  std::string out = buf;
+  // Where to look first: the pixel (x right, y down) of the largest error.
+  if (max_abs > 0) out += ", worst at " + std::to_string(worst_x) + "," + std::to_string(worst_y);
+  return out;
 }
 
 ErrorStats compare_images(const std::vector<float>& gpu, const std::vector<const std::vector<double>*>& refs,

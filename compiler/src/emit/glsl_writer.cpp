@@ -8,7 +8,14 @@
 namespace stylc {
 
 std::string acos_snippet(const Quality& q) {
-  return q.acos == Quality::Acos::Approx ? "acos_approx" + std::to_string(q.acos_degree) : "acos_exact";
+  // exact: the degree-7 fit, within float32 rounding of acos on every driver (the built-in acos
+  // has no tight precision bound in Vulkan, and a LIC amplifies its error along a streamline).
+  switch (q.acos) {
+    case Quality::Acos::Approx: return "acos_approx" + std::to_string(q.acos_degree);
+    case Quality::Acos::Builtin: return "acos_builtin";
+    case Quality::Acos::Exact: break;
+  }
+  return "acos_approx7";
 }
 
 std::map<std::string, std::string> snippet_choices(const Quality& q) {

@@ -36,7 +36,8 @@ struct GlslInput {
 // Returns the shader; reports features the writer cannot emit (as located errors).
 std::string write_glsl(const GlslInput& in, Diagnostics& diags);
 
-// The acos implementation quality.acos picks: acos_exact, or acos_approxD (scripts/fit-acos.py).
+// The acos implementation quality.acos picks: acos_approxD (scripts/fit-acos.py; exact is D = 7,
+// accurate to float32), or acos_builtin (the driver's).
 std::string acos_snippet(const Quality& q);
 // Every knob-selected snippet (abstract name -> lib file) and the placeholders they take.
 std::map<std::string, std::string> snippet_choices(const Quality& q);

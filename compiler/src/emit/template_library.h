@@ -31,7 +31,7 @@ class TemplateLibrary {
   const std::string& node(const std::string& name) const;
   // Library functions (lib/NAME.glsl) for `wanted` and everything they require, in dependency
   // order, without their `// requires:` lines. `choices` picks an implementation for an abstract
-  // name (e.g. "acos" -> "acos_exact"), which is how accuracy knobs select snippets; `values`
+  // name (e.g. "acos" -> "acos_builtin"), which is how accuracy knobs select snippets; `values`
   // fills the {{placeholders}} of the functions that have some (e.g. a stencil's width).
   std::string functions(const std::set<std::string>& wanted,
                         const std::map<std::string, std::string>& choices = {},

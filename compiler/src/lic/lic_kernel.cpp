@@ -79,7 +79,7 @@ bool lic_direction(const LicImages& img, const LicParams& p, int x, int y, float
   if (!(m > 0.0f)) return false;
   float sx = gx / m, sy = gy / m;
   float l = std::sqrt(sx * sx + sy * sy);
-  if (!(m * l >= 1e-6f)) return false;
+  if (!(m * l >= 1e-4f)) return false;
   dx = sx / l;
   dy = sy / l;
   return true;

@@ -21,7 +21,7 @@ const KeyRule<Quality> kQualityKeys[] = {
      }},
     {"acos", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
-       if (auto i = read_enum(ctx, v, "acos mode", {"exact", "approx"})) q.acos = static_cast<Q::Acos>(*i);
+       if (auto i = read_enum(ctx, v, "acos mode", {"exact", "approx", "builtin"})) q.acos = static_cast<Q::Acos>(*i);
      }},
     {"acos_degree", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {

@@ -82,7 +82,8 @@ struct Noise {
 struct Quality {
   int map_resolution = 256;
   enum class AtlasFormat { Unorm8, Unorm16, Float32 } atlas_format = AtlasFormat::Unorm8;
-  enum class Acos { Exact, Approx } acos = Acos::Exact;
+  // Exact: within float32 rounding on every driver; Approx: degree acos_degree; Builtin: GLSL acos.
+  enum class Acos { Exact, Approx, Builtin } acos = Acos::Exact;
   int acos_degree = 3;
   enum class Precision { High, Medium } precision = Precision::High;
   int noise_octaves_max = 8;

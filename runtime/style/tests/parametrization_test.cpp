@@ -155,7 +155,7 @@ TEST_F(Parametrizations, ApproximateAcosCostsItsStatedError) {
                         "builtin:sphere", 128);
     ValidationReport report = validate(*r.renderer, r.compiled, r.frame, 1.0);
     const double err = report.entries.front().stats.max_abs;
-    // lavapipe's own arithmetic adds up to 5e-5 on top (measured with the exact acos).
+    // The GPU adds its own float arithmetic on top (up to 5e-5 with the driver's acos).
     EXPECT_LE(err, stated[degree] / M_PI + 6e-5) << "degree " << degree;
     if (degree == 1) EXPECT_GT(err, 0.5 * stated[degree] / M_PI) << "the approximation should be visible";
   }

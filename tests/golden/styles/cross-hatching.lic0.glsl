@@ -101,7 +101,7 @@ float stylc_lic(ivec2 px, ivec2 size, int noise_channel, int guide_channel, int 
   float sx = g.x / m;
   float sy = g.y / m;
   float l = sqrt(sx * sx + sy * sy);
-  if (!(m * l >= 1e-6)) return centre;  // flat guide, critical point: no smearing
+  if (!(m * l >= 1e-4)) return centre;  // flat guide, critical point: no smearing
   vec2 d = vec2(sx / l, sy / l);
 
   // 2.-4. First-order (straight-line) LIC: Hann-weighted samples on px + d t, t = k L / S, each
