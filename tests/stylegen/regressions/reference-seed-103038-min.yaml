@@ -1,8 +1,7 @@
-# known-bug: minimized from seed 103038: silhouette -> value map -> colour map with a flat paint edge at
-# 0.715 (a one-texel ramp): 8 pixels miss the reference by 2.83/255 while the behavior matches
-# within 1e-4 (just at validate's step bias; lavapipe's acos alone differs by up to 5e-5).
-# Failed with the tree of 17:47 and of 18:29; passes with the working tree of 18:36, which holds
-# other helpers' uncommitted compiler edits: move it to the fixed cases once those land.
+# Found by the random style generator (seed 103038, minimized): a few pixels next to a steep colour or
+# value ramp missed the reference by more than 2/255 while the behavior was within about 1e-4:
+# the driver's acos (off by up to 5e-5 on lavapipe) through a ramp of slope ~100. Passes since
+# acos: exact became the float32-accurate fit (1ee1b34).
 # scene: builtin:sphere 126 12
 stylc: 1
 maps:

@@ -1,8 +1,7 @@
-# known-bug: the final image (or a layer) misses the CPU reference by more than 2/255 on a few
-# pixels next to a steep colour/value ramp (not on a step: validate's ±1e-4 step bias does not
-# cover it). Found by the stylegen long run, seed 103455; not minimized further yet.
-# Failed with the tree of 17:47 and of 18:29; passes with the working tree of 18:36, which holds
-# other helpers' uncommitted compiler edits: move it to the fixed cases once those land.
+# Found by the random style generator (seed 103455): a few pixels next to a steep colour or
+# value ramp missed the reference by more than 2/255 while the behavior was within about 1e-4:
+# the driver's acos (off by up to 5e-5 on lavapipe) through a ramp of slope ~100. Passes since
+# acos: exact became the float32-accurate fit (1ee1b34).
 # scene: builtin:sphere -121 57
 stylc: 1
 lights:
