@@ -25,7 +25,7 @@ fi
 
 # Every bench program the build defines (the help target lists them for Make and Ninja alike).
 if [[ -z ${PROGRAMS:-} ]]; then
-  PROGRAMS=$(cmake --build "$BUILD" --target help | grep -oE '\bstylc_bench_[a-z0-9_]+' | grep -v '^stylc_bench_common' | sort -u | tr '\n' ' ')
+  PROGRAMS=$(cmake --build "$BUILD" --target help | grep -oE '\bstylc_bench_[a-z0-9_]+' | grep -v -e '^stylc_bench_common' -e '_tests$' | sort -u | tr '\n' ' ')
 fi
 [[ -n $PROGRAMS ]] || { echo "measure-accuracy: no stylc_bench_* target in $BUILD (configured with the runtime?)" >&2; exit 1; }
 # One target at a time: a study that does not build is reported as failed, the others still run.

@@ -51,4 +51,28 @@ GBufferImages hard_gbuffer() {
   return g;
 }
 
+const char* const kEveryNodeStyle = R"yaml(stylc: 1
+lights:
+  behind: { direction: [0, 0, -1] }
+  graze: { direction: [1, 0, 0] }
+params: { curvature_scale: 1000000, thickness_range: 0.25 }
+maps:
+  ramp: { stops: [[0, 0.1], [0, 0.3], [1, 0.7], [1, 0.95]] }
+  steps: { stops: [[0, 0], [0.5, 1]], interpolation: constant, resolution: 5 }
+  paint: { stops: [[0, "#ff000000"], [0.5, "#00ff0080"], [1, "#0000ffff"]] }
+noise:
+  grain: { type: gradient, frequency: 4, octaves: 3, seed: 5 }
+  cells: { type: cellular, frequency: 6, seed: 9 }
+  streaks: { type: gradient, frequency: 12, lic: { field: gradient, length: 256, steps: 16 } }
+  combed: { type: gradient, frequency: 12, lic: { field: tangent, length: 256, steps: 16 } }
+layers:
+  - { behavior: "map(diffuse(graze), ramp)", color_map: paint }
+  - { behavior: "specular(behind) * silhouette", blend: multiply, color_map: paint }
+  - { behavior: "screen(curvature, thickness, 0)", blend: screen }
+  - { behavior: "invert(map(offset(diffuse(behind), grain, 16), steps))", blend: overlay, opacity: 0.5 }
+  - { behavior: "multiply(offset(1, cells, 3), 1)", blend: add, color_map: paint }
+  - { behavior: "texture(diffuse(graze), streaks)", blend: overlay, color_map: paint }
+  - { behavior: "texture(silhouette, combed)", blend: screen, opacity: 0.7 }
+)yaml";
+
 }  // namespace stylrun

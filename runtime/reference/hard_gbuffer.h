@@ -12,4 +12,9 @@ namespace stylrun {
 // pixel (3, 5); tangents are unit, zero (every pixel with y == 9) or NaN (pixel (6, 9)).
 GBufferImages hard_gbuffer();
 
+// A style reaching every node kind on it: every parametrization, constants 0 and 1 through every
+// operator, linear and stepped maps, offset and texture by plain noise, and both LIC fields (the
+// tangent one reads the zero and NaN tangents).
+extern const char* const kEveryNodeStyle;
+
 }  // namespace stylrun

@@ -26,32 +26,6 @@ stylc::CompileResult compile(const std::string& yaml) {
   return r;
 }
 
-// Every node kind: the five parametrizations (with l = -v and a grazing light), constants 0 and
-// 1 through every operator, linear and stepped maps, offset and texture by plain noise, and
-// both LIC fields (the tangent one reads the zero and NaN tangents).
-const char* kEveryNode = R"yaml(stylc: 1
-lights:
-  behind: { direction: [0, 0, -1] }
-  graze: { direction: [1, 0, 0] }
-maps:
-  ramp: { stops: [[0, 0.1], [0, 0.3], [1, 0.7], [1, 0.95]] }
-  steps: { stops: [[0, 0], [0.5, 1]], interpolation: constant, resolution: 5 }
-  paint: { stops: [[0, "#ff000000"], [0.5, "#00ff0080"], [1, "#0000ffff"]] }
-noise:
-  grain: { type: gradient, frequency: 4, octaves: 3, seed: 5 }
-  cells: { type: cellular, frequency: 6, seed: 9 }
-  streaks: { type: gradient, frequency: 12, lic: { field: gradient, length: 256, steps: 16 } }
-  combed: { type: gradient, frequency: 12, lic: { field: tangent, length: 256, steps: 16 } }
-layers:
-  - { behavior: "map(diffuse(graze), ramp)", color_map: paint }
-  - { behavior: "specular(behind) * silhouette", blend: multiply, color_map: paint }
-  - { behavior: "screen(curvature, thickness, 0)", blend: screen }
-  - { behavior: "invert(map(offset(diffuse(behind), grain, 16), steps))", blend: overlay, opacity: 0.5 }
-  - { behavior: "multiply(offset(1, cells, 3), 1)", blend: add, color_map: paint }
-  - { behavior: "texture(diffuse(graze), streaks)", blend: overlay, color_map: paint }
-  - { behavior: "texture(silhouette, combed)", blend: screen, opacity: 0.7 }
-)yaml";
-
 void expect_finite_everywhere(const stylc::CompileResult& c, const GBufferImages& g, const UniformValues& u,
                               const std::string& what) {
   const ReferenceImage ref = evaluate_reference(c, g, u, {}, true);
@@ -85,7 +59,7 @@ void expect_finite_everywhere(const stylc::CompileResult& c, const GBufferImages
 }  // namespace
 
 TEST(ReferenceHardGBuffer, EveryNodeIsFiniteAndInRangeOnEveryPixel) {
-  const stylc::CompileResult c = compile(kEveryNode);
+  const stylc::CompileResult c = compile(kEveryNodeStyle);
   ASSERT_TRUE(c.ok);
   // Every node kind survived the optimizer, so each is really evaluated.
   std::set<stylc::ir::Op> ops;
