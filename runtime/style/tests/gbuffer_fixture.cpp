@@ -38,7 +38,7 @@ GBufferFixture::GBufferFixture(const stylc::CompileResult& c, const GBufferImage
   seen_.height = g.height;
   const std::vector<uint8_t> bytes = pack_uniforms(c.resources, u);
   uniform_bytes_.resize(bytes.size());
-  std::memcpy(uniform_bytes_.data(), bytes.data(), bytes.size());
+  if (!bytes.empty()) std::memcpy(uniform_bytes_.data(), bytes.data(), bytes.size());  // data() may be null
   if (plan_.atlas.width > 0)
     inputs_.emplace_back("atlas", std::make_unique<GpuImage>(GpuImage::texture(gpu(), plan_.atlas, plan_.atlas_format)));
   GBufferImages input = g;
