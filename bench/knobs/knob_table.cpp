@@ -26,8 +26,8 @@ std::vector<Knob> make_table() {
   t.push_back(values("curvature_width", "pixels between the centre and the differenced neighbours", {"1", "2"}));
   t.push_back(values("noise_octaves_max", "cap on fractal noise octaves", {"1", "2", "4", "8"}));
   t.push_back(values("noise_subpixel", "drop octaves finer than the pixel footprint", {"keep", "drop"}));
-  t.push_back(values("lic_steps_scale", "LIC integration steps (and length) scale", {"0.25", "0.5", "1", "2"}));
-  t.push_back(values("lic_field", "LIC vector field at full or half resolution", {"full", "half"}));
+  t.push_back(values("lic_steps_scale", "LIC samples along each streamline (its length stays)", {"0.25", "0.5", "1", "2"}));
+  t.push_back(values("lic_field", "LIC directions computed at every pixel or in a half-resolution field pass", {"full", "half"}));
   return t;
 }
 

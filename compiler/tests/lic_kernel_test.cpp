@@ -377,6 +377,68 @@ TEST(LicKernel, ResultIsContinuousInTheDirection) {
   EXPECT_LT(worst, 2e-3);
 }
 
+// Where a streamline runs into a silhouette its side fades out with the on-surface part of its
+// samples instead of stopping at the first one that touches the background: turning the
+// direction by 1e-4 rad moves the result by no more than in the open (a stop would jump by a
+// whole sample's weight, about 1/10 of the range here).
+TEST(LicKernel, ResultIsContinuousWhereTheStreamlineLeavesTheSurface) {
+  Scene s(64, 64);
+  s.random_noise(9);
+  for (int y = 0; y < s.h; ++y)
+    for (int x = 40; x < s.w; ++x) s.coverage[s.at(x, y)] = 0.0f;
+  double prev = 0, worst = 0;
+  for (int i = 0; i <= 4000; ++i) {
+    double a = -0.2 + 1e-4 * i;  // toward the background edge 8 px away, L = 12
+    for (int y = 0; y < s.h; ++y)
+      for (int x = 0; x < s.w; ++x) {
+        s.tangent[s.at(x, y) * 4] = static_cast<float>(std::cos(a));
+        s.tangent[s.at(x, y) * 4 + 1] = static_cast<float>(std::sin(a));
+      }
+    double v = lic_at(s.images(), LicParams{true, false, 12, 12}, 32, 32);
+    ASSERT_TRUE(std::isfinite(v));
+    if (i > 0) worst = std::max(worst, std::fabs(v - prev));
+    prev = v;
+  }
+  std::printf("[ lic      ] largest change per 1e-4 rad toward a silhouette: %.2e\n", worst);
+  EXPECT_LT(worst, 2e-3);
+}
+
+// quality.lic_field: half. Every pixel takes the direction of the even pixel at or before it,
+// the guide differenced 2 pixels away, and an uncovered field sample leaves its 2 x 2 block
+// unsmeared.
+TEST(LicKernel, AHalfResolutionFieldTakesTheEvenPixelsDirection) {
+  Scene s(40, 40);
+  s.random_noise(10);
+  for (int y = 0; y < s.h; ++y)
+    for (int x = 0; x < s.w; ++x) s.guide[s.at(x, y)] = static_cast<float>(0.01 * x + 0.004 * y + 0.0005 * x * y);
+  s.coverage[s.at(20, 20)] = 0.0f;
+  LicParams full{false, true, 6.0f, 6};
+  LicParams half = full;
+  half.field_stride = 2;
+  const LicImages img = s.images();
+  int compared = 0;
+  for (int y = 4; y < 36; ++y)
+    for (int x = 4; x < 36; ++x) {
+      if (s.coverage[s.at(x, y)] < 0.5f) continue;
+      float hx, hy, ex, ey, fx, fy;
+      ASSERT_EQ(lic_direction(img, half, x, y, hx, hy), !(x / 2 == 10 && y / 2 == 10)) << x << "," << y;
+      if (x / 2 == 10 && y / 2 == 10) {
+        EXPECT_EQ(lic_at(img, half, x, y), s.noise[s.at(x, y)]);  // its field sample is uncovered
+        continue;
+      }
+      ASSERT_TRUE(lic_direction(img, half, x - x % 2, y - y % 2, ex, ey));
+      EXPECT_EQ(hx, ex);
+      EXPECT_EQ(hy, ey);
+      // The guide is bilinear, so central differences are exact at either stride: at the even
+      // pixel the half-resolution direction is the full-resolution one (to rounding).
+      ASSERT_TRUE(lic_direction(img, full, x - x % 2, y - y % 2, fx, fy));
+      EXPECT_NEAR(hx, fx, 1e-5) << x << "," << y;
+      EXPECT_NEAR(hy, fy, 1e-5) << x << "," << y;
+      ++compared;
+    }
+  EXPECT_GT(compared, 900);
+}
+
 // --- GLSL -------------------------------------------------------------------------------------
 
 const char* kSeparate =
@@ -442,7 +504,7 @@ TEST(LicGlsl, UsesTheCpuConstants) {
   for (const char* c : {"1.57079637 * u", "-0.5 + v * (0.0416666679 + v * (-0.00138888892 +",
                         "v * (2.48015876e-05 + v * (-2.755732e-07 + v * 2.08767559e-09)", "return c * c;",
                         "STYLC_LIC_DEPTH_JUMP = 0.05;", "m * l >= 1e-4", "clamp(steps, 1, 64)",
-                        "float t = float(side * k) * step;", "float value = top + ay * (bottom - top);",
+                        "float t = float(side * k) * step;", "carried *= covered_part;",
                         "stylc_lic_hann(float(k) / float(s_count))", "return sum_wn / sum_w;"})
     EXPECT_NE(text.find(c), std::string::npos) << c;
   std::string code;  // without comments

@@ -92,4 +92,33 @@ TEST(Partition, AStyleWithoutLicReadsNoPositionForLicPurposes) {
   EXPECT_EQ(m["passes"].size(), 1u);
 }
 
+// quality.lic_field: half: one half-resolution field pass per distinct field, between the
+// pre-pass and the LIC passes, which read their directions from it instead of the guide.
+TEST(Partition, AHalfResolutionFieldIsAPassSharedByTheLicsItGuides) {
+  const std::string half = "quality: { lic_field: half }\n";
+  CompileResult r = compile_text(half + kHead + "  - behavior: texture(diffuse, strokes) * texture(diffuse, hatch)\n"
+                                 "  - behavior: offset(silhouette, brushed, 0.3)\n    blend: screen\n");
+  ASSERT_TRUE(r.ok) << r.diagnostics_text;
+  auto p = nlohmann::json::parse(r.manifest)["passes"];
+  // strokes and hatch follow the same guide (hatch turned 90 degrees): one field for both.
+  EXPECT_EQ(names(p), (std::vector<std::string>{"pre", "field0", "field1", "lic0", "lic1", "lic2", "style"}));
+  for (const auto& pass : p) EXPECT_EQ(pass["resolution"], pass["role"] == "field" ? "half" : "full") << pass["name"];
+  auto inputs = [&](size_t i) {
+    std::vector<std::string> out;
+    for (const auto& in : p[i]["inputs"]) out.push_back(in["resource"]);
+    return out;
+  };
+  EXPECT_EQ(inputs(1), (std::vector<std::string>{"pass:pre0", "gbuffer:normal", "gbuffer:depth"}));
+  EXPECT_EQ(inputs(2), (std::vector<std::string>{"gbuffer:normal", "gbuffer:tangent"}));
+  EXPECT_EQ(inputs(3), (std::vector<std::string>{"pass:pre0", "pass:field0", "gbuffer:normal", "gbuffer:depth"}));
+  EXPECT_EQ(inputs(4), inputs(3));
+  EXPECT_EQ(inputs(5), (std::vector<std::string>{"pass:pre0", "pass:field1", "gbuffer:normal", "gbuffer:depth"}));
+  for (const auto& pass : r.passes) EXPECT_EQ(pass.half_resolution, pass.kind == "field") << pass.name;
+  // The pre-pass stores the guide once, for the field pass; with full fields nothing changes.
+  CompileResult full = compile_text(kHead + "  - behavior: texture(diffuse, strokes) * texture(diffuse, hatch)\n");
+  ASSERT_TRUE(full.ok);
+  EXPECT_EQ(names(nlohmann::json::parse(full.manifest)["passes"]), (std::vector<std::string>{"pre", "lic0", "lic1", "style"}));
+}
+
 }  // namespace stylc::test
+

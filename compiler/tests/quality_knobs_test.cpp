@@ -115,4 +115,17 @@ TEST(QualityKnobs, CommandLineSettingsFollowTheFilesRules) {
   EXPECT_EQ(c.atlas->rows.front().resolution, 128);
 }
 
+TEST(QualityKnobs, LicFieldTakesFullOrHalfAndNamesTheChoicesOtherwise) {
+  Quality q;
+  std::string error;
+  EXPECT_TRUE(apply_quality_setting("lic_field=half", q, error)) << error;
+  EXPECT_EQ(q.lic_field, Quality::LicField::Half);
+  EXPECT_FALSE(apply_quality_setting("lic_field=quarter", q, error));
+  EXPECT_NE(error.find("expected full or half"), std::string::npos) << error;
+  EXPECT_EQ(q.lic_field, Quality::LicField::Half) << "a rejected setting changes nothing";
+  CompileResult c = compile_with("stylc: 1\nquality:\n  lic_field: quarter\nlayers: [ { behavior: diffuse } ]\n", {});
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.diagnostics_text.find(":3:14: error:"), std::string::npos) << c.diagnostics_text;
+}
+
 }  // namespace stylc::test

@@ -153,7 +153,10 @@ int run(const cli::Options& o) {
       // The reference (and per-node debug views) need the style itself: the manifest names it.
       std::ifstream in(o.manifest);
       const auto m = nlohmann::json::parse(in);
-      compiled = compile_style(m.at("style").at("source").get<std::string>());
+      // With the quality settings it was compiled with, or the reference would be another style's.
+      const auto& style = m.at("style");
+      compiled = compile_style(style.at("source").get<std::string>(),
+                               style.value("quality_settings", std::vector<std::string>{}));
     }
   }
   ContextOptions copts;

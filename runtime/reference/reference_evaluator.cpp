@@ -283,6 +283,7 @@ void compute_lic(const stylc::CompileResult& c, const GBufferImages& g, PixelEva
     // As lic_pass.glsl computes it, in float.
     params.half_length = static_cast<float>(lic.length) * static_cast<float>(g.height) / 1080.0f;
     params.steps = stylc::lic_steps(lic, c.style.quality);
+    params.field_stride = c.style.quality.lic_field == stylc::Quality::LicField::Half ? 2 : 1;
     eval.set_lic(l.node, stylc::lic_image(img, params));
   }
 }

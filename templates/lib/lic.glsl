@@ -5,20 +5,30 @@
 //
 //   float stylc_lic(ivec2 px, ivec2 size, int noise_channel, int guide_channel, int field,
 //                   vec3 tangent, bool rotate90, float half_length, int steps)
+//       the whole filter at px, its direction computed there (quality.lic_field: full);
+//   vec4 stylc_lic_field(ivec2 px, ivec2 size, int guide_channel, int field, vec3 tangent, int stride)
+//       the unrotated direction at px, differencing the guide `stride` (1 or 2) pixels away:
+//       (d, 1, 0), or vec4(0) where there is none. A half-resolution field pass writes it at
+//       px = 2 * its texel (quality.lic_field: half);
+//   float stylc_lic_along(ivec2 px, ivec2 size, int noise_channel, vec4 field, bool rotate90,
+//                         float half_length, int steps)
+//       the filter at px along `field`, such a texel (the one at px / 2).
 //
 // px: the pixel (texelFetch coordinates, row 0 at the top of the image); size: the output size
-// (= textureSize of every image below). field: STYLC_LIC_FIELD_GRADIENT (the guide's screen
-// gradient) or STYLC_LIC_FIELD_TANGENT (`tangent`, the view-space tangent at px, i.e.
-// texelFetch(g_tangent, px, 0).xyz; ignored, pass vec3(0), for the gradient field, so a gradient
-// pass needs no tangent buffer). half_length: L in output pixels, already scaled to the
-// resolution; steps: samples each way, clamped to 1..64. Returns the noise at px itself where
-// there is no smearing (flat guide, zero or non-finite direction, uncovered px, L <= 0).
+// (= textureSize of every full-resolution image below). field: STYLC_LIC_FIELD_GRADIENT (the
+// guide's screen gradient) or STYLC_LIC_FIELD_TANGENT (`tangent`, the view-space tangent at px,
+// i.e. texelFetch(g_tangent, px, 0).xyz; ignored, pass vec3(0), for the gradient field, so a
+// gradient pass needs no tangent buffer). half_length: L in output pixels, already scaled to the
+// resolution; steps: samples each way, clamped to 1..64. The filters return the noise at px
+// itself where there is no smearing (flat guide, zero or non-finite direction, uncovered px,
+// L <= 0).
 //
 // Samplers the including shader declares (sampler2D, read with texelFetch, no filtering):
 //   stylc_lic_noise  the noise n, in channel `noise_channel` (0..3 = r, g, b, a);
 //   stylc_lic_guide  the guide g (the parametrization being perturbed), channel `guide_channel`;
 //                    where noise and guide share one packed image, or for a tangent pass, write
-//                    `#define stylc_lic_guide stylc_lic_noise` before this snippet;
+//                    `#define stylc_lic_guide stylc_lic_noise` before this snippet (and in a
+//                    field pass, `#define stylc_lic_noise stylc_lic_guide`);
 //   g_normal         coverage in .a (> 0.5 = covered);
 //   g_depth          positive linear view depth in .r.
 // A channel index selects instead of a dot() with a mask: 0 * inf in an unused channel would be
@@ -67,68 +77,110 @@ float stylc_lic_hann(float u) {
   return c * c;
 }
 
-float stylc_lic(ivec2 px, ivec2 size, int noise_channel, int guide_channel, int field, vec3 tangent,
-                bool rotate90, float half_length, int steps) {
-  float centre = texelFetch(stylc_lic_noise, px, 0)[noise_channel];
-  if (!(texelFetch(g_normal, px, 0).a > 0.5)) return centre;
-  if (!(half_length > 0.0) || isinf(half_length)) return centre;
-  float zp = texelFetch(g_depth, px, 0).r;
-  float jump = STYLC_LIC_DEPTH_JUMP * zp;
-
-  // 1. The direction at px in pixel units, x right, y down the image.
+// The direction at px, false where there is none. rotate90 turns it before normalization, as
+// the CPU does; turning a unit vector afterwards gives the same bits (x -> -y, y -> x is exact).
+bool stylc_lic_direction(ivec2 px, ivec2 size, int guide_channel, int field, vec3 tangent, bool rotate90,
+                         int stride, out vec2 d) {
+  d = vec2(0.0);
+  if (!(texelFetch(g_normal, px, 0).a > 0.5)) return false;
   vec2 g = vec2(0.0);
   if (field == STYLC_LIC_FIELD_TANGENT) {
     g = vec2(tangent.x, -tangent.y);  // view +y is up, rows go down
   } else {
-    g.x = stylc_lic_guide_derivative(px, size, ivec2(1, 0), guide_channel, zp, jump);
-    g.y = stylc_lic_guide_derivative(px, size, ivec2(0, 1), guide_channel, zp, jump);  // d g / d row
+    float zp = texelFetch(g_depth, px, 0).r;
+    float jump = STYLC_LIC_DEPTH_JUMP * zp;
+    // Per pixel whatever the stride (a power of two: the product is exact), so that the
+    // flat-guide threshold below means the same thing at either field resolution.
+    float per_pixel = stride == 2 ? 0.5 : 1.0;
+    g.x = stylc_lic_guide_derivative(px, size, ivec2(stride, 0), guide_channel, zp, jump) * per_pixel;
+    g.y = stylc_lic_guide_derivative(px, size, ivec2(0, stride), guide_channel, zp, jump) * per_pixel;  // d g / d row
   }
   if (rotate90) g = vec2(-g.y, g.x);
-  if (any(isnan(g)) || any(isinf(g))) return centre;
+  if (any(isnan(g)) || any(isinf(g))) return false;
   // Scaled by the larger component so that the squares neither overflow nor underflow.
   float m = max(abs(g.x), abs(g.y));
-  if (!(m > 0.0)) return centre;
+  if (!(m > 0.0)) return false;
   float sx = g.x / m;
   float sy = g.y / m;
   float l = sqrt(sx * sx + sy * sy);
-  if (!(m * l >= 1e-4)) return centre;  // flat guide, critical point: no smearing
-  vec2 d = vec2(sx / l, sy / l);
+  if (!(m * l >= 1e-4)) return false;  // flat guide, critical point: no smearing
+  d = vec2(sx / l, sy / l);
+  return true;
+}
 
-  // 2.-4. First-order (straight-line) LIC: Hann-weighted samples on px + d t, t = k L / S, each
-  // side stopping at its first sample that touches another surface or the background.
+vec4 stylc_lic_field(ivec2 px, ivec2 size, int guide_channel, int field, vec3 tangent, int stride) {
+  vec2 d;
+  return stylc_lic_direction(px, size, guide_channel, field, tangent, false, stride, d) ? vec4(d, 1.0, 0.0) : vec4(0.0);
+}
+
+// The texel q as a sample may use: 1 when it is in the image and on the centre's surface.
+float stylc_lic_texel_on_surface(ivec2 q, ivec2 size, float zp, float jump) {
+  return stylc_lic_usable_neighbour(q, size, zp, jump) ? 1.0 : 0.0;
+}
+
+// First-order (straight-line) LIC along the unit direction d: Hann-weighted samples on
+// px + d t, t = k L / S. A sample's texels off the centre's surface (another surface, the
+// background, outside the image) get no weight, and each side fades out by the product of its
+// samples' on-surface bilinear fractions: the result moves continuously with d, even where a
+// streamline runs into a silhouette. px is covered; centre is the noise there.
+float stylc_lic_convolve(ivec2 px, ivec2 size, int noise_channel, float centre, vec2 d, float half_length, int steps) {
+  float zp = texelFetch(g_depth, px, 0).r;
+  float jump = STYLC_LIC_DEPTH_JUMP * zp;
   int s_count = clamp(steps, 1, 64);
   float step = half_length / float(s_count);
   float sum_w = 1.0;  // the centre, w(0) = 1, read directly
   float sum_wn = centre;
   for (int side = 1; side >= -1; side -= 2) {
+    float carried = 1.0;  // what is left of this side's weight
     for (int k = 1; k <= s_count; ++k) {
       float t = float(side * k) * step;
       float qx = float(px.x) + d.x * t;
       float qy = float(px.y) + d.y * t;
-      // Between the first and last pixel centres (also keeps the int conversion defined).
-      if (!(qx >= 0.0 && qx <= float(size.x - 1) && qy >= 0.0 && qy <= float(size.y - 1))) break;
+      // Past the outer texel centres nothing is on the image (and the int conversion stays defined).
+      if (!(qx > -1.0 && qx < float(size.x) && qy > -1.0 && qy < float(size.y))) break;
       float fx = floor(qx);
       float fy = floor(qy);
       ivec2 q0 = ivec2(int(fx), int(fy));
-      // On the last column/row the fraction is 0: the second texel repeats the first.
-      ivec2 q1 = min(q0 + 1, size - 1);
-      if (!stylc_lic_same_surface(q0, zp, jump) || !stylc_lic_same_surface(ivec2(q1.x, q0.y), zp, jump) ||
-          !stylc_lic_same_surface(ivec2(q0.x, q1.y), zp, jump) || !stylc_lic_same_surface(q1, zp, jump))
-        break;
-      // Bilinear by hand (texelFetch, no sampler filtering: exact weights, same as the CPU).
+      ivec2 q1 = q0 + 1;
       float ax = qx - fx;
       float ay = qy - fy;
-      float n00 = texelFetch(stylc_lic_noise, q0, 0)[noise_channel];
-      float n10 = texelFetch(stylc_lic_noise, ivec2(q1.x, q0.y), 0)[noise_channel];
-      float n01 = texelFetch(stylc_lic_noise, ivec2(q0.x, q1.y), 0)[noise_channel];
-      float n11 = texelFetch(stylc_lic_noise, q1, 0)[noise_channel];
-      float top = n00 + ax * (n10 - n00);
-      float bottom = n01 + ax * (n11 - n01);
-      float value = top + ay * (bottom - top);
-      float weight = stylc_lic_hann(float(k) / float(s_count));
-      sum_w += weight;
+      // Bilinear weights of the on-surface texels (by hand: exact weights, same as the CPU).
+      float w00 = stylc_lic_texel_on_surface(q0, size, zp, jump) * ((1.0 - ax) * (1.0 - ay));
+      float w10 = stylc_lic_texel_on_surface(ivec2(q1.x, q0.y), size, zp, jump) * (ax * (1.0 - ay));
+      float w01 = stylc_lic_texel_on_surface(ivec2(q0.x, q1.y), size, zp, jump) * ((1.0 - ax) * ay);
+      float w11 = stylc_lic_texel_on_surface(q1, size, zp, jump) * (ax * ay);
+      // Fetches only where the weight is not 0 (an out-of-range texelFetch is undefined).
+      float value = 0.0;
+      if (w00 > 0.0) value += w00 * texelFetch(stylc_lic_noise, q0, 0)[noise_channel];
+      if (w10 > 0.0) value += w10 * texelFetch(stylc_lic_noise, ivec2(q1.x, q0.y), 0)[noise_channel];
+      if (w01 > 0.0) value += w01 * texelFetch(stylc_lic_noise, ivec2(q0.x, q1.y), 0)[noise_channel];
+      if (w11 > 0.0) value += w11 * texelFetch(stylc_lic_noise, q1, 0)[noise_channel];
+      float covered_part = w00 + w10 + w01 + w11;
+      float weight = stylc_lic_hann(float(k) / float(s_count)) * carried;
+      sum_w += weight * covered_part;
       sum_wn += weight * value;
+      carried *= covered_part;  // the side fades out as its streamline leaves the surface
+      if (!(carried > 0.0)) break;
     }
   }
   return sum_wn / sum_w;
+}
+
+float stylc_lic(ivec2 px, ivec2 size, int noise_channel, int guide_channel, int field, vec3 tangent,
+                bool rotate90, float half_length, int steps) {
+  float centre = texelFetch(stylc_lic_noise, px, 0)[noise_channel];
+  if (!(half_length > 0.0) || isinf(half_length)) return centre;
+  vec2 d;
+  if (!stylc_lic_direction(px, size, guide_channel, field, tangent, rotate90, 1, d)) return centre;
+  return stylc_lic_convolve(px, size, noise_channel, centre, d, half_length, steps);
+}
+
+float stylc_lic_along(ivec2 px, ivec2 size, int noise_channel, vec4 field, bool rotate90, float half_length,
+                      int steps) {
+  float centre = texelFetch(stylc_lic_noise, px, 0)[noise_channel];
+  if (!(texelFetch(g_normal, px, 0).a > 0.5)) return centre;
+  if (!(half_length > 0.0) || isinf(half_length)) return centre;
+  if (!(field.z > 0.5)) return centre;
+  vec2 d = rotate90 ? vec2(-field.y, field.x) : field.xy;
+  return stylc_lic_convolve(px, size, noise_channel, centre, d, half_length, steps);
 }

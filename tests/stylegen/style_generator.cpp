@@ -198,6 +198,13 @@ class Generator {
     if (r_.chance(0.3)) q.precision = r_.chance(0.5) ? "high" : "medium";
     if (r_.chance(0.3)) q.noise_octaves_max = r_.integer(1, 16);
     if (r_.chance(0.3)) q.lic_steps_scale = pick(r_, std::vector<double>{0.1, 0.25, 0.5, 1, 2, 4});
+    // The knobs the reference follows (curvature_mapping: rational and acos: builtin are
+    // approximations it does not, measured in docs/accuracy-vs-time.md instead).
+    if (r_.chance(0.3)) q.lic_field = r_.chance(0.5) ? "half" : "full";
+    if (r_.chance(0.2)) q.noise_subpixel = r_.chance(0.5) ? "drop" : "keep";
+    if (r_.chance(0.2)) q.map_filter = pick(r_, std::vector<std::string>{"auto", "nearest", "linear"});
+    if (r_.chance(0.2)) q.curvature_stencil = r_.chance(0.5) ? "box" : "cross";
+    if (r_.chance(0.2)) q.curvature_width = r_.integer(1, 2);
     s_.quality = q;
   }
 

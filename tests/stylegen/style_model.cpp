@@ -236,6 +236,11 @@ std::string to_yaml(const StyleModel& s) {
     if (q.precision) body += "  precision: " + *q.precision + "\n";
     if (q.noise_octaves_max) body += "  noise_octaves_max: " + std::to_string(*q.noise_octaves_max) + "\n";
     if (q.lic_steps_scale) body += "  lic_steps_scale: " + num(*q.lic_steps_scale) + "\n";
+    if (q.lic_field) body += "  lic_field: " + *q.lic_field + "\n";
+    if (q.noise_subpixel) body += "  noise_subpixel: " + *q.noise_subpixel + "\n";
+    if (q.map_filter) body += "  map_filter: " + *q.map_filter + "\n";
+    if (q.curvature_stencil) body += "  curvature_stencil: " + *q.curvature_stencil + "\n";
+    if (q.curvature_width) body += "  curvature_width: " + std::to_string(*q.curvature_width) + "\n";
     y += body.empty() ? "quality: {}\n" : "quality:\n" + body;
   }
   y += "layers:\n";

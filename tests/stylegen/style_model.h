@@ -81,6 +81,8 @@ struct Quality {
   std::optional<std::string> atlas_format, acos, precision;
   std::optional<int> acos_degree, noise_octaves_max;
   std::optional<double> lic_steps_scale;
+  std::optional<std::string> lic_field, noise_subpixel, map_filter, curvature_stencil;
+  std::optional<int> curvature_width;
 };
 
 struct Perturb {

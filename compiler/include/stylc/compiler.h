@@ -40,13 +40,15 @@ struct CompileOptions {
 
 // One pass of a style, in execution order. A style without LIC has only the style pass.
 struct PassArtifact {
-  std::string name;                  // "pre", "lic0", "lic1", ..., "style"
-  std::string kind;                  // "prepass", "lic" or "style"
+  std::string name;                  // "pre", "field0", ..., "lic0", "lic1", ..., "style"
+  std::string kind;                  // "prepass", "field", "lic" or "style"
   std::string glsl;
   std::vector<uint32_t> spirv;
   ResourcePlan resources;            // this pass's bindings (set 0)
   std::vector<std::string> outputs;  // names of its output images ("pre0", "lic0", "color")
   std::string path;                  // its shader file
+  // Drawn over ((width + 1) / 2, (height + 1) / 2) with outputs that size (field passes).
+  bool half_resolution = false;
 };
 
 // Wall time of each stage of the last compile(), in milliseconds (for bench/; never asserted).

@@ -138,8 +138,8 @@ Requirements prepass_requirements(const CompileResult& r) {
   return prepass;
 }
 
-// What the LIC passes read besides the pre-pass: coverage, depth (streaks stop at jumps), and
-// tangents for tangent fields.
+// What the field and LIC passes read besides the pre-pass: coverage, depth (streaks stop at
+// jumps), and tangents for tangent fields.
 Requirements lic_pass_requirements(const CompileResult& r) {
   Requirements lic;
   for (const LicPass& l : r.layout.lics) {
@@ -149,7 +149,8 @@ Requirements lic_pass_requirements(const CompileResult& r) {
   return lic;
 }
 
-// The pre-pass and one pass per LIC, ahead of the style pass (passes/partition.h).
+// The pre-pass, the field passes (lic_field: half) and one pass per LIC, ahead of the style pass
+// (passes/partition.h).
 void add_lic_passes(const CompileOptions& o, CompileResult& r, const Requirements& prepass, const Atlas* atlas,
                     const TemplateLibrary& templates, const std::string& base, const std::string& ext, Diagnostics& diags) {
   PassArtifact pre{"pre", "prepass", "", {}, plan_resources(r.style, r.requirements, prepass, atlas != nullptr), {},
@@ -160,16 +161,36 @@ void add_lic_passes(const CompileOptions& o, CompileResult& r, const Requirement
   in.prepass = true;
   pre.glsl = write_glsl(in, diags);
   r.passes.push_back(std::move(pre));
+  for (size_t i = 0; i < r.layout.fields.size(); ++i) {
+    const FieldPass& f = r.layout.fields[i];
+    const std::string name = "field" + std::to_string(i);
+    PassArtifact field{name, "field", "", {}, plan_field_resources(f.guide_channel >= 0 ? f.guide_channel / 4 : -1),
+                       {name}, base + name + ext, true};
+    field.glsl = write_field_glsl(FieldInput{r.style, f, field.resources, o.style_path, templates});
+    r.passes.push_back(std::move(field));
+  }
   for (size_t i = 0; i < r.layout.lics.size(); ++i) {
     const LicPass& l = r.layout.lics[i];
     const std::string name = "lic" + std::to_string(i);
     PassArtifact lic{name, "lic", "", {},
                      plan_lic_resources(l.noise_channel / 4, l.guide_channel >= 0 ? l.guide_channel / 4 : -1,
-                                        r.style.noises[l.noise].lic->field == Lic::Field::Tangent),
+                                        r.style.noises[l.noise].lic->field == Lic::Field::Tangent, l.field),
                      {name}, base + name + ext};
     lic.glsl = write_lic_glsl(LicInput{r.style, l, lic.resources, o.style_path, templates});
     r.passes.push_back(std::move(lic));
   }
+}
+
+// The overrides as KEY=VALUE settings, applied in the order run_pipeline applies them.
+std::vector<std::string> quality_settings(const QualityOverrides& q) {
+  std::vector<std::string> out;
+  if (q.atlas_format) {
+    static const char* const kNames[] = {"unorm8", "unorm16", "float32"};
+    out.push_back(std::string("atlas_format=") + kNames[static_cast<int>(*q.atlas_format)]);
+  }
+  if (q.map_resolution) out.push_back("map_resolution=" + std::to_string(*q.map_resolution));
+  out.insert(out.end(), q.settings.begin(), q.settings.end());
+  return out;
 }
 
 bool run_pipeline(const CompileOptions& o, CompileResult& r) {
@@ -255,10 +276,11 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
 
   ManifestInput manifest{r.style, r.requirements, r.resources, atlas, o.style_path,
                          o.target == Target::Spirv ? "spirv" : "glsl",
-                         r.atlas ? relative_to_manifest(r.atlas_path, r.manifest_path) : "", {}};
+                         r.atlas ? relative_to_manifest(r.atlas_path, r.manifest_path) : "", {},
+                         quality_settings(o.quality)};
   for (const PassArtifact& p : r.passes) {
     ManifestPass mp{p.name, p.kind, relative_to_manifest(p.path, r.manifest_path), &p.resources, {},
-                    spirv_instruction_count(p.spirv)};
+                    spirv_instruction_count(p.spirv), p.half_resolution};
     for (const std::string& name : p.outputs) mp.outputs.emplace_back(name, p.kind == "style" ? "rgba8_unorm" : "rgba32f");
     manifest.passes.push_back(std::move(mp));
   }

@@ -11,36 +11,81 @@ int lic_steps(const Lic& lic, const Quality& q) {
   return std::clamp(static_cast<int>(std::lround(lic.steps * q.lic_steps_scale)), 1, 64);
 }
 
+namespace {
+
+std::string sampler_declarations(const ResourcePlan& resources) {
+  std::string out;
+  for (const Binding& b : resources.bindings)
+    out += "layout(set = " + std::to_string(b.set) + ", binding = " + std::to_string(b.binding) +
+           ") uniform sampler2D " + b.glsl_name + ";\n";
+  return out;
+}
+
+bool binds(const ResourcePlan& resources, const std::string& glsl_name) {
+  for (const Binding& b : resources.bindings)
+    if (b.glsl_name == glsl_name) return true;
+  return false;
+}
+
+std::string guide_text(int guide_channel) {
+  return "the screen gradient of its guide (pre-pass channel " + std::to_string(guide_channel) + ")";
+}
+
+}  // namespace
+
 std::string write_lic_glsl(const LicInput& in) {
   const Noise& noise = in.style.noises[in.pass.noise];
   const Lic& lic = *noise.lic;
   const bool tangent = lic.field == Lic::Field::Tangent;
-  std::string declarations;
-  bool has_guide = false;
-  for (const Binding& b : in.resources.bindings) {
-    declarations += "layout(set = " + std::to_string(b.set) + ", binding = " + std::to_string(b.binding) +
-                    ") uniform sampler2D " + b.glsl_name + ";\n";
-    has_guide = has_guide || b.glsl_name == "stylc_lic_guide";
+  std::string declarations = sampler_declarations(in.resources);
+  // The snippet reads a guide sampler by name; a tangent pass or one reading a field has none.
+  if (!binds(in.resources, "stylc_lic_guide")) declarations += "#define stylc_lic_guide stylc_lic_noise\n";
+  const std::string noise_channel = std::to_string(in.pass.noise_channel % 4);
+  const std::string rotate = lic.rotate == 90 ? "true" : "false";
+  const std::string steps = std::to_string(lic_steps(lic, in.style.quality));
+  std::string field_text = tangent ? std::string("along the projected tangents") : "along " + guide_text(in.pass.guide_channel);
+  if (lic.rotate) field_text += ", turned 90 degrees";
+  std::string filter;
+  if (in.pass.field >= 0) {
+    field_text += ", read from field pass field" + std::to_string(in.pass.field) + " at half resolution";
+    filter = "stylc_lic_along(px, size, " + noise_channel + ", texelFetch(stylc_field, px / 2, 0), " + rotate +
+             ", half_length, " + steps + ")";
+  } else {
+    filter = "stylc_lic(px, size, " + noise_channel + ", " +
+             std::to_string(in.pass.guide_channel >= 0 ? in.pass.guide_channel % 4 : 0) + ", " +
+             (tangent ? "STYLC_LIC_FIELD_TANGENT, texelFetch(g_tangent, px, 0).xyz" : "STYLC_LIC_FIELD_GRADIENT, vec3(0.0)") +
+             ", " + rotate + ", half_length, " + steps + ")";
   }
-  // The snippet reads a guide sampler by name; a tangent pass has none to give it.
-  if (!has_guide) declarations += "#define stylc_lic_guide stylc_lic_noise\n";
   return render(in.templates.file("lic_pass.glsl"),
                 {{"version", STYLC_VERSION},
                  {"source", in.source_name},
                  {"style", in.style.name},
                  {"noise", noise.name},
-                 {"field_text", tangent ? std::string("along the projected tangents")
-                                        : std::string("along the screen gradient of its guide (channel ") +
-                                              std::to_string(in.pass.guide_channel) + ")" + (lic.rotate ? ", turned 90 degrees" : "")},
+                 {"field_text", field_text},
                  {"declarations", declarations},
                  {"functions", in.templates.functions({"lic"})},
-                 {"noise_channel", std::to_string(in.pass.noise_channel % 4)},
-                 {"guide_channel", std::to_string(in.pass.guide_channel >= 0 ? in.pass.guide_channel % 4 : 0)},
-                 {"field", tangent ? "STYLC_LIC_FIELD_TANGENT" : "STYLC_LIC_FIELD_GRADIENT"},
-                 {"tangent", tangent ? "texelFetch(g_tangent, px, 0).xyz" : "vec3(0.0)"},
-                 {"rotate", lic.rotate == 90 ? "true" : "false"},
+                 {"noise_channel", noise_channel},
                  {"length", glsl_float(lic.length)},
-                 {"steps", std::to_string(lic_steps(lic, in.style.quality))}});
+                 {"filter", filter}});
+}
+
+std::string write_field_glsl(const FieldInput& in) {
+  const bool tangent = in.field.guide_channel < 0;
+  std::string declarations = sampler_declarations(in.resources);
+  // lic.glsl names a noise and a guide sampler, and depth; a field pass reads only what its
+  // field needs, and the snippet's other names stand for a bound one (never read).
+  if (tangent) declarations += "#define stylc_lic_guide g_normal\n#define g_depth g_normal\n";
+  declarations += "#define stylc_lic_noise stylc_lic_guide\n";
+  return render(in.templates.file("field_pass.glsl"),
+                {{"version", STYLC_VERSION},
+                 {"source", in.source_name},
+                 {"style", in.style.name},
+                 {"field_text", tangent ? std::string("the projected tangents") : guide_text(in.field.guide_channel)},
+                 {"declarations", declarations},
+                 {"functions", in.templates.functions({"lic"})},
+                 {"guide_channel", std::to_string(tangent ? 0 : in.field.guide_channel % 4)},
+                 {"field", tangent ? "STYLC_LIC_FIELD_TANGENT" : "STYLC_LIC_FIELD_GRADIENT"},
+                 {"tangent", tangent ? "texelFetch(g_tangent, px, 0).xyz" : "vec3(0.0)"}});
 }
 
 }  // namespace stylc

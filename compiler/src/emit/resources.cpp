@@ -96,17 +96,32 @@ ResourcePlan plan_resources(const Style& style, const Requirements& req, const R
   return plan;
 }
 
-ResourcePlan plan_lic_resources(int noise_attachment, int guide_attachment, bool tangent_field) {
+namespace {
+
+void add_image(ResourcePlan& plan, const std::string& name, const std::string& resource, const char* format) {
+  plan.bindings.push_back(Binding{0, static_cast<int>(plan.bindings.size()), Binding::Type::CombinedImageSampler, name,
+                                  resource, format});
+}
+
+}  // namespace
+
+ResourcePlan plan_lic_resources(int noise_attachment, int guide_attachment, bool tangent_field, int field) {
   ResourcePlan plan;
-  auto image = [&](const std::string& name, const std::string& resource, const char* format) {
-    plan.bindings.push_back(Binding{0, static_cast<int>(plan.bindings.size()), Binding::Type::CombinedImageSampler, name,
-                                    resource, format});
-  };
-  image("stylc_lic_noise", "pass:pre" + std::to_string(noise_attachment), "rgba32f");
-  if (guide_attachment >= 0) image("stylc_lic_guide", "pass:pre" + std::to_string(guide_attachment), "rgba32f");
-  image("g_normal", "gbuffer:normal", gbuffer_format(GBuffer::Normal));
-  image("g_depth", "gbuffer:depth", gbuffer_format(GBuffer::Depth));
-  if (tangent_field) image("g_tangent", "gbuffer:tangent", gbuffer_format(GBuffer::Tangent));
+  add_image(plan, "stylc_lic_noise", "pass:pre" + std::to_string(noise_attachment), "rgba32f");
+  if (field >= 0) add_image(plan, "stylc_field", "pass:field" + std::to_string(field), "rgba32f");
+  else if (guide_attachment >= 0) add_image(plan, "stylc_lic_guide", "pass:pre" + std::to_string(guide_attachment), "rgba32f");
+  add_image(plan, "g_normal", "gbuffer:normal", gbuffer_format(GBuffer::Normal));
+  add_image(plan, "g_depth", "gbuffer:depth", gbuffer_format(GBuffer::Depth));
+  if (tangent_field && field < 0) add_image(plan, "g_tangent", "gbuffer:tangent", gbuffer_format(GBuffer::Tangent));
+  return plan;
+}
+
+ResourcePlan plan_field_resources(int guide_attachment) {
+  ResourcePlan plan;
+  if (guide_attachment >= 0) add_image(plan, "stylc_lic_guide", "pass:pre" + std::to_string(guide_attachment), "rgba32f");
+  add_image(plan, "g_normal", "gbuffer:normal", gbuffer_format(GBuffer::Normal));
+  if (guide_attachment >= 0) add_image(plan, "g_depth", "gbuffer:depth", gbuffer_format(GBuffer::Depth));
+  else add_image(plan, "g_tangent", "gbuffer:tangent", gbuffer_format(GBuffer::Tangent));
   return plan;
 }
 

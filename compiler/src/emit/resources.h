@@ -51,6 +51,10 @@ ResourcePlan plan_resources(const Style& style, const Requirements& uniforms, co
                             int lic_images = 0);
 
 // A LIC pass's inputs: the pre-pass images holding its noise and its guide, then the G-buffer.
-ResourcePlan plan_lic_resources(int noise_attachment, int guide_attachment, bool tangent_field);
+// With `field` >= 0 it reads its directions from that field pass instead (no guide, no tangents).
+ResourcePlan plan_lic_resources(int noise_attachment, int guide_attachment, bool tangent_field, int field = -1);
+// A field pass's inputs: the pre-pass image holding its guide (guide_attachment >= 0), coverage
+// and depth; or coverage and the tangents (guide_attachment < 0).
+ResourcePlan plan_field_resources(int guide_attachment);
 
 }  // namespace stylc

@@ -54,7 +54,10 @@ float lic_hann(float u) {
   return c * c;
 }
 
-bool lic_direction(const LicImages& img, const LicParams& p, int x, int y, float& dx, float& dy) {
+namespace {
+
+// The direction at (x, y) itself, the guide differenced `stride` pixels away.
+bool direction_at(const LicImages& img, const LicParams& p, int x, int y, int stride, float& dx, float& dy) {
   if (!covered(img, x, y)) return false;
   float gx = 0.0f, gy = 0.0f;
   if (p.tangent_field) {
@@ -64,8 +67,10 @@ bool lic_direction(const LicImages& img, const LicParams& p, int x, int y, float
   } else {
     float zp = img.depth[static_cast<size_t>(y) * img.width + x];
     Frame f{img, x, y, zp, kLicDepthJump * zp};
-    gx = f.guide_derivative(1, 0);
-    gy = f.guide_derivative(0, 1);  // d g / d row: screen y is down
+    // Per pixel at either stride (a power of two: exact), so the threshold below keeps its meaning.
+    const float per_pixel = stride == 2 ? 0.5f : 1.0f;
+    gx = f.guide_derivative(stride, 0) * per_pixel;
+    gy = f.guide_derivative(0, stride) * per_pixel;  // d g / d row: screen y is down
   }
   if (p.rotate90) {
     float r = gx;
@@ -85,6 +90,16 @@ bool lic_direction(const LicImages& img, const LicParams& p, int x, int y, float
   return true;
 }
 
+}  // namespace
+
+bool lic_direction(const LicImages& img, const LicParams& p, int x, int y, float& dx, float& dy) {
+  if (!covered(img, x, y)) return false;
+  // The GPU's field pass turns nothing and its LIC pass turns the unit vector it reads; turning
+  // before normalizing, as here, gives the same bits.
+  if (p.field_stride == 2) return direction_at(img, p, x - x % 2, y - y % 2, 2, dx, dy);
+  return direction_at(img, p, x, y, 1, dx, dy);
+}
+
 double lic_at(const LicImages& img, const LicParams& p, int x, int y) {
   const int w = img.width, h = img.height;
   float centre = img.noise[static_cast<size_t>(y) * w + x];
@@ -97,30 +112,38 @@ double lic_at(const LicImages& img, const LicParams& p, int x, int y) {
   Frame f{img, x, y, zp, kLicDepthJump * zp};
   float sum_w = 1.0f;  // the centre, w(0) = 1, read directly
   float sum_wn = centre;
+  // 1 for a texel in the image and on the centre's surface.
+  auto on_surface = [&](int qx, int qy) { return f.usable_neighbour(qx, qy) ? 1.0f : 0.0f; };
   for (int side = 1; side >= -1; side -= 2) {
+    float carried = 1.0f;  // what is left of this side's weight
     for (int k = 1; k <= steps; ++k) {
       float t = static_cast<float>(side * k) * step;
       float qx = static_cast<float>(x) + dx * t;
       float qy = static_cast<float>(y) + dy * t;
-      // Between the first and last pixel centres (also keeps the int conversion defined).
-      if (!(qx >= 0.0f && qx <= static_cast<float>(w - 1) && qy >= 0.0f && qy <= static_cast<float>(h - 1)))
-        break;
+      // Past the outer texel centres nothing is on the image (and the int conversion stays defined).
+      if (!(qx > -1.0f && qx < static_cast<float>(w) && qy > -1.0f && qy < static_cast<float>(h))) break;
       float fx = std::floor(qx), fy = std::floor(qy);
       int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-      // On the last column/row the fraction is 0: the second texel repeats the first.
-      int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
-      if (!f.same_surface(x0, y0) || !f.same_surface(x1, y0) || !f.same_surface(x0, y1) ||
-          !f.same_surface(x1, y1))
-        break;  // the streamline ends at the silhouette or depth jump
+      int x1 = x0 + 1, y1 = y0 + 1;
       float ax = qx - fx, ay = qy - fy;
-      float n00 = img.noise[f.at(x0, y0)], n10 = img.noise[f.at(x1, y0)];
-      float n01 = img.noise[f.at(x0, y1)], n11 = img.noise[f.at(x1, y1)];
-      float top = n00 + ax * (n10 - n00);
-      float bottom = n01 + ax * (n11 - n01);
-      float value = top + ay * (bottom - top);
-      float weight = lic_hann(static_cast<float>(k) / static_cast<float>(steps));
-      sum_w += weight;
+      // Bilinear weights of the on-surface texels: off-surface ones (another surface, the
+      // background, outside the image) get none, so nothing from them blends in.
+      float w00 = on_surface(x0, y0) * ((1.0f - ax) * (1.0f - ay));
+      float w10 = on_surface(x1, y0) * (ax * (1.0f - ay));
+      float w01 = on_surface(x0, y1) * ((1.0f - ax) * ay);
+      float w11 = on_surface(x1, y1) * (ax * ay);
+      float value = 0.0f;
+      if (w00 > 0.0f) value += w00 * img.noise[f.at(x0, y0)];
+      if (w10 > 0.0f) value += w10 * img.noise[f.at(x1, y0)];
+      if (w01 > 0.0f) value += w01 * img.noise[f.at(x0, y1)];
+      if (w11 > 0.0f) value += w11 * img.noise[f.at(x1, y1)];
+      float covered_part = w00 + w10 + w01 + w11;
+      float weight = lic_hann(static_cast<float>(k) / static_cast<float>(steps)) * carried;
+      sum_w += weight * covered_part;
       sum_wn += weight * value;
+      // The side fades out as its streamline leaves the surface: continuous in d.
+      carried *= covered_part;
+      if (!(carried > 0.0f)) break;
     }
   }
   return sum_wn / sum_w;

@@ -12,6 +12,10 @@ struct LicParams {
   bool rotate90 = false;       // (dx, dy) -> (-dy, dx)
   float half_length = 8;       // L, in output pixels (already scaled to the resolution)
   int steps = 8;               // S samples each way, clamped to 1..64
+  // 1: the direction at each pixel (quality.lic_field: full). 2: a half-resolution field
+  // (quality.lic_field: half): pixel (x, y) takes the direction computed at the even pixel
+  // (x - x % 2, y - y % 2), its guide differenced 2 pixels away.
+  int field_stride = 1;
 };
 
 // Every image is width * height, row-major, row 0 at the top, addressed per texel (no filtering).
@@ -29,7 +33,8 @@ constexpr float kLicDepthJump = 0.05f;  // relative depth jump that ends a diffe
 constexpr int kLicMaxSteps = 64;
 
 // The unit screen direction at (x, y) (x right, y down the image), or false when there is no
-// smearing there (direction shorter than 1e-6, non-finite, or an uncovered pixel).
+// smearing there (gradient under 1e-4 per pixel, non-finite, or an uncovered pixel, or with
+// field_stride 2 an uncovered field sample).
 bool lic_direction(const LicImages& img, const LicParams& p, int x, int y, float& dx, float& dy);
 // The Hann window 0.5 (1 + cos(pi u)) for u = t / L in [-1, 1], as the polynomial both sides
 // evaluate (within 2e-7 of the exact window).

@@ -9,12 +9,13 @@
 namespace stylc {
 
 struct ManifestPass {
-  std::string name;         // "pre", "lic0", ..., "style"
-  std::string role;         // "prepass", "lic" or "style"
+  std::string name;         // "pre", "field0", ..., "lic0", ..., "style"
+  std::string role;         // "prepass", "field", "lic" or "style"
   std::string shader_file;  // relative to the manifest's folder
   const ResourcePlan* resources = nullptr;
   std::vector<std::pair<std::string, std::string>> outputs;  // name, format
   size_t spirv_instructions = 0;
+  bool half_resolution = false;
 };
 
 struct ManifestInput {
@@ -26,6 +27,9 @@ struct ManifestInput {
   std::string shader_language;  // "glsl" or "spirv"
   std::string atlas_file;
   std::vector<ManifestPass> passes;  // in execution order, the style pass last
+  // The command line's quality overrides as KEY=VALUE, in order: with the source, what it takes
+  // to compile the same passes again (a runtime validating against the reference does).
+  std::vector<std::string> quality_settings;
 };
 
 std::string write_manifest(const ManifestInput& in);

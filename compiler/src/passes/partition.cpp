@@ -21,6 +21,12 @@ PassLayout partition(const ir::Module& m, const Style& style, const Requirements
     layout.channels.push_back(c);
     return static_cast<int>(layout.channels.size() - 1);
   };
+  auto field = [&](int guide_channel) {
+    for (size_t i = 0; i < layout.fields.size(); ++i)
+      if (layout.fields[i].guide_channel == guide_channel) return static_cast<int>(i);
+    layout.fields.push_back(FieldPass{guide_channel});
+    return static_cast<int>(layout.fields.size() - 1);
+  };
   for (ir::NodeId id : style_pass.lics) {
     const ir::Node& n = m.nodes[id];
     LicPass pass;
@@ -36,6 +42,7 @@ PassLayout partition(const ir::Module& m, const Style& style, const Requirements
       }
       pass.guide_channel = channel({PrepassChannel::Kind::Node, -1, n.args[0]});
     }
+    if (style.quality.lic_field == Quality::LicField::Half) pass.field = field(pass.guide_channel);
     layout.lics.push_back(pass);
   }
   return layout;

@@ -3,8 +3,11 @@
 // which needs neighbouring pixels of a computed image:
 //   1. a pre-pass writes every scalar the LIC passes read (each smeared noise, and the guide of
 //      each gradient field), packed four to an RGBA32F attachment;
-//   2. one LIC pass per distinct Lic node (CSE already made equal noise-and-guide pairs one);
-//   3. the style pass reads each LIC pass's result.
+//   2. with quality.lic_field: half, one field pass per distinct direction field (a guide, or
+//      the tangents), at half resolution: the LIC passes read their directions from it, and
+//      LIC passes turning the same field by different angles share it;
+//   3. one LIC pass per distinct Lic node (CSE already made equal noise-and-guide pairs one);
+//   4. the style pass reads each LIC pass's result.
 // A style without LIC is the style pass alone, exactly as before.
 #include <vector>
 
@@ -26,10 +29,17 @@ struct LicPass {
   int noise = -1;
   int noise_channel = -1;
   int guide_channel = -1;  // -1 for field: tangent
+  int field = -1;          // its FieldPass with lic_field: half, else -1
+};
+
+// A half-resolution direction field: the screen gradient of a pre-pass channel, or the tangents.
+struct FieldPass {
+  int guide_channel = -1;  // -1: the tangents
 };
 
 struct PassLayout {
   std::vector<PrepassChannel> channels;
+  std::vector<FieldPass> fields;  // empty with lic_field: full
   std::vector<LicPass> lics;  // in the order of style_pass.lics
   bool has_lic() const { return !lics.empty(); }
   int attachments() const { return static_cast<int>((channels.size() + 3) / 4); }

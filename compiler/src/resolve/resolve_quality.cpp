@@ -39,6 +39,10 @@ const KeyRule<Quality> kQualityKeys[] = {
      [](ResolveContext& ctx, const SNode& v, Q& q) {
        if (auto x = read_number(ctx, v, "quality.lic_steps_scale", Range{0, 4, true})) q.lic_steps_scale = *x;
      }},
+    {"lic_field", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "lic field resolution", {"full", "half"})) q.lic_field = static_cast<Q::LicField>(*i);
+     }},
     {"map_filter", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
        if (auto i = read_enum(ctx, v, "map filter", {"auto", "nearest", "linear"}))

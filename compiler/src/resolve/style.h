@@ -88,6 +88,8 @@ struct Quality {
   enum class Precision { High, Medium } precision = Precision::High;
   int noise_octaves_max = 8;
   double lic_steps_scale = 1.0;
+  // Half: the LIC directions come from a field pass at half resolution in each axis.
+  enum class LicField { Full, Half } lic_field = LicField::Full;
   // Auto: nearest for stepped maps, linear otherwise.
   enum class MapFilter { Auto, Nearest, Linear } map_filter = MapFilter::Auto;
   // Exact: 0.5 (1 + tanh y) as a logistic; Rational: a Pade form of tanh, clamped.

@@ -1,11 +1,26 @@
 #include "stylrun/style_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "stylrun/error.h"
 
 namespace stylrun {
+namespace {
+
+VkExtent2D half_extent(VkExtent2D e) { return {(e.width + 1) / 2, (e.height + 1) / 2}; }
+
+// The texels of a half-resolution pass that full-resolution pixels in `r` read (texel h holds
+// pixel 2h; pixel p reads texel p / 2).
+VkRect2D half_rect(VkRect2D r) {
+  const int32_t x0 = std::max(r.offset.x, 0) / 2, y0 = std::max(r.offset.y, 0) / 2;
+  const int64_t x1 = (std::max<int64_t>(int64_t{r.offset.x} + r.extent.width, 0) + 1) / 2;
+  const int64_t y1 = (std::max<int64_t>(int64_t{r.offset.y} + r.extent.height, 0) + 1) / 2;
+  return {{x0, y0}, {static_cast<uint32_t>(std::max<int64_t>(x1 - x0, 0)), static_cast<uint32_t>(std::max<int64_t>(y1 - y0, 0))}};
+}
+
+}  // namespace
 
 std::map<std::string, glm::vec3> world_lights(const StylePlan& plan, const ViewSettings& view) {
   std::map<std::string, glm::vec3> out;
@@ -32,7 +47,7 @@ StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent
     desc.bindings = bindings(p);
     desc.outputs.clear();
     for (const auto& [name, format] : p.outputs) desc.outputs.push_back(format);
-    desc.extent = extent;
+    desc.extent = p.half_resolution ? half_extent(extent) : extent;
     passes_.push_back(std::make_unique<FullscreenPass>(ctx, desc));
   }
 }
@@ -92,8 +107,9 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
 
 std::optional<double> StyleRenderer::rerun_style() {
   std::optional<double> total = 0.0;
-  for (auto& pass : passes_) {
-    const auto ms = pass->run(scissor_);
+  for (size_t p = 0; p < passes_.size(); ++p) {
+    const bool half = plan_.passes[p].half_resolution;
+    const auto ms = passes_[p]->run(half && scissor_ ? std::optional<VkRect2D>(half_rect(*scissor_)) : scissor_);
     total = ms && total ? std::optional<double>(*total + *ms) : std::nullopt;
   }
   return total;

@@ -87,4 +87,35 @@ TEST_F(LicPasses, SmearingIsVisibleAndMatchesTheReference) {
   EXPECT_TRUE(report.passed()) << report.text();
 }
 
+// quality.lic_field: half: the field pass is drawn at ((w + 1) / 2, (h + 1) / 2) (an odd size
+// here), its texel h holding the direction at pixel 2h; the LIC pass reads it at px / 2. The
+// image still smears and matches the reference, which takes the same even pixel's direction.
+TEST_F(LicPasses, AHalfResolutionFieldSmearsAndMatchesTheReference) {
+  for (const char* field : {"gradient", "tangent"}) {
+    stylc::CompileResult c = compile_text(std::string("quality: { lic_field: half }\n") + kHead +
+                                          "  n: { type: gradient, frequency: 40, lic: { field: " + field +
+                                          ", rotate: 90, length: 24, steps: 12 } }\nlayers:\n  - behavior: \"texture(diffuse, n)\"\n");
+    Rendered r = render(std::move(c), "builtin:knot", 127);
+    const FloatImage directions = r.renderer->read_output("field0");
+    EXPECT_EQ(directions.width, 64u);
+    EXPECT_EQ(directions.height, 64u);
+    const FloatImage lic = r.renderer->read_output("lic0"), pre = r.renderer->read_output("pre0");
+    const FloatImage normal = r.renderer->gbuffer().read_back(GBufferChannel::normal);
+    int unit = 0, smeared = 0;
+    for (uint32_t y = 0; y < 127; ++y)
+      for (uint32_t x = 0; x < 127; ++x) {
+        if (normal.at(x, y, 3) < 0.5f) continue;
+        ASSERT_TRUE(std::isfinite(lic.at(x, y, 0)));
+        smeared += lic.at(x, y, 0) != pre.at(x, y, 0);
+        if (x % 2 || y % 2 || directions.at(x / 2, y / 2, 2) < 0.5f) continue;
+        unit += std::abs(std::hypot(directions.at(x / 2, y / 2, 0), directions.at(x / 2, y / 2, 1)) - 1.0f) < 1e-5f;
+      }
+    EXPECT_GT(unit, 500) << field;
+    EXPECT_GT(smeared, 2000) << field;
+    ValidationReport report = validate(*r.renderer, r.compiled, r.frame, 2.0 / 255.0);
+    EXPECT_TRUE(report.passed()) << field << "\n" << report.text();
+  }
+}
+
 }  // namespace stylrun::test
+

@@ -115,6 +115,31 @@ TEST(Stylrun, QualitySettingsChangeTheRenderAndStayValidated) {
   EXPECT_EQ(run("--manifest x.json --quality acos=approx --validate").status, 2);
 }
 
+// A manifest compiled with --quality records the settings, so --validate compares with the
+// reference of that compile; a half-resolution field pass runs at half of an odd size; a
+// resolution the runtime does not know is refused.
+TEST(Stylrun, PrecompiledQualitySettingsAndHalfResolutionPasses) {
+  TempDir dir;
+  ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/woven.yaml --quality lic_field=half --target spirv -o " +
+                         (dir / "w.spv").string()).c_str()),
+            0);
+  nlohmann::json m;
+  std::ifstream(dir / "w.json") >> m;
+  EXPECT_EQ(m["style"]["quality_settings"], nlohmann::json::array({"lic_field=half"}));
+  ASSERT_EQ(m["passes"][1]["role"], "field");
+  EXPECT_EQ(m["passes"][1]["resolution"], "half");
+  Result r = run("--manifest " + (dir / "w.json").string() + " --mesh builtin:torus --size 47x33 --validate --validation -o " +
+                 (dir / "w.png").string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("passed"), std::string::npos) << r.out;
+  m["passes"][1]["resolution"] = "quarter";
+  std::ofstream(dir / "w.json") << m.dump();
+  r = run("--manifest " + (dir / "w.json").string() + " --size 16x16 -o " + (dir / "q.png").string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("unknown resolution \"quarter\""), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "q.png"));
+}
+
 TEST(Stylrun, BadInputIsAMessageExitOneAndNoFile) {
   TempDir dir;
   write_file(dir / "corrupt.gltf", "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ { \"primitives\": [ { \"attributes\": { \"POSITION\": 7 } } ] } ] ");

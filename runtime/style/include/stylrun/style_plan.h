@@ -32,7 +32,9 @@ struct UniformMember {
 // "gbuffer:NAME" or "pass:OUTPUT", an earlier pass's output) and its outputs' names and formats.
 struct PassPlan {
   std::string name;
-  std::string role;  // "prepass", "lic" or "style"
+  std::string role;  // "prepass", "field", "lic" or "style"
+  // Drawn over ((width + 1) / 2, (height + 1) / 2), its outputs that size ("resolution": "half").
+  bool half_resolution = false;
   std::vector<uint32_t> fragment_spirv;
   std::vector<std::pair<uint32_t, std::string>> inputs;
   std::vector<std::pair<std::string, VkFormat>> outputs;
