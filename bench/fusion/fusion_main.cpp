@@ -44,9 +44,11 @@ const Study kStudies[] = {
     {"bench/fusion/four-shared.yaml", "", 2.0, "four layers sharing parametrizations: fused >= 2x faster than per-layer"},
 };
 
-stylc::CompileResult compile_text(const fs::path& path, const std::string& text, bool optimize = false) {
+stylc::CompileResult compile_text(const fs::path& path, const std::string& text, bool optimize = false,
+                                  const std::vector<std::string>& quality = {}) {
   stylc::CompileOptions o;
   o.optimize_spirv = optimize;
+  o.quality.settings = quality;
   o.style_path = path.string();
   o.style_text = text;
   o.target = stylc::Target::Spirv;
@@ -91,6 +93,12 @@ struct Case {
   // renderer's own run of it is kept as an A/A check of that mechanism.
   std::unique_ptr<ExtraPass> fused_pass;
   std::unique_ptr<ExtraPass> hand;
+  // The fused shader with acos: builtin, the driver's acos the hand-written shaders call: the
+  // like-for-like side of the 5 % question.
+  std::unique_ptr<StylePlan> builtin_plan;
+  std::unique_ptr<ExtraPass> fused_builtin;
+  size_t builtin_instructions = 0;
+  bench::Timing pair_builtin_ms;
   std::vector<std::vector<double>> layer_pass_ms;  // every call, warm-up rounds included
   bench::Timing fused_ms, renderer_ms, layers_ms, hand_ms, optimized_ms;
   bench::Timing pair_fused_ms, pair_hand_ms;  // the focused fused-against-hand-written rounds
@@ -153,6 +161,12 @@ void build_case(Case& c, const bench::Scene& scene, const bench::Options& opt) {
     c.hand->set_frame(frame);
     c.hand->run(c.scissor);
     c.hand_diff = image_diff(c.hand->read_back(), fused_image, kImageTolerance);
+    const stylc::CompileResult b = compile_text(path, text, false, {"acos=builtin"});
+    c.builtin_instructions = bench::spirv_instructions(b);
+    c.builtin_plan = std::make_unique<StylePlan>(plan_from(b));
+    c.fused_builtin = std::make_unique<ExtraPass>(ctx, *c.builtin_plan, c.fused->renderer());
+    c.fused_builtin->set_frame(frame);
+    c.fused_builtin->run(c.scissor);
   }
 }
 
@@ -288,7 +302,8 @@ std::string report(const std::vector<Case>& cases, const bench::Options& opt, co
       md << "- (" << c.name << " has one layer: its per-layer pass runs the fused shader itself, so its per-layer ÷ fused, "
          << ci_text(ratio_ci(c.fused_ms, c.layers_ms), 3) << ", is another such check.)\n";
   md << "\nFused against hand-written is a 5 % question, finer than the scatter of the main rounds, so it is measured "
-        "again on its own: the two alone (both through the same pass mechanism), alternating, "
+        "again on its own: the two alone, with the fused shader also compiled with `acos: builtin` (all three through "
+        "the same pass mechanism), alternating, "
      << 3 * opt.repeats << " rounds per style.\n\n";
   for (const Case& c : cases) {
     if (!c.hand) continue;
@@ -297,6 +312,11 @@ std::string report(const std::vector<Case>& cases, const bench::Options& opt, co
        << ci_text(r, 3) << " the hand-written time; fused " << spread(c.pair_fused_ms) << " ms, hand-written "
        << spread(c.pair_hand_ms) << " ms; SPIR-V " << c.fused_instructions << " against " << c.hand_instructions
        << " instructions.\n";
+    const RatioCi b = ratio_ci(c.pair_hand_ms, c.pair_builtin_ms);
+    md << "  - with `acos: builtin` (the driver's acos, which the hand-written shader calls; stylc's default is a "
+          "float32-accurate polynomial): **"
+       << verdict(b, 1.05, false) << "**: " << ci_text(b, 3) << " the hand-written time, " << spread(c.pair_builtin_ms)
+       << " ms, " << c.builtin_instructions << " SPIR-V instructions.\n";
   }
   md << "\nWhere fused and hand-written differ: stylc's shader is generic where the hand-written one uses what it knows "
         "about the style — the stack is composited premultiplied with a division for every blend's backdrop and for "
@@ -353,14 +373,17 @@ int main(int argc, char** argv) try {
     if (c.hand) c.hand_ms = t[i++];
     c.optimized_ms = t[i++];
   }
-  // The 5 % question: fused and hand-written alone, alternating, three times as many rounds.
+  // The 5 % question: fused (as is, and with the hand-written shaders' acos) and hand-written
+  // alone, alternating, three times as many rounds.
   for (Case& c : cases) {
     if (!c.hand) continue;
     const std::vector<bench::Timing> p = bench::measure_interleaved(
-        {[&c] { return value(c.fused_pass->run(c.scissor)); }, [&c] { return value(c.hand->run(c.scissor)); }},
+        {[&c] { return value(c.fused_pass->run(c.scissor)); }, [&c] { return value(c.hand->run(c.scissor)); },
+         [&c] { return value(c.fused_builtin->run(c.scissor)); }},
         3 * opt.repeats, opt.warmup);
     c.pair_fused_ms = p[0];
     c.pair_hand_ms = p[1];
+    c.pair_builtin_ms = p[2];
   }
   bench::write_text_file((fs::path(opt.out) / "fusion.md").string(), report(cases, opt, scene));
   std::printf("wrote %s/fusion.md\n", opt.out.c_str());

@@ -222,7 +222,7 @@ TEST(LicKernel, FlatGuideLeavesTheNoiseUnchanged) {
   EXPECT_EQ(lic_at(s.images(), zero, 40, 10), s.noise[s.at(40, 10)]);
 }
 
-// Nothing from the background or another surface blends in: the streamline stops there.
+// Nothing from the background or another surface blends in: those texels get no weight.
 TEST(LicKernel, StopsAtSilhouettesAndDepthJumps) {
   const int n = 64;
   for (double deg : {0.0, 30.0, 45.0, 160.0}) {
@@ -400,43 +400,65 @@ TEST(LicKernel, ResultIsContinuousWhereTheStreamlineLeavesTheSurface) {
     prev = v;
   }
   std::printf("[ lic      ] largest change per 1e-4 rad toward a silhouette: %.2e\n", worst);
-  EXPECT_LT(worst, 2e-3);
+  EXPECT_LT(worst, 2e-4);  // 5e-5 measured; a hard stop jumps by about 1e-2 here
 }
 
 // quality.lic_field: half. Every pixel takes the direction of the even pixel at or before it,
-// the guide differenced 2 pixels away, and an uncovered field sample leaves its 2 x 2 block
-// unsmeared.
+// the guide differenced 2 pixels away (checked against that difference by hand on a cubic guide,
+// where differences 1 and 2 pixels away disagree), the threshold stays 1e-4 per pixel, and an
+// uncovered field sample leaves its 2 x 2 block unsmeared.
 TEST(LicKernel, AHalfResolutionFieldTakesTheEvenPixelsDirection) {
   Scene s(40, 40);
   s.random_noise(10);
+  auto g = [](double x, double y) { return 1e-5 * x * x * x + 0.002 * y + 1e-4 * y * y; };
   for (int y = 0; y < s.h; ++y)
-    for (int x = 0; x < s.w; ++x) s.guide[s.at(x, y)] = static_cast<float>(0.01 * x + 0.004 * y + 0.0005 * x * y);
+    for (int x = 0; x < s.w; ++x) s.guide[s.at(x, y)] = static_cast<float>(g(x, y));
   s.coverage[s.at(20, 20)] = 0.0f;
-  LicParams full{false, true, 6.0f, 6};
-  LicParams half = full;
+  LicParams half{false, true, 6.0f, 6};
   half.field_stride = 2;
   const LicImages img = s.images();
-  int compared = 0;
+  int compared = 0, off_by_stride_one = 0;
   for (int y = 4; y < 36; ++y)
     for (int x = 4; x < 36; ++x) {
       if (s.coverage[s.at(x, y)] < 0.5f) continue;
-      float hx, hy, ex, ey, fx, fy;
-      ASSERT_EQ(lic_direction(img, half, x, y, hx, hy), !(x / 2 == 10 && y / 2 == 10)) << x << "," << y;
-      if (x / 2 == 10 && y / 2 == 10) {
+      const int ex = x - x % 2, ey = y - y % 2;
+      float hx, hy;
+      const bool has = lic_direction(img, half, x, y, hx, hy);
+      ASSERT_EQ(has, !(ex == 20 && ey == 20)) << x << "," << y;
+      if (!has) {
         EXPECT_EQ(lic_at(img, half, x, y), s.noise[s.at(x, y)]);  // its field sample is uncovered
         continue;
       }
-      ASSERT_TRUE(lic_direction(img, half, x - x % 2, y - y % 2, ex, ey));
-      EXPECT_EQ(hx, ex);
-      EXPECT_EQ(hy, ey);
-      // The guide is bilinear, so central differences are exact at either stride: at the even
-      // pixel the half-resolution direction is the full-resolution one (to rounding).
-      ASSERT_TRUE(lic_direction(img, full, x - x % 2, y - y % 2, fx, fy));
-      EXPECT_NEAR(hx, fx, 1e-5) << x << "," << y;
-      EXPECT_NEAR(hy, fy, 1e-5) << x << "," << y;
+      // Central differences 2 pixels away from the even pixel, turned 90 degrees; one-sided
+      // where the neighbour is the uncovered pixel.
+      auto d = [&](int ax, int ay) {
+        const bool a = !(ex + 2 * ax == 20 && ey + 2 * ay == 20), b = !(ex - 2 * ax == 20 && ey - 2 * ay == 20);
+        const double c = s.guide[s.at(ex, ey)], p = s.guide[s.at(ex + 2 * ax, ey + 2 * ay)], m = s.guide[s.at(ex - 2 * ax, ey - 2 * ay)];
+        return a && b ? 0.5 * (p - m) : a ? p - c : c - m;
+      };
+      const double gx = d(1, 0), gy = d(0, 1), len = std::hypot(gx, gy);
+      EXPECT_NEAR(hx, -gy / len, 1e-5) << x << "," << y;
+      EXPECT_NEAR(hy, gx / len, 1e-5) << x << "," << y;
+      // Differencing 1 pixel away would give another direction on this guide.
+      const double ox = 0.5 * (g(ex + 1, ey) - g(ex - 1, ey)), oy = 0.5 * (g(ex, ey + 1) - g(ex, ey - 1));
+      off_by_stride_one += std::abs(hx + oy / std::hypot(ox, oy)) > 1e-4;
       ++compared;
     }
   EXPECT_GT(compared, 900);
+  EXPECT_GT(off_by_stride_one, 100);
+
+  // 0.7e-4 per pixel is below the threshold at either stride (1.4e-4 per 2 pixels is not
+  // divided back to per pixel, it would smear); 1.5e-4 per pixel is above it.
+  for (float slope : {0.7e-4f, 1.5e-4f}) {
+    Scene r(24, 24);
+    r.random_noise(11);
+    for (int y = 0; y < r.h; ++y)
+      for (int x = 0; x < r.w; ++x) r.guide[r.at(x, y)] = slope * static_cast<float>(x);
+    LicParams p{false, false, 6.0f, 6};
+    p.field_stride = 2;
+    float dx, dy;
+    EXPECT_EQ(lic_direction(r.images(), p, 11, 11, dx, dy), slope > 1e-4f) << slope;
+  }
 }
 
 // --- GLSL -------------------------------------------------------------------------------------

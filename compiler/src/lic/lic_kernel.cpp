@@ -95,7 +95,7 @@ bool direction_at(const LicImages& img, const LicParams& p, int x, int y, int st
 bool lic_direction(const LicImages& img, const LicParams& p, int x, int y, float& dx, float& dy) {
   if (!covered(img, x, y)) return false;
   // The GPU's field pass turns nothing and its LIC pass turns the unit vector it reads; turning
-  // before normalizing, as here, gives the same bits.
+  // before normalizing, as here, gives the same values (the same bits without FMA contraction).
   if (p.field_stride == 2) return direction_at(img, p, x - x % 2, y - y % 2, 2, dx, dy);
   return direction_at(img, p, x, y, 1, dx, dy);
 }

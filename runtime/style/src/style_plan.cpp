@@ -63,6 +63,8 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
     const std::string resolution = pass.contains("resolution") ? get<std::string>(pass, "resolution", w) : "full";
     if (resolution != "full" && resolution != "half") throw Error(w + " '" + p.name + "': unknown resolution \"" + resolution + "\"");
     p.half_resolution = resolution == "half";
+    // Only a field pass's shader addresses its texels as half-resolution ones.
+    if (p.half_resolution && p.role != "field") throw Error(w + " '" + p.name + "': only a field pass can have resolution \"half\"");
     p.fragment_spirv = load.shader(get<std::string>(pass, "shader", w), get<std::string>(pass, "language", w));
     for (const json& in : field(pass, "inputs", w)) p.inputs.emplace_back(get<uint32_t>(in, "binding", w), get<std::string>(in, "resource", w));
     for (const json& out : field(pass, "outputs", w)) {

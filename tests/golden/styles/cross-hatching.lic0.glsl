@@ -39,7 +39,9 @@ layout(location = 0) out vec4 out_lic;
 //   stylc_lic_guide  the guide g (the parametrization being perturbed), channel `guide_channel`;
 //                    where noise and guide share one packed image, or for a tangent pass, write
 //                    `#define stylc_lic_guide stylc_lic_noise` before this snippet (and in a
-//                    field pass, `#define stylc_lic_noise stylc_lic_guide`);
+//                    field pass, `#define stylc_lic_noise stylc_lic_guide`; a tangent field
+//                    pass also names `stylc_lic_guide` and `g_depth` after `g_normal`: it
+//                    reads neither);
 //   g_normal         coverage in .a (> 0.5 = covered);
 //   g_depth          positive linear view depth in .r.
 // A channel index selects instead of a dot() with a mask: 0 * inf in an unused channel would be
@@ -89,7 +91,8 @@ float stylc_lic_hann(float u) {
 }
 
 // The direction at px, false where there is none. rotate90 turns it before normalization, as
-// the CPU does; turning a unit vector afterwards gives the same bits (x -> -y, y -> x is exact).
+// the CPU does; turning a unit vector afterwards gives the same values (x -> -y, y -> x is
+// exact; the same bits unless the driver fuses a multiply-add differently).
 bool stylc_lic_direction(ivec2 px, ivec2 size, int guide_channel, int field, vec3 tangent, bool rotate90,
                          int stride, out vec2 d) {
   d = vec2(0.0);
