@@ -28,7 +28,8 @@ if [[ ! -x $runner ]]; then
   exit 1
 fi
 report=()
-if [[ -z ${STYLEGEN_NO_DOC:-} ]]; then report=(--report "$ROOT/docs/generated-styles.md"); fi
+# Relative (the script runs from the checkout), so the report's command line names no machine path.
+if [[ -z ${STYLEGEN_NO_DOC:-} ]]; then report=(--report docs/generated-styles.md); fi
 # The failures' details (seed, YAML, report) go to stderr; keep them beside the build.
 log="$BUILD/fuzz-styles.log"
 echo "fuzz-styles: $STYLES styles and $PAIRS pairs from seed $SEED; details in $log"
