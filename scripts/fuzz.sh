@@ -122,15 +122,7 @@ echo "$summary"
 echo "logs: $logs/; inputs that broke stylc: $artifacts/"
 
 if [ -z "${FUZZ_NO_DOC:-}" ] && [ -f docs/fuzzing.md ]; then
-  python3 - "$summary" <<'PY'
-import re, sys
-path = "docs/fuzzing.md"
-text = open(path).read()
-begin, end = "<!-- fuzz-run:begin (scripts/fuzz.sh writes this) -->", "<!-- fuzz-run:end -->"
-new = begin + "\n" + sys.argv[1] + "\n" + end
-text = re.sub(re.escape(begin) + ".*?" + re.escape(end), lambda m: new, text, flags=re.S)
-open(path, "w").write(text)
-PY
+  python3 scripts/replace-doc-section.py docs/fuzzing.md "<!-- fuzz-run:begin (scripts/fuzz.sh writes this) -->" "<!-- fuzz-run:end -->" "$summary"
   echo "docs/fuzzing.md updated"
 fi
 [ $((crashes + leaks + timeouts + ooms)) -eq 0 ]

@@ -70,15 +70,7 @@ SUMMARY
 )
 echo "$summary"
 if [ -n "${SANITIZED_DOC:-}" ] && [ -f docs/fuzzing.md ]; then
-  python3 - "$summary" <<'PY'
-import re, sys
-path = "docs/fuzzing.md"
-text = open(path).read()
-begin, end = "<!-- sanitized:begin (scripts/test-sanitized.sh writes this) -->", "<!-- sanitized:end -->"
-new = begin + "\n" + sys.argv[1] + "\n" + end
-text = re.sub(re.escape(begin) + ".*?" + re.escape(end), lambda m: new, text, flags=re.S)
-open(path, "w").write(text)
-PY
+  python3 scripts/replace-doc-section.py docs/fuzzing.md "<!-- sanitized:begin (scripts/test-sanitized.sh writes this) -->" "<!-- sanitized:end -->" "$summary"
   echo "docs/fuzzing.md updated"
 fi
 exit "$rc"

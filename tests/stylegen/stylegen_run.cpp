@@ -121,7 +121,9 @@ void write_report(const Args& a, const std::string& machine, uint64_t tried, uin
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
   md << "# Generated styles: the last long run\n\n"
      << "The grammar-based random style generator of `tests/stylegen/` (issue #5, section 4) writes a\n"
-     << "valid style from each seed, using every feature of docs/style-format.md. Each style must\n"
+     << "valid style from each seed, using every feature of docs/style-format.md (of the quality\n"
+     << "knobs, those the reference follows: not `curvature_mapping: rational` or `acos: builtin`,\n"
+     << "whose error docs/accuracy-vs-time.md measures). Each style must\n"
      << "compile (the SPIR-V of every pass is validated), render on lavapipe with zero messages from\n"
      << "the Vulkan validation layer (synchronization validation on), give finite pixels only, and\n"
      << "match the double-precision CPU reference within 2/255, layer by layer and in the final image\n"
