@@ -1,5 +1,5 @@
-# The compiler library, one folder per stage (read, resolve, lower, transforms, emit, backend,
-# bake, manifest), and the stylc command line over it.
+# The compiler library, one folder per stage (read, resolve, lower, transforms, analysis, passes,
+# bake, emit, backend, manifest), and the stylc command line over it.
 
 set(STYLC_TEMPLATE_DIR ${CMAKE_SOURCE_DIR}/templates)
 file(GLOB_RECURSE STYLC_TEMPLATE_FILES CONFIGURE_DEPENDS ${STYLC_TEMPLATE_DIR}/*.glsl)
@@ -28,10 +28,13 @@ add_library(stylc_compiler STATIC
   src/image/image_file.cpp
   src/bake/map_baker.cpp
   src/bake/atlas.cpp
+  src/ir/ops.cpp
   src/ir/ir.cpp
+  src/ir/ir_parse.cpp
   src/lower/lower.cpp
   src/analysis/requirements.cpp
   src/passes/partition.cpp
+  src/passes/pass_graph.cpp
   src/transforms/map_table.cpp
   src/transforms/fold_constants.cpp
   src/transforms/remove_identity_maps.cpp
@@ -43,14 +46,19 @@ add_library(stylc_compiler STATIC
   src/emit/resources.cpp
   src/emit/glsl_writer.cpp
   src/emit/lic_writer.cpp
+  src/emit/pass_writer.cpp
   src/backend/spirv.cpp
+  src/backend/glsl_target.cpp
+  src/backend/spirv_target.cpp
+  src/backend/targets.cpp
   src/noise/solid_noise.cpp
   src/lic/lic_kernel.cpp
   src/manifest/manifest_writer.cpp
   src/driver/compiler.cpp
   src/driver/output.cpp
   ${STYLC_EMBEDDED})
-target_include_directories(stylc_compiler PUBLIC include src)
+# Only include/ is public: everything outside compiler/ sees the API of artifacts (stylc/*.h).
+target_include_directories(stylc_compiler PUBLIC include PRIVATE src)
 target_compile_definitions(stylc_compiler PUBLIC STYLC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(stylc_compiler
   PUBLIC glm::glm
@@ -67,5 +75,7 @@ endif()
 
 add_executable(stylc cli/main.cpp)
 target_link_libraries(stylc PRIVATE stylc_compiler)
+# The command line is part of compiler/: it shares the suggestion helper with the resolver.
+target_include_directories(stylc PRIVATE src)
 
 add_subdirectory(tests)

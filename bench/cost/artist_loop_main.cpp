@@ -102,7 +102,7 @@ int main(int argc, char** argv) try {
     const double t1 = now_ms();
     stylc::CompileOptions o;
     o.style_path = style.string();
-    o.target = stylc::Target::Spirv;
+    o.target = "spirv";
     o.output_path = (dir / "out.spv").string();
     const stylc::CompileResult c = stylc::compile(o);
     if (!c.ok) throw std::runtime_error("the edited style does not compile:\n" + c.diagnostics_text);

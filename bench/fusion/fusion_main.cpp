@@ -13,7 +13,7 @@
 #include <memory>
 #include <sstream>
 
-#include "backend/spirv.h"
+#include "stylc/spirv.h"
 #include "bench/harness.h"
 #include "extra_pass.h"
 #include "image_diff.h"
@@ -51,7 +51,7 @@ stylc::CompileResult compile_text(const fs::path& path, const std::string& text,
   o.quality.settings = quality;
   o.style_path = path.string();
   o.style_text = text;
-  o.target = stylc::Target::Spirv;
+  o.target = "spirv";
   o.output_path = path.stem().string() + ".spv";
   stylc::CompileResult r = stylc::compile(o);
   if (!r.ok) throw std::runtime_error(path.string() + " does not compile:\n" + r.diagnostics_text);

@@ -1,5 +1,6 @@
 // stylc: the command line over the compiler library, with glslc's habits.
 // Exit status: 0 success, 1 errors in the input, 2 usage errors.
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -93,9 +94,13 @@ int parse(int argc, char** argv, Args& a) {
         a.depfile = true;
         a.depfile_path = value;
       } else if (arg == "--target") {
-        if (value == "glsl") a.compile.target = stylc::Target::Glsl;
-        else if (value == "spirv") a.compile.target = stylc::Target::Spirv;
-        else return usage_error("unknown target '" + value + "'", "expected glsl or spirv");
+        const std::vector<std::string> targets = stylc::target_names();
+        if (std::find(targets.begin(), targets.end(), value) == targets.end()) {
+          std::string list;
+          for (size_t i = 0; i < targets.size(); ++i) list += (i == 0 ? "" : i + 1 == targets.size() ? " or " : ", ") + targets[i];
+          return usage_error("unknown target '" + value + "'", "expected " + list);
+        }
+        a.compile.target = value;
       } else if (arg == "--quality") {
         // Checked here, against a scratch copy, so a bad setting is a usage error (exit 2).
         stylc::Quality scratch;
@@ -162,8 +167,7 @@ int main(int argc, char** argv) {
   stylc::OutputSet out;
   // Every pass's shader (the style pass is OUT itself; LIC styles add OUT.pre and OUT.licN).
   for (const stylc::PassArtifact& pass : result.passes) {
-    if (args.compile.target == stylc::Target::Spirv) out.add_binary(pass.path, pass.spirv);
-    else out.add_text(pass.path, pass.glsl);
+    out.add_text(pass.path, pass.file);
   }
   if (result.atlas) out.add_atlas(result.atlas_path, *result.atlas);
   out.add_text(result.manifest_path, result.manifest);

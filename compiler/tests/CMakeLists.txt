@@ -24,8 +24,15 @@ add_executable(stylc_unit_tests
   lic_kernel_test.cpp
   partition_test.cpp
   acos_approx_test.cpp
-  quality_knobs_test.cpp)
+  quality_knobs_test.cpp
+  ir_text_test.cpp
+  verify_test.cpp
+  op_table_test.cpp
+  pass_graph_test.cpp
+  target_test.cpp)
 target_link_libraries(stylc_unit_tests PRIVATE stylc_compiler GTest::gtest_main PkgConfig::OIIO)
+# The stages' own tests see the stages' headers; nothing else outside src/ does.
+target_include_directories(stylc_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_compile_definitions(stylc_unit_tests PRIVATE STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # One ctest entry for the whole binary: each test takes milliseconds, while starting a process
 # that links OpenImageIO (and its ~260 shared libraries) takes a third of a second here.

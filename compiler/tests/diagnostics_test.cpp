@@ -1,8 +1,8 @@
-#include "diag/diagnostics.h"
+#include "stylc/diagnostics.h"
 
 #include <gtest/gtest.h>
 
-#include "diag/source.h"
+#include "stylc/source.h"
 
 namespace stylc {
 

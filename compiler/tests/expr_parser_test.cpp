@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "diag/diagnostics.h"
+#include "stylc/diagnostics.h"
 
 namespace stylc {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "backend/spirv.h"
+#include "stylc/spirv.h"
 #include "test_util.h"
 
 namespace stylc::test {

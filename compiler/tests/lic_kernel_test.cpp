@@ -1,4 +1,4 @@
-#include "lic/lic_kernel.h"
+#include "stylc/lic.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "backend/spirv.h"
+#include "stylc/spirv.h"
 #include "emit/glsl_writer.h"
 #include "emit/template_library.h"
 

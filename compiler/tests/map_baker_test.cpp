@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "diag/diagnostics.h"
+#include "stylc/diagnostics.h"
 
 namespace stylc {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "backend/spirv.h"
+#include "stylc/spirv.h"
 #include "test_util.h"
 
 namespace stylc::test {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "diag/source.h"
+#include "stylc/source.h"
 #include "reader/yaml_reader.h"
 #include "resolve/resolver.h"
 #include "test_util.h"
@@ -70,7 +70,8 @@ TEST(Resolver, OneLightShorthandAndValueMapAndPerturbOrder) {
   EXPECT_EQ(b.args[0].ref, 1);
   ASSERT_EQ(b.args[0].args[0].op, Behavior::Op::Offset);
   EXPECT_EQ(b.args[0].args[0].value, 0.3);
-  EXPECT_EQ(b.args[0].args[0].args[0].op, Behavior::Op::Diffuse);
+  EXPECT_EQ(b.args[0].args[0].args[0].op, Behavior::Op::Parametrization);
+  EXPECT_EQ(b.args[0].args[0].args[0].parametrization, ir::Op::Diffuse);
   EXPECT_EQ(b.args[0].args[0].args[0].ref, 0);
 }
 

@@ -1,4 +1,4 @@
-#include "noise/solid_noise.h"
+#include "stylc/noise.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "backend/spirv.h"
+#include "stylc/spirv.h"
 #include "emit/template_library.h"
 
 namespace stylc {

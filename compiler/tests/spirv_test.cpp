@@ -1,4 +1,4 @@
-#include "backend/spirv.h"
+#include "stylc/spirv.h"
 
 #include <gtest/gtest.h>
 

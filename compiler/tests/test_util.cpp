@@ -31,7 +31,26 @@ Lowered lower_text(const std::string& yaml) {
   return out;
 }
 
-std::string ir_text(const ir::Module& m, const Style& style) { return ir::print(m, style, false); }
+std::string ir_text(const ir::Module& m) {
+  // The nodes and layers: the declarations (style, quality, light, param, map, noise lines)
+  // come first and are left out.
+  const std::string all = ir::print(m, false);
+  size_t at = 0;
+  while (at < all.size() && all[at] != '%' && all.compare(at, 6, "layer ") != 0) {
+    const size_t nl = all.find('\n', at);
+    at = nl == std::string::npos ? all.size() : nl + 1;
+  }
+  return all.substr(at);
+}
+
+ir::Module parse_ir(const std::string& text) {
+  std::string error;
+  auto m = ir::parse(text, error);
+  EXPECT_TRUE(m.has_value()) << error << "\n" << text;
+  if (!m) return {};
+  EXPECT_EQ(ir::verify(*m), "") << text;
+  return std::move(*m);
+}
 
 std::string style_with(const std::string& behavior, const std::string& extra) {
   return "stylc: 1\n"

@@ -16,8 +16,10 @@ struct Lowered {
 };
 Lowered lower_text(const std::string& yaml);
 
-// The IR printed without spans, one node per line.
-std::string ir_text(const ir::Module& m, const Style& style);
+// The IR's nodes and layers printed without spans (no declarations), one per line.
+std::string ir_text(const ir::Module& m);
+// IR text to a module; fails the test unless it parses and verifies.
+ir::Module parse_ir(const std::string& text);
 
 // A minimal valid style around one layer's behavior (light `key`, value map `toon`, color map `warm`).
 std::string style_with(const std::string& behavior, const std::string& extra_layer_keys = "");

@@ -7,11 +7,11 @@
 namespace stylc::test {
 
 struct PassFixture {
-  explicit PassFixture(const std::string& yaml) : lowered(lower_text(yaml)), maps(lowered.style, diags), ctx{lowered.style, maps} {}
-  std::string before() const { return ir_text(lowered.module, lowered.style); }
+  explicit PassFixture(const std::string& yaml) : lowered(lower_text(yaml)), maps(lowered.module, diags), ctx{maps} {}
+  std::string before() const { return ir_text(lowered.module); }
   std::string show(const ir::Module& m) const {
-    EXPECT_EQ(ir::verify(m, lowered.style), "");
-    return ir_text(m, lowered.style);
+    EXPECT_EQ(ir::verify(m), "");
+    return ir_text(m);
   }
   Lowered lowered;
   Diagnostics diags;

@@ -28,7 +28,7 @@ stylc::CompileResult compile_style(const std::string& path, const std::vector<st
   stylc::CompileOptions o;
   o.style_path = path;
   o.quality.settings = quality;
-  o.target = stylc::Target::Spirv;
+  o.target = "spirv";
   o.output_path = fs::path(path).stem().string() + ".spv";
   stylc::CompileResult r = stylc::compile(o);
   std::cerr << r.diagnostics_text;

@@ -3,7 +3,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "resolve/resolver.h"
+#include "stylc/style.h"
 
 namespace stylrun::cli {
 

@@ -5,10 +5,10 @@
 #include <map>
 #include <numbers>
 
-#include "bake/map_baker.h"
-#include "emit/lic_writer.h"
-#include "lic/lic_kernel.h"
-#include "noise/noise_params.h"
+#include "stylc/maps.h"
+#include "stylc/lic.h"
+#include "stylc/lic.h"
+#include "stylc/noise.h"
 
 namespace stylrun {
 namespace {
@@ -252,7 +252,7 @@ void composite(Rgba& backdrop, const Rgba& source, stylc::BlendMode mode) {
 // The LIC passes, as the GPU runs them: the pre-pass's scalars (stored as float, as the
 // RGBA32F attachments hold them, 0 where uncovered), then each LIC over those images.
 void compute_lic(const stylc::CompileResult& c, const GBufferImages& g, PixelEvaluator& eval) {
-  const stylc::PassLayout& layout = c.layout;
+  const stylc::PassLayout& layout = c.module.passes;
   if (!layout.has_lic()) return;
   const size_t pixels = static_cast<size_t>(g.width) * g.height;
   std::vector<std::vector<float>> channels(layout.channels.size(), std::vector<float>(pixels, 0.0f));

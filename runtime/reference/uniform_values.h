@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "emit/resources.h"
+#include "stylc/resources.h"
 
 namespace stylrun {
 

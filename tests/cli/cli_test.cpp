@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "backend/spirv.h"
+#include "stylc/spirv.h"
 
 namespace fs = std::filesystem;
 

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "backend/spirv.h"
+#include "stylc/spirv.h"
 #include "stylc/compiler.h"
 
 namespace fs = std::filesystem;

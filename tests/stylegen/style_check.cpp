@@ -26,7 +26,7 @@ std::optional<Render> StyleChecker::render(const std::string& yaml, const Scene&
   stylc::CompileOptions o;
   o.style_path = path;
   o.style_text = yaml;
-  o.target = stylc::Target::Spirv;
+  o.target = "spirv";
   o.output_path = "/nonexistent/generated.spv";  // compile() never writes; siblings are named after it
   r.compiled = stylc::compile(o);
   if (!r.compiled.ok) {

@@ -5,15 +5,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "backend/spirv.h"
-#include "resolve/resolver.h"
+#include "stylc/spirv.h"
+#include "stylc/style.h"
 
 namespace bench {
 
 stylc::CompileResult compile_style(const std::string& path, const std::vector<std::string>& settings) {
   stylc::CompileOptions o;
   o.style_path = path;
-  o.target = stylc::Target::Spirv;
+  o.target = "spirv";
   o.output_path = "/nonexistent/bench.spv";  // compile() writes nothing; siblings are named after it
   o.quality.settings = settings;
   stylc::CompileResult r = stylc::compile(o);

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <yaml-cpp/yaml.h>
 
-#include "backend/spirv.h"
+#include "stylc/spirv.h"
 #include "layer_split.h"
 #include "stylc/compiler.h"
 

@@ -1,24 +1,23 @@
 #pragma once
-// The stylc compiler as a library: read -> resolve -> lower -> transforms -> emit -> compile ->
-// bake -> manifest. The `stylc` command line and the runtime's in-process compilation both call
-// compile(); it never writes files (see stylc/output.h for that).
+// The stylc compiler as a library: read -> resolve -> lower -> transforms -> analysis -> passes ->
+// bake -> emit -> compile -> target -> manifest. The `stylc` command line and the runtime's
+// in-process compilation both call compile(); it never writes files (see stylc/output.h for
+// that). This header and the stylc/ headers it includes are the whole public API: nothing
+// outside compiler/ includes compiler/src.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "analysis/requirements.h"
-#include "bake/atlas.h"
-#include "diag/diagnostics.h"
-#include "diag/source.h"
-#include "emit/resources.h"
-#include "ir/ir.h"
-#include "passes/partition.h"
-#include "resolve/style.h"
+#include "stylc/diagnostics.h"
+#include "stylc/ir.h"
+#include "stylc/maps.h"
+#include "stylc/requirements.h"
+#include "stylc/resources.h"
+#include "stylc/source.h"
+#include "stylc/style.h"
 
 namespace stylc {
-
-enum class Target { Glsl, Spirv };
 
 // Command-line overrides of the style's quality section (unset: the style's value).
 struct QualityOverrides {
@@ -30,7 +29,7 @@ struct QualityOverrides {
 struct CompileOptions {
   std::string style_path;                 // for messages, relative images and the default name
   std::optional<std::string> style_text;  // the style itself; read from style_path when unset
-  Target target = Target::Glsl;
+  std::string target = "glsl";            // a back end's name: target_names() lists them
   bool optimize_spirv = false;            // -O
   std::string output_path;                // OUT.glsl or OUT.spv; siblings are named after it
   std::string manifest_path;              // default: OUT.json
@@ -42,8 +41,9 @@ struct CompileOptions {
 struct PassArtifact {
   std::string name;                  // "pre", "field0", ..., "lic0", "lic1", ..., "style"
   std::string kind;                  // "prepass", "field", "lic" or "style"
-  std::string glsl;
+  std::string glsl;                  // GLSL 450 for Vulkan, as checked by glslang
   std::vector<uint32_t> spirv;
+  std::string file;                  // what the target writes (text or binary)
   ResourcePlan resources;            // this pass's bindings (set 0)
   std::vector<std::string> outputs;  // names of its output images ("pre0", "lic0", "color")
   std::string path;                  // its shader file
@@ -68,8 +68,10 @@ struct CompileResult {
   std::optional<Source> source;
   std::string diagnostics_text;  // formatted, ready for stderr
 
+  // The resolved style, as the front end produced it. The back half of the compiler reads the
+  // module only; this stays for tools that want the style as written (the CPU reference).
   Style style;
-  ir::Module module;             // optimized
+  ir::Module module;             // optimized, with its pass layout
   std::string ir_text;
   Requirements requirements;
   ResourcePlan resources;
@@ -78,7 +80,6 @@ struct CompileResult {
   std::vector<uint32_t> spirv;   // always produced (validates the GLSL); optimized with -O
   std::string manifest;
   std::vector<std::string> dependencies;  // the style file and every image it reads
-  PassLayout layout;                     // LIC partitioning
   std::vector<PassArtifact> passes;      // every pass in order; the last mirrors glsl/spirv/resources
 
   StageTimings timings;
@@ -101,5 +102,8 @@ std::optional<std::vector<uint32_t>> compile_debug_view(const CompileResult& com
 std::string make_depfile(const CompileResult& result);
 
 const char* version();
+
+// The --target names, in the order --help lists them ("glsl", "spirv").
+std::vector<std::string> target_names();
 
 }  // namespace stylc

@@ -17,7 +17,7 @@ class OutputSet {
   OutputSet& operator=(const OutputSet&) = delete;
   ~OutputSet();  // removes temporaries that were not committed
 
-  void add_text(const std::string& path, const std::string& text);
+  void add_text(const std::string& path, const std::string& text);  // any bytes, as they are
   void add_binary(const std::string& path, const std::vector<uint32_t>& words);
   void add_atlas(const std::string& path, const Atlas& atlas);
 

@@ -24,40 +24,38 @@ Requirements analyze_live(const ir::Module& m, std::vector<bool> live) {
   for (size_t i = m.nodes.size(); i-- > 0;)
     if (live[i] && m.nodes[i].op != Op::Lic)
       for (auto a : m.nodes[i].args) live[a] = true;
-  std::set<int> lights, maps, noises;
+  std::set<int> lights, maps, noises, params;
   for (size_t i = 0; i < m.nodes.size(); ++i) {
     if (!live[i]) continue;
     const ir::Node& n = m.nodes[i];
+    const ir::OpInfo& info = ir::op_info(n.op);
     r.ops.insert(n.op);
-    switch (n.op) {
-      case Op::Diffuse: lights.insert(n.ref); break;
-      case Op::Specular:
-        lights.insert(n.ref);
-        r.view_vector = true;
-        break;
-      case Op::Silhouette: r.view_vector = true; break;
-      case Op::Curvature:
-        r.gbuffer.insert(GBuffer::Depth);  // no differences across depth discontinuities
-        r.curvature_scale = true;
-        break;
-      case Op::Thickness:
-        r.gbuffer.insert(GBuffer::Depth);
-        r.gbuffer.insert(GBuffer::BackDepth);
-        r.thickness_range = true;
-        break;
-      case Op::Noise:
-        r.gbuffer.insert(GBuffer::Position);
-        noises.insert(n.ref);
-        break;
-      case Op::Map: maps.insert(n.ref); break;
-      case Op::Lic: r.lics.push_back(static_cast<ir::NodeId>(i)); break;
-      default: break;
+    r.needs |= info.needs;
+    // A Lic node's own needs are those of its passes (lic_pass_requirements); the style pass
+    // reads its result as an image.
+    if (n.op == Op::Lic) {
+      r.lics.push_back(static_cast<ir::NodeId>(i));
+      continue;
     }
+    switch (info.ref) {
+      case ir::RefKind::Light: lights.insert(n.ref); break;
+      case ir::RefKind::Map: maps.insert(n.ref); break;
+      case ir::RefKind::Noise: noises.insert(n.ref); break;
+      case ir::RefKind::None: break;
+    }
+    if (info.param)
+      if (auto p = m.find_param(info.param)) params.insert(static_cast<int>(p->index));
   }
+  if (r.needs & ir::kNeedViewVector) r.view_vector = true;
+  if (r.needs & (ir::kNeedDepth | ir::kNeedViewVector)) r.gbuffer.insert(GBuffer::Depth);
+  if (r.needs & ir::kNeedPosition) r.gbuffer.insert(GBuffer::Position);
+  if (r.needs & ir::kNeedTangent) r.gbuffer.insert(GBuffer::Tangent);
+  if (r.needs & ir::kNeedBackDepth) r.gbuffer.insert(GBuffer::BackDepth);
   if (r.view_vector) r.gbuffer.insert(GBuffer::Depth);
   r.lights.assign(lights.begin(), lights.end());
   r.maps.assign(maps.begin(), maps.end());
   r.noises.assign(noises.begin(), noises.end());
+  r.params.assign(params.begin(), params.end());
   return r;
 }
 
@@ -93,9 +91,9 @@ Requirements merge(const Requirements& a, const Requirements& b) {
   join(r.lights, b.lights);
   join(r.maps, b.maps);
   join(r.noises, b.noises);
+  join(r.params, b.params);
   r.view_vector = a.view_vector || b.view_vector;
-  r.curvature_scale = a.curvature_scale || b.curvature_scale;
-  r.thickness_range = a.thickness_range || b.thickness_range;
+  r.needs = a.needs | b.needs;
   r.ops.insert(b.ops.begin(), b.ops.end());
   return r;
 }

@@ -1,4 +1,4 @@
-#include "backend/spirv.h"
+#include "stylc/spirv.h"
 
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>

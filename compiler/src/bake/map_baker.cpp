@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "image/image_file.h"
-#include "diag/diagnostics.h"
+#include "stylc/diagnostics.h"
 
 namespace stylc {
 namespace {

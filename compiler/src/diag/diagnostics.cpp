@@ -1,8 +1,8 @@
-#include "diag/diagnostics.h"
+#include "stylc/diagnostics.h"
 
 #include <algorithm>
 
-#include "diag/source.h"
+#include "stylc/source.h"
 
 namespace stylc {
 namespace {

@@ -1,4 +1,4 @@
-#include "diag/source.h"
+#include "stylc/source.h"
 
 namespace stylc {
 

@@ -5,19 +5,30 @@
 #include <fstream>
 #include <sstream>
 
-#include "backend/spirv.h"
+#include "analysis/requirements.h"
+#include "backend/target.h"
+#include "bake/atlas.h"
 #include "emit/glsl_writer.h"
-#include "emit/lic_writer.h"
+#include "emit/pass_writer.h"
 #include "lower/lower.h"
 #include "manifest/manifest_writer.h"
+#include "passes/partition.h"
+#include "passes/pass_graph.h"
 #include "reader/yaml_reader.h"
 #include "resolve/resolver.h"
+#include "stylc/spirv.h"
 #include "transforms/transform.h"
 
 namespace stylc {
 namespace fs = std::filesystem;
 
 const char* version() { return STYLC_VERSION; }
+
+std::vector<std::string> target_names() {
+  std::vector<std::string> out;
+  for (const Backend* b : backends()) out.emplace_back(b->name());
+  return out;
+}
 
 namespace {
 
@@ -52,13 +63,15 @@ std::optional<std::string> read_style_file(const std::string& path, Diagnostics&
 std::string pass_base(const std::string& output) {
   fs::path p(output);
   const std::string e = p.extension().string();
-  if (e == ".glsl" || e == ".spv" || e == ".frag") p.replace_extension();
+  bool shader = e == ".frag";
+  for (const Backend* b : backends()) shader = shader || e == b->extension();
+  if (shader) p.replace_extension();
   return p.string();
 }
 
-void decide_paths(const CompileOptions& o, CompileResult& r, Quality::AtlasFormat format) {
-  const char* ext = o.target == Target::Spirv ? ".spv" : ".glsl";
-  r.output_path = o.output_path.empty() ? fs::path(o.style_path).stem().string() + ext : o.output_path;
+void decide_paths(const CompileOptions& o, const Backend& target, CompileResult& r, Quality::AtlasFormat format) {
+  r.output_path = o.output_path.empty() ? fs::path(o.style_path).stem().string() + std::string(target.extension())
+                                        : o.output_path;
   const std::string base = pass_base(r.output_path);
   r.manifest_path = o.manifest_path.empty() ? base + ".json" : o.manifest_path;
   r.atlas_path = o.atlas_path.empty() ? base + ".atlas" + atlas_extension(format) : o.atlas_path;
@@ -125,64 +138,8 @@ std::optional<std::vector<uint32_t>> compile_pass(const std::string& glsl, bool 
 }
 
 
-// What the LIC pre-pass evaluates: the guides, and the smeared noises at the model-space position.
-Requirements prepass_requirements(const CompileResult& r) {
-  std::vector<ir::NodeId> guides;
-  for (const PrepassChannel& c : r.layout.channels)
-    if (c.kind == PrepassChannel::Kind::Node) guides.push_back(c.node);
-  Requirements prepass = analyze_nodes(r.module, guides);
-  for (const LicPass& l : r.layout.lics) {
-    prepass.gbuffer.insert(GBuffer::Position);
-    prepass.noises.push_back(l.noise);
-  }
-  return prepass;
-}
-
-// What the field and LIC passes read besides the pre-pass: coverage, depth (streaks stop at
-// jumps), and tangents for tangent fields.
-Requirements lic_pass_requirements(const CompileResult& r) {
-  Requirements lic;
-  for (const LicPass& l : r.layout.lics) {
-    lic.gbuffer.insert(GBuffer::Depth);
-    if (r.style.noises[l.noise].lic->field == Lic::Field::Tangent) lic.gbuffer.insert(GBuffer::Tangent);
-  }
-  return lic;
-}
-
-// The pre-pass, the field passes (lic_field: half) and one pass per LIC, ahead of the style pass
-// (passes/partition.h).
-void add_lic_passes(const CompileOptions& o, CompileResult& r, const Requirements& prepass, const Atlas* atlas,
-                    const TemplateLibrary& templates, const std::string& base, const std::string& ext, Diagnostics& diags) {
-  PassArtifact pre{"pre", "prepass", "", {}, plan_resources(r.style, r.requirements, prepass, atlas != nullptr), {},
-                   base + "pre" + ext};
-  for (int a = 0; a < r.layout.attachments(); ++a) pre.outputs.push_back("pre" + std::to_string(a));
-  GlslInput in{r.style, r.module, prepass, pre.resources, atlas, o.style_path, templates};
-  in.passes = &r.layout;
-  in.prepass = true;
-  pre.glsl = write_glsl(in, diags);
-  r.passes.push_back(std::move(pre));
-  for (size_t i = 0; i < r.layout.fields.size(); ++i) {
-    const FieldPass& f = r.layout.fields[i];
-    const std::string name = "field" + std::to_string(i);
-    PassArtifact field{name, "field", "", {}, plan_field_resources(f.guide_channel >= 0 ? f.guide_channel / 4 : -1),
-                       {name}, base + name + ext, true};
-    field.glsl = write_field_glsl(FieldInput{r.style, f, field.resources, o.style_path, templates});
-    r.passes.push_back(std::move(field));
-  }
-  for (size_t i = 0; i < r.layout.lics.size(); ++i) {
-    const LicPass& l = r.layout.lics[i];
-    const std::string name = "lic" + std::to_string(i);
-    PassArtifact lic{name, "lic", "", {},
-                     plan_lic_resources(l.noise_channel / 4, l.guide_channel >= 0 ? l.guide_channel / 4 : -1,
-                                        r.style.noises[l.noise].lic->field == Lic::Field::Tangent, l.field),
-                     {name}, base + name + ext};
-    lic.glsl = write_lic_glsl(LicInput{r.style, l, lic.resources, o.style_path, templates});
-    r.passes.push_back(std::move(lic));
-  }
-}
-
 // The overrides as KEY=VALUE settings, applied in the order run_pipeline applies them.
-std::vector<std::string> quality_settings(const QualityOverrides& q) {
+std::vector<std::string> override_settings(const QualityOverrides& q) {
   std::vector<std::string> out;
   if (q.atlas_format) {
     static const char* const kNames[] = {"unorm8", "unorm16", "float32"};
@@ -207,6 +164,12 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   }
   auto root = read_yaml(*r.source, diags);
   if (!root) return false;
+  const Backend* found = find_backend(o.target);
+  if (!found) {
+    diags.error(Span{}, "unknown target '" + o.target + "'");
+    return false;
+  }
+  const Backend& target = *found;
   auto style = resolve_style(*r.source, *root, fs::path(o.style_path).stem().string(), diags);
   if (!style) return false;
   r.style = std::move(*style);
@@ -222,66 +185,82 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   }
   for (Map& m : r.style.maps)
     if (!m.resolution_set && m.image.empty()) m.resolution = q.map_resolution;
-  decide_paths(o, r, q.atlas_format);
+  decide_paths(o, target, r, q.atlas_format);
 
-  MapTable maps(r.style, diags);
-  TransformContext ctx{r.style, maps};
-  r.module = optimize(lower(r.style), ctx);
+  // Lowering hands everything the back half needs to the module; from here on only the module
+  // is read.
+  ir::Module lowered = lower(r.style);
+  MapTable maps(lowered, diags);
+  TransformContext ctx{maps};
+  r.module = optimize(lowered, ctx);
   if (diags.has_errors()) return false;
-  if (std::string bad = ir::verify(r.module, r.style); !bad.empty()) {
+  if (std::string bad = ir::verify(r.module); !bad.empty()) {
     internal_error(diags, "invalid IR after optimization", bad);
     return false;
   }
-  r.ir_text = ir::print(r.module, r.style);
-  const Requirements style_pass = analyze(r.module);
-  r.layout = partition(r.module, r.style, style_pass, diags);
+  r.ir_text = ir::print(r.module);
+  ir::Module& m = r.module;
+  m.passes = partition(m, analyze(m), diags);
   if (diags.has_errors()) return false;
-
-  const Requirements prepass = prepass_requirements(r);
-  const Requirements lic_inputs = lic_pass_requirements(r);
-  r.requirements = r.layout.has_lic() ? merge(merge(style_pass, prepass), lic_inputs) : style_pass;
+  const PassRequirements needs = pass_requirements(m);
+  r.requirements = needs.all;
 
   t.front_end = ms_since(start);
   if (!r.requirements.maps.empty()) {
     std::vector<std::pair<int, const BakedMap*>> rows;
-    for (int m : r.requirements.maps) rows.emplace_back(m, maps.baked(m));
+    for (int i : r.requirements.maps) {
+      const BakedMap* baked = maps.baked(i);
+      if (!baked) return false;  // reported by the baker
+      rows.emplace_back(i, baked);
+    }
     r.atlas = build_atlas(rows, q.atlas_format);
   }
   const Atlas* atlas = r.atlas ? &*r.atlas : nullptr;
   t.bake = ms_since(start);
-  TemplateLibrary templates;
-  const std::string base = pass_base(r.output_path);
-  const std::string ext = o.target == Target::Spirv ? ".spv" : ".glsl";
 
-  if (r.layout.has_lic()) add_lic_passes(o, r, prepass, atlas, templates, base + ".", ext, diags);
-  r.resources = plan_resources(r.style, r.requirements, style_pass, atlas != nullptr, static_cast<int>(r.layout.lics.size()));
-  GlslInput in{r.style, r.module, style_pass, r.resources, atlas, o.style_path, templates};
-  in.passes = &r.layout;
-  r.glsl = write_glsl(in, diags);
-  if (diags.has_errors()) return false;
-  r.passes.push_back(PassArtifact{"style", "style", r.glsl, {}, r.resources, {"color"}, r.output_path});
+  // The pass graph, walked: each pass written as GLSL 450, then checked and compiled, then
+  // turned into the target's file.
+  TemplateLibrary templates;
+  const std::string base = pass_base(r.output_path) + ".";
+  const std::vector<PassPlan> plans = plan_passes(m, needs, atlas != nullptr);
+  for (const PassPlan& plan : plans) {
+    const bool style_pass = plan.kind == PassPlan::Kind::Style;
+    PassArtifact pass{plan.name, pass_kind_name(plan.kind), write_pass_glsl(plan, m, atlas, o.style_path, templates, diags),
+                      {}, "", plan.resources, {}, style_pass ? r.output_path : base + plan.name + std::string(target.extension()),
+                      plan.half_resolution};
+    if (diags.has_errors()) return false;
+    for (const PassOutput& out : plan.outputs) pass.outputs.push_back(out.name);
+    r.passes.push_back(std::move(pass));
+  }
+  r.resources = r.passes.back().resources;
+  r.glsl = r.passes.back().glsl;
   t.emit = ms_since(start);
 
   for (PassArtifact& pass : r.passes) {
     auto words = compile_pass(pass.glsl, o.optimize_spirv, diags, t);
     if (!words) return false;
     pass.spirv = std::move(*words);
+    std::string error;
+    if (!target.emit(pass, pass.file, error)) {
+      internal_error(diags, "target " + std::string(target.name()) + " cannot write pass " + pass.name, error);
+      return false;
+    }
   }
   r.spirv = r.passes.back().spirv;
   start = Clock::now();
 
   r.dependencies.push_back(o.style_path);
-  for (int m : r.requirements.maps)
-    if (!r.style.maps[m].image.empty()) r.dependencies.push_back(r.style.maps[m].image_path);
+  for (int i : r.requirements.maps)
+    if (!m.maps[i].image.empty()) r.dependencies.push_back(m.maps[i].image_path);
 
-  ManifestInput manifest{r.style, r.requirements, r.resources, atlas, o.style_path,
-                         o.target == Target::Spirv ? "spirv" : "glsl",
+  ManifestInput manifest{m, target, r.requirements, r.resources, atlas, o.style_path,
                          r.atlas ? relative_to_manifest(r.atlas_path, r.manifest_path) : "", {},
-                         quality_settings(o.quality)};
-  for (const PassArtifact& p : r.passes) {
+                         override_settings(o.quality)};
+  for (size_t i = 0; i < r.passes.size(); ++i) {
+    const PassArtifact& p = r.passes[i];
     ManifestPass mp{p.name, p.kind, relative_to_manifest(p.path, r.manifest_path), &p.resources, {},
                     spirv_instruction_count(p.spirv), p.half_resolution};
-    for (const std::string& name : p.outputs) mp.outputs.emplace_back(name, p.kind == "style" ? "rgba8_unorm" : "rgba32f");
+    for (const PassOutput& out : plans[i].outputs) mp.outputs.emplace_back(out.name, out.format);
     manifest.passes.push_back(std::move(mp));
   }
   r.manifest = write_manifest(manifest);
@@ -324,9 +303,8 @@ std::optional<std::vector<uint32_t>> compile_debug_view(const CompileResult& c, 
   Diagnostics diags;
   // The style pass's view of the module: its inputs, and the LIC results it reads as images.
   const Requirements style_pass = analyze(c.module);
-  GlslInput in{c.style, c.module, style_pass, c.resources, c.atlas ? &*c.atlas : nullptr,
-               c.source ? c.source->path() : "", templates, node};
-  in.passes = &c.layout;
+  GlslInput in{c.module, style_pass, c.resources, c.atlas ? &*c.atlas : nullptr, c.source ? c.source->path() : "",
+               templates, node};
   std::string glsl;
   try {
     glsl = write_glsl(in, diags);

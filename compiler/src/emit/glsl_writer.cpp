@@ -2,8 +2,8 @@
 
 #include <charconv>
 
-#include "diag/diagnostics.h"
-#include "noise/noise_params.h"
+#include "stylc/diagnostics.h"
+#include "stylc/noise.h"
 
 namespace stylc {
 
@@ -73,10 +73,10 @@ class Writer {
     return render(in_.templates.file("fragment.glsl"),
                   {{"version", STYLC_VERSION},
                    {"source", in_.source_name},
-                   {"style", in_.style.name},
+                   {"style", in_.module.name},
                    {"gbuffer", gbuffer},
                    {"declarations", declarations()},
-                   {"functions", in_.templates.functions(functions_, snippet_choices(in_.style.quality), snippet_values(in_.style.quality))},
+                   {"functions", in_.templates.functions(functions_, snippet_choices(in_.module.quality), snippet_values(in_.module.quality))},
                    {"inputs", input_block},
                    {"layers", layers}});
   }
@@ -99,7 +99,7 @@ class Writer {
         line += "// offset " + std::to_string(m.offset) + ": ";
         switch (s.kind) {
           case UniformSemantic::Kind::Light:
-            line += "toward light '" + in_.style.lights[s.light].name + "', view space (xyz); intensity (w)";
+            line += "toward light '" + in_.module.lights[s.light].name + "', view space (xyz); intensity (w)";
             break;
           case UniformSemantic::Kind::View: line += "tan(fov/2) * (aspect, 1); orthographic flag"; break;
           case UniformSemantic::Kind::Param: line += "params." + s.param; break;
@@ -120,7 +120,7 @@ class Writer {
   // pixels write 0, and no value is NaN (every node is NaN-free), so the LIC filters never
   // spread a NaN along a streak.
   std::string write_prepass() {
-    const PassLayout& layout = *in_.passes;
+    const PassLayout& layout = in_.module.passes;
     std::string clear, outputs, body, names;
     for (int a = 0; a < layout.attachments(); ++a) {
       clear += "stylc_pre_" + std::to_string(a) + " = vec4(0.0); ";
@@ -130,8 +130,8 @@ class Writer {
     std::vector<std::string> values;
     for (const PrepassChannel& c : layout.channels) {
       if (c.kind == PrepassChannel::Kind::Noise) {
-        values.push_back(noise(in_.style.noises[c.noise]));
-        names += std::string(names.empty() ? "" : ", ") + "noise '" + in_.style.noises[c.noise].name + "'";
+        values.push_back(noise(in_.module.noises[c.noise]));
+        names += std::string(names.empty() ? "" : ", ") + "noise '" + in_.module.noises[c.noise].name + "'";
       } else {
         emit_needed(c.node, body);
         values.push_back(operand(c.node));
@@ -146,23 +146,22 @@ class Writer {
     return render(in_.templates.file("prepass.glsl"),
                   {{"version", STYLC_VERSION},
                    {"source", in_.source_name},
-                   {"style", in_.style.name},
+                   {"style", in_.module.name},
                    {"channels", names},
                    {"declarations", declarations()},
                    {"outputs", outputs},
-                   {"functions", in_.templates.functions(functions_, snippet_choices(in_.style.quality), snippet_values(in_.style.quality))},
+                   {"functions", in_.templates.functions(functions_, snippet_choices(in_.module.quality), snippet_values(in_.module.quality))},
                    {"inputs", input_block},
                    {"body", body}});
   }
 
   std::string inputs(const std::string& clear) {
-    const auto& ops = in_.requirements.ops;
     const auto& g = in_.requirements.gbuffer;
-    auto has = [&](Op op) { return ops.count(op) > 0; };
-    const bool needs_n = has(Op::Diffuse) || has(Op::Specular) || has(Op::Silhouette) || has(Op::Curvature);
+    const uint32_t needs = in_.requirements.needs;
+    const bool needs_n = needs & ir::kNeedNormal;
     std::vector<std::string> lines;
     footprint_ = needs_footprint();
-    if (in_.requirements.view_vector || has(Op::Curvature) || footprint_) lines.push_back("input_size");
+    if (in_.requirements.view_vector || (needs & ir::kNeedNeighbours) || footprint_) lines.push_back("input_size");
     lines.push_back("input_normal");
     lines.push_back("input_coverage");
     if (needs_n) lines.push_back("input_n");
@@ -199,9 +198,9 @@ class Writer {
 
   // quality.noise_subpixel: drop, and a gradient noise of several octaves in this pass.
   bool needs_footprint() const {
-    if (in_.style.quality.noise_subpixel != Quality::NoiseSubpixel::Drop) return false;
+    if (in_.module.quality.noise_subpixel != Quality::NoiseSubpixel::Drop) return false;
     for (int i : in_.requirements.noises) {
-      const NoiseParams p = noise_params(in_.style.noises[i], in_.style.quality);
+      const NoiseParams p = noise_params(in_.module.noises[i], in_.module.quality);
       if (p.type == NoiseParams::Type::Gradient && p.octaves > 1) return true;
     }
     return false;
@@ -210,7 +209,7 @@ class Writer {
   // Parameters go in as literals: they are constants of the style, and the CPU reference
   // evaluates exactly these float values (noise_params()).
   std::string noise(const Noise& nz) {
-    const NoiseParams p = noise_params(nz, in_.style.quality);
+    const NoiseParams p = noise_params(nz, in_.module.quality);
     const std::string seed = std::to_string(static_cast<uint32_t>(p.seed)) + "u";
     if (p.type == NoiseParams::Type::Cellular) {
       functions_.insert("noise_cellular");
@@ -224,21 +223,22 @@ class Writer {
                                   {"footprint", footprint_ && p.octaves > 1 ? "footprint" : "0.0"}});
   }
 
+  // A base parametrization is its table row's snippet, with its light's uniform if it takes one.
+  std::string parametrization(const ir::Node& n) {
+    const ir::OpInfo& info = ir::op_info(n.op);
+    functions_.insert(info.snippet);
+    std::map<std::string, std::string> values;
+    if (info.ref == ir::RefKind::Light) values["light"] = in_.resources.light_uniform[n.ref];
+    return tpl(info.snippet, values);
+  }
+
   std::string expression(NodeId id) {
     const ir::Node& n = in_.module.nodes[id];
     auto a = [&](size_t i) { return operand(n.args[i]); };
+    if (ir::op_info(n.op).parametrization) return parametrization(n);
     switch (n.op) {
       case Op::Const: return glsl_float(n.value);
-      case Op::Diffuse:
-        functions_.insert("diffuse");
-        return tpl("diffuse", {{"light", in_.resources.light_uniform[n.ref]}});
-      case Op::Specular:
-        functions_.insert("specular");
-        return tpl("specular", {{"light", in_.resources.light_uniform[n.ref]}});
-      case Op::Silhouette: functions_.insert("silhouette"); return tpl("silhouette", {});
-      case Op::Curvature: functions_.insert("curvature"); return tpl("curvature", {});
-      case Op::Thickness: functions_.insert("thickness"); return tpl("thickness", {});
-      case Op::Noise: return noise(in_.style.noises[n.ref]);
+      case Op::Noise: return noise(in_.module.noises[n.ref]);
       case Op::Multiply: {
         std::string s;
         for (size_t i = 0; i < n.args.size(); ++i) s += (i ? " * " : "") + a(i);
@@ -251,10 +251,11 @@ class Writer {
       }
       case Op::Invert: return tpl("invert", {{"a", a(0)}});
       case Op::Map: return map_lookup("map", n.ref, a(0));
-      case Op::Lic: return tpl("lic_read", {{"image", "g_lic" + std::to_string(in_.passes->lic_index(id))}});
+      case Op::Lic: return tpl("lic_read", {{"image", "g_lic" + std::to_string(in_.module.passes.lic_index(id))}});
       case Op::Offset:
         functions_.insert("offset");
         return tpl("offset", {{"a", a(0)}, {"b", a(1)}, {"value", glsl_float(n.value)}});
+      default: break;  // the base parametrizations, above
     }
     return "0.0";
   }
@@ -280,14 +281,14 @@ class Writer {
     // The first layer composites onto transparent black, where every mode is source-over.
     const BlendMode mode = index == 0 ? BlendMode::Normal : l.blend;
     out += std::string(": ") + blend_name(l.blend) + " blend, opacity " + glsl_float(l.opacity) + ", color map " +
-           (l.color_map >= 0 ? "'" + in_.style.maps[l.color_map].name + "'" : std::string("grey")) + "\n";
+           (l.color_map >= 0 ? "'" + in_.module.maps[l.color_map].name + "'" : std::string("grey")) + "\n";
     emit_needed(l.behavior, out);
     const std::string color = "c" + std::to_string(index);
     const std::string v = operand(l.behavior);
     // quality.precision: medium: a layer's color may be fp16 (RelaxedPrecision in SPIR-V): it is
     // a map texel or a grey value bound for an 8-bit output, 11 mantissa bits are enough. The
     // behaviors, the stack, positions, depth and noise stay 32-bit.
-    const bool medium = in_.style.quality.precision == Quality::Precision::Medium;
+    const bool medium = in_.module.quality.precision == Quality::Precision::Medium;
     out += std::string("  ") + (medium ? "mediump " : "") + "vec4 " + color + " = " +
            (l.color_map >= 0 ? map_lookup("color", l.color_map, v) : tpl("color_grey", {{"a", v}})) + ";\n";
     functions_.insert("composite");
@@ -305,7 +306,7 @@ class Writer {
   const GlslInput& in_;
   Diagnostics& diags_;
   std::vector<bool> emitted_;
-  std::vector<int> atlas_row_;  // by Style::maps index
+  std::vector<int> atlas_row_;  // by Module::maps index
   std::set<std::string> functions_;
   bool footprint_ = false;  // the pixel footprint is computed (inputs() decides)
 };

@@ -5,20 +5,18 @@
 #include <string>
 #include <vector>
 
-#include "analysis/requirements.h"
-#include "bake/atlas.h"
-#include "emit/resources.h"
+#include "stylc/requirements.h"
+#include "stylc/maps.h"
+#include "stylc/resources.h"
 #include "emit/template_library.h"
-#include "ir/ir.h"
-#include "passes/partition.h"
+#include "stylc/ir.h"
 
 namespace stylc {
 
 class Diagnostics;
 
 struct GlslInput {
-  const Style& style;
-  const ir::Module& module;
+  const ir::Module& module;  // its `passes` say which Lic nodes are read from LIC passes
   const Requirements& requirements;
   const ResourcePlan& resources;
   const Atlas* atlas;            // nullptr when the style uses no map
@@ -28,8 +26,7 @@ struct GlslInput {
   // keeps every binding of the style's, so it runs with the same descriptor set.
   std::optional<ir::NodeId> debug_node = std::nullopt;
   // LIC: the style pass reads Lic nodes from their passes' images; with `prepass` set, the
-  // shader is the pre-pass instead, writing the layout's channels.
-  const PassLayout* passes = nullptr;
+  // shader is the pre-pass instead, writing the module's pre-pass channels.
   bool prepass = false;
 };
 

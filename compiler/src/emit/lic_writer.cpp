@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "emit/glsl_writer.h"
+#include "stylc/lic.h"
 
 namespace stylc {
 
@@ -34,7 +35,7 @@ std::string guide_text(int guide_channel) {
 }  // namespace
 
 std::string write_lic_glsl(const LicInput& in) {
-  const Noise& noise = in.style.noises[in.pass.noise];
+  const Noise& noise = in.module.noises[in.pass.noise];
   const Lic& lic = *noise.lic;
   const bool tangent = lic.field == Lic::Field::Tangent;
   std::string declarations = sampler_declarations(in.resources);
@@ -42,7 +43,7 @@ std::string write_lic_glsl(const LicInput& in) {
   if (!binds(in.resources, "stylc_lic_guide")) declarations += "#define stylc_lic_guide stylc_lic_noise\n";
   const std::string noise_channel = std::to_string(in.pass.noise_channel % 4);
   const std::string rotate = lic.rotate == 90 ? "true" : "false";
-  const std::string steps = std::to_string(lic_steps(lic, in.style.quality));
+  const std::string steps = std::to_string(lic_steps(lic, in.module.quality));
   std::string field_text = tangent ? std::string("along the projected tangents") : "along " + guide_text(in.pass.guide_channel);
   if (lic.rotate) field_text += ", turned 90 degrees";
   std::string filter;
@@ -59,7 +60,7 @@ std::string write_lic_glsl(const LicInput& in) {
   return render(in.templates.file("lic_pass.glsl"),
                 {{"version", STYLC_VERSION},
                  {"source", in.source_name},
-                 {"style", in.style.name},
+                 {"style", in.module.name},
                  {"noise", noise.name},
                  {"field_text", field_text},
                  {"declarations", declarations},
@@ -79,7 +80,7 @@ std::string write_field_glsl(const FieldInput& in) {
   return render(in.templates.file("field_pass.glsl"),
                 {{"version", STYLC_VERSION},
                  {"source", in.source_name},
-                 {"style", in.style.name},
+                 {"style", in.module.name},
                  {"field_text", tangent ? std::string("the projected tangents") : guide_text(in.field.guide_channel)},
                  {"declarations", declarations},
                  {"functions", in.templates.functions({"lic"})},

@@ -37,15 +37,15 @@ std::string identifier(const std::string& prefix, const std::string& name, std::
 
 }  // namespace
 
-ResourcePlan plan_resources(const Style& style, const Requirements& req, const Requirements& pass, bool has_atlas,
+ResourcePlan plan_resources(const ir::Module& module, const Requirements& req, const Requirements& pass, bool has_atlas,
                             int lic_images) {
   ResourcePlan plan;
-  plan.light_uniform.resize(style.lights.size());
+  plan.light_uniform.resize(module.lights.size());
   std::vector<BlockMember> members;
   std::vector<UniformSemantic> semantics;
   std::set<std::string> taken;
   for (int li : req.lights) {
-    const Light& l = style.lights[li];
+    const Light& l = module.lights[li];
     std::string name = identifier("light_", l.name, taken);
     members.push_back(BlockMember{name, GlslType::Vec4});
     UniformSemantic s;
@@ -64,16 +64,15 @@ ResourcePlan plan_resources(const Style& style, const Requirements& req, const R
     s.default_value = {t, t, 0, 0};
     semantics.push_back(s);
   }
-  auto param = [&](const char* name, double value) {
-    members.push_back(BlockMember{name, GlslType::Float});
+  for (int pi : req.params) {
+    const ir::Param& p = module.params[pi];
+    members.push_back(BlockMember{p.name, GlslType::Float});
     UniformSemantic s;
     s.kind = UniformSemantic::Kind::Param;
-    s.param = name;
-    s.default_value = {value, 0, 0, 0};
+    s.param = p.name;
+    s.default_value = {p.value, 0, 0, 0};
     semantics.push_back(s);
-  };
-  if (req.curvature_scale) param("curvature_scale", style.curvature_scale.value);
-  if (req.thickness_range) param("thickness_range", style.thickness_range.value);
+  }
 
   int binding = 0;
   if (!members.empty()) {

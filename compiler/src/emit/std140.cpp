@@ -1,4 +1,4 @@
-#include "emit/std140.h"
+#include "stylc/std140.h"
 
 #include <algorithm>
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "diag/span.h"
+#include "stylc/span.h"
 
 namespace stylc {
 

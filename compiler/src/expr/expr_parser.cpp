@@ -4,7 +4,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "diag/diagnostics.h"
+#include "stylc/diagnostics.h"
 
 namespace stylc {
 namespace {

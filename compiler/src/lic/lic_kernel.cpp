@@ -1,4 +1,4 @@
-#include "lic/lic_kernel.h"
+#include "stylc/lic.h"
 
 #include <algorithm>
 #include <cmath>

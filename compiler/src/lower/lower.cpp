@@ -6,18 +6,17 @@ namespace {
 using ir::NodeId;
 using ir::Op;
 
-NodeId lower_behavior(ir::Module& m, const Style& style, const Behavior& b) {
+NodeId lower_behavior(ir::Module& m, const Behavior& b) {
   std::vector<NodeId> args;
-  for (const Behavior& a : b.args) args.push_back(lower_behavior(m, style, a));
+  for (const Behavior& a : b.args) args.push_back(lower_behavior(m, a));
   ir::Node n;
   n.span = b.span;
   switch (b.op) {
     case Behavior::Op::Constant: n.op = Op::Const; n.value = b.value; break;
-    case Behavior::Op::Diffuse: n.op = Op::Diffuse; n.ref = b.ref; break;
-    case Behavior::Op::Specular: n.op = Op::Specular; n.ref = b.ref; break;
-    case Behavior::Op::Silhouette: n.op = Op::Silhouette; break;
-    case Behavior::Op::Curvature: n.op = Op::Curvature; break;
-    case Behavior::Op::Thickness: n.op = Op::Thickness; break;
+    case Behavior::Op::Parametrization:
+      n.op = b.parametrization;
+      if (ir::op_info(n.op).ref != ir::RefKind::None) n.ref = b.ref;
+      break;
     case Behavior::Op::Multiply: n.op = Op::Multiply; break;
     case Behavior::Op::Screen: n.op = Op::Screen; break;
     case Behavior::Op::Invert: n.op = Op::Invert; break;
@@ -30,7 +29,7 @@ NodeId lower_behavior(ir::Module& m, const Style& style, const Behavior& b) {
       ir::Node d;
       d.span = b.span;
       d.ref = b.ref;
-      const auto& lic = style.noises[b.ref].lic;
+      const auto& lic = m.noises[b.ref].lic;
       d.op = lic ? Op::Lic : Op::Noise;
       if (lic && lic->field == Lic::Field::Gradient) d.args.push_back(args[0]);
       args.push_back(m.add(d));
@@ -51,11 +50,21 @@ NodeId lower_behavior(ir::Module& m, const Style& style, const Behavior& b) {
 
 ir::Module lower(const Style& style) {
   ir::Module m;
+  // The declarations the back half reads, copied so that the module stands alone (its indices
+  // are the style's).
+  m.name = style.name;
+  m.description = style.description;
+  m.quality = style.quality;
+  m.lights = style.lights;
+  m.maps = style.maps;
+  m.noises = style.noises;
+  m.params = {{"curvature_scale", style.curvature_scale.value, style.curvature_scale.span},
+              {"thickness_range", style.thickness_range.value, style.thickness_range.span}};
   for (const Layer& l : style.layers) {
     ir::Layer out;
     out.name = l.name;
     out.span = l.span;
-    out.behavior = lower_behavior(m, style, l.behavior);
+    out.behavior = lower_behavior(m, l.behavior);
     out.color_map = l.color_map;
     out.blend = l.blend;
     out.opacity = l.opacity;

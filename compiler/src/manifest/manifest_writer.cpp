@@ -26,7 +26,7 @@ json uniforms(const ManifestInput& in) {
     json j{{"name", m.name}, {"type", glsl_type_name(m.type)}, {"offset", m.offset}, {"size", m.size}};
     switch (s.kind) {
       case UniformSemantic::Kind::Light: {
-        const Light& l = in.style.lights[s.light];
+        const Light& l = in.module.lights[s.light];
         j["semantic"] = "light";
         j["light"] = l.name;
         j["world_direction"] = {l.direction[0], l.direction[1], l.direction[2]};
@@ -53,7 +53,7 @@ json atlas(const ManifestInput& in) {
   if (!in.atlas) return nullptr;
   json rows = json::array();
   for (const AtlasRow& r : in.atlas->rows) {
-    rows.push_back({{"map", in.style.maps[r.map].name},
+    rows.push_back({{"map", in.module.maps[r.map].name},
                     {"row", r.row},
                     {"resolution", r.resolution},
                     {"kind", r.kind == MapKind::Color ? "color" : "value"},
@@ -73,11 +73,11 @@ json atlas(const ManifestInput& in) {
 }
 
 json binding_json(const Binding& b, const ManifestInput& in) {
-  json j{{"set", b.set},
-         {"binding", b.binding},
-         {"type", b.type == Binding::Type::UniformBuffer ? "uniform_buffer" : "combined_image_sampler"},
-         {"name", b.glsl_name},
-         {"resource", b.resource}};
+  json j = json::object();
+  for (const auto& [key, number] : in.target.slot(b)) j[key] = number;
+  j["type"] = b.type == Binding::Type::UniformBuffer ? "uniform_buffer" : "combined_image_sampler";
+  j["name"] = b.glsl_name;
+  j["resource"] = b.resource;
   if (!b.format.empty()) j["format"] = b.format;
   if (b.resource == "atlas" && in.atlas) j["format"] = atlas_texel_format(in.atlas->format);
   return j;
@@ -109,7 +109,7 @@ std::string write_manifest(const ManifestInput& in) {
                       {"role", p.role},
                       {"resolution", p.half_resolution ? "half" : "full"},
                       {"shader", p.shader_file},
-                      {"language", in.shader_language},
+                      {"language", std::string(in.target.name())},
                       {"stage", "fragment"},
                       {"entry_point", "main"},
                       {"inputs", inputs},
@@ -118,7 +118,7 @@ std::string write_manifest(const ManifestInput& in) {
   }
   json lights = json::array();
   for (int li : in.requirements.lights) {
-    const Light& l = in.style.lights[li];
+    const Light& l = in.module.lights[li];
     lights.push_back({{"name", l.name},
                       {"world_direction", {l.direction[0], l.direction[1], l.direction[2]}},
                       {"intensity", l.intensity}});
@@ -126,8 +126,8 @@ std::string write_manifest(const ManifestInput& in) {
   json out{{"stylc", 1},
            {"generator", std::string("stylc ") + STYLC_VERSION},
            {"style",
-            {{"name", in.style.name},
-             {"description", in.style.description},
+            {{"name", in.module.name},
+             {"description", in.module.description},
              {"source", in.source},
              {"quality_settings", in.quality_settings}}},
            {"gbuffer", gbuffer},

@@ -2,9 +2,11 @@
 // Stage 7, manifest: the JSON contract an engine integrates against (docs/manifest.md).
 #include <string>
 
-#include "analysis/requirements.h"
-#include "bake/atlas.h"
-#include "emit/resources.h"
+#include "backend/target.h"
+#include "stylc/ir.h"
+#include "stylc/maps.h"
+#include "stylc/requirements.h"
+#include "stylc/resources.h"
 
 namespace stylc {
 
@@ -19,12 +21,12 @@ struct ManifestPass {
 };
 
 struct ManifestInput {
-  const Style& style;
+  const ir::Module& module;
+  const Backend& target;             // its name is the passes' "language"; it places the bindings
   const Requirements& requirements;  // of the whole style (every pass)
   const ResourcePlan& resources;     // the style pass's (its uniform block is every pass's)
   const Atlas* atlas;
   std::string source;           // the style file as given
-  std::string shader_language;  // "glsl" or "spirv"
   std::string atlas_file;
   std::vector<ManifestPass> passes;  // in execution order, the style pass last
   // The command line's quality overrides as KEY=VALUE, in order: with the source, what it takes

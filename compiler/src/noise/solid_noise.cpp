@@ -1,4 +1,4 @@
-#include "noise/solid_noise.h"
+#include "stylc/noise.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,16 +1,11 @@
 #include "passes/partition.h"
 
-#include "diag/diagnostics.h"
+#include "analysis/requirements.h"
+#include "stylc/diagnostics.h"
 
 namespace stylc {
 
-int PassLayout::lic_index(ir::NodeId node) const {
-  for (size_t i = 0; i < lics.size(); ++i)
-    if (lics[i].node == node) return static_cast<int>(i);
-  return -1;
-}
-
-PassLayout partition(const ir::Module& m, const Style& style, const Requirements& style_pass, Diagnostics& diags) {
+PassLayout partition(const ir::Module& m, const Requirements& style_pass, Diagnostics& diags) {
   PassLayout layout;
   auto channel = [&](PrepassChannel c) {
     for (size_t i = 0; i < layout.channels.size(); ++i) {
@@ -35,14 +30,14 @@ PassLayout partition(const ir::Module& m, const Style& style, const Requirements
     pass.noise_channel = channel({PrepassChannel::Kind::Noise, n.ref, 0});
     if (!n.args.empty()) {
       if (!analyze_nodes(m, {n.args[0]}).lics.empty()) {
-        auto& d = diags.error(n.span, "the expression smeared noise '" + style.noises[n.ref].name +
+        auto& d = diags.error(n.span, "the expression smeared noise '" + m.noises[n.ref].name +
                                           "' follows contains a smeared noise itself");
         Diagnostics::note(d, n.span, "a lic field: gradient needs a guide without lic; use field: tangent or plain noise there");
         continue;
       }
       pass.guide_channel = channel({PrepassChannel::Kind::Node, -1, n.args[0]});
     }
-    if (style.quality.lic_field == Quality::LicField::Half) pass.field = field(pass.guide_channel);
+    if (m.quality.lic_field == Quality::LicField::Half) pass.field = field(pass.guide_channel);
     layout.lics.push_back(pass);
   }
   return layout;

@@ -1,54 +1,15 @@
 #pragma once
-// Pass partitioning. Everything fuses into the one style pass, except line integral convolution,
-// which needs neighbouring pixels of a computed image:
-//   1. a pre-pass writes every scalar the LIC passes read (each smeared noise, and the guide of
-//      each gradient field), packed four to an RGBA32F attachment;
-//   2. with quality.lic_field: half, one field pass per distinct direction field (a guide, or
-//      the tangents), at half resolution: the LIC passes read their directions from it, and
-//      LIC passes turning the same field by different angles share it;
-//   3. one LIC pass per distinct Lic node (CSE already made equal noise-and-guide pairs one);
-//   4. the style pass reads each LIC pass's result.
-// A style without LIC is the style pass alone, exactly as before.
-#include <vector>
-
-#include "analysis/requirements.h"
-#include "ir/ir.h"
+// Pass partitioning: which scalars the LIC pre-pass stores, which field passes and which LIC
+// passes a module needs (stylc/pass_layout.h says how the passes fit together).
+#include "stylc/pass_layout.h"
+#include "stylc/requirements.h"
 
 namespace stylc {
 
 class Diagnostics;
 
-struct PrepassChannel {
-  enum class Kind { Noise, Node } kind = Kind::Noise;
-  int noise = -1;        // Noise: Style::noises index
-  ir::NodeId node = 0;   // Node: the guide expression
-};
-
-struct LicPass {
-  ir::NodeId node = 0;  // the Lic node
-  int noise = -1;
-  int noise_channel = -1;
-  int guide_channel = -1;  // -1 for field: tangent
-  int field = -1;          // its FieldPass with lic_field: half, else -1
-};
-
-// A half-resolution direction field: the screen gradient of a pre-pass channel, or the tangents.
-struct FieldPass {
-  int guide_channel = -1;  // -1: the tangents
-};
-
-struct PassLayout {
-  std::vector<PrepassChannel> channels;
-  std::vector<FieldPass> fields;  // empty with lic_field: full
-  std::vector<LicPass> lics;  // in the order of style_pass.lics
-  bool has_lic() const { return !lics.empty(); }
-  int attachments() const { return static_cast<int>((channels.size() + 3) / 4); }
-  // Index of the LIC pass computing `node`, or -1.
-  int lic_index(ir::NodeId node) const;
-};
-
 // Reports a guide that itself contains a smeared noise (its image would need a pass of its own
 // before the pre-pass): a located error.
-PassLayout partition(const ir::Module& m, const Style& style, const Requirements& style_pass, Diagnostics& diags);
+PassLayout partition(const ir::Module& m, const Requirements& style_pass, Diagnostics& diags);
 
 }  // namespace stylc

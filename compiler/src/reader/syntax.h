@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "diag/span.h"
+#include "stylc/span.h"
 
 namespace stylc {
 

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "diag/diagnostics.h"
-#include "diag/source.h"
+#include "stylc/diagnostics.h"
+#include "stylc/source.h"
 
 namespace stylc {
 

@@ -2,10 +2,10 @@
 // State shared by the resolver's per-section files.
 #include <string>
 
-#include "diag/diagnostics.h"
-#include "diag/source.h"
+#include "stylc/diagnostics.h"
+#include "stylc/source.h"
 #include "reader/syntax.h"
-#include "resolve/style.h"
+#include "stylc/style.h"
 
 namespace stylc {
 

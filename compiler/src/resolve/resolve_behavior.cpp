@@ -6,8 +6,30 @@
 namespace stylc {
 namespace {
 
-const std::vector<std::string> kFunctions = {"diffuse", "specular", "silhouette", "curvature", "thickness",
-                                              "multiply", "screen", "invert", "map", "offset", "texture"};
+// The base parametrizations are the op table's (stylc/ops.h): a new one needs no change here.
+std::vector<std::string> parametrization_names() {
+  std::vector<std::string> out;
+  for (const ir::OpInfo* i = ir::op_table_begin(); i != ir::op_table_end(); ++i)
+    if (i->parametrization) out.push_back(i->name);
+  return out;
+}
+
+const ir::OpInfo* parametrization(const std::string& name) {
+  const auto op = ir::find_op(name);
+  return op && ir::op_info(*op).parametrization ? &ir::op_info(*op) : nullptr;
+}
+
+std::vector<std::string> function_names() {
+  std::vector<std::string> out = parametrization_names();
+  for (const char* f : {"multiply", "screen", "invert", "map", "offset", "texture"}) out.push_back(f);
+  return out;
+}
+
+std::string list_text(const std::vector<std::string>& names) {
+  std::string out;
+  for (size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out;
+}
 
 template <class T>
 int find_named(const std::vector<T>& items, const std::string& name) {
@@ -50,9 +72,8 @@ class BehaviorResolver {
   }
 
   std::optional<Behavior> name(const ExprSyntax& e) {
-    static const std::vector<std::string> bare = {"diffuse", "specular", "silhouette", "curvature", "thickness"};
-    for (const auto& n : bare)
-      if (e.name == n) return call(e);
+    if (parametrization(e.name)) return call(e);
+    const std::vector<std::string> bare = parametrization_names();
     const char* kind = find_named(ctx_.style.maps, e.name) >= 0     ? "map"
                        : find_named(ctx_.style.lights, e.name) >= 0 ? "light"
                        : find_named(ctx_.style.noises, e.name) >= 0 ? "noise"
@@ -67,7 +88,7 @@ class BehaviorResolver {
     }
     auto& d = ctx_.diags.error(e.span, "unknown name '" + e.name + "' in behavior");
     if (auto m = closest_match(e.name, bare)) Diagnostics::note(d, e.span, "did you mean '" + *m + "'?");
-    else Diagnostics::note(d, e.span, "base parametrizations are diffuse, specular, silhouette, curvature and thickness");
+    else Diagnostics::note(d, e.span, "base parametrizations are " + list_text(bare));
     return std::nullopt;
   }
 
@@ -101,10 +122,11 @@ class BehaviorResolver {
     return -1;
   }
 
-  std::optional<Behavior> light_param(const ExprSyntax& e, Behavior::Op op) {
-    if (!arity(e, 0, 1, op == Behavior::Op::Diffuse ? "diffuse(LIGHT)" : "specular(LIGHT)")) return std::nullopt;
+  std::optional<Behavior> light_param(const ExprSyntax& e, ir::Op op) {
+    if (!arity(e, 0, 1, (e.name + "(LIGHT)").c_str())) return std::nullopt;
     Behavior b;
-    b.op = op;
+    b.op = Behavior::Op::Parametrization;
+    b.parametrization = op;
     b.span = e.span;
     const auto& lights = ctx_.style.lights;
     if (e.args.empty()) {
@@ -136,11 +158,11 @@ class BehaviorResolver {
     const std::string& f = e.name;
     Behavior b;
     b.span = e.span;
-    if (f == "diffuse") return light_param(e, Op::Diffuse);
-    if (f == "specular") return light_param(e, Op::Specular);
-    if (f == "silhouette" || f == "curvature" || f == "thickness") {
+    if (const ir::OpInfo* p = parametrization(f)) {
+      if (p->ref == ir::RefKind::Light) return light_param(e, p->op);
       if (!arity(e, 0, 0, (f + " (no arguments)").c_str())) return std::nullopt;
-      b.op = f == "silhouette" ? Op::Silhouette : f == "curvature" ? Op::Curvature : Op::Thickness;
+      b.op = Op::Parametrization;
+      b.parametrization = p->op;
       return b;
     }
     if (f == "multiply" || f == "screen") {
@@ -195,7 +217,7 @@ class BehaviorResolver {
       return inner;
     }
     auto& d = ctx_.diags.error(e.span, "unknown function '" + f + "'");
-    if (auto m = closest_match(f, kFunctions)) Diagnostics::note(d, e.span, "did you mean '" + *m + "'?");
+    if (auto m = closest_match(f, function_names())) Diagnostics::note(d, e.span, "did you mean '" + *m + "'?");
     return std::nullopt;
   }
 

@@ -9,6 +9,16 @@ namespace {
 
 using Q = Quality;
 
+// The names of each knob's values, in enum order (read here, printed by quality_settings()).
+const std::vector<std::string> kAtlasFormats = {"unorm8", "unorm16", "float32"};
+const std::vector<std::string> kAcosModes = {"exact", "approx", "builtin"};
+const std::vector<std::string> kPrecisions = {"high", "medium"};
+const std::vector<std::string> kLicFields = {"full", "half"};
+const std::vector<std::string> kMapFilters = {"auto", "nearest", "linear"};
+const std::vector<std::string> kCurvatureMappings = {"exact", "rational"};
+const std::vector<std::string> kCurvatureStencils = {"cross", "box"};
+const std::vector<std::string> kNoiseSubpixel = {"keep", "drop"};
+
 const KeyRule<Quality> kQualityKeys[] = {
     {"map_resolution", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
@@ -16,12 +26,12 @@ const KeyRule<Quality> kQualityKeys[] = {
      }},
     {"atlas_format", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
-       if (auto i = read_enum(ctx, v, "atlas format", {"unorm8", "unorm16", "float32"}))
+       if (auto i = read_enum(ctx, v, "atlas format", kAtlasFormats))
          q.atlas_format = static_cast<Q::AtlasFormat>(*i);
      }},
     {"acos", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
-       if (auto i = read_enum(ctx, v, "acos mode", {"exact", "approx", "builtin"})) q.acos = static_cast<Q::Acos>(*i);
+       if (auto i = read_enum(ctx, v, "acos mode", kAcosModes)) q.acos = static_cast<Q::Acos>(*i);
      }},
     {"acos_degree", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
@@ -29,7 +39,7 @@ const KeyRule<Quality> kQualityKeys[] = {
      }},
     {"precision", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
-       if (auto i = read_enum(ctx, v, "precision", {"high", "medium"})) q.precision = static_cast<Q::Precision>(*i);
+       if (auto i = read_enum(ctx, v, "precision", kPrecisions)) q.precision = static_cast<Q::Precision>(*i);
      }},
     {"noise_octaves_max", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
@@ -41,21 +51,21 @@ const KeyRule<Quality> kQualityKeys[] = {
      }},
     {"lic_field", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
-       if (auto i = read_enum(ctx, v, "lic field resolution", {"full", "half"})) q.lic_field = static_cast<Q::LicField>(*i);
+       if (auto i = read_enum(ctx, v, "lic field resolution", kLicFields)) q.lic_field = static_cast<Q::LicField>(*i);
      }},
     {"map_filter", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
-       if (auto i = read_enum(ctx, v, "map filter", {"auto", "nearest", "linear"}))
+       if (auto i = read_enum(ctx, v, "map filter", kMapFilters))
          q.map_filter = static_cast<Q::MapFilter>(*i);
      }},
     {"curvature_mapping", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
-       if (auto i = read_enum(ctx, v, "curvature mapping", {"exact", "rational"}))
+       if (auto i = read_enum(ctx, v, "curvature mapping", kCurvatureMappings))
          q.curvature_mapping = static_cast<Q::CurvatureMapping>(*i);
      }},
     {"curvature_stencil", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
-       if (auto i = read_enum(ctx, v, "curvature stencil", {"cross", "box"}))
+       if (auto i = read_enum(ctx, v, "curvature stencil", kCurvatureStencils))
          q.curvature_stencil = static_cast<Q::CurvatureStencil>(*i);
      }},
     {"curvature_width", false,
@@ -64,7 +74,7 @@ const KeyRule<Quality> kQualityKeys[] = {
      }},
     {"noise_subpixel", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
-       if (auto i = read_enum(ctx, v, "noise_subpixel mode", {"keep", "drop"}))
+       if (auto i = read_enum(ctx, v, "noise_subpixel mode", kNoiseSubpixel))
          q.noise_subpixel = static_cast<Q::NoiseSubpixel>(*i);
      }},
 };
@@ -113,6 +123,31 @@ bool apply_quality_setting(const std::string& setting, Quality& quality, std::st
   }
   quality = ctx.style.quality;
   return true;
+}
+
+std::vector<std::string> quality_settings(const Quality& q) {
+  const Quality d;
+  std::vector<std::string> out;
+  auto number = [&](const char* key, double v, double dv) {
+    if (v != dv) out.push_back(std::string(key) + "=" + format_number(v));
+  };
+  auto choice = [&](const char* key, auto v, auto dv, const std::vector<std::string>& names) {
+    if (v != dv) out.push_back(std::string(key) + "=" + names[static_cast<size_t>(v)]);
+  };
+  number("map_resolution", q.map_resolution, d.map_resolution);
+  choice("atlas_format", q.atlas_format, d.atlas_format, kAtlasFormats);
+  choice("acos", q.acos, d.acos, kAcosModes);
+  number("acos_degree", q.acos_degree, d.acos_degree);
+  choice("precision", q.precision, d.precision, kPrecisions);
+  number("noise_octaves_max", q.noise_octaves_max, d.noise_octaves_max);
+  number("lic_steps_scale", q.lic_steps_scale, d.lic_steps_scale);
+  choice("lic_field", q.lic_field, d.lic_field, kLicFields);
+  choice("map_filter", q.map_filter, d.map_filter, kMapFilters);
+  choice("curvature_mapping", q.curvature_mapping, d.curvature_mapping, kCurvatureMappings);
+  choice("curvature_stencil", q.curvature_stencil, d.curvature_stencil, kCurvatureStencils);
+  number("curvature_width", q.curvature_width, d.curvature_width);
+  choice("noise_subpixel", q.noise_subpixel, d.noise_subpixel, kNoiseSubpixel);
+  return out;
 }
 
 void resolve_params(ResolveContext& ctx, const SNode& node) {

@@ -23,11 +23,7 @@ const char* behavior_op_name(Behavior::Op op) {
   using Op = Behavior::Op;
   switch (op) {
     case Op::Constant: return "constant";
-    case Op::Diffuse: return "diffuse";
-    case Op::Specular: return "specular";
-    case Op::Silhouette: return "silhouette";
-    case Op::Curvature: return "curvature";
-    case Op::Thickness: return "thickness";
+    case Op::Parametrization: return "parametrization";
     case Op::Multiply: return "multiply";
     case Op::Screen: return "screen";
     case Op::Invert: return "invert";

@@ -2,9 +2,10 @@
 // Stage 2, resolve: syntax tree to Style. Every user error in the style's text is found here.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "reader/syntax.h"
-#include "resolve/style.h"
+#include "stylc/style.h"
 
 namespace stylc {
 
@@ -15,8 +16,6 @@ class Diagnostics;
 std::optional<Style> resolve_style(const Source& source, const SNode& root, const std::string& default_name,
                                    Diagnostics& diags);
 
-// One `--quality KEY=VALUE` setting applied over `quality`, checked by the quality section's own
-// rules. False, with a one-line message in `error`, for an unknown key or a bad value.
-bool apply_quality_setting(const std::string& setting, Quality& quality, std::string& error);
+// apply_quality_setting() and quality_settings() are declared with Quality in stylc/style.h.
 
 }  // namespace stylc

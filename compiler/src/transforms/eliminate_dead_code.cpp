@@ -28,8 +28,8 @@ bool opaque(const ir::Layer& l, TransformContext& ctx) {
 }  // namespace
 
 ir::Module eliminate_dead_code(const ir::Module& m, TransformContext& ctx) {
-  ir::Module pruned;
-  pruned.nodes = m.nodes;
+  ir::Module pruned = m;
+  pruned.layers.clear();
   for (const auto& l : m.layers)
     if (!invisible(l, ctx)) pruned.layers.push_back(l);
   for (size_t i = pruned.layers.size(); i-- > 1;) {

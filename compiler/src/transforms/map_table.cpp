@@ -3,21 +3,26 @@
 
 namespace stylc {
 
-MapTable::MapTable(const Style& style, Diagnostics& diags)
-    : style_(style), diags_(diags), baked_(style.maps.size()), quantized_(style.maps.size()), tried_(style.maps.size()) {}
+MapTable::MapTable(const ir::Module& module, Diagnostics& diags)
+    : maps_(module.maps),
+      quality_(module.quality),
+      diags_(diags),
+      baked_(module.maps.size()),
+      quantized_(module.maps.size()),
+      tried_(module.maps.size()) {}
 
 const BakedMap* MapTable::baked(int map) {
   if (!tried_[map]) {
     tried_[map] = true;
-    baked_[map] = bake_map(style_.maps[map], diags_);
+    baked_[map] = bake_map(maps_[map], diags_);
     if (baked_[map]) {
       // quality.map_filter overrides the baker's choice; everything downstream (folding, the
       // writer, the manifest, the reference) reads the filter from here.
-      if (style_.quality.map_filter == Quality::MapFilter::Nearest) baked_[map]->filter = MapFilter::Nearest;
-      if (style_.quality.map_filter == Quality::MapFilter::Linear) baked_[map]->filter = MapFilter::Linear;
+      if (quality_.map_filter == Quality::MapFilter::Nearest) baked_[map]->filter = MapFilter::Nearest;
+      if (quality_.map_filter == Quality::MapFilter::Linear) baked_[map]->filter = MapFilter::Linear;
       std::vector<Color> q = baked_[map]->texels;
       for (Color& c : q)
-        for (double& ch : c) ch = quantize(ch, style_.quality.atlas_format);
+        for (double& ch : c) ch = quantize(ch, quality_.atlas_format);
       quantized_[map] = std::move(q);
     }
   }

@@ -3,13 +3,15 @@
 // decide what each node becomes in a new arena, and remap the layers at the end.
 #include <functional>
 
-#include "ir/ir.h"
+#include "stylc/ir.h"
 
 namespace stylc {
 
 class Rebuilder {
  public:
-  explicit Rebuilder(const ir::Module& old) : old_(old), map_(old.nodes.size(), 0) {}
+  // The new module starts as the old one's declarations (lights, params, maps, noises, quality)
+  // with no nodes.
+  explicit Rebuilder(const ir::Module& old) : old_(old), map_(old.nodes.size(), 0), out_(old.declarations()) {}
 
   // `visit(node_with_new_operands)` returns the new id the old node becomes.
   ir::Module run(const std::function<ir::NodeId(ir::Node)>& visit) {

@@ -8,7 +8,7 @@ namespace stylc {
 ir::Module remove_identity_maps(const ir::Module& m, TransformContext& ctx) {
   Rebuilder b(m);
   return b.run([&](ir::Node n) -> ir::NodeId {
-    if (n.op == ir::Op::Map && is_identity_map(ctx.style.maps[n.ref])) return n.args[0];
+    if (n.op == ir::Op::Map && is_identity_map(m.maps[n.ref])) return n.args[0];
     return b.add(std::move(n));
   });
 }

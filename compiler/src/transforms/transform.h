@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "bake/map_baker.h"
-#include "ir/ir.h"
+#include "stylc/ir.h"
 
 namespace stylc {
 
@@ -16,14 +16,16 @@ class Diagnostics;
 // exactly what the shader would have read.
 class MapTable {
  public:
-  MapTable(const Style& style, Diagnostics& diags);
+  // Bakes the maps of `module` (every transform keeps the module's map list as it is).
+  MapTable(const ir::Module& module, Diagnostics& diags);
   // nullptr when baking failed (the error is reported once).
   const BakedMap* baked(int map);
   // The map's texels after atlas quantization.
   const std::vector<Color>* quantized(int map);
 
  private:
-  const Style& style_;
+  const std::vector<Map>& maps_;
+  const Quality& quality_;
   Diagnostics& diags_;
   std::vector<std::optional<BakedMap>> baked_;
   std::vector<std::optional<std::vector<Color>>> quantized_;
@@ -31,7 +33,6 @@ class MapTable {
 };
 
 struct TransformContext {
-  const Style& style;
   MapTable& maps;
 };
 

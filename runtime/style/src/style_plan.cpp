@@ -4,7 +4,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "backend/spirv.h"
+#include "stylc/spirv.h"
 #include "stylrun/error.h"
 #include "stylrun/image_io.h"
 

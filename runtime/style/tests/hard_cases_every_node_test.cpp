@@ -15,7 +15,7 @@ class HardCasesEveryNode : public GpuTest {};
 TEST_F(HardCasesEveryNode, EveryNodeOnTheHardGBufferIsFiniteAndMatchesTheReference) {
   const stylc::CompileResult c = compile_text(kEveryNodeStyle);
   ASSERT_TRUE(c.ok);
-  ASSERT_EQ(c.layout.lics.size(), 2u);
+  ASSERT_EQ(c.module.passes.lics.size(), 2u);
   UniformValues u;
   u.lights = {{0, 0, -1, 1}, {1, 0, 0, 1}};
   u.view = {1, 1, 1, 0};  // orthographic: `behind` is exactly -v

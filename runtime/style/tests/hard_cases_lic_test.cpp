@@ -99,8 +99,8 @@ TEST_F(HardCasesLic, CriticalPointsAreFiniteUnsmearedAndMatchTheReference) {
     SCOPED_TRACE(name(f));
     const stylc::CompileResult c = compile_text(style(f));
     ASSERT_TRUE(c.ok);
-    ASSERT_EQ(c.layout.lics.size(), 1u);
-    const int channel = c.layout.lics[0].noise_channel;
+    ASSERT_EQ(c.module.passes.lics.size(), 1u);
+    const int channel = c.module.passes.lics[0].noise_channel;
     ASSERT_LT(channel, 4);
     const GBufferImages g = field_gbuffer(f);
     GBufferFixture fx(c, g, ortho());

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "noise/noise_params.h"
+#include "stylc/noise.h"
 #include "style_test_support.h"
 
 namespace stylrun::test {

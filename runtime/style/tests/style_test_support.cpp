@@ -10,7 +10,7 @@ namespace stylrun::test {
 
 namespace {
 stylc::CompileResult compile_with(stylc::CompileOptions o) {
-  o.target = stylc::Target::Spirv;
+  o.target = "spirv";
   o.output_path = "/nonexistent/out.spv";
   stylc::CompileResult r = stylc::compile(o);
   EXPECT_TRUE(r.ok) << r.diagnostics_text;

@@ -5,6 +5,8 @@
 // describes the algorithm, its approximations and its measured behaviour.
 #include <vector>
 
+#include "stylc/style.h"
+
 namespace stylc {
 
 struct LicParams {
@@ -43,5 +45,8 @@ float lic_hann(float u);
 double lic_at(const LicImages& img, const LicParams& p, int x, int y);
 // Every pixel, 0 where uncovered.
 std::vector<float> lic_image(const LicImages& img, const LicParams& p);
+
+// steps times quality.lic_steps_scale, rounded, in 1..64: what the shader and the reference use.
+int lic_steps(const Lic& lic, const Quality& q);
 
 }  // namespace stylc

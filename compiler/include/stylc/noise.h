@@ -4,7 +4,10 @@
 // same algorithm operation for operation (docs/noise.md lists what must match): the lattice split
 // and the hash are bit-exact between them, the interpolation agrees to a few float32 ulps.
 #include <array>
+#include <algorithm>
 #include <cstdint>
+
+#include "stylc/style.h"
 
 namespace stylc {
 
@@ -78,4 +81,19 @@ float worley_f1(const std::array<uint32_t, 3>& cell, const std::array<float, 3>&
 float fbm(const NoiseParams& p, float x, float y, float z);
 
 }  // namespace noise_detail
+// A style's noise as the float parameters both the shader and the CPU reference use, with
+// quality.noise_octaves_max applied, so the two evaluate exactly the same function.
+inline NoiseParams noise_params(const Noise& n, const Quality& q) {
+  NoiseParams p;
+  p.type = n.type == Noise::Type::Cellular ? NoiseParams::Type::Cellular : NoiseParams::Type::Gradient;
+  p.frequency = static_cast<float>(n.frequency);
+  p.octaves = std::min(n.octaves, q.noise_octaves_max);
+  p.lacunarity = static_cast<float>(n.lacunarity);
+  p.gain = static_cast<float>(n.gain);
+  p.amplitude = static_cast<float>(n.amplitude);
+  p.regularity = static_cast<float>(n.regularity);
+  p.seed = n.seed;
+  return p;
+}
+
 }  // namespace stylc

@@ -1,5 +1,5 @@
 #pragma once
-// Stage 2 output: a style with every name resolved, every value type- and range-checked, every
+// The resolved style (stage 2's output): a style with every name resolved, every value type- and range-checked, every
 // default filled in. Nothing after the resolver reports a user error about the style's text
 // (only images that cannot be read, found while baking, and limits of the target).
 #include <array>
@@ -7,7 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "diag/span.h"
+#include "stylc/ops.h"
+#include "stylc/span.h"
 
 namespace stylc {
 
@@ -102,14 +103,13 @@ struct Quality {
 
 // A resolved behavior expression (still a tree; lowering makes it a DAG).
 struct Behavior {
-  enum class Op {
-    Constant, Diffuse, Specular, Silhouette, Curvature, Thickness,
-    Multiply, Screen, Invert, Map, Offset, Texture
-  };
+  enum class Op { Constant, Parametrization, Multiply, Screen, Invert, Map, Offset, Texture };
   Op op = Op::Constant;
+  // Parametrization: which base parametrization (a row of the op table with `parametrization`).
+  ir::Op parametrization = ir::Op::Const;
   Span span;
   double value = 0;  // Constant; Offset: scale
-  int ref = -1;      // Diffuse/Specular: light; Map: map; Offset/Texture: noise
+  int ref = -1;      // Parametrization: its light if it takes one; Map: map; Offset/Texture: noise
   std::vector<Behavior> args;
 };
 
@@ -141,6 +141,13 @@ struct Style {
   Quality quality;
   std::vector<Layer> layers;
 };
+
+// One `--quality KEY=VALUE` setting applied over `quality`, checked by the quality section's own
+// rules. False, with a one-line message in `error`, for an unknown key or a bad value.
+bool apply_quality_setting(const std::string& setting, Quality& quality, std::string& error);
+// The knobs of `quality` that differ from the defaults, as KEY=VALUE settings
+// apply_quality_setting() reads back.
+std::vector<std::string> quality_settings(const Quality& quality);
 
 const char* blend_name(BlendMode m);
 const char* behavior_op_name(Behavior::Op op);

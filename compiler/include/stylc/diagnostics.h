@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "diag/span.h"
+#include "stylc/span.h"
 
 namespace stylc {
 

@@ -1,0 +1,52 @@
+#pragma once
+// How a style's LIC work is split into passes (passes/partition.h builds it; passes/pass_graph.h
+// turns it into the passes a back end emits). Everything fuses into the one style pass, except
+// line integral convolution, which needs neighbouring pixels of a computed image:
+//   1. a pre-pass writes every scalar the LIC passes read (each smeared noise, and the guide of
+//      each gradient field), packed four to an RGBA32F attachment;
+//   2. with quality.lic_field: half, one field pass per distinct direction field (a guide, or
+//      the tangents), at half resolution: the LIC passes read their directions from it, and
+//      LIC passes turning the same field by different angles share it;
+//   3. one LIC pass per distinct Lic node (CSE already made equal noise-and-guide pairs one);
+//   4. the style pass reads each LIC pass's result.
+// A style without LIC is the style pass alone.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace stylc {
+
+struct PrepassChannel {
+  enum class Kind { Noise, Node } kind = Kind::Noise;
+  int noise = -1;      // Noise: Module::noises index
+  uint32_t node = 0;   // Node: the guide expression (an ir::NodeId)
+};
+
+struct LicPass {
+  uint32_t node = 0;  // the Lic node (an ir::NodeId)
+  int noise = -1;
+  int noise_channel = -1;
+  int guide_channel = -1;  // -1 for field: tangent
+  int field = -1;          // its FieldPass with lic_field: half, else -1
+};
+
+// A half-resolution direction field: the screen gradient of a pre-pass channel, or the tangents.
+struct FieldPass {
+  int guide_channel = -1;  // -1: the tangents
+};
+
+struct PassLayout {
+  std::vector<PrepassChannel> channels;
+  std::vector<FieldPass> fields;  // empty with lic_field: full
+  std::vector<LicPass> lics;      // in the order of the style pass's Lic nodes
+  bool has_lic() const { return !lics.empty(); }
+  int attachments() const { return static_cast<int>((channels.size() + 3) / 4); }
+  // Index of the LIC pass computing `node`, or -1.
+  int lic_index(uint32_t node) const {
+    for (size_t i = 0; i < lics.size(); ++i)
+      if (lics[i].node == node) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+}  // namespace stylc

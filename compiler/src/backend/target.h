@@ -1,0 +1,37 @@
+#pragma once
+// The back-end interface. Every pass is written once as GLSL 450 for Vulkan, compiled to SPIR-V
+// and validated (backend/spirv.cpp); a target turns that checked pass into the file an engine
+// loads and says how the engine binds each resource. One target is one small file
+// (glsl_target.cpp, spirv_target.cpp) and one line in targets.cpp.
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "stylc/compiler.h"
+
+namespace stylc {
+
+// A binding's slot on a target, as the manifest's keys and numbers (Vulkan: set and binding).
+using BindingSlot = std::vector<std::pair<std::string, int>>;
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  // The --target value, also the manifest's "language".
+  virtual std::string_view name() const = 0;
+  // The usual extension of the target's shader files (".glsl", ".spv").
+  virtual std::string_view extension() const = 0;
+  // The file written for `pass`, from its checked GLSL and SPIR-V. False, with `error` set, when
+  // the target cannot express the pass (an internal error: every target takes every pass).
+  virtual bool emit(const PassArtifact& pass, std::string& file, std::string& error) const = 0;
+  // Where an engine binds `b` on this target.
+  virtual BindingSlot slot(const Binding& b) const = 0;
+};
+
+// nullptr for an unknown name.
+const Backend* find_backend(std::string_view name);
+// Every target, in the order --help lists them.
+const std::vector<const Backend*>& backends();
+
+}  // namespace stylc

@@ -1,0 +1,16 @@
+#pragma once
+// One planned pass (passes/pass_graph.h) to its GLSL 450, by the writer for its kind.
+#include <string>
+
+#include "emit/template_library.h"
+#include "passes/pass_graph.h"
+#include "stylc/maps.h"
+
+namespace stylc {
+
+class Diagnostics;
+
+std::string write_pass_glsl(const PassPlan& pass, const ir::Module& m, const Atlas* atlas, const std::string& source_name,
+                            const TemplateLibrary& templates, Diagnostics& diags);
+
+}  // namespace stylc

@@ -1,0 +1,88 @@
+#include "passes/pass_graph.h"
+
+#include "analysis/requirements.h"
+#include "emit/resources.h"
+
+namespace stylc {
+
+const char* pass_kind_name(PassPlan::Kind kind) {
+  switch (kind) {
+    case PassPlan::Kind::Prepass: return "prepass";
+    case PassPlan::Kind::Field: return "field";
+    case PassPlan::Kind::Lic: return "lic";
+    case PassPlan::Kind::Style: return "style";
+  }
+  return "?";
+}
+
+PassRequirements pass_requirements(const ir::Module& m) {
+  PassRequirements r;
+  r.style = analyze(m);
+  if (!m.passes.has_lic()) {
+    r.all = r.style;
+    return r;
+  }
+  // The pre-pass evaluates the guides, and the smeared noises at the model-space position.
+  std::vector<ir::NodeId> guides;
+  for (const PrepassChannel& c : m.passes.channels)
+    if (c.kind == PrepassChannel::Kind::Node) guides.push_back(c.node);
+  r.prepass = analyze_nodes(m, guides);
+  for (const LicPass& l : m.passes.lics) {
+    r.prepass.gbuffer.insert(GBuffer::Position);
+    r.prepass.noises.push_back(l.noise);
+  }
+  // The field and LIC passes read coverage, depth (streaks stop at jumps), and the tangents for
+  // tangent fields.
+  for (const LicPass& l : m.passes.lics) {
+    r.lic.gbuffer.insert(GBuffer::Depth);
+    if (m.noises[l.noise].lic->field == Lic::Field::Tangent) r.lic.gbuffer.insert(GBuffer::Tangent);
+  }
+  r.all = merge(merge(r.style, r.prepass), r.lic);
+  return r;
+}
+
+std::vector<PassPlan> plan_passes(const ir::Module& m, const PassRequirements& req, bool has_atlas) {
+  std::vector<PassPlan> out;
+  const PassLayout& layout = m.passes;
+  if (layout.has_lic()) {
+    PassPlan pre;
+    pre.kind = PassPlan::Kind::Prepass;
+    pre.name = "pre";
+    pre.evaluates = &req.prepass;
+    pre.resources = plan_resources(m, req.all, req.prepass, has_atlas);
+    for (int a = 0; a < layout.attachments(); ++a) pre.outputs.push_back({"pre" + std::to_string(a), "rgba32f"});
+    out.push_back(std::move(pre));
+    for (size_t i = 0; i < layout.fields.size(); ++i) {
+      const FieldPass& f = layout.fields[i];
+      PassPlan field;
+      field.kind = PassPlan::Kind::Field;
+      field.name = "field" + std::to_string(i);
+      field.index = static_cast<int>(i);
+      field.resources = plan_field_resources(f.guide_channel >= 0 ? f.guide_channel / 4 : -1);
+      field.outputs.push_back({field.name, "rgba32f"});
+      field.half_resolution = true;
+      out.push_back(std::move(field));
+    }
+    for (size_t i = 0; i < layout.lics.size(); ++i) {
+      const LicPass& l = layout.lics[i];
+      PassPlan lic;
+      lic.kind = PassPlan::Kind::Lic;
+      lic.name = "lic" + std::to_string(i);
+      lic.index = static_cast<int>(i);
+      lic.resources = plan_lic_resources(l.noise_channel / 4, l.guide_channel >= 0 ? l.guide_channel / 4 : -1,
+                                         m.noises[l.noise].lic->field == Lic::Field::Tangent, l.field);
+      lic.outputs.push_back({lic.name, "rgba32f"});
+      out.push_back(std::move(lic));
+    }
+  }
+  PassPlan style;
+  style.kind = PassPlan::Kind::Style;
+  style.name = "style";
+  style.evaluates = &req.style;
+  style.resources = plan_resources(m, req.all, req.style, has_atlas, static_cast<int>(layout.lics.size()));
+  style.outputs.push_back({"color", "rgba8_unorm"});
+  out.push_back(std::move(style));
+  return out;
+}
+
+}  // namespace stylc
