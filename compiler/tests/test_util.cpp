@@ -28,6 +28,7 @@ Lowered lower_text(const std::string& yaml) {
   if (!style) return out;
   out.style = std::move(*style);
   out.module = lower(out.style);
+  EXPECT_EQ(ir::verify(out.module), "") << "invalid IR after lowering";
   return out;
 }
 

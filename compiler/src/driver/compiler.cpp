@@ -190,6 +190,10 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   // Lowering hands everything the back half needs to the module; from here on only the module
   // is read.
   ir::Module lowered = lower(r.style);
+  if (std::string bad = ir::verify(lowered); !bad.empty()) {
+    internal_error(diags, "invalid IR after lowering", bad);
+    return false;
+  }
   MapTable maps(lowered, diags);
   TransformContext ctx{maps};
   r.module = optimize(lowered, ctx);
