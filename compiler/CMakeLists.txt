@@ -26,6 +26,8 @@ add_library(stylc_compiler STATIC
   src/resolve/resolve_behavior.cpp
   src/resolve/resolve_layers.cpp
   src/image/image_file.cpp
+  src/image/image_io.cpp
+  src/image/png_io.cpp
   src/bake/map_baker.cpp
   src/bake/atlas.cpp
   src/ir/ops.cpp
@@ -62,7 +64,7 @@ target_include_directories(stylc_compiler PUBLIC include PRIVATE src)
 target_compile_definitions(stylc_compiler PUBLIC STYLC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(stylc_compiler
   PUBLIC glm::glm
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::OIIO
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json PNG::PNG ${CMAKE_DL_LIBS}
           glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-opt SPIRV-Tools)
 set_target_properties(stylc_compiler PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -72,6 +74,17 @@ set_target_properties(stylc_compiler PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(STYLC_SANITIZE)
   set_source_files_properties(src/backend/spirv.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
+
+# The image module: every image format but PNG, through OpenImageIO, loaded with dlopen only by a
+# process that reads or writes such a file (src/image/image_io.cpp), so OpenImageIO's ~250
+# libraries stay out of every other stylc and stylrun process.
+add_library(stylc_image MODULE src/image/oiio_module.cpp)
+target_link_libraries(stylc_image PRIVATE PkgConfig::OIIO)
+set_target_properties(stylc_image PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/stylc
+                                             CXX_VISIBILITY_PRESET hidden)
+set_source_files_properties(src/image/image_io.cpp PROPERTIES COMPILE_DEFINITIONS
+  "STYLC_IMAGE_MODULE_BUILD_PATH=\"$<TARGET_FILE:stylc_image>\";STYLC_IMAGE_MODULE_INSTALL_PATH=\"${CMAKE_INSTALL_FULL_LIBDIR}/stylc/libstylc_image.so\"")
+add_dependencies(stylc_compiler stylc_image)
 
 add_executable(stylc cli/main.cpp)
 target_link_libraries(stylc PRIVATE stylc_compiler)

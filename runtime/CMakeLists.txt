@@ -86,7 +86,7 @@ add_library(stylc_runtime
 target_include_directories(stylc_runtime
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${STYLRUN_GENERATED})
-target_link_libraries(stylc_runtime PUBLIC Vulkan::Vulkan glm::glm PRIVATE PkgConfig::OIIO)
+target_link_libraries(stylc_runtime PUBLIC Vulkan::Vulkan glm::glm PRIVATE stylc_compiler)
 # `VkFooCreateInfo info{VK_STRUCTURE_TYPE_FOO_CREATE_INFO};` value-initialises every other member,
 # which is the point of the idiom; -Wextra's missing-initializer warning about it is noise.
 set(STYLRUN_WARNING_OPTIONS -Wno-missing-field-initializers)

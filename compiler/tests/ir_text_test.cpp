@@ -94,6 +94,15 @@ TEST(IrText, ErrorsNameTheLineAndColumn) {
   EXPECT_EQ(parse_error("style 'open\n"), "1:7: unterminated string");
 }
 
+TEST(IrText, NumbersThatAreNotIntegersOrEscapesThatAreBadAreErrors) {
+  EXPECT_EQ(parse_error("map m value linear resolution nan stops 0 0\n"), "1:31: expected an integer, got 'nan'");
+  EXPECT_EQ(parse_error("map m value linear resolution 1e10 stops 0 0\n"), "1:31: expected an integer, got '1e10'");
+  EXPECT_EQ(parse_error("%0 = silhouette\nlayer 'l' (-1:5): %0 color_map grey blend normal opacity 1\n"),
+            "2:12: expected a line or column, got '-1'");
+  EXPECT_EQ(parse_error("style 'a\\xZZ'\n"), "1:9: bad \\x escape (two hex digits)");
+  EXPECT_EQ(parse_error("style 'a\\x4'\n"), "1:9: bad \\x escape (two hex digits)");
+}
+
 TEST(IrText, SpansAreReadFromTheirComments) {
   ir::Module m = parse_ir("%0 = silhouette                     ; 9:58\n"
                           "layer 'l' (3:5): %0 color_map grey blend normal opacity 1\n");
@@ -119,6 +128,7 @@ struct IrPass {
 const std::string kDecls =
     "style 't'\n"
     "light key direction 0 0 1 intensity 1\n"
+    "param curvature_scale 1\n"
     "map toon value constant resolution 256 stops 0 0, 0.5 0, 0.5 1, 1 1\n"
     "map ident value linear resolution 256 stops 0 0, 1 1\n"
     "map warm color linear resolution 256 stops 0 (0, 0, 0, 1), 1 (1, 1, 1, 1)\n"

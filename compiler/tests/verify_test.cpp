@@ -69,6 +69,22 @@ TEST(Verify, LayersReferenceNodesAndColorMaps) {
   EXPECT_EQ(broken([](ir::Module& m) { m.layers[0].opacity = 2; }), "layer 'l': opacity outside [0, 1]");
 }
 
+TEST(Verify, PayloadsParamsAndLicGuidesFollowTheTable) {
+  EXPECT_EQ(broken([](ir::Module& m) { m.nodes[0].value = 0.5; }), "%0: diffuse with a value");
+  EXPECT_EQ(broken([](ir::Module& m) { m.nodes[4].args.clear(); }),
+            "%4: lic with a guide that does not match its field (gradient: one, tangent: none)");
+  EXPECT_EQ(broken([](ir::Module& m) {
+              m.params.clear();
+              m.nodes[0] = ir::Node{ir::Op::Curvature, {}, 0, -1, {}};
+            }),
+            "%0: curvature reads param 'curvature_scale', which the module does not declare");
+}
+
+TEST(Verify, MapsHaveStopsOrAnImageAndAResolution) {
+  EXPECT_EQ(broken([](ir::Module& m) { m.maps[0].stops.clear(); }), "map 'ramp': no stops and no image");
+  EXPECT_EQ(broken([](ir::Module& m) { m.maps[1].resolution = 0; }), "map 'warm': resolution 0 outside [1, 16384]");
+}
+
 TEST(Verify, NamesAreUniquePerKind) {
   EXPECT_EQ(broken([](ir::Module& m) { m.noises[1].name = "grain"; }), "noise 'grain' declared twice");
   EXPECT_EQ(broken([](ir::Module& m) { m.lights.push_back(m.lights[0]); }), "light 'key' declared twice");

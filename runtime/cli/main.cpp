@@ -52,8 +52,8 @@ fs::path numbered(const fs::path& out, int i, const char* suffix = nullptr) {
 
 std::string node_name(const stylc::CompileResult& c, const stylc::ir::Node& n) {
   std::string s = std::string("param_") + stylc::ir::op_name(n.op);
-  if (n.op == stylc::ir::Op::Diffuse || n.op == stylc::ir::Op::Specular) s += "_" + c.style.lights[n.ref].name;
-  if (n.op == stylc::ir::Op::Noise || n.op == stylc::ir::Op::Lic) s += "_" + c.style.noises[n.ref].name;
+  if (n.light().valid()) s += "_" + c.module.light(n.light()).name;
+  if (n.noise().valid()) s += "_" + c.module.noise(n.noise()).name;
   return s;
 }
 
@@ -102,11 +102,9 @@ void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc
       write_png(dir / (name + ".png"), img);
     };
     for (stylc::ir::NodeId id = 0; id < compiled->module.nodes.size(); ++id) {
-      const auto op = compiled->module.nodes[id].op;
-      using stylc::ir::Op;
-      if (op == Op::Diffuse || op == Op::Specular || op == Op::Silhouette || op == Op::Curvature || op == Op::Thickness ||
-          op == Op::Noise || op == Op::Lic)
-        grey(id, node_name(*compiled, compiled->module.nodes[id]));
+      // Every base parametrization (the op table says which), and every noise, plain or smeared.
+      const stylc::ir::Node& n = compiled->module.nodes[id];
+      if (stylc::ir::op_info(n.op).parametrization || n.noise().valid()) grey(id, node_name(*compiled, n));
     }
     for (const auto& layer : compiled->module.layers) grey(layer.behavior, "layer_" + layer.name);
   }

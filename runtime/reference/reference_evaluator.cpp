@@ -7,7 +7,6 @@
 
 #include "stylc/maps.h"
 #include "stylc/lic.h"
-#include "stylc/lic.h"
 #include "stylc/noise.h"
 
 namespace stylrun {

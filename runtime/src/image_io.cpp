@@ -7,8 +7,9 @@
 #include <string>
 #include <vector>
 
-#include <OpenImageIO/imageio.h>
 #include <unistd.h>
+
+#include "stylc/image_io.h"
 
 #include "stylrun/error.h"
 #include "stylrun/pixel_format.h"
@@ -26,39 +27,28 @@ std::filesystem::path temporary_path(const std::filesystem::path& target) {
   return tmp;
 }
 
-void write_atomically(const std::filesystem::path& path, const FloatImage& image, const char* format,
-                      OIIO::TypeDesc file_type) {
+void write_atomically(const std::filesystem::path& path, const FloatImage& image, const char* format, bool eight_bit) {
   const std::string what = "cannot write " + path.string();
   if (image.width == 0 || image.height == 0 || image.channels < 1 || image.channels > 4 ||
       image.pixels.size() != size_t{image.width} * image.height * image.channels) {
     throw Error(what + ": the image is empty or inconsistent");
   }
-  // The plug-in is chosen by format name, since the temporary name has no useful extension.
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(format);
-  if (!out) throw Error(what + ": OpenImageIO has no " + format + " writer (" + OIIO::geterror() + ")");
   const std::filesystem::path tmp = temporary_path(path);
-  OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height),
-                       static_cast<int>(image.channels), file_type);
-  if (image.channels == 2 || image.channels == 4) spec.alpha_channel = static_cast<int>(image.channels) - 1;
-  if (image.channels == 2) spec.channelnames = {"Y", "A"};
-  // Pass colours carry straight alpha (docs/manifest.md). Without this OIIO takes the data as
-  // premultiplied and divides by alpha before writing a PNG, which changes the stored values.
-  spec.attribute("oiio:UnassociatedAlpha", 1);
   // 8-bit data is quantised here, exactly like an rgba8_unorm texture upload (clamp, round to
-  // nearest, NaN to 0), rather than by OIIO's conversion, whose rounding is its own.
+  // nearest, NaN to 0). Alpha stays straight (docs/manifest.md): the writers store it as given.
   std::vector<std::byte> quantised;
   const void* data = image.pixels.data();
-  OIIO::TypeDesc data_type = OIIO::TypeDesc::FLOAT;
-  if (file_type == OIIO::TypeDesc::UINT8) {
+  if (eight_bit) {
     quantised.resize(image.pixels.size());
     encode_texels(pixel_format_info(VK_FORMAT_R8_UNORM), image.pixels, quantised);
     data = quantised.data();
-    data_type = OIIO::TypeDesc::UINT8;
   }
-  bool ok = out->open(tmp.string(), spec) && out->write_image(data_type, data);
-  ok = out->close() && ok;
-  if (!ok) {
-    const std::string reason = out->geterror();
+  // The format is named, since the temporary name has no useful extension. PNG is written
+  // in-process; EXR loads the image module (stylc/image_io.h).
+  std::string reason;
+  if (!stylc::image::write(tmp.string(), format, static_cast<int>(image.width), static_cast<int>(image.height),
+                           static_cast<int>(image.channels), eight_bit ? stylc::image::Type::U8 : stylc::image::Type::F32,
+                           data, reason)) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
     throw Error(what + ": " + (reason.empty() ? std::string("write failed") : reason));
@@ -75,32 +65,26 @@ void write_atomically(const std::filesystem::path& path, const FloatImage& image
 }  // namespace
 
 void write_png(const std::filesystem::path& path, const FloatImage& image) {
-  write_atomically(path, image, "png", OIIO::TypeDesc::UINT8);
+  write_atomically(path, image, "png", true);
 }
 
 void write_exr(const std::filesystem::path& path, const FloatImage& image) {
-  write_atomically(path, image, "openexr", OIIO::TypeDesc::FLOAT);
+  write_atomically(path, image, "openexr", false);
 }
 
 FloatImage read_image(const std::filesystem::path& path) {
   const std::string what = "cannot read image " + path.string();
-  // Keep straight alpha as stored (PNG's convention); OIIO would premultiply by default.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path.string(), &config);
-  if (!in) throw Error(what + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels < 1 || spec.nchannels > 4) {
+  std::string reason;
+  // 1 GiB of decoded floats, checked from the header before anything is allocated.
+  auto pixels = stylc::image::read(path.string(), size_t{1} << 30, reason);
+  if (!pixels) throw Error(what + ": " + reason);
+  const stylc::image::Info& info = pixels->info;
+  if (info.width <= 0 || info.height <= 0 || info.channels < 1 || info.channels > 4) {
     throw Error(what + ": unsupported size or channel count");
   }
-  FloatImage image(static_cast<uint32_t>(spec.width), static_cast<uint32_t>(spec.height),
-                   static_cast<uint32_t>(spec.nchannels));
-  const bool ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data());
-  if (!ok) {
-    const std::string reason = in->geterror();
-    throw Error(what + ": " + (reason.empty() ? std::string("read failed") : reason));
-  }
-  in->close();
+  FloatImage image(static_cast<uint32_t>(info.width), static_cast<uint32_t>(info.height),
+                   static_cast<uint32_t>(info.channels));
+  image.pixels = std::move(pixels->data);
   return image;
 }
 

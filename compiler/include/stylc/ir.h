@@ -12,9 +12,11 @@
 //     Constants are in [0, 1].
 //  3. Every node carries the span of the style text it came from (parsed IR text may have none).
 //  4. A node's arity and reference kind are those of its operation's row in the op table
-//     (stylc/ops.h); `ref` indexes the module's lights, maps or noises accordingly. A map node
-//     references a value map; a Lic node a noise with `lic`; an offset's second operand is a
-//     noise or a Lic node.
+//     (stylc/ops.h); `ref` indexes the module's lights, maps or noises accordingly, and the
+//     param its row names is declared. A map node references a value map; a Lic node a noise
+//     with `lic`, with one operand (its guide) for field: gradient and none for field: tangent;
+//     an offset's second operand is a noise or a Lic node. Only constants and offsets carry a
+//     value. Maps have stops or an image and a resolution in [1, 16384].
 //  5. Layers are in compositing order, bottom first; each references one node and a colour map
 //     (or grey). A node that no layer reaches is dead (DCE removes it).
 //  6. Names of lights, params, maps and noises are unique within their kind (the IR text

@@ -1,6 +1,6 @@
 #include "bake/atlas.h"
 
-#include <OpenImageIO/imageio.h>
+#include "stylc/image_io.h"
 
 #include <algorithm>
 #include <cmath>
@@ -83,24 +83,13 @@ std::vector<uint8_t> Atlas::encoded() const {
 }
 
 bool write_atlas(const Atlas& atlas, const std::string& path, std::string& error) {
-  const OIIO::TypeDesc type = atlas.format == Quality::AtlasFormat::Unorm8    ? OIIO::TypeDesc::UINT8
-                              : atlas.format == Quality::AtlasFormat::Unorm16 ? OIIO::TypeDesc::UINT16
-                                                                              : OIIO::TypeDesc::FLOAT;
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) {
-    error = OIIO::geterror();
-    return false;
-  }
-  OIIO::ImageSpec spec(atlas.width, atlas.height, 4, type);
-  // Colour and alpha are independent data: OpenImageIO must not un-premultiply on write.
-  spec.attribute("oiio:UnassociatedAlpha", 1);
+  // unorm8 and unorm16 are PNG, written in-process; float32 is EXR, through the image module.
   std::vector<uint8_t> data = atlas.encoded();
-  if (!out->open(path, spec) || !out->write_image(type, data.data()) || !out->close()) {
-    error = out->geterror();
-    if (error.empty()) error = "cannot write the atlas image";
-    return false;
-  }
-  return true;
+  const bool exr = atlas.format == Quality::AtlasFormat::Float32;
+  const image::Type type = atlas.format == Quality::AtlasFormat::Unorm8    ? image::Type::U8
+                           : atlas.format == Quality::AtlasFormat::Unorm16 ? image::Type::U16
+                                                                           : image::Type::F32;
+  return image::write(path, exr ? "openexr" : "png", atlas.width, atlas.height, 4, type, data.data(), error);
 }
 
 }  // namespace stylc

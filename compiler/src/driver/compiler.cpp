@@ -212,12 +212,14 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   t.front_end = ms_since(start);
   if (!r.requirements.maps.empty()) {
     std::vector<std::pair<int, const BakedMap*>> rows;
+    bool baked_all = true;
     for (int i : r.requirements.maps) {
       const BakedMap* baked = maps.baked(i);
-      if (!baked) return false;  // reported by the baker
+      baked_all = baked_all && baked;  // each failure is reported by the baker
       rows.emplace_back(i, baked);
     }
-    r.atlas = build_atlas(rows, q.atlas_format);
+    if (!baked_all) return false;
+    r.atlas = build_atlas(rows, m.quality.atlas_format);
   }
   const Atlas* atlas = r.atlas ? &*r.atlas : nullptr;
   t.bake = ms_since(start);

@@ -249,15 +249,17 @@ class Writer {
         for (size_t i = 0; i < n.args.size(); ++i) s += (i ? " * " : "") + std::string("(1.0 - ") + a(i) + ")";
         return s;
       }
-      case Op::Invert: return tpl("invert", {{"a", a(0)}});
+      case Op::Invert: return tpl(ir::op_info(n.op).snippet, {{"a", a(0)}});
       case Op::Map: return map_lookup("map", n.ref, a(0));
       case Op::Lic: return tpl("lic_read", {{"image", "g_lic" + std::to_string(in_.module.passes.lic_index(id))}});
       case Op::Offset:
-        functions_.insert("offset");
-        return tpl("offset", {{"a", a(0)}, {"b", a(1)}, {"value", glsl_float(n.value)}});
-      default: break;  // the base parametrizations, above
+        functions_.insert(ir::op_info(n.op).snippet);
+        return tpl(ir::op_info(n.op).snippet, {{"a", a(0)}, {"b", a(1)}, {"value", glsl_float(n.value)}});
+      default: break;  // the base parametrizations are handled above, from the table
     }
-    return "0.0";
+    // An operation that is neither a parametrization nor listed above: a stylc bug, reported
+    // by compile() as an internal error rather than written as a wrong shader.
+    throw std::logic_error(std::string("the GLSL writer has no code for operation '") + ir::op_name(n.op) + "'");
   }
 
   // Emits the nodes a layer needs that no earlier layer emitted, operands first.

@@ -8,10 +8,6 @@
 
 namespace stylc {
 
-int lic_steps(const Lic& lic, const Quality& q) {
-  return std::clamp(static_cast<int>(std::lround(lic.steps * q.lic_steps_scale)), 1, 64);
-}
-
 namespace {
 
 std::string sampler_declarations(const ResourcePlan& resources) {

@@ -162,6 +162,13 @@ std::string verify(const Module& m) {
   for (const std::string& dup : {duplicate_name(m.lights, "light"), duplicate_name(m.params, "param"),
                                  duplicate_name(m.maps, "map"), duplicate_name(m.noises, "noise")})
     if (!dup.empty()) return dup;
+  for (const Map& map : m.maps) {
+    if (map.resolution < 1 || map.resolution > 16384)
+      return "map '" + map.name + "': resolution " + std::to_string(map.resolution) + " outside [1, 16384]";
+    if (map.image.empty() && map.stops.empty()) return "map '" + map.name + "': no stops and no image";
+  }
+  for (const Noise& n : m.noises)
+    if (n.lic && (n.lic->steps < 1 || !(n.lic->length > 0))) return "noise '" + n.name + "': lic without steps or length";
   auto bad = [](NodeId id, const std::string& what) { return "%" + std::to_string(id) + ": " + what; };
   for (NodeId id = 0; id < m.nodes.size(); ++id) {
     const Node& n = m.nodes[id];
@@ -169,6 +176,11 @@ std::string verify(const Module& m) {
     for (NodeId a : n.args)
       if (a >= id) return bad(id, "operand %" + std::to_string(a) + " does not precede its user");
     if (n.op == Op::Const && !(n.value >= 0 && n.value <= 1)) return bad(id, "constant outside [0, 1]");
+    // Only constants and offsets have a payload: a stray one would keep CSE from merging nodes
+    // that print the same.
+    if (n.op != Op::Const && n.op != Op::Offset && n.value != 0) return bad(id, std::string(info.name) + " with a value");
+    if (info.param && !m.find_param(info.param))
+      return bad(id, std::string(info.name) + " reads param '" + info.param + "', which the module does not declare");
     const size_t max_args = info.max_args < 0 ? SIZE_MAX : static_cast<size_t>(info.max_args);
     if (n.args.size() < static_cast<size_t>(info.min_args) || n.args.size() > max_args)
       return bad(id, std::string(info.name) + " with " + std::to_string(n.args.size()) + " operands");
@@ -187,6 +199,8 @@ std::string verify(const Module& m) {
     if (n.op == Op::Offset && m.nodes[n.args[1]].op != Op::Noise && m.nodes[n.args[1]].op != Op::Lic)
       return bad(id, "offset of a non-noise");
     if (n.op == Op::Lic && !m.noises[n.ref].lic) return bad(id, "lic of a noise without lic");
+    if (n.op == Op::Lic && n.args.size() != (m.noises[n.ref].lic->field == Lic::Field::Gradient ? 1u : 0u))
+      return bad(id, "lic with a guide that does not match its field (gradient: one, tangent: none)");
     if (n.op == Op::Noise && m.noises[n.ref].lic) return bad(id, "plain read of a noise with lic");
   }
   for (const Layer& l : m.layers) {

@@ -97,9 +97,19 @@ class Line {
   }
   int integer() {
     const size_t col = column();
-    const double v = number();
-    if (v != static_cast<int>(v)) throw ParseError{col, "expected an integer"};
-    return static_cast<int>(v);
+    const std::string w = word();
+    int v = 0;
+    auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (ec != std::errc() || p != w.data() + w.size()) throw ParseError{col, "expected an integer, got '" + w + "'"};
+    return v;
+  }
+  uint32_t unsigned_integer() {
+    const size_t col = column();
+    const std::string w = word();
+    uint32_t v = 0;
+    auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (ec != std::errc() || p != w.data() + w.size()) throw ParseError{col, "expected a line or column, got '" + w + "'"};
+    return v;
   }
   NodeId node_ref(size_t count) {
     const size_t col = column();
@@ -144,9 +154,11 @@ class Line {
         if (e == 'n') c = '\n';
         else if (e == 'r') c = '\r';
         else if (e == 't') c = '\t';
-        else if (e == 'x' && i + 2 < text.size()) {
+        else if (e == 'x') {
           unsigned v = 0;
-          std::from_chars(text.data() + i + 1, text.data() + i + 3, v, 16);
+          auto [p, ec] = i + 2 < text.size() ? std::from_chars(text.data() + i + 1, text.data() + i + 3, v, 16)
+                                             : std::from_chars_result{nullptr, std::errc::invalid_argument};
+          if (ec != std::errc() || p != text.data() + i + 3) throw ParseError{i, "bad \\x escape (two hex digits)"};
           c = static_cast<char>(v);
           i += 2;
         } else {
@@ -271,12 +283,14 @@ class Parser {
       map.row = line.integer();
     } else {
       line.expect("stops");
-      do {
-        MapStop s;
-        s.position = line.number();
-        s.value = color(line);
-        map.stops.push_back(s);
-      } while (line.accept(","));
+      if (!line.done() && line.peek().text != "paint") {
+        do {
+          MapStop s;
+          s.position = line.number();
+          s.value = color(line);
+          map.stops.push_back(s);
+        } while (line.accept(","));
+      }
     }
     while (line.accept("paint")) {
       PaintOp p;
@@ -378,9 +392,9 @@ class Parser {
     Layer l;
     l.name = line.string();
     if (line.accept("(")) {
-      l.span.line = static_cast<uint32_t>(line.integer());
+      l.span.line = line.unsigned_integer();
       line.expect(":");
-      l.span.column = static_cast<uint32_t>(line.integer());
+      l.span.column = line.unsigned_integer();
       line.expect(")");
     }
     line.expect(":");

@@ -157,4 +157,8 @@ std::vector<float> lic_image(const LicImages& img, const LicParams& p) {
   return out;
 }
 
+int lic_steps(const Lic& lic, const Quality& q) {
+  return std::clamp(static_cast<int>(std::lround(lic.steps * q.lic_steps_scale)), 1, kLicMaxSteps);
+}
+
 }  // namespace stylc

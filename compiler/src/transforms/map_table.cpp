@@ -11,6 +11,14 @@ MapTable::MapTable(const ir::Module& module, Diagnostics& diags)
       quantized_(module.maps.size()),
       tried_(module.maps.size()) {}
 
+int MapTable::add(Map definition) {
+  maps_.push_back(std::move(definition));
+  baked_.emplace_back();
+  quantized_.emplace_back();
+  tried_.push_back(false);
+  return static_cast<int>(maps_.size() - 1);
+}
+
 const BakedMap* MapTable::baked(int map) {
   if (!tried_[map]) {
     tried_[map] = true;

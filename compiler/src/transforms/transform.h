@@ -16,16 +16,19 @@ class Diagnostics;
 // exactly what the shader would have read.
 class MapTable {
  public:
-  // Bakes the maps of `module` (every transform keeps the module's map list as it is).
+  // Bakes the maps of `module`. Transforms keep the module's map list and only ever append to
+  // it: a transform that creates a map adds its definition here too (add()), at the index it
+  // gets in the new module.
   MapTable(const ir::Module& module, Diagnostics& diags);
+  int add(Map definition);
   // nullptr when baking failed (the error is reported once).
   const BakedMap* baked(int map);
   // The map's texels after atlas quantization.
   const std::vector<Color>* quantized(int map);
 
  private:
-  const std::vector<Map>& maps_;
-  const Quality& quality_;
+  std::vector<Map> maps_;
+  Quality quality_;
   Diagnostics& diags_;
   std::vector<std::optional<BakedMap>> baked_;
   std::vector<std::optional<std::vector<Color>>> quantized_;

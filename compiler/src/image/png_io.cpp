@@ -1,0 +1,205 @@
+// PNG with libpng, in-process: the atlas of almost every style, and most image maps. libpng
+// reports errors by longjmp, so every function keeps its C++ objects outside the setjmp scope
+// and reads and writes them only through pointers set up before it.
+#include "image/png_io.h"
+
+#include <png.h>
+
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+
+namespace stylc::image {
+namespace {
+
+struct ErrorText {
+  char text[256] = {0};
+};
+
+void on_error(png_structp png, png_const_charp message) {
+  auto* e = static_cast<ErrorText*>(png_get_error_ptr(png));
+  std::snprintf(e->text, sizeof e->text, "%s", message);
+  for (char* c = e->text; *c; ++c)
+    if (c == e->text && *c >= 'A' && *c <= 'Z') *c = static_cast<char>(*c - 'A' + 'a');
+  std::longjmp(png_jmpbuf(png), 1);
+}
+
+void on_warning(png_structp, png_const_charp) {}
+
+// Transforms that give 8- or 16-bit grey, grey+alpha, RGB or RGBA samples as stored.
+void expand(png_structp png, png_infop info) {
+  const int type = png_get_color_type(png, info);
+  const int depth = png_get_bit_depth(png, info);
+  if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (type == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+  if (depth == 16) png_set_swap(png);  // to native (little-endian) 16-bit words
+}
+
+struct Reader {
+  FILE* file = nullptr;
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ErrorText error;
+  ~Reader() {
+    if (png) png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
+    if (file) std::fclose(file);
+  }
+};
+
+bool open_reader(Reader& r, const std::string& path, std::string& error) {
+  r.file = std::fopen(path.c_str(), "rb");
+  if (!r.file) {
+    error = "cannot open the file";
+    return false;
+  }
+  png_byte sig[8];
+  if (std::fread(sig, 1, 8, r.file) != 8 || png_sig_cmp(sig, 0, 8) != 0) {
+    error = "not a PNG file";
+    return false;
+  }
+  r.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &r.error, on_error, on_warning);
+  r.info = r.png ? png_create_info_struct(r.png) : nullptr;
+  if (!r.info) {
+    error = "out of memory";
+    return false;
+  }
+  png_init_io(r.png, r.file);
+  png_set_sig_bytes(r.png, 8);
+  return true;
+}
+
+}  // namespace
+
+bool is_png_path(const std::string& path) {
+  const size_t dot = path.rfind('.');
+  if (dot == std::string::npos) return false;
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return ext == "png";
+}
+
+bool png_probe(const std::string& path, Info& out, std::string& error) {
+  Reader r;
+  if (!open_reader(r, path, error)) return false;
+  if (setjmp(png_jmpbuf(r.png))) {
+    error = r.error.text;
+    return false;
+  }
+  png_read_info(r.png, r.info);
+  expand(r.png, r.info);
+  png_read_update_info(r.png, r.info);
+  out.width = static_cast<int>(png_get_image_width(r.png, r.info));
+  out.height = static_cast<int>(png_get_image_height(r.png, r.info));
+  out.channels = png_get_channels(r.png, r.info);
+  return true;
+}
+
+bool png_read(const std::string& path, int only_row, size_t max_bytes, Info& out, std::vector<float>& pixels,
+              std::string& error) {
+  Reader r;
+  std::vector<unsigned char> row_bytes;
+  std::vector<unsigned char> whole;  // interlaced images only: every row is needed at once
+  std::vector<png_bytep> row_pointers;
+  if (!open_reader(r, path, error)) return false;
+  std::vector<png_bytep>* pointers = &row_pointers;
+  Info* info_out = &out;
+  std::vector<float>* pixels_out = &pixels;
+  std::vector<unsigned char>* row_buffer = &row_bytes;
+  std::vector<unsigned char>* whole_buffer = &whole;
+  if (setjmp(png_jmpbuf(r.png))) {
+    error = r.error.text;
+    return false;
+  }
+  png_read_info(r.png, r.info);
+  expand(r.png, r.info);
+  const int passes = png_set_interlace_handling(r.png);
+  png_read_update_info(r.png, r.info);
+  const png_uint_32 width = png_get_image_width(r.png, r.info), height = png_get_image_height(r.png, r.info);
+  const int channels = png_get_channels(r.png, r.info);
+  const int depth = png_get_bit_depth(r.png, r.info);
+  const size_t rowbytes = png_get_rowbytes(r.png, r.info);
+  const size_t rows_kept = only_row >= 0 ? 1 : height;
+  // Checked from the header, before anything the size of the image is allocated.
+  if (static_cast<double>(width) * rows_kept * channels * sizeof(float) > static_cast<double>(max_bytes) ||
+      (passes > 1 && static_cast<double>(rowbytes) * height > static_cast<double>(max_bytes))) {
+    error = "image too large: " + std::to_string(width) + "x" + std::to_string(height) +
+            (passes > 1 ? " interlaced" : "") + " (at most " + std::to_string(max_bytes >> 20) + " MiB decoded)";
+    return false;
+  }
+  if (only_row >= static_cast<int>(height)) {
+    error = "row " + std::to_string(only_row) + " is outside the image (height " + std::to_string(height) + ")";
+    return false;
+  }
+  *info_out = Info{static_cast<int>(width), static_cast<int>(height), channels};
+  pixels_out->assign(static_cast<size_t>(width) * rows_kept * channels, 0.0f);
+  const float scale = depth == 16 ? 1.0f / 65535.0f : 1.0f / 255.0f;
+  auto convert = [&](const unsigned char* src, float* dst) {
+    for (size_t i = 0; i < static_cast<size_t>(width) * channels; ++i) {
+      uint16_t v = src[i];
+      if (depth == 16) std::memcpy(&v, src + i * 2, 2);
+      dst[i] = static_cast<float>(v) * scale;
+    }
+  };
+  if (passes > 1) {
+    whole_buffer->resize(rowbytes * height);
+    pointers->resize(height);
+    for (png_uint_32 y = 0; y < height; ++y) (*pointers)[y] = whole_buffer->data() + y * rowbytes;
+    png_read_image(r.png, pointers->data());
+    for (size_t y = 0; y < rows_kept; ++y)
+      convert(whole_buffer->data() + (only_row >= 0 ? only_row : y) * rowbytes,
+              pixels_out->data() + y * width * channels);
+    return true;
+  }
+  row_buffer->resize(rowbytes);
+  const png_uint_32 last = only_row >= 0 ? static_cast<png_uint_32>(only_row) : height - 1;
+  for (png_uint_32 y = 0; y <= last; ++y) {
+    png_read_row(r.png, row_buffer->data(), nullptr);
+    if (only_row < 0) convert(row_buffer->data(), pixels_out->data() + static_cast<size_t>(y) * width * channels);
+    else if (y == last) convert(row_buffer->data(), pixels_out->data());
+  }
+  return true;
+}
+
+bool png_write(const std::string& path, int width, int height, int channels, int bit_depth, const void* data,
+               std::string& error) {
+  FILE* file = std::fopen(path.c_str(), "wb");
+  if (!file) {
+    error = std::string("cannot create the file: ") + std::strerror(errno);
+    return false;
+  }
+  ErrorText text;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &text, on_error, on_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    if (png) png_destroy_write_struct(&png, nullptr);
+    std::fclose(file);
+    error = "out of memory";
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(file);
+    error = text.text;
+    return false;
+  }
+  static const int kTypes[] = {0, PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGBA};
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth,
+               kTypes[channels], PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  if (bit_depth == 16) png_set_swap(png);  // native little-endian words to PNG's big-endian
+  const size_t stride = static_cast<size_t>(width) * channels * (bit_depth / 8);
+  for (int y = 0; y < height; ++y)
+    png_write_row(png, static_cast<png_const_bytep>(data) + static_cast<size_t>(y) * stride);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(file) != 0) {
+    error = std::string("cannot write the file: ") + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace stylc::image
