@@ -1,7 +1,10 @@
 // stylc: the command line over the compiler library, with glslc's habits.
 // Exit status: 0 success, 1 errors in the input, 2 usage errors.
 #include <algorithm>
+#include <atomic>
 #include <csignal>
+#include <filesystem>
+#include <thread>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -15,12 +18,16 @@
 namespace {
 
 constexpr const char* kHelp = R"(usage: stylc STYLE.yaml [options]
+       stylc STYLE.yaml... --out-dir DIR [options]
 
 Compiles a stylized-shading style (format v1) into one deferred fragment shader, a map atlas and a
 JSON manifest. Writes OUT.glsl (or OUT.spv), OUT.atlas.png when the style uses maps, and OUT.json.
+With --out-dir, compiles every style given, in parallel on all cores, each into DIR/NAME.glsl
+(and its siblings); a style with errors writes nothing, the others are written.
 
 options:
   -o FILE                 output shader (default: STYLE's name + .glsl or .spv)
+  --out-dir DIR           one or more styles, each to DIR/STYLE's name + extension
   --target glsl|spirv     shader language to write (default glsl)
   --manifest FILE         manifest path (default: OUT.json)
   --atlas FILE            atlas path (default: OUT.atlas.png, or .exr for float32)
@@ -33,6 +40,7 @@ options:
   --atlas-format F        override quality.atlas_format (unorm8, unorm16, float32)
   --quality KEY=VALUE     override one quality knob, as written in the style's quality section
                           (repeatable; e.g. --quality acos=approx --quality acos_degree=2)
+  --targets               list the targets and their file extensions
   --version               print the version
   --help                  print this help
 
@@ -41,6 +49,8 @@ exit status: 0 success, 1 errors in the style, 2 usage errors
 
 struct Args {
   stylc::CompileOptions compile;
+  std::vector<std::string> styles;
+  std::string out_dir;
   bool check = false;
   bool emit_ir = false;
   bool depfile = false;
@@ -54,7 +64,7 @@ int usage_error(const std::string& message, const std::string& note = "") {
   return 2;
 }
 
-const std::vector<std::string> kOptions = {"-o", "--target", "--manifest", "--atlas", "-O", "--check", "--emit-ir",
+const std::vector<std::string> kOptions = {"-o", "--out-dir", "--targets", "--target", "--manifest", "--atlas", "-O", "--check", "--emit-ir",
                                            "-MD", "-MF", "--map-resolution", "--atlas-format", "--quality", "--version", "--help"};
 
 // Returns -1 to go on, or an exit status.
@@ -84,10 +94,16 @@ int parse(int argc, char** argv, Args& a) {
       std::cout << "stylc " << stylc::version() << " (style format 1)\n";
       return 0;
     }
-    if (arg == "-o" || arg == "--manifest" || arg == "--atlas" || arg == "-MF" || arg == "--target" ||
+    if (arg == "--targets") {
+      // One "NAME EXTENSION" line per target: what build systems read (stylcConfig.cmake).
+      for (const auto& [name, extension] : stylc::targets()) std::cout << name << " " << extension << "\n";
+      return 0;
+    }
+    if (arg == "-o" || arg == "--out-dir" || arg == "--manifest" || arg == "--atlas" || arg == "-MF" || arg == "--target" ||
         arg == "--map-resolution" || arg == "--atlas-format" || arg == "--quality") {
       if (!take(arg.c_str())) return usage_error("option '" + arg + "' needs a value");
       if (arg == "-o") a.compile.output_path = value;
+      else if (arg == "--out-dir") a.out_dir = value;
       else if (arg == "--manifest") a.compile.manifest_path = value;
       else if (arg == "--atlas") a.compile.atlas_path = value;
       else if (arg == "-MF") {
@@ -137,7 +153,23 @@ int parse(int argc, char** argv, Args& a) {
     } else positional.push_back(arg);
   }
   if (positional.empty()) return usage_error("no style file given");
-  if (positional.size() > 1) return usage_error("more than one style file given: '" + positional[1] + "'");
+  if (positional.size() > 1 && a.out_dir.empty())
+    return usage_error("more than one style file given: '" + positional[1] + "'", "compile several with --out-dir DIR");
+  if (!a.out_dir.empty()) {
+    // Per-style paths come from DIR and each style's name; options naming one file cannot apply.
+    for (const auto& [given, option] : {std::pair{a.compile.output_path, "-o"}, {a.compile.manifest_path, "--manifest"},
+                                        {a.compile.atlas_path, "--atlas"}, {a.depfile_path, "-MF"}})
+      if (!given.empty()) return usage_error(std::string(option) + " names one file; with --out-dir each style's files are named after it");
+    if (a.emit_ir) return usage_error("--emit-ir prints one style's IR; it cannot be used with --out-dir");
+    std::vector<std::string> stems;
+    for (const std::string& p : positional) {
+      const std::string stem = std::filesystem::path(p).stem().string();
+      if (std::find(stems.begin(), stems.end(), stem) != stems.end())
+        return usage_error("two styles named '" + stem + "' would write the same files in " + a.out_dir);
+      stems.push_back(stem);
+    }
+  }
+  a.styles = positional;
   a.compile.style_path = positional[0];
   return -1;
 }
@@ -150,13 +182,10 @@ void on_signal(int sig) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  Args args;
-  if (int status = parse(argc, argv, args); status >= 0) return status;
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
-
-  stylc::CompileResult result = stylc::compile(args.compile);
-  std::cerr << result.diagnostics_text;
+// Compiles one style and writes its files; the diagnostics go to `log`. Returns the exit status.
+int compile_one(const Args& args, const stylc::CompileOptions& options, std::string& log) {
+  stylc::CompileResult result = stylc::compile(options);
+  log += result.diagnostics_text;
   if (!result.ok) return 1;
   if (args.emit_ir) {
     std::cout << result.ir_text;
@@ -165,10 +194,9 @@ int main(int argc, char** argv) {
   if (args.check) return 0;
 
   stylc::OutputSet out;
-  // Every pass's shader (the style pass is OUT itself; LIC styles add OUT.pre and OUT.licN).
-  for (const stylc::PassArtifact& pass : result.passes) {
-    out.add_text(pass.path, pass.file);
-  }
+  // Every pass's file, as the target wrote it (the style pass is OUT itself; LIC styles add
+  // OUT.pre and OUT.licN).
+  for (const stylc::PassArtifact& pass : result.passes) out.add_text(pass.path, pass.file);
   if (result.atlas) out.add_atlas(result.atlas_path, *result.atlas);
   out.add_text(result.manifest_path, result.manifest);
   if (args.depfile) {
@@ -178,8 +206,54 @@ int main(int argc, char** argv) {
   }
   std::string error;
   if (!out.commit(error)) {
-    std::cerr << "stylc: error: " << error << "\n";
+    log += "stylc: error: " + error + "\n";
     return 1;
   }
   return 0;
+}
+
+// --out-dir: every style on its own, on all cores. The diagnostics are printed in the order
+// the styles were given, whatever order they finish in.
+int compile_many(const Args& args) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(args.out_dir, ec)) {
+    std::cerr << "stylc: error: --out-dir '" << args.out_dir << "' is not a folder\n";
+    return 1;
+  }
+  const size_t n = args.styles.size();
+  std::vector<std::string> logs(n);
+  std::vector<int> status(n, 0);
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i; (i = next++) < n;) {
+      stylc::CompileOptions o = args.compile;
+      o.style_path = args.styles[i];
+      const std::string stem = std::filesystem::path(o.style_path).stem().string();
+      o.output_path = (std::filesystem::path(args.out_dir) / stem).string() + stylc::target_extension(o.target);
+      status[i] = compile_one(args, o, logs[i]);
+    }
+  };
+  const size_t threads = std::min<size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  int failed = 0;
+  for (size_t i = 0; i < n; ++i) {
+    std::cerr << logs[i];
+    failed += status[i] != 0;
+  }
+  if (failed) std::cerr << "stylc: " << failed << " of " << n << " styles failed; nothing was written for them\n";
+  return failed ? 1 : 0;
+}
+
+int main(int argc, char** argv) {
+  Args args;
+  if (int status = parse(argc, argv, args); status >= 0) return status;
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
+  if (!args.out_dir.empty()) return compile_many(args);
+  std::string log;
+  const int status = compile_one(args, args.compile, log);
+  std::cerr << log;
+  return status;
 }

@@ -298,3 +298,78 @@ TEST_F(Cli, AtlasFormatsAndPathOverrides) {
   EXPECT_EQ(m["atlas"]["format"], "unorm16");
   EXPECT_TRUE(fs::exists(at("sub.png")));
 }
+
+// The image module (stylc/image_io.h): PNG needs nothing but libpng, so OpenImageIO stays out
+// of the process. STYLC_IMAGE_MODULE, when set, is the only place the module is looked for.
+TEST_F(Cli, PngAtlasesAndPngImageMapsNeedNoImageModule) {
+  const std::string without = "STYLC_IMAGE_MODULE=/nonexistent/libstylc_image.so ";
+  Result r = run_stylc("styles/toon.yaml -o " + quote(at("toon.glsl")));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string reference = read(at("toon.atlas.png"));
+  r = Result{};
+  std::string cmd = without + STYLC_BINARY + " styles/toon.yaml -o " + quote(at("again.glsl")) + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(read(at("again.atlas.png")), reference);
+  EXPECT_EQ(read(at("again.atlas.png")).substr(1, 3), "PNG");
+  cmd = without + STYLC_BINARY + " tests/golden/good/spec_example.yaml -o " + quote(at("spec.glsl")) + " 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << "a PNG image map is read with libpng";
+}
+
+TEST_F(Cli, AFloatAtlasLoadsTheImageModuleOrSaysItIsMissing) {
+  const std::string without = "STYLC_IMAGE_MODULE=/nonexistent/libstylc_image.so ";
+  const std::string cmd = without + STYLC_BINARY + " styles/toon.yaml --atlas-format float32 -o " +
+                          quote(at("toon.glsl")) + " > " + quote(at("log.txt")) + " 2>&1";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 1);
+  const std::string log = read(at("log.txt"));
+  EXPECT_NE(log.find("the image module libstylc_image.so (OpenImageIO) is not installed"), std::string::npos) << log;
+  EXPECT_EQ(files(), 1u) << "nothing but the log is written";
+  Result r = run_stylc("styles/toon.yaml --atlas-format float32 -o " + quote(at("toon.glsl")));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(read(at("toon.atlas.exr")).substr(0, 4), std::string("\x76\x2f\x31\x01", 4)) << "an OpenEXR file";
+}
+
+TEST_F(Cli, TheBinaryDoesNotLinkOpenImageIO) {
+  FILE* p = popen((std::string("ldd ") + STYLC_BINARY).c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  pclose(p);
+  EXPECT_NE(out.find("libc.so"), std::string::npos) << out;
+  EXPECT_EQ(out.find("OpenImageIO"), std::string::npos) << out;
+  EXPECT_EQ(out.find("opencv"), std::string::npos) << out;
+}
+
+// Many styles per run: each with its own outputs and depfile, every error of every file, exit 1
+// if any failed, nothing written for a failed one.
+TEST_F(Cli, OutDirCompilesEveryStyleAndWritesNothingForAFailedOne) {
+  std::ofstream(at("broken.yaml")) << "stylc: 1\nlayers:\n  - behavior: diffuse(nolight)\n  - behavior: frobnicate\n";
+  Result r = run_stylc("styles/toon.yaml styles/woven.yaml " + quote(at("broken.yaml")) + " styles/cel.yaml --out-dir " +
+                       quote(dir_.string()) + " -MD");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("broken.yaml:3:23: error: unknown light"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("broken.yaml:4:15: error: unknown name 'frobnicate'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 of 4 styles failed"), std::string::npos) << r.out;
+  for (const char* f : {"toon.glsl", "toon.json", "toon.atlas.png", "toon.glsl.d", "woven.glsl", "woven.pre.glsl",
+                        "woven.lic0.glsl", "woven.json", "cel.glsl", "cel.json"})
+    EXPECT_TRUE(fs::exists(at(f))) << f;
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_TRUE(e.path().filename() == "broken.yaml" || e.path().filename().string().rfind("broken", 0) != 0) << e.path();
+  EXPECT_NE(read(at("woven.glsl.d")).find("styles/woven.yaml"), std::string::npos);
+  // The same files as one style at a time.
+  Result one = run_stylc("styles/woven.yaml -o " + quote(at("one.glsl")));
+  ASSERT_EQ(one.status, 0) << one.out;
+  EXPECT_EQ(read(at("one.lic0.glsl")), read(at("woven.lic0.glsl")));
+}
+
+TEST_F(Cli, OutDirRefusesOptionsNamingOneFileAndStylesThatWouldCollide) {
+  EXPECT_EQ(run_stylc("styles/toon.yaml styles/cel.yaml").status, 2);
+  EXPECT_EQ(run_stylc("styles/toon.yaml --out-dir " + quote(dir_.string()) + " -o x.glsl").status, 2);
+  Result r = run_stylc("styles/toon.yaml tests/golden/styles/../../../styles/toon.yaml --out-dir " + quote(dir_.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("two styles named 'toon'"), std::string::npos) << r.out;
+  EXPECT_EQ(run_stylc("styles/toon.yaml --out-dir " + quote(at("missing"))).status, 1);
+  EXPECT_EQ(files(), 0u);
+}

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "stylc/diagnostics.h"
@@ -105,5 +106,9 @@ const char* version();
 
 // The --target names, in the order --help lists them ("glsl", "spirv").
 std::vector<std::string> target_names();
+// Each target with the usual extension of its files (".glsl", ".spv").
+std::vector<std::pair<std::string, std::string>> targets();
+// The extension of `target`'s files; empty for an unknown target.
+std::string target_extension(const std::string& target);
 
 }  // namespace stylc

@@ -24,6 +24,17 @@ namespace fs = std::filesystem;
 
 const char* version() { return STYLC_VERSION; }
 
+std::vector<std::pair<std::string, std::string>> targets() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const Backend* b : backends()) out.emplace_back(b->name(), b->extension());
+  return out;
+}
+
+std::string target_extension(const std::string& target) {
+  const Backend* b = find_backend(target);
+  return b ? std::string(b->extension()) : std::string();
+}
+
 std::vector<std::string> target_names() {
   std::vector<std::string> out;
   for (const Backend* b : backends()) out.emplace_back(b->name());

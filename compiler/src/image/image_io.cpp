@@ -1,6 +1,6 @@
 // stylc/image_io.h: PNG in-process, everything else through the image module, loaded on first
-// use from (in order) $STYLC_IMAGE_MODULE, lib/stylc/ beside the binary that holds this code
-// (bin/../lib/stylc in the build tree and in an install), and the build and install paths.
+// use from $STYLC_IMAGE_MODULE if set, else from lib/stylc/ beside the binary that holds this
+// code (bin/../lib/stylc in the build tree and in an install), then the build and install paths.
 #include "stylc/image_io.h"
 
 #include <dlfcn.h>
@@ -35,7 +35,8 @@ bool g_loaded = false;
 
 std::vector<std::string> candidates() {
   std::vector<std::string> out;
-  if (const char* env = std::getenv("STYLC_IMAGE_MODULE"); env && *env) out.push_back(env);
+  // Set, it is the only place looked at (to pin a module, or to run without one).
+  if (const char* env = std::getenv("STYLC_IMAGE_MODULE"); env && *env) return {env};
   Dl_info self{};
   if (dladdr(reinterpret_cast<void*>(&candidates), &self) && self.dli_fname) {
     std::error_code ec;
