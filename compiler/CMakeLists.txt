@@ -60,10 +60,11 @@ add_library(stylc_compiler STATIC
   src/driver/output.cpp
   ${STYLC_EMBEDDED})
 # Only include/ is public: everything outside compiler/ sees the API of artifacts (stylc/*.h).
-target_include_directories(stylc_compiler PUBLIC include PRIVATE src)
+target_include_directories(stylc_compiler PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                          PRIVATE src)
 target_compile_definitions(stylc_compiler PUBLIC STYLC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(stylc_compiler
-  PUBLIC glm::glm
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json PNG::PNG ${CMAKE_DL_LIBS}
           glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-opt SPIRV-Tools)
@@ -90,5 +91,23 @@ add_executable(stylc cli/main.cpp)
 target_link_libraries(stylc PRIVATE stylc_compiler)
 # The command line is part of compiler/: it shares the suggestion helper with the resolver.
 target_include_directories(stylc PRIVATE src)
+
+# The CMake package (docs/build-systems.md): stylc, the compiler library and its headers, the image
+# module, and stylcConfig.cmake with stylc_add_style().
+set_target_properties(stylc_compiler PROPERTIES EXPORT_NAME compiler)
+install(TARGETS stylc stylc_compiler EXPORT stylcTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS stylc_image LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylc)
+install(DIRECTORY include/stylc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(STYLC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/stylc)
+install(EXPORT stylcTargets NAMESPACE stylc:: DESTINATION ${STYLC_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/stylcConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/stylcConfig.cmake INSTALL_DESTINATION ${STYLC_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/stylcConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/stylcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/stylcConfigVersion.cmake
+              ${CMAKE_SOURCE_DIR}/cmake/stylc_add_style.cmake
+        DESTINATION ${STYLC_CMAKE_DIR})
 
 add_subdirectory(tests)

@@ -24,3 +24,16 @@ endif()
 if(NOT STYLC_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
+
+# The CMake package against a consumer project, with both generators (the sanitized build's
+# library needs the sanitizer runtime in every program that links it, so it is left out there).
+if(NOT STYLC_SANITIZE)
+  foreach(generator "Ninja" "Unix Makefiles")
+    string(REPLACE " " "_" id "${generator}")
+    add_test(NAME cmake.consumer.${id}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/consumer_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                     "${generator}")
+    set_tests_properties(cmake.consumer.${id} PROPERTIES RESOURCE_LOCK consumer_project TIMEOUT 600
+                         PASS_REGULAR_EXPRESSION "consumer project OK")
+  endforeach()
+endif()

@@ -36,6 +36,7 @@ options:
   --emit-ir               print the optimized IR to standard output; write nothing
   -MD                     also write a Make depfile (default: OUT.d)
   -MF FILE                depfile path (implies -MD)
+  -MT TARGET              the depfile rule's target (default: every file written)
   --map-resolution N      override quality.map_resolution (16..4096)
   --atlas-format F        override quality.atlas_format (unorm8, unorm16, float32)
   --quality KEY=VALUE     override one quality knob, as written in the style's quality section
@@ -55,6 +56,7 @@ struct Args {
   bool emit_ir = false;
   bool depfile = false;
   std::string depfile_path;
+  std::string depfile_target;
 };
 
 int usage_error(const std::string& message, const std::string& note = "") {
@@ -65,7 +67,7 @@ int usage_error(const std::string& message, const std::string& note = "") {
 }
 
 const std::vector<std::string> kOptions = {"-o", "--out-dir", "--targets", "--target", "--manifest", "--atlas", "-O", "--check", "--emit-ir",
-                                           "-MD", "-MF", "--map-resolution", "--atlas-format", "--quality", "--version", "--help"};
+                                           "-MD", "-MF", "-MT", "--map-resolution", "--atlas-format", "--quality", "--version", "--help"};
 
 // Returns -1 to go on, or an exit status.
 int parse(int argc, char** argv, Args& a) {
@@ -99,14 +101,17 @@ int parse(int argc, char** argv, Args& a) {
       for (const auto& [name, extension] : stylc::targets()) std::cout << name << " " << extension << "\n";
       return 0;
     }
-    if (arg == "-o" || arg == "--out-dir" || arg == "--manifest" || arg == "--atlas" || arg == "-MF" || arg == "--target" ||
+    if (arg == "-o" || arg == "--out-dir" || arg == "--manifest" || arg == "--atlas" || arg == "-MF" || arg == "-MT" || arg == "--target" ||
         arg == "--map-resolution" || arg == "--atlas-format" || arg == "--quality") {
       if (!take(arg.c_str())) return usage_error("option '" + arg + "' needs a value");
       if (arg == "-o") a.compile.output_path = value;
       else if (arg == "--out-dir") a.out_dir = value;
       else if (arg == "--manifest") a.compile.manifest_path = value;
       else if (arg == "--atlas") a.compile.atlas_path = value;
-      else if (arg == "-MF") {
+      else if (arg == "-MT") {
+        a.depfile = true;
+        a.depfile_target = value;
+      } else if (arg == "-MF") {
         a.depfile = true;
         a.depfile_path = value;
       } else if (arg == "--target") {
@@ -158,7 +163,8 @@ int parse(int argc, char** argv, Args& a) {
   if (!a.out_dir.empty()) {
     // Per-style paths come from DIR and each style's name; options naming one file cannot apply.
     for (const auto& [given, option] : {std::pair{a.compile.output_path, "-o"}, {a.compile.manifest_path, "--manifest"},
-                                        {a.compile.atlas_path, "--atlas"}, {a.depfile_path, "-MF"}})
+                                        {a.compile.atlas_path, "--atlas"}, {a.depfile_path, "-MF"},
+                                        {a.depfile_target, "-MT"}})
       if (!given.empty()) return usage_error(std::string(option) + " names one file; with --out-dir each style's files are named after it");
     if (a.emit_ir) return usage_error("--emit-ir prints one style's IR; it cannot be used with --out-dir");
     std::vector<std::string> stems;
@@ -202,7 +208,7 @@ int compile_one(const Args& args, const stylc::CompileOptions& options, std::str
   if (args.depfile) {
     std::string path = args.depfile_path;
     if (path.empty()) path = result.output_path + ".d";
-    out.add_text(path, stylc::make_depfile(result));
+    out.add_text(path, stylc::make_depfile(result, args.depfile_target));
   }
   std::string error;
   if (!out.commit(error)) {

@@ -99,8 +99,9 @@ CompileResult compile(const CompileOptions& options);
 std::optional<std::vector<uint32_t>> compile_debug_view(const CompileResult& compiled, ir::NodeId node,
                                                         std::string& error);
 
-// "OUT.glsl OUT.json OUT.atlas.png: style.yaml ramp.png", escaped for Make.
-std::string make_depfile(const CompileResult& result);
+// "OUT.glsl OUT.json OUT.atlas.png: style.yaml ramp.png", escaped for Make. A non-empty
+// `target` is the rule's only target instead (-MT: Ninja wants only outputs it declared).
+std::string make_depfile(const CompileResult& result, const std::string& target = "");
 
 const char* version();
 

@@ -342,11 +342,15 @@ std::optional<std::vector<uint32_t>> compile_debug_view(const CompileResult& c, 
   return words;
 }
 
-std::string make_depfile(const CompileResult& r) {
+std::string make_depfile(const CompileResult& r, const std::string& target) {
   std::string out;
-  for (const PassArtifact& p : r.passes) out += make_escape(p.path) + " ";
-  out += make_escape(r.manifest_path);
-  if (r.atlas) out += " " + make_escape(r.atlas_path);
+  if (!target.empty()) {
+    out = make_escape(target);
+  } else {
+    for (const PassArtifact& p : r.passes) out += make_escape(p.path) + " ";
+    out += make_escape(r.manifest_path);
+    if (r.atlas) out += " " + make_escape(r.atlas_path);
+  }
   out += ":";
   for (const auto& d : r.dependencies) out += " " + make_escape(d);
   out += "\n";

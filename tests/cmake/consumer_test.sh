@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The CMake package as a consumer uses it: install this build into a temporary prefix, build
+# examples/cmake against it with GENERATOR, and check the build-step contract:
+#   1. a clean build compiles every style once per target (and the embedding example);
+#   2. a second build does nothing;
+#   3. touching an image one style reads rebuilds that style alone;
+#   4. a broken style fails the build with stylc's located diagnostic.
+# usage: consumer_test.sh BUILD_DIR SOURCE_DIR "Ninja"|"Unix Makefiles"
+set -euo pipefail
+BUILD=$1
+SRC=$2
+GEN=$3
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+cmake --install "$BUILD" --prefix "$T/prefix" > /dev/null
+# A copy, so the steps below can touch and break files without changing the repository.
+cp -r "$SRC/examples" "$T/examples"
+P="$T/examples/cmake"
+cmake -S "$P" -B "$T/b" -G "$GEN" -DCMAKE_PREFIX_PATH="$T/prefix" -DCMAKE_BUILD_TYPE=Release > "$T/configure.log" 2>&1 ||
+  { cat "$T/configure.log"; fail "configure"; }
+
+build() { cmake --build "$T/b" > "$T/$1.log" 2>&1; }
+# The custom commands' COMMENT lines: "stylc styles/NAME.yaml (TARGET)".
+compiled() { grep -o 'stylc styles/[a-z]*\.yaml ([a-z]*)' "$T/$1.log" | sort || true; }
+
+build clean || { cat "$T/clean.log"; fail "clean build"; }
+expected=$(printf 'stylc styles/%s.yaml (%s)\n' rim glsl rim spirv skin glsl skin spirv toon glsl toon spirv | sort)
+[ "$(compiled clean)" = "$expected" ] || { cat "$T/clean.log"; fail "clean build compiled: $(compiled clean)"; }
+for t in glsl spirv; do
+  ext=$([ $t = glsl ] && echo .glsl || echo .spv)
+  for s in toon rim skin; do
+    [ -s "$T/b/game_styles/$t/$s$ext" ] && [ -s "$T/b/game_styles/$t/$s.json" ] || fail "missing $t/$s$ext"
+  done
+  [ -s "$T/b/game_styles/$t/skin.atlas.png" ] || fail "missing $t/skin.atlas.png"
+done
+"$T/b/hot_reload" "$P/styles/toon.yaml" > "$T/embed.log" || { cat "$T/embed.log"; fail "hot_reload"; }
+grep -q "compiled 'toon': 1 pass(es)" "$T/embed.log" || { cat "$T/embed.log"; fail "hot_reload output"; }
+
+# 2. Nothing to do.
+if [ "$GEN" = Ninja ]; then
+  ninja -C "$T/b" -n > "$T/dry.log"
+  grep -q 'no work to do' "$T/dry.log" || { cat "$T/dry.log"; fail "ninja -n has work after a build"; }
+else
+  # CMake's Makefiles re-enter their sub-makes on every run, so `make -q` on the top level is
+  # always "out of date"; ask the style target's own makefile about its outputs instead.
+  outputs=$(cd "$T/b" && ls game_styles/*/*.json game_styles/glsl/*.glsl game_styles/spirv/*.spv | sed "s|^|$T/b/|")
+  (cd "$T/b" && make -q -f CMakeFiles/game_styles.dir/build.make $outputs) || fail "make -q: outputs out of date"
+fi
+build again || { cat "$T/again.log"; fail "second build"; }
+[ -z "$(compiled again)" ] || fail "second build compiled: $(compiled again)"
+
+# 3. The image skin.yaml reads: skin alone, for each target.
+sleep 1
+touch "$P/ramps/skin.png"
+build image || { cat "$T/image.log"; fail "build after touching the image"; }
+[ "$(compiled image)" = "$(printf 'stylc styles/skin.yaml (glsl)\nstylc styles/skin.yaml (spirv)')" ] ||
+  fail "touching skin.png compiled: $(compiled image)"
+
+# 4. A broken style: the build fails and shows where.
+printf 'stylc: 1\nlayers:\n  - behavior: frobnicate\n' > "$P/styles/rim.yaml"
+if build broken; then fail "a broken style built"; fi
+grep -q 'rim.yaml:3:15: error: unknown name .frobnicate.' "$T/broken.log" || { cat "$T/broken.log"; fail "no located diagnostic"; }
+echo "consumer project OK with $GEN"
