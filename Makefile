@@ -2,14 +2,16 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test demo clean bench fuzz fuzz-styles test-sanitized
+.PHONY: all deps configure build test demo clean bench bench-startup fuzz fuzz-styles test-sanitized
 
 all: build
 
 deps:
+	@echo "make: checking the Debian packages stylc needs (scripts/install-deps.sh)"
 	@bash scripts/install-deps.sh
 
 configure: deps
+	@echo "make: configuring $(BUILD)/"
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTYLC_WITH_RUNTIME=ON >/dev/null
 
 build: configure
@@ -18,12 +20,20 @@ build: configure
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-demo: build
+# Only what the demo runs (stylc, stylrun and the image module), not the tests and benchmarks.
+demo: configure
+	@echo "make: building stylc and stylrun ($(JOBS) jobs; the tests and benchmarks are left for make test)"
+	@cmake --build $(BUILD) -j $(JOBS) --target stylc stylrun stylc_image
 	@bash scripts/demo.sh $(BUILD)
 
 # Regenerates docs/accuracy-vs-time.md (minutes; run on a quiet machine).
 bench: build
 	@bash scripts/measure-accuracy.sh $(BUILD)
+
+# Process start-up and per-style compile time against glslangValidator (docs/build-systems.md).
+bench-startup: build
+	@python3 bench/startup/startup.py $(BUILD) --out $(BUILD)/startup.md
+	@python3 scripts/replace-doc-section.py docs/build-systems.md '<!-- startup:begin -->' '<!-- startup:end -->' "$$(cat $(BUILD)/startup.md)"
 
 # Long runs, reported in docs/accuracy-vs-time.md: libFuzzer on the front-end (FUZZ_SECONDS), and
 # the random style generator against the CPU reference (STYLES).

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "backend/target.h"
@@ -65,6 +66,34 @@ TEST(Targets, AnUnknownTargetIsAnError) {
   CompileResult r = compile_for("msl");
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.diagnostics_text.find("unknown target 'msl'"), std::string::npos) << r.diagnostics_text;
+}
+
+}  // namespace
+}  // namespace stylc::test
+
+namespace stylc::test {
+namespace {
+
+// stylc --out-dir compiles on all cores: compile() from several threads at once gives what it
+// gives alone.
+TEST(Compile, ConcurrentCompilesGiveTheSerialResults) {
+  const std::vector<std::string> styles = {"toon", "woven", "edge-light", "cross-hatching", "gooch", "glints"};
+  auto one = [](const std::string& name) {
+    CompileOptions o;
+    o.style_path = std::string(STYLC_SOURCE_DIR) + "/styles/" + name + ".yaml";
+    o.output_path = "/nonexistent/" + name + ".spv";
+    o.target = "spirv";
+    CompileResult r = compile(o);
+    std::string all = r.manifest;
+    for (const PassArtifact& p : r.passes) all += p.file;
+    return all;
+  };
+  std::vector<std::string> serial, parallel(styles.size());
+  for (const std::string& s : styles) serial.push_back(one(s));
+  std::vector<std::thread> threads;
+  for (size_t i = 0; i < styles.size(); ++i) threads.emplace_back([&, i] { parallel[i] = one(styles[i]); });
+  for (std::thread& t : threads) t.join();
+  for (size_t i = 0; i < styles.size(); ++i) EXPECT_EQ(parallel[i], serial[i]) << styles[i];
 }
 
 }  // namespace
