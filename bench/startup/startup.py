@@ -132,12 +132,14 @@ def main():
 
     lines = []
     lines.append("Measured by `bench/startup/startup.py` (%d interleaved rounds), %s." % (args.rounds, machine()))
+    if args.old:
+        lines.append("\"old\" is the build given with --old, timed in the same rounds.")
     lines.append("")
-    lines.append("| process | median | |")
-    lines.append("|---|---|---|")
+    lines.append("| process | median |")
+    lines.append("|---|---|")
     for k in ["stylc --version", "glslangValidator --version", "stylrun --version", "stylrun first frame"] + (
             ["old stylc --version", "old stylrun --version", "old stylrun first frame"] if args.old else []):
-        lines.append("| `%s` | %.1f ms | |" % (k, med(k)))
+        lines.append("| `%s` | %.1f ms |" % (k, med(k)))
     lines.append("")
     r = ratio("stylc --version", "glslangValidator --version")
     lines.append("`stylc --version` against `glslangValidator --version`: x%.2f (%.2f–%.2f)." % r)

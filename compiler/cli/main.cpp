@@ -200,6 +200,7 @@ int compile_one(const Args& args, const stylc::CompileOptions& options, std::str
   if (args.check) return 0;
 
   stylc::OutputSet out;
+  for (const std::string& input : result.dependencies) out.protect(input);
   // Every pass's file, as the target wrote it (the style pass is OUT itself; LIC styles add
   // OUT.pre and OUT.licN).
   for (const stylc::PassArtifact& pass : result.passes) out.add_text(pass.path, pass.file);

@@ -373,3 +373,77 @@ TEST_F(Cli, OutDirRefusesOptionsNamingOneFileAndStylesThatWouldCollide) {
   EXPECT_EQ(run_stylc("styles/toon.yaml --out-dir " + quote(at("missing"))).status, 1);
   EXPECT_EQ(files(), 0u);
 }
+
+// Outputs that would destroy something are refused before anything is written (issue: hostile
+// inputs, classes 14 to 16): an output that is an input, two outputs that are one file, an
+// output that exists and is not a regular file.
+TEST_F(Cli, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
+  fs::copy_file("styles/toon.yaml", at("s.yaml"));
+  const std::string style = read(at("s.yaml"));
+  for (const std::string& args : {"-o " + quote(at("s.yaml")), "-o " + quote(at("x.glsl")) + " --manifest " + quote(at("s.yaml")),
+                                  "-o " + quote(at("x.glsl")) + " --manifest " + quote(at("x.glsl")),
+                                  "-o " + quote(at("x.glsl")) + " --atlas " + quote(at("x.json")),
+                                  "-o " + quote(at("x.glsl")) + " -MF " + quote(at("x.glsl"))}) {
+    Result r = run_stylc(quote(at("s.yaml")) + " " + args);
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.out;
+    EXPECT_TRUE(r.out.find("refusing to overwrite") != std::string::npos ||
+                r.out.find("two outputs are the same file") != std::string::npos)
+        << r.out;
+    EXPECT_EQ(read(at("s.yaml")), style) << args;
+    EXPECT_EQ(files(), 1u) << args << "\n" << r.out;
+  }
+  // The atlas naming the image map the style reads.
+  fs::create_directories(at("ramps"));
+  fs::copy_file("tests/golden/good/spec_example.yaml", at("spec.yaml"));
+  fs::copy_file("tests/golden/good/ramps/skin.png", at("ramps/skin.png"));
+  const std::string image = read(at("ramps/skin.png"));
+  Result r = run_stylc(quote(at("spec.yaml")) + " -o " + quote(at("spec.glsl")) + " --atlas " + quote(at("ramps/skin.png")));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("is an input of this compile"), std::string::npos) << r.out;
+  EXPECT_EQ(read(at("ramps/skin.png")), image);
+  EXPECT_FALSE(fs::exists(at("spec.glsl")));
+}
+
+TEST_F(Cli, AFolderOrADeviceAsAnOutputIsRefusedAndNothingIsWritten) {
+  Result r = run_stylc("styles/toon.yaml -o /dev/null");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("'/dev/null': it exists and is not a regular file"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  fs::create_directories(at("folder"));
+  r = run_stylc("styles/woven.yaml -o " + quote(at("folder")));  // a LIC style: several passes
+  EXPECT_EQ(r.status, 1) << r.out;
+  r = run_stylc("styles/toon.yaml -o " + quote(at("t.glsl")) + " -MF " + quote(dir_.string()));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_EQ(files(), 1u) << "only the folder made above";
+  r = run_stylc("styles/woven.yaml -o " + quote(at("nodir/o.glsl")));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("no such folder"), std::string::npos) << r.out;
+  // A long name still fits its temporary beside it (names are at most 255 bytes).
+  const std::string longname(240, 'n');
+  r = run_stylc("styles/toon.yaml -o " + quote(at(longname + ".glsl")));
+  EXPECT_EQ(r.status, 0) << r.out;
+}
+
+// Names reach generated comments: a newline in one would end the comment and make the rest code.
+TEST_F(Cli, ControlCharactersInNamesAreLocatedErrorsNeverCode) {
+  std::ofstream(at("inject.yaml")) << "stylc: 1\n"
+                                      "name: \"x\\n  out_color = vec4(1,0,1,1); return; //\"\n"
+                                      "layers:\n"
+                                      "  - { name: \"a\\0b\", behavior: silhouette }\n"
+                                      "  - { name: \"c\\rd\", behavior: silhouette, blend: multiply }\n";
+  Result r = run_stylc(quote(at("inject.yaml")) + " -o " + quote(at("o.glsl")));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("inject.yaml:2:7: error: 'name' contains a control character (U+000A)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("inject.yaml:4:13: error: layer 'name' contains a control character (U+0000)"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("(U+000D)"), std::string::npos) << r.out;
+  EXPECT_EQ(files(), 1u);
+  // A style file whose own name holds a newline: the name appears in comments, sanitized.
+  const std::string odd = at("odd\nname.yaml");
+  fs::copy_file("styles/toon.yaml", odd);
+  r = run_stylc(quote(odd) + " -o " + quote(at("odd.glsl")));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string glsl = read(at("odd.glsl"));
+  EXPECT_EQ(glsl.find("odd\nname"), std::string::npos);
+  EXPECT_NE(glsl.find("odd?name.yaml"), std::string::npos);
+}

@@ -20,9 +20,14 @@ class OutputSet {
   void add_text(const std::string& path, const std::string& text);  // any bytes, as they are
   void add_binary(const std::string& path, const std::vector<uint32_t>& words);
   void add_atlas(const std::string& path, const Atlas& atlas);
+  // A file this run read (the style, its images): no output may be it.
+  void protect(const std::string& path);
 
-  // Writes every temporary, then renames them all. Returns false and sets `error` on failure.
+  // Checks the set (no two outputs one file, no output an input, no output an existing folder,
+  // device or FIFO, every folder there), then writes every temporary, then renames them all.
+  // Returns false and sets `error` on failure; nothing is written or changed then.
   bool commit(std::string& error);
+  bool check(std::string& error) const;
 
  private:
   struct Entry {
@@ -32,6 +37,7 @@ class OutputSet {
     std::string temp;
   };
   std::vector<Entry> entries_;
+  std::vector<std::string> inputs_;
   void remove_temporaries();
 };
 

@@ -267,8 +267,10 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   start = Clock::now();
 
   r.dependencies.push_back(o.style_path);
-  for (int i : r.requirements.maps)
-    if (!m.maps[i].image.empty()) r.dependencies.push_back(m.maps[i].image_path);
+  // Every image the style names: the resolver reads each one's header, used or not, so each is an
+  // input (for the depfile, and for the outputs that must not overwrite it).
+  for (const Map& map : m.maps)
+    if (!map.image.empty()) r.dependencies.push_back(map.image_path);
 
   ManifestInput manifest{m, target, r.requirements, r.resources, atlas, o.style_path,
                          r.atlas ? relative_to_manifest(r.atlas_path, r.manifest_path) : "", {},

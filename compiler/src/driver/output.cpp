@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -19,7 +21,7 @@ namespace {
 
 // Temporaries of live OutputSets, for remove_all_temporaries_now(). Fixed-size C strings so a
 // signal handler can walk them without allocating.
-constexpr int kMaxTemps = 64;
+constexpr int kMaxTemps = 256;  // --out-dir: every thread's set at once
 char g_temps[kMaxTemps][4096];
 std::atomic<bool> g_used[kMaxTemps];
 std::mutex g_mutex;
@@ -48,8 +50,9 @@ void unregister_temp(const std::string& path) {
 std::string temp_name(const std::string& path) {
   static std::atomic<unsigned> counter{0};
   fs::path p(path);
-  std::string name = "." + p.stem().string() + ".tmp-" + std::to_string(getpid()) + "-" +
-                     std::to_string(counter++) + p.extension().string();
+  // The stem is cut so that the temporary name stays within the 255 bytes a name may have.
+  std::string name = "." + p.stem().string().substr(0, 150) + ".tmp-" + std::to_string(getpid()) + "-" +
+                     std::to_string(counter++) + p.extension().string().substr(0, 40);
   return (p.parent_path() / name).string();
 }
 
@@ -80,7 +83,53 @@ void OutputSet::remove_temporaries() {
   }
 }
 
+void OutputSet::protect(const std::string& path) { inputs_.push_back(path); }
+
+namespace {
+
+// The same file: the same path once normalized, or (when both exist) the same inode.
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec) && !ec) return true;
+  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec) && !ec;
+}
+
+}  // namespace
+
+// Everything that would make the set fail halfway or destroy something, checked before the
+// first byte is written: two outputs that are one file, an output that is an input, an output
+// that exists and is not a regular file (a folder, a device such as /dev/null, a FIFO), or whose
+// folder does not exist.
+bool OutputSet::check(std::string& error) const {
+  for (size_t i = 0; i < entries_.size(); ++i) {
+    const std::string& path = entries_[i].path;
+    for (size_t j = 0; j < i; ++j)
+      if (same_file(path, entries_[j].path)) {
+        error = "two outputs are the same file '" + path + "'";
+        return false;
+      }
+    for (const std::string& in : inputs_)
+      if (same_file(path, in)) {
+        error = "output '" + path + "' is an input of this compile ('" + in + "'); refusing to overwrite it";
+        return false;
+      }
+    std::error_code ec;
+    const fs::file_status st = fs::symlink_status(path, ec);
+    if (fs::exists(st) && !fs::is_regular_file(fs::status(path, ec))) {
+      error = "cannot write '" + path + "': it exists and is not a regular file";
+      return false;
+    }
+    const fs::path dir = fs::path(path).parent_path();
+    if (!dir.empty() && !fs::is_directory(dir, ec)) {
+      error = "cannot write '" + path + "': no such folder '" + dir.string() + "'";
+      return false;
+    }
+  }
+  return true;
+}
+
 bool OutputSet::commit(std::string& error) {
+  if (!check(error)) return false;
   for (auto& e : entries_) {
     e.temp = temp_name(e.path);
     register_temp(e.temp);
@@ -97,7 +146,7 @@ bool OutputSet::commit(std::string& error) {
     out.write(e.bytes.data(), static_cast<std::streamsize>(e.bytes.size()));
     out.close();
     if (!out) {
-      error = "cannot write '" + e.path + "'";
+      error = "cannot write '" + e.path + "': " + std::strerror(errno);
       remove_temporaries();
       return false;
     }

@@ -29,6 +29,13 @@ std::map<std::string, std::string> snippet_values(const Quality& q) {
   return {{"width", std::to_string(q.curvature_width)}};
 }
 
+std::string comment_text(const std::string& text) {
+  std::string out = text;
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == '\\') c = '?';
+  return out;
+}
+
 std::string glsl_float(double v) {
   char buf[32];
   auto [p, ec] = std::to_chars(buf, buf + sizeof buf, static_cast<float>(v));
@@ -72,8 +79,8 @@ class Writer {
     for (GBuffer g : in_.requirements.gbuffer) gbuffer += std::string(gbuffer.empty() ? "" : ", ") + gbuffer_name(g);
     return render(in_.templates.file("fragment.glsl"),
                   {{"version", STYLC_VERSION},
-                   {"source", in_.source_name},
-                   {"style", in_.module.name},
+                   {"source", comment_text(in_.source_name)},
+                   {"style", comment_text(in_.module.name)},
                    {"gbuffer", gbuffer},
                    {"declarations", declarations()},
                    {"functions", in_.templates.functions(functions_, snippet_choices(in_.module.quality), snippet_values(in_.module.quality))},
@@ -99,7 +106,7 @@ class Writer {
         line += "// offset " + std::to_string(m.offset) + ": ";
         switch (s.kind) {
           case UniformSemantic::Kind::Light:
-            line += "toward light '" + in_.module.lights[s.light].name + "', view space (xyz); intensity (w)";
+            line += "toward light '" + comment_text(in_.module.lights[s.light].name) + "', view space (xyz); intensity (w)";
             break;
           case UniformSemantic::Kind::View: line += "tan(fov/2) * (aspect, 1); orthographic flag"; break;
           case UniformSemantic::Kind::Param: line += "params." + s.param; break;
@@ -131,7 +138,7 @@ class Writer {
     for (const PrepassChannel& c : layout.channels) {
       if (c.kind == PrepassChannel::Kind::Noise) {
         values.push_back(noise(in_.module.noises[c.noise]));
-        names += std::string(names.empty() ? "" : ", ") + "noise '" + in_.module.noises[c.noise].name + "'";
+        names += std::string(names.empty() ? "" : ", ") + "noise '" + comment_text(in_.module.noises[c.noise].name) + "'";
       } else {
         emit_needed(c.node, body);
         values.push_back(operand(c.node));
@@ -145,8 +152,8 @@ class Writer {
     }
     return render(in_.templates.file("prepass.glsl"),
                   {{"version", STYLC_VERSION},
-                   {"source", in_.source_name},
-                   {"style", in_.module.name},
+                   {"source", comment_text(in_.source_name)},
+                   {"style", comment_text(in_.module.name)},
                    {"channels", names},
                    {"declarations", declarations()},
                    {"outputs", outputs},
@@ -279,11 +286,12 @@ class Writer {
   }
 
   std::string layer(const ir::Layer& l, size_t index) {
-    std::string out = "\n  // layer '" + l.name + "' (" + in_.source_name + ":" + std::to_string(l.span.line) + ")";
+    std::string out = "\n  // layer '" + comment_text(l.name) + "' (" + comment_text(in_.source_name) + ":" +
+                      std::to_string(l.span.line) + ")";
     // The first layer composites onto transparent black, where every mode is source-over.
     const BlendMode mode = index == 0 ? BlendMode::Normal : l.blend;
     out += std::string(": ") + blend_name(l.blend) + " blend, opacity " + glsl_float(l.opacity) + ", color map " +
-           (l.color_map >= 0 ? "'" + in_.module.maps[l.color_map].name + "'" : std::string("grey")) + "\n";
+           (l.color_map >= 0 ? "'" + comment_text(in_.module.maps[l.color_map].name) + "'" : std::string("grey")) + "\n";
     emit_needed(l.behavior, out);
     const std::string color = "c" + std::to_string(index);
     const std::string v = operand(l.behavior);

@@ -40,6 +40,12 @@ std::string acos_snippet(const Quality& q);
 std::map<std::string, std::string> snippet_choices(const Quality& q);
 std::map<std::string, std::string> snippet_values(const Quality& q);
 
+// Style text as it may appear in a generated `//` comment: control characters (a newline would
+// end the comment and let the rest of the name become code) and backslashes (a line
+// continuation) become '?'. The resolver refuses control characters in names; a file name may
+// still hold them.
+std::string comment_text(const std::string& text);
+
 // A float literal GLSL parses back to the same float.
 std::string glsl_float(double v);
 

@@ -55,9 +55,9 @@ std::string write_lic_glsl(const LicInput& in) {
   }
   return render(in.templates.file("lic_pass.glsl"),
                 {{"version", STYLC_VERSION},
-                 {"source", in.source_name},
-                 {"style", in.module.name},
-                 {"noise", noise.name},
+                 {"source", comment_text(in.source_name)},
+                 {"style", comment_text(in.module.name)},
+                 {"noise", comment_text(noise.name)},
                  {"field_text", field_text},
                  {"declarations", declarations},
                  {"functions", in.templates.functions({"lic"})},
@@ -75,8 +75,8 @@ std::string write_field_glsl(const FieldInput& in) {
   declarations += "#define stylc_lic_noise stylc_lic_guide\n";
   return render(in.templates.file("field_pass.glsl"),
                 {{"version", STYLC_VERSION},
-                 {"source", in.source_name},
-                 {"style", in.module.name},
+                 {"source", comment_text(in.source_name)},
+                 {"style", comment_text(in.module.name)},
                  {"field_text", tangent ? std::string("the projected tangents") : guide_text(in.field.guide_channel)},
                  {"declarations", declarations},
                  {"functions", in.templates.functions({"lic"})},

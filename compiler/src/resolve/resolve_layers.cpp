@@ -149,7 +149,7 @@ void resolve_layer(ResolveContext& ctx, const SNode& item, size_t index, NameLis
   const size_t errors = ctx.diags.error_count();
   if (!process_keys<LayerDraft>(ctx, item, "layer " + std::to_string(index + 1), kLayerKeys, d)) return;
   if (d.name) {
-    if (auto n = read_string(ctx, *d.name, "layer 'name'")) d.layer.name = *n;
+    if (auto n = read_name(ctx, *d.name, "layer 'name'")) d.layer.name = *n;
   }
   for (const auto& [other, span] : names) {
     if (other == d.layer.name) {

@@ -81,7 +81,7 @@ std::optional<Style> resolve_style(const Source& source, const SNode& root, cons
   if (top.version) resolve_version(ctx, *top.version);
   ctx.style.name = default_name;
   if (top.name) {
-    if (auto n = read_string(ctx, *top.name, "'name'")) ctx.style.name = *n;
+    if (auto n = read_name(ctx, *top.name, "'name'")) ctx.style.name = *n;
   }
   if (top.description) {
     if (auto d = read_string(ctx, *top.description, "'description'")) ctx.style.description = *d;

@@ -1,6 +1,7 @@
 #include "resolve/values.h"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 
 #include "diag/suggest.h"
@@ -110,6 +111,21 @@ std::optional<std::string> read_string(ResolveContext& ctx, const SNode& node, c
   if (node.is_scalar()) return node.scalar;
   expected(ctx, node, what, "a string");
   return std::nullopt;
+}
+
+std::optional<std::string> read_name(ResolveContext& ctx, const SNode& node, const std::string& what) {
+  auto s = read_string(ctx, node, what);
+  if (!s) return std::nullopt;
+  for (size_t i = 0; i < s->size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>((*s)[i]);
+    if (c >= 0x20 && c != 0x7f) continue;
+    char code[8];
+    std::snprintf(code, sizeof code, "U+%04X", c);
+    auto& d = ctx.diags.error(node.span, what + " contains a control character (" + code + ")");
+    Diagnostics::note(d, node.span, "names are repeated in generated code and the manifest; use printable characters");
+    return std::nullopt;
+  }
+  return s;
 }
 
 std::optional<size_t> read_enum(ResolveContext& ctx, const SNode& node, const std::string& what,

@@ -20,6 +20,9 @@ std::optional<long long> read_integer(ResolveContext& ctx, const SNode& node, co
                                       long long lo, long long hi);
 std::optional<bool> read_bool(ResolveContext& ctx, const SNode& node, const std::string& what);
 std::optional<std::string> read_string(ResolveContext& ctx, const SNode& node, const std::string& what);
+// A name the generated code and the manifest repeat (the style's, a layer's): a string without
+// control characters (a newline or NUL in a name is a located error, never text in a shader).
+std::optional<std::string> read_name(ResolveContext& ctx, const SNode& node, const std::string& what);
 // One of `choices`, with did-you-mean; returns the index.
 std::optional<size_t> read_enum(ResolveContext& ctx, const SNode& node, const std::string& what,
                                 const std::vector<std::string>& choices);
