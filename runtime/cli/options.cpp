@@ -1,5 +1,7 @@
 #include "options.h"
 
+#include <filesystem>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 
@@ -79,7 +81,12 @@ Options parse_options(int argc, char** argv) {
     else if (arg == "--version") o.version = true;
     else if (arg == "--manifest") o.manifest = value();
     else if (arg == "--mesh") o.mesh = value();
-    else if (arg == "-o") o.output = value();
+    else if (arg == "-o") {
+      o.output = value();
+      // The file's format follows its extension; anything else would be PNG bytes under another name.
+      const std::string ext = std::filesystem::path(o.output).extension().string();
+      if (ext != ".png" && ext != ".exr") throw UsageError("-o " + o.output + ": the image is written as .png or .exr");
+    }
     else if (arg == "--size") {
       auto parts = split(value(), 'x');
       if (parts.size() != 2) throw UsageError("--size takes WxH, e.g. 1920x1080");
@@ -103,11 +110,16 @@ Options parse_options(int argc, char** argv) {
       auto eq = v.find('=');
       auto parts = eq == std::string::npos ? std::vector<std::string>{} : split(v.substr(eq + 1), ',');
       if (eq == std::string::npos || eq == 0 || parts.size() != 2) throw UsageError("--light takes NAME=AZ,EL");
-      o.view.light_overrides[v.substr(0, eq)] = direction(number(parts[0], "--light"), number(parts[1], "--light"));
+      const float elevation = number(parts[1], "--light");
+      if (elevation < -90 || elevation > 90) throw UsageError("--light: the elevation must be in [-90, 90] degrees, got " + parts[1]);
+      o.view.light_overrides[v.substr(0, eq)] = direction(number(parts[0], "--light"), elevation);
     } else if (arg == "--background") {
       std::string v = value();
       auto hex = [&](size_t at) {
         int x = 0;
+        // from_chars would take a sign ("#-1ff00"): two hex digits, nothing else.
+        if (!std::isxdigit(static_cast<unsigned char>(v[at])) || !std::isxdigit(static_cast<unsigned char>(v[at + 1])))
+          throw UsageError("--background takes #rrggbb, got '" + v + "'");
         auto [p, ec] = std::from_chars(v.data() + at, v.data() + at + 2, x, 16);
         if (ec != std::errc() || p != v.data() + at + 2) throw UsageError("--background takes #rrggbb");
         return x / 255.0f;

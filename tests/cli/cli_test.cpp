@@ -382,7 +382,7 @@ TEST_F(Cli, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
   const std::string style = read(at("s.yaml"));
   for (const std::string& args : {"-o " + quote(at("s.yaml")), "-o " + quote(at("x.glsl")) + " --manifest " + quote(at("s.yaml")),
                                   "-o " + quote(at("x.glsl")) + " --manifest " + quote(at("x.glsl")),
-                                  "-o " + quote(at("x.glsl")) + " --atlas " + quote(at("x.json")),
+                                  "-o " + quote(at("x.glsl")) + " --manifest " + quote(at("x.atlas.png")),
                                   "-o " + quote(at("x.glsl")) + " -MF " + quote(at("x.glsl"))}) {
     Result r = run_stylc(quote(at("s.yaml")) + " " + args);
     EXPECT_EQ(r.status, 1) << args << "\n" << r.out;
@@ -425,6 +425,47 @@ TEST_F(Cli, AFolderOrADeviceAsAnOutputIsRefusedAndNothingIsWritten) {
 }
 
 // Names reach generated comments: a newline in one would end the comment and make the rest code.
+TEST_F(Cli, AnAtlasNameMustHaveItsFormatsExtension) {
+  Result r = run_stylc("styles/toon.yaml -o " + quote(at("t.glsl")) + " --atlas " + quote(at("a.jpg")));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("this style's atlas is unorm8, written as .png"), std::string::npos) << r.out;
+  r = run_stylc("styles/toon.yaml --atlas-format float32 -o " + quote(at("t.glsl")) + " --atlas " + quote(at("a.png")));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_EQ(files(), 0u);
+  EXPECT_EQ(run_stylc("styles/toon.yaml -o " + quote(at("t.glsl")) + " --atlas " + quote(at("a.png"))).status, 0);
+}
+
+// A map whose bake fails (too much blur work at resolution 16384) is reported and never used.
+TEST_F(Cli, AFailedBakeIsAnErrorNotACrash) {
+  std::ofstream(at("blur.yaml")) << "stylc: 1\nmaps:\n  m: { resolution: 16384, stops: [[0, \"#000000\"], [1, \"#ffffff\"]],\n"
+                                    "       paint: [ { tool: blur, range: [0, 1], sigma: 1 } ] }\n"
+                                    "layers:\n  - { behavior: silhouette, color_map: m }\n";
+  Result r = run_stylc(quote(at("blur.yaml")) + " -o " + quote(at("b.glsl")));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("error:"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("internal compiler error"), std::string::npos) << r.out;
+  EXPECT_EQ(files(), 1u);
+}
+
+// A PNG image map with a broken IDAT or CRC: libpng's reason, located, never a crash.
+TEST_F(Cli, ACorruptPngImageMapIsALocatedError) {
+  fs::create_directories(at("ramps"));
+  std::ofstream(at("spec.yaml")) << "stylc: 1\nlights: { key: { azimuth: 0, elevation: 45 } }\n"
+                                    "maps: { skin: { image: ramps/skin.png } }\n"
+                                    "layers:\n  - { behavior: diffuse(key), color_map: skin }\n";
+  std::string png = read("tests/golden/good/ramps/skin.png");
+  std::ofstream(at("ramps/skin.png"), std::ios::binary) << png.substr(0, png.size() - 30);  // IDAT cut short
+  Result r = run_stylc(quote(at("spec.yaml")) + " -o " + quote(at("s.glsl")));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("spec.yaml:"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("internal compiler error"), std::string::npos) << r.out;
+  png[30] ^= 0x55;  // the IHDR chunk's CRC
+  std::ofstream(at("ramps/skin.png"), std::ios::binary | std::ios::trunc) << png;
+  r = run_stylc(quote(at("spec.yaml")) + " -o " + quote(at("s.glsl")));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_FALSE(fs::exists(at("s.glsl")));
+}
+
 TEST_F(Cli, ControlCharactersInNamesAreLocatedErrorsNeverCode) {
   std::ofstream(at("inject.yaml")) << "stylc: 1\n"
                                       "name: \"x\\n  out_color = vec4(1,0,1,1); return; //\"\n"

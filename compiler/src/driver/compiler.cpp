@@ -197,6 +197,12 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   for (Map& m : r.style.maps)
     if (!m.resolution_set && m.image.empty()) m.resolution = q.map_resolution;
   decide_paths(o, target, r, q.atlas_format);
+  // The atlas's file format follows its quality.atlas_format; another extension would mislead.
+  if (!o.atlas_path.empty() && fs::path(o.atlas_path).extension() != atlas_extension(q.atlas_format)) {
+    diags.error(Span{}, "--atlas " + o.atlas_path + ": this style's atlas is " + atlas_format_name(q.atlas_format) +
+                            ", written as " + atlas_extension(q.atlas_format));
+    return false;
+  }
 
   // Lowering hands everything the back half needs to the module; from here on only the module
   // is read.

@@ -24,6 +24,19 @@ VkRect2D half_rect(VkRect2D r) {
 
 std::map<std::string, glm::vec3> world_lights(const StylePlan& plan, const ViewSettings& view) {
   std::map<std::string, glm::vec3> out;
+  // An override naming no light the style uses would otherwise be silently ignored (a typo).
+  for (const auto& [name, direction] : view.light_overrides) {
+    std::string used;
+    bool found = false;
+    for (const UniformMember& m : plan.uniforms)
+      if (m.semantic == "light") {
+        found = found || m.light == name;
+        used += (used.empty() ? "" : ", ") + m.light;
+      }
+    if (!found)
+      throw Error("--light " + name + "=...: the style uses no light named '" + name + "'" +
+                  (used.empty() ? std::string(" (it uses none)") : " (it uses: " + used + ")"));
+  }
   const float a = glm::radians(view.light_orbit_deg);
   for (const UniformMember& m : plan.uniforms) {
     if (m.semantic != "light") continue;

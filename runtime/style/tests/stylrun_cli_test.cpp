@@ -169,6 +169,8 @@ TEST(Stylrun, BadInputIsAMessageExitOneAndNoFile) {
       {(dir / "bad.yaml").string(), "", "difuse"},
       {"styles/toon.yaml --device no-such-gpu", "", "no-such-gpu"},
       {"styles/toon.yaml", "VK_ICD_FILENAMES=/nonexistent/icd.json VK_DRIVER_FILES=/nonexistent/icd.json", "stylrun: error:"},
+      // A light the style does not use is a typo, not something to ignore.
+      {"styles/toon.yaml --light unknown=0,0", "", "the style uses no light named 'unknown' (it uses: key)"},
   };
   for (const Case& c : cases) {
     Result r = run(c.args + " --size 32x32" + out, c.env);
@@ -181,6 +183,14 @@ TEST(Stylrun, BadInputIsAMessageExitOneAndNoFile) {
     Result r = run(std::string("styles/toon.yaml --size ") + size + out);
     EXPECT_EQ(r.status, 2) << size << "\n" << r.out;
     EXPECT_FALSE(fs::exists(dir / "out.png"));
+  }
+  // Usage errors: an elevation beyond the pole, a colour that is not hex, an image format the
+  // extension would lie about.
+  for (const std::string& args : {"--light key=0,1000" + out, "--light key=0,-91" + out, "--background '#-1ff00'" + out,
+                                  "--background '#12345g'" + out, "-o " + (dir / "o.jpg").string(),
+                                  "-o " + (dir / "o.txt").string()}) {
+    Result r = run("styles/toon.yaml --size 16x16 " + args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
   }
   EXPECT_EQ(files_in(dir.path()), 5u);  // only the inputs written above
 }
