@@ -19,6 +19,8 @@ struct ErrorText {
 
 void on_error(png_structp png, png_const_charp message) {
   auto* e = static_cast<ErrorText*>(png_get_error_ptr(png));
+  // libpng's stdio reader says only "Read Error" when the file ends early.
+  if (std::strcmp(message, "Read Error") == 0) message = "the file ends early (truncated)";
   std::snprintf(e->text, sizeof e->text, "%s", message);
   for (char* c = e->text; *c; ++c)
     if (c == e->text && *c >= 'A' && *c <= 'Z') *c = static_cast<char>(*c - 'A' + 'a');
