@@ -153,8 +153,24 @@ int run(const cli::Options& o) {
       const auto m = nlohmann::json::parse(in);
       // With the quality settings it was compiled with, or the reference would be another style's.
       const auto& style = m.at("style");
-      compiled = compile_style(style.at("source").get<std::string>(),
-                               style.value("quality_settings", std::vector<std::string>{}));
+      // "file" is relative to the manifest's folder, like its shaders; "source" (the path as
+      // stylc was given it) is only a fallback for manifests written before "file" existed.
+      const fs::path source = style.contains("file") && style.at("file").is_string()
+                                  ? fs::path(o.manifest).parent_path() / style.at("file").get<std::string>()
+                                  : fs::path(style.at("source").get<std::string>());
+      compiled = compile_style(source.string(), style.value("quality_settings", std::vector<std::string>{}));
+      // The style found must be the one the manifest was compiled from: another one would be
+      // validated against (and its debug views bound to) resources that are not there.
+      const StylePlan again = plan_from(*compiled);
+      std::string why;
+      if (again.gbuffer.bits() != plan.gbuffer.bits()) why = "it reads other G-buffer images";
+      else if (again.uniform_size != plan.uniform_size) why = "its uniform block differs";
+      else if (again.passes.size() != plan.passes.size()) why = "it has other passes";
+      for (size_t i = 0; why.empty() && i < plan.passes.size(); ++i)
+        if (again.passes[i].inputs != plan.passes[i].inputs) why = "pass '" + plan.passes[i].name + "' binds other resources";
+      if (!why.empty())
+        throw Failure("the manifest's style '" + source.string() + "' is not the style " + o.manifest +
+                      " was compiled from (" + why + ")");
     }
   }
   ContextOptions copts;

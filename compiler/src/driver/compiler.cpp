@@ -279,6 +279,7 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
     if (!map.image.empty()) r.dependencies.push_back(map.image_path);
 
   ManifestInput manifest{m, target, r.requirements, r.resources, atlas, o.style_path,
+                         relative_to_manifest(o.style_path, r.manifest_path),
                          r.atlas ? relative_to_manifest(r.atlas_path, r.manifest_path) : "", {},
                          override_settings(o.quality)};
   for (size_t i = 0; i < r.passes.size(); ++i) {

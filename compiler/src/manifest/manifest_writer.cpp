@@ -129,6 +129,7 @@ std::string write_manifest(const ManifestInput& in) {
             {{"name", in.module.name},
              {"description", in.module.description},
              {"source", in.source},
+             {"file", in.source_file},
              {"quality_settings", in.quality_settings}}},
            {"gbuffer", gbuffer},
            {"lights", lights},

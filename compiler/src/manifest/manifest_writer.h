@@ -27,6 +27,7 @@ struct ManifestInput {
   const ResourcePlan& resources;     // the style pass's (its uniform block is every pass's)
   const Atlas* atlas;
   std::string source;           // the style file as given
+  std::string source_file;      // the style file relative to the manifest's folder
   std::string atlas_file;
   std::vector<ManifestPass> passes;  // in execution order, the style pass last
   // The command line's quality overrides as KEY=VALUE, in order: with the source, what it takes

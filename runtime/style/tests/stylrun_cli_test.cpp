@@ -99,6 +99,30 @@ TEST(Stylrun, RunsPrecompiledArtifactsLikeAnEngine) {
   EXPECT_EQ(run("--manifest " + (dir / "g.json").string() + " --size 16x16 -o " + (dir / "g.png").string()).status, 0);
 }
 
+// --validate on a manifest recompiles the style it names, found relative to the manifest (not the
+// current folder, where another style of that name may sit), and refuses one that does not
+// match the manifest instead of binding resources that are not there.
+TEST(Stylrun, ValidatingAManifestFindsItsOwnStyle) {
+  TempDir dir;
+  ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/cel.yaml --target spirv -o " + (dir / "cel.spv").string()).c_str()), 0);
+  // A decoy "styles/cel.yaml" in the folder stylrun runs from: thickness needs other G-buffer images.
+  fs::create_directories(dir / "styles");
+  write_file(dir / "styles/cel.yaml", "stylc: 1\nlayers: [ { behavior: thickness } ]\n");
+  Result r = run("--manifest cel.json --mesh builtin:sphere --size 32x32 --validate -o cel.png",
+                 "cd " + dir.path().string() + " &&");
+  EXPECT_EQ(r.status, 0) << r.out;
+  // A manifest whose style file was replaced by another style is refused, with the reason.
+  std::ifstream in(dir / "cel.json");
+  auto m = nlohmann::json::parse(in);
+  m["style"]["file"] = "styles/cel.yaml";
+  write_file(dir / "other.json", m.dump());
+  r = run("--manifest " + (dir / "other.json").string() + " --size 16x16 --validate -o " + (dir / "o.png").string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("is not the style"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("it reads other G-buffer images"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "o.png"));
+}
+
 // --quality changes the in-process compile (the rendered image) and is validated against the
 // reference of that compile; a bad setting, or one with a precompiled manifest, is a usage error.
 TEST(Stylrun, QualitySettingsChangeTheRenderAndStayValidated) {
