@@ -488,3 +488,19 @@ TEST_F(Cli, ControlCharactersInNamesAreLocatedErrorsNeverCode) {
   EXPECT_EQ(glsl.find("odd\nname"), std::string::npos);
   EXPECT_NE(glsl.find("odd?name.yaml"), std::string::npos);
 }
+
+// Temporaries of a killed run (SIGKILL cannot be handled) are removed by the next run writing the
+// same files; those of a live process are not.
+TEST_F(Cli, TemporariesOfADeadRunAreRemovedByTheNext) {
+  pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);  // a PID that no longer runs
+  const std::string stale = at(".toon.tmp-" + std::to_string(dead) + "-0.glsl");
+  const std::string live = at(".toon.tmp-" + std::to_string(getpid()) + "-7.glsl");
+  std::ofstream(stale) << "half";
+  std::ofstream(live) << "in use";
+  Result r = run_stylc("styles/toon.yaml -o " + quote(at("toon.glsl")));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(live));
+}

@@ -128,8 +128,42 @@ bool OutputSet::check(std::string& error) const {
   return true;
 }
 
+namespace {
+
+// A run killed with SIGKILL cannot remove its temporaries. The next run writing the same files
+// removes the ones whose process is gone: `.STEM.tmp-PID-N.EXT` beside an output of this set,
+// PID not running.
+void remove_stale_temporaries(const std::string& output) {
+  const fs::path p(output);
+  const std::string prefix = "." + p.stem().string().substr(0, 150) + ".tmp-";
+  std::error_code ec;
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    const size_t dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos) continue;
+    long pid = 0;
+    for (size_t i = 0; i < dash; ++i) {
+      if (rest[i] < '0' || rest[i] > '9' || pid > 1 << 22) {
+        pid = 0;
+        break;
+      }
+      pid = pid * 10 + (rest[i] - '0');
+    }
+    if (pid <= 0 || pid == getpid()) continue;
+    if (kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // running, or not ours to judge
+    std::error_code ignored;
+    fs::remove(it->path(), ignored);
+  }
+}
+
+}  // namespace
+
 bool OutputSet::commit(std::string& error) {
   if (!check(error)) return false;
+  for (const auto& e : entries_) remove_stale_temporaries(e.path);
   for (auto& e : entries_) {
     e.temp = temp_name(e.path);
     register_temp(e.temp);
