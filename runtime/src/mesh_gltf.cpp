@@ -8,6 +8,8 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <cstring>
 #include <set>
 
@@ -318,6 +320,57 @@ Mesh merge(std::vector<Part>& parts) {
   return out;
 }
 
+// File access for tinygltf (its buffers and the file itself), confined to the mesh's folder: a
+// relative uri such as "../../../etc/passwd" is refused, and so is anything that is not a regular
+// file (a FIFO or /dev/zero would block or never end) or is larger than kMaxBufferBytes.
+constexpr std::uintmax_t kMaxBufferBytes = std::uintmax_t{1} << 30;
+
+struct Confinement {
+  std::filesystem::path root;  // the mesh's folder, canonical
+};
+
+std::string confined_problem(const std::string& file, const Confinement& c, std::filesystem::path& resolved) {
+  std::error_code ec;
+  resolved = std::filesystem::weakly_canonical(file, ec);
+  if (ec) return "cannot resolve '" + file + "'";
+  auto [r, p] = std::mismatch(c.root.begin(), c.root.end(), resolved.begin(), resolved.end());
+  if (r != c.root.end()) return "'" + file + "' is outside the mesh's folder " + c.root.string();
+  if (!std::filesystem::is_regular_file(resolved, ec)) return "'" + file + "' is not a regular file";
+  const std::uintmax_t size = std::filesystem::file_size(resolved, ec);
+  if (ec || size > kMaxBufferBytes)
+    return "'" + file + "' is larger than " + std::to_string(kMaxBufferBytes >> 20) + " MiB";
+  return {};
+}
+
+// Any existing path "exists", so that confined_read() is asked and says what is wrong with it
+// (tinygltf would only say "File not found").
+bool confined_exists(const std::string& file, void*) {
+  std::error_code ec;
+  return std::filesystem::exists(file, ec);
+}
+
+std::string unexpanded(const std::string& file, void*) { return file; }  // no ~ or $VAR expansion
+
+bool confined_read(std::vector<unsigned char>* out, std::string* err, const std::string& file, void* user) {
+  std::filesystem::path resolved;
+  if (std::string problem = confined_problem(file, *static_cast<Confinement*>(user), resolved); !problem.empty()) {
+    if (err) *err += problem;
+    return false;
+  }
+  std::ifstream in(resolved, std::ios::binary);
+  out->assign(std::istreambuf_iterator<char>(in), {});
+  if (!in.good() && !in.eof()) {
+    if (err) *err += "cannot read '" + file + "'";
+    return false;
+  }
+  return true;
+}
+
+bool no_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "stylrun writes no glTF files";
+  return false;
+}
+
 }  // namespace
 
 Mesh load_gltf(const std::filesystem::path& path) {
@@ -327,6 +380,8 @@ Mesh load_gltf(const std::filesystem::path& path) {
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(ignore_image, nullptr);
+  Confinement confinement{std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec).parent_path()};
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{confined_exists, unexpanded, confined_read, no_write, &confinement});
   tinygltf::Model model;
   std::string err, warn;
   bool ok = false;

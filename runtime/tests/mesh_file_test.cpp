@@ -1,3 +1,5 @@
+#include <sys/stat.h>
+
 #include <cstring>
 #include <string>
 #include <vector>
@@ -245,6 +247,38 @@ TEST(Obj, ErrorsNameTheLine) {
   write_file(dir / "empty.obj", "v 0 0 0\n");
   EXPECT_NE(error_of((dir / "empty.obj").string()).find("no triangles"), std::string::npos);
   EXPECT_NE(error_of((dir / "missing.obj").string()).find("no such file"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace stylrun
+
+namespace stylrun {
+namespace {
+
+// A buffer uri reaches only the mesh's own folder, and only regular files (issue: hostile
+// inputs, classes 11 and 18).
+TEST(Gltf, BufferUrisStayInTheMeshsFolderAndReadOnlyRegularFiles) {
+  test::TempDir dir;
+  const std::filesystem::path sub = dir / "mesh";
+  std::filesystem::create_directories(sub);
+  const std::string head = R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+    "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+    "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36}],
+    "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],)";
+  test::write_file(dir / "outside.bin", std::string(36, '\0'));
+  test::write_file(sub / "up.gltf", head + R"("buffers":[{"uri":"../outside.bin","byteLength":36}]})");
+  std::string e = error_of((sub / "up.gltf").string());
+  EXPECT_NE(e.find("outside the mesh's folder"), std::string::npos) << e;
+  test::write_file(sub / "etc.gltf", head + R"("buffers":[{"uri":"../../../../../../../etc/passwd","byteLength":36}]})");
+  e = error_of((sub / "etc.gltf").string());
+  EXPECT_NE(e.find("outside the mesh's folder"), std::string::npos) << e;
+  ASSERT_EQ(mkfifo((sub / "pipe.bin").c_str(), 0600), 0);
+  test::write_file(sub / "fifo.gltf", head + R"("buffers":[{"uri":"pipe.bin","byteLength":36}]})");
+  e = error_of((sub / "fifo.gltf").string());  // returns at once: a FIFO is never opened
+  EXPECT_NE(e.find("not a regular file"), std::string::npos) << e;
+  test::write_file(sub / "dot.gltf", head + R"("buffers":[{"uri":".","byteLength":36}]})");
+  e = error_of((sub / "dot.gltf").string());
+  EXPECT_NE(e.find("not a regular file"), std::string::npos) << e;
 }
 
 }  // namespace

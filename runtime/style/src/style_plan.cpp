@@ -112,10 +112,22 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
   return plan;
 }
 
-std::vector<uint32_t> shader_from_file(const fs::path& path, const std::string& language) {
+// A file a manifest names: a regular file of at most `max_bytes` (a FIFO or /dev/zero would
+// block, or never end).
+std::string read_regular_file(const fs::path& path, std::uintmax_t max_bytes, const std::string& what) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw Error("cannot read " + what + " '" + path.string() + "': " + (fs::exists(path, ec) ? "not a regular file" : "no such file"));
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec || size > max_bytes)
+    throw Error("cannot read " + what + " '" + path.string() + "': larger than " + std::to_string(max_bytes >> 20) + " MiB");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read shader '" + path.string() + "'");
-  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  if (!in) throw Error("cannot read " + what + " '" + path.string() + "'");
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+std::vector<uint32_t> shader_from_file(const fs::path& path, const std::string& language) {
+  const std::string bytes = read_regular_file(path, std::uintmax_t{64} << 20, "shader");
   if (language == "spirv") {
     if (bytes.size() % 4 != 0 || bytes.size() < 20) throw Error("'" + path.string() + "' is not SPIR-V");
     std::vector<uint32_t> words(bytes.size() / 4);
@@ -133,11 +145,10 @@ std::vector<uint32_t> shader_from_file(const fs::path& path, const std::string& 
 }  // namespace
 
 StylePlan load_plan(const fs::path& manifest) {
-  std::ifstream in(manifest);
-  if (!in) throw Error("cannot read manifest '" + manifest.string() + "'");
+  const std::string text = read_regular_file(manifest, std::uintmax_t{16} << 20, "manifest");
   json m;
   try {
-    m = json::parse(in);
+    m = json::parse(text);
   } catch (const json::exception& e) {
     throw Error("'" + manifest.string() + "' is not valid JSON: " + e.what());
   }
