@@ -12,7 +12,9 @@ cmake_minimum_required(VERSION 3.20)
 
 # Target name -> file extension, from the compiler itself (stylc --targets).
 function(_stylc_target_extension target out)
-  if(NOT DEFINED _STYLC_TARGETS)
+  # Once per configure (a global property, not the cache: a newer stylc may bring new targets).
+  get_property(_STYLC_TARGETS GLOBAL PROPERTY _STYLC_TARGETS)
+  if(NOT _STYLC_TARGETS)
     get_target_property(stylc_exe stylc::stylc LOCATION)
     execute_process(COMMAND "${stylc_exe}" --targets OUTPUT_VARIABLE text RESULT_VARIABLE rc)
     if(NOT rc EQUAL 0)
@@ -20,7 +22,8 @@ function(_stylc_target_extension target out)
     endif()
     string(STRIP "${text}" text)
     string(REPLACE "\n" ";" lines "${text}")
-    set(_STYLC_TARGETS "${lines}" CACHE INTERNAL "stylc targets and extensions")
+    set(_STYLC_TARGETS "${lines}")
+    set_property(GLOBAL PROPERTY _STYLC_TARGETS "${lines}")
   endif()
   foreach(line IN LISTS _STYLC_TARGETS)
     string(REPLACE " " ";" fields "${line}")
@@ -60,10 +63,11 @@ function(stylc_add_style name)
     file(MAKE_DIRECTORY "${dir}")
     foreach(style IN LISTS ARG_STYLES)
       get_filename_component(source "${style}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
-      get_filename_component(stem "${style}" NAME_WE)
+      get_filename_component(stem "${style}" NAME_WLE)  # as stylc names it: toon.v2.yaml -> toon.v2
       set(shader "${dir}/${stem}${ext}")
       add_custom_command(
         OUTPUT "${shader}" "${dir}/${stem}.json"
+        COMMAND "${CMAKE_COMMAND}" -E make_directory "${dir}"
         COMMAND stylc::stylc "${source}" --target "${target}" -o "${shader}" -MF "${shader}.d" -MT "${shader}"
                 ${ARG_OPTIONS}
         DEPENDS "${source}" stylc::stylc

@@ -83,8 +83,11 @@ add_library(stylc_image MODULE src/image/oiio_module.cpp)
 target_link_libraries(stylc_image PRIVATE PkgConfig::OIIO)
 set_target_properties(stylc_image PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/stylc
                                              CXX_VISIBILITY_PRESET hidden)
+# An install is found relative to the executable (BINDIR to LIBDIR/stylc), so a relocated
+# prefix (cmake --install --prefix) still finds its module.
+file(RELATIVE_PATH STYLC_MODULE_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/stylc)
 set_source_files_properties(src/image/image_io.cpp PROPERTIES COMPILE_DEFINITIONS
-  "STYLC_IMAGE_MODULE_BUILD_PATH=\"$<TARGET_FILE:stylc_image>\";STYLC_IMAGE_MODULE_INSTALL_PATH=\"${CMAKE_INSTALL_FULL_LIBDIR}/stylc/libstylc_image.so\"")
+  "STYLC_IMAGE_MODULE_BUILD_PATH=\"$<TARGET_FILE:stylc_image>\";STYLC_IMAGE_MODULE_INSTALL_PATH=\"${CMAKE_INSTALL_FULL_LIBDIR}/stylc/libstylc_image.so\";STYLC_IMAGE_MODULE_FROM_BINDIR=\"${STYLC_MODULE_FROM_BINDIR}\"")
 add_dependencies(stylc_compiler stylc_image)
 
 add_executable(stylc cli/main.cpp)

@@ -1,6 +1,8 @@
 // stylc: the command line over the compiler library, with glslc's habits.
 // Exit status: 0 success, 1 errors in the input, 2 usage errors.
+#include <pthread.h>
 #include <algorithm>
+#include <mutex>
 #include <atomic>
 #include <csignal>
 #include <filesystem>
@@ -170,8 +172,11 @@ int parse(int argc, char** argv, Args& a) {
     std::vector<std::string> stems;
     for (const std::string& p : positional) {
       const std::string stem = std::filesystem::path(p).stem().string();
-      if (std::find(stems.begin(), stems.end(), stem) != stems.end())
-        return usage_error("two styles named '" + stem + "' would write the same files in " + a.out_dir);
+      for (const std::string& other : stems)
+        // toon and toon.pre: toon's LIC pre-pass is toon.pre.glsl, toon.pre's shader too.
+        if (other == stem || stem.rfind(other + ".", 0) == 0 || other.rfind(stem + ".", 0) == 0)
+          return usage_error(other == stem ? "two styles named '" + stem + "' would write the same files in " + a.out_dir
+                                           : "styles '" + other + "' and '" + stem + "' may write the same files in " + a.out_dir);
       stems.push_back(stem);
     }
   }
@@ -240,7 +245,23 @@ int compile_many(const Args& args) {
       status[i] = compile_one(args, o, logs[i]);
     }
   };
-  const size_t threads = std::min<size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
+  // Termination signals go to one thread, which waits for any set in the middle of its renames
+  // (commit_mutex) before removing the temporaries: every style's files are whole or absent.
+  sigset_t signals;
+  sigemptyset(&signals);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&signals, sig);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);  // inherited by every thread started below
+  std::thread([signals] {
+    int sig = 0;
+    if (sigwait(&signals, &sig) != 0) return;
+    std::lock_guard<std::mutex> lock(stylc::commit_mutex());
+    stylc::remove_all_temporaries_now();
+    std::signal(sig, SIG_DFL);
+    pthread_sigmask(SIG_UNBLOCK, &signals, nullptr);
+    std::raise(sig);
+  }).detach();
+  // At most 32 threads: the temporaries of every live set fit the signal handler's table.
+  const size_t threads = std::min<size_t>({n, std::max(1u, std::thread::hardware_concurrency()), 32});
   std::vector<std::thread> pool;
   for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
   work();

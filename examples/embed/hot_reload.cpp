@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace {
 
@@ -67,13 +68,22 @@ int main(int argc, char** argv) {
   std::optional<stylc::CompileResult> good;
   const bool ok = reload(path, good);
   if (!watch) return ok ? 0 : 1;
-  std::error_code ec;
-  auto last = std::filesystem::last_write_time(path, ec);
+  // Watch what the last good compile read: the style and every image it names (an edited image
+  // map changes the atlas).
+  auto stamps = [&] {
+    std::vector<std::filesystem::file_time_type> out;
+    std::error_code ec;
+    out.push_back(std::filesystem::last_write_time(path, ec));
+    if (good)
+      for (const std::string& d : good->dependencies) out.push_back(std::filesystem::last_write_time(d, ec));
+    return out;
+  };
+  auto last = stamps();
   for (;;) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    const auto now = std::filesystem::last_write_time(path, ec);
-    if (ec || now == last) continue;
-    last = now;
+    const auto now = stamps();
+    if (now == last) continue;
     reload(path, good);
+    last = stamps();
   }
 }

@@ -164,8 +164,13 @@ int run(const cli::Options& o) {
       const StylePlan again = plan_from(*compiled);
       std::string why;
       if (again.gbuffer.bits() != plan.gbuffer.bits()) why = "it reads other G-buffer images";
-      else if (again.uniform_size != plan.uniform_size) why = "its uniform block differs";
-      else if (again.passes.size() != plan.passes.size()) why = "it has other passes";
+      else if (again.uniform_size != plan.uniform_size || again.uniforms.size() != plan.uniforms.size()) why = "its uniform block differs";
+      for (size_t i = 0; why.empty() && i < plan.uniforms.size(); ++i) {
+        const UniformMember &a = again.uniforms[i], &b = plan.uniforms[i];
+        if (a.name != b.name || a.semantic != b.semantic || a.offset != b.offset || a.light != b.light || a.param != b.param)
+          why = "its uniform block differs at member '" + b.name + "'";
+      }
+      if (why.empty() && again.passes.size() != plan.passes.size()) why = "it has other passes";
       for (size_t i = 0; why.empty() && i < plan.passes.size(); ++i)
         if (again.passes[i].inputs != plan.passes[i].inputs) why = "pass '" + plan.passes[i].name + "' binds other resources";
       if (!why.empty())

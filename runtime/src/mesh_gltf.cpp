@@ -380,7 +380,10 @@ Mesh load_gltf(const std::filesystem::path& path) {
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(ignore_image, nullptr);
-  Confinement confinement{std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec).parent_path()};
+  // The folder the file is named in (tinygltf joins uris to it), canonical: a symlinked .gltf
+  // reads its buffers beside the link.
+  Confinement confinement{std::filesystem::weakly_canonical(std::filesystem::absolute(path).parent_path(), ec)};
+  if (ec || confinement.root.empty()) throw Error(what + ": cannot resolve its folder");
   loader.SetFsCallbacks(tinygltf::FsCallbacks{confined_exists, unexpanded, confined_read, no_write, &confinement});
   tinygltf::Model model;
   std::string err, warn;

@@ -370,6 +370,11 @@ TEST_F(Cli, OutDirRefusesOptionsNamingOneFileAndStylesThatWouldCollide) {
   Result r = run_stylc("styles/toon.yaml tests/golden/styles/../../../styles/toon.yaml --out-dir " + quote(dir_.string()));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("two styles named 'toon'"), std::string::npos) << r.out;
+  fs::copy_file("styles/toon.yaml", at("woven.pre.yaml"));  // woven's LIC pre-pass is woven.pre.glsl
+  r = run_stylc("styles/woven.yaml " + quote(at("woven.pre.yaml")) + " --out-dir " + quote(dir_.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("may write the same files"), std::string::npos) << r.out;
+  fs::remove(at("woven.pre.yaml"));
   EXPECT_EQ(run_stylc("styles/toon.yaml --out-dir " + quote(at("missing"))).status, 1);
   EXPECT_EQ(files(), 0u);
 }
@@ -497,10 +502,15 @@ TEST_F(Cli, TemporariesOfADeadRunAreRemovedByTheNext) {
   waitpid(dead, nullptr, 0);  // a PID that no longer runs
   const std::string stale = at(".toon.tmp-" + std::to_string(dead) + "-0.glsl");
   const std::string live = at(".toon.tmp-" + std::to_string(getpid()) + "-7.glsl");
-  std::ofstream(stale) << "half";
-  std::ofstream(live) << "in use";
+  const std::string recent = at(".toon.tmp-" + std::to_string(dead) + "-1.glsl");
+  const std::string notes = at(".toon.tmp-2024-notes.glsl");  // not a temporary's form
+  for (const std::string& f : {stale, live, recent, notes}) std::ofstream(f) << "x";
+  // Abandoned means untouched for an hour (another PID namespace may share the folder).
+  for (const std::string& f : {stale, live, notes}) fs::last_write_time(f, fs::file_time_type::clock::now() - std::chrono::hours(2));
   Result r = run_stylc("styles/toon.yaml -o " + quote(at("toon.glsl")));
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_FALSE(fs::exists(stale));
   EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(recent));
+  EXPECT_TRUE(fs::exists(notes));
 }

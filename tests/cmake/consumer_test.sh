@@ -45,7 +45,9 @@ if [ "$GEN" = Ninja ]; then
 else
   # CMake's Makefiles re-enter their sub-makes on every run, so `make -q` on the top level is
   # always "out of date"; ask the style target's own makefile about its outputs instead.
-  outputs=$(cd "$T/b" && ls game_styles/*/*.json game_styles/glsl/*.glsl game_styles/spirv/*.spv | sed "s|^|$T/b/|")
+  # build.make names the outputs relative to the build folder.
+  outputs=$(cd "$T/b" && ls game_styles/*/*.json game_styles/glsl/*.glsl game_styles/spirv/*.spv)
+  grep -q 'game_styles/glsl/skin.glsl:' "$T/b/CMakeFiles/game_styles.dir/build.make" || fail "build.make has no rule for the outputs"
   (cd "$T/b" && make -q -f CMakeFiles/game_styles.dir/build.make $outputs) || fail "make -q: outputs out of date"
 fi
 build again || { cat "$T/again.log"; fail "second build"; }
@@ -54,6 +56,15 @@ build again || { cat "$T/again.log"; fail "second build"; }
 # 3. The image skin.yaml reads: skin alone, for each target.
 sleep 1
 touch "$P/ramps/skin.png"
+if [ "$GEN" = Ninja ]; then
+  ninja -C "$T/b" -n > "$T/dry2.log"
+  grep -q 'stylc styles/skin.yaml' "$T/dry2.log" || fail "ninja -n does not see the touched image"
+else
+  # The same question as above, now expected to say "out of date": the check can fail.
+  if (cd "$T/b" && make -q -f CMakeFiles/game_styles.dir/build.make $outputs); then
+    fail "make -q does not see the touched image"
+  fi
+fi
 build image || { cat "$T/image.log"; fail "build after touching the image"; }
 [ "$(compiled image)" = "$(printf 'stylc styles/skin.yaml (glsl)\nstylc styles/skin.yaml (spirv)')" ] ||
   fail "touching skin.png compiled: $(compiled image)"

@@ -3,6 +3,7 @@
 // name, and only when all of them are complete are they renamed into place. On any failure the
 // temporaries are removed, so no output file is created and no existing one changes.
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -43,5 +44,9 @@ class OutputSet {
 
 // For signal handlers: removes every temporary of every live OutputSet (async-signal-safe).
 void remove_all_temporaries_now();
+// Held by every OutputSet while it renames its temporaries into place. A program committing sets
+// from several threads handles termination signals in one thread that takes this lock first, so
+// a set halfway through its renames is never cut (stylc --out-dir does).
+std::mutex& commit_mutex();
 
 }  // namespace stylc

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -61,6 +62,11 @@ std::string temp_name(const std::string& path) {
 void remove_all_temporaries_now() {
   for (int i = 0; i < kMaxTemps; ++i)
     if (g_used[i]) unlink(g_temps[i]);
+}
+
+std::mutex& commit_mutex() {
+  static std::mutex m;
+  return m;
 }
 
 OutputSet::~OutputSet() { remove_temporaries(); }
@@ -136,14 +142,23 @@ namespace {
 void remove_stale_temporaries(const std::string& output) {
   const fs::path p(output);
   const std::string prefix = "." + p.stem().string().substr(0, 150) + ".tmp-";
+  const std::string suffix = p.extension().string().substr(0, 40);
+  // A process in another PID namespace (a container sharing the folder) may look dead from
+  // here: only a temporary untouched for an hour is taken as abandoned.
+  const auto cutoff = fs::file_time_type::clock::now() - std::chrono::hours(1);
   std::error_code ec;
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (name.rfind(prefix, 0) != 0) continue;
-    const std::string rest = name.substr(prefix.size());
+    // Exactly PID-N followed by the output's extension, as temp_name() writes it.
+    if (name.size() < prefix.size() + suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const std::string rest = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
     const size_t dash = rest.find('-');
-    if (dash == 0 || dash == std::string::npos) continue;
+    if (dash == 0 || dash == std::string::npos || dash + 1 == rest.size() ||
+        rest.find_first_not_of("0123456789", dash + 1) != std::string::npos)
+      continue;
     long pid = 0;
     for (size_t i = 0; i < dash; ++i) {
       if (rest[i] < '0' || rest[i] > '9' || pid > 1 << 22) {
@@ -154,6 +169,8 @@ void remove_stale_temporaries(const std::string& output) {
     }
     if (pid <= 0 || pid == getpid()) continue;
     if (kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // running, or not ours to judge
+    std::error_code tec;
+    if (fs::last_write_time(it->path(), tec) > cutoff || tec) continue;
     std::error_code ignored;
     fs::remove(it->path(), ignored);
   }
@@ -195,6 +212,7 @@ bool OutputSet::commit(std::string& error) {
     sigset_t& mask;
     ~Restore() { pthread_sigmask(SIG_SETMASK, &mask, nullptr); }
   } restore{previous};
+  std::lock_guard<std::mutex> renaming(commit_mutex());
   for (auto& e : entries_) {
     std::error_code ec;
     fs::rename(e.temp, e.path, ec);

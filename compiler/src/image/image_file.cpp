@@ -20,8 +20,11 @@ std::optional<std::vector<std::array<double, 4>>> read_image_row(const std::stri
     error = "row " + std::to_string(row) + " is outside the image (height " + std::to_string(info->height) + ")";
     return std::nullopt;
   }
-  if (info->width < 1 || info->width > kMaxImageWidth || info->channels < 1 || info->channels > 64) {
-    error = "unsupported image size";
+  // Reading a row decodes every row above it: the height is bounded too.
+  if (info->width < 1 || info->width > kMaxImageWidth || info->height > kMaxImageHeight || info->channels < 1 ||
+      info->channels > 64) {
+    error = "unsupported image size " + std::to_string(info->width) + "x" + std::to_string(info->height) + " (at most " +
+            std::to_string(kMaxImageWidth) + "x" + std::to_string(kMaxImageHeight) + ")";
     return std::nullopt;
   }
   const int nc = info->channels;

@@ -21,5 +21,6 @@ std::optional<ImageInfo> probe_image(const std::string& path, std::string& error
 std::optional<std::vector<std::array<double, 4>>> read_image_row(const std::string& path, int row, std::string& error);
 
 inline constexpr int kMaxImageWidth = 16384;
+inline constexpr int kMaxImageHeight = 65536;
 
 }  // namespace stylc

@@ -1,17 +1,23 @@
 // stylc/image_io.h: PNG in-process, everything else through the image module, loaded on first
-// use from $STYLC_IMAGE_MODULE if set, else from lib/stylc/ beside the binary that holds this
-// code (bin/../lib/stylc in the build tree and in an install), then the build and install paths.
+// use from $STYLC_IMAGE_MODULE if set, else relative to the binary that holds this code
+// (bin/../lib/stylc in the build tree, BINDIR/../LIBDIR/stylc in an install), then the build
+// and install paths compiled in.
 #include "stylc/image_io.h"
 
 #include <dlfcn.h>
 
+#include <atomic>
 #include <filesystem>
+#include <string_view>
 #include <mutex>
 
 #include "image/png_io.h"
 
 #ifndef STYLC_IMAGE_MODULE_BUILD_PATH
 #define STYLC_IMAGE_MODULE_BUILD_PATH ""
+#endif
+#ifndef STYLC_IMAGE_MODULE_FROM_BINDIR
+#define STYLC_IMAGE_MODULE_FROM_BINDIR "../lib/stylc"
 #endif
 #ifndef STYLC_IMAGE_MODULE_INSTALL_PATH
 #define STYLC_IMAGE_MODULE_INSTALL_PATH ""
@@ -31,20 +37,27 @@ struct Module {
 
 std::once_flag g_once;
 Module g_module;
-bool g_loaded = false;
+std::atomic<bool> g_loaded{false};
 
 std::vector<std::string> candidates() {
   std::vector<std::string> out;
   // Set, it is the only place looked at (to pin a module, or to run without one).
   if (const char* env = std::getenv("STYLC_IMAGE_MODULE"); env && *env) return {env};
-  Dl_info self{};
-  if (dladdr(reinterpret_cast<void*>(&candidates), &self) && self.dli_fname) {
-    std::error_code ec;
-    const fs::path here = fs::canonical(self.dli_fname, ec).parent_path();
-    if (!ec) {
-      out.push_back((here / "../lib/stylc/libstylc_image.so").lexically_normal().string());
-      out.push_back((here / "stylc/libstylc_image.so").string());
-    }
+  // The binary holding this code: a shared library's own path from dladdr, else the executable
+  // (/proc/self/exe: dladdr would give argv[0], which need not be a path).
+  fs::path self;
+  Dl_info info{};
+  std::error_code ec;
+  if (dladdr(reinterpret_cast<void*>(&candidates), &info) && info.dli_fname &&
+      std::string_view(info.dli_fname).find(".so") != std::string_view::npos)
+    self = fs::canonical(info.dli_fname, ec);
+  if (self.empty()) self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec && !self.empty()) {
+    const fs::path here = self.parent_path();
+    // The build tree's layout (bin/, lib/stylc/), then the install's (BINDIR to LIBDIR/stylc).
+    out.push_back((here / "../lib/stylc/libstylc_image.so").lexically_normal().string());
+    out.push_back((here / STYLC_IMAGE_MODULE_FROM_BINDIR / "libstylc_image.so").lexically_normal().string());
+    out.push_back((here / "stylc/libstylc_image.so").string());
   }
   for (const char* p : {STYLC_IMAGE_MODULE_BUILD_PATH, STYLC_IMAGE_MODULE_INSTALL_PATH})
     if (*p) out.push_back(p);

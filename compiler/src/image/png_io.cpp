@@ -1,6 +1,6 @@
 // PNG with libpng, in-process: the atlas of almost every style, and most image maps. libpng
-// reports errors by longjmp, so every function keeps its C++ objects outside the setjmp scope
-// and reads and writes them only through pointers set up before it.
+// reports errors by longjmp: each function that calls setjmp (probe_core, read_core, write_core)
+// has only trivial locals of its own; the containers and libpng's state belong to its caller.
 #include "image/png_io.h"
 
 #include <png.h>
@@ -22,8 +22,9 @@ void on_error(png_structp png, png_const_charp message) {
   // libpng's stdio reader says only "Read Error" when the file ends early.
   if (std::strcmp(message, "Read Error") == 0) message = "the file ends early (truncated)";
   std::snprintf(e->text, sizeof e->text, "%s", message);
-  for (char* c = e->text; *c; ++c)
-    if (c == e->text && *c >= 'A' && *c <= 'Z') *c = static_cast<char>(*c - 'A' + 'a');
+  // "Read Error" -> "read Error", but a chunk name ("IDAT: CRC error") stays as it is.
+  if (e->text[0] >= 'A' && e->text[0] <= 'Z' && e->text[1] >= 'a' && e->text[1] <= 'z')
+    e->text[0] = static_cast<char>(e->text[0] - 'A' + 'a');
   std::longjmp(png_jmpbuf(png), 1);
 }
 
@@ -82,38 +83,44 @@ bool is_png_path(const std::string& path) {
   return ext == "png";
 }
 
-bool png_probe(const std::string& path, Info& out, std::string& error) {
-  Reader r;
-  if (!open_reader(r, path, error)) return false;
-  if (setjmp(png_jmpbuf(r.png))) {
-    error = r.error.text;
-    return false;
-  }
+namespace {
+
+// The functions that call setjmp keep no automatic objects of their own that change after it:
+// the caller owns every container and the Reader (whose error text libpng's handler fills).
+bool probe_core(Reader& r, Info* out) {
+  if (setjmp(png_jmpbuf(r.png))) return false;
   png_read_info(r.png, r.info);
   expand(r.png, r.info);
   png_read_update_info(r.png, r.info);
-  out.width = static_cast<int>(png_get_image_width(r.png, r.info));
-  out.height = static_cast<int>(png_get_image_height(r.png, r.info));
-  out.channels = png_get_channels(r.png, r.info);
+  out->width = static_cast<int>(png_get_image_width(r.png, r.info));
+  out->height = static_cast<int>(png_get_image_height(r.png, r.info));
+  out->channels = png_get_channels(r.png, r.info);
   return true;
 }
 
-bool png_read(const std::string& path, int only_row, size_t max_bytes, Info& out, std::vector<float>& pixels,
-              std::string& error) {
+}  // namespace
+
+bool png_probe(const std::string& path, Info& out, std::string& error) {
   Reader r;
-  std::vector<unsigned char> row_bytes;
-  std::vector<unsigned char> whole;  // interlaced images only: every row is needed at once
-  std::vector<png_bytep> row_pointers;
   if (!open_reader(r, path, error)) return false;
-  std::vector<png_bytep>* pointers = &row_pointers;
-  Info* info_out = &out;
-  std::vector<float>* pixels_out = &pixels;
-  std::vector<unsigned char>* row_buffer = &row_bytes;
-  std::vector<unsigned char>* whole_buffer = &whole;
-  if (setjmp(png_jmpbuf(r.png))) {
+  if (!probe_core(r, &out)) {
     error = r.error.text;
     return false;
   }
+  return true;
+}
+
+namespace {
+
+struct ReadBuffers {
+  std::vector<unsigned char> row;    // one decoded row
+  std::vector<unsigned char> whole;  // interlaced images only: every row is needed at once
+  std::vector<png_bytep> pointers;
+  std::string too_large;             // set instead of reading when the header asks too much
+};
+
+bool read_core(Reader& r, int only_row, size_t max_bytes, Info* out, std::vector<float>* pixels, ReadBuffers* b) {
+  if (setjmp(png_jmpbuf(r.png))) return false;
   png_read_info(r.png, r.info);
   expand(r.png, r.info);
   const int passes = png_set_interlace_handling(r.png);
@@ -126,16 +133,16 @@ bool png_read(const std::string& path, int only_row, size_t max_bytes, Info& out
   // Checked from the header, before anything the size of the image is allocated.
   if (static_cast<double>(width) * rows_kept * channels * sizeof(float) > static_cast<double>(max_bytes) ||
       (passes > 1 && static_cast<double>(rowbytes) * height > static_cast<double>(max_bytes))) {
-    error = "image too large: " + std::to_string(width) + "x" + std::to_string(height) +
-            (passes > 1 ? " interlaced" : "") + " (at most " + std::to_string(max_bytes >> 20) + " MiB decoded)";
+    b->too_large = "image too large: " + std::to_string(width) + "x" + std::to_string(height) +
+                   (passes > 1 ? " interlaced" : "") + " (at most " + std::to_string(max_bytes >> 20) + " MiB decoded)";
     return false;
   }
   if (only_row >= static_cast<int>(height)) {
-    error = "row " + std::to_string(only_row) + " is outside the image (height " + std::to_string(height) + ")";
+    b->too_large = "row " + std::to_string(only_row) + " is outside the image (height " + std::to_string(height) + ")";
     return false;
   }
-  *info_out = Info{static_cast<int>(width), static_cast<int>(height), channels};
-  pixels_out->assign(static_cast<size_t>(width) * rows_kept * channels, 0.0f);
+  *out = Info{static_cast<int>(width), static_cast<int>(height), channels};
+  pixels->assign(static_cast<size_t>(width) * rows_kept * channels, 0.0f);
   const float scale = depth == 16 ? 1.0f / 65535.0f : 1.0f / 255.0f;
   auto convert = [&](const unsigned char* src, float* dst) {
     for (size_t i = 0; i < static_cast<size_t>(width) * channels; ++i) {
@@ -145,59 +152,95 @@ bool png_read(const std::string& path, int only_row, size_t max_bytes, Info& out
     }
   };
   if (passes > 1) {
-    whole_buffer->resize(rowbytes * height);
-    pointers->resize(height);
-    for (png_uint_32 y = 0; y < height; ++y) (*pointers)[y] = whole_buffer->data() + y * rowbytes;
-    png_read_image(r.png, pointers->data());
+    b->whole.resize(rowbytes * height);
+    b->pointers.resize(height);
+    for (png_uint_32 y = 0; y < height; ++y) b->pointers[y] = b->whole.data() + y * rowbytes;
+    png_read_image(r.png, b->pointers.data());
     for (size_t y = 0; y < rows_kept; ++y)
-      convert(whole_buffer->data() + (only_row >= 0 ? only_row : y) * rowbytes,
-              pixels_out->data() + y * width * channels);
+      convert(b->whole.data() + (only_row >= 0 ? only_row : y) * rowbytes, pixels->data() + y * width * channels);
     return true;
   }
-  row_buffer->resize(rowbytes);
+  b->row.resize(rowbytes);
   const png_uint_32 last = only_row >= 0 ? static_cast<png_uint_32>(only_row) : height - 1;
   for (png_uint_32 y = 0; y <= last; ++y) {
-    png_read_row(r.png, row_buffer->data(), nullptr);
-    if (only_row < 0) convert(row_buffer->data(), pixels_out->data() + static_cast<size_t>(y) * width * channels);
-    else if (y == last) convert(row_buffer->data(), pixels_out->data());
+    png_read_row(r.png, b->row.data(), nullptr);
+    if (only_row < 0) convert(b->row.data(), pixels->data() + static_cast<size_t>(y) * width * channels);
+    else if (y == last) convert(b->row.data(), pixels->data());
   }
   return true;
 }
 
+}  // namespace
+
+bool png_read(const std::string& path, int only_row, size_t max_bytes, Info& out, std::vector<float>& pixels,
+              std::string& error) {
+  if (only_row < -1) {
+    error = "row " + std::to_string(only_row) + " is outside the image";
+    return false;
+  }
+  Reader r;
+  ReadBuffers buffers;
+  if (!open_reader(r, path, error)) return false;
+  if (!read_core(r, only_row, max_bytes, &out, &pixels, &buffers)) {
+    error = buffers.too_large.empty() ? std::string(r.error.text) : buffers.too_large;
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+struct Writer {
+  FILE* file = nullptr;
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ErrorText error;
+  ~Writer() {
+    if (png) png_destroy_write_struct(&png, info ? &info : nullptr);
+    if (file) std::fclose(file);
+  }
+};
+
+bool write_core(Writer& w, int width, int height, int channels, int bit_depth, const void* data) {
+  if (setjmp(png_jmpbuf(w.png))) return false;
+  static const int kTypes[] = {0, PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGBA};
+  png_init_io(w.png, w.file);
+  png_set_IHDR(w.png, w.info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth,
+               kTypes[channels], PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(w.png, w.info);
+  if (bit_depth == 16) png_set_swap(w.png);  // little-endian words (x86, ARM) to PNG's big-endian
+  const size_t stride = static_cast<size_t>(width) * channels * (bit_depth / 8);
+  for (int y = 0; y < height; ++y)
+    png_write_row(w.png, static_cast<png_const_bytep>(data) + static_cast<size_t>(y) * stride);
+  png_write_end(w.png, nullptr);
+  return true;
+}
+
+}  // namespace
+
 bool png_write(const std::string& path, int width, int height, int channels, int bit_depth, const void* data,
                std::string& error) {
-  FILE* file = std::fopen(path.c_str(), "wb");
-  if (!file) {
+  Writer w;
+  w.file = std::fopen(path.c_str(), "wb");
+  if (!w.file) {
     error = std::string("cannot create the file: ") + std::strerror(errno);
     return false;
   }
-  ErrorText text;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &text, on_error, on_warning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    if (png) png_destroy_write_struct(&png, nullptr);
-    std::fclose(file);
+  w.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &w.error, on_error, on_warning);
+  w.info = w.png ? png_create_info_struct(w.png) : nullptr;
+  if (!w.info) {
     error = "out of memory";
     return false;
   }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    std::fclose(file);
-    error = text.text;
+  if (!write_core(w, width, height, channels, bit_depth, data)) {
+    error = w.error.text;
     return false;
   }
-  static const int kTypes[] = {0, PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGBA};
-  png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth,
-               kTypes[channels], PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  if (bit_depth == 16) png_set_swap(png);  // native little-endian words to PNG's big-endian
-  const size_t stride = static_cast<size_t>(width) * channels * (bit_depth / 8);
-  for (int y = 0; y < height; ++y)
-    png_write_row(png, static_cast<png_const_bytep>(data) + static_cast<size_t>(y) * stride);
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  if (std::fclose(file) != 0) {
+  png_destroy_write_struct(&w.png, &w.info);
+  w.png = nullptr;
+  const int closed = std::fclose(w.file);
+  w.file = nullptr;
+  if (closed != 0) {
     error = std::string("cannot write the file: ") + std::strerror(errno);
     return false;
   }
