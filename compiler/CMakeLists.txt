@@ -30,12 +30,13 @@ add_library(stylc_compiler STATIC
   src/image/png_io.cpp
   src/bake/map_baker.cpp
   src/bake/atlas.cpp
-  src/ir/ops.cpp
+  src/ops/op_table.cpp
   src/ir/ir.cpp
   src/ir/ir_parse.cpp
   src/lower/lower.cpp
   src/analysis/requirements.cpp
   src/passes/partition.cpp
+  src/passes/resources.cpp
   src/passes/pass_graph.cpp
   src/transforms/map_table.cpp
   src/transforms/fold_constants.cpp
@@ -45,7 +46,6 @@ add_library(stylc_compiler STATIC
   src/transforms/optimize.cpp
   src/emit/template_library.cpp
   src/emit/std140.cpp
-  src/emit/resources.cpp
   src/emit/glsl_writer.cpp
   src/emit/lic_writer.cpp
   src/emit/pass_writer.cpp

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "stylc/artifacts.h"
 #include "stylc/diagnostics.h"
 #include "stylc/ir.h"
 #include "stylc/maps.h"
@@ -36,20 +37,6 @@ struct CompileOptions {
   std::string manifest_path;              // default: OUT.json
   std::string atlas_path;                 // default: OUT.atlas.png (.exr for float32)
   QualityOverrides quality;
-};
-
-// One pass of a style, in execution order. A style without LIC has only the style pass.
-struct PassArtifact {
-  std::string name;                  // "pre", "field0", ..., "lic0", "lic1", ..., "style"
-  std::string kind;                  // "prepass", "field", "lic" or "style"
-  std::string glsl;                  // GLSL 450 for Vulkan, as checked by glslang
-  std::vector<uint32_t> spirv;
-  std::string file;                  // what the target writes (text or binary)
-  ResourcePlan resources;            // this pass's bindings (set 0)
-  std::vector<std::string> outputs;  // names of its output images ("pre0", "lic0", "color")
-  std::string path;                  // its shader file
-  // Drawn over ((width + 1) / 2, (height + 1) / 2) with outputs that size (field passes).
-  bool half_resolution = false;
 };
 
 // Wall time of each stage of the last compile(), in milliseconds (for bench/; never asserted).

@@ -1,11 +1,11 @@
 #pragma once
-// The IR's operations and the one table that describes them (src/ir/ops.cpp). Every stage that
+// The IR's operations and the one table that describes them (src/ops/op_table.cpp). Every stage that
 // needs to know something about an operation asks the table instead of spelling operations out:
 // the printer and parser (name), verify (arity, reference kind), CSE (commutative), analysis
 // (what it needs from the G-buffer and the uniforms), the writers (the snippet that computes it)
 // and the resolver (which parametrizations a behavior may name).
 //
-// Adding a base parametrization: an enumerator here, a row in src/ir/ops.cpp, its snippet in
+// Adding a base parametrization: an enumerator here, a row in src/ops/op_table.cpp, its snippet in
 // templates/nodes.glsl and templates/lib/, its formula in the CPU reference
 // (runtime/reference/reference_evaluator.cpp), and tests. docs/compiler.md walks through it.
 #include <cstdint>

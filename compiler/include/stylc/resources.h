@@ -1,7 +1,7 @@
 #pragma once
 // The resources one compiled pass binds: its uniform block (members with their meaning) and the
 // set/binding of every G-buffer image, the atlas and earlier passes' images. The writers and the
-// manifest writer both read this plan (emit/resources.h builds it), so the shader and the
+// manifest writer both read this plan (passes/resources.h builds it), so the shader and the
 // manifest cannot disagree.
 #include <array>
 #include <optional>

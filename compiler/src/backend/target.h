@@ -8,7 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "stylc/compiler.h"
+#include "stylc/artifacts.h"
+#include "stylc/resources.h"
 
 namespace stylc {
 

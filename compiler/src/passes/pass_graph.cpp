@@ -1,7 +1,7 @@
 #include "passes/pass_graph.h"
 
 #include "analysis/requirements.h"
-#include "emit/resources.h"
+#include "passes/resources.h"
 
 namespace stylc {
 

@@ -1,4 +1,5 @@
-// The operation table (stylc/ops.h). One row per operation, in enum order.
+// The operation table (stylc/ops.h). One row per operation, in enum order. It sits in a folder of
+// its own, below every stage that reads it: the resolver, lowering, the IR, analysis, the writer.
 #include "stylc/ops.h"
 
 namespace stylc::ir {

@@ -1,4 +1,4 @@
-#include "emit/resources.h"
+#include "passes/resources.h"
 
 #include <cctype>
 #include <cmath>
