@@ -36,6 +36,7 @@ add_library(stylc_compiler STATIC
   src/lower/lower.cpp
   src/analysis/requirements.cpp
   src/passes/partition.cpp
+  src/passes/std140.cpp
   src/passes/resources.cpp
   src/passes/pass_graph.cpp
   src/transforms/map_table.cpp
@@ -45,7 +46,6 @@ add_library(stylc_compiler STATIC
   src/transforms/eliminate_dead_code.cpp
   src/transforms/optimize.cpp
   src/emit/template_library.cpp
-  src/emit/std140.cpp
   src/emit/glsl_writer.cpp
   src/emit/lic_writer.cpp
   src/emit/pass_writer.cpp
