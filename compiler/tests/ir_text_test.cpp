@@ -191,6 +191,23 @@ TEST(IrTransforms, DeadCodeDropsLayersUnderAnOpaqueOneAndTheirNodes) {
             "layer 'over': %0 color_map warm blend normal opacity 1\n");
 }
 
+// A transform that creates a map appends it to its module and registers it with the MapTable,
+// which bakes it on demand like the style's own (transforms/transform.h).
+TEST(IrTransforms, AMapATransformCreatesIsBakedOnDemand) {
+  IrPass p(kDecls + "%0 = silhouette\nlayer 'l': %0 color_map grey blend normal opacity 1\n");
+  Map created;
+  created.name = "half";
+  created.resolution = 16;
+  created.stops = {MapStop{0, {0.5, 0.5, 0.5, 1}, {}}, MapStop{1, {0.5, 0.5, 0.5, 1}, {}}};
+  const int index = p.maps.add(created);
+  EXPECT_EQ(index, static_cast<int>(p.module.maps.size()));
+  const BakedMap* baked = p.maps.baked(index);
+  ASSERT_NE(baked, nullptr);
+  EXPECT_EQ(baked->resolution(), 16);
+  EXPECT_NEAR((*p.maps.quantized(index))[7][0], 128 / 255.0, 1e-12);
+  EXPECT_NE(p.maps.baked(0), nullptr) << "the module's own maps are still there";
+}
+
 TEST(IrTransforms, DeclarationsSurviveEveryTransform) {
   IrPass p(kDecls + "%0 = silhouette\nlayer 'l': %0 color_map grey blend normal opacity 1\n");
   const ir::Module out = optimize(p.module, p.ctx);

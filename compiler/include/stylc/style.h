@@ -150,6 +150,5 @@ bool apply_quality_setting(const std::string& setting, Quality& quality, std::st
 std::vector<std::string> quality_settings(const Quality& quality);
 
 const char* blend_name(BlendMode m);
-const char* behavior_op_name(Behavior::Op op);
 
 }  // namespace stylc

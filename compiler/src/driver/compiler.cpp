@@ -37,7 +37,7 @@ std::string target_extension(const std::string& target) {
 
 std::vector<std::string> target_names() {
   std::vector<std::string> out;
-  for (const Backend* b : backends()) out.emplace_back(b->name());
+  for (const auto& [name, extension] : targets()) out.push_back(name);
   return out;
 }
 

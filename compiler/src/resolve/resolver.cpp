@@ -19,21 +19,6 @@ const char* blend_name(BlendMode m) {
   return "?";
 }
 
-const char* behavior_op_name(Behavior::Op op) {
-  using Op = Behavior::Op;
-  switch (op) {
-    case Op::Constant: return "constant";
-    case Op::Parametrization: return "parametrization";
-    case Op::Multiply: return "multiply";
-    case Op::Screen: return "screen";
-    case Op::Invert: return "invert";
-    case Op::Map: return "map";
-    case Op::Offset: return "offset";
-    case Op::Texture: return "texture";
-  }
-  return "?";
-}
-
 namespace {
 
 // Top-level sections are collected first and resolved in dependency order below.
