@@ -78,6 +78,8 @@ add_library(stylc_runtime
   src/mesh.cpp
   src/mesh_builtin.cpp
   src/mesh_gltf.cpp
+  src/gltf/gltf_accessors.cpp
+  src/gltf/gltf_model.cpp
   src/mesh_normals.cpp
   src/mesh_obj.cpp
   src/pixel_format.cpp
@@ -109,6 +111,7 @@ add_executable(stylc_runtime_tests
   tests/context_test.cpp
   tests/fullscreen_pass_test.cpp
   tests/gbuffer_test.cpp
+  tests/gltf_conformance_test.cpp
   tests/mesh_builtin_test.cpp
   tests/mesh_file_test.cpp
   tests/mesh_processing_test.cpp

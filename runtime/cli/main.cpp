@@ -1,5 +1,7 @@
 // stylrun: renders a mesh with a style on headless Vulkan and checks it against the CPU
 // reference. Exit status: 0 success, 1 errors (input, device, validation), 2 usage errors.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +10,7 @@
 
 #include "images.h"
 #include "options.h"
+#include "staged_files.h"
 #include "stylc/compiler.h"
 #include "stylrun/error.h"
 #include "stylrun/image_io.h"
@@ -19,6 +22,8 @@ namespace fs = std::filesystem;
 using namespace stylrun;
 
 namespace {
+
+using cli::StagedFiles;
 
 struct Failure : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -64,8 +69,12 @@ nlohmann::json matrix_json(const glm::mat4& m) {
 }
 
 void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc::CompileResult* compiled,
-                       const FrameUniforms& frame) {
-  fs::create_directories(dir);
+                       const FrameUniforms& frame, StagedFiles& staged) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Failure("cannot make the folder " + dir.string() + ": " + ec.message());
+  const auto write_exr = [&](const fs::path& path, const FloatImage& img) { stylrun::write_exr(staged.stage(path), img); };
+  const auto write_png = [&](const fs::path& path, const FloatImage& img) { stylrun::write_png(staged.stage(path), img); };
   const GBuffer& g = renderer.gbuffer();
   const FloatImage normal = g.read_back(GBufferChannel::normal);
   for (GBufferChannel ch : g.channels().list()) {
@@ -116,7 +125,49 @@ void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc
                       {"fov_y_degrees", glm::degrees(frame.camera.fov_y)},
                       {"view_uniform", {frame.view.x, frame.view.y, frame.view.z, frame.view.w}}};
   for (const auto& [name, v] : frame.lights) view["lights"][name] = {{"view_direction", {v.x, v.y, v.z}}, {"intensity", v.w}};
-  std::ofstream(dir / "view.json") << view.dump(2) << "\n";
+  const fs::path view_json = staged.stage(dir / "view.json");
+  std::ofstream out(view_json);
+  out << view.dump(2) << "\n";
+  if (!out.flush()) throw Failure("cannot write " + (dir / "view.json").string());
+}
+
+// The style a manifest was compiled from: "file" is relative to the manifest's folder, like its
+// shaders; "source" (the path as stylc was given it) is only a fallback for manifests written
+// before "file" existed.
+fs::path manifest_style_file(const std::string& manifest) {
+  std::ifstream in(manifest);
+  const auto m = nlohmann::json::parse(in, nullptr, false);  // load_plan() has parsed it already
+  const nlohmann::json* style = !m.is_discarded() && m.is_object() && m.contains("style") ? &m.at("style") : nullptr;
+  if (style && style->is_object() && style->contains("file") && style->at("file").is_string())
+    return fs::path(manifest).parent_path() / style->at("file").get<std::string>();
+  if (style && style->is_object() && style->contains("source") && style->at("source").is_string())
+    return fs::path(style->at("source").get<std::string>());
+  throw Failure(manifest + ": style.file (a string) is needed to find the style for --validate or --debug-views");
+}
+
+// What the G-buffer, the passes' outputs and the read-backs of one frame take, checked before any
+// of it is allocated: an image 8193 pixels square would otherwise ask for gigabytes.
+constexpr uint64_t kFrameMemoryBudget = uint64_t{4} << 30;
+
+void check_frame_memory(const StylePlan& plan, const cli::Options& o) {
+  uint64_t images = plan.gbuffer.list().size() + 2;  // the channels, a depth buffer, a read-back
+  for (const PassPlan& p : plan.passes) images += p.outputs.size();
+  const uint64_t bytes = uint64_t{o.width} * o.height * 16 * images;  // RGBA32F
+  if (bytes > kFrameMemoryBudget)
+    throw Failure("--size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " needs about " +
+                  std::to_string(bytes >> 20) + " MiB for this style's " + std::to_string(images) +
+                  " images, more than the " + std::to_string(kFrameMemoryBudget >> 20) + " MiB stylrun allows");
+}
+
+// From an explicit camera distance the mesh may be far too small to see: say so rather than
+// write an empty image.
+void check_visible(const BoundingSphere& bounds, const cli::Options& o) {
+  if (!o.view.orbit.distance) return;
+  const float half = std::tan(glm::radians(o.view.orbit.fov_y_deg) * 0.5f);
+  const float pixels = bounds.radius / (*o.view.orbit.distance * half) * static_cast<float>(o.height) * 0.5f;
+  if (pixels < 0.5f)
+    throw Failure("from camera distance " + std::to_string(*o.view.orbit.distance) + " the mesh (bounding radius " +
+                  std::to_string(bounds.radius) + ") is smaller than a pixel");
 }
 
 // Whole frames again (G-buffer and style pass), the first one's JIT warm-up excluded: median
@@ -149,16 +200,19 @@ int run(const cli::Options& o) {
     plan = load_plan(o.manifest);
     if (o.validate || !o.debug_views.empty()) {
       // The reference (and per-node debug views) need the style itself: the manifest names it.
+      const fs::path source = manifest_style_file(o.manifest);
       std::ifstream in(o.manifest);
-      const auto m = nlohmann::json::parse(in);
+      const auto m = nlohmann::json::parse(in, nullptr, false);
       // With the quality settings it was compiled with, or the reference would be another style's.
-      const auto& style = m.at("style");
-      // "file" is relative to the manifest's folder, like its shaders; "source" (the path as
-      // stylc was given it) is only a fallback for manifests written before "file" existed.
-      const fs::path source = style.contains("file") && style.at("file").is_string()
-                                  ? fs::path(o.manifest).parent_path() / style.at("file").get<std::string>()
-                                  : fs::path(style.at("source").get<std::string>());
-      compiled = compile_style(source.string(), style.value("quality_settings", std::vector<std::string>{}));
+      std::vector<std::string> settings;
+      if (!m.is_discarded() && m.contains("style") && m.at("style").contains("quality_settings")) {
+        const auto& q = m.at("style").at("quality_settings");
+        for (const auto& v : q.is_array() ? q : nlohmann::json::array()) {
+          if (!v.is_string()) throw Failure(o.manifest + ": style.quality_settings must be strings");
+          settings.push_back(v.get<std::string>());
+        }
+      }
+      compiled = compile_style(source.string(), settings);
       // The style found must be the one the manifest was compiled from: another one would be
       // validated against (and its debug views bound to) resources that are not there.
       const StylePlan again = plan_from(*compiled);
@@ -178,18 +232,25 @@ int run(const cli::Options& o) {
                       " was compiled from (" + why + ")");
     }
   }
+  check_frame_memory(plan, o);
+  Mesh mesh = load_mesh(o.mesh, o.mesh_options);
+  for (const std::string& w : mesh.warnings) std::cerr << "stylrun: warning: " << o.mesh << ": " << w << "\n";
+  const BoundingSphere bounds = bounding_sphere(mesh);
+  check_visible(bounds, o);
   ContextOptions copts;
   copts.device = o.device;
   copts.validation = o.vulkan_validation;
   Context ctx(copts);
-  Mesh mesh = load_mesh(o.mesh);
   GpuMesh gpu_mesh(ctx, mesh);
-  const BoundingSphere bounds = bounding_sphere(mesh);
   StyleRenderer renderer(ctx, plan, {o.width, o.height});
 
   bool all_valid = true;
-  std::vector<FloatImage> frames;
-  std::vector<std::pair<fs::path, FloatImage>> outputs;
+  StagedFiles staged;
+  // Frames are written as they are rendered; the sheet keeps only their thumbnails.
+  std::vector<FloatImage> thumbnails;
+  // Cells of at most 256 pixels, the sheet at most 4096 a side (1024 frames: 128-pixel cells).
+  const auto columns = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(o.frames))));
+  const uint32_t kSheetCell = std::clamp<uint32_t>(4096 / columns, 16, 256);
   for (int i = 0; i < o.frames; ++i) {
     ViewSettings view = o.view;
     const float turn = 360.0f * static_cast<float>(i) / static_cast<float>(o.frames);
@@ -201,20 +262,23 @@ int run(const cli::Options& o) {
       std::cout << (o.frames > 1 ? "frame " + std::to_string(i) + "\n" : "") << report.text();
       all_valid = all_valid && report.passed();
     }
-    if (!o.debug_views.empty() && i == 0) write_debug_views(o.debug_views, renderer, compiled ? &*compiled : nullptr, frame);
+    if (!o.debug_views.empty() && i == 0)
+      write_debug_views(o.debug_views, renderer, compiled ? &*compiled : nullptr, frame, staged);
     if (o.repeat > 0 && i == 0) print_timing(renderer, gpu_mesh, bounds, view, o, ctx);
     if (!o.output.empty()) {
-      FloatImage img = cli::over_background(renderer.color(), o.background);
-      outputs.emplace_back(o.frames > 1 ? numbered(o.output, i) : fs::path(o.output), img);
-      if (o.frames > 1) frames.push_back(std::move(img));
+      const FloatImage img = cli::over_background(renderer.color(), o.background);
+      const fs::path path = o.frames > 1 ? numbered(o.output, i) : fs::path(o.output);
+      write_image(staged.stage(path), img);
+      if (o.frames > 1) thumbnails.push_back(cli::contact_sheet({img}, kSheetCell));
     }
   }
   // Empty cells of the sheet take the background too.
   if (o.frames > 1 && !o.output.empty())
-    outputs.emplace_back(numbered(o.output, 0, "_sheet"), cli::over_background(cli::contact_sheet(frames, 256), o.background));
+    write_image(staged.stage(numbered(o.output, 0, "_sheet")),
+                cli::over_background(cli::contact_sheet(thumbnails, kSheetCell), o.background));
   if (ctx.validation_message_count() > 0)
     throw Failure(std::to_string(ctx.validation_message_count()) + " Vulkan validation message(s)");
-  for (const auto& [path, img] : outputs) write_image(path, img);
+  staged.commit();
   return all_valid ? 0 : 1;
 }
 

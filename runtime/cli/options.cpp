@@ -16,6 +16,8 @@ Renders a mesh with a compiled style on Vulkan (Mesa lavapipe by default), headl
 
 options:
   --mesh M                 builtin:sphere|torus|knot|plane, or a .gltf/.glb/.obj file
+  --normals flat|smooth    for a mesh file without normals (default: glTF flat, as the
+                           spec asks; OBJ smooth)
   --quality KEY=VALUE      override one quality knob of STYLE.yaml, as stylc --quality does
                            (repeatable; not with --manifest)
   -o FILE                  output image: .png (8-bit) or .exr (float)
@@ -81,6 +83,12 @@ Options parse_options(int argc, char** argv) {
     else if (arg == "--version") o.version = true;
     else if (arg == "--manifest") o.manifest = value();
     else if (arg == "--mesh") o.mesh = value();
+    else if (arg == "--normals") {
+      const std::string v = value();
+      if (v == "flat") o.mesh_options.missing_normals = MissingNormals::flat;
+      else if (v == "smooth") o.mesh_options.missing_normals = MissingNormals::smooth;
+      else throw UsageError("--normals takes flat or smooth");
+    }
     else if (arg == "-o") {
       o.output = value();
       // The file's format follows its extension; anything else would be PNG bytes under another name.

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "stylrun/mesh.h"
 #include "stylrun/style_renderer.h"
 
 namespace stylrun::cli {
@@ -17,6 +18,7 @@ struct Options {
   std::string style;     // STYLE.yaml (compiled in-process)
   std::string manifest;  // or a compiled manifest
   std::string mesh = "builtin:sphere";
+  MeshOptions mesh_options;  // --normals
   std::vector<std::string> quality;  // --quality KEY=VALUE, for the in-process compile
   std::string output;
   uint32_t width = 1024, height = 1024;

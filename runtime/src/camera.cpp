@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -25,6 +27,23 @@ Camera orbit_camera(const OrbitParams& params, const BoundingSphere& bounds, flo
   }
   if (params.distance && !(*params.distance > 0.0f && std::isfinite(*params.distance))) {
     throw Error("camera distance must be positive");
+  }
+  // Float precision bounds what can be framed: beyond these, view-space positions, depths and
+  // their differences (curvature, thickness) lose their digits, and a squared length overflows.
+  constexpr float kMinRadius = 1e-9f, kMaxExtent = 1e12f;
+  const float center = glm::length(bounds.center);
+  if (!(bounds.radius <= kMaxExtent) || !(center <= kMaxExtent) || (params.distance && *params.distance > kMaxExtent)) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "bounding sphere radius %g, centre %g units from the origin, camera distance %g",
+                  bounds.radius, center, params.distance ? *params.distance : 0.0f);
+    throw Error(std::string("the scene is too large to render in float precision: ") + buf +
+                " (each at most 1e12); scale the mesh down");
+  }
+  if (bounds.radius < kMinRadius || bounds.radius < 1e-6f * center) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "bounding sphere radius %g, %g units from the origin", bounds.radius, center);
+    throw Error(std::string("the mesh is too small to render in float precision: ") + buf +
+                " (the radius must be at least 1e-9 and 1e-6 of its distance from the origin); scale it up");
   }
   Camera cam;
   cam.aspect = aspect;

@@ -64,12 +64,12 @@ bool orthogonalise_tangents(Mesh& mesh) {
 
 }  // namespace
 
-Mesh load_mesh(const std::string& source) {
+Mesh load_mesh(const std::string& source, const MeshOptions& options) {
   if (source.rfind(kBuiltinPrefix, 0) == 0) return make_builtin(std::string_view(source).substr(kBuiltinPrefix.size()));
   const std::filesystem::path path(source);
   const std::string ext = lower_extension(path);
-  if (ext == ".gltf" || ext == ".glb") return load_gltf(path);
-  if (ext == ".obj") return load_obj(path);
+  if (ext == ".gltf" || ext == ".glb") return load_gltf(path, options);
+  if (ext == ".obj") return load_obj(path, options);
   throw Error("mesh " + source + ": unknown mesh kind (expected builtin:NAME, .gltf, .glb or .obj)");
 }
 

@@ -80,6 +80,30 @@ void compute_smooth_normals(Mesh& mesh) {
   }
 }
 
+void make_flat_normals(Mesh& mesh) {
+  Mesh flat;
+  const size_t corners = mesh.triangle_count() * 3;
+  flat.positions.reserve(corners);
+  flat.normals.reserve(corners);
+  const bool uvs = !mesh.uvs.empty(), tangents = !mesh.tangents.empty();
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const uint32_t* idx = &mesh.indices[3 * t];
+    const glm::dvec3 a = mesh.positions[idx[0]], b = mesh.positions[idx[1]], c = mesh.positions[idx[2]];
+    const glm::dvec3 cross = glm::cross(b - a, c - a);
+    const double len = glm::length(cross);
+    const glm::vec3 face = len > 0.0 && std::isfinite(len) ? glm::vec3(cross / len) : glm::vec3(0.0f);
+    for (int k = 0; k < 3; ++k) {
+      flat.indices.push_back(static_cast<uint32_t>(flat.positions.size()));
+      flat.positions.push_back(mesh.positions[idx[k]]);
+      flat.normals.push_back(face);
+      if (uvs) flat.uvs.push_back(mesh.uvs[idx[k]]);
+      if (tangents) flat.tangents.push_back(mesh.tangents[idx[k]]);
+    }
+  }
+  flat.warnings = std::move(mesh.warnings);
+  mesh = std::move(flat);
+}
+
 void compute_tangents(Mesh& mesh) {
   const size_t n = mesh.vertex_count();
   if (mesh.normals.size() != n) throw Error("compute_tangents needs one normal per vertex");

@@ -21,6 +21,9 @@ class ObjParser {
     std::istringstream in{std::string(text)};
     std::string tag;
     if (!(in >> tag) || tag[0] == '#') return;
+    if (positions_.size() + normals_.size() + uvs_.size() >= 3 * kMaxMeshVertices || indices_.size() >= 3 * kMaxMeshTriangles)
+      fail("the mesh is larger than " + std::to_string(kMaxMeshVertices) + " vertices or " + std::to_string(kMaxMeshTriangles) +
+           " triangles");
     if (tag == "v") {
       positions_.push_back(vec3(in, "vertex position"));
     } else if (tag == "vn") {
@@ -35,6 +38,8 @@ class ObjParser {
     }
     // Everything else (o, g, s, usemtl, mtllib, l, p, ...) does not affect the surface.
   }
+
+  bool has_normals() const { return all_have_normals_ && !corners_.empty(); }
 
   Mesh finish() {
     Mesh mesh;
@@ -130,10 +135,12 @@ class ObjParser {
 
 }  // namespace
 
-Mesh load_obj(const std::filesystem::path& path) {
+Mesh load_obj(const std::filesystem::path& path, const MeshOptions& options) {
   const std::string what = "OBJ file " + path.string();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(what + ": no such file");
+  if (!std::filesystem::exists(path, ec)) throw Error(what + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(what + ": not a regular file");
+  if (std::filesystem::file_size(path, ec) > (std::uintmax_t{1} << 30)) throw Error(what + ": larger than 1024 MiB");
   std::ifstream file(path);
   if (!file) throw Error(what + ": cannot open (no such file or not readable)");
   ObjParser parser(what);
@@ -143,7 +150,9 @@ Mesh load_obj(const std::filesystem::path& path) {
     parser.line(text, number);
   }
   if (file.bad()) throw Error(what + ": read error");
+  const bool had_normals = parser.has_normals();
   Mesh mesh = parser.finish();
+  if (!had_normals && options.missing_normals == MissingNormals::flat) make_flat_normals(mesh);
   finish_mesh(mesh, what);
   return mesh;
 }

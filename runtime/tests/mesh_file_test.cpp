@@ -150,7 +150,7 @@ TEST(Gltf, MatrixTransformsAndStripsWork) {
                  {"bufferView":1,"componentType":5123,"count":4,"type":"SCALAR"}]})");
   const Mesh m = load_gltf(dir / "strip.gltf");
   ASSERT_EQ(m.triangle_count(), 2u);
-  EXPECT_EQ(m.positions[3], glm::vec3(11, 21, 30));
+  EXPECT_EQ(m.positions[m.indices[5]], glm::vec3(11, 21, 30));  // the strip's fourth vertex closes its second triangle
   for (const glm::vec3& n : m.normals) EXPECT_LT(glm::distance(n, glm::vec3(0, 0, 1)), 1e-6f);  // both face +Z
 }
 

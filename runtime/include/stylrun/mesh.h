@@ -24,6 +24,9 @@ struct Mesh {
   std::vector<glm::vec4> tangents;  // one per vertex (empty only before finish_mesh)
   std::vector<glm::vec2> uvs;       // empty, or one per vertex
   std::vector<uint32_t> indices;    // triangle list
+  // What the loader left out or changed, for the user to hear (lines and points it cannot
+  // shade, say); never an error: those throw.
+  std::vector<std::string> warnings;
 
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return indices.size() / 3; }
@@ -34,20 +37,39 @@ struct BoundingSphere {
   float radius = 0.0f;
 };
 
+// The most a loaded mesh may hold, checked before anything that size is allocated: 48 bytes a
+// vertex here (position, normal, tangent, uv) and as much again on the GPU, so about 1.6 GiB at
+// the limit. Scanned meshes of ten million triangles fit.
+constexpr size_t kMaxMeshVertices = size_t{1} << 24;
+constexpr size_t kMaxMeshTriangles = size_t{1} << 24;
+
+// What a loader does for a mesh file that brings no normals. `standard` follows each format:
+// glTF 2.0 asks for flat normals (one per face), OBJ has no rule and gets smooth ones.
+enum class MissingNormals { standard, flat, smooth };
+
+struct MeshOptions {
+  MissingNormals missing_normals = MissingNormals::standard;
+};
+
 // "builtin:sphere|torus|knot|plane", or a .gltf/.glb/.obj file (by extension, ignoring case).
 // The result is finished (see finish_mesh). Throws stylrun::Error with the source named.
-Mesh load_mesh(const std::string& source);
+Mesh load_mesh(const std::string& source, const MeshOptions& options = {});
 
 // All nodes of the default scene (else of the first scene, else every root node), all
 // triangle primitives (lists, strips and fans; indexed or not), node transforms applied:
 // positions by the world matrix, normals by its inverse transpose, tangents by its linear
 // part; mirroring transforms flip the winding and the tangent sign so fronts stay fronts.
 // Texture coordinates are kept only when every primitive has TEXCOORD_0 (tangents are derived
-// from them per primitive before they are dropped).
-Mesh load_gltf(const std::filesystem::path& path);
+// from them per primitive before they are dropped). Sparse accessors, morph targets at their
+// default weights (the node's, else the mesh's) and double-sided materials (each triangle
+// also facing the other way) are applied; lines and points are skipped with a warning. A
+// primitive without NORMAL gets flat normals (the spec), or smooth ones on request.
+// docs/gltf.md lists the loader's conformance feature by feature.
+Mesh load_gltf(const std::filesystem::path& path, const MeshOptions& options = {});
 // Wavefront OBJ: v/vt/vn and polygonal f (fan-triangulated), negative indices allowed;
-// normals are kept only when every face corner has one, likewise uvs.
-Mesh load_obj(const std::filesystem::path& path);
+// normals are kept only when every face corner has one, likewise uvs; without them the
+// normals are smooth (standard) or flat.
+Mesh load_obj(const std::filesystem::path& path, const MeshOptions& options = {});
 
 // Built-ins with analytic normals and tangents (w = +1), all centred on the origin:
 //   sphere  unit radius UV sphere, 128 x 64 segments, poles on +-Y;
@@ -72,6 +94,10 @@ size_t remove_degenerate_triangles(Mesh& mesh);
 // angle). Vertices at exactly the same position share the result, so UV seams and per-face
 // vertex splits stay smooth; a mesh that wants hard edges must bring its own normals.
 void compute_smooth_normals(Mesh& mesh);
+
+// One vertex per triangle corner, each with its face's normal (glTF's rule for meshes without
+// normals). Degenerate faces get a zero normal, which finish_mesh drops with the face.
+void make_flat_normals(Mesh& mesh);
 
 // Tangents from uvs: per-triangle tangents and bitangents accumulated per vertex, then
 // Gram-Schmidt against the normal; the sign w from the bitangent's side. Needs normals.

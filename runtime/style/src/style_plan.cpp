@@ -35,7 +35,8 @@ T get(const json& j, const char* key, const std::string& where) {
 }
 
 glm::vec3 vec3_of(const json& j, const std::string& where) {
-  if (!j.is_array() || j.size() != 3) throw Error(where + ": expected [x, y, z]");
+  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
+    throw Error(where + ": expected [x, y, z] (three numbers)");
   return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
 }
 
