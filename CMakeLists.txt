@@ -31,6 +31,8 @@ find_package(PkgConfig REQUIRED)
 include(GNUInstallDirs)
 # OpenImageIO's own CMake config names /usr/include/opencv4 (absent without libopencv-dev).
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# SPIRV-Cross's C API (Debian libspirv-cross-c-shared-dev): reflection of shaders a manifest names.
+pkg_check_modules(SPIRV_CROSS_C REQUIRED IMPORTED_TARGET spirv-cross-c-shared)
 find_package(GTest REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)

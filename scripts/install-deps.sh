@@ -9,7 +9,7 @@ packages=(
   libyaml-cpp-dev libglm-dev nlohmann-json3-dev
   libopenimageio-dev openimageio-tools
   libgtest-dev libgmock-dev libbenchmark-dev
-  libtinygltf-dev libstb-dev libpng-dev ninja-build
+  libtinygltf-dev libstb-dev libpng-dev ninja-build libspirv-cross-c-shared-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   python3 python3-jsonschema python3-yaml
   # libFuzzer and its sanitizer runtimes (scripts/fuzz.sh, make fuzz): clang 14 of Debian 12.

@@ -39,11 +39,11 @@ Camera orbit_camera(const OrbitParams& params, const BoundingSphere& bounds, flo
     throw Error(std::string("the scene is too large to render in float precision: ") + buf +
                 " (each at most 1e12); scale the mesh down");
   }
-  if (bounds.radius < kMinRadius || bounds.radius < 1e-6f * center) {
+  if (bounds.radius < kMinRadius || bounds.radius < 1e-7f * center) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "bounding sphere radius %g, %g units from the origin", bounds.radius, center);
     throw Error(std::string("the mesh is too small to render in float precision: ") + buf +
-                " (the radius must be at least 1e-9 and 1e-6 of its distance from the origin); scale it up");
+                " (the radius must be at least 1e-9, and 1e-7 of its distance from the origin: a float has 24 bits); scale it up");
   }
   Camera cam;
   cam.aspect = aspect;

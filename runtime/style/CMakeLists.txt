@@ -2,12 +2,13 @@
 # uniforms from the camera) and validation against the CPU reference.
 add_library(stylc_style_runtime STATIC
   src/style_plan.cpp
+  src/spirv_reflection.cpp
   src/style_renderer.cpp
   src/validation.cpp)
 target_include_directories(stylc_style_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stylc_style_runtime
   PUBLIC stylc_runtime stylc_compiler stylc_reference
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::SPIRV_CROSS_C)
 target_compile_options(stylc_style_runtime PRIVATE -Wno-missing-field-initializers)
 
 add_executable(stylc_style_tests
@@ -17,6 +18,7 @@ add_executable(stylc_style_tests
   tests/metamorphic_test.cpp
   tests/golden_image_test.cpp
   tests/stylrun_cli_test.cpp
+  tests/stylrun_hostile_test.cpp
   tests/noise_test.cpp
   tests/hard_cases_test.cpp
   tests/lic_test.cpp

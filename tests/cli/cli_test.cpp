@@ -252,17 +252,18 @@ TEST_F(Cli, CheckAndEmitIrWriteNothing) {
 TEST_F(Cli, DepfileListsTheStyleAndItsImages) {
   // An image map: write a one-row ramp beside a style that reads it.
   {
-    std::ofstream style(at("ramp style.yaml"));
+    // A space and a colon (class 23 of the hostile-input issue): both escaped as make and ninja read them.
+    std::ofstream style(at("ramp st:yle.yaml"));
     style << "stylc: 1\nmaps: { r: { image: ramp.pgm } }\nlayers: [ { behavior: \"map(silhouette, r)\" } ]\n";
     std::ofstream img(at("ramp.pgm"), std::ios::binary);
     img << "P5 4 1 255\n";
     img.put(0).put(80).put(160).put(static_cast<char>(255));
   }
-  Result r = run_stylc(quote(at("ramp style.yaml")) + " -o " + quote(at("out.glsl")) + " -MD -MF " + quote(at("out.d")));
+  Result r = run_stylc(quote(at("ramp st:yle.yaml")) + " -o " + quote(at("out.glsl")) + " -MD -MF " + quote(at("out.d")));
   ASSERT_EQ(r.status, 0) << r.out;
   std::string dep = read(at("out.d"));
   EXPECT_EQ(dep, at("out.glsl") + " " + at("out.json") + " " + at("out.atlas.png") + ": " +
-                     fs::path(at("ramp\\ style.yaml")).string() + " " + at("ramp.pgm") + "\n");
+                     fs::path(at("ramp\\ st\\:yle.yaml")).string() + " " + at("ramp.pgm") + "\n");
   auto m = nlohmann::json::parse(read(at("out.json")));
   EXPECT_EQ(m["atlas"]["rows"][0]["resolution"], 4);  // an image map defaults to the image's width
 }
@@ -469,6 +470,27 @@ TEST_F(Cli, ACorruptPngImageMapIsALocatedError) {
   r = run_stylc(quote(at("spec.yaml")) + " -o " + quote(at("s.glsl")));
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_FALSE(fs::exists(at("s.glsl")));
+}
+
+// Tiled TIFF and EXR image maps (class 3 of the hostile-input issue: OpenImageIO's scanline
+// reader divides by zero on a tiled file). oiiotool (openimageio-tools) makes the files: a
+// 64x40 gradient whose row 20 lies inside a 16x16 tile, not on its edge.
+TEST_F(Cli, TiledTiffAndExrImageMapsReadTheRowTheyName) {
+  const auto oiiotool = [&](const std::string& args) { return std::system(("oiiotool " + args + " >/dev/null 2>&1").c_str()); };
+  ASSERT_EQ(oiiotool("--pattern fill:topleft=0,0,0:topright=1,0,0:bottomleft=0,0,1:bottomright=1,0,1 64x40 3 -d uint8 -o " +
+                     quote(at("scan.png"))), 0);
+  ASSERT_EQ(oiiotool(quote(at("scan.png")) + " --tile 16 16 -o " + quote(at("tiled.tif"))), 0);
+  ASSERT_EQ(oiiotool(quote(at("scan.png")) + " -d float --tile 16 16 -o " + quote(at("tiled.exr"))), 0);
+  for (const char* image : {"scan.png", "tiled.tif", "tiled.exr"}) {
+    std::ofstream(at(std::string(image) + ".yaml")) << "stylc: 1\nlights: { key: { azimuth: 0, elevation: 45 } }\n"
+                                                     << "maps: { m: { image: " << image << ", row: 20 } }\n"
+                                                     << "layers:\n  - { behavior: diffuse(key), color_map: m }\n";
+    Result r = run_stylc(quote(at(std::string(image) + ".yaml")) + " -o " + quote(at(std::string(image) + ".glsl")));
+    ASSERT_EQ(r.status, 0) << image << "\n" << r.out;
+  }
+  // The same row, so the same atlas, whichever file it came from.
+  EXPECT_EQ(read(at("tiled.tif.atlas.png")), read(at("scan.png.atlas.png")));
+  EXPECT_EQ(read(at("tiled.exr.atlas.png")), read(at("scan.png.atlas.png")));
 }
 
 TEST_F(Cli, ControlCharactersInNamesAreLocatedErrorsNeverCode) {

@@ -297,7 +297,7 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
 std::string make_escape(const std::string& path) {
   std::string out;
   for (char c : path) {
-    if (c == ' ' || c == '#' || c == '\\') out += '\\';
+    if (c == ' ' || c == '#' || c == ':' || c == '\\') out += '\\';  // GNU make and ninja both read \: as :
     if (c == '$') out += '$';
     out += c;
   }

@@ -4,10 +4,12 @@
 // interface is C, so the loader needs nothing from OpenImageIO's headers.
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -52,9 +54,24 @@ __attribute__((visibility("default"))) int stylc_image_read_rows(const char* pat
   if (!in) return fail(OIIO::geterror(), err, errlen);
   const OIIO::ImageSpec& spec = in->spec();
   if (y0 < 0 || y1 > spec.height || y0 >= y1) return fail("rows outside the image", err, errlen);
-  const bool ok = y0 == 0 && y1 == spec.height
-                      ? in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out)
-                      : in->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out);
+  if (spec.depth > 1) return fail("a volume image (depth " + std::to_string(spec.depth) + ") is not a 2D image", err, errlen);
+  bool ok = false;
+  if (y0 == 0 && y1 == spec.height) {
+    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out);
+  } else if (spec.tile_width > 0 && spec.tile_height > 0) {
+    // A tiled file has no scanlines to read (read_scanlines divides by zero on one): read the
+    // band of whole tiles that holds the rows, then copy the rows out. Tiles are aligned to the
+    // data window's origin; the band's last row may be the image's.
+    const int t0 = y0 / spec.tile_height * spec.tile_height;
+    const int t1 = std::min(spec.height, (y1 + spec.tile_height - 1) / spec.tile_height * spec.tile_height);
+    const size_t row = static_cast<size_t>(spec.width) * spec.nchannels;
+    std::vector<float> band(row * static_cast<size_t>(t1 - t0));
+    ok = in->read_tiles(0, 0, spec.x, spec.x + spec.width, spec.y + t0, spec.y + t1, spec.z, spec.z + 1, 0, spec.nchannels,
+                        OIIO::TypeDesc::FLOAT, band.data());
+    if (ok) std::copy(band.begin() + row * (y0 - t0), band.begin() + row * (y1 - t0), out);
+  } else {
+    ok = in->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out);
+  }
   if (!ok) return fail(in->geterror(), err, errlen);
   in->close();
   return 1;

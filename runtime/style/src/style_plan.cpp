@@ -1,11 +1,13 @@
 #include "stylrun/style_plan.h"
 
+#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 
 #include "stylc/spirv.h"
 #include "stylrun/error.h"
+#include "spirv_reflection.h"
 #include "stylrun/image_io.h"
 
 namespace stylrun {
@@ -47,6 +49,75 @@ VkFormat atlas_format(const std::string& texel_format, const std::string& where)
   throw Error(where + ": unknown atlas texel format \"" + texel_format + "\"");
 }
 
+constexpr uint32_t kMaxUniformBytes = 16384;
+constexpr uint32_t kMaxBinding = 63;
+constexpr size_t kMaxPassOutputs = 8;
+
+// The manifest's claims about each pass against its shader's own declarations (SPIR-V
+// reflection) and against the plan, before any Vulkan object exists: every binding the shader
+// declares is listed, with a resource of the right kind that exists; the uniform block's
+// members sit where the manifest says; the shader writes only outputs the pass has.
+void check_interfaces(const StylePlan& plan, const std::string& where) {
+  std::vector<std::string> earlier_outputs;
+  for (const PassPlan& pass : plan.passes) {
+    const std::string w = where + " pass '" + pass.name + "'";
+    const ShaderInterface shader = reflect_fragment_shader(pass.fragment_spirv, w);
+    std::vector<uint32_t> seen;
+    for (const auto& [binding, resource] : pass.inputs) {
+      const std::string b = w + " binding " + std::to_string(binding);
+      if (binding > kMaxBinding) throw Error(b + ": bindings go from 0 to " + std::to_string(kMaxBinding));
+      if (std::find(seen.begin(), seen.end(), binding) != seen.end()) throw Error(b + " is listed twice");
+      seen.push_back(binding);
+      if (resource == "uniforms") {
+        if (plan.uniform_size == 0) throw Error(b + " binds \"uniforms\", but the manifest's uniforms are null");
+      } else if (resource == "atlas") {
+        if (plan.atlas.width == 0) throw Error(b + " binds \"atlas\", but the manifest's atlas is null");
+      } else if (resource.rfind("gbuffer:", 0) == 0) {
+        GBufferChannel channel;
+        try {
+          channel = parse_channel(resource.substr(8));
+        } catch (const std::exception&) {
+          throw Error(b + ": unknown G-buffer channel \"" + resource.substr(8) + "\"");
+        }
+        if (!plan.gbuffer.contains(channel)) throw Error(b + " reads \"" + resource + "\", which the manifest's gbuffer lacks");
+      } else if (resource.rfind("pass:", 0) == 0) {
+        if (std::find(earlier_outputs.begin(), earlier_outputs.end(), resource.substr(5)) == earlier_outputs.end())
+          throw Error(b + " reads \"" + resource + "\", which no earlier pass writes");
+      } else {
+        throw Error(b + ": unknown resource \"" + resource + "\"");
+      }
+    }
+    for (const ShaderBinding& sb : shader.bindings) {
+      const std::string b = w + ": the shader's binding " + std::to_string(sb.binding) + " ('" + sb.name + "')";
+      if (sb.kind == ShaderBinding::Kind::other) throw Error(b + " is of a kind stylrun does not bind (not a uniform block or sampler)");
+      if (sb.set != 0) throw Error(b + " is in descriptor set " + std::to_string(sb.set) + "; stylc uses set 0 only");
+      auto it = std::find_if(pass.inputs.begin(), pass.inputs.end(), [&](const auto& in) { return in.first == sb.binding; });
+      if (it == pass.inputs.end()) throw Error(b + " is not in the manifest's inputs");
+      const bool wants_buffer = it->second == "uniforms";
+      if (wants_buffer != (sb.kind == ShaderBinding::Kind::uniform_buffer))
+        throw Error(b + " is a " + (sb.kind == ShaderBinding::Kind::uniform_buffer ? "uniform block" : "sampler") +
+                    ", but the manifest binds \"" + it->second + "\" there");
+      if (!wants_buffer) continue;
+      if (shader.uniform_block_size > plan.uniform_size)
+        throw Error(b + " is " + std::to_string(shader.uniform_block_size) + " bytes, but the manifest's uniforms are " +
+                    std::to_string(plan.uniform_size));
+      for (const ShaderUniformMember& sm : shader.uniform_members) {
+        auto m = std::find_if(plan.uniforms.begin(), plan.uniforms.end(), [&](const UniformMember& u) { return u.name == sm.name; });
+        if (m == plan.uniforms.end()) throw Error(w + ": uniform member '" + sm.name + "' of the shader is not in the manifest");
+        if (m->offset != sm.offset || m->size < sm.size)
+          throw Error(w + ": uniform member '" + sm.name + "' is at offset " + std::to_string(sm.offset) + " (" +
+                      std::to_string(sm.size) + " bytes) in the shader, at " + std::to_string(m->offset) + " (" +
+                      std::to_string(m->size) + ") in the manifest");
+      }
+    }
+    for (uint32_t location : shader.output_locations)
+      if (location >= pass.outputs.size())
+        throw Error(w + ": the shader writes output " + std::to_string(location) + ", but the pass has " +
+                    std::to_string(pass.outputs.size()) + " output(s)");
+    for (const auto& [name, format] : pass.outputs) earlier_outputs.push_back(name);
+  }
+}
+
 StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
   if (get<int>(m, "stylc", where) != 1) throw Error(where + ": not a stylc 1 manifest");
   StylePlan plan;
@@ -74,12 +145,18 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
       if (format != "rgba32f" && format != "rgba8_unorm") throw Error(w + ": unknown output format \"" + format + "\"");
       p.outputs.emplace_back(get<std::string>(out, "name", w), VK_FORMAT_R32G32B32A32_SFLOAT);
     }
+    if (p.outputs.empty() || p.outputs.size() > kMaxPassOutputs)
+      throw Error(w + " '" + p.name + "': a pass has 1 to " + std::to_string(kMaxPassOutputs) + " outputs");
     plan.passes.push_back(std::move(p));
   }
 
   const json& uniforms = field(m, "uniforms", where);
   if (!uniforms.is_null()) {
     plan.uniform_size = get<uint32_t>(uniforms, "size", where + " uniforms");
+    // Vulkan guarantees 16 KiB of uniform range; stylc's blocks are a few hundred bytes. Checked
+    // before the block is allocated.
+    if (plan.uniform_size > kMaxUniformBytes)
+      throw Error(where + " uniforms: size " + std::to_string(plan.uniform_size) + " is more than " + std::to_string(kMaxUniformBytes) + " bytes");
     for (const json& u : field(uniforms, "members", where + " uniforms")) {
       const std::string w = where + " uniform member";
       UniformMember member;
@@ -87,7 +164,7 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
       member.semantic = get<std::string>(u, "semantic", w);
       member.offset = get<uint32_t>(u, "offset", w);
       member.size = get<uint32_t>(u, "size", w);
-      if (member.offset + member.size > plan.uniform_size) throw Error(w + " '" + member.name + "' lies outside the block");
+      if (uint64_t{member.offset} + member.size > plan.uniform_size) throw Error(w + " '" + member.name + "' lies outside the block");
       if (member.semantic == "light") {
         member.light = get<std::string>(u, "light", w);
         member.world_direction = vec3_of(field(u, "world_direction", w), w);
@@ -109,6 +186,7 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
     if (plan.atlas.width != get<uint32_t>(atlas, "width", where) || plan.atlas.height != get<uint32_t>(atlas, "height", where))
       throw Error(where + ": the atlas image's size differs from the manifest's");
   }
+  check_interfaces(plan, where);
 
   return plan;
 }

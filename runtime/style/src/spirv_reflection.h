@@ -1,0 +1,35 @@
+#pragma once
+// What a fragment shader's SPIR-V declares, read with SPIRV-Cross's reflection: its descriptor
+// bindings, its uniform block's layout and its colour outputs. The plan checks a manifest's
+// claims against it before any Vulkan object is made (a hand-edited manifest must not become
+// a descriptor that does not match its shader).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace stylrun {
+
+struct ShaderBinding {
+  enum class Kind { uniform_buffer, sampled_image, other };
+  Kind kind = Kind::other;
+  uint32_t set = 0, binding = 0;
+  std::string name;
+};
+
+struct ShaderUniformMember {
+  std::string name;
+  uint32_t offset = 0, size = 0;
+};
+
+struct ShaderInterface {
+  std::vector<ShaderBinding> bindings;
+  // The uniform block (stylc emits at most one): its declared size and members.
+  uint32_t uniform_block_size = 0;
+  std::vector<ShaderUniformMember> uniform_members;
+  std::vector<uint32_t> output_locations;
+};
+
+// Throws stylrun::Error (starting with `what`) when SPIRV-Cross cannot parse the module.
+ShaderInterface reflect_fragment_shader(const std::vector<uint32_t>& spirv, const std::string& what);
+
+}  // namespace stylrun

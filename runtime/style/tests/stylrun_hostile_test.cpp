@@ -1,0 +1,167 @@
+// stylrun fed what a hostile or careless user feeds it (issue: hostile and real-world inputs):
+// hand-edited manifests checked against their shader's own SPIR-V before any pipeline exists
+// (classes 7, 12 and 22), memory budgets checked before allocating (13), scenes too large or too
+// small for float precision (20), and glTF features that change the image (27, 28). Every bad
+// case: a message naming the problem, exit 1, no crash, no output file.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "stylrun/image_io.h"
+#include "test_support.h"
+
+namespace stylrun::test {
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  Result r;
+  FILE* p = popen((std::string(STYLRUN_BINARY) + " " + args + " 2>&1").c_str(), "r");
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int raw = pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  return r;
+}
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return json::parse(in);
+}
+
+}  // namespace
+
+TEST(StylrunHostile, HandEditedManifestsAreCheckedAgainstTheirShaderBeforeAnyPipeline) {
+  TempDir dir;
+  // toon: binding 0 the uniform block, 1 the normal G-buffer image, 2 the atlas.
+  ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/toon.yaml --target spirv -o " + (dir / "toon.spv").string()).c_str()), 0);
+  const json good = read_json(dir / "toon.json");
+  struct Case {
+    const char* what;
+    std::function<void(json&)> edit;
+    const char* expect;
+  };
+  const std::vector<Case> cases = {
+      {"no inputs", [](json& m) { m["passes"][0]["inputs"] = json::array(); }, "is not in the manifest's inputs"},
+      {"the atlas binding left out", [](json& m) { m["passes"][0]["inputs"].erase(2); }, "binding 2 ('"},
+      {"a sampler where the block is", [](json& m) { m["passes"][0]["inputs"][0]["resource"] = "gbuffer:normal"; },
+       "is a uniform block, but the manifest binds \"gbuffer:normal\""},
+      {"the block where a sampler is", [](json& m) { m["passes"][0]["inputs"][1]["resource"] = "uniforms"; },
+       "is a sampler, but the manifest binds \"uniforms\""},
+      {"binding 4294967295", [](json& m) { m["passes"][0]["inputs"][2]["binding"] = 4294967295u; }, "bindings go from 0 to 63"},
+      {"binding -1", [](json& m) { m["passes"][0]["inputs"][2]["binding"] = -1; }, "bindings go from 0 to 63"},
+      {"a binding twice", [](json& m) { m["passes"][0]["inputs"][2]["binding"] = 1; }, "is listed twice"},
+      {"atlas null while sampled", [](json& m) { m["atlas"] = nullptr; }, "the manifest's atlas is null"},
+      {"uniforms null while bound", [](json& m) { m["uniforms"] = nullptr; }, "the manifest's uniforms are null"},
+      {"a G-buffer image the manifest lacks", [](json& m) { m["gbuffer"] = json::array({"depth"}); }, "which the manifest's gbuffer lacks"},
+      {"uniform offset 4294967295", [](json& m) { m["uniforms"]["members"][0]["offset"] = 4294967295u; }, "lies outside the block"},
+      {"uniform block size 4294967295", [](json& m) { m["uniforms"]["size"] = 4294967295u; }, "is more than 16384 bytes"},
+      {"a member moved inside the block", [](json& m) { m["uniforms"]["size"] = 32; m["uniforms"]["members"][0]["offset"] = 16; },
+       "is at offset 0 (16 bytes) in the shader, at 16 (16) in the manifest"},
+      {"a member renamed", [](json& m) { m["uniforms"]["members"][0]["name"] = "light_other"; }, "uniform member 'light_key' of the shader is not in the manifest"},
+      {"a string world direction", [](json& m) { m["uniforms"]["members"][0]["world_direction"] = json::array({"a", "b", "c"}); },
+       "expected [x, y, z] (three numbers)"},
+      {"no outputs", [](json& m) { m["passes"][0]["outputs"] = json::array(); }, "a pass has 1 to 8 outputs"},
+      {"an output of no pass", [](json& m) { m["passes"][0]["inputs"][1]["resource"] = "pass:nothing"; }, "which no earlier pass writes"},
+  };
+  for (const Case& c : cases) {
+    json m = good;
+    c.edit(m);
+    std::ofstream(dir / "edited.json") << m.dump(1);
+    const Result r = run("--manifest " + (dir / "edited.json").string() + " --size 16x16 -o " + (dir / "out.png").string());
+    EXPECT_EQ(r.status, 1) << c.what << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.what << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(dir / "out.png")) << c.what;
+  }
+  // The manifest as stylc wrote it still renders.
+  EXPECT_EQ(run("--manifest " + (dir / "toon.json").string() + " --size 16x16 -o " + (dir / "out.png").string()).status, 0);
+}
+
+TEST(StylrunHostile, MemoryBudgetsAndFloatRangeAreCheckedBeforeRendering) {
+  TempDir dir;
+  const std::string out = " -o " + (dir / "out.png").string();
+  // 8193 x 8193 with edge-light's images: gigabytes, refused before any is allocated.
+  Result r = run("styles/edge-light.yaml --size 8193x8193" + out);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("more than the 4096 MiB stylrun allows"), std::string::npos) << r.out;
+  // Coordinates of 1e20 (squares overflow a float) and of 1e-30 (below float resolution).
+  write_file(dir / "huge.obj", "v 0 0 0\nv 1e20 0 0\nv 0 1e20 0\nf 1 2 3\n");
+  write_file(dir / "tiny.obj", "v 0 0 0\nv 1e-30 0 0\nv 0 1e-30 0\nf 1 2 3\n");
+  r = run("styles/toon.yaml --size 16x16 --mesh " + (dir / "huge.obj").string() + out);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("too large to render in float precision"), std::string::npos) << r.out;
+  r = run("styles/toon.yaml --size 16x16 --mesh " + (dir / "tiny.obj").string() + out);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("too small to render in float precision"), std::string::npos) << r.out;
+  // A camera so far away that the sphere is less than a pixel.
+  r = run("styles/toon.yaml --size 16x16 --camera 0,0,1e9" + out);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("smaller than a pixel"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
+// A turntable writes each frame as it is rendered (none is kept whole in memory) and renames
+// them all into place only at the end: a run that fails later leaves nothing.
+TEST(StylrunHostile, AFailedTurntableLeavesNoFrames) {
+  TempDir dir;
+  fs::create_directories(dir / "t_sheet.png");  // the sheet's name is taken by a folder
+  const Result r = run("styles/toon.yaml --size 16x16 --frames 3 -o " + (dir / "t.png").string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("t_sheet.png"), std::string::npos) << r.out;
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1) << "only the folder made above";
+  // And one that succeeds has every frame and the sheet.
+  fs::remove(dir / "t_sheet.png");
+  ASSERT_EQ(run("styles/toon.yaml --size 16x16 --frames 3 -o " + (dir / "t.png").string()).status, 0);
+  for (const char* f : {"t_0000.png", "t_0001.png", "t_0002.png", "t_sheet.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+}
+
+// A double-sided quad seen from behind renders (the back faces are there, facing the camera);
+// a single-sided one is culled away. A primitive of lines is named in a warning.
+TEST(StylrunHostile, DoubleSidedGltfSurfacesRenderFromBehindAndLinesAreNamed) {
+  TempDir dir;
+  const float pos[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+  const uint16_t idx[] = {0, 1, 2, 0, 2, 3};
+  std::string bin(reinterpret_cast<const char*>(pos), sizeof pos);
+  bin.append(reinterpret_cast<const char*>(idx), sizeof idx);
+  write_file(dir / "quad.bin", bin);
+  for (const bool two : {true, false}) {
+    write_file(dir / (two ? "two.gltf" : "one.gltf"),
+               std::string(R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],"materials":[{"doubleSided":)") +
+                   (two ? "true" : "false") + R"(}],
+      "meshes":[{"name":"card","primitives":[{"attributes":{"POSITION":0},"indices":1,"material":0},{"attributes":{"POSITION":0},"mode":1}]}],
+      "buffers":[{"uri":"quad.bin","byteLength":60}],
+      "bufferViews":[{"buffer":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":12}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]},
+                   {"bufferView":1,"componentType":5123,"count":6,"type":"SCALAR"}]})");
+  }
+  size_t covered[2] = {0, 0};
+  for (const bool two : {true, false}) {
+    const fs::path png = dir / (two ? "two.png" : "one.png");
+    const Result r = run(std::string("styles/toon.yaml --size 32x32 --camera 180,0 ") + (two ? "--validate" : "") + " --mesh " +
+                         (dir / (two ? "two.gltf" : "one.gltf")).string() + " -o " + png.string());
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("warning: " + (dir / (two ? "two.gltf" : "one.gltf")).string() + ": mesh 0 'card' primitive 1 is skipped: its mode LINES"),
+              std::string::npos) << r.out;
+    if (!fs::exists(png)) continue;
+    const FloatImage img = read_image(png);
+    for (uint32_t y = 0; y < img.height; ++y)
+      for (uint32_t x = 0; x < img.width; ++x) covered[two ? 0 : 1] += img.at(x, y, 3) > 0.5f;
+  }
+  // Auto-framing fits the bounding sphere, so the square fills about 40% of the frame.
+  EXPECT_GT(covered[0], 32u * 32u / 4) << "the double-sided quad is seen from behind";
+  EXPECT_EQ(covered[1], 0u);
+}
+
+}  // namespace stylrun::test
