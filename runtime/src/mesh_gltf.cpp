@@ -118,14 +118,14 @@ class SceneReader {
     const std::vector<std::pair<int, glm::mat4>> instances = mesh_instances();
     // The whole scene's size from its counts alone, before any primitive is read: a small file
     // naming one big accessor from many nodes fails at once.
-    for (const auto& [index, world] : instances) for_each_triangle_primitive(index, [&](const tinygltf::Primitive& prim, const std::string& name) {
-      reserve(prim, name);
-    });
-    for (const auto& [index, world] : instances) {
-      const tinygltf::Node& node = model_.nodes[index];
+    for (const auto& instance : instances)
+      for_each_triangle_primitive(instance.first, [&](const tinygltf::Primitive& prim, const std::string& name) { reserve(prim, name); });
+    for (const auto& instance : instances) {
+      const glm::mat4& world = instance.second;
+      const tinygltf::Node& node = model_.nodes[instance.first];
       // The node's weights override the mesh's (glTF 2.0, 3.7.2.2).
       const std::vector<double>& weights = node.weights.empty() ? model_.meshes[node.mesh].weights : node.weights;
-      for_each_triangle_primitive(index, [&](const tinygltf::Primitive& prim, const std::string& name) {
+      for_each_triangle_primitive(instance.first, [&](const tinygltf::Primitive& prim, const std::string& name) {
         parts_.push_back(read_primitive(prim, name, weights, world));
       });
     }

@@ -4,8 +4,11 @@
 
 namespace stylc::fuzz {
 
-std::string check_contract(const std::string& style_text, bool* compiled) {
+namespace {
+
+std::string check(const std::string& style_text, bool* compiled, bool front_end_only) {
   CompileOptions o;
+  o.stop_after_glsl = front_end_only;
   o.style_path = "tests/golden/good/fuzz.yaml";
   o.style_text = style_text;
   o.output_path = "out/fuzz.glsl";  // compile() writes nothing; this only names the passes
@@ -21,8 +24,17 @@ std::string check_contract(const std::string& style_text, bool* compiled) {
   }
   if (r.passes.empty()) return "compile() succeeded without a pass";
   for (const PassArtifact& p : r.passes)
-    if (p.spirv.empty() || p.glsl.empty()) return "compile() succeeded without code for pass " + p.name;
+    if ((p.spirv.empty() && !front_end_only) || p.glsl.empty()) return "compile() succeeded without code for pass " + p.name;
+  if (r.manifest.empty()) return "compile() succeeded without a manifest";
   return "";
+}
+
+}  // namespace
+
+std::string check_contract(const std::string& style_text, bool* compiled) { return check(style_text, compiled, false); }
+
+std::string check_front_end_contract(const std::string& style_text, bool* compiled) {
+  return check(style_text, compiled, true);
 }
 
 }  // namespace stylc::fuzz

@@ -11,4 +11,8 @@ namespace stylc::fuzz {
 // `compiled`, when given, tells whether the style compiled.
 std::string check_contract(const std::string& style_text, bool* compiled = nullptr);
 
+// The same contract for the front half only (CompileOptions::stop_after_glsl): success means
+// GLSL for every pass and a manifest, without glslang. The front-end fuzzer's contract.
+std::string check_front_end_contract(const std::string& style_text, bool* compiled = nullptr);
+
 }  // namespace stylc::fuzz

@@ -44,6 +44,9 @@ TEST(FuzzReplay, EveryInputKeepsTheContract) {
     SCOPED_TRACE(p.string());
     bool compiled = false;
     EXPECT_EQ(stylc::fuzz::check_contract(read(p), &compiled), "") << p;
+    bool front_end_compiled = false;
+    EXPECT_EQ(stylc::fuzz::check_front_end_contract(read(p), &front_end_compiled), "") << p;
+    EXPECT_EQ(front_end_compiled, compiled) << p << ": only the back end may fail, and it never should";
     // valid-*: the legitimate neighbour of a fixed bug (the fix must not reject it).
     if (p.filename().string().rfind("valid-", 0) == 0) EXPECT_TRUE(compiled) << p << " no longer compiles";
     // Bad-input goldens must keep failing (their .diag says how).

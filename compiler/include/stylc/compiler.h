@@ -37,6 +37,10 @@ struct CompileOptions {
   std::string manifest_path;              // default: OUT.json
   std::string atlas_path;                 // default: OUT.atlas.png (.exr for float32)
   QualityOverrides quality;
+  // Skip the back end: passes carry GLSL only (no SPIR-V, no target file); the manifest is
+  // written. For tools that check a style's front half fast: the front-end fuzzer runs
+  // thousands of styles a second this way, glslang taking most of a full compile's time.
+  bool stop_after_glsl = false;
 };
 
 // Wall time of each stage of the last compile(), in milliseconds (for bench/; never asserted).

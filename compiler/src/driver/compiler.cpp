@@ -258,8 +258,10 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   r.resources = r.passes.back().resources;
   r.glsl = r.passes.back().glsl;
   t.emit = ms_since(start);
-
-  for (PassArtifact& pass : r.passes) {
+  // With stop_after_glsl the back end is skipped, and the manifest is still written (it holds
+  // the style's names, which the front-end fuzzer must reach).
+  for (size_t i = 0; i < (o.stop_after_glsl ? 0 : r.passes.size()); ++i) {
+    PassArtifact& pass = r.passes[i];
     auto words = compile_pass(pass.glsl, o.optimize_spirv, diags, t);
     if (!words) return false;
     pass.spirv = std::move(*words);
@@ -269,7 +271,7 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
       return false;
     }
   }
-  r.spirv = r.passes.back().spirv;
+  if (!o.stop_after_glsl) r.spirv = r.passes.back().spirv;
   start = Clock::now();
 
   r.dependencies.push_back(o.style_path);
