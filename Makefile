@@ -38,7 +38,7 @@ bench-startup: build
 # Long runs, reported in docs/accuracy-vs-time.md: libFuzzer on the front-end (FUZZ_SECONDS), and
 # the random style generator against the CPU reference (STYLES).
 fuzz: deps
-	@bash scripts/fuzz.sh
+	@bash scripts/fuzz.sh $(or $(FUZZ_TARGET),compile)
 
 fuzz-styles: build
 	@bash scripts/fuzz-styles.sh $(BUILD)

@@ -3,6 +3,7 @@
 // flat when the file has none, double-sided materials facing both ways), then merged. The
 // file itself is read by gltf/gltf_model.cpp and its accessors by gltf/gltf_accessors.cpp.
 #include <algorithm>
+#include <set>
 #include <vector>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -93,6 +94,7 @@ void add_back_faces(Mesh& m) {
   const auto n = static_cast<uint32_t>(m.positions.size());
   const size_t triangles = m.triangle_count();
   m.positions.reserve(2 * n);
+  m.indices.reserve(6 * triangles);
   for (uint32_t i = 0; i < n; ++i) {
     m.positions.push_back(m.positions[i]);
     m.normals.push_back(-m.normals[i]);
@@ -131,6 +133,8 @@ class SceneReader {
     }
     if (parts_.empty()) reader_.fail("the mesh has no triangles (no triangle primitive in the scene)");
     Mesh mesh = merge();
+    if (skipped_.size() > kMaxWarnings)
+      warnings_.push_back("and " + std::to_string(skipped_.size() - kMaxWarnings) + " more primitives of lines or points are skipped");
     mesh.warnings = std::move(warnings_);
     return mesh;
   }
@@ -205,8 +209,9 @@ class SceneReader {
                                " primitive " + std::to_string(p);
       if (!mode) reader_.fail(name + " has the unknown mode " + std::to_string(prim.mode));
       if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP && prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-        const std::string warning = name + " is skipped: its mode " + mode + " has no surface to shade";
-        if (std::find(warnings_.begin(), warnings_.end(), warning) == warnings_.end()) warnings_.push_back(warning);
+        if (skipped_.insert(static_cast<int64_t>(mesh_index) << 32 | static_cast<int64_t>(p)).second) {
+          if (skipped_.size() <= kMaxWarnings) warnings_.push_back(name + " is skipped: its mode " + mode + " has no surface to shade");
+        }
         continue;
       }
       fn(prim, name);
@@ -363,6 +368,10 @@ class SceneReader {
   Budget budget_;
   std::vector<Part> parts_;
   std::vector<std::string> warnings_;
+  // Primitives of lines or points (mesh << 32 | primitive), each warned about once, the first
+  // kMaxWarnings by name.
+  static constexpr size_t kMaxWarnings = 20;
+  std::set<int64_t> skipped_;
 };
 
 }  // namespace
