@@ -50,8 +50,13 @@ add_library(stylc_compiler STATIC
   src/emit/lic_writer.cpp
   src/emit/pass_writer.cpp
   src/backend/spirv.cpp
+  src/backend/cross_compile.cpp
   src/backend/glsl_target.cpp
   src/backend/spirv_target.cpp
+  src/backend/glsl330_target.cpp
+  src/backend/essl300_target.cpp
+  src/backend/hlsl_target.cpp
+  src/backend/msl_target.cpp
   src/backend/targets.cpp
   src/noise/solid_noise.cpp
   src/lic/lic_kernel.cpp
@@ -67,7 +72,10 @@ target_compile_definitions(stylc_compiler PUBLIC STYLC_VERSION="${PROJECT_VERSIO
 target_link_libraries(stylc_compiler
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json PNG::PNG ${CMAKE_DL_LIBS}
           glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-          SPIRV-Tools-opt SPIRV-Tools)
+          SPIRV-Tools-opt SPIRV-Tools
+          # By its plain library name, so the exported package needs no pkg-config target.
+          ${SPIRV_CROSS_C_LIBRARIES})
+target_include_directories(stylc_compiler PRIVATE ${SPIRV_CROSS_C_INCLUDE_DIRS})
 set_target_properties(stylc_compiler PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Debian's glslang is built without RTTI: UBSan's vptr check needs the typeinfo of glslang's
 # classes and the sanitized build (STYLC_SANITIZE, the fuzz build) would not link. The rest of

@@ -489,7 +489,7 @@ std::string lic_shader(const std::string& decls, const std::string& body, const 
 TEST(LicGlsl, CompilesAndValidatesForBothFieldsAndSamplerLayouts) {
   TemplateLibrary lib;
   std::string file(lib.file("lib/lic.glsl"));
-  EXPECT_NE(file.rfind("// requires:", 0), 0u);  // self-contained
+  EXPECT_EQ(file.rfind("// requires: screen_rows\n", 0), 0u);  // only the target's row order
   struct Case {
     const char* decls;
     std::set<std::string> wanted;

@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
+#include <map>
 #include <thread>
 #include <nlohmann/json.hpp>
 
 #include "backend/target.h"
+#include "stylc/spirv.h"
 #include "test_util.h"
 
 namespace stylc::test {
@@ -22,11 +25,94 @@ CompileResult compile_for(const std::string& target) {
 }
 
 TEST(Targets, TheRegistryListsEveryTargetWithItsExtension) {
-  EXPECT_EQ(target_names(), (std::vector<std::string>{"glsl", "spirv"}));
+  EXPECT_EQ(target_names(), (std::vector<std::string>{"glsl", "spirv", "glsl330", "essl300", "hlsl", "msl"}));
   ASSERT_NE(find_backend("glsl"), nullptr);
   EXPECT_EQ(find_backend("glsl")->extension(), ".glsl");
   EXPECT_EQ(find_backend("spirv")->extension(), ".spv");
-  EXPECT_EQ(find_backend("hlsl"), nullptr);
+  EXPECT_EQ(find_backend("glsl330")->extension(), ".frag");
+  EXPECT_EQ(find_backend("essl300")->extension(), ".es.frag");
+  EXPECT_EQ(find_backend("hlsl")->extension(), ".hlsl");
+  EXPECT_EQ(find_backend("msl")->extension(), ".metal");
+  EXPECT_EQ(find_backend("dxil"), nullptr);
+}
+
+// Every example style for every cross-compiled target: emit() checks each output as its driver
+// would (glslang in OpenGL or ES mode, glslang's HLSL front end and SPIRV-Tools), so a compile
+// that succeeds has passed its target's check; MSL is held by goldens (tests/golden/msl).
+TEST(Targets, EveryExampleStyleCompilesForEveryTarget) {
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(STYLC_SOURCE_DIR) + "/styles")) {
+    for (const std::string target : {"glsl330", "essl300", "hlsl", "msl"}) {
+      CompileOptions o;
+      o.style_path = entry.path().string();
+      o.output_path = "/nonexistent/" + entry.path().stem().string() + std::string(target_extension(target));
+      o.target = target;
+      const CompileResult r = compile(o);
+      EXPECT_TRUE(r.ok) << entry.path() << " for " << target << ":\n" << r.diagnostics_text;
+      for (const PassArtifact& p : r.passes) EXPECT_FALSE(p.file.empty()) << entry.path() << " " << target << " " << p.name;
+    }
+  }
+}
+
+// The binding tables engines read: per target the keys its API binds with, the numbers the
+// Vulkan binding numbers (stable across targets, runs and versions), the names the ones the
+// source declares (OpenGL binds by name).
+TEST(Targets, EachTargetsBindingTableMatchesItsSource) {
+  const std::map<std::string, std::pair<std::vector<std::string>, std::vector<std::string>>> keys = {
+      // target: (uniform block keys, sampler keys)
+      {"glsl330", {{"binding_point"}, {"unit"}}},
+      {"essl300", {{"binding_point"}, {"unit"}}},
+      {"hlsl", {{"register_b", "space"}, {"register_t", "register_s", "space"}}},
+      {"msl", {{"buffer"}, {"texture", "sampler"}}},
+  };
+  for (const auto& [target, expected] : keys) {
+    CompileResult r = compile_for(target);
+    ASSERT_TRUE(r.ok) << target << "\n" << r.diagnostics_text;
+    const auto m = nlohmann::json::parse(r.manifest);
+    EXPECT_EQ(m["passes"][0]["language"], target);
+    EXPECT_EQ(m["passes"][0]["entry_point"], target == "msl" ? "main0" : "main");
+    ASSERT_EQ(m["bindings"].size(), r.resources.bindings.size());
+    const std::string& source = r.passes.back().file;
+    for (size_t i = 0; i < r.resources.bindings.size(); ++i) {
+      const Binding& b = r.resources.bindings[i];
+      const auto& j = m["bindings"][i];
+      const bool block = b.type == Binding::Type::UniformBuffer;
+      for (const std::string& key : block ? expected.first : expected.second) {
+        ASSERT_TRUE(j.contains(key)) << target << " " << j.dump();
+        EXPECT_EQ(j[key], key == "space" ? 0 : b.binding) << target << " " << key;
+      }
+      EXPECT_FALSE(j.contains("set")) << target << ": Vulkan's keys are not this target's";
+      // The name an engine looks up is declared in the source.
+      const std::string declared = block ? r.resources.uniforms->name : b.glsl_name;
+      if (target == "glsl330" || target == "essl300")
+        EXPECT_NE(source.find((block ? "uniform " : "sampler2D ") + declared), std::string::npos) << target << " " << declared;
+      if (target == "hlsl")
+        EXPECT_NE(source.find(block ? "register(b" + std::to_string(b.binding) + ", space0)"
+                                    : declared + " : register(t" + std::to_string(b.binding) + ", space0)"),
+                  std::string::npos) << source;
+      if (target == "msl" && !block)
+        EXPECT_NE(source.find(declared + " [[texture(" + std::to_string(b.binding) + ")]]"), std::string::npos) << source;
+    }
+  }
+}
+
+// SPIRV-Cross's defaults are not what an engine wants (HLSL shader model 3.0, MSL 1.2, mediump in
+// ESSL): each target sets its own.
+TEST(Targets, CrossCompiledTargetsSetTheirOptions) {
+  const CompileResult es = compile_for("essl300"), gl = compile_for("glsl330");
+  ASSERT_TRUE(es.ok && gl.ok);
+  EXPECT_EQ(es.passes.back().file.rfind("#version 300 es\nprecision highp float;\nprecision highp int;\n", 0), 0u)
+      << es.passes.back().file.substr(0, 80);
+  EXPECT_EQ(gl.passes.back().file.rfind("#version 330\n", 0), 0u);
+  // GL 3.3 and ES 3.0 have no layout(binding = N): they bind by name.
+  EXPECT_EQ(gl.passes.back().file.find("binding ="), std::string::npos);
+  EXPECT_EQ(gl.passes.back().file.find("420pack"), std::string::npos);
+  // The checks are real: a source the driver would refuse is reported.
+  EXPECT_NE(check_gl_fragment("#version 330\nvoid main() { undeclared = 1.0; }\n", 330, false), "");
+  EXPECT_EQ(check_gl_fragment("#version 300 es\nprecision highp float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n", 300, true), "");
+  EXPECT_NE(check_gl_fragment("#version 300 es\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n", 300, true), "")
+      << "ES needs a float precision";
+  EXPECT_NE(check_hlsl_fragment("float4 main() : SV_Target0 { return undeclared; }\n"), "");
+  EXPECT_EQ(check_hlsl_fragment("float4 main() : SV_Target0 { return float4(1, 0, 0, 1); }\n"), "");
 }
 
 TEST(Targets, GlslWritesTheCheckedSourceAndSpirvTheWords) {
@@ -63,9 +149,9 @@ TEST(Targets, TheManifestKeepsTheStylesNameAndDescriptionThroughTheTransforms) {
 }
 
 TEST(Targets, AnUnknownTargetIsAnError) {
-  CompileResult r = compile_for("msl");
+  CompileResult r = compile_for("dxil");
   EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.diagnostics_text.find("unknown target 'msl'"), std::string::npos) << r.diagnostics_text;
+  EXPECT_NE(r.diagnostics_text.find("unknown target 'dxil'"), std::string::npos) << r.diagnostics_text;
 }
 
 }  // namespace

@@ -1,11 +1,11 @@
-// requires: safe_normalize
+// requires: safe_normalize screen_rows
 // What every curvature stencil shares: which neighbours count, and the one-sided rule.
 const float STYLC_DEPTH_JUMP = 0.05;
 
 // A neighbour `offset` away is differenced only when it is in the image, covered, and on the same
 // surface (no relative depth jump above STYLC_DEPTH_JUMP): one-sided differences, or none.
 vec3 stylc_curvature_neighbour(ivec2 px, ivec2 size, ivec2 offset, vec3 n, float depth, out bool ok) {
-  ivec2 q = px + offset;
+  ivec2 q = px + ivec2(offset.x, offset.y * STYLC_ROWS_DOWN);  // offsets are written for rows going down
   ok = false;
   if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) return n;
   vec4 nq = texelFetch(g_normal, q, 0);

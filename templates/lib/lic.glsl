@@ -1,3 +1,4 @@
+// requires: screen_rows
 // Line integral convolution of the noise image (RR-9225 sec. 6.1; spec "Noise", key `lic`), the
 // GPU twin of stylc::lic_at (compiler/src/lic/lic_kernel.cpp): same float32 operations in the
 // same order, so the two agree to a few ulps. Algorithm and measurements: docs/noise.md, "Line
@@ -88,7 +89,7 @@ bool stylc_lic_direction(ivec2 px, ivec2 size, int guide_channel, int field, vec
   if (!(texelFetch(g_normal, px, 0).a > 0.5)) return false;
   vec2 g = vec2(0.0);
   if (field == STYLC_LIC_FIELD_TANGENT) {
-    g = vec2(tangent.x, -tangent.y);  // view +y is up, rows go down
+    g = vec2(tangent.x, -tangent.y * float(STYLC_ROWS_DOWN));  // view +y is up; rows go down (or up)
   } else {
     float zp = texelFetch(g_depth, px, 0).r;
     float jump = STYLC_LIC_DEPTH_JUMP * zp;

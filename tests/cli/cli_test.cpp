@@ -105,7 +105,7 @@ TEST_F(Cli, UsageErrorsExitTwo) {
   Result r = run_stylc("styles/toon.yaml --tagret spirv");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("did you mean '--target'?"), std::string::npos) << r.out;
-  EXPECT_EQ(run_stylc("styles/toon.yaml --target hlsl").status, 2);
+  EXPECT_EQ(run_stylc("styles/toon.yaml --target dxil").status, 2);
   EXPECT_EQ(run_stylc("styles/toon.yaml -o").status, 2);
   EXPECT_EQ(run_stylc("styles/toon.yaml --map-resolution 3").status, 2);
   EXPECT_EQ(run_stylc("styles/toon.yaml --check=yes").status, 2);

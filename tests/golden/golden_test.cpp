@@ -83,6 +83,30 @@ class GoodStyle : public testing::Test {
   Case c_;
 };
 
+// Metal has no compiler on Debian: its output is held by goldens (tests/golden/msl/), one per
+// pass, for a few example styles that between them use every G-buffer channel, noise, LIC and
+// its passes, curvature and thickness.
+class MetalStyle : public testing::Test {
+ public:
+  explicit MetalStyle(fs::path style) : style_(std::move(style)) {}
+  void TestBody() override {
+    stylc::CompileOptions o;
+    o.style_path = style_.generic_string();
+    o.output_path = "out/" + style_.stem().string() + ".metal";
+    o.target = "msl";
+    stylc::CompileResult r = stylc::compile(o);
+    ASSERT_TRUE(r.ok) << r.diagnostics_text;
+    const fs::path base = fs::path("tests/golden/msl") / style_.stem();
+    for (const stylc::PassArtifact& pass : r.passes) {
+      check_golden(base.string() + (pass.kind == "style" ? "" : "." + pass.name) + ".metal", pass.file);
+      EXPECT_NE(pass.file.find("fragment main0_out main0("), std::string::npos) << "the entry point the manifest names";
+    }
+  }
+
+ private:
+  fs::path style_;
+};
+
 class BadStyle : public testing::Test {
  public:
   explicit BadStyle(Case c) : c_(std::move(c)) {}
@@ -116,6 +140,9 @@ int main(int argc, char** argv) {
   for (const Case& c : cases_in("styles", "tests/golden/styles"))
     testing::RegisterTest("Example", test_name(c.style).c_str(), nullptr, nullptr, __FILE__, __LINE__,
                           [c]() -> testing::Test* { return new GoodStyle(c); });
+  for (const char* style : {"toon", "edge-light", "woven", "brushed-metal", "translucent"})
+    testing::RegisterTest("Metal", test_name(style).c_str(), nullptr, nullptr, __FILE__, __LINE__,
+                          [style]() -> testing::Test* { return new MetalStyle(fs::path("styles") / (std::string(style) + ".yaml")); });
   for (const Case& c : cases_in("tests/golden/bad", "tests/golden/bad"))
     testing::RegisterTest("Bad", test_name(c.style).c_str(), nullptr, nullptr, __FILE__, __LINE__,
                           [c]() -> testing::Test* { return new BadStyle(c); });

@@ -51,6 +51,43 @@ std::optional<std::vector<uint32_t>> compile_glsl_fragment(const std::string& gl
   return words;
 }
 
+std::string check_gl_fragment(const std::string& source, int version, bool es) {
+  init_glslang();
+  glslang::TShader shader(EShLangFragment);
+  const char* text = source.c_str();
+  const char* name = es ? "stylc-cross.es.frag" : "stylc-cross.frag";
+  shader.setStringsWithLengthsAndNames(&text, nullptr, &name, 1);
+  // No client: plain OpenGL / ES semantics, as a driver's front end applies them.
+  if (!shader.parse(GetDefaultResources(), version, es ? EEsProfile : ECoreProfile, false, false, EShMsgDefault))
+    return shader.getInfoLog();
+  glslang::TProgram program;
+  program.addShader(&shader);
+  if (!program.link(EShMsgDefault)) return program.getInfoLog();
+  return {};
+}
+
+std::string check_hlsl_fragment(const std::string& source) {
+  init_glslang();
+  glslang::TShader shader(EShLangFragment);
+  const char* text = source.c_str();
+  const char* name = "stylc-cross.hlsl";
+  shader.setStringsWithLengthsAndNames(&text, nullptr, &name, 1);
+  shader.setEntryPoint("main");
+  shader.setEnvInput(glslang::EShSourceHlsl, EShLangFragment, glslang::EShClientVulkan, 100);
+  shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
+  shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+  const EShMessages messages = static_cast<EShMessages>(EShMsgReadHlsl | EShMsgSpvRules | EShMsgVulkanRules);
+  if (!shader.parse(GetDefaultResources(), 100, false, messages)) return shader.getInfoLog();
+  glslang::TProgram program;
+  program.addShader(&shader);
+  if (!program.link(messages)) return program.getInfoLog();
+  std::vector<uint32_t> words;
+  spv::SpvBuildLogger logger;
+  glslang::GlslangToSpv(*program.getIntermediate(EShLangFragment), words, &logger);
+  if (words.empty()) return "glslang wrote no SPIR-V: " + logger.getAllMessages();
+  return validate_spirv(words);
+}
+
 std::string validate_spirv(const std::vector<uint32_t>& words) {
   spvtools::SpirvTools tools(kEnv);
   std::string messages;
@@ -67,6 +104,19 @@ std::optional<std::vector<uint32_t>> optimize_spirv(const std::vector<uint32_t>&
     log += "spirv-opt: " + std::string(msg) + "\n";
   });
   opt.RegisterPerformancePasses();
+  std::vector<uint32_t> out;
+  if (!opt.Run(words.data(), words.size(), &out)) return std::nullopt;
+  return out;
+}
+
+std::optional<std::vector<uint32_t>> set_spec_constant_defaults(const std::vector<uint32_t>& words,
+                                                                 const std::unordered_map<uint32_t, std::string>& values,
+                                                                 std::string& log) {
+  spvtools::Optimizer opt(kEnv);
+  opt.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&, const char* msg) {
+    log += "spirv-opt: " + std::string(msg) + "\n";
+  });
+  opt.RegisterPass(spvtools::CreateSetSpecConstantDefaultValuePass(values));
   std::vector<uint32_t> out;
   if (!opt.Run(words.data(), words.size(), &out)) return std::nullopt;
   return out;

@@ -2,7 +2,8 @@
 // The back-end interface. Every pass is written once as GLSL 450 for Vulkan, compiled to SPIR-V
 // and validated (backend/spirv.cpp); a target turns that checked pass into the file an engine
 // loads and says how the engine binds each resource. One target is one small file
-// (glsl_target.cpp, spirv_target.cpp) and one line in targets.cpp.
+// (glsl_target.cpp, spirv_target.cpp; the SPIRV-Cross ones glsl330_target.cpp, essl300_target.cpp,
+// hlsl_target.cpp, msl_target.cpp over cross_compile.h) and one line in targets.cpp.
 #include <string>
 #include <string_view>
 #include <utility>
@@ -28,6 +29,8 @@ class Backend {
   virtual bool emit(const PassArtifact& pass, std::string& file, std::string& error) const = 0;
   // Where an engine binds `b` on this target.
   virtual BindingSlot slot(const Binding& b) const = 0;
+  // The fragment shader's entry point in the file written (Metal reserves "main").
+  virtual std::string_view entry_point() const { return "main"; }
 };
 
 // nullptr for an unknown name.

@@ -5,9 +5,14 @@ namespace stylc {
 
 const Backend& glsl_target();
 const Backend& spirv_target();
+const Backend& glsl330_target();
+const Backend& essl300_target();
+const Backend& hlsl_target();
+const Backend& msl_target();
 
 const std::vector<const Backend*>& backends() {
-  static const std::vector<const Backend*> all = {&glsl_target(), &spirv_target()};
+  static const std::vector<const Backend*> all = {&glsl_target(),    &spirv_target(), &glsl330_target(),
+                                                  &essl300_target(), &hlsl_target(),  &msl_target()};
   return all;
 }
 

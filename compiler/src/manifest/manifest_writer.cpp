@@ -111,7 +111,7 @@ std::string write_manifest(const ManifestInput& in) {
                       {"shader", p.shader_file},
                       {"language", std::string(in.target.name())},
                       {"stage", "fragment"},
-                      {"entry_point", "main"},
+                      {"entry_point", std::string(in.target.entry_point())},
                       {"inputs", inputs},
                       {"outputs", outputs},
                       {"spirv_instructions", p.spirv_instructions}});

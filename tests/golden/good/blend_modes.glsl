@@ -66,13 +66,22 @@ vec3 stylc_safe_normalize(vec3 v, vec3 fallback) {
   return len2 > 1e-20 ? v * inversesqrt(len2) : fallback;
 }
 
+// Which way image rows go on the target (docs/targets.md): 1 where row 0 is the top of the image
+// and gl_FragCoord's origin the top-left corner (Vulkan, Direct3D, Metal), -1 where row 0 is the
+// bottom (OpenGL, OpenGL ES, WebGL). A specialization constant, so that each back end sets its
+// own default over the one SPIR-V (an engine may override it, constant_id 0). Every stencil and
+// screen direction is written for rows that go down and turned by it where it meets pixels:
+// curvature's neighbours, LIC's tangent field and the view vector's reconstruction. View-space
+// +y is up on every target.
+layout(constant_id = 0) const int STYLC_ROWS_DOWN = 1;
+
 // What every curvature stencil shares: which neighbours count, and the one-sided rule.
 const float STYLC_DEPTH_JUMP = 0.05;
 
 // A neighbour `offset` away is differenced only when it is in the image, covered, and on the same
 // surface (no relative depth jump above STYLC_DEPTH_JUMP): one-sided differences, or none.
 vec3 stylc_curvature_neighbour(ivec2 px, ivec2 size, ivec2 offset, vec3 n, float depth, out bool ok) {
-  ivec2 q = px + offset;
+  ivec2 q = px + ivec2(offset.x, offset.y * STYLC_ROWS_DOWN);  // offsets are written for rows going down
   ok = false;
   if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) return n;
   vec4 nq = texelFetch(g_normal, q, 0);
@@ -174,7 +183,8 @@ float stylc_thickness(float depth, float back_depth, float range) {
 // The unit vector from the surface toward the eye, from the pixel's depth (docs/manifest.md):
 // view = (tan(fov_y/2) * aspect, tan(fov_y/2), orthographic, 0).
 vec3 stylc_view_vector(ivec2 px, ivec2 size, float depth, vec4 view) {
-  vec2 ndc = vec2((float(px.x) + 0.5) / float(size.x) * 2.0 - 1.0, 1.0 - (float(px.y) + 0.5) / float(size.y) * 2.0);
+  vec2 ndc = vec2((float(px.x) + 0.5) / float(size.x) * 2.0 - 1.0,
+                  float(STYLC_ROWS_DOWN) * (1.0 - (float(px.y) + 0.5) / float(size.y) * 2.0));
   vec3 p = vec3(ndc * view.xy * depth, -depth);
   return view.z > 0.5 ? vec3(0.0, 0.0, 1.0) : stylc_safe_normalize(-p, vec3(0.0, 0.0, 1.0));
 }

@@ -10,6 +10,15 @@ layout(set = 0, binding = 3) uniform sampler2D g_depth;
 
 layout(location = 0) out vec4 out_lic;
 
+// Which way image rows go on the target (docs/targets.md): 1 where row 0 is the top of the image
+// and gl_FragCoord's origin the top-left corner (Vulkan, Direct3D, Metal), -1 where row 0 is the
+// bottom (OpenGL, OpenGL ES, WebGL). A specialization constant, so that each back end sets its
+// own default over the one SPIR-V (an engine may override it, constant_id 0). Every stencil and
+// screen direction is written for rows that go down and turned by it where it meets pixels:
+// curvature's neighbours, LIC's tangent field and the view vector's reconstruction. View-space
+// +y is up on every target.
+layout(constant_id = 0) const int STYLC_ROWS_DOWN = 1;
+
 // Line integral convolution of the noise image (RR-9225 sec. 6.1; spec "Noise", key `lic`), the
 // GPU twin of stylc::lic_at (compiler/src/lic/lic_kernel.cpp): same float32 operations in the
 // same order, so the two agree to a few ulps. Algorithm and measurements: docs/noise.md, "Line
@@ -100,7 +109,7 @@ bool stylc_lic_direction(ivec2 px, ivec2 size, int guide_channel, int field, vec
   if (!(texelFetch(g_normal, px, 0).a > 0.5)) return false;
   vec2 g = vec2(0.0);
   if (field == STYLC_LIC_FIELD_TANGENT) {
-    g = vec2(tangent.x, -tangent.y);  // view +y is up, rows go down
+    g = vec2(tangent.x, -tangent.y * float(STYLC_ROWS_DOWN));  // view +y is up; rows go down (or up)
   } else {
     float zp = texelFetch(g_depth, px, 0).r;
     float jump = STYLC_LIC_DEPTH_JUMP * zp;

@@ -77,10 +77,20 @@ float stylc_specular(vec3 n, vec3 l, vec3 v) {
   return 1.0 - stylc_acos(dot(n, h)) * STYLC_INV_PI;
 }
 
+// Which way image rows go on the target (docs/targets.md): 1 where row 0 is the top of the image
+// and gl_FragCoord's origin the top-left corner (Vulkan, Direct3D, Metal), -1 where row 0 is the
+// bottom (OpenGL, OpenGL ES, WebGL). A specialization constant, so that each back end sets its
+// own default over the one SPIR-V (an engine may override it, constant_id 0). Every stencil and
+// screen direction is written for rows that go down and turned by it where it meets pixels:
+// curvature's neighbours, LIC's tangent field and the view vector's reconstruction. View-space
+// +y is up on every target.
+layout(constant_id = 0) const int STYLC_ROWS_DOWN = 1;
+
 // The unit vector from the surface toward the eye, from the pixel's depth (docs/manifest.md):
 // view = (tan(fov_y/2) * aspect, tan(fov_y/2), orthographic, 0).
 vec3 stylc_view_vector(ivec2 px, ivec2 size, float depth, vec4 view) {
-  vec2 ndc = vec2((float(px.x) + 0.5) / float(size.x) * 2.0 - 1.0, 1.0 - (float(px.y) + 0.5) / float(size.y) * 2.0);
+  vec2 ndc = vec2((float(px.x) + 0.5) / float(size.x) * 2.0 - 1.0,
+                  float(STYLC_ROWS_DOWN) * (1.0 - (float(px.y) + 0.5) / float(size.y) * 2.0));
   vec3 p = vec3(ndc * view.xy * depth, -depth);
   return view.z > 0.5 ? vec3(0.0, 0.0, 1.0) : stylc_safe_normalize(-p, vec3(0.0, 0.0, 1.0));
 }
