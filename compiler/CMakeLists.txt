@@ -25,6 +25,7 @@ add_library(stylc_compiler STATIC
   src/resolve/resolve_noise.cpp
   src/resolve/resolve_behavior.cpp
   src/resolve/resolve_layers.cpp
+  src/image/exr_header.cpp
   src/image/image_file.cpp
   src/image/image_io.cpp
   src/image/png_io.cpp

@@ -493,6 +493,31 @@ TEST_F(Cli, TiledTiffAndExrImageMapsReadTheRowTheyName) {
   EXPECT_EQ(read(at("tiled.exr.atlas.png")), read(at("scan.png.atlas.png")));
 }
 
+// Found by the image fuzzer: OpenEXR allocates an attribute at the size its header declares, so
+// a 1 KB file claiming a 1.9 GB attribute took 2 GB and 16 s. The header is checked first.
+TEST_F(Cli, AnExrHeaderClaimingGigabytesIsRefusedBeforeDecoding) {
+  ASSERT_EQ(std::system(("oiiotool --pattern constant:color=0.5,0.5,0.5 8x2 3 -d half -o " + quote(at("ok.exr")) + " >/dev/null 2>&1").c_str()), 0);
+  std::string exr = read(at("ok.exr"));
+  // The first attribute: name\0 type\0 then its int32 size, which becomes 0x7fffff00.
+  const size_t name_end = exr.find('\0', 8), type_end = exr.find('\0', name_end + 1);
+  ASSERT_NE(type_end, std::string::npos);
+  const std::string patched = exr.substr(0, type_end + 1) + std::string("\x00\xff\xff\x7f", 4) + exr.substr(type_end + 5);
+  std::ofstream(at("huge.exr"), std::ios::binary) << patched;
+  for (const char* image : {"ok.exr", "huge.exr"}) {
+    std::ofstream(at("s.yaml"), std::ios::trunc) << "stylc: 1\nlights: { key: { azimuth: 0, elevation: 45 } }\n"
+                                                  << "maps: { m: { image: " << image << " } }\n"
+                                                  << "layers:\n  - { behavior: diffuse(key), color_map: m }\n";
+    Result r = run_stylc(quote(at("s.yaml")) + " --check");
+    if (std::string(image) == "ok.exr") {
+      EXPECT_EQ(r.status, 0) << r.out;
+    } else {
+      EXPECT_EQ(r.status, 1) << r.out;
+      EXPECT_NE(r.out.find("not a valid OpenEXR file: attribute '" + exr.substr(8, name_end - 8) + "' claims 2147483392 bytes"),
+                std::string::npos) << r.out;
+    }
+  }
+}
+
 TEST_F(Cli, ControlCharactersInNamesAreLocatedErrorsNeverCode) {
   std::ofstream(at("inject.yaml")) << "stylc: 1\n"
                                       "name: \"x\\n  out_color = vec4(1,0,1,1); return; //\"\n"

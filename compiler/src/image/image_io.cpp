@@ -11,6 +11,7 @@
 #include <string_view>
 #include <mutex>
 
+#include "image/exr_header.h"
 #include "image/png_io.h"
 
 #ifndef STYLC_IMAGE_MODULE_BUILD_PATH
@@ -97,9 +98,16 @@ const Module* module(std::string& error) {
 
 bool file_check(const std::string& path, std::string& error) {
   std::error_code ec;
-  if (fs::is_regular_file(path, ec)) return true;
-  error = fs::exists(path, ec) ? "not a regular file" : "no such file";
-  return false;
+  if (!fs::is_regular_file(path, ec)) {
+    error = fs::exists(path, ec) ? "not a regular file" : "no such file";
+    return false;
+  }
+  // Before OpenEXR sees it: it allocates what a header claims (image/exr_header.h).
+  if (std::string problem = exr_header_problem(path); !problem.empty()) {
+    error = "not a valid OpenEXR file: " + problem;
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
