@@ -18,26 +18,25 @@ FloatImage over_background(const FloatImage& in, const std::optional<std::array<
   return out;
 }
 
-FloatImage contact_sheet(const std::vector<FloatImage>& frames, uint32_t cell) {
-  if (frames.empty()) return {};
-  const uint32_t cols = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(frames.size()))));
-  const uint32_t rows = static_cast<uint32_t>((frames.size() + cols - 1) / cols);
-  const FloatImage& f0 = frames[0];
-  const uint32_t step = std::max<uint32_t>(1, (std::max(f0.width, f0.height) + cell - 1) / cell);
-  const uint32_t tw = f0.width / step, th = f0.height / step;
-  FloatImage sheet(cols * tw, rows * th, f0.channels, 0.0f);
-  for (size_t i = 0; i < frames.size(); ++i) {
-    const uint32_t ox = static_cast<uint32_t>(i % cols) * tw, oy = static_cast<uint32_t>(i / cols) * th;
-    for (uint32_t y = 0; y < th; ++y)
-      for (uint32_t x = 0; x < tw; ++x)
-        for (uint32_t c = 0; c < f0.channels; ++c) {
-          float sum = 0;
-          for (uint32_t dy = 0; dy < step; ++dy)
-            for (uint32_t dx = 0; dx < step; ++dx) sum += frames[i].at(x * step + dx, y * step + dy, c);
-          sheet.at(ox + x, oy + y, c) = sum / static_cast<float>(step * step);
-        }
-  }
-  return sheet;
+ContactSheet::ContactSheet(size_t count, uint32_t width, uint32_t height, uint32_t channels, uint32_t cell) {
+  cols_ = std::max<uint32_t>(1, static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(count)))));
+  const auto rows = static_cast<uint32_t>((count + cols_ - 1) / cols_);
+  step_ = std::max<uint32_t>(1, (std::max(width, height) + cell - 1) / cell);
+  tw_ = width / step_;
+  th_ = height / step_;
+  sheet_ = FloatImage(cols_ * tw_, rows * th_, channels, 0.0f);
+}
+
+void ContactSheet::add(size_t i, const FloatImage& frame) {
+  const uint32_t ox = static_cast<uint32_t>(i % cols_) * tw_, oy = static_cast<uint32_t>(i / cols_) * th_;
+  for (uint32_t y = 0; y < th_; ++y)
+    for (uint32_t x = 0; x < tw_; ++x)
+      for (uint32_t c = 0; c < sheet_.channels; ++c) {
+        float sum = 0;
+        for (uint32_t dy = 0; dy < step_; ++dy)
+          for (uint32_t dx = 0; dx < step_; ++dx) sum += frame.at(x * step_ + dx, y * step_ + dy, c);
+        sheet_.at(ox + x, oy + y, c) = sum / static_cast<float>(step_ * step_);
+      }
 }
 
 FloatImage normalized_grey(const FloatImage& in, uint32_t channel, const FloatImage* coverage) {

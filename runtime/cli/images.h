@@ -11,8 +11,19 @@ namespace stylrun::cli {
 
 // Straight RGBA over an opaque colour (alpha becomes 1); unchanged without one.
 FloatImage over_background(const FloatImage& rgba, const std::optional<std::array<float, 3>>& background);
-// Frames side by side in a grid, each scaled down (box filter) to at most `cell` pixels a side.
-FloatImage contact_sheet(const std::vector<FloatImage>& frames, uint32_t cell);
+// Frames side by side in a grid (ceil(sqrt(count)) columns), each scaled down (box filter) to at
+// most `cell` pixels a side. Filled frame by frame, so that a turntable keeps no frame: only the
+// sheet.
+class ContactSheet {
+ public:
+  ContactSheet(size_t count, uint32_t width, uint32_t height, uint32_t channels, uint32_t cell);
+  void add(size_t index, const FloatImage& frame);  // frames of the size given above
+  const FloatImage& image() const { return sheet_; }
+
+ private:
+  uint32_t cols_ = 1, step_ = 1, tw_ = 0, th_ = 0;
+  FloatImage sheet_;
+};
 // One channel of an image remapped from [lo, hi] to [0, 1] as grey (for depth and friends).
 FloatImage normalized_grey(const FloatImage& image, uint32_t channel, const FloatImage* coverage);
 // Signed vectors in [-1, 1] as colours 0.5 + 0.5 v; alpha = coverage.

@@ -246,11 +246,12 @@ int run(const cli::Options& o) {
 
   bool all_valid = true;
   StagedFiles staged;
-  // Frames are written as they are rendered; the sheet keeps only their thumbnails.
-  std::vector<FloatImage> thumbnails;
-  // Cells of at most 256 pixels, the sheet at most 4096 a side (1024 frames: 128-pixel cells).
+  // Frames are written as they are rendered and drawn into the sheet; none is kept.
+  // Cells of at most 256 pixels, the sheet at most 2048 a side (1024 frames: 64-pixel cells).
   const auto columns = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(o.frames))));
-  const uint32_t kSheetCell = std::clamp<uint32_t>(4096 / columns, 16, 256);
+  const uint32_t kSheetCell = std::clamp<uint32_t>(2048 / columns, 16, 256);
+  std::optional<cli::ContactSheet> sheet;
+  if (o.frames > 1 && !o.output.empty()) sheet.emplace(static_cast<size_t>(o.frames), o.width, o.height, 4, kSheetCell);
   for (int i = 0; i < o.frames; ++i) {
     ViewSettings view = o.view;
     const float turn = 360.0f * static_cast<float>(i) / static_cast<float>(o.frames);
@@ -269,13 +270,11 @@ int run(const cli::Options& o) {
       const FloatImage img = cli::over_background(renderer.color(), o.background);
       const fs::path path = o.frames > 1 ? numbered(o.output, i) : fs::path(o.output);
       write_image(staged.stage(path), img);
-      if (o.frames > 1) thumbnails.push_back(cli::contact_sheet({img}, kSheetCell));
+      if (sheet) sheet->add(static_cast<size_t>(i), img);
     }
   }
   // Empty cells of the sheet take the background too.
-  if (o.frames > 1 && !o.output.empty())
-    write_image(staged.stage(numbered(o.output, 0, "_sheet")),
-                cli::over_background(cli::contact_sheet(thumbnails, kSheetCell), o.background));
+  if (sheet) write_image(staged.stage(numbered(o.output, 0, "_sheet")), cli::over_background(sheet->image(), o.background));
   if (ctx.validation_message_count() > 0)
     throw Failure(std::to_string(ctx.validation_message_count()) + " Vulkan validation message(s)");
   staged.commit();
