@@ -69,7 +69,15 @@ TEST(Stylrun, BackgroundTurntableAndContactSheet) {
   bool differs = false;  // the light moved
   for (size_t i = 0; i < first.pixels.size(); ++i) differs = differs || first.pixels[i] != second.pixels[i];
   EXPECT_TRUE(differs);
-  EXPECT_EQ(read_image(dir / "spin_sheet.png").width, 80u);  // 2 x 2 frames of 40
+  const FloatImage sheet = read_image(dir / "spin_sheet.png");
+  ASSERT_EQ(sheet.width, 80u);  // 2 x 2 frames of 40, not scaled down
+  ASSERT_EQ(sheet.height, 80u);
+  for (uint32_t y = 0; y < 40; ++y)
+    for (uint32_t x = 0; x < 40; ++x)
+      for (uint32_t c = 0; c < 4; ++c) {
+        ASSERT_EQ(sheet.at(x, y, c), first.at(x, y, c)) << "frame 0 is the top-left cell";
+        ASSERT_EQ(sheet.at(40 + x, y, c), second.at(x, y, c)) << "frame 1 is the top-right cell";
+      }
 }
 
 TEST(Stylrun, DebugViewsShowEveryInputAndParametrization) {
