@@ -95,6 +95,23 @@ TEST(Targets, EachTargetsBindingTableMatchesItsSource) {
   }
 }
 
+// A two-dot extension (".es.frag") is the target's whole extension: the siblings are named after
+// what comes before it.
+TEST(Targets, SiblingsAreNamedAfterTheStemBeforeTheTargetsExtension) {
+  CompileOptions o;
+  o.style_path = std::string(STYLC_SOURCE_DIR) + "/styles/woven.yaml";
+  o.output_path = "/nonexistent/w.es.frag";
+  o.target = "essl300";
+  const CompileResult r = compile(o);
+  ASSERT_TRUE(r.ok) << r.diagnostics_text;
+  EXPECT_EQ(r.manifest_path, "/nonexistent/w.json");
+  EXPECT_EQ(r.atlas_path, "/nonexistent/w.atlas.png");
+  std::vector<std::string> paths;
+  for (const PassArtifact& p : r.passes) paths.push_back(p.path);
+  EXPECT_EQ(paths, (std::vector<std::string>{"/nonexistent/w.pre.es.frag", "/nonexistent/w.lic0.es.frag",
+                                             "/nonexistent/w.lic1.es.frag", "/nonexistent/w.es.frag"}));
+}
+
 // SPIRV-Cross's defaults are not what an engine wants (HLSL shader model 3.0, MSL 1.2, mediump in
 // ESSL): each target sets its own.
 TEST(Targets, CrossCompiledTargetsSetTheirOptions) {

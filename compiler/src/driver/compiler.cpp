@@ -71,13 +71,17 @@ std::optional<std::string> read_style_file(const std::string& path, Diagnostics&
 }
 
 // OUT.glsl -> OUT: the stem every sibling file is named after (OUT.json, OUT.pre.glsl, ...).
+// A target's extension may have two dots (".es.frag"): the longest one the name ends with goes.
 std::string pass_base(const std::string& output) {
-  fs::path p(output);
-  const std::string e = p.extension().string();
-  bool shader = e == ".frag";
-  for (const Backend* b : backends()) shader = shader || e == b->extension();
-  if (shader) p.replace_extension();
-  return p.string();
+  const std::string name = fs::path(output).filename().string();
+  size_t strip = 0;
+  const auto ends_with = [&](std::string_view e) {
+    return name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0;
+  };
+  if (ends_with(".frag")) strip = 5;
+  for (const Backend* b : backends())
+    if (ends_with(b->extension())) strip = std::max(strip, b->extension().size());
+  return output.substr(0, output.size() - strip);
 }
 
 void decide_paths(const CompileOptions& o, const Backend& target, CompileResult& r, Quality::AtlasFormat format) {

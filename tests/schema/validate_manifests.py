@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""Validates the manifest of every example style, compiled for every target, against
+docs/manifest.schema.json; and checks that edited manifests the schema must refuse are refused
+(another target's binding keys, a missing field, an unknown language, a binding out of range),
+so a schema that accepts everything cannot pass.
+
+usage: validate_manifests.py SCHEMA STYLC STYLES_DIR
+Needs python3-jsonschema (Debian 12).
+"""
+import copy
+import json
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+try:
+    import jsonschema
+except ImportError as e:
+    sys.exit(f"validate_manifests: missing Python module ({e.name}); install python3-jsonschema")
+
+schema_path, stylc, styles_dir = sys.argv[1:4]
+schema = json.load(open(schema_path))
+jsonschema.Draft202012Validator.check_schema(schema)
+validator = jsonschema.Draft202012Validator(schema)
+targets = subprocess.run([stylc, "--targets"], capture_output=True, text=True, check=True).stdout.split("\n")
+targets = [line.split()[0] for line in targets if line.strip()]
+assert set(targets) == {"glsl", "spirv", "glsl330", "essl300", "hlsl", "msl"}, targets
+
+failures = 0
+manifests = {}
+with tempfile.TemporaryDirectory() as tmp:
+    for target in targets:
+        out = pathlib.Path(tmp) / target
+        out.mkdir()
+        styles = sorted(str(p) for p in pathlib.Path(styles_dir).glob("*.yaml"))
+        subprocess.run([stylc, *styles, "--target", target, "--out-dir", str(out)], check=True)
+        for m in sorted(out.glob("*.json")):
+            doc = json.load(open(m))
+            manifests[(target, m.stem)] = doc
+            for err in validator.iter_errors(doc):
+                failures += 1
+                print(f"{target} {m.name}: {'/'.join(map(str, err.absolute_path)) or '(top)'}: {err.message}")
+print(f"{len(manifests)} manifests ({len(targets)} targets) checked against {schema_path}")
+assert len(manifests) >= 6 * 10, "too few manifests: the loop checked nothing"
+
+
+def edited(target, style, edit):
+    doc = copy.deepcopy(manifests[(target, style)])
+    edit(doc)
+    return doc
+
+
+def must_fail(label, doc):
+    global failures
+    if validator.is_valid(doc):
+        failures += 1
+        print(f"schema accepts what it must refuse: {label}")
+
+
+def set_key(d, k, v):
+    d[k] = v
+
+
+must_fail("Vulkan keys in an HLSL manifest", edited("hlsl", "toon", lambda m: m["bindings"][0].update({"set": 0, "binding": 0})))
+must_fail("HLSL keys in a Vulkan manifest", edited("glsl", "toon", lambda m: m["bindings"][1].update({"register_t": 1})))
+must_fail("a GL image without its unit", edited("essl300", "toon", lambda m: m["bindings"][1].pop("unit")))
+must_fail("an MSL image without its sampler", edited("msl", "toon", lambda m: m["bindings"][1].pop("sampler")))
+must_fail("binding 64", edited("spirv", "toon", lambda m: m["bindings"][1].update({"binding": 64})))
+must_fail("an unknown language", edited("glsl", "toon", lambda m: m["passes"][0].update({"language": "wgsl"})))
+must_fail("Metal's entry point main", edited("msl", "toon", lambda m: m["passes"][0].update({"entry_point": "main"})))
+must_fail("no passes", edited("glsl", "toon", lambda m: set_key(m, "passes", [])))
+must_fail("a missing style", edited("glsl", "toon", lambda m: m.pop("style")))
+must_fail("a uniform block of 1 MiB", edited("glsl", "edge-light", lambda m: m["uniforms"].update({"size": 1 << 20})))
+must_fail("an unknown resource", edited("glsl", "toon", lambda m: m["passes"][0]["inputs"][0].update({"resource": "gbuffer:albedo"})))
+sys.exit(1 if failures else 0)
