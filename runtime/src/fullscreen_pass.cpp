@@ -143,6 +143,7 @@ FullscreenPass::FullscreenPass(const Context& ctx, const FullscreenPassDesc& des
   pd.dynamic_scissor = true;
   pd.render_pass = render_pass_.get();
   pd.layout = layout_.get();
+  pd.fragment_constants = desc.constants;
   pipeline_ = create_graphics_pipeline(ctx, pd);
 }
 

@@ -3,6 +3,7 @@
 // modules, single-subpass render passes and graphics pipelines with one set of fixed state.
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <span>
 #include <vector>
 
@@ -31,6 +32,8 @@ struct PipelineDesc {
   bool dynamic_scissor = false;
   VkRenderPass render_pass = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
+  // Specialization constants of the fragment shader: (constant_id, 32-bit value).
+  std::vector<std::pair<uint32_t, int32_t>> fragment_constants;
 };
 
 vk::Pipeline create_graphics_pipeline(const Context& ctx, const PipelineDesc& desc);

@@ -47,6 +47,8 @@ struct FullscreenPassDesc {
   // exact comparisons, R8G8B8A8_UNORM for what becomes a PNG.
   std::vector<VkFormat> outputs{VK_FORMAT_R32G32B32A32_SFLOAT};
   VkExtent2D extent{};  // normally the G-buffer's
+  // Specialization constants (constant_id, value); stylc's constant 0 is STYLC_ROWS_DOWN.
+  std::vector<std::pair<uint32_t, int32_t>> constants;
 };
 
 class FullscreenPass {

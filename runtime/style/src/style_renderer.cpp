@@ -11,6 +11,14 @@ namespace {
 
 VkExtent2D half_extent(VkExtent2D e) { return {(e.width + 1) / 2, (e.height + 1) / 2}; }
 
+FloatImage flip_rows(FloatImage img) {
+  const size_t row = size_t{img.width} * img.channels;
+  for (uint32_t y = 0; y < img.height / 2; ++y)
+    std::swap_ranges(img.pixels.begin() + y * row, img.pixels.begin() + (y + 1) * row,
+                     img.pixels.begin() + (img.height - 1 - y) * row);
+  return img;
+}
+
 // The texels of a half-resolution pass that full-resolution pixels in `r` read (texel h holds
 // pixel 2h; pixel p reads texel p / 2).
 VkRect2D half_rect(VkRect2D r) {
@@ -49,8 +57,10 @@ std::map<std::string, glm::vec3> world_lights(const StylePlan& plan, const ViewS
   return out;
 }
 
-StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent)
-    : ctx_(ctx), plan_(plan), gbuffer_(ctx, plan.gbuffer, extent), uniform_bytes_(plan.uniform_size) {
+StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent, RowOrder rows)
+    : ctx_(ctx), plan_(plan), gbuffer_(ctx, plan.gbuffer, extent), uniform_bytes_(plan.uniform_size), rows_(rows) {
+  // The whole image: the object's screen rectangle is computed for rows going down.
+  if (rows_ == RowOrder::up) scissor_enabled_ = false;
   if (plan.atlas.width > 0) atlas_.emplace(GpuImage::texture(ctx, plan.atlas, plan.atlas_format));
   // Passes are created in order, so each one's inputs from earlier passes already exist.
   for (const PassPlan& p : plan.passes) {
@@ -61,6 +71,7 @@ StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent
     desc.outputs.clear();
     for (const auto& [name, format] : p.outputs) desc.outputs.push_back(format);
     desc.extent = p.half_resolution ? half_extent(extent) : extent;
+    if (rows_ == RowOrder::up) desc.constants = {{0u, -1}};  // STYLC_ROWS_DOWN
     passes_.push_back(std::make_unique<FullscreenPass>(ctx, desc));
   }
 }
@@ -112,6 +123,13 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
     for (const auto& [binding, resource] : plan_.passes[p].inputs)
       if (resource == "uniforms") passes_[p]->set_uniform(binding, uniform_bytes_);
   gbuffer_ms_ = gbuffer_.render(mesh, u.camera);
+  if (rows_ == RowOrder::up) {
+    for (GBufferChannel c : plan_.gbuffer.list())
+      upside_down_.insert_or_assign(c, GpuImage::texture(ctx_, flip_rows(gbuffer_.read_back(c)), gbuffer_.image(c).format()));
+    for (size_t p = 0; p < passes_.size(); ++p)
+      for (const auto& [binding, resource] : plan_.passes[p].inputs)
+        if (resource.rfind("gbuffer:", 0) == 0) passes_[p]->set_image(binding, upside_down_.at(parse_channel(resource.substr(8))));
+  }
   // lavapipe shades masked-off pixels at full cost: draw only where the object can be.
   scissor_ = scissor_enabled_ ? std::optional<VkRect2D>(screen_bounds(u.camera, bounds, e.width, e.height)) : std::nullopt;
   style_ms_ = rerun_style();
@@ -126,6 +144,11 @@ std::optional<double> StyleRenderer::rerun_style() {
     total = ms && total ? std::optional<double>(*total + *ms) : std::nullopt;
   }
   return total;
+}
+
+FloatImage StyleRenderer::color() const {
+  FloatImage img = passes_.back()->read_back();
+  return rows_ == RowOrder::up ? flip_rows(std::move(img)) : img;
 }
 
 FloatImage StyleRenderer::run_with(const std::vector<uint32_t>& spirv, const std::string& name) {

@@ -31,11 +31,12 @@ stylc::CompileResult compile_text(const std::string& yaml) {
   return compile_with(o);
 }
 
-Rendered render(stylc::CompileResult compiled, const std::string& mesh_name, uint32_t size, const ViewSettings& view) {
+Rendered render(stylc::CompileResult compiled, const std::string& mesh_name, uint32_t size, const ViewSettings& view,
+                RowOrder rows) {
   Rendered r;
   r.compiled = std::move(compiled);
   r.plan = std::make_unique<StylePlan>(plan_from(r.compiled));
-  r.renderer = std::make_unique<StyleRenderer>(gpu(), *r.plan, VkExtent2D{size, size});
+  r.renderer = std::make_unique<StyleRenderer>(gpu(), *r.plan, VkExtent2D{size, size}, rows);
   const Mesh mesh = load_mesh(mesh_name);
   GpuMesh gpu_mesh(gpu(), mesh);
   ViewSettings v = view;

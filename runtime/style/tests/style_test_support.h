@@ -21,7 +21,8 @@ stylc::CompileResult compile_file(const std::string& path);
 stylc::CompileResult compile_text(const std::string& yaml);
 
 // Renders `compiled` (moved in) on `mesh` at size x size.
-Rendered render(stylc::CompileResult compiled, const std::string& mesh, uint32_t size, const ViewSettings& view = {});
+Rendered render(stylc::CompileResult compiled, const std::string& mesh, uint32_t size, const ViewSettings& view = {},
+                RowOrder rows = RowOrder::down);
 
 // The style files of styles/, sorted.
 std::vector<std::string> example_styles();

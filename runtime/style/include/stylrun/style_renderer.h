@@ -29,15 +29,21 @@ struct FrameUniforms {
   glm::vec4 view{0.0f};
 };
 
+// The row order the style passes see (docs/targets.md). `down` is Vulkan's: row 0 at the top.
+// `up` runs them as an OpenGL engine would: over a copy of each G-buffer image stored bottom row
+// first, with STYLC_ROWS_DOWN = -1; color() turns the result back. For the test that the
+// row-order constant keeps curvature, LIC and the view vector right on the GL targets.
+enum class RowOrder { down, up };
+
 class StyleRenderer {
  public:
-  StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent);
+  StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent, RowOrder rows = RowOrder::down);
   ~StyleRenderer();
 
   // Renders the G-buffer and the style; returns the uniforms it used.
   FrameUniforms render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view);
-  // Straight RGBA floats of the last render.
-  FloatImage color() const { return passes_.back()->read_back(); }
+  // Straight RGBA floats of the last render, row 0 at the top.
+  FloatImage color() const;
   const GBuffer& gbuffer() const { return gbuffer_; }
   std::optional<double> gbuffer_ms() const { return gbuffer_ms_; }
   std::optional<double> style_ms() const { return style_ms_; }
@@ -65,6 +71,8 @@ class StyleRenderer {
   std::optional<VkRect2D> scissor_;
   bool scissor_enabled_ = true;
   std::optional<double> gbuffer_ms_, style_ms_;
+  RowOrder rows_ = RowOrder::down;
+  std::map<GBufferChannel, GpuImage> upside_down_;  // RowOrder::up: the G-buffer as GL stores it
 };
 
 // The manifest's light directions after overrides and orbit, by name (world space).
