@@ -30,7 +30,9 @@ With --out-dir, compiles every style given, in parallel on all cores, each into 
 options:
   -o FILE                 output shader (default: STYLE's name + .glsl or .spv)
   --out-dir DIR           one or more styles, each to DIR/STYLE's name + extension
-  --target glsl|spirv     shader language to write (default glsl)
+  --target T              shader language to write: glsl (GLSL 450 for Vulkan, the default),
+                          spirv, glsl330, essl300, hlsl or msl (stylc --targets)
+  --shader-model 6.0|5.1  HLSL's shader model (--target hlsl; default 6.0)
   --manifest FILE         manifest path (default: OUT.json)
   --atlas FILE            atlas path (default: OUT.atlas.png, or .exr for float32)
   -O                      optimize the SPIR-V (SPIRV-Tools performance passes)
@@ -68,12 +70,13 @@ int usage_error(const std::string& message, const std::string& note = "") {
   return 2;
 }
 
-const std::vector<std::string> kOptions = {"-o", "--out-dir", "--targets", "--target", "--manifest", "--atlas", "-O", "--check", "--emit-ir",
+const std::vector<std::string> kOptions = {"-o", "--out-dir", "--targets", "--target", "--shader-model", "--manifest", "--atlas", "-O", "--check", "--emit-ir",
                                            "-MD", "-MF", "-MT", "--map-resolution", "--atlas-format", "--quality", "--version", "--help"};
 
 // Returns -1 to go on, or an exit status.
 int parse(int argc, char** argv, Args& a) {
   std::vector<std::string> positional;
+  bool shader_model_given = false;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     std::string value;
@@ -103,7 +106,7 @@ int parse(int argc, char** argv, Args& a) {
       for (const auto& [name, extension] : stylc::targets()) std::cout << name << " " << extension << "\n";
       return 0;
     }
-    if (arg == "-o" || arg == "--out-dir" || arg == "--manifest" || arg == "--atlas" || arg == "-MF" || arg == "-MT" || arg == "--target" ||
+    if (arg == "-o" || arg == "--out-dir" || arg == "--manifest" || arg == "--atlas" || arg == "-MF" || arg == "-MT" || arg == "--target" || arg == "--shader-model" ||
         arg == "--map-resolution" || arg == "--atlas-format" || arg == "--quality") {
       if (!take(arg.c_str())) return usage_error("option '" + arg + "' needs a value");
       if (arg == "-o") a.compile.output_path = value;
@@ -124,6 +127,10 @@ int parse(int argc, char** argv, Args& a) {
           return usage_error("unknown target '" + value + "'", "expected " + list);
         }
         a.compile.target = value;
+      } else if (arg == "--shader-model") {
+        if (value != "6.0" && value != "5.1") return usage_error("--shader-model takes 6.0 or 5.1, not '" + value + "'");
+        a.compile.target_options.hlsl_shader_model = value == "6.0" ? 60 : 51;
+        shader_model_given = true;
       } else if (arg == "--quality") {
         // Checked here, against a scratch copy, so a bad setting is a usage error (exit 2).
         stylc::Quality scratch;
@@ -180,6 +187,7 @@ int parse(int argc, char** argv, Args& a) {
       stems.push_back(stem);
     }
   }
+  if (shader_model_given && a.compile.target != "hlsl") return usage_error("--shader-model is for --target hlsl");
   a.styles = positional;
   a.compile.style_path = positional[0];
   return -1;

@@ -95,6 +95,23 @@ TEST(Targets, EachTargetsBindingTableMatchesItsSource) {
   }
 }
 
+// HLSL's shader model: 6.0 by default, 5.1 on request; the manifest names the profile to compile
+// it with, and both compile back through glslang's HLSL front end (emit checks them).
+TEST(Targets, HlslShaderModelIsSixByDefaultAndFivePointOneOnRequest) {
+  for (const int model : {60, 51}) {
+    CompileOptions o;
+    o.style_path = std::string(STYLC_SOURCE_DIR) + "/styles/woven.yaml";
+    o.output_path = "/nonexistent/w.hlsl";
+    o.target = "hlsl";
+    if (model == 51) o.target_options.hlsl_shader_model = 51;
+    const CompileResult r = compile(o);
+    ASSERT_TRUE(r.ok) << r.diagnostics_text;
+    const auto m = nlohmann::json::parse(r.manifest);
+    for (const auto& pass : m["passes"]) EXPECT_EQ(pass["profile"], model == 60 ? "ps_6_0" : "ps_5_1");
+  }
+  EXPECT_FALSE(nlohmann::json::parse(compile_for("glsl").manifest)["passes"][0].contains("profile"));
+}
+
 // A two-dot extension (".es.frag") is the target's whole extension: the siblings are named after
 // what comes before it.
 TEST(Targets, SiblingsAreNamedAfterTheStemBeforeTheTargetsExtension) {

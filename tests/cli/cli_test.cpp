@@ -106,6 +106,8 @@ TEST_F(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("did you mean '--target'?"), std::string::npos) << r.out;
   EXPECT_EQ(run_stylc("styles/toon.yaml --target dxil").status, 2);
+  EXPECT_EQ(run_stylc("styles/toon.yaml --target hlsl --shader-model 5.0").status, 2);
+  EXPECT_EQ(run_stylc("styles/toon.yaml --shader-model 5.1").status, 2) << "only with --target hlsl";
   EXPECT_EQ(run_stylc("styles/toon.yaml -o").status, 2);
   EXPECT_EQ(run_stylc("styles/toon.yaml --map-resolution 3").status, 2);
   EXPECT_EQ(run_stylc("styles/toon.yaml --check=yes").status, 2);
@@ -114,7 +116,8 @@ TEST_F(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(v.out.rfind("stylc ", 0), 0u);
   Result h = run_stylc("--help");
   EXPECT_EQ(h.status, 0);
-  EXPECT_NE(h.out.find("--target glsl|spirv"), std::string::npos);
+  EXPECT_NE(h.out.find("--target T"), std::string::npos);
+  EXPECT_NE(h.out.find("glsl330, essl300, hlsl or msl"), std::string::npos) << "the help lists every target";
 }
 
 // --quality KEY=VALUE overrides the file's quality section through the same rules: it changes

@@ -69,6 +69,8 @@ must_fail("an MSL image without its sampler", edited("msl", "toon", lambda m: m[
 must_fail("binding 64", edited("spirv", "toon", lambda m: m["bindings"][1].update({"binding": 64})))
 must_fail("an unknown language", edited("glsl", "toon", lambda m: m["passes"][0].update({"language": "wgsl"})))
 must_fail("Metal's entry point main", edited("msl", "toon", lambda m: m["passes"][0].update({"entry_point": "main"})))
+must_fail("an HLSL pass without its profile", edited("hlsl", "toon", lambda m: m["passes"][0].pop("profile")))
+must_fail("a profile on a GLSL pass", edited("glsl", "toon", lambda m: m["passes"][0].update({"profile": "ps_6_0"})))
 must_fail("no passes", edited("glsl", "toon", lambda m: set_key(m, "passes", [])))
 must_fail("a missing style", edited("glsl", "toon", lambda m: m.pop("style")))
 must_fail("a uniform block of 1 MiB", edited("glsl", "edge-light", lambda m: m["uniforms"].update({"size": 1 << 20})))

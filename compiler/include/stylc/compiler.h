@@ -28,10 +28,16 @@ struct QualityOverrides {
   std::vector<std::string> settings;  // "key=value" as in the quality section, applied in order, last
 };
 
+// What a target writes, where it has a choice (docs/targets.md).
+struct TargetOptions {
+  int hlsl_shader_model = 60;  // hlsl: 60 (6.0, the default) or 51 (5.1, Direct3D 12 with fxc)
+};
+
 struct CompileOptions {
   std::string style_path;                 // for messages, relative images and the default name
   std::optional<std::string> style_text;  // the style itself; read from style_path when unset
   std::string target = "glsl";            // a back end's name: target_names() lists them
+  TargetOptions target_options;
   bool optimize_spirv = false;            // -O
   std::string output_path;                // OUT.glsl or OUT.spv; siblings are named after it
   std::string manifest_path;              // default: OUT.json

@@ -12,7 +12,7 @@ class Essl300Target final : public Backend {
  public:
   std::string_view name() const override { return "essl300"; }
   std::string_view extension() const override { return ".es.frag"; }
-  bool emit(const PassArtifact& pass, std::string& file, std::string& error) const override {
+  bool emit(const PassArtifact& pass, const TargetOptions&, std::string& file, std::string& error) const override {
     CrossTarget t{CrossTarget::Language::glsl, 300, true};
     t.rows_down = -1;  // OpenGL: row 0 is the bottom, gl_FragCoord starts bottom-left
     if (!cross_compile(pass, t, file, error)) return false;

@@ -11,7 +11,7 @@ class Glsl330Target final : public Backend {
  public:
   std::string_view name() const override { return "glsl330"; }
   std::string_view extension() const override { return ".frag"; }
-  bool emit(const PassArtifact& pass, std::string& file, std::string& error) const override {
+  bool emit(const PassArtifact& pass, const TargetOptions&, std::string& file, std::string& error) const override {
     CrossTarget t{CrossTarget::Language::glsl, 330, false};
     t.rows_down = -1;  // OpenGL: row 0 is the bottom, gl_FragCoord starts bottom-left
     if (!cross_compile(pass, t, file, error)) return false;

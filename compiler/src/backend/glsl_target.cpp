@@ -8,7 +8,7 @@ class GlslTarget final : public Backend {
  public:
   std::string_view name() const override { return "glsl"; }
   std::string_view extension() const override { return ".glsl"; }
-  bool emit(const PassArtifact& pass, std::string& file, std::string&) const override {
+  bool emit(const PassArtifact& pass, const TargetOptions&, std::string& file, std::string&) const override {
     file = pass.glsl;
     return true;
   }

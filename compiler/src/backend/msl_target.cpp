@@ -12,7 +12,7 @@ class MslTarget final : public Backend {
  public:
   std::string_view name() const override { return "msl"; }
   std::string_view extension() const override { return ".metal"; }
-  bool emit(const PassArtifact& pass, std::string& file, std::string& error) const override {
+  bool emit(const PassArtifact& pass, const TargetOptions&, std::string& file, std::string& error) const override {
     CrossTarget t;
     t.language = CrossTarget::Language::msl;
     t.msl_version = 20100;  // 2.1.0

@@ -8,7 +8,7 @@ class SpirvTarget final : public Backend {
  public:
   std::string_view name() const override { return "spirv"; }
   std::string_view extension() const override { return ".spv"; }
-  bool emit(const PassArtifact& pass, std::string& file, std::string&) const override {
+  bool emit(const PassArtifact& pass, const TargetOptions&, std::string& file, std::string&) const override {
     file.assign(reinterpret_cast<const char*>(pass.spirv.data()), pass.spirv.size() * sizeof(uint32_t));
     return true;
   }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "stylc/artifacts.h"
+#include "stylc/compiler.h"
 #include "stylc/resources.h"
 
 namespace stylc {
@@ -26,11 +27,14 @@ class Backend {
   virtual std::string_view extension() const = 0;
   // The file written for `pass`, from its checked GLSL and SPIR-V. False, with `error` set, when
   // the target cannot express the pass (an internal error: every target takes every pass).
-  virtual bool emit(const PassArtifact& pass, std::string& file, std::string& error) const = 0;
+  virtual bool emit(const PassArtifact& pass, const TargetOptions& options, std::string& file, std::string& error) const = 0;
   // Where an engine binds `b` on this target.
   virtual BindingSlot slot(const Binding& b) const = 0;
   // The fragment shader's entry point in the file written (Metal reserves "main").
   virtual std::string_view entry_point() const { return "main"; }
+  // The compile profile an engine passes to the target's compiler ("ps_6_0"), or "" where the
+  // language has none.
+  virtual std::string profile(const TargetOptions&) const { return ""; }
 };
 
 // nullptr for an unknown name.

@@ -270,7 +270,7 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
     if (!words) return false;
     pass.spirv = std::move(*words);
     std::string error;
-    if (!target.emit(pass, pass.file, error)) {
+    if (!target.emit(pass, o.target_options, pass.file, error)) {
       internal_error(diags, "target " + std::string(target.name()) + " cannot write pass " + pass.name, error);
       return false;
     }
@@ -287,7 +287,7 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   ManifestInput manifest{m, target, r.requirements, r.resources, atlas, o.style_path,
                          relative_to_manifest(o.style_path, r.manifest_path),
                          r.atlas ? relative_to_manifest(r.atlas_path, r.manifest_path) : "", {},
-                         override_settings(o.quality)};
+                         override_settings(o.quality), target.profile(o.target_options)};
   for (size_t i = 0; i < r.passes.size(); ++i) {
     const PassArtifact& p = r.passes[i];
     ManifestPass mp{p.name, p.kind, relative_to_manifest(p.path, r.manifest_path), &p.resources, {},

@@ -104,7 +104,7 @@ std::string write_manifest(const ManifestInput& in) {
       if (p.role == "style") o["alpha"] = "straight";
       outputs.push_back(o);
     }
-    passes.push_back({{"name", p.name},
+    json pass = {{"name", p.name},
                       {"kind", "fullscreen"},
                       {"role", p.role},
                       {"resolution", p.half_resolution ? "half" : "full"},
@@ -114,7 +114,9 @@ std::string write_manifest(const ManifestInput& in) {
                       {"entry_point", std::string(in.target.entry_point())},
                       {"inputs", inputs},
                       {"outputs", outputs},
-                      {"spirv_instructions", p.spirv_instructions}});
+                      {"spirv_instructions", p.spirv_instructions}};
+    if (!in.profile.empty()) pass["profile"] = in.profile;
+    passes.push_back(pass);
   }
   json lights = json::array();
   for (int li : in.requirements.lights) {

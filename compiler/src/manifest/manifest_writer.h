@@ -33,6 +33,7 @@ struct ManifestInput {
   // The command line's quality overrides as KEY=VALUE, in order: with the source, what it takes
   // to compile the same passes again (a runtime validating against the reference does).
   std::vector<std::string> quality_settings;
+  std::string profile;  // the target's compile profile ("ps_6_0"), or ""
 };
 
 std::string write_manifest(const ManifestInput& in);
