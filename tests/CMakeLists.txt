@@ -7,7 +7,7 @@ target_link_libraries(stylc_golden_tests PRIVATE stylc_compiler GTest::gtest)
 add_test(NAME golden COMMAND stylc_golden_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 add_executable(stylc_cli_tests cli/cli_test.cpp)
-target_link_libraries(stylc_cli_tests PRIVATE stylc_compiler GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(stylc_cli_tests PRIVATE stylc_compiler GTest::gtest_main nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(stylc_cli_tests PRIVATE STYLC_BINARY="$<TARGET_FILE:stylc>")
 add_dependencies(stylc_cli_tests stylc)
 gtest_discover_tests(stylc_cli_tests TEST_PREFIX "cli." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

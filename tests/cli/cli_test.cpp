@@ -12,6 +12,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <tuple>
+#include <zlib.h>
 
 #include "stylc/spirv.h"
 
@@ -518,6 +520,38 @@ TEST_F(Cli, AnExrHeaderClaimingGigabytesIsRefusedBeforeDecoding) {
       EXPECT_NE(r.out.find("not a valid OpenEXR file: attribute '" + exr.substr(8, name_end - 8) + "' claims 2147483392 bytes"),
                 std::string::npos) << r.out;
     }
+  }
+}
+
+// Found by the image fuzzer in libpng's reading: a chunk is allocated at the length it declares
+// (a 641-byte file with a 2 GB tEXt chunk took 2 GB), and a header may claim more rows than the
+// file can hold (deflate expands at most 1032:1). Both are refused before libpng allocates.
+TEST_F(Cli, PngChunksAndSizesThatTheFileCannotHoldAreRefused) {
+  const std::string png = read("tests/golden/good/ramps/skin.png");
+  const size_t after_ihdr = 8 + 8 + 13 + 4;
+  const auto be32 = [](uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+  };
+  const auto chunk = [&](const std::string& type, const std::string& data) {
+    const std::string body = type + data;
+    return be32(static_cast<uint32_t>(data.size())) + body +
+           be32(static_cast<uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
+  };
+  // A tEXt chunk claiming 2 GB, then the rest of the file.
+  const std::string huge_text = png.substr(0, after_ihdr) + be32(0x7fffff00u) + "tEXtComment" + png.substr(after_ihdr);
+  // A valid IHDR (its CRC right) claiming 16384 x 65536 rows of RGBA over the ramp's few bytes.
+  const std::string huge_size = png.substr(0, 8) + chunk("IHDR", be32(16384) + be32(65536) + std::string("\x08\x06\x00\x00\x00", 5)) +
+                                png.substr(after_ihdr);
+  for (const auto& [file, bytes, expect] : {std::tuple<std::string, std::string, std::string>{"text.png", huge_text, "chunk 'tEXt' claims"},
+                                            {"size.png", huge_size, "cannot hold a 16384x65536 image"}}) {
+    fs::create_directories(at("ramps"));
+    std::ofstream(at("ramps/skin.png"), std::ios::binary | std::ios::trunc) << bytes;
+    std::ofstream(at("spec.yaml"), std::ios::trunc) << "stylc: 1\nlights: { key: { azimuth: 0, elevation: 45 } }\n"
+                                                     << "maps: { skin: { image: ramps/skin.png, row: 9 } }\n"
+                                                     << "layers:\n  - { behavior: diffuse(key), color_map: skin }\n";
+    const Result r = run_stylc(quote(at("spec.yaml")) + " --check");
+    EXPECT_EQ(r.status, 1) << file << "\n" << r.out;
+    EXPECT_NE(r.out.find(expect), std::string::npos) << file << "\n" << r.out;
   }
 }
 

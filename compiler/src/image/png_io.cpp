@@ -42,6 +42,7 @@ void expand(png_structp png, png_infop info) {
 
 struct Reader {
   FILE* file = nullptr;
+  double file_bytes = 0;
   png_structp png = nullptr;
   png_infop info = nullptr;
   ErrorText error;
@@ -51,12 +52,36 @@ struct Reader {
   }
 };
 
+// libpng (1.6.39) allocates and clears an ancillary chunk (text, ICC profile) at the length it
+// declares before reading it: a 641-byte file with a tEXt chunk claiming 2 GB took 2 GB and 9 s
+// (found by the image fuzzer). Every chunk must fit in the file; checked before libpng reads any.
+// The file is left just after the signature.
+std::string chunk_problem(FILE* file, double file_bytes) {
+  long at = 8;
+  for (;;) {
+    unsigned char head[8];
+    if (std::fseek(file, at, SEEK_SET) != 0 || std::fread(head, 1, 8, file) != 8) break;  // libpng reports it
+    const double length = static_cast<double>(static_cast<uint32_t>(head[0]) << 24 | head[1] << 16 | head[2] << 8 | head[3]);
+    if (static_cast<double>(at) + 12 + length > file_bytes) {
+      std::fseek(file, 8, SEEK_SET);
+      return "truncated or corrupt: chunk '" + std::string(reinterpret_cast<const char*>(head + 4), 4) + "' claims " +
+             std::to_string(static_cast<long long>(length)) + " bytes, more than the file has";
+    }
+    if (std::memcmp(head + 4, "IEND", 4) == 0) break;
+    at += 12 + static_cast<long>(length);
+  }
+  std::fseek(file, 8, SEEK_SET);
+  return {};
+}
+
 bool open_reader(Reader& r, const std::string& path, std::string& error) {
   r.file = std::fopen(path.c_str(), "rb");
   if (!r.file) {
     error = "cannot open the file";
     return false;
   }
+  if (std::fseek(r.file, 0, SEEK_END) == 0) r.file_bytes = static_cast<double>(std::ftell(r.file));
+  std::rewind(r.file);
   png_byte sig[8];
   if (std::fread(sig, 1, 8, r.file) != 8 || png_sig_cmp(sig, 0, 8) != 0) {
     error = "not a PNG file";
@@ -70,6 +95,10 @@ bool open_reader(Reader& r, const std::string& path, std::string& error) {
   }
   png_init_io(r.png, r.file);
   png_set_sig_bytes(r.png, 8);
+  if (std::string problem = chunk_problem(r.file, r.file_bytes); !problem.empty()) {
+    error = problem;
+    return false;
+  }
   return true;
 }
 
@@ -122,6 +151,7 @@ struct ReadBuffers {
 bool read_core(Reader& r, int only_row, size_t max_bytes, Info* out, std::vector<float>* pixels, ReadBuffers* b) {
   if (setjmp(png_jmpbuf(r.png))) return false;
   png_read_info(r.png, r.info);
+  const size_t stored_rowbytes = png_get_rowbytes(r.png, r.info);  // as the file holds them, before expand()
   expand(r.png, r.info);
   const int passes = png_set_interlace_handling(r.png);
   png_read_update_info(r.png, r.info);
@@ -135,6 +165,14 @@ bool read_core(Reader& r, int only_row, size_t max_bytes, Info* out, std::vector
       (passes > 1 && static_cast<double>(rowbytes) * height > static_cast<double>(max_bytes))) {
     b->too_large = "image too large: " + std::to_string(width) + "x" + std::to_string(height) +
                    (passes > 1 ? " interlaced" : "") + " (at most " + std::to_string(max_bytes >> 20) + " MiB decoded)";
+    return false;
+  }
+  // Deflate expands at most 1032:1, so a file holds at most 1032 times its size in rows: a header
+  // claiming more is a truncated or hostile file, refused before its size is allocated or decoded
+  // (found by the image fuzzer: 1 KB claiming an interlaced 16384 x 65536 image took 2 GB).
+  if (static_cast<double>(stored_rowbytes) * height > 1032.0 * r.file_bytes + 65536.0) {
+    b->too_large = "truncated or corrupt: " + std::to_string(static_cast<long long>(r.file_bytes)) + " bytes cannot hold a " +
+                   std::to_string(width) + "x" + std::to_string(height) + " image";
     return false;
   }
   if (only_row >= static_cast<int>(height)) {
