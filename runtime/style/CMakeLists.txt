@@ -32,7 +32,7 @@ add_executable(stylc_style_tests
   tests/continuity_test.cpp
   tests/hard_cases_every_node_test.cpp)
 target_link_libraries(stylc_style_tests PRIVATE stylc_style_runtime stylc_runtime_test_support GTest::gtest_main
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_include_directories(stylc_style_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../tests)
 target_compile_definitions(stylc_style_tests PRIVATE STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            STYLRUN_BINARY="$<TARGET_FILE:stylrun>" STYLC_BINARY="$<TARGET_FILE:stylc>")

@@ -542,8 +542,13 @@ TEST_F(Cli, PngChunksAndSizesThatTheFileCannotHoldAreRefused) {
   // A valid IHDR (its CRC right) claiming 16384 x 65536 rows of RGBA over the ramp's few bytes.
   const std::string huge_size = png.substr(0, 8) + chunk("IHDR", be32(16384) + be32(65536) + std::string("\x08\x06\x00\x00\x00", 5)) +
                                 png.substr(after_ihdr);
+  // Class 12 of the hostile-input issue: an interlaced 16384 x 140000 image (2.37 GB and 28 s as
+  // an image map before): refused from the header.
+  const std::string interlaced = png.substr(0, 8) + chunk("IHDR", be32(16384) + be32(140000) + std::string("\x08\x06\x00\x00\x01", 5)) +
+                                 png.substr(after_ihdr);
   for (const auto& [file, bytes, expect] : {std::tuple<std::string, std::string, std::string>{"text.png", huge_text, "chunk 'tEXt' claims"},
-                                            {"size.png", huge_size, "cannot hold a 16384x65536 image"}}) {
+                                            {"size.png", huge_size, "cannot hold a 16384x65536 image"},
+                                            {"interlaced.png", interlaced, "140000"}}) {
     fs::create_directories(at("ramps"));
     std::ofstream(at("ramps/skin.png"), std::ios::binary | std::ios::trunc) << bytes;
     std::ofstream(at("spec.yaml"), std::ios::trunc) << "stylc: 1\nlights: { key: { azimuth: 0, elevation: 45 } }\n"

@@ -4,8 +4,11 @@
 // small for float precision (20), and glTF features that change the image (27, 28). Every bad
 // case: a message naming the problem, exit 1, no crash, no output file.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <zlib.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -87,6 +90,55 @@ TEST(StylrunHostile, HandEditedManifestsAreCheckedAgainstTheirShaderBeforeAnyPip
   }
   // The manifest as stylc wrote it still renders.
   EXPECT_EQ(run("--manifest " + (dir / "toon.json").string() + " --size 16x16 -o " + (dir / "out.png").string()).status, 0);
+}
+
+// A manifest's shader or atlas that is a FIFO or /dev/zero (class 11: a hang, or 6 GB read in
+// 30 s), and an atlas that is an interlaced PNG claiming 16384 x 140000 pixels in a few bytes
+// (class 12: 11.4 GB as an atlas): refused from what the file system and the header say.
+TEST(StylrunHostile, ManifestFilesThatAreNotPlainOrClaimTooMuchAreRefused) {
+  TempDir dir;
+  ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/toon.yaml --target spirv -o " + (dir / "toon.spv").string()).c_str()), 0);
+  ASSERT_EQ(mkfifo((dir / "fifo.spv").c_str(), 0600), 0);
+  const auto be32 = [](uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+  };
+  const auto chunk = [&](const std::string& type, const std::string& data) {
+    const std::string body = type + data;
+    return be32(static_cast<uint32_t>(data.size())) + body +
+           be32(static_cast<uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
+  };
+  std::string zeros(64, '\0');  // a little image data, so that only the size is wrong
+  uLongf packed_size = compressBound(zeros.size());
+  std::string packed(packed_size, '\0');
+  ASSERT_EQ(compress(reinterpret_cast<Bytef*>(packed.data()), &packed_size, reinterpret_cast<const Bytef*>(zeros.data()), zeros.size()), Z_OK);
+  packed.resize(packed_size);
+  const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) +
+                          chunk("IHDR", be32(16384) + be32(140000) + std::string("\x08\x06\x00\x00\x01", 5)) +  // interlaced
+                          chunk("IDAT", packed) + chunk("IEND", "");
+  write_file(dir / "huge.png", png);
+  const json good = read_json(dir / "toon.json");
+  struct Case {
+    const char* what;
+    std::function<void(json&)> edit;
+    const char* expect;
+  };
+  const std::vector<Case> cases = {
+      {"a FIFO shader", [](json& m) { m["passes"][0]["shader"] = "fifo.spv"; }, "not a regular file"},
+      {"/dev/zero as the shader", [](json& m) { m["passes"][0]["shader"] = "/dev/zero"; }, "not a regular file"},
+      {"/dev/zero as the atlas", [](json& m) { m["atlas"]["file"] = "/dev/zero"; }, "not a regular file"},
+      {"an interlaced 16384 x 140000 atlas", [](json& m) { m["atlas"]["file"] = "huge.png"; }, "image too large: 16384x140000 interlaced"},
+  };
+  for (const Case& c : cases) {
+    json m = good;
+    c.edit(m);
+    std::ofstream(dir / "edited.json") << m.dump(1);
+    const auto start = std::chrono::steady_clock::now();
+    const Result r = run("--manifest " + (dir / "edited.json").string() + " --size 16x16 -o " + (dir / "out.png").string());
+    EXPECT_EQ(r.status, 1) << c.what << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.what << "\n" << r.out;
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60)) << c.what << ": refused, not read";
+    EXPECT_FALSE(fs::exists(dir / "out.png")) << c.what;
+  }
 }
 
 TEST(StylrunHostile, MemoryBudgetsAndFloatRangeAreCheckedBeforeRendering) {
