@@ -18,6 +18,7 @@
 #include "stylc/resources.h"
 #include "stylc/source.h"
 #include "stylc/style.h"
+#include "stylc/target_options.h"
 
 namespace stylc {
 
@@ -26,11 +27,6 @@ struct QualityOverrides {
   std::optional<int> map_resolution;
   std::optional<Quality::AtlasFormat> atlas_format;
   std::vector<std::string> settings;  // "key=value" as in the quality section, applied in order, last
-};
-
-// What a target writes, where it has a choice (docs/targets.md).
-struct TargetOptions {
-  int hlsl_shader_model = 60;  // hlsl: 60 (6.0, the default) or 51 (5.1, Direct3D 12 with fxc)
 };
 
 struct CompileOptions {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "stylc/artifacts.h"
-#include "stylc/compiler.h"
+#include "stylc/target_options.h"
 #include "stylc/resources.h"
 
 namespace stylc {
