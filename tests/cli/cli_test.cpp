@@ -508,13 +508,20 @@ TEST_F(Cli, AnExrHeaderClaimingGigabytesIsRefusedBeforeDecoding) {
   ASSERT_NE(type_end, std::string::npos);
   const std::string patched = exr.substr(0, type_end + 1) + std::string("\x00\xff\xff\x7f", 4) + exr.substr(type_end + 5);
   std::ofstream(at("huge.exr"), std::ios::binary) << patched;
-  for (const char* image : {"ok.exr", "huge.exr"}) {
+  // Also found by the fuzzer: OpenEXR sizes its buffers from the data window when it opens a file
+  // (908 bytes claiming a line 8,454,145 pixels wide took minutes). Wider than 16384 is refused
+  // from the header.
+  ASSERT_EQ(std::system(("oiiotool --create 20000x1 3 -d half -o " + quote(at("wide.exr")) + " >/dev/null 2>&1").c_str()), 0);
+  for (const char* image : {"ok.exr", "huge.exr", "wide.exr"}) {
     std::ofstream(at("s.yaml"), std::ios::trunc) << "stylc: 1\nlights: { key: { azimuth: 0, elevation: 45 } }\n"
                                                   << "maps: { m: { image: " << image << " } }\n"
                                                   << "layers:\n  - { behavior: diffuse(key), color_map: m }\n";
     Result r = run_stylc(quote(at("s.yaml")) + " --check");
     if (std::string(image) == "ok.exr") {
       EXPECT_EQ(r.status, 0) << r.out;
+    } else if (std::string(image) == "wide.exr") {
+      EXPECT_EQ(r.status, 1) << r.out;
+      EXPECT_NE(r.out.find("its data window is 20000x1 (at most 16384x65536)"), std::string::npos) << r.out;
     } else {
       EXPECT_EQ(r.status, 1) << r.out;
       EXPECT_NE(r.out.find("not a valid OpenEXR file: attribute '" + exr.substr(8, name_end - 8) + "' claims 2147483392 bytes"),

@@ -27,6 +27,12 @@ struct Pixels {
   std::vector<float> data;
 };
 
+// The largest image read_row() and read() decode, checked from the header first: a map is at most
+// 16384 texels wide, and reading a row decodes the rows above it. probe() reports any size.
+inline constexpr int kMaxWidth = 16384;
+inline constexpr int kMaxHeight = 65536;
+inline constexpr int kMaxChannels = 64;
+
 // The header only.
 std::optional<Info> probe(const std::string& path, std::string& error);
 // One row (width * channels floats): only that row is kept in memory.

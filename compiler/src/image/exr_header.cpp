@@ -4,6 +4,8 @@
 #include <cstring>
 #include <fstream>
 
+#include "stylc/image_io.h"
+
 namespace stylc::image {
 namespace {
 
@@ -46,6 +48,18 @@ std::string exr_header_problem(const std::string& path) {
       const int64_t left = size - static_cast<int64_t>(in.tellg());
       if (bytes < 0 || bytes > left)
         return "attribute '" + name + "' claims " + std::to_string(bytes) + " bytes; " + std::to_string(left) + " are left";
+      if (name == "dataWindow" && type == "box2i" && bytes == 16) {
+        // OpenEXR sizes its line buffers and compressors from the data window when the file is
+        // opened: a 908-byte file claiming a line 8,454,145 pixels wide took minutes (the image
+        // fuzzer). Larger than read_row() and read() decode is refused here, before it opens.
+        int32_t box[4];
+        if (!in.read(reinterpret_cast<char*>(box), 16)) return "attribute 'dataWindow' is cut off";
+        const int64_t width = int64_t{box[2]} - box[0] + 1, height = int64_t{box[3]} - box[1] + 1;
+        if (width < 1 || height < 1 || width > kMaxWidth || height > kMaxHeight)
+          return "its data window is " + std::to_string(width) + "x" + std::to_string(height) + " (at most " +
+                 std::to_string(kMaxWidth) + "x" + std::to_string(kMaxHeight) + ")";
+        continue;
+      }
       in.seekg(bytes, std::ios::cur);
     }
     if (!multipart || (empty_header && header > 0)) return {};

@@ -2,7 +2,9 @@
 // A check of an OpenEXR file's headers before OpenImageIO opens it. OpenEXR 3.1 (Debian 12)
 // allocates each attribute at the size its header declares before reading it: a 1 KB file whose
 // string attribute claims 1.9 GB made the image fuzzer's reader take 2 GB and 16 s. Every
-// attribute's declared size must fit in what is left of the file.
+// attribute's declared size must fit in what is left of the file, and the data window must be
+// within what stylc decodes (stylc::image::kMaxWidth x kMaxHeight), since OpenEXR sizes its
+// buffers from it when the file is opened.
 #include <string>
 
 namespace stylc::image {

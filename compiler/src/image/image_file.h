@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "stylc/image_io.h"
+
 namespace stylc {
 
 struct ImageInfo {
@@ -20,7 +22,7 @@ std::optional<ImageInfo> probe_image(const std::string& path, std::string& error
 // Row `row` as RGBA (a single channel is replicated to RGB with alpha 1; 2 channels are grey+alpha).
 std::optional<std::vector<std::array<double, 4>>> read_image_row(const std::string& path, int row, std::string& error);
 
-inline constexpr int kMaxImageWidth = 16384;
-inline constexpr int kMaxImageHeight = 65536;
+inline constexpr int kMaxImageWidth = image::kMaxWidth;
+inline constexpr int kMaxImageHeight = image::kMaxHeight;
 
 }  // namespace stylc

@@ -110,6 +110,17 @@ bool file_check(const std::string& path, std::string& error) {
   return true;
 }
 
+// Found by the image fuzzer: an EXR of 908 bytes claiming a line 8,454,145 pixels wide took
+// 13 s of CPU per row read. What read_row() and read() decode is bounded by the header.
+bool size_allowed(const Info& info, std::string& error) {
+  if (info.width >= 1 && info.width <= kMaxWidth && info.height >= 1 && info.height <= kMaxHeight && info.channels >= 1 &&
+      info.channels <= kMaxChannels)
+    return true;
+  error = "unsupported image size " + std::to_string(info.width) + "x" + std::to_string(info.height) + "x" +
+          std::to_string(info.channels) + " (at most " + std::to_string(kMaxWidth) + "x" + std::to_string(kMaxHeight) + ")";
+  return false;
+}
+
 }  // namespace
 
 bool module_loaded() { return g_loaded; }
@@ -135,12 +146,13 @@ std::optional<std::vector<float>> read_row(const std::string& path, int row, std
   if (!file_check(path, error)) return std::nullopt;
   if (is_png_path(path)) {
     Info info;
+    if (!png_probe(path, info, error) || !size_allowed(info, error)) return std::nullopt;
     std::vector<float> pixels;
     if (!png_read(path, row, size_t{1} << 30, info, pixels, error)) return std::nullopt;
     return pixels;
   }
   auto info = probe(path, error);
-  if (!info) return std::nullopt;
+  if (!info || !size_allowed(*info, error)) return std::nullopt;
   if (row < 0 || row >= info->height) {
     error = "row " + std::to_string(row) + " is outside the image (height " + std::to_string(info->height) + ")";
     return std::nullopt;
@@ -158,11 +170,13 @@ std::optional<Pixels> read(const std::string& path, size_t max_bytes, std::strin
   if (!file_check(path, error)) return std::nullopt;
   Pixels out;
   if (is_png_path(path)) {
+    Info info;
+    if (!png_probe(path, info, error) || !size_allowed(info, error)) return std::nullopt;
     if (!png_read(path, -1, max_bytes, out.info, out.data, error)) return std::nullopt;
     return out;
   }
   auto info = probe(path, error);
-  if (!info) return std::nullopt;
+  if (!info || !size_allowed(*info, error)) return std::nullopt;
   if (info->width <= 0 || info->height <= 0 || info->channels <= 0 ||
       static_cast<double>(info->width) * info->height * info->channels * sizeof(float) > static_cast<double>(max_bytes)) {
     error = "image too large or empty: " + std::to_string(info->width) + "x" + std::to_string(info->height) + "x" +

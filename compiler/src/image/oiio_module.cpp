@@ -22,11 +22,24 @@ int fail(std::string e, char* err, int errlen) {
   return 0;
 }
 
-std::unique_ptr<OIIO::ImageInput> open_input(const char* path) {
+std::unique_ptr<OIIO::ImageInput> open_input(const char* path, std::string& error) {
   // A map's alpha is data, not coverage: the file's values, without premultiplication.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
-  return OIIO::ImageInput::open(path, &config);
+  // Only the reader the file's extension names: given a broken file, ImageInput::open() tries
+  // every other format's reader in turn (loading their plugins), 1 to 2 s per read (the image
+  // fuzzer's slow units).
+  auto in = OIIO::ImageInput::create(path, /*do_open=*/false);
+  if (!in) {
+    error = OIIO::geterror();
+    return nullptr;
+  }
+  OIIO::ImageSpec spec;
+  if (!in->open(path, spec, config)) {
+    error = in->geterror();
+    return nullptr;
+  }
+  return in;
 }
 
 }  // namespace
@@ -37,8 +50,9 @@ __attribute__((visibility("default"))) int stylc_image_module_abi() { return 1; 
 
 __attribute__((visibility("default"))) int stylc_image_probe(const char* path, int* width, int* height, int* channels,
                                                              char* err, int errlen) {
-  auto in = open_input(path);
-  if (!in) return fail(OIIO::geterror(), err, errlen);
+  std::string error;
+  auto in = open_input(path, error);
+  if (!in) return fail(error, err, errlen);
   const OIIO::ImageSpec& spec = in->spec();
   *width = spec.width;
   *height = spec.height;
@@ -50,8 +64,9 @@ __attribute__((visibility("default"))) int stylc_image_probe(const char* path, i
 // Rows [y0, y1) of the first subimage as floats, every channel.
 __attribute__((visibility("default"))) int stylc_image_read_rows(const char* path, int y0, int y1, float* out,
                                                                  char* err, int errlen) {
-  auto in = open_input(path);
-  if (!in) return fail(OIIO::geterror(), err, errlen);
+  std::string error;
+  auto in = open_input(path, error);
+  if (!in) return fail(error, err, errlen);
   const OIIO::ImageSpec& spec = in->spec();
   if (y0 < 0 || y1 > spec.height || y0 >= y1) return fail("rows outside the image", err, errlen);
   if (spec.depth > 1) return fail("a volume image (depth " + std::to_string(spec.depth) + ") is not a 2D image", err, errlen);
