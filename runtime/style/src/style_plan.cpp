@@ -102,7 +102,10 @@ void check_interfaces(const StylePlan& plan, const std::string& where) {
         throw Error(b + " is " + std::to_string(shader.uniform_block_size) + " bytes, but the manifest's uniforms are " +
                     std::to_string(plan.uniform_size));
       for (const ShaderUniformMember& sm : shader.uniform_members) {
-        auto m = std::find_if(plan.uniforms.begin(), plan.uniforms.end(), [&](const UniformMember& u) { return u.name == sm.name; });
+        // By name; a module stripped of its names (spirv-opt --strip-debug) is matched by offset.
+        auto m = std::find_if(plan.uniforms.begin(), plan.uniforms.end(), [&](const UniformMember& u) {
+          return sm.name.empty() ? u.offset == sm.offset : u.name == sm.name;
+        });
         if (m == plan.uniforms.end()) throw Error(w + ": uniform member '" + sm.name + "' of the shader is not in the manifest");
         if (m->offset != sm.offset || m->size < sm.size)
           throw Error(w + ": uniform member '" + sm.name + "' is at offset " + std::to_string(sm.offset) + " (" +

@@ -88,8 +88,12 @@ TEST(StylrunHostile, HandEditedManifestsAreCheckedAgainstTheirShaderBeforeAnyPip
     EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.what << "\n" << r.out;
     EXPECT_FALSE(fs::exists(dir / "out.png")) << c.what;
   }
-  // The manifest as stylc wrote it still renders.
+  // The manifest as stylc wrote it still renders, and so does its shader stripped of every name
+  // (the uniform members are then matched by offset).
   EXPECT_EQ(run("--manifest " + (dir / "toon.json").string() + " --size 16x16 -o " + (dir / "out.png").string()).status, 0);
+  ASSERT_EQ(std::system(("spirv-opt --strip-debug " + (dir / "toon.spv").string() + " -o " + (dir / "toon.spv").string()).c_str()), 0);
+  const Result stripped = run("--manifest " + (dir / "toon.json").string() + " --size 16x16 -o " + (dir / "out.png").string());
+  EXPECT_EQ(stripped.status, 0) << stripped.out;
 }
 
 // A manifest's shader or atlas that is a FIFO or /dev/zero (class 11: a hang, or 6 GB read in
