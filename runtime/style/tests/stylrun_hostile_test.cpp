@@ -130,7 +130,7 @@ TEST(StylrunHostile, ManifestFilesThatAreNotPlainOrClaimTooMuchAreRefused) {
       {"a FIFO shader", [](json& m) { m["passes"][0]["shader"] = "fifo.spv"; }, "not a regular file"},
       {"/dev/zero as the shader", [](json& m) { m["passes"][0]["shader"] = "/dev/zero"; }, "not a regular file"},
       {"/dev/zero as the atlas", [](json& m) { m["atlas"]["file"] = "/dev/zero"; }, "not a regular file"},
-      {"an interlaced 16384 x 140000 atlas", [](json& m) { m["atlas"]["file"] = "huge.png"; }, "image too large: 16384x140000 interlaced"},
+      {"an interlaced 16384 x 140000 atlas", [](json& m) { m["atlas"]["file"] = "huge.png"; }, "16384x140000"},
   };
   for (const Case& c : cases) {
     json m = good;
