@@ -512,7 +512,14 @@ TEST_F(Cli, AnExrHeaderClaimingGigabytesIsRefusedBeforeDecoding) {
   // (908 bytes claiming a line 8,454,145 pixels wide took minutes). Wider than 16384 is refused
   // from the header.
   ASSERT_EQ(std::system(("oiiotool --create 20000x1 3 -d half -o " + quote(at("wide.exr")) + " >/dev/null 2>&1").c_str()), 0);
-  for (const char* image : {"ok.exr", "huge.exr", "wide.exr"}) {
+  // And tiles 16 x 1,048,577 (46 s to open): the tile size is checked too.
+  ASSERT_EQ(std::system(("oiiotool " + quote(at("ok.exr")) + " --tile 16 16 -o " + quote(at("tiled.exr")) + " >/dev/null 2>&1").c_str()), 0);
+  std::string tiled = read(at("tiled.exr"));
+  const size_t desc = tiled.find(std::string("tiles\0tiledesc\0", 15));
+  ASSERT_NE(desc, std::string::npos);
+  tiled.replace(desc + 15 + 4 + 4, 4, std::string("\x01\x00\x10\x00", 4));  // y size 1048577
+  std::ofstream(at("tall-tiles.exr"), std::ios::binary) << tiled;
+  for (const char* image : {"ok.exr", "huge.exr", "wide.exr", "tall-tiles.exr"}) {
     std::ofstream(at("s.yaml"), std::ios::trunc) << "stylc: 1\nlights: { key: { azimuth: 0, elevation: 45 } }\n"
                                                   << "maps: { m: { image: " << image << " } }\n"
                                                   << "layers:\n  - { behavior: diffuse(key), color_map: m }\n";
@@ -522,6 +529,9 @@ TEST_F(Cli, AnExrHeaderClaimingGigabytesIsRefusedBeforeDecoding) {
     } else if (std::string(image) == "wide.exr") {
       EXPECT_EQ(r.status, 1) << r.out;
       EXPECT_NE(r.out.find("its data window is 20000x1 (at most 16384x65536)"), std::string::npos) << r.out;
+    } else if (std::string(image) == "tall-tiles.exr") {
+      EXPECT_EQ(r.status, 1) << r.out;
+      EXPECT_NE(r.out.find("its tiles are 16x1048577"), std::string::npos) << r.out;
     } else {
       EXPECT_EQ(r.status, 1) << r.out;
       EXPECT_NE(r.out.find("not a valid OpenEXR file: attribute '" + exr.substr(8, name_end - 8) + "' claims 2147483392 bytes"),

@@ -9,6 +9,8 @@
 namespace stylc::image {
 namespace {
 
+constexpr uint64_t kMaxTilePixels = uint64_t{1} << 22;  // 2048 x 2048
+
 // A NUL-terminated name of at most `limit` characters (31, or 255 with long names).
 bool read_name(std::istream& in, size_t limit, std::string& name) {
   name.clear();
@@ -58,6 +60,17 @@ std::string exr_header_problem(const std::string& path) {
         if (width < 1 || height < 1 || width > kMaxWidth || height > kMaxHeight)
           return "its data window is " + std::to_string(width) + "x" + std::to_string(height) + " (at most " +
                  std::to_string(kMaxWidth) + "x" + std::to_string(kMaxHeight) + ")";
+        continue;
+      }
+      if (name == "tiles" && type == "tiledesc" && bytes == 9) {
+        // Tile buffers are allocated (and cleared) at the tile size when the file is opened: tiles
+        // of 16 x 1,048,577 took 46 s (the image fuzzer). Real files use 32 to 1024 a side.
+        uint32_t size[2];
+        if (!in.read(reinterpret_cast<char*>(size), 8)) return "attribute 'tiles' is cut off";
+        in.seekg(1, std::ios::cur);
+        if (size[0] < 1 || size[1] < 1 || uint64_t{size[0]} * size[1] > kMaxTilePixels)
+          return "its tiles are " + std::to_string(size[0]) + "x" + std::to_string(size[1]) + " (at most " +
+                 std::to_string(kMaxTilePixels) + " pixels)";
         continue;
       }
       in.seekg(bytes, std::ios::cur);

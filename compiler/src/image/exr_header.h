@@ -4,7 +4,7 @@
 // string attribute claims 1.9 GB made the image fuzzer's reader take 2 GB and 16 s. Every
 // attribute's declared size must fit in what is left of the file, and the data window must be
 // within what stylc decodes (stylc::image::kMaxWidth x kMaxHeight), since OpenEXR sizes its
-// buffers from it when the file is opened.
+// buffers from it when the file is opened; so are tiles, at most 2^22 pixels each.
 #include <string>
 
 namespace stylc::image {
