@@ -1,5 +1,9 @@
 #include "style_test_support.h"
 
+#include <sys/wait.h>
+
+#include <cstdio>
+
 #include <algorithm>
 #include <filesystem>
 
@@ -46,6 +50,17 @@ Rendered render(stylc::CompileResult compiled, const std::string& mesh_name, uin
   }
   r.frame = r.renderer->render(gpu_mesh, bounding_sphere(mesh), v);
   r.color = r.renderer->color();
+  return r;
+}
+
+Result run(const std::string& args, const std::string& env) {
+  Result r;
+  FILE* p = popen((env + " " + STYLRUN_BINARY + " " + args + " 2>&1").c_str(), "r");
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int raw = pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
   return r;
 }
 

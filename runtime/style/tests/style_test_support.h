@@ -24,6 +24,13 @@ stylc::CompileResult compile_text(const std::string& yaml);
 Rendered render(stylc::CompileResult compiled, const std::string& mesh, uint32_t size, const ViewSettings& view = {},
                 RowOrder rows = RowOrder::down);
 
+// stylrun run as a user runs it (STYLRUN_BINARY, `env` before it), stdout and stderr together.
+struct Result {
+  int status = -1;
+  std::string out;
+};
+Result run(const std::string& args, const std::string& env = "");
+
 // The style files of styles/, sorted.
 std::vector<std::string> example_styles();
 

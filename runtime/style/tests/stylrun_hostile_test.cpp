@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "stylrun/image_io.h"
+#include "style_test_support.h"
 #include "test_support.h"
 
 namespace stylrun::test {
@@ -23,25 +24,31 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  Result r;
-  FILE* p = popen((std::string(STYLRUN_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int raw = pclose(p);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  return r;
-}
-
 json read_json(const fs::path& p) {
   std::ifstream in(p);
   return json::parse(in);
+}
+
+struct ManifestEdit {
+  const char* what;
+  std::function<void(json&)> edit;
+  const char* expect;
+};
+
+// Each edit of `good`, written as DIR/edited.json and run: exit 1 within a minute (refused, not
+// read), a message holding `expect`, and no output.
+void expect_refused(const fs::path& dir, const json& good, const std::vector<ManifestEdit>& cases) {
+  for (const ManifestEdit& c : cases) {
+    json m = good;
+    c.edit(m);
+    std::ofstream(dir / "edited.json") << m.dump(1);
+    const auto start = std::chrono::steady_clock::now();
+    const Result r = run("--manifest " + (dir / "edited.json").string() + " --size 16x16 -o " + (dir / "out.png").string());
+    EXPECT_EQ(r.status, 1) << c.what << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.what << "\n" << r.out;
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60)) << c.what << ": refused, not read";
+    EXPECT_FALSE(fs::exists(dir / "out.png")) << c.what;
+  }
 }
 
 }  // namespace
@@ -51,12 +58,7 @@ TEST(StylrunHostile, HandEditedManifestsAreCheckedAgainstTheirShaderBeforeAnyPip
   // toon: binding 0 the uniform block, 1 the normal G-buffer image, 2 the atlas.
   ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/toon.yaml --target spirv -o " + (dir / "toon.spv").string()).c_str()), 0);
   const json good = read_json(dir / "toon.json");
-  struct Case {
-    const char* what;
-    std::function<void(json&)> edit;
-    const char* expect;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<ManifestEdit> cases = {
       {"no inputs", [](json& m) { m["passes"][0]["inputs"] = json::array(); }, "is not in the manifest's inputs"},
       {"the atlas binding left out", [](json& m) { m["passes"][0]["inputs"].erase(2); }, "binding 2 ('"},
       {"a sampler where the block is", [](json& m) { m["passes"][0]["inputs"][0]["resource"] = "gbuffer:normal"; },
@@ -79,15 +81,7 @@ TEST(StylrunHostile, HandEditedManifestsAreCheckedAgainstTheirShaderBeforeAnyPip
       {"no outputs", [](json& m) { m["passes"][0]["outputs"] = json::array(); }, "a pass has 1 to 8 outputs"},
       {"an output of no pass", [](json& m) { m["passes"][0]["inputs"][1]["resource"] = "pass:nothing"; }, "which no earlier pass writes"},
   };
-  for (const Case& c : cases) {
-    json m = good;
-    c.edit(m);
-    std::ofstream(dir / "edited.json") << m.dump(1);
-    const Result r = run("--manifest " + (dir / "edited.json").string() + " --size 16x16 -o " + (dir / "out.png").string());
-    EXPECT_EQ(r.status, 1) << c.what << "\n" << r.out;
-    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.what << "\n" << r.out;
-    EXPECT_FALSE(fs::exists(dir / "out.png")) << c.what;
-  }
+  expect_refused(dir.path(), good, cases);
   // The manifest as stylc wrote it still renders, and so does its shader stripped of every name
   // (the uniform members are then matched by offset).
   EXPECT_EQ(run("--manifest " + (dir / "toon.json").string() + " --size 16x16 -o " + (dir / "out.png").string()).status, 0);
@@ -121,28 +115,13 @@ TEST(StylrunHostile, ManifestFilesThatAreNotPlainOrClaimTooMuchAreRefused) {
                           chunk("IDAT", packed) + chunk("IEND", "");
   write_file(dir / "huge.png", png);
   const json good = read_json(dir / "toon.json");
-  struct Case {
-    const char* what;
-    std::function<void(json&)> edit;
-    const char* expect;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<ManifestEdit> cases = {
       {"a FIFO shader", [](json& m) { m["passes"][0]["shader"] = "fifo.spv"; }, "not a regular file"},
       {"/dev/zero as the shader", [](json& m) { m["passes"][0]["shader"] = "/dev/zero"; }, "not a regular file"},
       {"/dev/zero as the atlas", [](json& m) { m["atlas"]["file"] = "/dev/zero"; }, "not a regular file"},
       {"an interlaced 16384 x 140000 atlas", [](json& m) { m["atlas"]["file"] = "huge.png"; }, "16384x140000"},
   };
-  for (const Case& c : cases) {
-    json m = good;
-    c.edit(m);
-    std::ofstream(dir / "edited.json") << m.dump(1);
-    const auto start = std::chrono::steady_clock::now();
-    const Result r = run("--manifest " + (dir / "edited.json").string() + " --size 16x16 -o " + (dir / "out.png").string());
-    EXPECT_EQ(r.status, 1) << c.what << "\n" << r.out;
-    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.what << "\n" << r.out;
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60)) << c.what << ": refused, not read";
-    EXPECT_FALSE(fs::exists(dir / "out.png")) << c.what;
-  }
+  expect_refused(dir.path(), good, cases);
 }
 
 TEST(StylrunHostile, MemoryBudgetsAndFloatRangeAreCheckedBeforeRendering) {
