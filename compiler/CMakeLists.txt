@@ -40,6 +40,8 @@ add_library(stylc_compiler STATIC
   src/passes/std140.cpp
   src/passes/resources.cpp
   src/passes/pass_graph.cpp
+  src/passes/forward_inputs.cpp
+  src/passes/varyings.cpp
   src/transforms/map_table.cpp
   src/transforms/fold_constants.cpp
   src/transforms/remove_identity_maps.cpp
@@ -50,6 +52,7 @@ add_library(stylc_compiler STATIC
   src/emit/glsl_writer.cpp
   src/emit/lic_writer.cpp
   src/emit/pass_writer.cpp
+  src/emit/surface_writer.cpp
   src/backend/spirv.cpp
   src/backend/cross_compile.cpp
   src/backend/glsl_target.cpp

@@ -61,6 +61,8 @@ constexpr ShaderVariant kVariants[] = {\n@gbuffer_variant_rows@};\n")
 
 stylrun_compile_shader(fullscreen_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert
                        fullscreen_vert fullscreen_vert)
+stylrun_compile_shader(forward_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/forward.vert
+                       forward_vert forward_vert)
 
 add_library(stylc_runtime
   src/camera.cpp
@@ -84,7 +86,8 @@ add_library(stylc_runtime
   src/mesh_obj.cpp
   src/pixel_format.cpp
   ${gbuffer_shader_headers}
-  ${fullscreen_vert})
+  ${fullscreen_vert}
+  ${forward_vert})
 target_include_directories(stylc_runtime
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${STYLRUN_GENERATED})

@@ -31,3 +31,18 @@
 @input_v: vec3 v = stylc_view_vector(px, size, depth, u.view);
 // Debug views (stylrun --debug-views, per-layer validation): one value as opaque grey.
 @debug_view: out_color = vec4(vec3({{a}}), 1.0); return;
+// quality.curvature_estimator: derivatives; {{height}} is the image height in pixels.
+@curvature_derivatives: stylc_curvature_quad_map(curvature_dn, {{height}}, u.curvature_scale)
+@input_curvature_dn: vec2 curvature_dn = stylc_curvature_quad({{n}});
+// Forward material: its own fragment's values from the StylcSurface (templates/material.glsl).
+@forward_n: vec3 n = stylc_safe_normalize(s.view_normal, vec3(0.0, 0.0, 1.0));
+@forward_depth: float depth = -s.view_position.z;
+@forward_position: vec3 position = s.model_position;
+@forward_footprint: float footprint = stylc_noise_footprint_quad(position);
+@forward_v: vec3 v = u.view.z > 0.5 ? vec3(0.0, 0.0, 1.0) : stylc_safe_normalize(-s.view_position, vec3(0.0, 0.0, 1.0));
+// Forward prepasses (templates/surface_pass.glsl): one G-buffer channel each, from the varyings.
+@surface_normal: out_normal = vec4(stylc_safe_normalize(stylc_normal, vec3(0.0, 0.0, 1.0)), 1.0);
+@surface_depth: out_depth = -stylc_view_position.z;
+@surface_back_depth: out_back_depth = -stylc_view_position.z;
+@surface_position: out_position = vec4(stylc_model_position, 1.0);
+@surface_tangent: out_tangent = vec4(stylc_safe_normalize(stylc_tangent.xyz, vec3(1.0, 0.0, 0.0)), 1.0);

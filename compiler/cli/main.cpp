@@ -22,8 +22,10 @@ namespace {
 constexpr const char* kHelp = R"(usage: stylc STYLE.yaml [options]
        stylc STYLE.yaml... --out-dir DIR [options]
 
-Compiles a stylized-shading style (format v1) into one deferred fragment shader, a map atlas and a
-JSON manifest. Writes OUT.glsl (or OUT.spv), OUT.atlas.png when the style uses maps, and OUT.json.
+Compiles a stylized-shading style (format v1) into one deferred fragment shader (or, with --mode
+forward, a material drawn with the mesh), a map atlas and a JSON manifest. Writes OUT.glsl (or the
+target's extension), OUT.atlas.png when the style uses maps, and OUT.json; LIC styles and forward
+prepasses add one shader per pass, named OUT.PASS.glsl.
 With --out-dir, compiles every style given, in parallel on all cores, each into DIR/NAME.glsl
 (and its siblings); a style with errors writes nothing, the others are written.
 
@@ -33,6 +35,10 @@ options:
   --target T              shader language to write: glsl (GLSL 450 for Vulkan, the default),
                           spirv, glsl330, essl300, hlsl or msl (stylc --targets)
   --shader-model 6.0|5.1  HLSL's shader model (--target hlsl; default 6.0)
+  --mode M                deferred (full-screen passes over a G-buffer, the default) or forward
+                          (a material for forward renderers, with the prepasses it needs)
+  --no-prepass            forward: the engine draws no prepass; a layer that needs one (stencil
+                          curvature, thickness, LIC) is an error naming it
   --manifest FILE         manifest path (default: OUT.json)
   --atlas FILE            atlas path (default: OUT.atlas.png, or .exr for float32)
   -O                      optimize the SPIR-V (SPIRV-Tools performance passes)
@@ -70,7 +76,7 @@ int usage_error(const std::string& message, const std::string& note = "") {
   return 2;
 }
 
-const std::vector<std::string> kOptions = {"-o", "--out-dir", "--targets", "--target", "--shader-model", "--manifest", "--atlas", "-O", "--check", "--emit-ir",
+const std::vector<std::string> kOptions = {"-o", "--out-dir", "--targets", "--target", "--shader-model", "--mode", "--no-prepass", "--manifest", "--atlas", "-O", "--check", "--emit-ir",
                                            "-MD", "-MF", "-MT", "--map-resolution", "--atlas-format", "--quality", "--version", "--help"};
 
 // Returns -1 to go on, or an exit status.
@@ -106,7 +112,7 @@ int parse(int argc, char** argv, Args& a) {
       for (const auto& [name, extension] : stylc::targets()) std::cout << name << " " << extension << "\n";
       return 0;
     }
-    if (arg == "-o" || arg == "--out-dir" || arg == "--manifest" || arg == "--atlas" || arg == "-MF" || arg == "-MT" || arg == "--target" || arg == "--shader-model" ||
+    if (arg == "-o" || arg == "--out-dir" || arg == "--manifest" || arg == "--atlas" || arg == "-MF" || arg == "-MT" || arg == "--target" || arg == "--shader-model" || arg == "--mode" ||
         arg == "--map-resolution" || arg == "--atlas-format" || arg == "--quality") {
       if (!take(arg.c_str())) return usage_error("option '" + arg + "' needs a value");
       if (arg == "-o") a.compile.output_path = value;
@@ -127,6 +133,9 @@ int parse(int argc, char** argv, Args& a) {
           return usage_error("unknown target '" + value + "'", "expected " + list);
         }
         a.compile.target = value;
+      } else if (arg == "--mode") {
+        if (value != "deferred" && value != "forward") return usage_error("--mode takes deferred or forward, not '" + value + "'");
+        a.compile.mode = value == "forward" ? stylc::ShadingMode::Forward : stylc::ShadingMode::Deferred;
       } else if (arg == "--shader-model") {
         if (value != "6.0" && value != "5.1") return usage_error("--shader-model takes 6.0 or 5.1, not '" + value + "'");
         a.compile.target_options.hlsl_shader_model = value == "6.0" ? 60 : 51;
@@ -161,6 +170,7 @@ int parse(int argc, char** argv, Args& a) {
     else if (arg == "--check") a.check = true;
     else if (arg == "--emit-ir") a.emit_ir = true;
     else if (arg == "-MD") a.depfile = true;
+    else if (arg == "--no-prepass") a.compile.prepasses = false;
     else if (arg.size() > 1 && arg[0] == '-') {
       auto m = stylc::closest_match(arg, kOptions);
       return usage_error("unknown option '" + arg + "'", m ? "did you mean '" + *m + "'?" : "");
@@ -188,6 +198,8 @@ int parse(int argc, char** argv, Args& a) {
     }
   }
   if (shader_model_given && a.compile.target != "hlsl") return usage_error("--shader-model is for --target hlsl");
+  if (!a.compile.prepasses && a.compile.mode != stylc::ShadingMode::Forward)
+    return usage_error("--no-prepass is for --mode forward", "a deferred style's G-buffer is drawn by the engine");
   a.styles = positional;
   a.compile.style_path = positional[0];
   return -1;

@@ -29,6 +29,7 @@ add_executable(stylc_unit_tests
   verify_test.cpp
   op_table_test.cpp
   pass_graph_test.cpp
+  forward_mode_test.cpp
   target_test.cpp)
 target_link_libraries(stylc_unit_tests PRIVATE stylc_compiler GTest::gtest_main PkgConfig::OIIO)
 # The stages' own tests see the stages' headers; nothing else outside src/ does.

@@ -83,14 +83,17 @@ TEST(Targets, EachTargetsBindingTableMatchesItsSource) {
       EXPECT_FALSE(j.contains("set")) << target << ": Vulkan's keys are not this target's";
       // The name an engine looks up is declared in the source.
       const std::string declared = block ? r.resources.uniforms->name : b.glsl_name;
-      if (target == "glsl330" || target == "essl300")
+      if (target == "glsl330" || target == "essl300") {
         EXPECT_NE(source.find((block ? "uniform " : "sampler2D ") + declared), std::string::npos) << target << " " << declared;
-      if (target == "hlsl")
+      }
+      if (target == "hlsl") {
         EXPECT_NE(source.find(block ? "register(b" + std::to_string(b.binding) + ", space0)"
                                     : declared + " : register(t" + std::to_string(b.binding) + ", space0)"),
                   std::string::npos) << source;
-      if (target == "msl" && !block)
+      }
+      if (target == "msl" && !block) {
         EXPECT_NE(source.find(declared + " [[texture(" + std::to_string(b.binding) + ")]]"), std::string::npos) << source;
+      }
     }
   }
 }

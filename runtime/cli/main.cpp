@@ -29,10 +29,12 @@ struct Failure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-stylc::CompileResult compile_style(const std::string& path, const std::vector<std::string>& quality = {}) {
+stylc::CompileResult compile_style(const std::string& path, const std::vector<std::string>& quality = {},
+                                   bool forward = false) {
   stylc::CompileOptions o;
   o.style_path = path;
   o.quality.settings = quality;
+  o.mode = forward ? stylc::ShadingMode::Forward : stylc::ShadingMode::Deferred;
   o.target = "spirv";
   o.output_path = fs::path(path).stem().string() + ".spv";
   stylc::CompileResult r = stylc::compile(o);
@@ -194,10 +196,12 @@ int run(const cli::Options& o) {
   std::optional<stylc::CompileResult> compiled;
   StylePlan plan;
   if (!o.style.empty()) {
-    compiled = compile_style(o.style, o.quality);
+    compiled = compile_style(o.style, o.quality, o.forward);
     plan = plan_from(*compiled);
   } else {
     plan = load_plan(o.manifest);
+    if (plan.forward && (o.validate || !o.debug_views.empty()))
+      throw Failure(o.manifest + " is a forward style: --validate and --debug-views check deferred passes against the CPU reference");
     if (o.validate || !o.debug_views.empty()) {
       // The reference (and per-node debug views) need the style itself: the manifest names it.
       const fs::path source = manifest_style_file(o.manifest);

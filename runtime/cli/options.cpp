@@ -20,6 +20,8 @@ options:
                            spec asks; OBJ smooth)
   --quality KEY=VALUE      override one quality knob of STYLE.yaml, as stylc --quality does
                            (repeatable; not with --manifest)
+  --mode deferred|forward  compile STYLE.yaml as stylc --mode does (default deferred): forward
+                           draws the mesh with the style's material and its prepasses
   -o FILE                  output image: .png (8-bit) or .exr (float)
   --size WxH               image size (default 1024x1024, at most 16384 a side)
   --camera AZ,EL[,DIST]    orbit camera in degrees (default 30,20; auto-framed distance)
@@ -148,6 +150,10 @@ Options parse_options(int argc, char** argv) {
       stylc::Quality scratch;
       if (!stylc::apply_quality_setting(v, scratch, error)) throw UsageError(error);
       o.quality.push_back(v);
+    } else if (arg == "--mode") {
+      std::string v = value();
+      if (v != "deferred" && v != "forward") throw UsageError("--mode takes deferred or forward");
+      o.forward = v == "forward";
     } else if (arg == "--debug-views") o.debug_views = value();
     else if (arg == "--validate") o.validate = true;
     else if (arg == "--tolerance") {
@@ -169,6 +175,10 @@ Options parse_options(int argc, char** argv) {
   if (o.style.empty() == o.manifest.empty()) throw UsageError("give a STYLE.yaml or --manifest OUT.json (one of them)");
   if (!o.quality.empty() && o.style.empty())
     throw UsageError("--quality needs a STYLE.yaml: a manifest's shaders are already compiled");
+  if (o.forward && o.style.empty())
+    throw UsageError("--mode needs a STYLE.yaml: a manifest says its own mode");
+  if (o.forward && (o.validate || !o.debug_views.empty()))
+    throw UsageError("--validate and --debug-views check the deferred passes against the CPU reference: run them without --mode forward");
   if (o.output.empty() && o.debug_views.empty() && !o.validate && o.repeat == 0)
     throw UsageError("nothing to do: give -o, --debug-views, --validate or --repeat");
   return o;

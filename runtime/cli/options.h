@@ -20,6 +20,7 @@ struct Options {
   std::string mesh = "builtin:sphere";
   MeshOptions mesh_options;  // --normals
   std::vector<std::string> quality;  // --quality KEY=VALUE, for the in-process compile
+  bool forward = false;              // --mode forward, for the in-process compile
   std::string output;
   uint32_t width = 1024, height = 1024;
   ViewSettings view;

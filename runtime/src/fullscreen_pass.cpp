@@ -6,6 +6,7 @@
 #include "graphics_pipeline.h"
 #include "stylrun/error.h"
 #include "stylrun/gpu_timer.h"
+#include "stylrun_shaders/forward_vert.h"
 #include "stylrun_shaders/fullscreen_vert.h"
 
 namespace stylrun {
@@ -26,7 +27,7 @@ uint32_t binding_of(const PassBinding& b) {
 }  // namespace
 
 FullscreenPass::FullscreenPass(const Context& ctx, const FullscreenPassDesc& desc)
-    : ctx_(ctx), name_(desc.name), extent_(desc.extent) {
+    : ctx_(ctx), name_(desc.name), extent_(desc.extent), mesh_pass_(desc.mesh) {
   VkDevice dev = ctx.device();
   if (desc.outputs.empty()) throw Error(name_ + ": a pass needs at least one output");
   if (desc.outputs.size() > ctx.properties().limits.maxColorAttachments) {
@@ -123,16 +124,28 @@ FullscreenPass::FullscreenPass(const Context& ctx, const FullscreenPassDesc& des
   VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout_info.setLayoutCount = 1;
   layout_info.pSetLayouts = &set_layout;
+  const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(MeshTransforms)};
+  if (mesh_pass_) {
+    layout_info.pushConstantRangeCount = 1;
+    layout_info.pPushConstantRanges = &push;
+  }
   VkPipelineLayout pipeline_layout = VK_NULL_HANDLE;
   vk_check(vkCreatePipelineLayout(dev, &layout_info, nullptr, &pipeline_layout), "vkCreatePipelineLayout");
   layout_ = vk::PipelineLayout(dev, pipeline_layout);
 
-  render_pass_ = create_render_pass(ctx, desc.outputs, std::nullopt);
+  std::optional<VkFormat> depth_format;
+  if (mesh_pass_) {
+    depth_format = ctx.depth_format();
+    depth_.emplace(GpuImage::depth_buffer(ctx, extent_, *depth_format));
+  }
+  render_pass_ = create_render_pass(ctx, desc.outputs, depth_format);
   std::vector<VkImageView> views;
   for (const GpuImage& out : outputs_) views.push_back(out.view());
+  if (depth_) views.push_back(depth_->view());
   framebuffer_ = create_framebuffer(ctx, render_pass_.get(), views, extent_);
 
-  const vk::ShaderModule vert = create_shader_module(ctx, fullscreen_vert, "the full-screen vertex shader");
+  const vk::ShaderModule vert = mesh_pass_ ? create_shader_module(ctx, forward_vert, "the forward vertex shader")
+                                           : create_shader_module(ctx, fullscreen_vert, "the full-screen vertex shader");
   const std::string what = name_ + "'s fragment shader";
   const vk::ShaderModule frag = create_shader_module(ctx, desc.fragment_spirv, what.c_str());
   PipelineDesc pd;
@@ -144,6 +157,17 @@ FullscreenPass::FullscreenPass(const Context& ctx, const FullscreenPassDesc& des
   pd.render_pass = render_pass_.get();
   pd.layout = layout_.get();
   pd.fragment_constants = desc.constants;
+  if (mesh_pass_) {
+    // One binding per attribute, binding number = location, as GpuMesh stores them.
+    pd.vertex_bindings = {{0, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},
+                          {1, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},
+                          {2, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX}};
+    pd.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                            {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                            {2, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
+    pd.cull = mesh_pass_->back_faces ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_BACK_BIT;
+    pd.depth_compare = mesh_pass_->back_faces ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS;
+  }
   pipeline_ = create_graphics_pipeline(ctx, pd);
 }
 
@@ -186,7 +210,14 @@ void FullscreenPass::set_image(uint32_t binding, const GpuImage& image) {
   write_image_descriptor(s);
 }
 
+void FullscreenPass::set_mesh(const GpuMesh& mesh, const MeshTransforms& transforms) {
+  if (!mesh_pass_) throw Error(name_ + ": a full-screen pass draws no mesh");
+  mesh_ = &mesh;
+  transforms_ = transforms;
+}
+
 std::optional<double> FullscreenPass::run(std::optional<VkRect2D> scissor) {
+  if (mesh_pass_ && !mesh_) throw Error(name_ + ": a mesh pass run before set_mesh()");
   for (const Slot& s : slots_) {
     if (s.is_uniform()) continue;
     if (!s.image->has_contents()) {
@@ -210,7 +241,12 @@ std::optional<double> FullscreenPass::run(std::optional<VkRect2D> scissor) {
   GpuTimer timer(ctx_);
   ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
     timer.begin(cmd);
-    const std::vector<VkClearValue> clears(outputs_.size());  // alpha 0: "object absent"
+    std::vector<VkClearValue> clears(outputs_.size());  // alpha 0: "object absent"
+    if (depth_) {
+      VkClearValue depth_clear{};
+      depth_clear.depthStencil = {mesh_pass_->back_faces ? 0.0f : 1.0f, 0};
+      clears.push_back(depth_clear);
+    }
     VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
     begin.renderPass = render_pass_.get();
     begin.framebuffer = framebuffer_.get();
@@ -223,7 +259,16 @@ std::optional<double> FullscreenPass::run(std::optional<VkRect2D> scissor) {
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set_, 0, nullptr);
     }
     vkCmdSetScissor(cmd, 0, 1, &rect);
-    if (rect.extent.width > 0 && rect.extent.height > 0) vkCmdDraw(cmd, 3, 1, 0, 0);
+    if (rect.extent.width > 0 && rect.extent.height > 0 && mesh_) {
+      vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(MeshTransforms), &transforms_);
+      const VkBuffer buffers[] = {mesh_->positions(), mesh_->normals(), mesh_->tangents()};
+      const VkDeviceSize offsets[] = {0, 0, 0};
+      vkCmdBindVertexBuffers(cmd, 0, 3, buffers, offsets);
+      vkCmdBindIndexBuffer(cmd, mesh_->indices(), 0, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(cmd, mesh_->index_count(), 1, 0, 0, 0);
+    } else if (rect.extent.width > 0 && rect.extent.height > 0) {
+      vkCmdDraw(cmd, 3, 1, 0, 0);
+    }
     vkCmdEndRenderPass(cmd);
     timer.end(cmd);
   });

@@ -20,6 +20,7 @@ add_executable(stylc_style_tests
   tests/stylrun_cli_test.cpp
   tests/stylrun_hostile_test.cpp
   tests/row_order_test.cpp
+  tests/forward_test.cpp
   tests/noise_test.cpp
   tests/hard_cases_test.cpp
   tests/lic_test.cpp

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Validates the manifest of every example style, compiled for every target, against
+"""Validates the manifest of every example style, compiled for every target in both modes, against
 docs/manifest.schema.json; and checks that edited manifests the schema must refuse are refused
 (another target's binding keys, a missing field, an unknown language, a binding out of range),
 so a schema that accepts everything cannot pass.
@@ -31,18 +31,20 @@ failures = 0
 manifests = {}
 with tempfile.TemporaryDirectory() as tmp:
     for target in targets:
-        out = pathlib.Path(tmp) / target
-        out.mkdir()
-        styles = sorted(str(p) for p in pathlib.Path(styles_dir).glob("*.yaml"))
-        subprocess.run([stylc, *styles, "--target", target, "--out-dir", str(out)], check=True)
-        for m in sorted(out.glob("*.json")):
-            doc = json.load(open(m))
-            manifests[(target, m.stem)] = doc
-            for err in validator.iter_errors(doc):
-                failures += 1
-                print(f"{target} {m.name}: {'/'.join(map(str, err.absolute_path)) or '(top)'}: {err.message}")
-print(f"{len(manifests)} manifests ({len(targets)} targets) checked against {schema_path}")
-assert len(manifests) >= 6 * 10, "too few manifests: the loop checked nothing"
+        for mode in ("deferred", "forward"):
+            out = pathlib.Path(tmp) / target / mode
+            out.mkdir(parents=True)
+            styles = sorted(str(p) for p in pathlib.Path(styles_dir).glob("*.yaml"))
+            subprocess.run([stylc, *styles, "--target", target, "--mode", mode, "--out-dir", str(out)], check=True)
+            for m in sorted(out.glob("*.json")):
+                doc = json.load(open(m))
+                manifests[(target, m.stem if mode == "deferred" else m.stem + ":forward")] = doc
+                for err in validator.iter_errors(doc):
+                    failures += 1
+                    print(f"{target} {mode} {m.name}: {'/'.join(map(str, err.absolute_path)) or '(top)'}: {err.message}")
+print(f"{len(manifests)} manifests ({len(targets)} targets, 2 modes) checked against {schema_path}")
+assert len(manifests) >= 6 * 2 * 10, "too few manifests: the loop checked nothing"
+assert manifests[("hlsl", "edge-light:forward")]["passes"][0]["varyings"][0]["semantic"] == "TEXCOORD0"
 
 
 def edited(target, style, edit):
@@ -75,4 +77,10 @@ must_fail("no passes", edited("glsl", "toon", lambda m: set_key(m, "passes", [])
 must_fail("a missing style", edited("glsl", "toon", lambda m: m.pop("style")))
 must_fail("a uniform block of 1 MiB", edited("glsl", "edge-light", lambda m: m["uniforms"].update({"size": 1 << 20})))
 must_fail("an unknown resource", edited("glsl", "toon", lambda m: m["passes"][0]["inputs"][0].update({"resource": "gbuffer:albedo"})))
+must_fail("a mesh pass without its raster state", edited("glsl", "edge-light:forward", lambda m: m["passes"][0].pop("raster")))
+must_fail("back faces culled with depth test greater",
+          edited("glsl", "translucent:forward", lambda m: m["passes"][-1]["raster"].update({"cull": "back", "depth_test": "greater"})))
+must_fail("a full-screen material", edited("glsl", "toon:forward", lambda m: m["passes"][-1].update({"kind": "fullscreen"})))
+must_fail("an unknown varying", edited("glsl", "toon:forward", lambda m: m["passes"][-1]["varyings"][0].update({"name": "uv"})))
+must_fail("an unknown mode", edited("glsl", "toon", lambda m: m.update({"mode": "tiled"})))
 sys.exit(1 if failures else 0)

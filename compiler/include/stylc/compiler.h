@@ -16,6 +16,7 @@
 #include "stylc/maps.h"
 #include "stylc/requirements.h"
 #include "stylc/resources.h"
+#include "stylc/shading_mode.h"
 #include "stylc/source.h"
 #include "stylc/style.h"
 #include "stylc/target_options.h"
@@ -34,6 +35,10 @@ struct CompileOptions {
   std::optional<std::string> style_text;  // the style itself; read from style_path when unset
   std::string target = "glsl";            // a back end's name: target_names() lists them
   TargetOptions target_options;
+  ShadingMode mode = ShadingMode::Deferred;  // --mode
+  // Forward: whether the engine can draw the prepasses the style's screen-space inputs need.
+  // Off (--no-prepass), a layer that needs one is a located error naming it.
+  bool prepasses = true;
   bool optimize_spirv = false;            // -O
   std::string output_path;                // OUT.glsl or OUT.spv; siblings are named after it
   std::string manifest_path;              // default: OUT.json

@@ -19,6 +19,7 @@ struct Requirements {
   std::vector<int> noises;
   std::vector<int> params;       // Module::params indices the live operations read, ascending
   bool view_vector = false;      // specular or silhouette: needs depth and the view uniform
+  bool viewport = false;         // the image size as a uniform (forward, derivative curvature)
   uint32_t needs = 0;            // ir::Need bits of the live operations, together
   std::set<ir::Op> ops;          // live ops, to pick shader library functions
   std::set<BlendMode> blends;    // of the layers after the first (the first composites onto nothing)

@@ -97,6 +97,10 @@ struct Quality {
   enum class CurvatureMapping { Exact, Rational } curvature_mapping = CurvatureMapping::Exact;
   enum class CurvatureStencil { Cross, Box } curvature_stencil = CurvatureStencil::Cross;
   int curvature_width = 1;  // pixels between the centre and the differenced neighbours
+  // Stencil: differences of neighbouring G-buffer normals (a normal+depth prepass in forward
+  // mode). Derivatives: the approximation by the normal's screen-space derivatives within a 2x2
+  // pixel quad, which needs no neighbour image (docs/accuracy-vs-time.md measures it).
+  enum class CurvatureEstimator { Stencil, Derivatives } curvature_estimator = CurvatureEstimator::Stencil;
   // Drop: skip the noise octaves finer than the pixel footprint.
   enum class NoiseSubpixel { Keep, Drop } noise_subpixel = NoiseSubpixel::Keep;
 };

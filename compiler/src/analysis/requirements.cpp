@@ -93,6 +93,7 @@ Requirements merge(const Requirements& a, const Requirements& b) {
   join(r.noises, b.noises);
   join(r.params, b.params);
   r.view_vector = a.view_vector || b.view_vector;
+  r.viewport = a.viewport || b.viewport;
   r.needs = a.needs | b.needs;
   r.ops.insert(b.ops.begin(), b.ops.end());
   return r;

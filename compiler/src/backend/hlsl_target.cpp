@@ -24,6 +24,10 @@ class HlslTarget final : public Backend {
   std::string profile(const TargetOptions& o) const override {
     return "ps_" + std::to_string(o.hlsl_shader_model / 10) + "_" + std::to_string(o.hlsl_shader_model % 10);
   }
+  // SPIRV-Cross names a fragment input at location N TEXCOORDN.
+  std::vector<std::pair<std::string, std::string>> varying_slot(int location) const override {
+    return {{"semantic", "TEXCOORD" + std::to_string(location)}};
+  }
   BindingSlot slot(const Binding& b) const override {
     if (b.type == Binding::Type::UniformBuffer) return {{"register_b", b.binding}, {"space", 0}};
     return {{"register_t", b.binding}, {"register_s", b.binding}, {"space", 0}};

@@ -20,6 +20,10 @@ class MslTarget final : public Backend {
   }
   // SPIRV-Cross renames main: it is reserved in Metal.
   std::string_view entry_point() const override { return "main0"; }
+  // SPIRV-Cross gives a fragment input at location N the attribute [[user(locnN)]].
+  std::vector<std::pair<std::string, std::string>> varying_slot(int location) const override {
+    return {{"attribute", "user(locn" + std::to_string(location) + ")"}};
+  }
   BindingSlot slot(const Binding& b) const override {
     if (b.type == Binding::Type::UniformBuffer) return {{"buffer", b.binding}};
     return {{"texture", b.binding}, {"sampler", b.binding}};

@@ -35,6 +35,9 @@ class Backend {
   // The compile profile an engine passes to the target's compiler ("ps_6_0"), or "" where the
   // language has none.
   virtual std::string profile(const TargetOptions&) const { return ""; }
+  // How a forward mesh pass's varying at `location` is matched on this target, beyond its name
+  // and location (HLSL: {"semantic", "TEXCOORD0"}); empty where name or location is enough.
+  virtual std::vector<std::pair<std::string, std::string>> varying_slot(int /*location*/) const { return {}; }
 };
 
 // nullptr for an unknown name.

@@ -12,6 +12,7 @@
 #include "emit/pass_writer.h"
 #include "lower/lower.h"
 #include "manifest/manifest_writer.h"
+#include "passes/forward_inputs.h"
 #include "passes/partition.h"
 #include "passes/pass_graph.h"
 #include "reader/yaml_reader.h"
@@ -227,7 +228,11 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   ir::Module& m = r.module;
   m.passes = partition(m, analyze(m), diags);
   if (diags.has_errors()) return false;
-  const PassRequirements needs = pass_requirements(m);
+  if (o.mode == ShadingMode::Forward && !o.prepasses) {
+    check_without_prepasses(m, diags);
+    if (diags.has_errors()) return false;
+  }
+  const PassRequirements needs = pass_requirements(m, o.mode);
   r.requirements = needs.all;
 
   t.front_end = ms_since(start);
@@ -249,9 +254,9 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   // turned into the target's file.
   TemplateLibrary templates;
   const std::string base = pass_base(r.output_path) + ".";
-  const std::vector<PassPlan> plans = plan_passes(m, needs, atlas != nullptr);
+  const std::vector<PassPlan> plans = plan_passes(m, needs, atlas != nullptr, o.mode);
   for (const PassPlan& plan : plans) {
-    const bool style_pass = plan.kind == PassPlan::Kind::Style;
+    const bool style_pass = plan.kind == PassPlan::Kind::Style || plan.kind == PassPlan::Kind::Material;
     PassArtifact pass{plan.name, pass_kind_name(plan.kind), write_pass_glsl(plan, m, atlas, o.style_path, templates, diags),
                       {}, "", plan.resources, {}, style_pass ? r.output_path : base + plan.name + std::string(target.extension()),
                       plan.half_resolution};
@@ -287,11 +292,12 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   ManifestInput manifest{m, target, r.requirements, r.resources, atlas, o.style_path,
                          relative_to_manifest(o.style_path, r.manifest_path),
                          r.atlas ? relative_to_manifest(r.atlas_path, r.manifest_path) : "", {},
-                         override_settings(o.quality), target.profile(o.target_options)};
+                         override_settings(o.quality), target.profile(o.target_options), o.mode};
   for (size_t i = 0; i < r.passes.size(); ++i) {
     const PassArtifact& p = r.passes[i];
     ManifestPass mp{p.name, p.kind, relative_to_manifest(p.path, r.manifest_path), &p.resources, {},
-                    spirv_instruction_count(p.spirv), p.half_resolution};
+                    spirv_instruction_count(p.spirv), p.half_resolution, plans[i].mesh(), plans[i].back_faces,
+                    plans[i].varyings};
     for (const PassOutput& out : plans[i].outputs) mp.outputs.emplace_back(out.name, out.format);
     manifest.passes.push_back(std::move(mp));
   }

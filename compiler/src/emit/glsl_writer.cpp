@@ -60,6 +60,7 @@ class Writer {
 
   std::string write() {
     if (in_.prepass) return write_prepass();
+    if (in_.forward) return write_material();
     // Inputs and layers first: they decide which library functions the shader needs.
     const std::string input_block = inputs("out_color = vec4(0.0);");
     std::string layers;
@@ -109,6 +110,7 @@ class Writer {
             line += "toward light '" + comment_text(in_.module.lights[s.light].name) + "', view space (xyz); intensity (w)";
             break;
           case UniformSemantic::Kind::View: line += "tan(fov/2) * (aspect, 1); orthographic flag"; break;
+          case UniformSemantic::Kind::Viewport: line += "the image's width and height in pixels (xy)"; break;
           case UniformSemantic::Kind::Param: line += "params." + s.param; break;
         }
         out += line + "\n";
@@ -120,6 +122,79 @@ class Writer {
       out += "layout(set = " + std::to_string(b.set) + ", binding = " + std::to_string(b.binding) + ") uniform sampler2D " +
              b.glsl_name + ";\n";
     }
+    return out;
+  }
+
+  bool binds(const std::string& resource) const {
+    for (const Binding& b : in_.resources.bindings)
+      if (b.resource == resource) return true;
+    return false;
+  }
+
+  bool derivative_curvature() const {
+    return in_.requirements.ops.count(ir::Op::Curvature) &&
+           in_.module.quality.curvature_estimator == Quality::CurvatureEstimator::Derivatives;
+  }
+
+  std::string curvature_dn(const std::string& n) {
+    functions_.insert("curvature_quad");
+    return tpl("input_curvature_dn", {{"n", n}});
+  }
+
+  // The forward material: stylc_shade() over a StylcSurface main() fills from the varyings.
+  std::string write_material() {
+    const std::string input_block = forward_inputs();  // first: it decides the noise footprint
+    std::string layers;
+    for (size_t i = 0; i < in_.module.layers.size(); ++i) layers += layer(in_.module.layers[i], i);
+    functions_.insert("composite");
+    std::string images;
+    auto reads = [&](VaryingId id) { return std::find(in_.varyings.begin(), in_.varyings.end(), id) != in_.varyings.end(); };
+    const std::string varyings = varying_declarations(in_.varyings);
+    std::string surface;
+    for (VaryingId id : {VaryingId::Normal, VaryingId::ViewPosition, VaryingId::ModelPosition})
+      surface += std::string(surface.empty() ? "" : ", ") + (reads(id) ? varying(id).name : "vec3(0.0)");
+    for (const Binding& b : in_.resources.bindings)
+      if (b.resource.rfind("gbuffer:", 0) == 0 || b.resource.rfind("pass:", 0) == 0)
+        images += std::string(images.empty() ? ", and sampling " : ", ") + b.resource;
+    return render(in_.templates.file("material.glsl"),
+                  {{"version", STYLC_VERSION},
+                   {"source", comment_text(in_.source_name)},
+                   {"style", comment_text(in_.module.name)},
+                   {"images", images},
+                   {"declarations", declarations()},
+                   {"varyings", varyings},
+                   {"functions", in_.templates.functions(functions_, snippet_choices(in_.module.quality), snippet_values(in_.module.quality))},
+                   {"inputs", input_block},
+                   {"layers", layers},
+                   {"surface", surface}});
+  }
+
+  // The material's own fragment's values, from the StylcSurface; images only for what lies at
+  // other pixels (curvature's stencil) or behind (thickness).
+  std::string forward_inputs() {
+    const auto& g = in_.requirements.gbuffer;
+    const uint32_t needs = in_.requirements.needs;
+    std::vector<std::string> lines;
+    footprint_ = needs_footprint();
+    if (binds("gbuffer:normal")) lines.push_back(tpl("input_size", {}));
+    if (needs & ir::kNeedNormal) {
+      lines.push_back(tpl("forward_n", {}));
+      functions_.insert("safe_normalize");
+    }
+    if (derivative_curvature()) lines.push_back(curvature_dn("n"));
+    if (g.count(GBuffer::Depth)) lines.push_back(tpl("forward_depth", {}));
+    if (g.count(GBuffer::BackDepth)) lines.push_back(tpl("input_back_depth", {}));
+    if (g.count(GBuffer::Position)) lines.push_back(tpl("forward_position", {}));
+    if (footprint_) {
+      lines.push_back(tpl("forward_footprint", {}));
+      functions_.insert("noise_footprint_quad");
+    }
+    if (in_.requirements.view_vector) {
+      lines.push_back(tpl("forward_v", {}));
+      functions_.insert("safe_normalize");
+    }
+    std::string out;
+    for (const auto& l : lines) out += "  " + l + "\n";
     return out;
   }
 
@@ -170,6 +245,7 @@ class Writer {
     footprint_ = needs_footprint();
     if (in_.requirements.view_vector || (needs & ir::kNeedNeighbours) || footprint_) lines.push_back("input_size");
     lines.push_back("input_normal");
+    if (derivative_curvature()) lines.push_back("input_curvature_dn");
     lines.push_back("input_coverage");
     if (needs_n) lines.push_back("input_n");
     if (g.count(GBuffer::Depth)) lines.push_back("input_depth");
@@ -185,7 +261,9 @@ class Writer {
     }
     if (needs_n) functions_.insert("safe_normalize");
     std::string out;
-    for (const auto& l : lines) out += "  " + tpl(l, {{"clear", clear}}) + "\n";
+    for (const auto& l : lines)
+      out += "  " + (l == "input_curvature_dn" ? curvature_dn("stylc_safe_normalize(normal_px.xyz, vec3(0.0, 0.0, 1.0))")
+                                                : tpl(l, {{"clear", clear}})) + "\n";
     return out;
   }
 
@@ -233,6 +311,10 @@ class Writer {
   // A base parametrization is its table row's snippet, with its light's uniform if it takes one.
   std::string parametrization(const ir::Node& n) {
     const ir::OpInfo& info = ir::op_info(n.op);
+    if (n.op == Op::Curvature && derivative_curvature()) {
+      // The image height: the G-buffer's in a deferred pass, a uniform in a forward material.
+      return tpl("curvature_derivatives", {{"height", in_.forward ? "u.viewport.y" : "float(size.y)"}});
+    }
     functions_.insert(info.snippet);
     std::map<std::string, std::string> values;
     if (info.ref == ir::RefKind::Light) values["light"] = in_.resources.light_uniform[n.ref];

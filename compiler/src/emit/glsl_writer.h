@@ -10,6 +10,7 @@
 #include "stylc/resources.h"
 #include "emit/template_library.h"
 #include "stylc/ir.h"
+#include "passes/varyings.h"
 
 namespace stylc {
 
@@ -28,6 +29,10 @@ struct GlslInput {
   // LIC: the style pass reads Lic nodes from their passes' images; with `prepass` set, the
   // shader is the pre-pass instead, writing the module's pre-pass channels.
   bool prepass = false;
+  // Forward: the style pass is a material (templates/material.glsl) reading its own fragment's
+  // values from `varyings`, and only the images its resources bind.
+  bool forward = false;
+  std::vector<VaryingId> varyings = {};
 };
 
 // Returns the shader; reports features the writer cannot emit (as located errors).

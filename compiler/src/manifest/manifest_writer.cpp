@@ -38,6 +38,10 @@ json uniforms(const ManifestInput& in) {
         j["semantic"] = "view";
         j["default"] = {s.default_value[0], s.default_value[1], s.default_value[2], s.default_value[3]};
         break;
+      case UniformSemantic::Kind::Viewport:
+        j["semantic"] = "viewport";
+        j["default"] = {s.default_value[0], s.default_value[1], s.default_value[2], s.default_value[3]};
+        break;
       case UniformSemantic::Kind::Param:
         j["semantic"] = "param";
         j["param"] = s.param;
@@ -101,11 +105,11 @@ std::string write_manifest(const ManifestInput& in) {
     json outputs = json::array();
     for (size_t i = 0; i < p.outputs.size(); ++i) {
       json o{{"name", p.outputs[i].first}, {"location", i}, {"format", p.outputs[i].second}};
-      if (p.role == "style") o["alpha"] = "straight";
+      if (p.role == "style" || p.role == "material") o["alpha"] = "straight";
       outputs.push_back(o);
     }
     json pass = {{"name", p.name},
-                      {"kind", "fullscreen"},
+                      {"kind", p.mesh ? "mesh" : "fullscreen"},
                       {"role", p.role},
                       {"resolution", p.half_resolution ? "half" : "full"},
                       {"shader", p.shader_file},
@@ -116,6 +120,21 @@ std::string write_manifest(const ManifestInput& in) {
                       {"outputs", outputs},
                       {"spirv_instructions", p.spirv_instructions}};
     if (!in.profile.empty()) pass["profile"] = in.profile;
+    if (p.mesh) {
+      // How the engine rasterizes it: the material and the front-face prepass keep the nearest
+      // front face; the back-face prepass the farthest back face.
+      pass["raster"] = {{"cull", p.back_faces ? "front" : "back"},
+                        {"depth_test", p.back_faces ? "greater" : "less"},
+                        {"depth_clear", p.back_faces ? 0.0 : 1.0}};
+      json varyings = json::array();
+      for (VaryingId id : p.varyings) {
+        const Varying& v = varying(id);
+        json j{{"name", v.name}, {"location", v.location}, {"type", v.type}, {"meaning", v.meaning}};
+        for (const auto& [key, value] : in.target.varying_slot(v.location)) j[key] = value;
+        varyings.push_back(j);
+      }
+      pass["varyings"] = varyings;
+    }
     passes.push_back(pass);
   }
   json lights = json::array();
@@ -133,6 +152,7 @@ std::string write_manifest(const ManifestInput& in) {
              {"source", in.source},
              {"file", in.source_file},
              {"quality_settings", in.quality_settings}}},
+           {"mode", shading_mode_name(in.mode)},
            {"gbuffer", gbuffer},
            {"lights", lights},
            {"passes", passes},

@@ -3,6 +3,8 @@
 #include <string>
 
 #include "backend/target.h"
+#include "passes/varyings.h"
+#include "stylc/shading_mode.h"
 #include "stylc/ir.h"
 #include "stylc/maps.h"
 #include "stylc/requirements.h"
@@ -18,6 +20,10 @@ struct ManifestPass {
   std::vector<std::pair<std::string, std::string>> outputs;  // name, format
   size_t spirv_instructions = 0;
   bool half_resolution = false;
+  // Forward mesh passes: drawn with the mesh instead of a full-screen triangle.
+  bool mesh = false;
+  bool back_faces = false;           // front faces culled, the farthest back face kept
+  std::vector<VaryingId> varyings;   // what the shader reads from the vertex stage
 };
 
 struct ManifestInput {
@@ -34,6 +40,7 @@ struct ManifestInput {
   // to compile the same passes again (a runtime validating against the reference does).
   std::vector<std::string> quality_settings;
   std::string profile;  // the target's compile profile ("ps_6_0"), or ""
+  ShadingMode mode = ShadingMode::Deferred;
 };
 
 std::string write_manifest(const ManifestInput& in);

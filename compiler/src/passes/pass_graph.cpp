@@ -1,12 +1,15 @@
 #include "passes/pass_graph.h"
 
 #include "analysis/requirements.h"
+#include "passes/forward_inputs.h"
 #include "passes/resources.h"
 
 namespace stylc {
 
 const char* pass_kind_name(PassPlan::Kind kind) {
   switch (kind) {
+    case PassPlan::Kind::Surface: return "surface";
+    case PassPlan::Kind::Material: return "material";
     case PassPlan::Kind::Prepass: return "prepass";
     case PassPlan::Kind::Field: return "field";
     case PassPlan::Kind::Lic: return "lic";
@@ -15,7 +18,10 @@ const char* pass_kind_name(PassPlan::Kind kind) {
   return "?";
 }
 
-PassRequirements pass_requirements(const ir::Module& m) {
+namespace {
+
+// What each pass needs when the style is deferred; forward mode starts from it.
+PassRequirements deferred_requirements(const ir::Module& m) {
   PassRequirements r;
   r.style = analyze(m);
   if (!m.passes.has_lic()) {
@@ -41,9 +47,50 @@ PassRequirements pass_requirements(const ir::Module& m) {
   return r;
 }
 
-std::vector<PassPlan> plan_passes(const ir::Module& m, const PassRequirements& req, bool has_atlas) {
+// Forward: the material samples only what lies at other pixels or behind the surface; the
+// prepasses draw that and everything the LIC passes read, which becomes the style's G-buffer.
+void plan_forward(const ir::Module& m, PassRequirements& r) {
+  r.material = r.style;
+  r.material.gbuffer = material_images(m, r.style);
+  r.surface = r.material.gbuffer;
+  if (m.passes.has_lic()) {
+    r.surface.insert(GBuffer::Normal);  // coverage
+    r.surface.insert(r.prepass.gbuffer.begin(), r.prepass.gbuffer.end());
+    r.surface.insert(r.lic.gbuffer.begin(), r.lic.gbuffer.end());
+  }
+  r.back_surface = r.surface.erase(GBuffer::BackDepth) > 0;
+  r.all.gbuffer = r.surface;
+  if (r.back_surface) r.all.gbuffer.insert(GBuffer::BackDepth);
+  // The derivative estimate of curvature is per pixel, and with no image to measure, the image
+  // height comes as a uniform.
+  if (r.style.ops.count(ir::Op::Curvature) && m.quality.curvature_estimator == Quality::CurvatureEstimator::Derivatives)
+    r.all.viewport = r.style.viewport = r.material.viewport = true;
+}
+
+}  // namespace
+
+PassRequirements pass_requirements(const ir::Module& m, ShadingMode mode) {
+  PassRequirements r = deferred_requirements(m);
+  if (mode == ShadingMode::Forward) plan_forward(m, r);
+  return r;
+}
+
+std::vector<PassPlan> plan_passes(const ir::Module& m, const PassRequirements& req, bool has_atlas, ShadingMode mode) {
   std::vector<PassPlan> out;
   const PassLayout& layout = m.passes;
+  const bool forward = mode == ShadingMode::Forward;
+  auto surface = [&](const char* name, std::vector<GBuffer> channels, bool back) {
+    PassPlan s;
+    s.kind = PassPlan::Kind::Surface;
+    s.name = name;
+    s.channels = std::move(channels);
+    s.back_faces = back;
+    for (GBuffer g : s.channels) s.outputs.push_back({gbuffer_name(g), gbuffer_format(g)});
+    s.varyings = surface_varyings(s.channels);
+    out.push_back(std::move(s));
+  };
+  if (forward && !req.surface.empty()) surface("surface", {req.surface.begin(), req.surface.end()}, false);
+  if (forward && req.back_surface) surface("back", {GBuffer::BackDepth}, true);
   if (layout.has_lic()) {
     PassPlan pre;
     pre.kind = PassPlan::Kind::Prepass;
@@ -76,10 +123,11 @@ std::vector<PassPlan> plan_passes(const ir::Module& m, const PassRequirements& r
     }
   }
   PassPlan style;
-  style.kind = PassPlan::Kind::Style;
-  style.name = "style";
+  style.kind = forward ? PassPlan::Kind::Material : PassPlan::Kind::Style;
+  style.name = forward ? "material" : "style";
   style.evaluates = &req.style;
-  style.resources = plan_resources(m, req.all, req.style, has_atlas, static_cast<int>(layout.lics.size()));
+  style.resources = plan_resources(m, req.all, forward ? req.material : req.style, has_atlas, static_cast<int>(layout.lics.size()));
+  if (forward) style.varyings = material_varyings(req.style);
   style.outputs.push_back({"color", "rgba8_unorm"});
   out.push_back(std::move(style));
   return out;

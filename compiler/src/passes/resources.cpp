@@ -64,6 +64,13 @@ ResourcePlan plan_resources(const ir::Module& module, const Requirements& req, c
     s.default_value = {t, t, 0, 0};
     semantics.push_back(s);
   }
+  if (req.viewport) {
+    members.push_back(BlockMember{"viewport", GlslType::Vec4});
+    UniformSemantic s;
+    s.kind = UniformSemantic::Kind::Viewport;
+    s.default_value = {512, 512, 0, 0};
+    semantics.push_back(s);
+  }
   for (int pi : req.params) {
     const ir::Param& p = module.params[pi];
     members.push_back(BlockMember{p.name, GlslType::Float});

@@ -18,6 +18,7 @@ const std::vector<std::string> kMapFilters = {"auto", "nearest", "linear"};
 const std::vector<std::string> kCurvatureMappings = {"exact", "rational"};
 const std::vector<std::string> kCurvatureStencils = {"cross", "box"};
 const std::vector<std::string> kNoiseSubpixel = {"keep", "drop"};
+const std::vector<std::string> kCurvatureEstimators = {"stencil", "derivatives"};
 
 const KeyRule<Quality> kQualityKeys[] = {
     {"map_resolution", false,
@@ -71,6 +72,11 @@ const KeyRule<Quality> kQualityKeys[] = {
     {"curvature_width", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
        if (auto x = read_integer(ctx, v, "quality.curvature_width", 1, 2)) q.curvature_width = static_cast<int>(*x);
+     }},
+    {"curvature_estimator", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "curvature estimator", kCurvatureEstimators))
+         q.curvature_estimator = static_cast<Q::CurvatureEstimator>(*i);
      }},
     {"noise_subpixel", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
@@ -146,6 +152,7 @@ std::vector<std::string> quality_settings(const Quality& q) {
   choice("curvature_mapping", q.curvature_mapping, d.curvature_mapping, kCurvatureMappings);
   choice("curvature_stencil", q.curvature_stencil, d.curvature_stencil, kCurvatureStencils);
   number("curvature_width", q.curvature_width, d.curvature_width);
+  choice("curvature_estimator", q.curvature_estimator, d.curvature_estimator, kCurvatureEstimators);
   choice("noise_subpixel", q.noise_subpixel, d.noise_subpixel, kNoiseSubpixel);
   return out;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // A full-screen pass (docs/manifest.md "Passes"): the compiler's fragment shader run once per
 // pixel over one triangle, reading set-0 bindings, writing one or more colour outputs that are
-// read back or sampled by later passes (pass chains such as LIC iterations).
+// read back or sampled by later passes (pass chains such as LIC iterations). A forward style's
+// mesh passes (docs/forward.md) are the same with the mesh drawn instead of the triangle.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -10,10 +11,13 @@
 #include <variant>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "stylrun/context.h"
 #include "stylrun/float_image.h"
 #include "stylrun/gpu_buffer.h"
 #include "stylrun/gpu_image.h"
+#include "stylrun/gpu_mesh.h"
 
 namespace stylrun {
 
@@ -49,6 +53,18 @@ struct FullscreenPassDesc {
   VkExtent2D extent{};  // normally the G-buffer's
   // Specialization constants (constant_id, value); stylc's constant 0 is STYLC_ROWS_DOWN.
   std::vector<std::pair<uint32_t, int32_t>> constants;
+  // A mesh pass: the mesh set by set_mesh() drawn with runtime/shaders/forward.vert and a depth
+  // test, keeping the nearest front face, or with `back_faces` the farthest back face.
+  struct Mesh {
+    bool back_faces = false;
+  };
+  std::optional<Mesh> mesh;
+};
+
+// A mesh pass's vertex transforms (forward.vert's push constants).
+struct MeshTransforms {
+  glm::mat4 view_projection{1.0f};
+  glm::mat4 view{1.0f};
 };
 
 class FullscreenPass {
@@ -61,6 +77,8 @@ class FullscreenPass {
   // Between runs: new uniform bytes (same size as at creation) or a different image.
   void set_uniform(uint32_t binding, std::span<const std::byte> data);
   void set_image(uint32_t binding, const GpuImage& image);
+  // A mesh pass: what the next run() draws; the mesh must outlive it.
+  void set_mesh(const GpuMesh& mesh, const MeshTransforms& transforms);
 
   // Clears the outputs to 0 and draws the triangle, limited to `scissor` when given (e.g. the
   // screen rectangle the object covers; it is clipped to the image). Waits for the GPU and
@@ -91,6 +109,10 @@ class FullscreenPass {
   vk::RenderPass render_pass_;
   vk::Framebuffer framebuffer_;
   vk::Pipeline pipeline_;
+  std::optional<FullscreenPassDesc::Mesh> mesh_pass_;
+  std::optional<GpuImage> depth_;  // mesh passes: the depth test's buffer
+  const GpuMesh* mesh_ = nullptr;
+  MeshTransforms transforms_;
 };
 
 }  // namespace stylrun

@@ -80,6 +80,8 @@ void check_interfaces(const StylePlan& plan, const std::string& where) {
           throw Error(b + ": unknown G-buffer channel \"" + resource.substr(8) + "\"");
         }
         if (!plan.gbuffer.contains(channel)) throw Error(b + " reads \"" + resource + "\", which the manifest's gbuffer lacks");
+        if (plan.forward && std::find(earlier_outputs.begin(), earlier_outputs.end(), resource.substr(8)) == earlier_outputs.end())
+          throw Error(b + " reads \"" + resource + "\", which no earlier surface pass writes");
       } else if (resource.rfind("pass:", 0) == 0) {
         if (std::find(earlier_outputs.begin(), earlier_outputs.end(), resource.substr(5)) == earlier_outputs.end())
           throw Error(b + " reads \"" + resource + "\", which no earlier pass writes");
@@ -126,6 +128,9 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
   StylePlan plan;
   plan.name = get<std::string>(field(m, "style", where), "name", where + " style");
   plan.gbuffer = GBufferChannels::parse(get<std::vector<std::string>>(m, "gbuffer", where));
+  const std::string mode = m.contains("mode") ? get<std::string>(m, "mode", where) : "deferred";
+  if (mode != "deferred" && mode != "forward") throw Error(where + ": unknown mode \"" + mode + "\"");
+  plan.forward = mode == "forward";
   for (const json& l : field(m, "lights", where)) plan.light_names.push_back(get<std::string>(l, "name", where + " lights"));
 
   const json& passes = field(m, "passes", where);
@@ -140,13 +145,43 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
     p.half_resolution = resolution == "half";
     // Only a field pass's shader addresses its texels as half-resolution ones.
     if (p.half_resolution && p.role != "field") throw Error(w + " '" + p.name + "': only a field pass can have resolution \"half\"");
+    const std::string kind = pass.contains("kind") ? get<std::string>(pass, "kind", w) : "fullscreen";
+    if (kind != "fullscreen" && kind != "mesh") throw Error(w + " '" + p.name + "': unknown kind \"" + kind + "\"");
+    p.mesh = kind == "mesh";
+    // Only a forward style draws the mesh, and only in its surface and material passes.
+    if (p.mesh != (plan.forward && (p.role == "surface" || p.role == "material")))
+      throw Error(w + " '" + p.name + "': a " + p.role + " pass of a " + mode + " style is not drawn as \"" + kind + "\"");
+    if (p.mesh) {
+      const json& raster = field(pass, "raster", w);
+      const std::string cull = get<std::string>(raster, "cull", w + " raster");
+      const std::string test = get<std::string>(raster, "depth_test", w + " raster");
+      if (!((cull == "back" && test == "less") || (cull == "front" && test == "greater")))
+        throw Error(w + " '" + p.name + "' raster: cull \"" + cull + "\" with depth_test \"" + test +
+                    "\" (stylrun draws back/less, the nearest front face, or front/greater, the farthest back face)");
+      p.back_faces = cull == "front";
+    }
     p.fragment_spirv = load.shader(get<std::string>(pass, "shader", w), get<std::string>(pass, "language", w));
     for (const json& in : field(pass, "inputs", w)) p.inputs.emplace_back(get<uint32_t>(in, "binding", w), get<std::string>(in, "resource", w));
     for (const json& out : field(pass, "outputs", w)) {
       const std::string format = get<std::string>(out, "format", w);
+      const std::string name = get<std::string>(out, "name", w);
+      if (p.role == "surface") {
+        // A surface pass writes G-buffer channels, in the formats the deferred G-buffer has.
+        GBufferChannel channel;
+        try {
+          channel = parse_channel(name);
+        } catch (const std::exception&) {
+          throw Error(w + " '" + p.name + "': output \"" + name + "\" is not a G-buffer channel");
+        }
+        if (!plan.gbuffer.contains(channel)) throw Error(w + " '" + p.name + "': writes \"" + name + "\", which the manifest's gbuffer lacks");
+        if ((channel == GBufferChannel::back_depth) != p.back_faces)
+          throw Error(w + " '" + p.name + "': back_depth is drawn alone, with front faces culled");
+        p.outputs.emplace_back(name, channel_format(channel));
+        continue;
+      }
       // Every output is read back or sampled as float; 8-bit would only lose precision here.
       if (format != "rgba32f" && format != "rgba8_unorm") throw Error(w + ": unknown output format \"" + format + "\"");
-      p.outputs.emplace_back(get<std::string>(out, "name", w), VK_FORMAT_R32G32B32A32_SFLOAT);
+      p.outputs.emplace_back(name, VK_FORMAT_R32G32B32A32_SFLOAT);
     }
     if (p.outputs.empty() || p.outputs.size() > kMaxPassOutputs)
       throw Error(w + " '" + p.name + "': a pass has 1 to " + std::to_string(kMaxPassOutputs) + " outputs");
@@ -175,7 +210,7 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
       } else if (member.semantic == "param") {
         member.param = get<std::string>(u, "param", w);
         member.default_value = get<float>(u, "default", w);
-      } else if (member.semantic != "view") {
+      } else if (member.semantic != "view" && member.semantic != "viewport") {
         throw Error(w + " '" + member.name + "': unknown semantic \"" + member.semantic + "\"");
       }
       plan.uniforms.push_back(member);

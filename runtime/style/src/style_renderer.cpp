@@ -58,7 +58,9 @@ std::map<std::string, glm::vec3> world_lights(const StylePlan& plan, const ViewS
 }
 
 StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent, RowOrder rows)
-    : ctx_(ctx), plan_(plan), gbuffer_(ctx, plan.gbuffer, extent), uniform_bytes_(plan.uniform_size), rows_(rows) {
+    : ctx_(ctx), plan_(plan), extent_(extent), uniform_bytes_(plan.uniform_size), rows_(rows) {
+  if (plan.forward && rows == RowOrder::up) throw Error("style '" + plan.name + "': a forward style runs with Vulkan's row order only");
+  if (!plan.forward) gbuffer_.emplace(ctx, plan.gbuffer, extent);
   // The whole image: the object's screen rectangle is computed for rows going down.
   if (rows_ == RowOrder::up) scissor_enabled_ = false;
   if (plan.atlas.width > 0) atlas_.emplace(GpuImage::texture(ctx, plan.atlas, plan.atlas_format));
@@ -72,6 +74,7 @@ StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent
     for (const auto& [name, format] : p.outputs) desc.outputs.push_back(format);
     desc.extent = p.half_resolution ? half_extent(extent) : extent;
     if (rows_ == RowOrder::up) desc.constants = {{0u, -1}};  // STYLC_ROWS_DOWN
+    if (p.mesh) desc.mesh = FullscreenPassDesc::Mesh{p.back_faces};
     passes_.push_back(std::make_unique<FullscreenPass>(ctx, desc));
   }
 }
@@ -92,15 +95,21 @@ std::vector<PassBinding> StyleRenderer::bindings(const PassPlan& pass) const {
   for (const auto& [binding, resource] : pass.inputs) {
     if (resource == "uniforms") out.push_back(UniformBinding{binding, uniform_bytes_});
     else if (resource == "atlas") out.push_back(ImageBinding{binding, &*atlas_});
-    else if (resource.rfind("gbuffer:", 0) == 0) out.push_back(ImageBinding{binding, &gbuffer_.image(parse_channel(resource.substr(8)))});
+    else if (resource.rfind("gbuffer:", 0) == 0 && plan_.forward) out.push_back(ImageBinding{binding, &output_image(resource.substr(8))});
+    else if (resource.rfind("gbuffer:", 0) == 0) out.push_back(ImageBinding{binding, &gbuffer_->image(parse_channel(resource.substr(8)))});
     else if (resource.rfind("pass:", 0) == 0) out.push_back(ImageBinding{binding, &output_image(resource.substr(5))});
     else throw Error("style '" + plan_.name + "': unknown resource \"" + resource + "\"");
   }
   return out;
 }
 
+const GBuffer& StyleRenderer::gbuffer() const {
+  if (!gbuffer_) throw Error("style '" + plan_.name + "' is forward: its G-buffer is its surface passes' outputs");
+  return *gbuffer_;
+}
+
 FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view) {
-  const VkExtent2D e = gbuffer_.extent();
+  const VkExtent2D e = extent_;
   FrameUniforms u;
   u.camera = orbit_camera(view.orbit, bounds, static_cast<float>(e.width) / static_cast<float>(e.height));
   u.view = u.camera.view_uniform();
@@ -113,6 +122,9 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
       std::memcpy(v, &u.lights[m.light], sizeof v);
     } else if (m.semantic == "view") {
       std::memcpy(v, &u.view, sizeof v);
+    } else if (m.semantic == "viewport") {
+      v[0] = static_cast<float>(e.width);
+      v[1] = static_cast<float>(e.height);
     } else {
       u.params[m.param] = m.default_value;
       v[0] = m.default_value;
@@ -122,16 +134,29 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
   for (size_t p = 0; p < passes_.size(); ++p)
     for (const auto& [binding, resource] : plan_.passes[p].inputs)
       if (resource == "uniforms") passes_[p]->set_uniform(binding, uniform_bytes_);
-  gbuffer_ms_ = gbuffer_.render(mesh, u.camera);
+  // lavapipe shades masked-off pixels at full cost: draw only where the object can be.
+  scissor_ = scissor_enabled_ ? std::optional<VkRect2D>(screen_bounds(u.camera, bounds, e.width, e.height)) : std::nullopt;
+  if (plan_.forward) {
+    const MeshTransforms transforms{u.camera.projection * u.camera.view, u.camera.view};
+    gbuffer_ms_ = 0.0;
+    for (size_t p = 0; p < passes_.size(); ++p) {
+      if (!plan_.passes[p].mesh) continue;
+      passes_[p]->set_mesh(mesh, transforms);
+      if (plan_.passes[p].role != "surface") continue;
+      const auto ms = passes_[p]->run(scissor_);
+      gbuffer_ms_ = ms && gbuffer_ms_ ? std::optional<double>(*gbuffer_ms_ + *ms) : std::nullopt;
+    }
+    style_ms_ = rerun_style();
+    return u;
+  }
+  gbuffer_ms_ = gbuffer_->render(mesh, u.camera);
   if (rows_ == RowOrder::up) {
     for (GBufferChannel c : plan_.gbuffer.list())
-      upside_down_.insert_or_assign(c, GpuImage::texture(ctx_, flip_rows(gbuffer_.read_back(c)), gbuffer_.image(c).format()));
+      upside_down_.insert_or_assign(c, GpuImage::texture(ctx_, flip_rows(gbuffer_->read_back(c)), gbuffer_->image(c).format()));
     for (size_t p = 0; p < passes_.size(); ++p)
       for (const auto& [binding, resource] : plan_.passes[p].inputs)
         if (resource.rfind("gbuffer:", 0) == 0) passes_[p]->set_image(binding, upside_down_.at(parse_channel(resource.substr(8))));
   }
-  // lavapipe shades masked-off pixels at full cost: draw only where the object can be.
-  scissor_ = scissor_enabled_ ? std::optional<VkRect2D>(screen_bounds(u.camera, bounds, e.width, e.height)) : std::nullopt;
   style_ms_ = rerun_style();
   return u;
 }
@@ -139,6 +164,7 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
 std::optional<double> StyleRenderer::rerun_style() {
   std::optional<double> total = 0.0;
   for (size_t p = 0; p < passes_.size(); ++p) {
+    if (plan_.passes[p].role == "surface") continue;  // render() drew the G-buffer
     const bool half = plan_.passes[p].half_resolution;
     const auto ms = passes_[p]->run(half && scissor_ ? std::optional<VkRect2D>(half_rect(*scissor_)) : scissor_);
     total = ms && total ? std::optional<double>(*total + *ms) : std::nullopt;
@@ -155,9 +181,10 @@ FloatImage StyleRenderer::run_with(const std::vector<uint32_t>& spirv, const std
   FullscreenPassDesc desc;
   desc.name = name;
   desc.fragment_spirv = spirv;
+  if (plan_.forward) throw Error("style '" + plan_.name + "' is forward: debug views run deferred");
   desc.bindings = bindings(plan_.passes.back());
   desc.outputs = {VK_FORMAT_R32G32B32A32_SFLOAT};
-  desc.extent = gbuffer_.extent();
+  desc.extent = extent_;
   FullscreenPass pass(ctx_, desc);
   pass.run(scissor_);
   return pass.read_back();

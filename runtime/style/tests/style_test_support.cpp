@@ -22,9 +22,10 @@ stylc::CompileResult compile_with(stylc::CompileOptions o) {
 }
 }  // namespace
 
-stylc::CompileResult compile_file(const std::string& path) {
+stylc::CompileResult compile_file(const std::string& path, stylc::ShadingMode mode) {
   stylc::CompileOptions o;
   o.style_path = path;
+  o.mode = mode;
   return compile_with(o);
 }
 

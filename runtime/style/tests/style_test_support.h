@@ -17,7 +17,7 @@ struct Rendered {
   FloatImage color;
 };
 
-stylc::CompileResult compile_file(const std::string& path);
+stylc::CompileResult compile_file(const std::string& path, stylc::ShadingMode mode = stylc::ShadingMode::Deferred);
 stylc::CompileResult compile_text(const std::string& yaml);
 
 // Renders `compiled` (moved in) on `mesh` at size x size.

@@ -32,7 +32,11 @@ struct UniformMember {
 // "gbuffer:NAME" or "pass:OUTPUT", an earlier pass's output) and its outputs' names and formats.
 struct PassPlan {
   std::string name;
-  std::string role;  // "prepass", "field", "lic" or "style"
+  std::string role;  // "surface", "prepass", "field", "lic", "style" or "material"
+  // "kind": "mesh" (forward styles' surface and material passes): drawn with the mesh, keeping
+  // the nearest front face, or with back_faces the farthest back face.
+  bool mesh = false;
+  bool back_faces = false;
   // Drawn over ((width + 1) / 2, (height + 1) / 2), its outputs that size ("resolution": "half").
   bool half_resolution = false;
   std::vector<uint32_t> fragment_spirv;
@@ -42,7 +46,8 @@ struct PassPlan {
 
 struct StylePlan {
   std::string name;
-  GBufferChannels gbuffer;
+  bool forward = false;     // "mode": "forward": the surface passes draw the G-buffer
+  GBufferChannels gbuffer;  // forward: what the surface passes write
   std::vector<PassPlan> passes;  // in order; the last is the style pass
   uint32_t uniform_size = 0;
   std::vector<UniformMember> uniforms;

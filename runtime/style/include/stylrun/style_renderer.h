@@ -1,7 +1,9 @@
 #pragma once
 // One style on one mesh: the G-buffer pass for exactly the style's channels, then the style's
 // full-screen pass over the screen rectangle the object covers, with uniforms filled from the
-// camera (lights turned into view space) as docs/manifest.md says an engine does.
+// camera (lights turned into view space) as docs/manifest.md says an engine does. A forward style
+// (docs/forward.md) draws the mesh in its own passes instead: its surface prepasses make the
+// G-buffer it needs, its material the image.
 #include <map>
 #include <memory>
 #include <optional>
@@ -44,7 +46,8 @@ class StyleRenderer {
   FrameUniforms render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view);
   // Straight RGBA floats of the last render, row 0 at the top.
   FloatImage color() const;
-  const GBuffer& gbuffer() const { return gbuffer_; }
+  // The G-buffer stylrun rendered (deferred styles; a forward style's is its surface passes').
+  const GBuffer& gbuffer() const;
   std::optional<double> gbuffer_ms() const { return gbuffer_ms_; }
   std::optional<double> style_ms() const { return style_ms_; }
   // Runs the style's passes again (same inputs) and returns their GPU time: for benchmarks.
@@ -64,7 +67,8 @@ class StyleRenderer {
   const GpuImage& output_image(const std::string& name) const;
   const Context& ctx_;
   const StylePlan& plan_;
-  GBuffer gbuffer_;
+  VkExtent2D extent_;
+  std::optional<GBuffer> gbuffer_;  // deferred styles
   std::optional<GpuImage> atlas_;
   std::vector<std::unique_ptr<FullscreenPass>> passes_;  // the plan's, in order
   std::vector<std::byte> uniform_bytes_;

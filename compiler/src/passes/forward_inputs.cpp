@@ -1,0 +1,42 @@
+#include "passes/forward_inputs.h"
+
+#include "analysis/requirements.h"
+
+namespace stylc {
+
+namespace {
+
+bool stencil_curvature(const ir::Module& m, const Requirements& r) {
+  return r.ops.count(ir::Op::Curvature) && m.quality.curvature_estimator == Quality::CurvatureEstimator::Stencil;
+}
+
+}  // namespace
+
+std::set<GBuffer> material_images(const ir::Module& m, const Requirements& style) {
+  std::set<GBuffer> images;
+  if (stencil_curvature(m, style)) images.insert({GBuffer::Normal, GBuffer::Depth});
+  if (style.needs & ir::kNeedBackDepth) images.insert(GBuffer::BackDepth);
+  return images;
+}
+
+void check_without_prepasses(const ir::Module& m, Diagnostics& diags) {
+  for (const ir::Layer& l : m.layers) {
+    const Requirements r = analyze_nodes(m, {l.behavior});
+    const std::string layer = "layer '" + l.name + "'";
+    if (stencil_curvature(m, r)) {
+      auto& d = diags.error(l.span, layer + " reads curvature from neighbouring pixels: as a forward material it needs a "
+                                            "normal+depth prepass, which --no-prepass rules out");
+      Diagnostics::note(d, l.span,
+                        "quality.curvature_estimator: derivatives approximates it from the normal's screen-space "
+                        "derivatives without a prepass (its error: docs/accuracy-vs-time.md)");
+    }
+    if (r.needs & ir::kNeedBackDepth)
+      diags.error(l.span, layer + " reads thickness, the depth of the farthest back face: as a forward material it needs a "
+                                  "back-face prepass, which --no-prepass rules out");
+    if (!r.lics.empty())
+      diags.error(l.span, layer + " smears noise by line integral convolution, which runs in full-screen passes over a "
+                                  "G-buffer: as a forward material it needs a G-buffer prepass, which --no-prepass rules out");
+  }
+}
+
+}  // namespace stylc

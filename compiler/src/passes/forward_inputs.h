@@ -1,0 +1,21 @@
+#pragma once
+// Forward mode (docs/forward.md): the material reads its own fragment's values from varyings, so
+// only what lies at other pixels or behind the surface comes from images its prepasses draw:
+// curvature's neighbours (normal and depth, with quality.curvature_estimator: stencil), the
+// farthest back face's depth (thickness), and the G-buffer of the LIC passes.
+#include <set>
+
+#include "stylc/diagnostics.h"
+#include "stylc/ir.h"
+#include "stylc/requirements.h"
+
+namespace stylc {
+
+// The images the material samples, from what its live nodes need.
+std::set<GBuffer> material_images(const ir::Module& m, const Requirements& style);
+
+// With prepasses ruled out (--no-prepass), each layer that needs one is a located error naming
+// the layer and saying which input needs it, with the approximation where one exists.
+void check_without_prepasses(const ir::Module& m, Diagnostics& diags);
+
+}  // namespace stylc

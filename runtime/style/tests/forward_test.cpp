@@ -1,0 +1,74 @@
+// The forward variant (docs/forward.md) against the deferred one: every example style rendered
+// both ways on Vulkan, on a built-in and a shared mesh, with the same camera and lights. The
+// forward material reads its fragment's values from the varyings in float32 where the deferred
+// pass reads them from the G-buffer (the normal in float16), so the two differ by rounding: under
+// 1.6/255 everywhere in 14 of the 18 styles (measured). The other four (cel, specular-cells,
+// toon-cells, toon-jitter) have maps that step within one atlas texel, which turn that rounding
+// into a few 255ths on a few pixels: at most 25 of 4104 covered pixels and 4.8/255, measured. The
+// test holds every style to 2/255 on 99.5 % of the covered pixels and 6/255 on all of them.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "style_test_support.h"
+
+namespace stylrun::test {
+namespace {
+
+struct Difference {
+  size_t covered = 0;       // in both images
+  size_t coverage_differs = 0;
+  size_t above = 0;         // covered pixels off by more than the bound
+  double worst = 0;
+  uint32_t worst_x = 0, worst_y = 0;
+};
+
+double pixel_difference(const FloatImage& a, size_t i, const FloatImage& b, size_t j) {
+  double e = 0;
+  for (int c = 0; c < 4; ++c) e = std::max(e, static_cast<double>(std::abs(a.pixels[i + c] - b.pixels[j + c])));
+  return e;
+}
+
+Difference compare(const FloatImage& a, const FloatImage& b, double bound) {
+  Difference d;
+  for (uint32_t y = 0; y < a.height; ++y)
+    for (uint32_t x = 0; x < a.width; ++x) {
+      const size_t i = (size_t{y} * a.width + x) * 4;
+      const bool ca = a.pixels[i + 3] > 0.0f, cb = b.pixels[i + 3] > 0.0f;
+      if (ca != cb) ++d.coverage_differs;
+      if (!ca || !cb) continue;
+      ++d.covered;
+      const double e = pixel_difference(a, i, b, i);
+      if (e > d.worst) {
+        d.worst = e;
+        d.worst_x = x;
+        d.worst_y = y;
+      }
+      d.above += e > bound;
+    }
+  return d;
+}
+
+class ForwardTest : public testing::TestWithParam<std::string> {};
+
+TEST_P(ForwardTest, MatchesDeferredOnCoveredPixels) {
+  std::vector<std::string> meshes = {"builtin:knot"};
+  if (std::filesystem::exists(mesh_dir())) meshes.push_back((mesh_dir() / "suzanne.gltf").string());
+  for (const std::string& mesh : meshes) {
+    const Rendered deferred = render(compile_file(GetParam()), mesh, 128);
+    const Rendered forward = render(compile_file(GetParam(), stylc::ShadingMode::Forward), mesh, 128);
+    const Difference d = compare(deferred.color, forward.color, 2.0 / 255.0);
+    std::cout << std::filesystem::path(GetParam()).stem().string() << " on " << mesh << ": " << d.covered
+              << " covered, " << d.above << " above 2/255, worst " << d.worst * 255 << "/255 at (" << d.worst_x << ", "
+              << d.worst_y << ")\n";
+    EXPECT_GT(d.covered, 128u * 128u / 20) << mesh;
+    EXPECT_EQ(d.coverage_differs, 0u) << "both modes rasterize the same triangles";
+    EXPECT_LE(d.above, d.covered / 200) << mesh << ": more than 0.5 % of the covered pixels off by more than 2/255";
+    EXPECT_LE(d.worst, 6.0 / 255.0) << mesh << ": worst at (" << d.worst_x << ", " << d.worst_y << ")";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Styles, ForwardTest, testing::ValuesIn(example_styles()), style_test_name);
+
+}  // namespace
+}  // namespace stylrun::test
