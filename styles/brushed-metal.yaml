@@ -9,7 +9,7 @@ lights:
 noise:
   # Fine noise smeared along the surface tangents: long streaks that follow the object's
   # parametrization, like the grooves left by brushing.
-  grooves: { type: gradient, frequency: 80, octaves: 2, seed: 9, lic: { field: tangent, length: 24, steps: 16 } }
+  grooves: { type: gradient, frequency: 138, octaves: 2, seed: 9, lic: { field: tangent, length: 24, steps: 16 } }
 
 maps:
   steel:

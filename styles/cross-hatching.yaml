@@ -9,8 +9,8 @@ lights:
 noise:
   # High-frequency, high-contrast noise smeared along the isolines of the diffuse shading
   # (rotate 90): strokes that wrap around the form and move with the light.
-  strokes: { type: gradient, frequency: 70, amplitude: 2.5, seed: 4, lic: { field: gradient, rotate: 90, length: 40, steps: 24 } }
-  cross: { type: gradient, frequency: 70, amplitude: 2.5, seed: 8, lic: { field: gradient, length: 40, steps: 24 } }
+  strokes: { type: gradient, frequency: 121, amplitude: 2.5, seed: 4, lic: { field: gradient, rotate: 90, length: 40, steps: 24 } }
+  cross: { type: gradient, frequency: 121, amplitude: 2.5, seed: 8, lic: { field: gradient, length: 40, steps: 24 } }
 
 maps:
   # Ink where the smeared noise falls below the (offset) tone: darker parts get more ink.

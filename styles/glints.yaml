@@ -7,7 +7,7 @@ lights:
   key: { azimuth: 20, elevation: 35 }
 
 noise:
-  sparkle: { type: cellular, frequency: 40, regularity: 0.0, seed: 5 }
+  sparkle: { type: cellular, frequency: 69, regularity: 0.0, seed: 5 }
 
 maps:
   body:

@@ -7,7 +7,7 @@ lights:
   key: { azimuth: 25, elevation: 30 }
 
 noise:
-  cells: { type: cellular, frequency: 9, regularity: 0.6, seed: 2 }
+  cells: { type: cellular, frequency: 15.6, regularity: 0.6, seed: 2 }
 
 maps:
   plastic:

@@ -7,7 +7,7 @@ lights:
   key: { azimuth: 110, elevation: 30 }
 
 noise:
-  cells: { type: cellular, frequency: 7, regularity: 0.3, seed: 11 }
+  cells: { type: cellular, frequency: 12.1, regularity: 0.3, seed: 11 }
 
 maps:
   tones:

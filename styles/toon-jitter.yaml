@@ -7,8 +7,9 @@ lights:
   key: { azimuth: 100, elevation: 25 }
 
 noise:
-  # A few octaves of Perlin noise at a frequency of about six features across a unit object.
-  grain: { type: gradient, frequency: 5, octaves: 3, seed: 7 }
+  # A few octaves of Perlin noise, 8.7 cycles per radius of the object's bounding sphere
+  # (noise is in object space: positions over the sphere's radius, docs/style-format.md).
+  grain: { type: gradient, frequency: 8.7, octaves: 3, seed: 7 }
 
 maps:
   tones:

@@ -10,8 +10,8 @@ noise:
   # Both smear the same kind of fine noise, one along the diffuse gradient (across the
   # terminator), one turned 90 degrees (along the isolines): a woven, fabric-like texture
   # that follows the shading.
-  warp: { type: gradient, frequency: 45, amplitude: 1.6, seed: 1, lic: { field: gradient, length: 14, steps: 12 } }
-  weft: { type: gradient, frequency: 45, amplitude: 1.6, seed: 2, lic: { field: gradient, rotate: 90, length: 14, steps: 12 } }
+  warp: { type: gradient, frequency: 78, amplitude: 1.6, seed: 1, lic: { field: gradient, length: 14, steps: 12 } }
+  weft: { type: gradient, frequency: 78, amplitude: 1.6, seed: 2, lic: { field: gradient, rotate: 90, length: 14, steps: 12 } }
 
 maps:
   cloth:

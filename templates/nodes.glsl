@@ -7,8 +7,8 @@
 @silhouette: stylc_silhouette(n, v)
 @curvature: stylc_curvature(px, size, n, depth, u.curvature_scale)
 @thickness: stylc_thickness(depth, back_depth, u.thickness_range)
-@noise_gradient: stylc_noise_gradient(position, {{frequency}}, {{octaves}}, {{lacunarity}}, {{gain}}, {{amplitude}}, {{seed}}, {{footprint}})
-@noise_cellular: stylc_noise_cellular(position, {{frequency}}, {{regularity}}, {{amplitude}}, {{seed}})
+@noise_gradient: stylc_noise_gradient({{p}}, {{frequency}}, {{octaves}}, {{lacunarity}}, {{gain}}, {{amplitude}}, {{seed}}, {{footprint}})
+@noise_cellular: stylc_noise_cellular({{p}}, {{frequency}}, {{regularity}}, {{amplitude}}, {{seed}})
 @invert: 1.0 - {{a}}
 @map_linear: stylc_map_linear({{row}}, {{res}}, {{a}}).r
 @map_nearest: stylc_map_nearest({{row}}, {{res}}, {{a}}).r
@@ -28,6 +28,8 @@
 @input_back_depth: float back_depth = texelFetch(g_back_depth, px, 0).r;
 @input_position: vec3 position = texelFetch(g_position, px, 0).xyz;
 @input_footprint: float footprint = stylc_noise_footprint(px, size, position);
+// Noise space: object (the bounding sphere's, u.object = centre, 1 / radius) or model.
+@input_noise_p: vec3 noise_p = (position - u.object.xyz) * u.object.w;
 @input_v: vec3 v = stylc_view_vector(px, size, depth, u.view);
 // Debug views (stylrun --debug-views, per-layer validation): one value as opaque grey.
 @debug_view: out_color = vec4(vec3({{a}}), 1.0); return;

@@ -23,6 +23,9 @@ std::vector<Knob> make_table() {
   t.push_back(values("precision", "fp16 arithmetic where safe (positions, depth, noise stay 32-bit)", {"high", "medium"}));
   t.push_back(values("curvature_mapping", "exact logistic 0.5(1+tanh y) against a rational tanh", {"exact", "rational"}));
   t.push_back(values("curvature_stencil", "5-tap cross against 3x3 box of normal differences", {"cross", "box"}));
+  t.push_back(values("curvature_estimator",
+                     "the stencil of neighbouring normals against the 2x2 quad's screen-space derivatives (no neighbour image)",
+                     {"stencil", "derivatives"}));
   t.push_back(values("curvature_width", "pixels between the centre and the differenced neighbours", {"1", "2"}));
   t.push_back(values("noise_octaves_max", "cap on fractal noise octaves", {"1", "2", "4", "8"}));
   t.push_back(values("noise_subpixel", "drop octaves finer than the pixel footprint", {"keep", "drop"}));

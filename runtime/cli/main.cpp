@@ -125,7 +125,9 @@ void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc
                       {"eye", {frame.camera.eye.x, frame.camera.eye.y, frame.camera.eye.z}},
                       {"target", {frame.camera.target.x, frame.camera.target.y, frame.camera.target.z}},
                       {"fov_y_degrees", glm::degrees(frame.camera.fov_y)},
-                      {"view_uniform", {frame.view.x, frame.view.y, frame.view.z, frame.view.w}}};
+                      {"view_uniform", {frame.view.x, frame.view.y, frame.view.z, frame.view.w}},
+                      // The mesh's bounding sphere, as the "object" uniform gives it to object-space noise.
+                      {"object", {{"center", {frame.object.x, frame.object.y, frame.object.z}}, {"radius", 1.0f / frame.object.w}}}};
   for (const auto& [name, v] : frame.lights) view["lights"][name] = {{"view_direction", {v.x, v.y, v.z}}, {"intensity", v.w}};
   const fs::path view_json = staged.stage(dir / "view.json");
   std::ofstream out(view_json);

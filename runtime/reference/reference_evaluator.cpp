@@ -66,8 +66,14 @@ class PixelEvaluator {
     const stylc::NoiseParams p = stylc::noise_params(c_.style.noises[noise], c_.style.quality);
     const bool drop = c_.style.quality.noise_subpixel == stylc::Quality::NoiseSubpixel::Drop &&
                       p.type == stylc::NoiseParams::Type::Gradient && p.octaves > 1;
-    return stylc::evaluate_noise(p, g_.position[q], g_.position[q + 1], g_.position[q + 2],
-                                 drop ? footprint() : 0.0f);
+    // Object space: (p - centre) / radius in float, as the shader's noise_p (u.object).
+    const stylc::Noise& nz = c_.style.noises[noise];
+    const bool object = nz.space == stylc::Noise::Space::Object;
+    const std::array<float, 4> o = object ? u_.object : std::array<float, 4>{0, 0, 0, 1};
+    const float x = object ? (g_.position[q] - o[0]) * o[3] : g_.position[q];
+    const float y = object ? (g_.position[q + 1] - o[1]) * o[3] : g_.position[q + 1];
+    const float z = object ? (g_.position[q + 2] - o[2]) * o[3] : g_.position[q + 2];
+    return stylc::evaluate_noise(p, x, y, z, drop ? (object ? footprint() * o[3] : footprint()) : 0.0f);
   }
 
   // The model-space size of the pixel for quality.noise_subpixel: drop, as

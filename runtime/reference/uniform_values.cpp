@@ -36,6 +36,7 @@ std::vector<uint8_t> pack_uniforms(const stylc::ResourcePlan& plan, const Unifor
         break;
       case stylc::UniformSemantic::Kind::View: std::memcpy(v, values.view.data(), sizeof v); break;
       case stylc::UniformSemantic::Kind::Viewport: std::memcpy(v, values.viewport.data(), sizeof v); break;
+      case stylc::UniformSemantic::Kind::Object: std::memcpy(v, values.object.data(), sizeof v); break;
       case stylc::UniformSemantic::Kind::Param:
         v[0] = s.param == "curvature_scale" ? values.curvature_scale : values.thickness_range;
         break;

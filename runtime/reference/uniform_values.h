@@ -13,6 +13,7 @@ struct UniformValues {
   std::vector<std::array<float, 4>> lights;  // per Style::lights index: view-space direction, intensity
   std::array<float, 4> view{0, 0, 0, 0};     // docs/manifest.md: (tan(fov/2) * aspect, tan(fov/2), ortho, 0)
   std::array<float, 4> viewport{0, 0, 0, 0};  // forward styles only: the image's width, height
+  std::array<float, 4> object{0, 0, 0, 1};    // the bounding sphere: centre, 1 / radius
   float curvature_scale = 1;
   float thickness_range = 1;
 };

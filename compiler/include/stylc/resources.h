@@ -14,7 +14,7 @@
 namespace stylc {
 
 struct UniformSemantic {
-  enum class Kind { Light, View, Viewport, Param } kind = Kind::Param;
+  enum class Kind { Light, View, Viewport, Object, Param } kind = Kind::Param;
   int light = -1;          // Module::lights index
   std::string param;       // Param: its name
   std::array<double, 4> default_value{0, 0, 0, 0};

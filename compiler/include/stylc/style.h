@@ -77,6 +77,11 @@ struct Noise {
   double amplitude = 1;
   double regularity = 0.5;
   int seed = 0;
+  // Where the noise is evaluated. Object: the model-space position relative to the object's
+  // bounding sphere, (p - centre) / radius, so frequency counts features across the object and a
+  // style transfers between meshes of any size (the engine passes the sphere as the "object"
+  // uniform). Model: raw model units.
+  enum class Space { Object, Model } space = Space::Object;
   std::optional<Lic> lic;
 };
 

@@ -111,6 +111,7 @@ class Writer {
             break;
           case UniformSemantic::Kind::View: line += "tan(fov/2) * (aspect, 1); orthographic flag"; break;
           case UniformSemantic::Kind::Viewport: line += "the image's width and height in pixels (xy)"; break;
+          case UniformSemantic::Kind::Object: line += "bounding sphere: model-space centre (xyz), 1 / radius (w)"; break;
           case UniformSemantic::Kind::Param: line += "params." + s.param; break;
         }
         out += line + "\n";
@@ -185,6 +186,7 @@ class Writer {
     if (g.count(GBuffer::Depth)) lines.push_back(tpl("forward_depth", {}));
     if (g.count(GBuffer::BackDepth)) lines.push_back(tpl("input_back_depth", {}));
     if (g.count(GBuffer::Position)) lines.push_back(tpl("forward_position", {}));
+    if (g.count(GBuffer::Position) && object_space()) lines.push_back(tpl("input_noise_p", {}));
     if (footprint_) {
       lines.push_back(tpl("forward_footprint", {}));
       functions_.insert("noise_footprint_quad");
@@ -251,6 +253,7 @@ class Writer {
     if (g.count(GBuffer::Depth)) lines.push_back("input_depth");
     if (g.count(GBuffer::BackDepth)) lines.push_back("input_back_depth");
     if (g.count(GBuffer::Position)) lines.push_back("input_position");
+    if (g.count(GBuffer::Position) && object_space()) lines.push_back("input_noise_p");
     if (footprint_) {
       lines.push_back("input_footprint");
       functions_.insert("noise_footprint");
@@ -296,16 +299,25 @@ class Writer {
   std::string noise(const Noise& nz) {
     const NoiseParams p = noise_params(nz, in_.module.quality);
     const std::string seed = std::to_string(static_cast<uint32_t>(p.seed)) + "u";
+    // In object space the position and the footprint are both scaled by 1 / radius.
+    const bool object = nz.space == Noise::Space::Object;
+    const std::string position = object ? "noise_p" : "position";
     if (p.type == NoiseParams::Type::Cellular) {
       functions_.insert("noise_cellular");
-      return tpl("noise_cellular", {{"frequency", glsl_float(p.frequency)}, {"regularity", glsl_float(p.regularity)},
+      return tpl("noise_cellular", {{"p", position}, {"frequency", glsl_float(p.frequency)}, {"regularity", glsl_float(p.regularity)},
                                     {"amplitude", glsl_float(p.amplitude)}, {"seed", seed}});
     }
     functions_.insert("noise_gradient");
-    return tpl("noise_gradient", {{"frequency", glsl_float(p.frequency)}, {"octaves", std::to_string(p.octaves)},
+    return tpl("noise_gradient", {{"p", position}, {"frequency", glsl_float(p.frequency)}, {"octaves", std::to_string(p.octaves)},
                                   {"lacunarity", glsl_float(p.lacunarity)}, {"gain", glsl_float(p.gain)},
                                   {"amplitude", glsl_float(p.amplitude)}, {"seed", seed},
-                                  {"footprint", footprint_ && p.octaves > 1 ? "footprint" : "0.0"}});
+                                  {"footprint", footprint_ && p.octaves > 1 ? (object ? "footprint * u.object.w" : "footprint") : "0.0"}});
+  }
+
+  bool object_space() const {
+    for (int i : in_.requirements.noises)
+      if (in_.module.noises[i].space == Noise::Space::Object) return true;
+    return false;
   }
 
   // A base parametrization is its table row's snippet, with its light's uniform if it takes one.

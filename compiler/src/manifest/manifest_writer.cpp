@@ -42,6 +42,10 @@ json uniforms(const ManifestInput& in) {
         j["semantic"] = "viewport";
         j["default"] = {s.default_value[0], s.default_value[1], s.default_value[2], s.default_value[3]};
         break;
+      case UniformSemantic::Kind::Object:
+        j["semantic"] = "object";
+        j["default"] = {s.default_value[0], s.default_value[1], s.default_value[2], s.default_value[3]};
+        break;
       case UniformSemantic::Kind::Param:
         j["semantic"] = "param";
         j["param"] = s.param;

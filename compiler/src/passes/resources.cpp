@@ -71,6 +71,15 @@ ResourcePlan plan_resources(const ir::Module& module, const Requirements& req, c
     s.default_value = {512, 512, 0, 0};
     semantics.push_back(s);
   }
+  bool object_space = false;
+  for (int ni : req.noises) object_space = object_space || module.noises[ni].space == Noise::Space::Object;
+  if (object_space) {
+    members.push_back(BlockMember{"object", GlslType::Vec4});
+    UniformSemantic s;
+    s.kind = UniformSemantic::Kind::Object;
+    s.default_value = {0, 0, 0, 1};  // the unit sphere: object space is model space
+    semantics.push_back(s);
+  }
   for (int pi : req.params) {
     const ir::Param& p = module.params[pi];
     members.push_back(BlockMember{p.name, GlslType::Float});

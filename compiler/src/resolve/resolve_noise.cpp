@@ -74,6 +74,10 @@ const KeyRule<NoiseDraft> kNoiseKeys[] = {
        d.regularity = &v;
        if (auto x = read_number(ctx, v, "noise regularity", Range{0, 1})) d.noise.regularity = *x;
      }},
+    {"space", false,
+     [](ResolveContext& ctx, const SNode& v, NoiseDraft& d) {
+       if (auto i = read_enum(ctx, v, "noise space", {"object", "model"})) d.noise.space = static_cast<Noise::Space>(*i);
+     }},
     {"seed", false,
      [](ResolveContext& ctx, const SNode& v, NoiseDraft& d) {
        if (auto x = read_integer(ctx, v, "noise seed", -2147483648LL, 2147483647LL)) d.noise.seed = static_cast<int>(*x);

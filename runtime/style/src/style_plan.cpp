@@ -210,7 +210,7 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
       } else if (member.semantic == "param") {
         member.param = get<std::string>(u, "param", w);
         member.default_value = get<float>(u, "default", w);
-      } else if (member.semantic != "view" && member.semantic != "viewport") {
+      } else if (member.semantic != "view" && member.semantic != "viewport" && member.semantic != "object") {
         throw Error(w + " '" + member.name + "': unknown semantic \"" + member.semantic + "\"");
       }
       plan.uniforms.push_back(member);

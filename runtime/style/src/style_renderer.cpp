@@ -113,6 +113,7 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
   FrameUniforms u;
   u.camera = orbit_camera(view.orbit, bounds, static_cast<float>(e.width) / static_cast<float>(e.height));
   u.view = u.camera.view_uniform();
+  u.object = {bounds.center, 1.0f / bounds.radius};
   const auto lights = world_lights(plan_, view);
   for (const UniformMember& m : plan_.uniforms) {
     float v[4] = {0, 0, 0, 0};
@@ -122,6 +123,8 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
       std::memcpy(v, &u.lights[m.light], sizeof v);
     } else if (m.semantic == "view") {
       std::memcpy(v, &u.view, sizeof v);
+    } else if (m.semantic == "object") {
+      std::memcpy(v, &u.object, sizeof v);
     } else if (m.semantic == "viewport") {
       v[0] = static_cast<float>(e.width);
       v[1] = static_cast<float>(e.height);

@@ -56,6 +56,7 @@ UniformValues reference_uniforms(const stylc::Style& style, const FrameUniforms&
     u.lights.push_back({v.x, v.y, v.z, v.w});
   }
   u.view = {frame.view.x, frame.view.y, frame.view.z, frame.view.w};
+  u.object = {frame.object.x, frame.object.y, frame.object.z, frame.object.w};
   if (auto it = frame.params.find("curvature_scale"); it != frame.params.end()) u.curvature_scale = it->second;
   if (auto it = frame.params.find("thickness_range"); it != frame.params.end()) u.thickness_range = it->second;
   return u;

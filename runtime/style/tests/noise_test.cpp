@@ -4,9 +4,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "stylc/noise.h"
 #include "style_test_support.h"
+#include "stylrun/mesh.h"
 
 namespace stylrun::test {
 namespace {
@@ -25,7 +27,7 @@ FloatImage node_view(Rendered& r, stylc::ir::Op op) {
 
 const char* kNoiseStyle =
     "stylc: 1\nlights: { key: { azimuth: 30, elevation: 40 } }\n"
-    "noise: { grain: { type: gradient, frequency: 3, octaves: 2, seed: 42 } }\n"
+    "noise: { grain: { type: gradient, frequency: 3, octaves: 2, seed: 42, space: model } }\n"
     "layers:\n  - behavior: texture(diffuse, grain)\n";
 
 }  // namespace
@@ -92,7 +94,7 @@ TEST_F(Noise, AgreesWithTheCpuAtLargeModelCoordinates) {
     obj.close();
     for (const char* type : {"type: gradient, frequency: 6, octaves: 4", "type: cellular, frequency: 9"}) {
       const std::string style = std::string("stylc: 1\nnoise: { n: { ") + type +
-                                ", seed: 123 } }\nlayers:\n  - behavior: texture(0.9, n)\n";
+                                ", seed: 123, space: model } }\nlayers:\n  - behavior: texture(0.9, n)\n";
       ViewSettings front;
       front.orbit.azimuth_deg = 0;
       front.orbit.elevation_deg = 0.001f;
@@ -154,6 +156,42 @@ TEST_F(Noise, DroppingSubpixelOctavesRemovesOnlyTheFineOnes) {
   EXPECT_LT(rough_drop, 0.6 * rough_keep) << rough_drop / pairs << " vs " << rough_keep / pairs;
   EXPECT_GT(moved, 0.01) << "the knob must change something";
   EXPECT_LT(moved, 0.35) << "the coarse octaves stay";
+}
+
+}  // namespace stylrun::test
+
+namespace stylrun::test {
+
+// Noise space (RR-9225 fig. 17, a style carried across objects): in object space, noise is
+// evaluated at (p - centre) / radius of the mesh's bounding sphere, so one mesh at two sizes and
+// places (its camera framing it the same way) gives the same image; in model space it does not.
+// Both through the reference (--validate) as well.
+TEST_F(Noise, ObjectSpaceNoiseTransfersAcrossScaleAndPlacementModelSpaceDoesNot) {
+  TempDir dir;
+  const Mesh sphere = load_mesh("builtin:sphere");
+  for (const auto& [name, scale, shift] : {std::tuple{"unit.obj", 1.0f, 0.0f}, std::tuple{"small.obj", 0.07f, 3.0f}}) {
+    std::ofstream obj(dir / name);
+    obj.precision(9);
+    for (const glm::vec3& p : sphere.positions) obj << "v " << p.x * scale + shift << " " << p.y * scale << " " << p.z * scale << "\n";
+    for (size_t i = 0; i + 2 < sphere.indices.size(); i += 3)
+      obj << "f " << sphere.indices[i] + 1 << " " << sphere.indices[i + 1] + 1 << " " << sphere.indices[i + 2] + 1 << "\n";
+  }
+  for (const char* space : {"object", "model"}) {
+    const std::string style = std::string("stylc: 1\nlights: { key: { azimuth: 30, elevation: 40 } }\n") +
+                              "noise: { grain: { type: gradient, frequency: 4, octaves: 3, seed: 5, space: " + space +
+                              " } }\nlayers:\n  - behavior: offset(diffuse(key), grain, 0.4)\n";
+    Rendered unit = render(compile_text(style), (dir / "unit.obj").string(), 96);
+    Rendered small = render(compile_text(style), (dir / "small.obj").string(), 96);
+    for (Rendered* r : {&unit, &small}) {
+      const ValidationReport report = validate(*r->renderer, r->compiled, r->frame, 2.0 / 255.0);
+      EXPECT_TRUE(report.passed()) << space << ": " << report.text();
+    }
+    double worst = 0;
+    for (size_t i = 0; i < unit.color.pixels.size(); ++i)
+      worst = std::max(worst, static_cast<double>(std::abs(unit.color.pixels[i] - small.color.pixels[i])));
+    if (std::string(space) == "object") EXPECT_LT(worst, 2.0 / 255.0) << "object space must transfer";
+    else EXPECT_GT(worst, 0.1) << "model space sees 14 times the frequency on the small sphere";
+  }
 }
 
 }  // namespace stylrun::test

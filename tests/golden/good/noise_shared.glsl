@@ -4,6 +4,7 @@
 layout(std140, set = 0, binding = 0) uniform StyleUniforms {
   vec4 light_key;           // offset 0: toward light 'key', view space (xyz); intensity (w)
   vec4 view;                // offset 16: tan(fov/2) * (aspect, 1); orthographic flag
+  vec4 object;              // offset 32: bounding sphere: model-space centre (xyz), 1 / radius (w)
 } u;
 layout(set = 0, binding = 1) uniform sampler2D g_normal;
 layout(set = 0, binding = 2) uniform sampler2D g_depth;
@@ -300,13 +301,14 @@ void main() {
   vec3 n = stylc_safe_normalize(normal_px.xyz, vec3(0.0, 0.0, 1.0));
   float depth = texelFetch(g_depth, px, 0).r;
   vec3 position = texelFetch(g_position, px, 0).xyz;
+  vec3 noise_p = (position - u.object.xyz) * u.object.w;
   vec3 v = stylc_view_vector(px, size, depth, u.view);
 
   vec4 stack = vec4(0.0);  // premultiplied RGBA; the stack starts transparent black
 
   // layer 'layer1' (tests/golden/good/noise_shared.yaml:9): normal blend, opacity 1.0, color map grey
   float p0 = stylc_diffuse(n, u.light_key.xyz);
-  float p1 = stylc_noise_gradient(position, 4.0, 2, 2.5, 0.4, 0.8, 4294967293u, 0.0);
+  float p1 = stylc_noise_gradient(noise_p, 4.0, 2, 2.5, 0.4, 0.8, 4294967293u, 0.0);
   float p2 = stylc_offset(p0, p1, 0.2);
   vec4 c0 = vec4(vec3(p2), 1.0);
   stack = stylc_source_over(stack, c0.rgb, c0.a * 1.0, c0.rgb);
@@ -314,7 +316,7 @@ void main() {
   // layer 'layer2' (tests/golden/good/noise_shared.yaml:10): multiply blend, opacity 1.0, color map grey
   float p3 = stylc_silhouette(n, v);
   float p4 = stylc_specular(n, u.light_key.xyz, v);
-  float p5 = stylc_noise_cellular(position, 10.0, 1.0, 1.0, 9u);
+  float p5 = stylc_noise_cellular(noise_p, 10.0, 1.0, 1.0, 9u);
   float p6 = p1 * p3 * p4 * p5;
   vec4 c1 = vec4(vec3(p6), 1.0);
   stack = stylc_source_over(stack, c1.rgb, c1.a * 1.0, mix(c1.rgb, stylc_blend_multiply(stylc_backdrop(stack), c1.rgb), stack.a));

@@ -12,6 +12,7 @@ struct StyleUniforms
 {
     float4 light_key;
     float4 view;
+    float4 object;
 };
 
 struct main0_out

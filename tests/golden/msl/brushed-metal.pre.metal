@@ -70,6 +70,7 @@ struct StyleUniforms
 {
     float4 light_key;
     float4 view;
+    float4 object;
 };
 
 struct main0_out
@@ -361,7 +362,7 @@ float stylc_noise_gradient(thread const float3& p, thread const float& frequency
     return stylc_noise_amplitude(param_14, param_15);
 }
 
-fragment main0_out main0(texture2d<float> g_normal [[texture(1)]], texture2d<float> g_position [[texture(2)]], sampler g_normalSmplr [[sampler(1)]], sampler g_positionSmplr [[sampler(2)]], float4 gl_FragCoord [[position]])
+fragment main0_out main0(constant StyleUniforms& u [[buffer(0)]], texture2d<float> g_normal [[texture(1)]], texture2d<float> g_position [[texture(2)]], sampler g_normalSmplr [[sampler(1)]], sampler g_positionSmplr [[sampler(2)]], float4 gl_FragCoord [[position]])
 {
     main0_out out = {};
     int2 px = int2(gl_FragCoord.xy);
@@ -372,8 +373,9 @@ fragment main0_out main0(texture2d<float> g_normal [[texture(1)]], texture2d<flo
         return out;
     }
     float3 position = g_position.read(uint2(px), 0).xyz;
-    float3 param = position;
-    float param_1 = 80.0;
+    float3 noise_p = (position - u.object.xyz) * u.object.w;
+    float3 param = noise_p;
+    float param_1 = 138.0;
     int param_2 = 2;
     float param_3 = 2.0;
     float param_4 = 0.5;

@@ -8,6 +8,7 @@ using namespace metal;
 struct StyleUniforms
 {
     float4 light_key;
+    float4 object;
 };
 
 struct main0_out

@@ -69,6 +69,7 @@ template<typename T>
 struct StyleUniforms
 {
     float4 light_key;
+    float4 object;
 };
 
 struct main0_out
@@ -414,19 +415,20 @@ fragment main0_out main0(constant StyleUniforms& u [[buffer(0)]], texture2d<floa
     float3 param_1 = float3(0.0, 0.0, 1.0);
     float3 n = stylc_safe_normalize(param, param_1);
     float3 position = g_position.read(uint2(px), 0).xyz;
+    float3 noise_p = (position - u.object.xyz) * u.object.w;
     float3 param_2 = n;
     float3 param_3 = u.light_key.xyz;
     float p0 = stylc_diffuse(param_2, param_3);
-    float3 param_4 = position;
-    float param_5 = 45.0;
+    float3 param_4 = noise_p;
+    float param_5 = 78.0;
     int param_6 = 1;
     float param_7 = 2.0;
     float param_8 = 0.5;
     float param_9 = 1.60000002384185791015625;
     uint param_10 = 1u;
     float param_11 = 0.0;
-    float3 param_12 = position;
-    float param_13 = 45.0;
+    float3 param_12 = noise_p;
+    float param_13 = 78.0;
     int param_14 = 1;
     float param_15 = 2.0;
     float param_16 = 0.5;

@@ -4,6 +4,7 @@
 layout(std140, set = 0, binding = 0) uniform StyleUniforms {
   vec4 light_key;           // offset 0: toward light 'key', view space (xyz); intensity (w)
   vec4 view;                // offset 16: tan(fov/2) * (aspect, 1); orthographic flag
+  vec4 object;              // offset 32: bounding sphere: model-space centre (xyz), 1 / radius (w)
 } u;
 layout(set = 0, binding = 1) uniform sampler2D g_normal;
 layout(set = 0, binding = 2) uniform sampler2D g_depth;

@@ -3,6 +3,7 @@
 // One full-screen deferred pass (draw 3 vertices). G-buffer inputs: normal.
 layout(std140, set = 0, binding = 0) uniform StyleUniforms {
   vec4 light_key;           // offset 0: toward light 'key', view space (xyz); intensity (w)
+  vec4 object;              // offset 16: bounding sphere: model-space centre (xyz), 1 / radius (w)
 } u;
 layout(set = 0, binding = 1) uniform sampler2D g_normal;
 layout(set = 0, binding = 2) uniform sampler2D stylc_atlas;

@@ -3,6 +3,7 @@
 // passes. Writes the scalars they read, four to an attachment: noise 'strokes', %0, noise 'cross'.
 layout(std140, set = 0, binding = 0) uniform StyleUniforms {
   vec4 light_key;           // offset 0: toward light 'key', view space (xyz); intensity (w)
+  vec4 object;              // offset 16: bounding sphere: model-space centre (xyz), 1 / radius (w)
 } u;
 layout(set = 0, binding = 1) uniform sampler2D g_normal;
 layout(set = 0, binding = 2) uniform sampler2D g_position;
@@ -199,7 +200,8 @@ void main() {
   if (!(normal_px.a > 0.5)) { stylc_pre_0 = vec4(0.0);  return; }
   vec3 n = stylc_safe_normalize(normal_px.xyz, vec3(0.0, 0.0, 1.0));
   vec3 position = texelFetch(g_position, px, 0).xyz;
+  vec3 noise_p = (position - u.object.xyz) * u.object.w;
 
   float p0 = stylc_diffuse(n, u.light_key.xyz);
-  stylc_pre_0 = vec4(stylc_noise_gradient(position, 70.0, 1, 2.0, 0.5, 2.5, 4u, 0.0), p0, stylc_noise_gradient(position, 70.0, 1, 2.0, 0.5, 2.5, 8u, 0.0), 0.0);
+  stylc_pre_0 = vec4(stylc_noise_gradient(noise_p, 121.0, 1, 2.0, 0.5, 2.5, 4u, 0.0), p0, stylc_noise_gradient(noise_p, 121.0, 1, 2.0, 0.5, 2.5, 8u, 0.0), 0.0);
 }

@@ -4,6 +4,7 @@
 layout(std140, set = 0, binding = 0) uniform StyleUniforms {
   vec4 light_key;           // offset 0: toward light 'key', view space (xyz); intensity (w)
   vec4 view;                // offset 16: tan(fov/2) * (aspect, 1); orthographic flag
+  vec4 object;              // offset 32: bounding sphere: model-space centre (xyz), 1 / radius (w)
 } u;
 layout(set = 0, binding = 1) uniform sampler2D g_normal;
 layout(set = 0, binding = 2) uniform sampler2D g_depth;
@@ -227,6 +228,7 @@ void main() {
   vec3 n = stylc_safe_normalize(normal_px.xyz, vec3(0.0, 0.0, 1.0));
   float depth = texelFetch(g_depth, px, 0).r;
   vec3 position = texelFetch(g_position, px, 0).xyz;
+  vec3 noise_p = (position - u.object.xyz) * u.object.w;
   vec3 v = stylc_view_vector(px, size, depth, u.view);
 
   vec4 stack = vec4(0.0);  // premultiplied RGBA; the stack starts transparent black
@@ -238,7 +240,7 @@ void main() {
 
   // layer 'highlight' (styles/specular-cells.yaml:24): normal blend, opacity 1.0, color map 'white'
   float p1 = stylc_specular(n, u.light_key.xyz, v);
-  float p2 = stylc_noise_cellular(position, 9.0, 0.6, 1.0, 2u);
+  float p2 = stylc_noise_cellular(noise_p, 15.6, 0.6, 1.0, 2u);
   float p3 = stylc_offset(p1, p2, 0.12);
   float p4 = stylc_map_linear(1, 256, p3).r;
   vec4 c1 = stylc_map_linear(2, 256, p4);

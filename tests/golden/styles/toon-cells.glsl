@@ -3,6 +3,7 @@
 // One full-screen deferred pass (draw 3 vertices). G-buffer inputs: normal, position.
 layout(std140, set = 0, binding = 0) uniform StyleUniforms {
   vec4 light_key;           // offset 0: toward light 'key', view space (xyz); intensity (w)
+  vec4 object;              // offset 16: bounding sphere: model-space centre (xyz), 1 / radius (w)
 } u;
 layout(set = 0, binding = 1) uniform sampler2D g_normal;
 layout(set = 0, binding = 2) uniform sampler2D g_position;
@@ -196,12 +197,13 @@ void main() {
   if (!(normal_px.a > 0.5)) { out_color = vec4(0.0); return; }
   vec3 n = stylc_safe_normalize(normal_px.xyz, vec3(0.0, 0.0, 1.0));
   vec3 position = texelFetch(g_position, px, 0).xyz;
+  vec3 noise_p = (position - u.object.xyz) * u.object.w;
 
   vec4 stack = vec4(0.0);  // premultiplied RGBA; the stack starts transparent black
 
   // layer 'fine' (styles/toon-cells.yaml:19): normal blend, opacity 1.0, color map 'tones'
   float p0 = stylc_diffuse(n, u.light_key.xyz);
-  float p1 = stylc_noise_cellular(position, 7.0, 0.3, 1.0, 11u);
+  float p1 = stylc_noise_cellular(noise_p, 12.1, 0.3, 1.0, 11u);
   float p2 = stylc_offset(p0, p1, 0.15);
   vec4 c0 = stylc_map_linear(0, 256, p2);
   stack = stylc_source_over(stack, c0.rgb, c0.a * 1.0, c0.rgb);

@@ -3,6 +3,7 @@
 // One full-screen deferred pass (draw 3 vertices). G-buffer inputs: normal, position.
 layout(std140, set = 0, binding = 0) uniform StyleUniforms {
   vec4 light_key;           // offset 0: toward light 'key', view space (xyz); intensity (w)
+  vec4 object;              // offset 16: bounding sphere: model-space centre (xyz), 1 / radius (w)
 } u;
 layout(set = 0, binding = 1) uniform sampler2D g_normal;
 layout(set = 0, binding = 2) uniform sampler2D g_position;
@@ -234,12 +235,13 @@ void main() {
   if (!(normal_px.a > 0.5)) { out_color = vec4(0.0); return; }
   vec3 n = stylc_safe_normalize(normal_px.xyz, vec3(0.0, 0.0, 1.0));
   vec3 position = texelFetch(g_position, px, 0).xyz;
+  vec3 noise_p = (position - u.object.xyz) * u.object.w;
 
   vec4 stack = vec4(0.0);  // premultiplied RGBA; the stack starts transparent black
 
-  // layer 'toon' (styles/toon-jitter.yaml:18): normal blend, opacity 1.0, color map 'tones'
+  // layer 'toon' (styles/toon-jitter.yaml:19): normal blend, opacity 1.0, color map 'tones'
   float p0 = stylc_diffuse(n, u.light_key.xyz);
-  float p1 = stylc_noise_gradient(position, 5.0, 3, 2.0, 0.5, 1.0, 7u, 0.0);
+  float p1 = stylc_noise_gradient(noise_p, 8.7, 3, 2.0, 0.5, 1.0, 7u, 0.0);
   float p2 = stylc_offset(p0, p1, 0.35);
   vec4 c0 = stylc_map_linear(0, 256, p2);
   stack = stylc_source_over(stack, c0.rgb, c0.a * 1.0, c0.rgb);

@@ -29,6 +29,7 @@ struct FrameUniforms {
   std::map<std::string, glm::vec4> lights;  // name -> view-space direction, intensity
   std::map<std::string, float> params;
   glm::vec4 view{0.0f};
+  glm::vec4 object{0.0f, 0.0f, 0.0f, 1.0f};  // the mesh's bounding sphere: centre, 1 / radius
 };
 
 // The row order the style passes see (docs/targets.md). `down` is Vulkan's: row 0 at the top.
