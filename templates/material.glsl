@@ -12,6 +12,7 @@ struct StylcSurface {
   vec3 view_normal;     // need not be unit length: it is normalized here
   vec3 view_position;
   vec3 model_position;  // where the noises are evaluated
+  float mean_curvature; // the mesh's, 1 / model units (quality.curvature_estimator: mesh)
   ivec2 pixel;          // ivec2(gl_FragCoord.xy): where the prepass images are read
 };
 {{functions}}

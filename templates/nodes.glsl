@@ -48,3 +48,8 @@
 @surface_back_depth: out_back_depth = -stylc_view_position.z;
 @surface_position: out_position = vec4(stylc_model_position, 1.0);
 @surface_tangent: out_tangent = vec4(stylc_safe_normalize(stylc_tangent.xyz, vec3(1.0, 0.0, 0.0)), 1.0);
+// quality.curvature_estimator: mesh: the G-buffer's (or the vertex stage's) mean curvature.
+@curvature_mesh: stylc_curvature_mesh(mean_curvature, depth, u.view, u.curvature_scale)
+@input_mean_curvature: float mean_curvature = texelFetch(g_mean_curvature, px, 0).r;
+@forward_mean_curvature: float mean_curvature = s.mean_curvature;
+@surface_mean_curvature: out_mean_curvature = stylc_mean_curvature;

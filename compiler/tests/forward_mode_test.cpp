@@ -57,7 +57,7 @@ TEST(ForwardMode, ADiffuseStyleIsOneMaterialReadingTheNormalOnly) {
   EXPECT_EQ(nlohmann::json::parse(r.manifest)["mode"], "forward");
   // The function an engine pastes, and a main() that fills it from the varyings.
   EXPECT_NE(r.glsl.find("vec4 stylc_shade(StylcSurface s)"), std::string::npos);
-  EXPECT_NE(r.glsl.find("StylcSurface(stylc_normal, vec3(0.0), vec3(0.0), ivec2(gl_FragCoord.xy))"), std::string::npos);
+  EXPECT_NE(r.glsl.find("StylcSurface(stylc_normal, vec3(0.0), vec3(0.0), 0.0, ivec2(gl_FragCoord.xy))"), std::string::npos);
   EXPECT_EQ(r.glsl.find("texelFetch"), std::string::npos) << "no image to read";
 }
 
@@ -154,6 +154,32 @@ TEST(ForwardMode, DeferredDerivativeCurvatureTakesTheDerivativesBeforeTheCoverag
   ASSERT_NE(ret, std::string::npos);
   EXPECT_LT(dn, ret);
   EXPECT_EQ(r.glsl.find("viewport"), std::string::npos) << "a deferred pass measures its G-buffer";
+}
+
+}  // namespace
+}  // namespace stylc::test
+
+namespace stylc::test {
+namespace {
+
+TEST(ForwardMode, MeshCurvatureIsAVaryingInForwardAndAGBufferChannelInDeferred) {
+  const std::string style = one_layer("curvature", "quality: { curvature_estimator: mesh }\n");
+  const CompileResult forward = compile_forward(style, false);
+  ASSERT_TRUE(forward.ok) << forward.diagnostics_text;
+  const auto p = passes(forward);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].varyings, (Names{"stylc_normal", "stylc_view_position", "stylc_mean_curvature"}));
+  EXPECT_EQ(p[0].inputs, Names{"uniforms"});
+  CompileOptions o;
+  o.style_path = "test.yaml";
+  o.style_text = style;
+  o.output_path = "/nonexistent/out.glsl";
+  const CompileResult deferred = compile(o);
+  ASSERT_TRUE(deferred.ok) << deferred.diagnostics_text;
+  const auto m = nlohmann::json::parse(deferred.manifest);
+  EXPECT_EQ(m["gbuffer"], (nlohmann::json{"normal", "depth", "mean_curvature"}));
+  EXPECT_EQ(deferred.glsl.find("g_depth, q"), std::string::npos) << "no neighbour is read";
+  EXPECT_NE(deferred.glsl.find("stylc_curvature_mesh(mean_curvature, depth, u.view, u.curvature_scale)"), std::string::npos);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ struct GBufferImages {
   std::vector<float> position;    // RGBA: model-space position, coverage
   std::vector<float> tangent;     // RGBA: view-space tangent, coverage
   std::vector<float> back_depth;  // R: depth of the farthest back face
+  std::vector<float> mean_curvature;  // R: the mesh's mean curvature, 1 / model units
 
   size_t pixel(int x, int y) const { return static_cast<size_t>(y) * width + x; }
   bool covered(int x, int y) const { return !normal.empty() && normal[pixel(x, y) * 4 + 3] > 0.5f; }

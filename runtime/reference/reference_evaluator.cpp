@@ -165,11 +165,41 @@ class PixelEvaluator {
     return {dx / wx, dy / wy};
   }
 
+  // The unit normal the shader derives at pixel (x, y), (0, 0, 1) where nothing is drawn.
+  Vec3 normal_at(int x, int y) const {
+    if (x < 0 || y < 0 || x >= g_.width || y >= g_.height) return {0, 0, 1};
+    const size_t q = g_.pixel(x, y) * 4;
+    return normalized({g_.normal[q], g_.normal[q + 1], g_.normal[q + 2]}, {0, 0, 1});
+  }
+
   double curvature() const {
     // Mean curvature of the screen-space normal field, per unit of image height. The mapping is
     // always the exact one: quality.curvature_mapping: rational is an approximation of it.
-    const auto [dx, dy] = normal_derivatives();
-    const double kappa = 0.5 * (dx + dy) / c_.style.quality.curvature_width * g_.height;
+    using Estimator = stylc::Quality::CurvatureEstimator;
+    double kappa = 0;
+    switch (c_.style.quality.curvature_estimator) {
+      case Estimator::Stencil: {
+        const auto [dx, dy] = normal_derivatives();
+        kappa = 0.5 * (dx + dy) / c_.style.quality.curvature_width * g_.height;
+        break;
+      }
+      case Estimator::Derivatives: {
+        // templates/lib/curvature_quad.glsl: dFdx and dFdy within the 2x2 quad (pixels 2i and
+        // 2i + 1), fine: each pixel's own row and column. +y is the row above.
+        const int x0 = x_ & ~1, y0 = y_ & ~1;
+        const double dx = normal_at(x0 + 1, y_)[0] - normal_at(x0, y_)[0];
+        const double dy = -(normal_at(x_, y0 + 1)[1] - normal_at(x_, y0)[1]);
+        kappa = 0.5 * (dx + dy) * g_.height;
+        break;
+      }
+      case Estimator::Mesh: {
+        // templates/lib/curvature_mesh.glsl: the mesh's curvature times the image height in
+        // model units at this depth.
+        const double h = g_.mean_curvature[g_.pixel(x_, y_)];
+        kappa = h * 2.0 * u_.view[1] * (u_.view[2] > 0.5f ? 1.0 : depth_);
+        break;
+      }
+    }
     return 0.5 * (1 + std::tanh(u_.curvature_scale * kappa));
   }
 

@@ -20,6 +20,10 @@ layout(location = POSITION_LOC) out vec4 out_position;
 layout(location = 3) in float v_depth;
 layout(location = DEPTH_LOC) out float out_depth;
 #endif
+#ifdef CURVATURE_LOC
+layout(location = 4) in float v_mean_curvature;
+layout(location = CURVATURE_LOC) out float out_mean_curvature;
+#endif
 
 // Interpolating unit vectors shortens them, so they are renormalised. Opposite vertex
 // vectors can cancel to zero on a folded triangle; `fallback` then stands in rather than NaN.
@@ -40,5 +44,8 @@ void main() {
 #endif
 #ifdef DEPTH_LOC
   out_depth = v_depth;
+#endif
+#ifdef CURVATURE_LOC
+  out_mean_curvature = v_mean_curvature;
 #endif
 }

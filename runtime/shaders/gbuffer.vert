@@ -1,7 +1,7 @@
 #version 450
 // G-buffer vertex shader. runtime/CMakeLists.txt compiles one variant per requested channel
-// subset by defining NORMAL_LOC, DEPTH_LOC, POSITION_LOC and/or TANGENT_LOC, so a variant
-// reads only the vertex attributes and writes only the varyings its channels need.
+// subset by defining NORMAL_LOC, DEPTH_LOC, POSITION_LOC, TANGENT_LOC and/or CURVATURE_LOC, so a
+// variant reads only the vertex attributes and writes only the varyings its channels need.
 // Meshes are stored in model space and drawn without a model matrix (model = world).
 
 layout(push_constant) uniform Transforms {
@@ -25,6 +25,10 @@ layout(location = 2) out vec3 v_position;
 #ifdef DEPTH_LOC
 layout(location = 3) out float v_depth;
 #endif
+#ifdef CURVATURE_LOC
+layout(location = 3) in float in_mean_curvature;  // 1 / model units (mesh_curvature.h)
+layout(location = 4) out float v_mean_curvature;
+#endif
 
 void main() {
   gl_Position = transforms.view_projection * vec4(in_position, 1.0);
@@ -36,6 +40,9 @@ void main() {
 #endif
 #ifdef POSITION_LOC
   v_position = in_position;
+#endif
+#ifdef CURVATURE_LOC
+  v_mean_curvature = in_mean_curvature;
 #endif
 #ifdef DEPTH_LOC
   // Linear in view space, hence exact under perspective-correct interpolation.

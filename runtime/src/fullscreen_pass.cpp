@@ -1,12 +1,13 @@
 #include "stylrun/fullscreen_pass.h"
 
 #include <algorithm>
+#include <iterator>
 #include <set>
+#include <utility>
 
 #include "graphics_pipeline.h"
 #include "stylrun/error.h"
 #include "stylrun/gpu_timer.h"
-#include "stylrun_shaders/forward_vert.h"
 #include "stylrun_shaders/fullscreen_vert.h"
 
 namespace stylrun {
@@ -19,6 +20,11 @@ struct FullscreenPass::Slot {
 };
 
 namespace {
+
+#include "stylrun_shaders/forward_variants.inc"
+
+// Varying bits (docs/forward.md): what each needs of the mesh.
+constexpr uint32_t kNormalVarying = 1u << 0, kTangentVarying = 1u << 1, kCurvatureVarying = 1u << 4;
 
 uint32_t binding_of(const PassBinding& b) {
   return std::visit([](const auto& x) { return x.binding; }, b);
@@ -144,8 +150,12 @@ FullscreenPass::FullscreenPass(const Context& ctx, const FullscreenPassDesc& des
   if (depth_) views.push_back(depth_->view());
   framebuffer_ = create_framebuffer(ctx, render_pass_.get(), views, extent_);
 
-  const vk::ShaderModule vert = mesh_pass_ ? create_shader_module(ctx, forward_vert, "the forward vertex shader")
-                                           : create_shader_module(ctx, fullscreen_vert, "the full-screen vertex shader");
+  if (mesh_pass_ && mesh_pass_->varyings >= std::size(kForwardVariants))
+    throw Error(name_ + ": varying mask " + std::to_string(mesh_pass_->varyings) + " has no vertex shader");
+  const vk::ShaderModule vert =
+      mesh_pass_ ? create_shader_module(ctx, {kForwardVariants[mesh_pass_->varyings].first, kForwardVariants[mesh_pass_->varyings].second},
+                                        "the forward vertex shader")
+                 : create_shader_module(ctx, fullscreen_vert, "the full-screen vertex shader");
   const std::string what = name_ + "'s fragment shader";
   const vk::ShaderModule frag = create_shader_module(ctx, desc.fragment_spirv, what.c_str());
   PipelineDesc pd;
@@ -158,13 +168,16 @@ FullscreenPass::FullscreenPass(const Context& ctx, const FullscreenPassDesc& des
   pd.layout = layout_.get();
   pd.fragment_constants = desc.constants;
   if (mesh_pass_) {
-    // One binding per attribute, binding number = location, as GpuMesh stores them.
-    pd.vertex_bindings = {{0, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},
-                          {1, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},
-                          {2, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX}};
-    pd.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
-                            {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0},
-                            {2, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
+    // One binding per attribute, binding number = location, as GpuMesh stores them; only the
+    // attributes the variant reads.
+    auto attribute = [&](uint32_t location, uint32_t stride, VkFormat format) {
+      pd.vertex_bindings.push_back({location, stride, VK_VERTEX_INPUT_RATE_VERTEX});
+      pd.vertex_attributes.push_back({location, location, format, 0});
+    };
+    attribute(0, sizeof(glm::vec3), VK_FORMAT_R32G32B32_SFLOAT);
+    if (mesh_pass_->varyings & kNormalVarying) attribute(1, sizeof(glm::vec3), VK_FORMAT_R32G32B32_SFLOAT);
+    if (mesh_pass_->varyings & kTangentVarying) attribute(2, sizeof(glm::vec4), VK_FORMAT_R32G32B32A32_SFLOAT);
+    if (mesh_pass_->varyings & kCurvatureVarying) attribute(3, sizeof(float), VK_FORMAT_R32_SFLOAT);
     pd.cull = mesh_pass_->back_faces ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_BACK_BIT;
     pd.depth_compare = mesh_pass_->back_faces ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS;
   }
@@ -261,9 +274,11 @@ std::optional<double> FullscreenPass::run(std::optional<VkRect2D> scissor) {
     vkCmdSetScissor(cmd, 0, 1, &rect);
     if (rect.extent.width > 0 && rect.extent.height > 0 && mesh_) {
       vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(MeshTransforms), &transforms_);
-      const VkBuffer buffers[] = {mesh_->positions(), mesh_->normals(), mesh_->tangents()};
-      const VkDeviceSize offsets[] = {0, 0, 0};
-      vkCmdBindVertexBuffers(cmd, 0, 3, buffers, offsets);
+      const VkBuffer buffers[] = {mesh_->positions(), mesh_->normals(), mesh_->tangents(), mesh_->mean_curvatures()};
+      const uint32_t used[] = {0u, kNormalVarying, kTangentVarying, kCurvatureVarying};  // position: always
+      const VkDeviceSize zero = 0;
+      for (uint32_t b = 0; b < 4; ++b)
+        if (b == 0 || (mesh_pass_->varyings & used[b])) vkCmdBindVertexBuffers(cmd, b, 1, &buffers[b], &zero);
       vkCmdBindIndexBuffer(cmd, mesh_->indices(), 0, VK_INDEX_TYPE_UINT32);
       vkCmdDrawIndexed(cmd, mesh_->index_count(), 1, 0, 0, 0);
     } else if (rect.extent.width > 0 && rect.extent.height > 0) {

@@ -11,17 +11,18 @@
 namespace stylrun {
 namespace {
 
-constexpr const char* kChannelNames[kGBufferChannelCount] = {"normal", "depth", "position", "tangent", "back_depth"};
+constexpr const char* kChannelNames[kGBufferChannelCount] = {"normal", "depth", "position", "tangent", "mean_curvature",
+                                                                  "back_depth"};
 constexpr VkFormat kChannelFormats[kGBufferChannelCount] = {
     VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT,
-    VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32_SFLOAT};
+    VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32_SFLOAT};
 
 // Channels drawn by the front-face pass; back_depth has its own pass.
-constexpr uint32_t kFrontMask = 0b01111;
+constexpr uint32_t kFrontMask = 0b011111;
 constexpr uint32_t kDepthOnlyMask = 1u << static_cast<uint32_t>(GBufferChannel::depth);
 
 // Vertex inputs: one binding per attribute, binding number = shader location.
-constexpr uint32_t kPositionBinding = 0, kNormalBinding = 1, kTangentBinding = 2;
+constexpr uint32_t kPositionBinding = 0, kNormalBinding = 1, kTangentBinding = 2, kCurvatureBinding = 3;
 
 struct PushConstants {
   glm::mat4 view_projection;
@@ -122,6 +123,10 @@ struct GBuffer::RasterPass {
       desc.vertex_bindings.push_back({kTangentBinding, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX});
       desc.vertex_attributes.push_back({2, kTangentBinding, VK_FORMAT_R32G32B32A32_SFLOAT, 0});
     }
+    if (reads(GBufferChannel::mean_curvature)) {
+      desc.vertex_bindings.push_back({kCurvatureBinding, sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX});
+      desc.vertex_attributes.push_back({3, kCurvatureBinding, VK_FORMAT_R32_SFLOAT, 0});
+    }
     desc.cull = cull;
     desc.depth_compare = compare;
     desc.color_attachments = color_count;
@@ -146,10 +151,12 @@ struct GBuffer::RasterPass {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.get());
     vkCmdPushConstants(cmd, layout.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(transforms), &transforms);
     const VkDeviceSize zero = 0;
-    const VkBuffer positions = mesh.positions(), normals = mesh.normals(), tangents = mesh.tangents();
+    const VkBuffer positions = mesh.positions(), normals = mesh.normals(), tangents = mesh.tangents(),
+                   curvatures = mesh.mean_curvatures();
     vkCmdBindVertexBuffers(cmd, kPositionBinding, 1, &positions, &zero);
     if (reads(GBufferChannel::normal)) vkCmdBindVertexBuffers(cmd, kNormalBinding, 1, &normals, &zero);
     if (reads(GBufferChannel::tangent)) vkCmdBindVertexBuffers(cmd, kTangentBinding, 1, &tangents, &zero);
+    if (reads(GBufferChannel::mean_curvature)) vkCmdBindVertexBuffers(cmd, kCurvatureBinding, 1, &curvatures, &zero);
     vkCmdBindIndexBuffer(cmd, mesh.indices(), 0, VK_INDEX_TYPE_UINT32);
     vkCmdDrawIndexed(cmd, mesh.index_count(), 1, 0, 0, 0);
     vkCmdEndRenderPass(cmd);

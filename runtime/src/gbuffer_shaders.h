@@ -11,7 +11,7 @@ struct GBufferShaders {
   std::span<const uint32_t> fragment;
 };
 
-// `front_mask`: bits of GBufferChannel::normal..tangent, non-zero. Throws otherwise.
+// `front_mask`: bits of GBufferChannel::normal..mean_curvature, non-zero. Throws otherwise.
 GBufferShaders gbuffer_shaders(uint32_t front_mask);
 
 }  // namespace stylrun

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "stylrun/error.h"
+#include "stylrun/mesh_curvature.h"
 
 namespace stylrun {
 namespace {
@@ -29,6 +30,9 @@ GpuMesh::GpuMesh(const Context& ctx, const Mesh& mesh)
     : positions_(upload(ctx, checked(mesh).positions, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT)),
       normals_(upload(ctx, mesh.normals, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT)),
       tangents_(upload(ctx, mesh.tangents, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT)),
+      // Estimated for every upload: linear in the triangles, and a style reads it only through
+      // the G-buffer channel it asks for.
+      mean_curvatures_(upload(ctx, mean_curvature(mesh), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT)),
       indices_(upload(ctx, mesh.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, VK_ACCESS_INDEX_READ_BIT)),
       index_count_(static_cast<uint32_t>(mesh.indices.size())) {}
 

@@ -149,14 +149,14 @@ TEST_F(GBufferTest, OnlyTheRequestedChannelsAreCreated) {
   EXPECT_NEAR(normal_only.read_back(GBufferChannel::normal).at(kSize / 2, kSize / 2, 2), 1.0f, 1e-3f);
 
   GBuffer all(test::gpu(), GBufferChannels::all(), {kSize, kSize});
-  EXPECT_EQ(all.color_attachment_count(), 5u);
+  EXPECT_EQ(all.color_attachment_count(), kGBufferChannelCount);
   EXPECT_EQ(all.depth_buffer_count(), 2u);
 
   // Every subset has a working variant, and each channel holds the same values whichever
   // other channels share its pass.
   const Camera cam = camera(30.0f, 20.0f);
   all.render(sphere(), cam);
-  for (uint32_t bits = 1; bits < 32; ++bits) {
+  for (uint32_t bits = 1; bits < (1u << kGBufferChannelCount); ++bits) {
     GBufferChannels set;
     for (uint32_t i = 0; i < kGBufferChannelCount; ++i)
       if (bits & (1u << i)) set.insert(static_cast<GBufferChannel>(i));

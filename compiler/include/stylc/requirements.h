@@ -9,7 +9,7 @@
 
 namespace stylc {
 
-enum class GBuffer { Normal, Depth, Position, Tangent, BackDepth };
+enum class GBuffer { Normal, Depth, Position, Tangent, BackDepth, MeanCurvature };
 const char* gbuffer_name(GBuffer g);
 
 struct Requirements {
@@ -20,6 +20,7 @@ struct Requirements {
   std::vector<int> params;       // Module::params indices the live operations read, ascending
   bool view_vector = false;      // specular or silhouette: needs depth and the view uniform
   bool viewport = false;         // the image size as a uniform (forward, derivative curvature)
+  bool view_uniform = false;     // the view uniform without the view vector (mesh curvature's scale)
   uint32_t needs = 0;            // ir::Need bits of the live operations, together
   std::set<ir::Op> ops;          // live ops, to pick shader library functions
   std::set<BlendMode> blends;    // of the layers after the first (the first composites onto nothing)

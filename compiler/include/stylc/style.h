@@ -104,8 +104,10 @@ struct Quality {
   int curvature_width = 1;  // pixels between the centre and the differenced neighbours
   // Stencil: differences of neighbouring G-buffer normals (a normal+depth prepass in forward
   // mode). Derivatives: the approximation by the normal's screen-space derivatives within a 2x2
-  // pixel quad, which needs no neighbour image (docs/accuracy-vs-time.md measures it).
-  enum class CurvatureEstimator { Stencil, Derivatives } curvature_estimator = CurvatureEstimator::Stencil;
+  // pixel quad, which needs no neighbour image (docs/accuracy-vs-time.md measures it). Mesh: the
+  // mesh's per-vertex mean curvature (a G-buffer channel, or a vertex attribute in forward
+  // mode), scaled to the image: it does not show the tessellation.
+  enum class CurvatureEstimator { Stencil, Derivatives, Mesh } curvature_estimator = CurvatureEstimator::Stencil;
   // Drop: skip the noise octaves finer than the pixel footprint.
   enum class NoiseSubpixel { Keep, Drop } noise_subpixel = NoiseSubpixel::Keep;
 };

@@ -11,6 +11,7 @@ const char* gbuffer_name(GBuffer g) {
     case GBuffer::Position: return "position";
     case GBuffer::Tangent: return "tangent";
     case GBuffer::BackDepth: return "back_depth";
+    case GBuffer::MeanCurvature: return "mean_curvature";
   }
   return "?";
 }
@@ -52,6 +53,12 @@ Requirements analyze_live(const ir::Module& m, std::vector<bool> live) {
   if (r.needs & ir::kNeedTangent) r.gbuffer.insert(GBuffer::Tangent);
   if (r.needs & ir::kNeedBackDepth) r.gbuffer.insert(GBuffer::BackDepth);
   if (r.view_vector) r.gbuffer.insert(GBuffer::Depth);
+  // quality.curvature_estimator: mesh reads the mesh's own curvature and scales it to the image
+  // by the depth and the view uniform; it needs no neighbour.
+  if (r.ops.count(ir::Op::Curvature) && m.quality.curvature_estimator == Quality::CurvatureEstimator::Mesh) {
+    r.gbuffer.insert(GBuffer::MeanCurvature);
+    r.view_uniform = true;
+  }
   r.lights.assign(lights.begin(), lights.end());
   r.maps.assign(maps.begin(), maps.end());
   r.noises.assign(noises.begin(), noises.end());
@@ -94,6 +101,7 @@ Requirements merge(const Requirements& a, const Requirements& b) {
   join(r.params, b.params);
   r.view_vector = a.view_vector || b.view_vector;
   r.viewport = a.viewport || b.viewport;
+  r.view_uniform = a.view_uniform || b.view_uniform;
   r.needs = a.needs | b.needs;
   r.ops.insert(b.ops.begin(), b.ops.end());
   return r;

@@ -152,8 +152,9 @@ class Writer {
     auto reads = [&](VaryingId id) { return std::find(in_.varyings.begin(), in_.varyings.end(), id) != in_.varyings.end(); };
     const std::string varyings = varying_declarations(in_.varyings);
     std::string surface;
-    for (VaryingId id : {VaryingId::Normal, VaryingId::ViewPosition, VaryingId::ModelPosition})
-      surface += std::string(surface.empty() ? "" : ", ") + (reads(id) ? varying(id).name : "vec3(0.0)");
+    for (VaryingId id : {VaryingId::Normal, VaryingId::ViewPosition, VaryingId::ModelPosition, VaryingId::MeanCurvature})
+      surface += std::string(surface.empty() ? "" : ", ") +
+                 (reads(id) ? varying(id).name : id == VaryingId::MeanCurvature ? "0.0" : "vec3(0.0)");
     for (const Binding& b : in_.resources.bindings)
       if (b.resource.rfind("gbuffer:", 0) == 0 || b.resource.rfind("pass:", 0) == 0)
         images += std::string(images.empty() ? ", and sampling " : ", ") + b.resource;
@@ -186,6 +187,7 @@ class Writer {
     if (g.count(GBuffer::Depth)) lines.push_back(tpl("forward_depth", {}));
     if (g.count(GBuffer::BackDepth)) lines.push_back(tpl("input_back_depth", {}));
     if (g.count(GBuffer::Position)) lines.push_back(tpl("forward_position", {}));
+    if (g.count(GBuffer::MeanCurvature)) lines.push_back(tpl("forward_mean_curvature", {}));
     if (g.count(GBuffer::Position) && object_space()) lines.push_back(tpl("input_noise_p", {}));
     if (footprint_) {
       lines.push_back(tpl("forward_footprint", {}));
@@ -253,6 +255,7 @@ class Writer {
     if (g.count(GBuffer::Depth)) lines.push_back("input_depth");
     if (g.count(GBuffer::BackDepth)) lines.push_back("input_back_depth");
     if (g.count(GBuffer::Position)) lines.push_back("input_position");
+    if (g.count(GBuffer::MeanCurvature)) lines.push_back("input_mean_curvature");
     if (g.count(GBuffer::Position) && object_space()) lines.push_back("input_noise_p");
     if (footprint_) {
       lines.push_back("input_footprint");
@@ -326,6 +329,10 @@ class Writer {
     if (n.op == Op::Curvature && derivative_curvature()) {
       // The image height: the G-buffer's in a deferred pass, a uniform in a forward material.
       return tpl("curvature_derivatives", {{"height", in_.forward ? "u.viewport.y" : "float(size.y)"}});
+    }
+    if (n.op == Op::Curvature && in_.module.quality.curvature_estimator == Quality::CurvatureEstimator::Mesh) {
+      functions_.insert("curvature_mesh");
+      return tpl("curvature_mesh", {});
     }
     functions_.insert(info.snippet);
     std::map<std::string, std::string> values;

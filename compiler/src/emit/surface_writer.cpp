@@ -11,7 +11,7 @@ std::string write_surface_glsl(const PassPlan& pass, const ir::Module& m, const 
   bool normalizes = false;
   for (size_t i = 0; i < pass.channels.size(); ++i) {
     const GBuffer g = pass.channels[i];
-    const bool scalar = g == GBuffer::Depth || g == GBuffer::BackDepth;
+    const bool scalar = g == GBuffer::Depth || g == GBuffer::BackDepth || g == GBuffer::MeanCurvature;
     normalizes = normalizes || g == GBuffer::Normal || g == GBuffer::Tangent;
     outputs += "layout(location = " + std::to_string(i) + ") out " + (scalar ? "float" : "vec4") + " out_" + gbuffer_name(g) +
                ";  // " + gbuffer_format(g) + "\n";

@@ -14,6 +14,7 @@ const char* gbuffer_format(GBuffer g) {
     case GBuffer::Position: return "rgba32f";
     case GBuffer::Tangent: return "rgba16f";
     case GBuffer::BackDepth: return "r32f";
+    case GBuffer::MeanCurvature: return "r32f";
   }
   return "?";
 }
@@ -56,7 +57,7 @@ ResourcePlan plan_resources(const ir::Module& module, const Requirements& req, c
     semantics.push_back(s);
     plan.light_uniform[li] = "u." + name;
   }
-  if (req.view_vector) {
+  if (req.view_vector || req.view_uniform) {
     members.push_back(BlockMember{"view", GlslType::Vec4});
     UniformSemantic s;
     s.kind = UniformSemantic::Kind::View;

@@ -11,6 +11,7 @@ const Varying kVaryings[] = {
     {"stylc_tangent", 1, "vec4", "view-space tangent (xyz) and the bitangent's sign (w)"},
     {"stylc_model_position", 2, "vec3", "model-space position"},
     {"stylc_view_position", 3, "vec3", "view-space position"},
+    {"stylc_mean_curvature", 4, "float", "the mesh's per-vertex mean curvature, 1 / model units (docs/forward.md)"},
 };
 
 void add(std::vector<VaryingId>& out, VaryingId id) {
@@ -26,6 +27,7 @@ std::vector<VaryingId> material_varyings(const Requirements& style) {
   if (style.needs & ir::kNeedNormal) add(out, VaryingId::Normal);
   if (style.needs & ir::kNeedPosition) add(out, VaryingId::ModelPosition);
   if (style.view_vector || (style.needs & ir::kNeedDepth)) add(out, VaryingId::ViewPosition);
+  if (style.gbuffer.count(GBuffer::MeanCurvature)) add(out, VaryingId::MeanCurvature);
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -39,6 +41,7 @@ std::vector<VaryingId> surface_varyings(const std::vector<GBuffer>& channels) {
       case GBuffer::Position: add(out, VaryingId::ModelPosition); break;
       case GBuffer::Depth:
       case GBuffer::BackDepth: add(out, VaryingId::ViewPosition); break;
+      case GBuffer::MeanCurvature: add(out, VaryingId::MeanCurvature); break;
     }
   }
   std::sort(out.begin(), out.end());

@@ -16,7 +16,7 @@ struct Varying {
   const char* meaning;
 };
 
-enum class VaryingId { Normal, Tangent, ModelPosition, ViewPosition };
+enum class VaryingId { Normal, Tangent, ModelPosition, ViewPosition, MeanCurvature };
 const Varying& varying(VaryingId id);
 
 // What a material evaluating `style` reads, and what a surface prepass writing `channels` reads.

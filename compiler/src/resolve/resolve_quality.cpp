@@ -18,7 +18,7 @@ const std::vector<std::string> kMapFilters = {"auto", "nearest", "linear"};
 const std::vector<std::string> kCurvatureMappings = {"exact", "rational"};
 const std::vector<std::string> kCurvatureStencils = {"cross", "box"};
 const std::vector<std::string> kNoiseSubpixel = {"keep", "drop"};
-const std::vector<std::string> kCurvatureEstimators = {"stencil", "derivatives"};
+const std::vector<std::string> kCurvatureEstimators = {"stencil", "derivatives", "mesh"};
 
 const KeyRule<Quality> kQualityKeys[] = {
     {"map_resolution", false,

@@ -57,6 +57,9 @@ struct FullscreenPassDesc {
   // test, keeping the nearest front face, or with `back_faces` the farthest back face.
   struct Mesh {
     bool back_faces = false;
+    // Which varyings the fragment shader reads (bit i: location i, the manifest's "varyings"):
+    // the vertex stage writes those and reads only the attributes they need.
+    uint32_t varyings = 0;
   };
   std::optional<Mesh> mesh;
 };

@@ -6,10 +6,11 @@
 //   depth       r32f     view-space linear depth (-z_view) of the nearest front face
 //   position    rgba32f  model-space position of the nearest front face; a = coverage
 //   tangent     rgba16f  view-space unit tangent of the nearest front face; a = coverage
+//   mean_curvature r32f  the mesh's per-vertex mean curvature (mesh_curvature.h), interpolated
 //   back_depth  r32f     linear depth of the farthest back face
 // Background texels are 0 in every channel.
 //
-// The first four come from one front-face pass whose render pass has one colour attachment
+// The first five come from one front-face pass whose render pass has one colour attachment
 // per requested channel (plus a depth-test buffer) and whose shaders are the build-time
 // variant for that subset. back_depth, when requested, is a second pass over the same mesh
 // that culls front faces and keeps the farthest fragment (depth cleared to 0, compare GREATER).
@@ -29,8 +30,8 @@
 
 namespace stylrun {
 
-enum class GBufferChannel : uint32_t { normal, depth, position, tangent, back_depth };
-constexpr size_t kGBufferChannelCount = 5;
+enum class GBufferChannel : uint32_t { normal, depth, position, tangent, mean_curvature, back_depth };
+constexpr size_t kGBufferChannelCount = 6;
 
 const char* channel_name(GBufferChannel channel);       // the manifest's name, e.g. "back_depth"
 GBufferChannel parse_channel(std::string_view name);    // throws on an unknown name

@@ -17,11 +17,12 @@ class GpuMesh {
   VkBuffer positions() const { return positions_.get(); }  // vec3 per vertex
   VkBuffer normals() const { return normals_.get(); }      // vec3 per vertex
   VkBuffer tangents() const { return tangents_.get(); }    // vec4 per vertex
+  VkBuffer mean_curvatures() const { return mean_curvatures_.get(); }  // float per vertex (mesh_curvature.h)
   VkBuffer indices() const { return indices_.get(); }      // uint32 triangle list
   uint32_t index_count() const { return index_count_; }
 
  private:
-  GpuBuffer positions_, normals_, tangents_, indices_;
+  GpuBuffer positions_, normals_, tangents_, mean_curvatures_, indices_;
   uint32_t index_count_ = 0;
 };
 

@@ -61,6 +61,9 @@ ShaderInterface reflect_fragment_shader(const std::vector<uint32_t>& spirv, cons
   list(SPVC_RESOURCE_TYPE_STAGE_OUTPUT, [&](const spvc_reflected_resource& r) {
     out.output_locations.push_back(spvc_compiler_get_decoration(compiler, r.id, SpvDecorationLocation));
   });
+  list(SPVC_RESOURCE_TYPE_STAGE_INPUT, [&](const spvc_reflected_resource& r) {
+    out.input_locations.push_back(spvc_compiler_get_decoration(compiler, r.id, SpvDecorationLocation));
+  });
   return out;
 }
 

@@ -27,6 +27,7 @@ struct ShaderInterface {
   uint32_t uniform_block_size = 0;
   std::vector<ShaderUniformMember> uniform_members;
   std::vector<uint32_t> output_locations;
+  std::vector<uint32_t> input_locations;  // the varyings a mesh pass reads
 };
 
 // Throws stylrun::Error (starting with `what`) when SPIRV-Cross cannot parse the module.

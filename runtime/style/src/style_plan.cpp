@@ -115,6 +115,11 @@ void check_interfaces(const StylePlan& plan, const std::string& where) {
                       std::to_string(m->size) + ") in the manifest");
       }
     }
+    // A varying the shader reads that the vertex stage does not write would be undefined.
+    for (uint32_t location : shader.input_locations)
+      if (!pass.mesh || location >= 32 || !(pass.varyings & (1u << location)))
+        throw Error(w + ": the shader reads input location " + std::to_string(location) + ", which the pass's " +
+                    (pass.mesh ? "varyings do not list" : "full-screen triangle does not write"));
     for (uint32_t location : shader.output_locations)
       if (location >= pass.outputs.size())
         throw Error(w + ": the shader writes output " + std::to_string(location) + ", but the pass has " +
@@ -159,6 +164,18 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
         throw Error(w + " '" + p.name + "' raster: cull \"" + cull + "\" with depth_test \"" + test +
                     "\" (stylrun draws back/less, the nearest front face, or front/greater, the farthest back face)");
       p.back_faces = cull == "front";
+      // The vertex stage stylrun draws with (runtime/shaders/forward.vert) writes these names at
+      // these locations: the docs/forward.md interface.
+      static const char* const kVaryings[] = {"stylc_normal", "stylc_tangent", "stylc_model_position", "stylc_view_position",
+                                              "stylc_mean_curvature"};
+      for (const json& v : field(pass, "varyings", w)) {
+        const std::string name = get<std::string>(v, "name", w + " varying");
+        const uint32_t location = get<uint32_t>(v, "location", w + " varying");
+        if (location >= std::size(kVaryings) || name != kVaryings[location])
+          throw Error(w + " '" + p.name + "': varying '" + name + "' at location " + std::to_string(location) +
+                      " is not in stylrun's vertex interface (docs/forward.md)");
+        p.varyings |= 1u << location;
+      }
     }
     p.fragment_spirv = load.shader(get<std::string>(pass, "shader", w), get<std::string>(pass, "language", w));
     for (const json& in : field(pass, "inputs", w)) p.inputs.emplace_back(get<uint32_t>(in, "binding", w), get<std::string>(in, "resource", w));

@@ -74,7 +74,7 @@ StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent
     for (const auto& [name, format] : p.outputs) desc.outputs.push_back(format);
     desc.extent = p.half_resolution ? half_extent(extent) : extent;
     if (rows_ == RowOrder::up) desc.constants = {{0u, -1}};  // STYLC_ROWS_DOWN
-    if (p.mesh) desc.mesh = FullscreenPassDesc::Mesh{p.back_faces};
+    if (p.mesh) desc.mesh = FullscreenPassDesc::Mesh{p.back_faces, p.varyings};
     passes_.push_back(std::make_unique<FullscreenPass>(ctx, desc));
   }
 }

@@ -45,6 +45,7 @@ GBufferImages read_gbuffer(const GBuffer& gbuffer) {
   take(GBufferChannel::position, g.position);
   take(GBufferChannel::tangent, g.tangent);
   take(GBufferChannel::back_depth, g.back_depth);
+  take(GBufferChannel::mean_curvature, g.mean_curvature);
   return g;
 }
 

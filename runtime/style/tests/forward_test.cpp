@@ -21,6 +21,8 @@ struct Difference {
   size_t above = 0;         // covered pixels off by more than the bound
   double worst = 0;
   uint32_t worst_x = 0, worst_y = 0;
+  double sum = 0;           // of the covered pixels' differences
+  double mean() const { return covered ? sum / static_cast<double>(covered) : 0.0; }
 };
 
 double pixel_difference(const FloatImage& a, size_t i, const FloatImage& b, size_t j) {
@@ -39,6 +41,7 @@ Difference compare(const FloatImage& a, const FloatImage& b, double bound) {
       if (!ca || !cb) continue;
       ++d.covered;
       const double e = pixel_difference(a, i, b, i);
+      d.sum += e;
       if (e > d.worst) {
         d.worst = e;
         d.worst_x = x;
@@ -69,6 +72,73 @@ TEST_P(ForwardTest, MatchesDeferredOnCoveredPixels) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Styles, ForwardTest, testing::ValuesIn(example_styles()), style_test_name);
+
+}  // namespace
+}  // namespace stylrun::test
+
+namespace stylrun::test {
+namespace {
+
+// quality.curvature_estimator: the derivative approximation and the mesh's own curvature, each
+// checked against the reference in deferred mode and forward against deferred, on the knot and
+// on spot (flat normals from glTF: the stencil sees every facet there, the mesh estimate none).
+class CurvatureEstimatorTest : public testing::TestWithParam<std::string> {};
+
+TEST_P(CurvatureEstimatorTest, ValidatesAndMatchesAcrossModes) {
+  const std::string style = "stylc: 1\nparams: { curvature_scale: 0.1 }\nquality: { curvature_estimator: " + GetParam() +
+                            " }\nlayers:\n  - behavior: curvature\n";
+  std::vector<std::string> meshes = {"builtin:knot"};
+  if (std::filesystem::exists(mesh_dir())) meshes.push_back((mesh_dir() / "spot.gltf").string());
+  for (const std::string& mesh : meshes) {
+    Rendered deferred = render(compile_text(style), mesh, 128);
+    const ValidationReport report = validate(*deferred.renderer, deferred.compiled, deferred.frame, 2.0 / 255.0);
+    EXPECT_TRUE(report.passed()) << mesh << "\n" << report.text();
+    stylc::CompileOptions o;
+    o.style_path = "test.yaml";
+    o.style_text = style;
+    o.target = "spirv";
+    o.output_path = "/nonexistent/out.spv";
+    o.mode = stylc::ShadingMode::Forward;
+    o.prepasses = false;  // neither estimator needs one
+    stylc::CompileResult fc = stylc::compile(o);
+    ASSERT_TRUE(fc.ok) << fc.diagnostics_text;
+    const Rendered forward = render(std::move(fc), mesh, 128);
+    const Difference d = compare(deferred.color, forward.color, 2.0 / 255.0);
+    EXPECT_GT(d.covered, 128u * 128u / 20) << mesh;
+    std::cout << GetParam() << " on " << mesh << ": forward against deferred: " << d.above << " of " << d.covered
+              << " above 2/255, mean " << d.mean() * 255 << "/255, worst " << d.worst * 255 << "/255\n";
+    if (GetParam() == "mesh") {
+      EXPECT_EQ(d.above, 0u) << mesh << ": worst " << d.worst * 255 << "/255";
+    }
+    // The derivatives are the quad's, and a quad's pixels see different things in the two modes:
+    // deferred, the neighbouring triangle's normal (or the background's) from the G-buffer;
+    // forward, the current triangle's varyings extrapolated into helper pixels, so a flat-shaded
+    // mesh has none. Measured: a mean of 18.6/255 apart on the knot, 64/255 on spot (docs/forward.md).
+    // Checked instead: the forward estimate's sign, on the sphere, convex everywhere.
+  }
+  if (GetParam() == "derivatives") {
+    stylc::CompileOptions o;
+    o.style_path = "test.yaml";
+    o.style_text = style;
+    o.target = "spirv";
+    o.output_path = "/nonexistent/out.spv";
+    o.mode = stylc::ShadingMode::Forward;
+    stylc::CompileResult fc = stylc::compile(o);
+    ASSERT_TRUE(fc.ok) << fc.diagnostics_text;
+    const Rendered sphere = render(std::move(fc), "builtin:sphere", 128);
+    double sum = 0;
+    size_t covered = 0;
+    for (size_t i = 0; i < sphere.color.pixels.size(); i += 4)
+      if (sphere.color.pixels[i + 3] > 0.5f) {
+        sum += sphere.color.pixels[i];
+        ++covered;
+      }
+    ASSERT_GT(covered, 1000u);
+    EXPECT_GT(sum / static_cast<double>(covered), 0.6) << "a sphere is convex: curvature above 0.5";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Estimators, CurvatureEstimatorTest, testing::Values("derivatives", "mesh"));
 
 }  // namespace
 }  // namespace stylrun::test

@@ -90,6 +90,34 @@ TEST(StylrunHostile, HandEditedManifestsAreCheckedAgainstTheirShaderBeforeAnyPip
   EXPECT_EQ(stripped.status, 0) << stripped.out;
 }
 
+// A forward manifest (docs/forward.md): its mesh passes' raster state, varyings and G-buffer
+// producers are checked as the full-screen passes' bindings are.
+TEST(StylrunHostile, HandEditedForwardManifestsAreChecked) {
+  TempDir dir;
+  // edge-light, forward: the surface pass (normal, depth), then the material sampling both.
+  ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/edge-light.yaml --mode forward --target spirv -o " +
+                         (dir / "edge.spv").string()).c_str()), 0);
+  const json good = read_json(dir / "edge.json");
+  ASSERT_EQ(good["passes"].size(), 2u);
+  const std::vector<ManifestEdit> cases = {
+      {"a full-screen material", [](json& m) { m["passes"][1]["kind"] = "fullscreen"; }, "is not drawn as \"fullscreen\""},
+      {"a mesh pass in a deferred style", [](json& m) { m["mode"] = "deferred"; }, "is not drawn as \"mesh\""},
+      {"back faces culled keeping the farthest", [](json& m) { m["passes"][0]["raster"]["depth_test"] = "greater"; },
+       "cull \"back\" with depth_test \"greater\""},
+      {"a varying the shader reads left out", [](json& m) { m["passes"][1]["varyings"].erase(0); },
+       "reads input location 0, which the pass's varyings do not list"},
+      {"a varying at another location", [](json& m) { m["passes"][1]["varyings"][0]["location"] = 2; },
+       "is not in stylrun's vertex interface"},
+      {"a surface pass writing no channel", [](json& m) { m["passes"][0]["outputs"][0]["name"] = "albedo"; },
+       "is not a G-buffer channel"},
+      {"the prepass dropped", [](json& m) { m["passes"].erase(0); }, "which no earlier surface pass writes"},
+      {"an unknown mode", [](json& m) { m["mode"] = "tiled"; }, "unknown mode"},
+  };
+  expect_refused(dir.path(), good, cases);
+  const Result r = run("--manifest " + (dir / "edge.json").string() + " --size 16x16 -o " + (dir / "out.png").string());
+  EXPECT_EQ(r.status, 0) << r.out;
+}
+
 // A manifest's shader or atlas that is a FIFO or /dev/zero (class 11: a hang, or 6 GB read in
 // 30 s), and an atlas that is an interlaced PNG claiming 16384 x 140000 pixels in a few bytes
 // (class 12: 11.4 GB as an atlas): refused from what the file system and the header say.

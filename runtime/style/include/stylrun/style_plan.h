@@ -37,6 +37,7 @@ struct PassPlan {
   // the nearest front face, or with back_faces the farthest back face.
   bool mesh = false;
   bool back_faces = false;
+  uint32_t varyings = 0;  // mesh passes: bit i for the manifest's varying at location i
   // Drawn over ((width + 1) / 2, (height + 1) / 2), its outputs that size ("resolution": "half").
   bool half_resolution = false;
   std::vector<uint32_t> fragment_spirv;
