@@ -24,8 +24,9 @@ std::vector<Knob> make_table() {
   t.push_back(values("curvature_mapping", "exact logistic 0.5(1+tanh y) against a rational tanh", {"exact", "rational"}));
   t.push_back(values("curvature_stencil", "5-tap cross against 3x3 box of normal differences", {"cross", "box"}));
   t.push_back(values("curvature_estimator",
-                     "the stencil of neighbouring normals against the 2x2 quad's screen-space derivatives (no neighbour image)",
-                     {"stencil", "derivatives"}));
+                     "the stencil of neighbouring normals, the 2x2 quad's screen-space derivatives (no neighbour image) "
+                     "or the mesh's per-vertex mean curvature",
+                     {"stencil", "derivatives", "mesh"}));
   t.push_back(values("curvature_width", "pixels between the centre and the differenced neighbours", {"1", "2"}));
   t.push_back(values("noise_octaves_max", "cap on fractal noise octaves", {"1", "2", "4", "8"}));
   t.push_back(values("noise_subpixel", "drop octaves finer than the pixel footprint", {"keep", "drop"}));

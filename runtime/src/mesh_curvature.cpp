@@ -1,18 +1,24 @@
 #include "stylrun/mesh_curvature.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <unordered_map>
 
 namespace stylrun {
 namespace {
 
-struct PositionHash {
-  size_t operator()(const glm::vec3& p) const {
-    uint32_t b[3];
-    std::memcpy(b, &p, sizeof b);
-    return (size_t{b[0]} * 73856093u) ^ (size_t{b[1]} * 19349663u) ^ (size_t{b[2]} * 83492791u);
+// Positions on a grid of 1e-6 of the mesh's extent: a seam's two copies of a vertex, computed
+// from angles 0 and 2 pi, differ in their last bits.
+struct Cell {
+  int64_t x, y, z;
+  bool operator==(const Cell&) const = default;
+};
+
+struct CellHash {
+  size_t operator()(const Cell& c) const {
+    return static_cast<size_t>(c.x * 73856093) ^ static_cast<size_t>(c.y * 19349663) ^ static_cast<size_t>(c.z * 83492791);
   }
 };
 
@@ -35,12 +41,20 @@ bool solve3(const std::array<double, 9>& a, const std::array<double, 3>& b, std:
 }  // namespace
 
 std::vector<float> mean_curvature(const Mesh& mesh) {
-  // Weld: one id per distinct position.
-  std::unordered_map<glm::vec3, uint32_t, PositionHash> ids;
+  // Weld: one id per occupied grid cell.
+  glm::dvec3 lo(mesh.positions.empty() ? glm::vec3(0) : mesh.positions[0]), hi = lo;
+  for (const glm::vec3& p : mesh.positions) {
+    lo = glm::min(lo, glm::dvec3(p));
+    hi = glm::max(hi, glm::dvec3(p));
+  }
+  const double cell = std::max(glm::length(hi - lo), 1e-30) * 1e-6;
+  std::unordered_map<Cell, uint32_t, CellHash> ids;
   std::vector<uint32_t> weld(mesh.vertex_count());
   std::vector<glm::dvec3> points;
   for (size_t i = 0; i < mesh.vertex_count(); ++i) {
-    auto [it, added] = ids.emplace(mesh.positions[i], static_cast<uint32_t>(points.size()));
+    const glm::dvec3 q = (glm::dvec3(mesh.positions[i]) - lo) / cell;
+    const Cell key{std::llround(q.x), std::llround(q.y), std::llround(q.z)};
+    auto [it, added] = ids.emplace(key, static_cast<uint32_t>(points.size()));
     if (added) points.emplace_back(mesh.positions[i]);
     weld[i] = it->second;
   }

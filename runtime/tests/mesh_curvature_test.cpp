@@ -66,3 +66,26 @@ TEST(MeshCurvature, SplitFlatShadedVerticesAreWelded) {
 
 }  // namespace
 }  // namespace stylrun
+
+namespace stylrun {
+namespace {
+
+// The torus's seam: its two copies of each seam vertex differ in their last bits (cos 0 against
+// cos 2 pi); welding within 1e-6 of the extent joins them, so the seam has the curvature of the
+// rest of its ring. Torus (ring 1, tube 0.4): H = (R + 2 r cos v) / (2 r (R + r cos v)).
+TEST(MeshCurvature, TheTorusSeamIsWelded) {
+  const Mesh torus = make_builtin("torus");
+  const std::vector<float> h = mean_curvature(torus);
+  double worst = 0;
+  for (size_t i = 0; i < torus.vertex_count(); ++i) {
+    const glm::vec3 p = torus.positions[i];
+    const double ring = std::sqrt(double{p.x} * p.x + double{p.z} * p.z);
+    const double cos_v = (ring - 1.0) / 0.4;
+    const double expected = (1.0 + 2 * 0.4 * cos_v) / (2 * 0.4 * (1.0 + 0.4 * cos_v));
+    worst = std::max(worst, std::abs(h[i] - expected));
+  }
+  EXPECT_LT(worst, 0.05);
+}
+
+}  // namespace
+}  // namespace stylrun

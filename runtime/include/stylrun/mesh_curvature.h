@@ -13,7 +13,8 @@ namespace stylrun {
 // their vertices' normals (least squares); per vertex, the area-weighted mean of its faces'
 // mean curvatures (a third of each face's area: the paper's Voronoi weights differ only on
 // obtuse triangles, and its rotation of each face's tensor into the vertex frame leaves the
-// trace, the mean curvature, unchanged to first order). The mesh is welded by position first and
+// trace, the mean curvature, unchanged to first order). The mesh is welded by position first (to
+// 1e-6 of its extent) and
 // its normals recomputed from the welded faces, so split vertices (UV seams, flat-shaded glTF)
 // do not break the estimate. Positive where the surface bends away from its normal (a sphere of
 // radius r: 1 / r), in 1 / model units.
