@@ -163,11 +163,13 @@ struct GBuffer::RasterPass {
   }
 };
 
-GBuffer::GBuffer(const Context& ctx, GBufferChannels channels, VkExtent2D extent)
+GBuffer::GBuffer(const Context& ctx, GBufferChannels channels, VkExtent2D extent, GBufferPrecision precision)
     : ctx_(ctx), channels_(channels), extent_(extent) {
   if (channels.empty()) throw Error("a G-buffer needs at least one channel");
   for (GBufferChannel c : channels.list()) {
-    images_[static_cast<uint32_t>(c)].emplace(GpuImage::render_target(ctx, extent, channel_format(c)));
+    const bool vector = c == GBufferChannel::normal || c == GBufferChannel::tangent;
+    const VkFormat format = precision == GBufferPrecision::float32 && vector ? VK_FORMAT_R32G32B32A32_SFLOAT : channel_format(c);
+    images_[static_cast<uint32_t>(c)].emplace(GpuImage::render_target(ctx, extent, format));
   }
   const uint32_t front_mask = channels.bits() & kFrontMask;
   if (front_mask != 0) {

@@ -58,11 +58,17 @@ class GBufferChannels {
   uint32_t bits_ = 0;
 };
 
+// `manifest`: the formats above. `float32`: every channel in 32-bit floats, for tests that
+// separate what the float16 normal and tangent cost from everything else (a forward material
+// reads them unrounded from its varyings).
+enum class GBufferPrecision { manifest, float32 };
+
 class GBuffer {
  public:
   // Creates the images, render passes and pipelines for `channels` at `extent`; reusable for
   // any number of renders (e.g. a turntable).
-  GBuffer(const Context& ctx, GBufferChannels channels, VkExtent2D extent);
+  GBuffer(const Context& ctx, GBufferChannels channels, VkExtent2D extent,
+          GBufferPrecision precision = GBufferPrecision::manifest);
   ~GBuffer();
   GBuffer(const GBuffer&) = delete;
   GBuffer& operator=(const GBuffer&) = delete;

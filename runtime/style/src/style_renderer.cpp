@@ -57,10 +57,11 @@ std::map<std::string, glm::vec3> world_lights(const StylePlan& plan, const ViewS
   return out;
 }
 
-StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent, RowOrder rows)
+StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent, RowOrder rows,
+                             GBufferPrecision precision)
     : ctx_(ctx), plan_(plan), extent_(extent), uniform_bytes_(plan.uniform_size), rows_(rows) {
   if (plan.forward && rows == RowOrder::up) throw Error("style '" + plan.name + "': a forward style runs with Vulkan's row order only");
-  if (!plan.forward) gbuffer_.emplace(ctx, plan.gbuffer, extent);
+  if (!plan.forward) gbuffer_.emplace(ctx, plan.gbuffer, extent, precision);
   // The whole image: the object's screen rectangle is computed for rows going down.
   if (rows_ == RowOrder::up) scissor_enabled_ = false;
   if (plan.atlas.width > 0) atlas_.emplace(GpuImage::texture(ctx, plan.atlas, plan.atlas_format));

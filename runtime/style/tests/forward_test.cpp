@@ -4,8 +4,10 @@
 // pass reads them from the G-buffer (the normal in float16), so the two differ by rounding: under
 // 1.6/255 everywhere in 14 of the 18 styles (measured). The other four (cel, specular-cells,
 // toon-cells, toon-jitter) have maps that step within one atlas texel, which turn that rounding
-// into a few 255ths on a few pixels: at most 25 of 4104 covered pixels and 4.8/255, measured. The
-// test holds every style to 2/255 on 99.5 % of the covered pixels and 6/255 on all of them.
+// into a few 255ths on a few pixels: at most 25 of 4104 covered pixels and 4.8/255, measured.
+// Every style is held to 2/255 on 99.5 % of the covered pixels and 6/255 on all of them; and a
+// style that needs no prepass, against deferred passes over a float32 G-buffer, to 2/255 on
+// every covered pixel, which shows the float16 normal is the whole difference.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -61,6 +63,16 @@ TEST_P(ForwardTest, MatchesDeferredOnCoveredPixels) {
     const Rendered deferred = render(compile_file(GetParam()), mesh, 128);
     const Rendered forward = render(compile_file(GetParam(), stylc::ShadingMode::Forward), mesh, 128);
     const Difference d = compare(deferred.color, forward.color, 2.0 / 255.0);
+    // A style that needs no prepass, against the same deferred passes over a G-buffer whose
+    // normal and tangent are float32: the difference above was the float16 storage's, and
+    // without it every covered pixel is within 2/255. (A style with prepasses reads its own
+    // float16 G-buffer in both modes.)
+    if (forward.plan->passes.size() == 1) {
+      const Rendered exact = render(compile_file(GetParam()), mesh, 128, {}, RowOrder::down, GBufferPrecision::float32);
+      const Difference e = compare(exact.color, forward.color, 2.0 / 255.0);
+      EXPECT_EQ(e.above, 0u) << mesh << ": against a float32 G-buffer, worst " << e.worst * 255 << "/255 at ("
+                             << e.worst_x << ", " << e.worst_y << ")";
+    }
     std::cout << std::filesystem::path(GetParam()).stem().string() << " on " << mesh << ": " << d.covered
               << " covered, " << d.above << " above 2/255, worst " << d.worst * 255 << "/255 at (" << d.worst_x << ", "
               << d.worst_y << ")\n";

@@ -37,11 +37,11 @@ stylc::CompileResult compile_text(const std::string& yaml) {
 }
 
 Rendered render(stylc::CompileResult compiled, const std::string& mesh_name, uint32_t size, const ViewSettings& view,
-                RowOrder rows) {
+                RowOrder rows, GBufferPrecision precision) {
   Rendered r;
   r.compiled = std::move(compiled);
   r.plan = std::make_unique<StylePlan>(plan_from(r.compiled));
-  r.renderer = std::make_unique<StyleRenderer>(gpu(), *r.plan, VkExtent2D{size, size}, rows);
+  r.renderer = std::make_unique<StyleRenderer>(gpu(), *r.plan, VkExtent2D{size, size}, rows, precision);
   const Mesh mesh = load_mesh(mesh_name);
   GpuMesh gpu_mesh(gpu(), mesh);
   ViewSettings v = view;

@@ -22,7 +22,7 @@ stylc::CompileResult compile_text(const std::string& yaml);
 
 // Renders `compiled` (moved in) on `mesh` at size x size.
 Rendered render(stylc::CompileResult compiled, const std::string& mesh, uint32_t size, const ViewSettings& view = {},
-                RowOrder rows = RowOrder::down);
+                RowOrder rows = RowOrder::down, GBufferPrecision precision = GBufferPrecision::manifest);
 
 // stylrun run as a user runs it (STYLRUN_BINARY, `env` before it), stdout and stderr together.
 struct Result {

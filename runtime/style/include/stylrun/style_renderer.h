@@ -40,7 +40,8 @@ enum class RowOrder { down, up };
 
 class StyleRenderer {
  public:
-  StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent, RowOrder rows = RowOrder::down);
+  StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent, RowOrder rows = RowOrder::down,
+                GBufferPrecision precision = GBufferPrecision::manifest);
   ~StyleRenderer();
 
   // Renders the G-buffer and the style; returns the uniforms it used.
