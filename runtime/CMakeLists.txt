@@ -106,6 +106,7 @@ add_library(stylc_runtime
   src/mesh_gltf.cpp
   src/gltf/gltf_accessors.cpp
   src/gltf/gltf_model.cpp
+  src/gltf/gltf_writer.cpp
   src/mesh_normals.cpp
   src/mesh_curvature.cpp
   src/mesh_obj.cpp

@@ -12,6 +12,8 @@ packages=(
   libtinygltf-dev libstb-dev libpng-dev ninja-build libspirv-cross-c-shared-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   python3 python3-jsonschema python3-yaml
+  # The OpenGL 3.3 client (examples/opengl): EGL without a window on Mesa's llvmpipe, libepoxy.
+  libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   # libFuzzer and its sanitizer runtimes (scripts/fuzz.sh, make fuzz): clang 14 of Debian 12.
   clang libclang-rt-14-dev
 )

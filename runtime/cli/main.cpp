@@ -70,6 +70,8 @@ nlohmann::json matrix_json(const glm::mat4& m) {
   return rows;
 }
 
+void write_view_json(const fs::path& path, const FrameUniforms& frame, StagedFiles& staged);
+
 void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc::CompileResult* compiled,
                        const FrameUniforms& frame, StagedFiles& staged) {
   std::error_code ec;
@@ -119,6 +121,12 @@ void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc
     }
     for (const auto& layer : compiled->module.layers) grey(layer.behavior, "layer_" + layer.name);
   }
+  write_view_json(dir / "view.json", frame, staged);
+}
+
+// The camera, projection, lights (view space) and object sphere of a frame, as a client needs
+// them to draw the same image.
+void write_view_json(const fs::path& path, const FrameUniforms& frame, StagedFiles& staged) {
   nlohmann::json view{{"view_matrix", matrix_json(frame.camera.view)},
                       {"projection_matrix", matrix_json(frame.camera.projection)},
                       {"matrix_layout", "row-major; the projection flips Y (row 0 is the top)"},
@@ -129,10 +137,10 @@ void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc
                       // The mesh's bounding sphere, as the "object" uniform gives it to object-space noise.
                       {"object", {{"center", {frame.object.x, frame.object.y, frame.object.z}}, {"radius", 1.0f / frame.object.w}}}};
   for (const auto& [name, v] : frame.lights) view["lights"][name] = {{"view_direction", {v.x, v.y, v.z}}, {"intensity", v.w}};
-  const fs::path view_json = staged.stage(dir / "view.json");
-  std::ofstream out(view_json);
+  const fs::path staged_path = staged.stage(path);
+  std::ofstream out(staged_path);
   out << view.dump(2) << "\n";
-  if (!out.flush()) throw Failure("cannot write " + (dir / "view.json").string());
+  if (!out.flush()) throw Failure("cannot write " + path.string());
 }
 
 // The style a manifest was compiled from: "file" is relative to the manifest's folder, like its
@@ -249,9 +257,10 @@ int run(const cli::Options& o) {
   Context ctx(copts);
   GpuMesh gpu_mesh(ctx, mesh);
   StyleRenderer renderer(ctx, plan, {o.width, o.height});
+  StagedFiles staged;
+  if (!o.export_mesh.empty()) save_gltf(mesh, staged.stage(o.export_mesh));
 
   bool all_valid = true;
-  StagedFiles staged;
   // Frames are written as they are rendered and drawn into the sheet; none is kept.
   // Cells of at most 256 pixels, the sheet at most 2048 a side (1024 frames: 64-pixel cells).
   const auto columns = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(o.frames))));
@@ -271,6 +280,7 @@ int run(const cli::Options& o) {
     }
     if (!o.debug_views.empty() && i == 0)
       write_debug_views(o.debug_views, renderer, compiled ? &*compiled : nullptr, frame, staged);
+    if (!o.export_view.empty() && i == 0) write_view_json(o.export_view, frame, staged);
     if (o.repeat > 0 && i == 0) print_timing(renderer, gpu_mesh, bounds, view, o, ctx);
     if (!o.output.empty()) {
       const FloatImage img = cli::over_background(renderer.color(), o.background);

@@ -31,6 +31,9 @@ options:
                            a turntable: N frames OUT_0000.png ... and OUT_sheet.png
   --debug-views DIR        every G-buffer channel, view_position, base parametrization and
                            layer behavior as EXR and PNG, plus view.json
+  --export-mesh FILE.gltf  the mesh as stylrun draws it (normals, tangents, mean curvature), for
+                           a client to draw the same
+  --export-view FILE.json  the first frame's camera, projection, lights and object sphere
   --validate               compare with the CPU reference; exit 1 above the tolerance
   --tolerance X            max abs error on covered pixels (default 2/255)
   --device NAME            cpu (lavapipe, default), gpu, an index or part of a name
@@ -155,6 +158,8 @@ Options parse_options(int argc, char** argv) {
       if (v != "deferred" && v != "forward") throw UsageError("--mode takes deferred or forward");
       o.forward = v == "forward";
     } else if (arg == "--debug-views") o.debug_views = value();
+    else if (arg == "--export-mesh") o.export_mesh = value();
+    else if (arg == "--export-view") o.export_view = value();
     else if (arg == "--validate") o.validate = true;
     else if (arg == "--tolerance") {
       o.tolerance = number(value(), "--tolerance");
@@ -179,8 +184,9 @@ Options parse_options(int argc, char** argv) {
     throw UsageError("--mode needs a STYLE.yaml: a manifest says its own mode");
   if (o.forward && (o.validate || !o.debug_views.empty()))
     throw UsageError("--validate and --debug-views check the deferred passes against the CPU reference: run them without --mode forward");
-  if (o.output.empty() && o.debug_views.empty() && !o.validate && o.repeat == 0)
-    throw UsageError("nothing to do: give -o, --debug-views, --validate or --repeat");
+  if (o.output.empty() && o.debug_views.empty() && !o.validate && o.repeat == 0 && o.export_mesh.empty() &&
+      o.export_view.empty())
+    throw UsageError("nothing to do: give -o, --debug-views, --validate, --repeat, --export-mesh or --export-view");
   return o;
 }
 

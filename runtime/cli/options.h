@@ -28,6 +28,8 @@ struct Options {
   int frames = 1;
   enum class Orbit { Camera, Light } orbit = Orbit::Camera;
   std::string debug_views;
+  std::string export_mesh;  // --export-mesh FILE.gltf
+  std::string export_view;  // --export-view FILE.json
   bool validate = false;
   double tolerance = 2.0 / 255.0;
   std::string device;

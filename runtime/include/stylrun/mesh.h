@@ -71,6 +71,12 @@ Mesh load_gltf(const std::filesystem::path& path, const MeshOptions& options = {
 // normals are smooth (standard) or flat.
 Mesh load_obj(const std::filesystem::path& path, const MeshOptions& options = {});
 
+// A finished mesh as one self-contained glTF 2.0 file (buffer embedded): positions, normals,
+// tangents, indices, and the per-vertex mean curvature (mesh_curvature.h) as the attribute
+// _MEAN_CURVATURE. Loading it back gives the same mesh. `stylrun --export-mesh`: what a client
+// draws to compare with stylrun. Throws stylrun::Error.
+void save_gltf(const Mesh& mesh, const std::filesystem::path& path);
+
 // Built-ins with analytic normals and tangents (w = +1), all centred on the origin:
 //   sphere  unit radius UV sphere, 128 x 64 segments, poles on +-Y;
 //   torus   ring radius 1, tube radius 0.4, lying in the XZ plane;

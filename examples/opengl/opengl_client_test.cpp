@@ -1,0 +1,119 @@
+// The OpenGL 3.3 client against stylrun: each style compiled for glsl330 (deferred and forward),
+// rendered by stylgl on Mesa's OpenGL (llvmpipe, EGL without a window) and by stylrun on
+// lavapipe, on the same exported mesh with the same camera, projection and lights
+// (stylrun --export-mesh --export-view). Within 2/255 on at least 99 % of the pixels covered in
+// both; the rest, and the pixels covered in only one, are rasterization at silhouettes, which the
+// report names with the worst pixels.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <tuple>
+#include <unistd.h>
+
+#include "stylc/image_io.h"
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Process {
+  int status = -1;
+  std::string out;
+};
+
+Process run(const std::string& command) {
+  Process r;
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int raw = pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  return r;
+}
+
+stylc::image::Pixels read_png(const fs::path& p) {
+  std::string error;
+  auto img = stylc::image::read(p.string(), size_t{1} << 28, error);
+  EXPECT_TRUE(img.has_value()) << p << ": " << error;
+  return img ? *img : stylc::image::Pixels{};
+}
+
+struct Comparison {
+  size_t both = 0, one = 0, within = 0;
+  double worst = 0;
+  std::string worst_pixels;  // up to five, "(x, y) 12.0/255"
+};
+
+Comparison compare(const stylc::image::Pixels& a, const stylc::image::Pixels& b, double bound) {
+  Comparison c;
+  std::vector<std::tuple<double, int, int>> errors;
+  const int w = a.info.width, h = a.info.height;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = (static_cast<size_t>(y) * w + x) * 4;
+      const bool ca = a.data[i + 3] > 0, cb = b.data[i + 3] > 0;
+      if (ca != cb) ++c.one;
+      if (!ca || !cb) continue;
+      ++c.both;
+      double e = 0;
+      for (int k = 0; k < 4; ++k) e = std::max(e, static_cast<double>(std::abs(a.data[i + k] - b.data[i + k])));
+      c.within += e <= bound;
+      c.worst = std::max(c.worst, e);
+      errors.emplace_back(e, x, y);
+    }
+  std::sort(errors.begin(), errors.end(), [](const auto& l, const auto& r) { return std::get<0>(l) > std::get<0>(r); });
+  for (size_t k = 0; k < std::min<size_t>(5, errors.size()); ++k)
+    c.worst_pixels += "(" + std::to_string(std::get<1>(errors[k])) + ", " + std::to_string(std::get<2>(errors[k])) + ") " +
+                      std::to_string(std::get<0>(errors[k]) * 255) + "/255  ";
+  return c;
+}
+
+class OpenGlClient : public testing::TestWithParam<std::tuple<std::string, std::string>> {};
+
+TEST_P(OpenGlClient, MatchesStylrun) {
+  const auto& [style, mode] = GetParam();
+  const fs::path dir = fs::temp_directory_path() / ("stylgl-" + style + "-" + mode + "-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string source = std::string(STYLC_SOURCE_DIR) + "/styles/" + style + ".yaml";
+  const std::string mode_flag = " --mode " + mode;
+  std::vector<std::string> meshes = {"builtin:knot"};
+  const fs::path shared = fs::path(STYLC_SOURCE_DIR) / ".." / "shared" / "meshes" / "suzanne.gltf";
+  if (fs::exists(shared)) meshes.push_back(shared.string());
+  const Process compiled = run(std::string(STYLC_BINARY) + " " + source + " --target glsl330" + mode_flag + " -o " +
+                           (dir / "style.frag").string());
+  ASSERT_EQ(compiled.status, 0) << compiled.out;
+  for (const std::string& mesh : meshes) {
+    const Process ref = run(std::string(STYLRUN_BINARY) + " " + source + mode_flag + " --mesh " + mesh +
+                        " --size 128x128 --export-mesh " + (dir / "mesh.gltf").string() + " --export-view " +
+                        (dir / "view.json").string() + " -o " + (dir / "stylrun.png").string());
+    ASSERT_EQ(ref.status, 0) << ref.out;
+    const Process gl = run(std::string(STYLGL_BINARY) + " --manifest " + (dir / "style.json").string() + " --mesh " +
+                       (dir / "mesh.gltf").string() + " --view " + (dir / "view.json").string() + " --size 128x128 -o " +
+                       (dir / "stylgl.png").string());
+    ASSERT_EQ(gl.status, 0) << gl.out;
+    const Comparison c = compare(read_png(dir / "stylrun.png"), read_png(dir / "stylgl.png"), 2.0 / 255.0 + 1e-9);
+    const double fraction = c.both ? static_cast<double>(c.within) / static_cast<double>(c.both) : 0.0;
+    std::cout << style << " " << mode << " on " << fs::path(mesh).filename().string() << ": " << c.both
+              << " pixels covered in both, " << 100.0 * fraction << " % within 2/255, " << c.one
+              << " covered in one only; worst " << c.worst_pixels << "\n";
+    EXPECT_GT(c.both, 128u * 128u / 20) << mesh;
+    EXPECT_GE(fraction, 0.99) << mesh << ": worst " << c.worst_pixels;
+    EXPECT_LE(c.one, c.both / 50) << mesh << ": coverage differs beyond silhouettes";
+  }
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Styles, OpenGlClient,
+                         testing::Combine(testing::Values("toon", "edge-light", "two-lights", "gooch", "toon-jitter", "woven"),
+                                          testing::Values("deferred", "forward")),
+                         [](const auto& info) {
+                           std::string n = std::get<0>(info.param) + "_" + std::get<1>(info.param);
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+}  // namespace
