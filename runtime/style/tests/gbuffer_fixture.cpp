@@ -16,12 +16,13 @@ std::vector<float>& channel_data(GBufferImages& g, GBufferChannel c) {
     case GBufferChannel::position: return g.position;
     case GBufferChannel::tangent: return g.tangent;
     case GBufferChannel::back_depth: return g.back_depth;
+    case GBufferChannel::mean_curvature: return g.mean_curvature;
   }
   return g.normal;
 }
 
 uint32_t channel_count(GBufferChannel c) {
-  return c == GBufferChannel::depth || c == GBufferChannel::back_depth ? 1 : 4;
+  return c == GBufferChannel::depth || c == GBufferChannel::back_depth || c == GBufferChannel::mean_curvature ? 1 : 4;
 }
 
 }  // namespace

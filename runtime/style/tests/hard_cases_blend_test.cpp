@@ -82,8 +82,11 @@ TEST_F(HardCasesBlend, AlphaZeroAndOneFromTheColorMapInEveryModeOverBothBackdrop
             EXPECT_EQ(v, normal.r.color.at(x, y, c)) << x << "," << y << " channel " << c;
           }
         }
-        if (!top && !bottom) EXPECT_EQ(f.r.color.at(x, y, 3), 0.0f) << "nothing opaque: transparent";
-        if (top || bottom) EXPECT_EQ(f.r.color.at(x, y, 3), 1.0f) << x << "," << y;
+        if (!top && !bottom) {
+          EXPECT_EQ(f.r.color.at(x, y, 3), 0.0f) << "nothing opaque: transparent";
+        } else {
+          EXPECT_EQ(f.r.color.at(x, y, 3), 1.0f) << x << "," << y;
+        }
       }
     }
     // Every combination of backdrop and layer alpha was seen.
@@ -142,7 +145,9 @@ layers:
     for (uint32_t y = 0; y < kSize; ++y)
       for (uint32_t x = 0; x < kSize; ++x) {
         for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(f.r.color.at(x, y, c)));
-        if (f.g.covered(x, y)) EXPECT_EQ(f.r.color.at(x, y, 3), 1.0f);
+        if (f.g.covered(x, y)) {
+          EXPECT_EQ(f.r.color.at(x, y, 3), 1.0f);
+        }
       }
   }
 }

@@ -124,7 +124,9 @@ TEST_F(HardCasesMaps, ColorMapsReadTheirFirstAndLastTexelAtPExactly0And1) {
         ++ends;
       }
     EXPECT_GT(ends, 100);
-    if (std::string(map) == "clin") EXPECT_NEAR(t.front()[3], 127 / 255.0, 1e-9) << "the later stop of the step at 0";
+    if (std::string(map) == "clin") {
+      EXPECT_NEAR(t.front()[3], 127 / 255.0, 1e-9) << "the later stop of the step at 0";
+    }
   }
 }
 

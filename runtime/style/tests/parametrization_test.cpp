@@ -157,7 +157,9 @@ TEST_F(Parametrizations, ApproximateAcosCostsItsStatedError) {
     const double err = report.entries.front().stats.max_abs;
     // The GPU adds its own float arithmetic on top (up to 5e-5 with the driver's acos).
     EXPECT_LE(err, stated[degree] / M_PI + 6e-5) << "degree " << degree;
-    if (degree == 1) EXPECT_GT(err, 0.5 * stated[degree] / M_PI) << "the approximation should be visible";
+    if (degree == 1) {
+      EXPECT_GT(err, 0.5 * stated[degree] / M_PI) << "the approximation should be visible";
+    }
   }
 }
 

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Renders docs/images/integration/opengl.png for docs/integration.md: edge-light on the knot by
+# stylrun (Vulkan, lavapipe) and by the OpenGL 3.3 client (examples/opengl, Mesa llvmpipe),
+# deferred then forward, side by side (oiiotool, from openimageio-tools).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${BUILD:-build}
+scratch=$(mktemp -d "${TMPDIR:-/tmp}/stylc-integration.XXXXXX")
+trap 'rm -rf "$scratch"' EXIT
+mkdir -p docs/images/integration
+cells=()
+for mode in deferred forward; do
+  "$BUILD/bin/stylc" styles/edge-light.yaml --target glsl330 --mode "$mode" -o "$scratch/$mode.frag"
+  "$BUILD/bin/stylrun" styles/edge-light.yaml --mode "$mode" --mesh builtin:knot --camera 200,20 --size 192x192 \
+    --export-mesh "$scratch/mesh.gltf" --export-view "$scratch/view.json" -o "$scratch/$mode-stylrun.png"
+  LIBGL_ALWAYS_SOFTWARE=1 "$BUILD/bin/stylgl" --manifest "$scratch/$mode.json" --mesh "$scratch/mesh.gltf" \
+    --view "$scratch/view.json" --size 192x192 -o "$scratch/$mode-opengl.png"
+  cells+=("$scratch/$mode-stylrun.png" "$scratch/$mode-opengl.png")
+done
+oiiotool "${cells[@]}" --mosaic 4x1 --ch R,G,B -o docs/images/integration/opengl.png
+echo docs/images/integration/opengl.png
