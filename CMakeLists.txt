@@ -47,9 +47,9 @@ if(STYLC_WITH_RUNTIME)
 endif()
 add_subdirectory(tests)
 # Clients that run stylc's output in other APIs and compare with stylrun (docs/integration.md).
-option(STYLC_WITH_CLIENTS "Build the example clients (OpenGL 3.3 on EGL)" ON)
+option(STYLC_WITH_CLIENTS "Build the example clients (OpenGL 3.3 on EGL, three.js) and their tests" ON)
 if(STYLC_WITH_RUNTIME AND STYLC_WITH_CLIENTS)
-  add_subdirectory(examples/opengl)
+  add_subdirectory(examples)
 endif()
 # Benchmarks (bench/) need the runtime; the libFuzzer target needs clang (-DSTYLC_FUZZ=ON).
 option(STYLC_WITH_BENCH "Build the benchmarks of bench/" ON)

@@ -14,6 +14,9 @@ packages=(
   python3 python3-jsonschema python3-yaml
   # The OpenGL 3.3 client (examples/opengl): EGL without a window on Mesa's llvmpipe, libepoxy.
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
+  # The three.js client (examples/three): headless Chromium with SwiftShader's WebGL2. Node and
+  # npm are the machine's (Debian's npm package conflicts with them).
+  chromium
   # libFuzzer and its sanitizer runtimes (scripts/fuzz.sh, make fuzz): clang 14 of Debian 12.
   clang libclang-rt-14-dev
 )
@@ -25,7 +28,21 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# The three.js client's npm packages, from its committed lockfile, when they are not there yet
+# or the lockfile changed since.
+npm_packages() {
+  local dir=examples/three
+  [ -f "$dir/package-lock.json" ] || return 0
+  if [ ! -f "$dir/node_modules/.package-lock.json" ] || [ "$dir/package-lock.json" -nt "$dir/node_modules/.package-lock.json" ]; then
+    command -v npm >/dev/null || { echo "install-deps: npm is needed for examples/three (Node 20 and npm come with the machine)" >&2; exit 1; }
+    echo "install-deps: npm ci in $dir"
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+}
+cd "$(dirname "$0")/.."
+
 if [ ${#missing[@]} -eq 0 ]; then
+  npm_packages
   exit 0
 fi
 
@@ -37,4 +54,5 @@ echo "install-deps: apt-get update"
 $SUDO apt-get update -qq
 echo "install-deps: apt-get install"
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+npm_packages
 echo "install-deps: done"

@@ -1,21 +1,28 @@
 #!/usr/bin/env bash
-# Renders docs/images/integration/opengl.png for docs/integration.md: edge-light on the knot by
-# stylrun (Vulkan, lavapipe) and by the OpenGL 3.3 client (examples/opengl, Mesa llvmpipe),
-# deferred then forward, side by side (oiiotool, from openimageio-tools).
+# Renders the pictures of docs/integration.md: edge-light on the knot by stylrun (Vulkan, lavapipe)
+# and by each client, deferred then forward, side by side (oiiotool, from openimageio-tools):
+#   docs/images/integration/opengl.png  the OpenGL 3.3 client (examples/opengl, Mesa llvmpipe)
+#   docs/images/integration/three.png   three.js in headless Chromium (examples/three, SwiftShader)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/stylc-integration.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
-mkdir -p docs/images/integration
+mkdir -p docs/images/integration "$scratch/es"
 cells=()
+three=()
 for mode in deferred forward; do
   "$BUILD/bin/stylc" styles/edge-light.yaml --target glsl330 --mode "$mode" -o "$scratch/$mode.frag"
+  "$BUILD/bin/stylc" styles/edge-light.yaml --target essl300 --mode "$mode" -o "$scratch/es/$mode.es.frag"
   "$BUILD/bin/stylrun" styles/edge-light.yaml --mode "$mode" --mesh builtin:knot --camera 200,20 --size 192x192 \
     --export-mesh "$scratch/mesh.gltf" --export-view "$scratch/view.json" -o "$scratch/$mode-stylrun.png"
   LIBGL_ALWAYS_SOFTWARE=1 "$BUILD/bin/stylgl" --manifest "$scratch/$mode.json" --mesh "$scratch/mesh.gltf" \
     --view "$scratch/view.json" --size 192x192 -o "$scratch/$mode-opengl.png"
+  node examples/three/render.mjs --manifest "$scratch/es/$mode.json" --mesh "$scratch/mesh.gltf" \
+    --view "$scratch/view.json" --size 192x192 -o "$scratch/$mode-three.png"
   cells+=("$scratch/$mode-stylrun.png" "$scratch/$mode-opengl.png")
+  three+=("$scratch/$mode-stylrun.png" "$scratch/$mode-three.png")
 done
 oiiotool "${cells[@]}" --mosaic 4x1 --ch R,G,B -o docs/images/integration/opengl.png
-echo docs/images/integration/opengl.png
+oiiotool "${three[@]}" --mosaic 4x1 --ch R,G,B -o docs/images/integration/three.png
+echo docs/images/integration/opengl.png docs/images/integration/three.png

@@ -1,0 +1,15 @@
+# Clients that run stylc's output where engines run it, each compared with stylrun by
+# clients_test.cpp (docs/integration.md): OpenGL 3.3 (opengl/, stylgl) and three.js in headless
+# Chromium (three/, node render.mjs, its npm packages installed by scripts/install-deps.sh).
+add_subdirectory(opengl)
+
+add_executable(stylc_client_tests clients_test.cpp)
+target_link_libraries(stylc_client_tests PRIVATE stylc_compiler GTest::gtest_main)
+target_compile_definitions(stylc_client_tests PRIVATE
+  STYLGL_BINARY="$<TARGET_FILE:stylgl>" STYLRUN_BINARY="$<TARGET_FILE:stylrun>"
+  STYLC_BINARY="$<TARGET_FILE:stylc>" STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(stylc_client_tests stylgl stylrun stylc)
+include(GoogleTest)
+# llvmpipe for OpenGL: the same software rasterizer on every machine, whatever GPU it has.
+gtest_discover_tests(stylc_client_tests TEST_PREFIX "clients." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                     PROPERTIES ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;EGL_PLATFORM=surfaceless" DISCOVERY_TIMEOUT 60)
