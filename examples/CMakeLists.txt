@@ -1,6 +1,13 @@
 # Clients that run stylc's output where engines run it, each compared with stylrun by
 # clients_test.cpp (docs/integration.md): OpenGL 3.3 (opengl/, stylgl) and three.js in headless
 # Chromium (three/, node render.mjs, its npm packages installed by scripts/install-deps.sh).
+# Skipped, with a message, where libepoxy is missing (scripts/install-deps.sh installs it).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
+if(NOT EPOXY_FOUND)
+  message(STATUS "examples: no libepoxy (libepoxy-dev): the client tests are not built")
+  return()
+endif()
 add_subdirectory(opengl)
 
 add_executable(stylc_client_tests clients_test.cpp)

@@ -304,7 +304,7 @@ void StyleRunner::pack_uniforms(const View& view) {
     else value.x = m["default"].get<float>();
     std::memcpy(v, &value, sizeof v);
     const size_t offset = m["offset"], size = m["size"];
-    if (offset + size > uniform_bytes_.size()) throw std::runtime_error("a uniform member outside the block");
+    if (offset + size > uniform_bytes_.size() || size > sizeof v) throw std::runtime_error("a uniform member outside the block");
     std::memcpy(uniform_bytes_.data() + offset, v, size);
   }
   glBindBuffer(GL_UNIFORM_BUFFER, ubo_);

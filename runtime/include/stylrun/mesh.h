@@ -73,7 +73,7 @@ Mesh load_obj(const std::filesystem::path& path, const MeshOptions& options = {}
 
 // A finished mesh as one self-contained glTF 2.0 file (buffer embedded): positions, normals,
 // tangents, indices, and the per-vertex mean curvature (mesh_curvature.h) as the attribute
-// _MEAN_CURVATURE. Loading it back gives the same mesh. `stylrun --export-mesh`: what a client
+// _MEAN_CURVATURE (no texture coordinates: stylc reads none). Loading it back draws the same. `stylrun --export-mesh`: what a client
 // draws to compare with stylrun. Throws stylrun::Error.
 void save_gltf(const Mesh& mesh, const std::filesystem::path& path);
 

@@ -40,6 +40,8 @@ int add_accessor(tinygltf::Model& m, const std::vector<T>& data, int type, int c
 }  // namespace
 
 void save_gltf(const Mesh& mesh, const std::filesystem::path& path) {
+  if (mesh.positions.empty() || mesh.normals.size() != mesh.vertex_count() || mesh.tangents.size() != mesh.vertex_count())
+    throw Error("cannot write '" + path.string() + "': the mesh is empty or not finished");
   tinygltf::Model m;
   m.asset.version = "2.0";
   m.asset.generator = "stylrun --export-mesh";

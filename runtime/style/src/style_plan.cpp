@@ -58,7 +58,7 @@ constexpr size_t kMaxPassOutputs = 8;
 // declares is listed, with a resource of the right kind that exists; the uniform block's
 // members sit where the manifest says; the shader writes only outputs the pass has.
 void check_interfaces(const StylePlan& plan, const std::string& where) {
-  std::vector<std::string> earlier_outputs;
+  std::vector<std::string> earlier_outputs, surface_outputs;
   for (const PassPlan& pass : plan.passes) {
     const std::string w = where + " pass '" + pass.name + "'";
     const ShaderInterface shader = reflect_fragment_shader(pass.fragment_spirv, w);
@@ -80,7 +80,7 @@ void check_interfaces(const StylePlan& plan, const std::string& where) {
           throw Error(b + ": unknown G-buffer channel \"" + resource.substr(8) + "\"");
         }
         if (!plan.gbuffer.contains(channel)) throw Error(b + " reads \"" + resource + "\", which the manifest's gbuffer lacks");
-        if (plan.forward && std::find(earlier_outputs.begin(), earlier_outputs.end(), resource.substr(8)) == earlier_outputs.end())
+        if (plan.forward && std::find(surface_outputs.begin(), surface_outputs.end(), resource.substr(8)) == surface_outputs.end())
           throw Error(b + " reads \"" + resource + "\", which no earlier surface pass writes");
       } else if (resource.rfind("pass:", 0) == 0) {
         if (std::find(earlier_outputs.begin(), earlier_outputs.end(), resource.substr(5)) == earlier_outputs.end())
@@ -124,7 +124,10 @@ void check_interfaces(const StylePlan& plan, const std::string& where) {
       if (location >= pass.outputs.size())
         throw Error(w + ": the shader writes output " + std::to_string(location) + ", but the pass has " +
                     std::to_string(pass.outputs.size()) + " output(s)");
-    for (const auto& [name, format] : pass.outputs) earlier_outputs.push_back(name);
+    for (const auto& [name, format] : pass.outputs) {
+      earlier_outputs.push_back(name);
+      if (pass.role == "surface") surface_outputs.push_back(name);
+    }
   }
 }
 
@@ -230,6 +233,11 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
       } else if (member.semantic != "view" && member.semantic != "viewport" && member.semantic != "object") {
         throw Error(w + " '" + member.name + "': unknown semantic \"" + member.semantic + "\"");
       }
+      // The renderer writes a vec4 or a float from its own values: no other size is read from it.
+      const uint32_t expected = member.semantic == "param" ? 4 : 16;
+      if (member.size != expected)
+        throw Error(w + " '" + member.name + "': a " + member.semantic + " member is " + std::to_string(expected) +
+                    " bytes, not " + std::to_string(member.size));
       plan.uniforms.push_back(member);
     }
   }

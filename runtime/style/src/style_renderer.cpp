@@ -91,12 +91,20 @@ const GpuImage& StyleRenderer::output_image(const std::string& name) const {
 
 FloatImage StyleRenderer::read_output(const std::string& name) const { return output_image(name).read_back(); }
 
+// A forward style's G-buffer image: an output of one of its surface passes (load_plan checked it).
+const GpuImage& StyleRenderer::surface_image(const std::string& channel) const {
+  for (size_t p = 0; p < passes_.size(); ++p)
+    for (size_t o = 0; o < plan_.passes[p].outputs.size(); ++o)
+      if (plan_.passes[p].role == "surface" && plan_.passes[p].outputs[o].first == channel) return passes_[p]->output(o);
+  throw Error("style '" + plan_.name + "': no surface pass writes \"" + channel + "\"");
+}
+
 std::vector<PassBinding> StyleRenderer::bindings(const PassPlan& pass) const {
   std::vector<PassBinding> out;
   for (const auto& [binding, resource] : pass.inputs) {
     if (resource == "uniforms") out.push_back(UniformBinding{binding, uniform_bytes_});
     else if (resource == "atlas") out.push_back(ImageBinding{binding, &*atlas_});
-    else if (resource.rfind("gbuffer:", 0) == 0 && plan_.forward) out.push_back(ImageBinding{binding, &output_image(resource.substr(8))});
+    else if (resource.rfind("gbuffer:", 0) == 0 && plan_.forward) out.push_back(ImageBinding{binding, &surface_image(resource.substr(8))});
     else if (resource.rfind("gbuffer:", 0) == 0) out.push_back(ImageBinding{binding, &gbuffer_->image(parse_channel(resource.substr(8)))});
     else if (resource.rfind("pass:", 0) == 0) out.push_back(ImageBinding{binding, &output_image(resource.substr(5))});
     else throw Error("style '" + plan_.name + "': unknown resource \"" + resource + "\"");

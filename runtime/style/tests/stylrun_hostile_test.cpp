@@ -75,6 +75,8 @@ TEST(StylrunHostile, HandEditedManifestsAreCheckedAgainstTheirShaderBeforeAnyPip
       {"uniform block size 4294967295", [](json& m) { m["uniforms"]["size"] = 4294967295u; }, "is more than 16384 bytes"},
       {"a member moved inside the block", [](json& m) { m["uniforms"]["size"] = 32; m["uniforms"]["members"][0]["offset"] = 16; },
        "is at offset 0 (16 bytes) in the shader, at 16 (16) in the manifest"},
+      {"a member claiming 64 bytes", [](json& m) { m["uniforms"]["size"] = 128; m["uniforms"]["members"][0]["size"] = 64; },
+       "a light member is 16 bytes, not 64"},
       {"a member renamed", [](json& m) { m["uniforms"]["members"][0]["name"] = "light_other"; }, "uniform member 'light_key' of the shader is not in the manifest"},
       {"a string world direction", [](json& m) { m["uniforms"]["members"][0]["world_direction"] = json::array({"a", "b", "c"}); },
        "expected [x, y, z] (three numbers)"},

@@ -67,6 +67,7 @@ class StyleRenderer {
  private:
   std::vector<PassBinding> bindings(const PassPlan& pass) const;
   const GpuImage& output_image(const std::string& name) const;
+  const GpuImage& surface_image(const std::string& channel) const;
   const Context& ctx_;
   const StylePlan& plan_;
   VkExtent2D extent_;
