@@ -20,3 +20,5 @@ include(GoogleTest)
 # llvmpipe for OpenGL: the same software rasterizer on every machine, whatever GPU it has.
 gtest_discover_tests(stylc_client_tests TEST_PREFIX "clients." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                      PROPERTIES ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;EGL_PLATFORM=surfaceless" DISCOVERY_TIMEOUT 60)
+# The three.js page server's refusals (files outside the list, traversal, symlinks, a foreign Host).
+add_test(NAME clients.three.server COMMAND node --test ${CMAKE_SOURCE_DIR}/examples/three/serve_test.mjs)
