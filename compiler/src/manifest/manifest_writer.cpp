@@ -24,6 +24,8 @@ json uniforms(const ManifestInput& in) {
     const BlockMember& m = u.layout.members[i];
     const UniformSemantic& s = u.semantics[i];
     json j{{"name", m.name}, {"type", glsl_type_name(m.type)}, {"offset", m.offset}, {"size", m.size}};
+    // Every member but a param is a vec4 with a vec4 default.
+    const json vec4_default = {s.default_value[0], s.default_value[1], s.default_value[2], s.default_value[3]};
     switch (s.kind) {
       case UniformSemantic::Kind::Light: {
         const Light& l = in.module.lights[s.light];
@@ -31,21 +33,12 @@ json uniforms(const ManifestInput& in) {
         j["light"] = l.name;
         j["world_direction"] = {l.direction[0], l.direction[1], l.direction[2]};
         j["intensity"] = l.intensity;
-        j["default"] = {s.default_value[0], s.default_value[1], s.default_value[2], s.default_value[3]};
+        j["default"] = vec4_default;
         break;
       }
-      case UniformSemantic::Kind::View:
-        j["semantic"] = "view";
-        j["default"] = {s.default_value[0], s.default_value[1], s.default_value[2], s.default_value[3]};
-        break;
-      case UniformSemantic::Kind::Viewport:
-        j["semantic"] = "viewport";
-        j["default"] = {s.default_value[0], s.default_value[1], s.default_value[2], s.default_value[3]};
-        break;
-      case UniformSemantic::Kind::Object:
-        j["semantic"] = "object";
-        j["default"] = {s.default_value[0], s.default_value[1], s.default_value[2], s.default_value[3]};
-        break;
+      case UniformSemantic::Kind::View: j["semantic"] = "view"; j["default"] = vec4_default; break;
+      case UniformSemantic::Kind::Viewport: j["semantic"] = "viewport"; j["default"] = vec4_default; break;
+      case UniformSemantic::Kind::Object: j["semantic"] = "object"; j["default"] = vec4_default; break;
       case UniformSemantic::Kind::Param:
         j["semantic"] = "param";
         j["param"] = s.param;

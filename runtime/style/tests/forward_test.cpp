@@ -96,6 +96,19 @@ namespace {
 // on spot (flat normals from glTF: the stencil sees every facet there, the mesh estimate none).
 class CurvatureEstimatorTest : public testing::TestWithParam<std::string> {};
 
+stylc::CompileResult compile_forward_text(const std::string& style, bool prepasses) {
+  stylc::CompileOptions o;
+  o.style_path = "test.yaml";
+  o.style_text = style;
+  o.target = "spirv";
+  o.output_path = "/nonexistent/out.spv";
+  o.mode = stylc::ShadingMode::Forward;
+  o.prepasses = prepasses;
+  stylc::CompileResult r = stylc::compile(o);
+  EXPECT_TRUE(r.ok) << r.diagnostics_text;
+  return r;
+}
+
 TEST_P(CurvatureEstimatorTest, ValidatesAndMatchesAcrossModes) {
   const std::string style = "stylc: 1\nparams: { curvature_scale: 0.1 }\nquality: { curvature_estimator: " + GetParam() +
                             " }\nlayers:\n  - behavior: curvature\n";
@@ -105,15 +118,8 @@ TEST_P(CurvatureEstimatorTest, ValidatesAndMatchesAcrossModes) {
     Rendered deferred = render(compile_text(style), mesh, 128);
     const ValidationReport report = validate(*deferred.renderer, deferred.compiled, deferred.frame, 2.0 / 255.0);
     EXPECT_TRUE(report.passed()) << mesh << "\n" << report.text();
-    stylc::CompileOptions o;
-    o.style_path = "test.yaml";
-    o.style_text = style;
-    o.target = "spirv";
-    o.output_path = "/nonexistent/out.spv";
-    o.mode = stylc::ShadingMode::Forward;
-    o.prepasses = false;  // neither estimator needs one
-    stylc::CompileResult fc = stylc::compile(o);
-    ASSERT_TRUE(fc.ok) << fc.diagnostics_text;
+    stylc::CompileResult fc = compile_forward_text(style, false);  // neither estimator needs a prepass
+    ASSERT_TRUE(fc.ok);
     const Rendered forward = render(std::move(fc), mesh, 128);
     const Difference d = compare(deferred.color, forward.color, 2.0 / 255.0);
     EXPECT_GT(d.covered, 128u * 128u / 20) << mesh;
@@ -129,14 +135,8 @@ TEST_P(CurvatureEstimatorTest, ValidatesAndMatchesAcrossModes) {
     // Checked instead: the forward estimate's sign, on the sphere, convex everywhere.
   }
   if (GetParam() == "derivatives") {
-    stylc::CompileOptions o;
-    o.style_path = "test.yaml";
-    o.style_text = style;
-    o.target = "spirv";
-    o.output_path = "/nonexistent/out.spv";
-    o.mode = stylc::ShadingMode::Forward;
-    stylc::CompileResult fc = stylc::compile(o);
-    ASSERT_TRUE(fc.ok) << fc.diagnostics_text;
+    stylc::CompileResult fc = compile_forward_text(style, true);
+    ASSERT_TRUE(fc.ok);
     const Rendered sphere = render(std::move(fc), "builtin:sphere", 128);
     double sum = 0;
     size_t covered = 0;
