@@ -61,6 +61,8 @@ add_library(stylc_compiler STATIC
   src/backend/essl300_target.cpp
   src/backend/hlsl_target.cpp
   src/backend/msl_target.cpp
+  src/backend/godot_dialect.cpp
+  src/backend/godot_target.cpp
   src/backend/targets.cpp
   src/noise/solid_noise.cpp
   src/lic/lic_kernel.cpp

@@ -1,8 +1,9 @@
 // Each client against stylrun: a style compiled for the client's target (deferred and forward),
 // rendered by the client and by stylrun on lavapipe, on the same exported mesh with the same
 // camera, projection and lights (stylrun --export-mesh --export-view). The clients: stylgl
-// (examples/opengl, glsl330 on Mesa's OpenGL, llvmpipe, EGL without a window) and three.js
-// (examples/three, essl300 on WebGL2 in headless Chromium, SwiftShader). Within 2/255 on at
+// (examples/opengl, glsl330 on Mesa's OpenGL, llvmpipe, EGL without a window), three.js
+// (examples/three, essl300 on WebGL2 in headless Chromium, SwiftShader) and Godot 3
+// (examples/godot, a spatial shader on GLES3, llvmpipe, under xvfb-run). Within 2/255 on at
 // least 99 % of the pixels covered in both; the rest, and the pixels covered in only one, are
 // rasterization at silhouettes, which the report names with the worst pixels.
 #include <gtest/gtest.h>
@@ -86,12 +87,22 @@ struct Client {
   // three.js, LIC: the smeared noise differs by a few 255ths over most of the surface (SwiftShader
   // evaluates the noise's exact lattice split differently); 81 % within 2/255, measured.
   double within_lic = 0.99;
+  // Godot: a forward material only, so no LIC, and curvature from the mesh attribute (UV2.x)
+  // instead of the neighbouring pixels (stylc refuses stencil curvature for --target godot).
+  bool material_only = false;
 };
 
 const Client kClients[] = {
     {"opengl", "glsl330", ".frag", STYLGL_BINARY},
     {"three", "essl300", ".es.frag", std::string("node ") + STYLC_SOURCE_DIR + "/examples/three/render.mjs", 0.96, 0.80},
+    {"godot", "godot", ".shader", std::string(STYLC_SOURCE_DIR) + "/examples/godot/run.sh render.gd", 0.99, 0.99, true},
 };
+
+// The knobs a style is compiled and rendered with for a client: Godot draws no normal+depth
+// prepass, so edge-light's curvature comes from the mesh estimator there, on both sides.
+std::string quality_flags(const Client& client, const std::string& style) {
+  return client.material_only && style == "edge-light" ? " --quality curvature_estimator=mesh" : "";
+}
 
 class ClientTest : public testing::TestWithParam<std::tuple<int, std::string, std::string>> {};
 
@@ -102,7 +113,7 @@ TEST_P(ClientTest, MatchesStylrun) {
                        (std::string(client.name) + "-" + style + "-" + mode + "-" + std::to_string(getpid()));
   fs::create_directories(dir);
   const std::string source = std::string(STYLC_SOURCE_DIR) + "/styles/" + style + ".yaml";
-  const std::string mode_flag = " --mode " + mode;
+  const std::string mode_flag = " --mode " + mode + quality_flags(client, style);
   std::vector<std::string> meshes = {"builtin:knot"};
   const fs::path shared = fs::path(STYLC_SOURCE_DIR) / ".." / "shared" / "meshes" / "suzanne.gltf";
   if (fs::exists(shared)) meshes.push_back(shared.string());
@@ -130,15 +141,59 @@ TEST_P(ClientTest, MatchesStylrun) {
   fs::remove_all(dir);
 }
 
+const auto kName = [](const auto& info) {
+  std::string n = std::string(kClients[std::get<0>(info.param)].name) + "_" + std::get<1>(info.param) + "_" +
+                  std::get<2>(info.param);
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
+};
+
 INSTANTIATE_TEST_SUITE_P(Styles, ClientTest,
                          testing::Combine(testing::Values(0, 1),
                                           testing::Values("toon", "edge-light", "two-lights", "gooch", "toon-jitter", "woven"),
                                           testing::Values("deferred", "forward")),
-                         [](const auto& info) {
-                           std::string n = std::string(kClients[std::get<0>(info.param)].name) + "_" + std::get<1>(info.param) +
-                                           "_" + std::get<2>(info.param);
-                           std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
-                         });
+                         kName);
+#ifdef STYLC_WITH_GODOT
+// Every example style, with each curvature estimator, for --target godot: the ones that need a
+// prepass are refused with a located error naming --target godot, and every shader written is
+// compiled and drawn by Godot itself (check.gd), so a construct its parser refuses fails here.
+TEST(GodotShaders, EveryExampleStyleItCanDrawCompilesInGodot) {
+  const fs::path dir = fs::temp_directory_path() / ("godot-shaders-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::string shaders;
+  int written = 0, refused = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(STYLC_SOURCE_DIR) / "styles")) {
+    for (const std::string estimator : {"stencil", "mesh", "derivatives"}) {
+      const std::string out = (dir / (entry.path().stem().string() + "-" + estimator + ".shader")).string();
+      const Process c = run(std::string(STYLC_BINARY) + " " + entry.path().string() +
+                            " --target godot --quality curvature_estimator=" + estimator + " -o " + out);
+      if (c.status == 0) {
+        shaders += " " + out;
+        ++written;
+      } else {
+        EXPECT_EQ(c.status, 1) << c.out;
+        EXPECT_NE(c.out.find(entry.path().filename().string() + ":"), std::string::npos) << c.out;
+        EXPECT_NE(c.out.find("which --target godot rules out"), std::string::npos) << c.out;
+        EXPECT_FALSE(fs::exists(out)) << out;
+        ++refused;
+      }
+    }
+  }
+  EXPECT_GE(written, 30) << "most example styles are Godot materials";
+  EXPECT_GE(refused, 9) << "LIC and thickness styles are refused with every estimator";
+  const Process g = run(std::string(STYLC_SOURCE_DIR) + "/examples/godot/run.sh check.gd" + shaders);
+  EXPECT_EQ(g.status, 0) << g.out;
+  EXPECT_NE(g.out.find("check.gd: drew " + std::to_string(written) + " shaders"), std::string::npos) << g.out;
+  EXPECT_EQ(g.out.find("SHADER ERROR"), std::string::npos) << g.out;
+  fs::remove_all(dir);
+}
+
+// Godot: its material, forward, on the styles it can draw (no LIC, no thickness).
+INSTANTIATE_TEST_SUITE_P(Materials, ClientTest,
+                         testing::Combine(testing::Values(2),
+                                          testing::Values("toon", "edge-light", "two-lights", "gooch", "toon-jitter"),
+                                          testing::Values("forward")),
+                         kName);
+#endif
 
 }  // namespace

@@ -17,6 +17,9 @@ packages=(
   # The three.js client (examples/three): headless Chromium with SwiftShader's WebGL2. Node and
   # npm are the machine's (Debian's npm package conflicts with them).
   chromium
+  # The Godot 3 client (examples/godot): Godot 3.2.3 has no headless renderer, so it draws with
+  # GLES3 on llvmpipe inside a virtual X server.
+  godot3 xvfb xauth
   # libFuzzer and its sanitizer runtimes (scripts/fuzz.sh, make fuzz): clang 14 of Debian 12.
   clang libclang-rt-14-dev
 )

@@ -3,6 +3,9 @@
 # and by each client, deferred then forward, side by side (oiiotool, from openimageio-tools):
 #   docs/images/integration/opengl.png  the OpenGL 3.3 client (examples/opengl, Mesa llvmpipe)
 #   docs/images/integration/three.png   three.js in headless Chromium (examples/three, SwiftShader)
+#   docs/images/integration/godot.png   Godot 3 (examples/godot, GLES3 on llvmpipe under xvfb-run):
+#                                       its material only, so edge-light with the mesh curvature
+#                                       estimator, then toon-jitter; stylrun forward beside each
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
@@ -23,6 +26,18 @@ for mode in deferred forward; do
   cells+=("$scratch/$mode-stylrun.png" "$scratch/$mode-opengl.png")
   three+=("$scratch/$mode-stylrun.png" "$scratch/$mode-three.png")
 done
+godot=()
+for style in edge-light toon-jitter; do
+  quality=()
+  [ "$style" = edge-light ] && quality=(--quality curvature_estimator=mesh)
+  "$BUILD/bin/stylc" "styles/$style.yaml" --target godot "${quality[@]}" -o "$scratch/$style.shader"
+  "$BUILD/bin/stylrun" "styles/$style.yaml" --mode forward "${quality[@]}" --mesh builtin:knot --camera 200,20 \
+    --size 192x192 --export-mesh "$scratch/mesh.gltf" --export-view "$scratch/view.json" -o "$scratch/$style-stylrun.png"
+  examples/godot/run.sh render.gd --manifest "$scratch/$style.json" --mesh "$scratch/mesh.gltf" \
+    --view "$scratch/view.json" --size 192x192 -o "$scratch/$style-godot.png" 2>/dev/null
+  godot+=("$scratch/$style-stylrun.png" "$scratch/$style-godot.png")
+done
 oiiotool "${cells[@]}" --mosaic 4x1 --ch R,G,B -o docs/images/integration/opengl.png
 oiiotool "${three[@]}" --mosaic 4x1 --ch R,G,B -o docs/images/integration/three.png
-echo docs/images/integration/opengl.png docs/images/integration/three.png
+oiiotool "${godot[@]}" --mosaic 4x1 --ch R,G,B -o docs/images/integration/godot.png
+echo docs/images/integration/opengl.png docs/images/integration/three.png docs/images/integration/godot.png

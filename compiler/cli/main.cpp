@@ -33,7 +33,8 @@ options:
   -o FILE                 output shader (default: STYLE's name + .glsl or .spv)
   --out-dir DIR           one or more styles, each to DIR/STYLE's name + extension
   --target T              shader language to write: glsl (GLSL 450 for Vulkan, the default),
-                          spirv, glsl330, essl300, hlsl or msl (stylc --targets)
+                          spirv, glsl330, essl300, hlsl, msl or godot (a Godot 3
+                          spatial shader, forward only) (stylc --targets)
   --shader-model 6.0|5.1  HLSL's shader model (--target hlsl; default 6.0)
   --mode M                deferred (full-screen passes over a G-buffer, the default) or forward
                           (a material for forward renderers, with the prepasses it needs)
@@ -83,6 +84,7 @@ const std::vector<std::string> kOptions = {"-o", "--out-dir", "--targets", "--ta
 int parse(int argc, char** argv, Args& a) {
   std::vector<std::string> positional;
   bool shader_model_given = false;
+  bool mode_given = false;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     std::string value;
@@ -136,6 +138,7 @@ int parse(int argc, char** argv, Args& a) {
       } else if (arg == "--mode") {
         if (value != "deferred" && value != "forward") return usage_error("--mode takes deferred or forward, not '" + value + "'");
         a.compile.mode = value == "forward" ? stylc::ShadingMode::Forward : stylc::ShadingMode::Deferred;
+        mode_given = true;
       } else if (arg == "--shader-model") {
         if (value != "6.0" && value != "5.1") return usage_error("--shader-model takes 6.0 or 5.1, not '" + value + "'");
         a.compile.target_options.hlsl_shader_model = value == "6.0" ? 60 : 51;
@@ -198,6 +201,11 @@ int parse(int argc, char** argv, Args& a) {
     }
   }
   if (shader_model_given && a.compile.target != "hlsl") return usage_error("--shader-model is for --target hlsl");
+  if (stylc::target_takes_material_only(a.compile.target)) {
+    if (mode_given && a.compile.mode != stylc::ShadingMode::Forward)
+      return usage_error("--target " + a.compile.target + " writes a forward material only", "it draws no G-buffer: leave out --mode, or say --mode forward");
+    a.compile.mode = stylc::ShadingMode::Forward;
+  }
   if (!a.compile.prepasses && a.compile.mode != stylc::ShadingMode::Forward)
     return usage_error("--no-prepass is for --mode forward", "a deferred style's G-buffer is drawn by the engine");
   a.styles = positional;

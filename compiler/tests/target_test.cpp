@@ -25,7 +25,7 @@ CompileResult compile_for(const std::string& target) {
 }
 
 TEST(Targets, TheRegistryListsEveryTargetWithItsExtension) {
-  EXPECT_EQ(target_names(), (std::vector<std::string>{"glsl", "spirv", "glsl330", "essl300", "hlsl", "msl"}));
+  EXPECT_EQ(target_names(), (std::vector<std::string>{"glsl", "spirv", "glsl330", "essl300", "hlsl", "msl", "godot"}));
   ASSERT_NE(find_backend("glsl"), nullptr);
   EXPECT_EQ(find_backend("glsl")->extension(), ".glsl");
   EXPECT_EQ(find_backend("spirv")->extension(), ".spv");

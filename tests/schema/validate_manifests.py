@@ -25,17 +25,22 @@ jsonschema.Draft202012Validator.check_schema(schema)
 validator = jsonschema.Draft202012Validator(schema)
 targets = subprocess.run([stylc, "--targets"], capture_output=True, text=True, check=True).stdout.split("\n")
 targets = [line.split()[0] for line in targets if line.strip()]
-assert set(targets) == {"glsl", "spirv", "glsl330", "essl300", "hlsl", "msl"}, targets
+assert set(targets) == {"glsl", "spirv", "glsl330", "essl300", "hlsl", "msl", "godot"}, targets
+# godot takes only a forward material with no prepass: the styles that need one are refused (with
+# a located error, compiler/tests), the others are checked here.
+material_only = {"godot"}
 
 failures = 0
 manifests = {}
 with tempfile.TemporaryDirectory() as tmp:
     for target in targets:
-        for mode in ("deferred", "forward"):
+        for mode in ("forward",) if target in material_only else ("deferred", "forward"):
             out = pathlib.Path(tmp) / target / mode
             out.mkdir(parents=True)
             styles = sorted(str(p) for p in pathlib.Path(styles_dir).glob("*.yaml"))
-            subprocess.run([stylc, *styles, "--target", target, "--mode", mode, "--out-dir", str(out)], check=True)
+            # A style the target refuses writes nothing; the others are written (exit status 1).
+            subprocess.run([stylc, *styles, "--target", target, "--mode", mode, "--out-dir", str(out)],
+                           check=target not in material_only, capture_output=target in material_only)
             for m in sorted(out.glob("*.json")):
                 doc = json.load(open(m))
                 manifests[(target, m.stem if mode == "deferred" else m.stem + ":forward")] = doc
@@ -45,6 +50,8 @@ with tempfile.TemporaryDirectory() as tmp:
 print(f"{len(manifests)} manifests ({len(targets)} targets, 2 modes) checked against {schema_path}")
 assert len(manifests) >= 6 * 2 * 10, "too few manifests: the loop checked nothing"
 assert manifests[("hlsl", "edge-light:forward")]["passes"][0]["varyings"][0]["semantic"] == "TEXCOORD0"
+assert sum(1 for (t, _) in manifests if t == "godot") >= 10, "too few Godot manifests"
+assert manifests[("godot", "toon:forward")]["passes"][0]["varyings"][0]["godot"] == "NORMAL"
 
 
 def edited(target, style, edit):
@@ -67,6 +74,8 @@ def set_key(d, k, v):
 must_fail("Vulkan keys in an HLSL manifest", edited("hlsl", "toon", lambda m: m["bindings"][0].update({"set": 0, "binding": 0})))
 must_fail("HLSL keys in a Vulkan manifest", edited("glsl", "toon", lambda m: m["bindings"][1].update({"register_t": 1})))
 must_fail("a GL image without its unit", edited("essl300", "toon", lambda m: m["bindings"][1].pop("unit")))
+must_fail("a Godot entry point main", edited("godot", "toon:forward", lambda m: m["passes"][0].update({"entry_point": "main"})))
+must_fail("a unit in a Godot manifest", edited("godot", "toon:forward", lambda m: m["bindings"][1].update({"unit": 1})))
 must_fail("an MSL image without its sampler", edited("msl", "toon", lambda m: m["bindings"][1].pop("sampler")))
 must_fail("binding 64", edited("spirv", "toon", lambda m: m["bindings"][1].update({"binding": 64})))
 must_fail("an unknown language", edited("glsl", "toon", lambda m: m["passes"][0].update({"language": "wgsl"})))

@@ -105,6 +105,9 @@ const char* version();
 
 // The --target names, in the order --help lists them ("glsl", "spirv").
 std::vector<std::string> target_names();
+// Whether the target writes only a forward material with no prepass (godot): its default mode is
+// forward, and a deferred compile for it is an error.
+bool target_takes_material_only(const std::string& name);
 // Each target with the usual extension of its files (".glsl", ".spv").
 std::vector<std::pair<std::string, std::string>> targets();
 // The extension of `target`'s files; empty for an unknown target.

@@ -28,6 +28,12 @@ std::string disassemble_spirv(const std::vector<uint32_t>& words);
 std::optional<std::vector<uint32_t>> set_spec_constant_defaults(const std::vector<uint32_t>& words,
                                                                  const std::unordered_map<uint32_t, std::string>& values,
                                                                  std::string& log);
+// One function with no calls, no local structs and no specialization constants (each frozen at
+// `spec_values` or its default): for a target whose language has no structs, no preprocessor and
+// restricted functions (Godot 3's shading language, backend/godot_target.cpp).
+std::optional<std::vector<uint32_t>> flatten_spirv(const std::vector<uint32_t>& words,
+                                                   const std::unordered_map<uint32_t, std::string>& spec_values,
+                                                   std::string& log);
 // Instructions in the module (words are counted by their opcode headers).
 size_t spirv_instruction_count(const std::vector<uint32_t>& words);
 

@@ -98,28 +98,53 @@ std::string validate_spirv(const std::vector<uint32_t>& words) {
   return messages.empty() ? "spirv-val: invalid module\n" : messages;
 }
 
-std::optional<std::vector<uint32_t>> optimize_spirv(const std::vector<uint32_t>& words, std::string& log) {
+namespace {
+
+// One spirv-opt run: the passes `add` registers, messages appended to `log`.
+template <typename Register>
+std::optional<std::vector<uint32_t>> run_optimizer(const std::vector<uint32_t>& words, std::string& log, Register add) {
   spvtools::Optimizer opt(kEnv);
   opt.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&, const char* msg) {
     log += "spirv-opt: " + std::string(msg) + "\n";
   });
-  opt.RegisterPerformancePasses();
+  add(opt);
   std::vector<uint32_t> out;
   if (!opt.Run(words.data(), words.size(), &out)) return std::nullopt;
   return out;
 }
 
+}  // namespace
+
+std::optional<std::vector<uint32_t>> optimize_spirv(const std::vector<uint32_t>& words, std::string& log) {
+  return run_optimizer(words, log, [](spvtools::Optimizer& opt) { opt.RegisterPerformancePasses(); });
+}
+
 std::optional<std::vector<uint32_t>> set_spec_constant_defaults(const std::vector<uint32_t>& words,
                                                                  const std::unordered_map<uint32_t, std::string>& values,
                                                                  std::string& log) {
-  spvtools::Optimizer opt(kEnv);
-  opt.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&, const char* msg) {
-    log += "spirv-opt: " + std::string(msg) + "\n";
+  return run_optimizer(words, log, [&](spvtools::Optimizer& opt) {
+    opt.RegisterPass(spvtools::CreateSetSpecConstantDefaultValuePass(values));
   });
-  opt.RegisterPass(spvtools::CreateSetSpecConstantDefaultValuePass(values));
-  std::vector<uint32_t> out;
-  if (!opt.Run(words.data(), words.size(), &out)) return std::nullopt;
-  return out;
+}
+
+std::optional<std::vector<uint32_t>> flatten_spirv(const std::vector<uint32_t>& words,
+                                                   const std::unordered_map<uint32_t, std::string>& spec_values,
+                                                   std::string& log) {
+  // Constants first, so no specialization constant (a preprocessor macro in the cross-compiled
+  // text) is left; then every call inlined and every local struct split into its members. No SSA
+  // rewrite of loop variables: SPIRV-Cross would turn their phis into for-loops with comma
+  // expressions, which Godot 3's shading language does not parse.
+  return run_optimizer(words, log, [&](spvtools::Optimizer& opt) {
+    opt.RegisterPass(spvtools::CreateSetSpecConstantDefaultValuePass(spec_values))
+        .RegisterPass(spvtools::CreateFreezeSpecConstantValuePass())
+        .RegisterPass(spvtools::CreateFoldSpecConstantOpAndCompositePass())
+        .RegisterPass(spvtools::CreateInlineExhaustivePass())
+        .RegisterPass(spvtools::CreateLocalSingleStoreElimPass())
+        .RegisterPass(spvtools::CreateScalarReplacementPass(0))
+        .RegisterPass(spvtools::CreateLocalSingleStoreElimPass())
+        .RegisterPass(spvtools::CreateInsertExtractElimPass())
+        .RegisterPass(spvtools::CreateAggressiveDCEPass());
+  });
 }
 
 std::string disassemble_spirv(const std::vector<uint32_t>& words) {

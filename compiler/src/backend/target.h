@@ -38,6 +38,9 @@ class Backend {
   // How a forward mesh pass's varying at `location` is matched on this target, beyond its name
   // and location (HLSL: {"semantic", "TEXCOORD0"}); empty where name or location is enough.
   virtual std::vector<std::pair<std::string, std::string>> varying_slot(int /*location*/) const { return {}; }
+  // True for a target that takes only a forward material with no prepass (Godot 3: one shader per
+  // material, no G-buffer of ours); the driver then compiles --mode forward --no-prepass.
+  virtual bool material_only() const { return false; }
 };
 
 // nullptr for an unknown name.

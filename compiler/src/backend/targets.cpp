@@ -9,10 +9,11 @@ const Backend& glsl330_target();
 const Backend& essl300_target();
 const Backend& hlsl_target();
 const Backend& msl_target();
+const Backend& godot_target();
 
 const std::vector<const Backend*>& backends() {
   static const std::vector<const Backend*> all = {&glsl_target(),    &spirv_target(), &glsl330_target(),
-                                                  &essl300_target(), &hlsl_target(),  &msl_target()};
+                                                  &essl300_target(), &hlsl_target(),  &msl_target(), &godot_target()};
   return all;
 }
 

@@ -36,6 +36,11 @@ std::string target_extension(const std::string& target) {
   return b ? std::string(b->extension()) : std::string();
 }
 
+bool target_takes_material_only(const std::string& name) {
+  const Backend* b = find_backend(name);
+  return b && b->material_only();
+}
+
 std::vector<std::string> target_names() {
   std::vector<std::string> out;
   for (const auto& [name, extension] : targets()) out.push_back(name);
@@ -186,6 +191,10 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
     return false;
   }
   const Backend& target = *found;
+  if (target.material_only() && o.mode != ShadingMode::Forward) {
+    diags.error(Span{}, "target '" + o.target + "' takes only a forward material (--mode forward): it draws no G-buffer");
+    return false;
+  }
   auto style = resolve_style(*r.source, *root, fs::path(o.style_path).stem().string(), diags);
   if (!style) return false;
   r.style = std::move(*style);
@@ -228,8 +237,8 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   ir::Module& m = r.module;
   m.passes = partition(m, analyze(m), diags);
   if (diags.has_errors()) return false;
-  if (o.mode == ShadingMode::Forward && !o.prepasses) {
-    check_without_prepasses(m, diags);
+  if (o.mode == ShadingMode::Forward && (!o.prepasses || target.material_only())) {
+    check_without_prepasses(m, o.prepasses ? "--target " + std::string(target.name()) : "--no-prepass", diags);
     if (diags.has_errors()) return false;
   }
   const PassRequirements needs = pass_requirements(m, o.mode);

@@ -19,23 +19,25 @@ std::set<GBuffer> material_images(const ir::Module& m, const Requirements& style
   return images;
 }
 
-void check_without_prepasses(const ir::Module& m, Diagnostics& diags) {
+void check_without_prepasses(const ir::Module& m, const std::string& ruled_out_by, Diagnostics& diags) {
+  const std::string which = ", which " + ruled_out_by + " rules out";
   for (const ir::Layer& l : m.layers) {
     const Requirements r = analyze_nodes(m, {l.behavior});
     const std::string layer = "layer '" + l.name + "'";
     if (stencil_curvature(m, r)) {
       auto& d = diags.error(l.span, layer + " reads curvature from neighbouring pixels: as a forward material it needs a "
-                                            "normal+depth prepass, which --no-prepass rules out");
+                                            "normal+depth prepass" + which);
       Diagnostics::note(d, l.span,
                         "quality.curvature_estimator: derivatives approximates it from the normal's screen-space "
-                        "derivatives without a prepass (its error: docs/accuracy-vs-time.md)");
+                        "derivatives, and mesh reads it from a per-vertex attribute, both without a prepass "
+                        "(their error: docs/accuracy-vs-time.md)");
     }
     if (r.needs & ir::kNeedBackDepth)
       diags.error(l.span, layer + " reads thickness, the depth of the farthest back face: as a forward material it needs a "
-                                  "back-face prepass, which --no-prepass rules out");
+                                  "back-face prepass" + which);
     if (!r.lics.empty())
       diags.error(l.span, layer + " smears noise by line integral convolution, which runs in full-screen passes over a "
-                                  "G-buffer: as a forward material it needs a G-buffer prepass, which --no-prepass rules out");
+                                  "G-buffer: as a forward material it needs a G-buffer prepass" + which);
   }
 }
 

@@ -4,6 +4,7 @@
 // curvature's neighbours (normal and depth, with quality.curvature_estimator: stencil), the
 // farthest back face's depth (thickness), and the G-buffer of the LIC passes.
 #include <set>
+#include <string>
 
 #include "stylc/diagnostics.h"
 #include "stylc/ir.h"
@@ -14,8 +15,9 @@ namespace stylc {
 // The images the material samples, from what its live nodes need.
 std::set<GBuffer> material_images(const ir::Module& m, const Requirements& style);
 
-// With prepasses ruled out (--no-prepass), each layer that needs one is a located error naming
-// the layer and saying which input needs it, with the approximation where one exists.
-void check_without_prepasses(const ir::Module& m, Diagnostics& diags);
+// With prepasses ruled out (--no-prepass, or a target that draws none), each layer that needs one
+// is a located error naming the layer and saying which input needs it, with the approximation
+// where one exists. `ruled_out_by` ends each message ("--no-prepass", "a Godot spatial shader").
+void check_without_prepasses(const ir::Module& m, const std::string& ruled_out_by, Diagnostics& diags);
 
 }  // namespace stylc
