@@ -150,7 +150,8 @@ const auto kName = [](const auto& info) {
 
 INSTANTIATE_TEST_SUITE_P(Styles, ClientTest,
                          testing::Combine(testing::Values(0, 1),
-                                          testing::Values("toon", "edge-light", "two-lights", "gooch", "toon-jitter", "woven"),
+                                          testing::Values("toon", "edge-light", "two-lights", "gooch", "toon-jitter", "woven",
+                                                          "translucent"),
                                           testing::Values("deferred", "forward")),
                          kName);
 #ifdef STYLC_WITH_GODOT

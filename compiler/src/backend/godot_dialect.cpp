@@ -39,7 +39,7 @@ const GodotVarying* find_varying(const std::string& name) {
 // Words of Godot's language that GLSL leaves free; an identifier spelled so gets a suffix.
 const std::set<std::string> kGodotOnlyWords = {"varying", "render_mode", "shader_type", "hint_white", "hint_black",
                                                "hint_normal", "hint_aniso", "hint_albedo", "hint_black_albedo",
-                                               "hint_color", "hint_range", "FRAGCOORD"};
+                                               "hint_color", "hint_range"};
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 

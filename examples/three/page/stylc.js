@@ -1,0 +1,152 @@
+// A compiled style (stylc --target essl300, docs/manifest.md) in three.js: what an application
+// copies. loadStyle() fetches the manifest, its shaders and its atlas; createUniforms() makes the
+// manifest's uniform block as a UniformsGroup; setObject() and updateUniforms() fill it from the
+// mesh and from a three.js camera; meshMaterial() is a pass drawn with the mesh as a
+// ShaderMaterial (three's own matrices and attributes), fullscreenMaterial() a full-screen pass.
+//
+//   const style = await loadStyle("toon.json");            // stylc toon.yaml --target essl300 --mode forward
+//   const group = createUniforms(style.manifest);
+//   setObject(group, style.manifest, mesh.geometry);
+//   mesh.material = meshMaterial(style, style.manifest.passes.at(-1), { atlas: style.atlas }, group);
+//   renderer.setAnimationLoop(() => { updateUniforms(group, style.manifest, camera, w, h); renderer.render(scene, camera); });
+import * as THREE from "three";
+
+// The vertex stage of every mesh pass: the docs/forward.md varyings from three's attributes and
+// matrices (a ShaderMaterial declares position, normal, modelViewMatrix, normalMatrix and
+// projectionMatrix; tangent and the mean curvature are declared here).
+export const meshVertexShader = `
+in vec4 tangent;
+in float _mean_curvature;
+out vec3 stylc_normal;
+out vec4 stylc_tangent;
+out vec3 stylc_model_position;
+out vec3 stylc_view_position;
+out float stylc_mean_curvature;
+void main() {
+  vec4 view_position = modelViewMatrix * vec4(position, 1.0);
+  gl_Position = projectionMatrix * view_position;
+  stylc_normal = normalMatrix * normal;
+  stylc_tangent = vec4(mat3(modelViewMatrix) * tangent.xyz, tangent.w);
+  stylc_model_position = position;
+  stylc_view_position = view_position.xyz;
+  stylc_mean_curvature = _mean_curvature;
+}`;
+
+const fullscreenVertexShader = `
+in vec3 position;
+void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`;
+
+// stylc's shader without its #version line: three writes "#version 300 es" itself.
+const stripVersion = (text) => text.replace(/^#version[^\n]*\n/, "");
+
+export async function loadStyle(manifestUrl) {
+  const base = manifestUrl.slice(0, manifestUrl.lastIndexOf("/") + 1);
+  const manifest = await (await fetch(manifestUrl)).json();
+  if (!manifest.passes.every((p) => p.language === "essl300")) throw new Error("not an essl300 manifest (stylc --target essl300)");
+  const shaders = {};
+  for (const p of manifest.passes) shaders[p.name] = stripVersion(await (await fetch(base + p.shader)).text());
+  let atlas = null;
+  if (manifest.atlas) {
+    if (manifest.atlas.texel_format !== "rgba8_unorm") throw new Error("this client reads 8-bit atlases only");
+    // The file's texels as they are: no premultiplication, no colour conversion, row 0 first.
+    const bitmap = await new THREE.ImageBitmapLoader()
+      .setOptions({ imageOrientation: "none", premultiplyAlpha: "none", colorSpaceConversion: "none" })
+      .loadAsync(base + manifest.atlas.file);
+    atlas = new THREE.Texture(bitmap);
+    atlas.flipY = false;
+    atlas.minFilter = atlas.magFilter = THREE.NearestFilter;  // read with texelFetch anyway
+    atlas.generateMipmaps = false;
+    atlas.needsUpdate = true;
+  }
+  return { manifest, shaders, atlas };
+}
+
+// The uniform block, one THREE.Uniform per member in the manifest's order (std140 then puts each
+// at its offset), each at its default until set.
+export function createUniforms(manifest) {
+  if (!manifest.uniforms) return null;
+  const group = new THREE.UniformsGroup();
+  group.setName(manifest.uniforms.block);
+  for (const m of manifest.uniforms.members)
+    group.add(new THREE.Uniform(m.type === "float" ? m.default : new THREE.Vector4(...m.default)));
+  return group;
+}
+
+function members(group, manifest, semantic) {
+  if (!group) return [];
+  return manifest.uniforms.members.map((m, i) => [m, group.uniforms[i]]).filter(([m]) => m.semantic === semantic);
+}
+
+// The mesh's bounding sphere in model space, as stylrun computes it (the centre of its box, the
+// largest vertex distance from there): noise in object space is evaluated relative to it.
+export function setObject(group, manifest, geometry) {
+  geometry.computeBoundingBox();
+  const center = geometry.boundingBox.getCenter(new THREE.Vector3());
+  const p = geometry.attributes.position, v = new THREE.Vector3();
+  let radius = 0;
+  for (let i = 0; i < p.count; ++i) radius = Math.max(radius, v.fromBufferAttribute(p, i).distanceTo(center));
+  for (const [, u] of members(group, manifest, "object")) u.value.set(center.x, center.y, center.z, 1 / radius);
+}
+
+// Each light's unit direction toward it in view space with its intensity (the style's lights,
+// fixed in the world), the view uniform of the camera and the viewport size (docs/manifest.md).
+// Call it whenever the camera moves.
+export function updateUniforms(group, manifest, camera, width, height) {
+  const lights = Object.fromEntries(manifest.lights.map((l) => [l.name, l]));
+  const toView = new THREE.Matrix3().setFromMatrix4(camera.matrixWorldInverse);
+  for (const [m, u] of members(group, manifest, "light")) {
+    const l = lights[m.light];
+    const d = new THREE.Vector3(...l.world_direction).applyMatrix3(toView).normalize();
+    u.value.set(d.x, d.y, d.z, l.intensity);
+  }
+  for (const [, u] of members(group, manifest, "view")) {
+    if (camera.isPerspectiveCamera) {
+      const t = Math.tan(THREE.MathUtils.degToRad(camera.fov) / 2);
+      u.value.set(t * camera.aspect, t, 0, 0);
+    } else {
+      u.value.set((camera.right - camera.left) / 2, (camera.top - camera.bottom) / 2, 1, 0);
+    }
+  }
+  for (const [, u] of members(group, manifest, "viewport")) u.value.set(width, height, 0, 0);
+}
+
+// The sampler uniforms of `pass`, by name (WebGL2 binds by name), from `textures` (resource ->
+// texture: "atlas", "gbuffer:normal", "pass:lic0", ...).
+function samplers(manifest, pass, textures) {
+  const uniforms = {};
+  for (const b of manifest.bindings) {
+    if (b.pass !== pass.name || b.type !== "combined_image_sampler") continue;
+    if (!(b.resource in textures)) throw new Error(`pass ${pass.name}: nothing provides ${b.resource}`);
+    uniforms[b.name] = { value: textures[b.resource] };
+  }
+  return uniforms;
+}
+
+// A "kind": "mesh" pass (a forward material or prepass) with its raster state: the faces it
+// keeps and its depth test (a back-face pass keeps the farthest, over a depth cleared to 0).
+export function meshMaterial(style, pass, textures, group) {
+  const material = new THREE.ShaderMaterial({
+    glslVersion: THREE.GLSL3, vertexShader: meshVertexShader, fragmentShader: style.shaders[pass.name],
+    uniforms: samplers(style.manifest, pass, textures),
+    side: pass.raster.cull === "front" ? THREE.BackSide : THREE.FrontSide,
+    depthFunc: pass.raster.depth_test === "greater" ? THREE.GreaterDepth : THREE.LessDepth,
+  });
+  if (group) material.uniformsGroups = [group];
+  return material;
+}
+
+// A full-screen pass (deferred style pass, LIC passes) over one triangle: fullscreenTriangle().
+export function fullscreenMaterial(style, pass, textures, group) {
+  const material = new THREE.RawShaderMaterial({
+    glslVersion: THREE.GLSL3, vertexShader: fullscreenVertexShader, fragmentShader: style.shaders[pass.name],
+    uniforms: samplers(style.manifest, pass, textures), depthTest: false, depthWrite: false,
+  });
+  if (group) material.uniformsGroups = [group];
+  return material;
+}
+
+export function fullscreenTriangle() {
+  const triangle = new THREE.BufferGeometry();
+  triangle.setAttribute("position", new THREE.Float32BufferAttribute([-1, -1, 0, 3, -1, 0, -1, 3, 0], 3));
+  return triangle;
+}
