@@ -79,23 +79,24 @@ struct Client {
   const char* target;
   const char* extension;
   std::string command;  // followed by --manifest ... --mesh ... --view ... --size ... -o ...
-  // The share of the pixels covered in both that must be within 2/255. OpenGL: the 99 %
-  // (measured: 100 %). three.js: SwiftShader rasterizes silhouettes differently from lavapipe
-  // (a pixel at a grazing angle takes another point of the surface), 96.7 % at worst at 128x128
-  // and 98.6 % at 256x256 (measured): below the 99 % asked, held at what it does (docs/integration.md).
-  double within = 0.99;
-  // three.js, LIC: the smeared noise differs by a few 255ths over most of the surface (SwiftShader
-  // evaluates the noise's exact lattice split differently); 81 % within 2/255, measured.
+  // The share of the pixels covered in both that must be within 2/255 for a LIC style: the issue's
+  // 99 % for the others. three.js: woven on suzanne is 98.9 % at 512x512 (measured; the smeared
+  // noise differs in speckles, docs/integration.md), so 98.5 % is held there.
   double within_lic = 0.99;
   // Godot: a forward material only, so no LIC, and curvature from the mesh attribute (UV2.x)
   // instead of the neighbouring pixels (stylc refuses stencil curvature for --target godot).
   bool material_only = false;
 };
 
+// The image size. The pixels off by more than 2/255 are at the silhouettes, where the normal turns
+// within a pixel and another rasterizer's sample point reads another normal: at 128x128 they are
+// 1 to 3 % of the covered pixels in three.js (SwiftShader), at 512x512 below 1 % (measured).
+constexpr int kSize = 512;
+
 const Client kClients[] = {
     {"opengl", "glsl330", ".frag", STYLGL_BINARY},
-    {"three", "essl300", ".es.frag", std::string("node ") + STYLC_SOURCE_DIR + "/examples/three/render.mjs", 0.96, 0.80},
-    {"godot", "godot", ".shader", std::string(STYLC_SOURCE_DIR) + "/examples/godot/run.sh render.gd", 0.99, 0.99, true},
+    {"three", "essl300", ".es.frag", std::string("node ") + STYLC_SOURCE_DIR + "/examples/three/render.mjs", 0.985},
+    {"godot", "godot", ".shader", std::string(STYLC_SOURCE_DIR) + "/examples/godot/run.sh render.gd", 0.99, true},
 };
 
 // The knobs a style is compiled and rendered with for a client: Godot draws no normal+depth
@@ -122,20 +123,20 @@ TEST_P(ClientTest, MatchesStylrun) {
   ASSERT_EQ(compiled.status, 0) << compiled.out;
   for (const std::string& mesh : meshes) {
     const Process ref = run(std::string(STYLRUN_BINARY) + " " + source + mode_flag + " --mesh " + mesh +
-                        " --size 128x128 --export-mesh " + (dir / "mesh.gltf").string() + " --export-view " +
+                        " --size " + std::to_string(kSize) + "x" + std::to_string(kSize) + " --export-mesh " + (dir / "mesh.gltf").string() + " --export-view " +
                         (dir / "view.json").string() + " -o " + (dir / "stylrun.png").string());
     ASSERT_EQ(ref.status, 0) << ref.out;
     const Process rendered = run(client.command + " --manifest " + (dir / "style.json").string() + " --mesh " +
                                  (dir / "mesh.gltf").string() + " --view " + (dir / "view.json").string() +
-                                 " --size 128x128 -o " + (dir / "client.png").string());
+                                 " --size " + std::to_string(kSize) + "x" + std::to_string(kSize) + " -o " + (dir / "client.png").string());
     ASSERT_EQ(rendered.status, 0) << rendered.out;
     const Comparison c = compare(read_png(dir / "stylrun.png"), read_png(dir / "client.png"), 2.0 / 255.0 + 1e-9);
     const double fraction = c.both ? static_cast<double>(c.within) / static_cast<double>(c.both) : 0.0;
     std::cout << client.name << ": " << style << " " << mode << " on " << fs::path(mesh).filename().string() << ": " << c.both
               << " pixels covered in both, " << 100.0 * fraction << " % within 2/255, " << c.one
               << " covered in one only; worst " << c.worst_pixels << "\n";
-    EXPECT_GT(c.both, 128u * 128u / 20) << mesh;
-    EXPECT_GE(fraction, style == "woven" ? client.within_lic : client.within) << mesh << ": worst " << c.worst_pixels;
+    EXPECT_GT(c.both, static_cast<size_t>(kSize * kSize / 20)) << mesh;
+    EXPECT_GE(fraction, style == "woven" ? client.within_lic : 0.99) << mesh << ": worst " << c.worst_pixels;
     EXPECT_LE(c.one, c.both / 50) << mesh << ": coverage differs beyond silhouettes";
   }
   fs::remove_all(dir);
