@@ -3,10 +3,11 @@
 // in multi-attachment WebGLRenderTargets holding the manifest's channels (front faces, then the
 // back faces' depth), then the passes over a full-screen triangle. Forward: the manifest's mesh
 // passes as ShaderMaterials with three's camera and the full-screen LIC passes between them. The
-// uniforms come from the camera and the mesh (stylc.js), not from stylrun's values.
+// uniforms come from the camera, the style's lights as DirectionalLights and the mesh (stylc.js),
+// not from stylrun's values.
 import * as THREE from "three";
 import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
-import { createUniforms, fullscreenMaterial, fullscreenTriangle, loadStyle, meshMaterial, meshVertexShader, setObject,
+import { createLights, createUniforms, fullscreenMaterial, fullscreenTriangle, loadStyle, meshMaterial, meshVertexShader, setObject,
          updateUniforms } from "./stylc.js";
 
 THREE.ColorManagement.enabled = false;  // the style's values are data: no colour conversion
@@ -82,7 +83,7 @@ async function run() {
   const camera = cameraFrom(view, width, height);
   const group = createUniforms(manifest);
   setObject(group, manifest, geometry);
-  updateUniforms(group, manifest, camera, width, height);
+  updateUniforms(group, manifest, camera, createLights(manifest), width, height);
 
   const textures = { atlas: style.atlas };
   const triangle = fullscreenTriangle();

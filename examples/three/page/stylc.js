@@ -1,14 +1,15 @@
 // A compiled style (stylc --target essl300, docs/manifest.md) in three.js: what an application
 // copies. loadStyle() fetches the manifest, its shaders and its atlas; createUniforms() makes the
-// manifest's uniform block as a UniformsGroup; setObject() and updateUniforms() fill it from the
-// mesh and from a three.js camera; meshMaterial() is a pass drawn with the mesh as a
+// manifest's uniform block as a UniformsGroup; createLights() the style's lights as three.js
+// DirectionalLights; setObject() and updateUniforms() fill the block from the mesh, the camera
+// and the lights; meshMaterial() is a pass drawn with the mesh as a
 // ShaderMaterial (three's own matrices and attributes), fullscreenMaterial() a full-screen pass.
 //
 //   const style = await loadStyle("toon.json");            // stylc toon.yaml --target essl300 --mode forward
-//   const group = createUniforms(style.manifest);
+//   const group = createUniforms(style.manifest), lights = createLights(style.manifest);
 //   setObject(group, style.manifest, mesh.geometry);
 //   mesh.material = meshMaterial(style, style.manifest.passes.at(-1), { atlas: style.atlas }, group);
-//   renderer.setAnimationLoop(() => { updateUniforms(group, style.manifest, camera, w, h); renderer.render(scene, camera); });
+//   renderer.setAnimationLoop(() => { updateUniforms(group, style.manifest, camera, lights, w, h); renderer.render(scene, camera); });
 import * as THREE from "three";
 
 // The vertex stage of every mesh pass: the docs/forward.md varyings from three's attributes and
@@ -88,16 +89,34 @@ export function setObject(group, manifest, geometry) {
   for (const [, u] of members(group, manifest, "object")) u.value.set(center.x, center.y, center.z, 1 / radius);
 }
 
-// Each light's unit direction toward it in view space with its intensity (the style's lights,
-// fixed in the world), the view uniform of the camera and the viewport size (docs/manifest.md).
-// Call it whenever the camera moves.
-export function updateUniforms(group, manifest, camera, width, height) {
-  const lights = Object.fromEntries(manifest.lights.map((l) => [l.name, l]));
+// The style's lights as three.js DirectionalLights, by name: each at its world direction from its
+// target (three's lights shine from their position toward their target), with its intensity. An
+// application moves them as it moves any light; updateUniforms reads them.
+export function createLights(manifest) {
+  const lights = {};
+  for (const l of manifest.lights) {
+    const light = new THREE.DirectionalLight(0xffffff, l.intensity);
+    light.name = l.name;
+    light.position.set(...l.world_direction);
+    lights[l.name] = light;
+  }
+  return lights;
+}
+
+// Each light's unit direction toward it in view space with its intensity, from `lights` (the
+// DirectionalLights of createLights, or any with the style's light names), the view uniform of
+// the camera and the viewport size (docs/manifest.md). Call it whenever the camera or a light
+// moves.
+export function updateUniforms(group, manifest, camera, lights, width, height) {
   const toView = new THREE.Matrix3().setFromMatrix4(camera.matrixWorldInverse);
   for (const [m, u] of members(group, manifest, "light")) {
-    const l = lights[m.light];
-    const d = new THREE.Vector3(...l.world_direction).applyMatrix3(toView).normalize();
-    u.value.set(d.x, d.y, d.z, l.intensity);
+    const light = lights[m.light];
+    if (!light) throw new Error(`no light named ${m.light}`);
+    light.updateMatrixWorld();
+    light.target.updateMatrixWorld();
+    const d = new THREE.Vector3().setFromMatrixPosition(light.matrixWorld)
+      .sub(new THREE.Vector3().setFromMatrixPosition(light.target.matrixWorld)).applyMatrix3(toView).normalize();
+    u.value.set(d.x, d.y, d.z, light.intensity);
   }
   for (const [, u] of members(group, manifest, "view")) {
     if (camera.isPerspectiveCamera) {
