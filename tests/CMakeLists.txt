@@ -13,7 +13,7 @@ add_dependencies(stylc_cli_tests stylc)
 gtest_discover_tests(stylc_cli_tests TEST_PREFIX "cli." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(schema)
-add_subdirectory(atlas)
+add_subdirectory(independent)
 
 # The grammar-based random style generator and its fixed-seed sample (needs the runtime).
 if(STYLC_WITH_RUNTIME AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stylegen/CMakeLists.txt)

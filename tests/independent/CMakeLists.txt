@@ -1,0 +1,22 @@
+# Checks written from the docs alone, sharing no code with the compiler: the atlas against maps
+# computed from their definitions (exact_atlas_test.cpp), and stylrun's images against the style
+# evaluated from its file (style_reference_test.cpp). Both read the style with yaml-cpp and the
+# images with OpenImageIO.
+add_library(stylc_independent STATIC exact_maps.cpp harness.cpp style_reference.cpp)
+target_link_libraries(stylc_independent PUBLIC GTest::gtest yaml-cpp nlohmann_json::nlohmann_json PkgConfig::OIIO)
+target_compile_definitions(stylc_independent PUBLIC STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(stylc_exact_atlas_tests exact_atlas_test.cpp)
+target_link_libraries(stylc_exact_atlas_tests PRIVATE stylc_independent GTest::gtest_main)
+target_compile_definitions(stylc_exact_atlas_tests PRIVATE STYLC_BINARY="$<TARGET_FILE:stylc>")
+add_dependencies(stylc_exact_atlas_tests stylc)
+gtest_discover_tests(stylc_exact_atlas_tests TEST_PREFIX "independent." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+if(STYLC_WITH_RUNTIME)
+  add_executable(stylc_style_reference_tests style_reference_test.cpp)
+  target_link_libraries(stylc_style_reference_tests PRIVATE stylc_independent GTest::gtest_main)
+  target_compile_definitions(stylc_style_reference_tests PRIVATE STYLRUN_BINARY="$<TARGET_FILE:stylrun>")
+  add_dependencies(stylc_style_reference_tests stylrun)
+  gtest_discover_tests(stylc_style_reference_tests TEST_PREFIX "independent." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                       DISCOVERY_TIMEOUT 60)
+endif()

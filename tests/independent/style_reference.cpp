@@ -1,0 +1,245 @@
+#include "style_reference.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace independent {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+Vec3 unit(const Vec3& v, const Vec3& fallback) {
+  const double l = std::sqrt(dot(v, v));
+  if (!(l > 0) || !std::isfinite(l)) return fallback;
+  return {v[0] / l, v[1] / l, v[2] / l};
+}
+
+double acos_clamped(double x) { return std::acos(std::clamp(x, -1.0, 1.0)); }
+
+struct Parser {
+  const std::string& s;
+  size_t i = 0;
+  std::string error;
+
+  void skip() {
+    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+  }
+  bool eat(char c) {
+    skip();
+    if (i < s.size() && s[i] == c) {
+      ++i;
+      return true;
+    }
+    return false;
+  }
+  // a * b * c is multiply(a, b, c).
+  std::optional<Expr> product() {
+    std::vector<Expr> factors;
+    do {
+      auto f = primary();
+      if (!f) return std::nullopt;
+      factors.push_back(*f);
+    } while (eat('*'));
+    if (factors.size() == 1) return factors[0];
+    return Expr{"multiply", 0, factors};
+  }
+  std::optional<Expr> primary() {
+    skip();
+    if (i >= s.size()) return fail("expected a behavior");
+    const char c = s[i];
+    if (c == '(') {
+      ++i;
+      auto e = product();
+      if (!e || !eat(')')) return fail("expected ')'");
+      return e;
+    }
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '+' || c == '-') {
+      size_t used = 0;
+      const double v = std::stod(s.substr(i), &used);
+      i += used;
+      return Expr{"", v, {}};
+    }
+    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+      size_t j = i;
+      while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_' || s[j] == '-')) ++j;
+      Expr e{s.substr(i, j - i), 0, {}};
+      i = j;
+      if (eat('(')) {
+        if (!eat(')')) {
+          do {
+            auto a = product();
+            if (!a) return std::nullopt;
+            e.args.push_back(*a);
+          } while (eat(','));
+          if (!eat(')')) return fail("expected ')' or ','");
+        }
+      }
+      return e;
+    }
+    return fail(std::string("unexpected '") + c + "'");
+  }
+  std::optional<Expr> fail(const std::string& why) {
+    if (error.empty()) error = why + " at column " + std::to_string(i + 1);
+    return std::nullopt;
+  }
+};
+
+// What the reference does not evaluate yet (the header says why).
+const std::set<std::string> kNotCovered = {"curvature", "thickness", "offset", "texture"};
+
+bool covered(const Expr& e, std::string& why) {
+  if (kNotCovered.count(e.name)) {
+    why = "uses " + e.name;
+    return false;
+  }
+  for (const Expr& a : e.args)
+    if (!covered(a, why)) return false;
+  return true;
+}
+
+double blend(const std::string& mode, double cb, double cs) {
+  if (mode == "multiply") return cb * cs;
+  if (mode == "screen") return cb + cs - cb * cs;
+  if (mode == "overlay") return cb <= 0.5 ? 2 * cb * cs : 1 - 2 * (1 - cb) * (1 - cs);
+  if (mode == "add") return std::min(1.0, cb + cs);
+  return cs;  // normal
+}
+
+}  // namespace
+
+std::optional<Expr> parse_behavior(const std::string& text, std::string& error) {
+  Parser p{text, 0, ""};
+  auto e = p.product();
+  p.skip();
+  if (e && p.i != text.size()) p.fail("unexpected text");
+  error = p.error;
+  return p.error.empty() ? e : std::nullopt;
+}
+
+std::optional<StyleReference> StyleReference::load(const fs::path& path, const std::array<double, 9>& view,
+                                                   int map_resolution_override, std::string& why) {
+  const YAML::Node doc = YAML::LoadFile(path.string());
+  StyleReference r;
+  for (const auto& l : doc["lights"]) {
+    const YAML::Node light = l.second;
+    Vec3 d;
+    if (light["direction"]) {
+      d = {light["direction"][0].as<double>(), light["direction"][1].as<double>(), light["direction"][2].as<double>()};
+    } else {
+      const double az = light["azimuth"].as<double>() * kPi / 180, el = light["elevation"].as<double>() * kPi / 180;
+      d = {std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)};
+    }
+    d = unit(d, {0, 0, 1});
+    const Vec3 dv{view[0] * d[0] + view[1] * d[1] + view[2] * d[2], view[3] * d[0] + view[4] * d[1] + view[5] * d[2],
+                  view[6] * d[0] + view[7] * d[1] + view[8] * d[2]};
+    r.lights_[l.first.as<std::string>()] = unit(dv, {0, 0, 1});
+  }
+  int default_resolution = 256;
+  if (doc["quality"] && doc["quality"]["map_resolution"]) default_resolution = doc["quality"]["map_resolution"].as<int>();
+  if (map_resolution_override > 0) default_resolution = map_resolution_override;
+  const std::string format = doc["quality"] && doc["quality"]["atlas_format"] ? doc["quality"]["atlas_format"].as<std::string>() : "unorm8";
+  const double steps = format == "unorm8" ? 255.0 : format == "unorm16" ? 65535.0 : 0.0;
+  for (const auto& m : doc["maps"]) {
+    const YAML::Node map = m.second;
+    Map baked;
+    baked.texels = exact_map(map, map_resolution(map, default_resolution, path.parent_path()), path.parent_path());
+    // Quantized as the docs say the atlas format quantizes (exact_atlas_test checks that the
+    // atlas holds these values): a quantized value map feeding a steep colour map is what the
+    // shader evaluates.
+    for (Value& t : baked.texels)
+      for (double& c : t) c = steps > 0 ? std::round(std::clamp(c, 0.0, 1.0) * steps) / steps : static_cast<double>(static_cast<float>(c));
+    baked.constant = map["interpolation"] && map["interpolation"].as<std::string>() == "constant";
+    r.maps_[m.first.as<std::string>()] = std::move(baked);
+  }
+  for (const auto& l : doc["layers"]) {
+    if (l["enabled"] && !l["enabled"].as<bool>()) continue;
+    if (l["perturb"]) {
+      why = "a layer is perturbed by noise";
+      return std::nullopt;
+    }
+    std::string error;
+    auto behavior = parse_behavior(l["behavior"].as<std::string>(), error);
+    if (!behavior) {
+      why = "behavior '" + l["behavior"].as<std::string>() + "': " + error;
+      return std::nullopt;
+    }
+    if (!covered(*behavior, why)) return std::nullopt;
+    Layer layer;
+    layer.behavior = *behavior;
+    if (l["value_map"]) layer.value_map = l["value_map"].as<std::string>();
+    if (l["color_map"]) layer.color_map = l["color_map"].as<std::string>();
+    if (l["blend"]) layer.blend = l["blend"].as<std::string>();
+    if (l["opacity"]) layer.opacity = l["opacity"].as<double>();
+    r.layers_.push_back(layer);
+  }
+  return r;
+}
+
+double StyleReference::eval(const Expr& e, const Vec3& n, const Vec3& v) const {
+  if (e.name.empty()) return e.number;
+  const auto light = [&]() -> const Vec3& {
+    // One-light shorthand: with exactly one light its name may be left out.
+    if (e.args.empty()) return lights_.begin()->second;
+    return lights_.at(e.args[0].name);
+  };
+  if (e.name == "diffuse") return 1 - acos_clamped(dot(n, light())) / kPi;
+  if (e.name == "specular") {
+    const Vec3& l = light();
+    const Vec3 h = unit({l[0] + v[0], l[1] + v[1], l[2] + v[2]}, {0, 0, 0});  // h = 0 where l = -v
+    return 1 - acos_clamped(dot(n, h)) / kPi;
+  }
+  if (e.name == "silhouette") return 1 - 2 * acos_clamped(std::max(dot(n, v), 0.0)) / kPi;
+  if (e.name == "multiply") {
+    double p = 1;
+    for (const Expr& a : e.args) p *= eval(a, n, v);
+    return p;
+  }
+  if (e.name == "screen") {
+    double p = 1;
+    for (const Expr& a : e.args) p *= 1 - eval(a, n, v);
+    return 1 - p;
+  }
+  if (e.name == "invert") return 1 - eval(e.args[0], n, v);
+  if (e.name == "map") {
+    const Map& m = maps_.at(e.args[1].name);
+    return lookup(m.texels, m.constant, eval(e.args[0], n, v))[0];
+  }
+  throw std::runtime_error("unknown behavior " + e.name);
+}
+
+Value StyleReference::shade(const Vec3& normal, const Vec3& p) const {
+  const Vec3 n = unit(normal, {0, 0, 1});
+  const Vec3 v = unit({-p[0], -p[1], -p[2]}, {0, 0, 1});
+  Value stack{0, 0, 0, 0};  // straight colour and alpha, from transparent black
+  for (const Layer& l : layers_) {
+    double value = eval(l.behavior, n, v);
+    if (!l.value_map.empty()) {
+      const Map& m = maps_.at(l.value_map);
+      value = lookup(m.texels, m.constant, value)[0];
+    }
+    Value src{value, value, value, 1};
+    if (!l.color_map.empty()) {
+      const Map& m = maps_.at(l.color_map);
+      src = lookup(m.texels, m.constant, value);
+    }
+    const double as = src[3] * l.opacity, ab = stack[3];
+    const double ao = as + ab * (1 - as);
+    Value out{0, 0, 0, ao};
+    for (int c = 0; c < 3; ++c) {
+      const double cm = (1 - ab) * src[c] + ab * blend(l.blend, stack[c], src[c]);
+      out[c] = ao > 0 ? (as * cm + (1 - as) * ab * stack[c]) / ao : 0;
+    }
+    stack = out;
+  }
+  return stack;
+}
+
+}  // namespace independent
