@@ -3,7 +3,6 @@
 #include <cctype>
 #include <cstdint>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -131,16 +130,36 @@ bool rewrite_body(const std::string& body, const std::string& instance, const st
   return true;
 }
 
+// `h ^= x;` as {"h", "^", "x"}: an lvalue (a name, members, indices), one of the bitwise
+// compound operators, the rest up to the final semicolon.
+bool split_compound(const std::string& statement, std::string& lhs, std::string& op, std::string& rhs) {
+  size_t i = 0;
+  while (i < statement.size() && (identifier_char(statement[i]) || statement[i] == '.' || statement[i] == '[' ||
+                                  statement[i] == ']'))
+    ++i;
+  if (i == 0 || std::isdigit(static_cast<unsigned char>(statement[0])) || statement.compare(i, 1, " ") != 0) return false;
+  lhs = statement.substr(0, i);
+  for (const char* candidate : {"<<", ">>", "^", "|", "&", "%"}) {
+    const std::string o = std::string(" ") + candidate + "= ";
+    if (statement.compare(i, o.size(), o) == 0 && statement.size() > i + o.size() + 1 && statement.back() == ';') {
+      op = candidate;
+      rhs = statement.substr(i + o.size(), statement.size() - i - o.size() - 1);
+      return true;
+    }
+  }
+  return false;
+}
+
 // Godot 3.2 parses `+=` but not the bitwise compound assignments SPIRV-Cross writes for the
 // noise's hash (`h ^= h >> 16u;`): each such statement, one per line, is spelled out.
 std::string expand_compound_assignments(const std::string& body) {
-  static const std::regex compound(R"(^(\s*)([A-Za-z_][A-Za-z0-9_.\[\]]*) (\^|\||&|<<|>>|%)= (.*);$)");
   std::istringstream lines(body);
   std::string line, out;
-  std::smatch m;
   while (std::getline(lines, line)) {
-    if (std::regex_match(line, m, compound))
-      line = m[1].str() + m[2].str() + " = " + m[2].str() + " " + m[3].str() + " (" + m[4].str() + ");";
+    const size_t indent = line.find_first_not_of(' ');
+    std::string lhs, op, rhs;
+    if (indent != std::string::npos && split_compound(line.substr(indent), lhs, op, rhs))
+      line = line.substr(0, indent) + lhs + " = " + lhs + " " + op + " (" + rhs + ");";
     out += line + "\n";
   }
   return out;
