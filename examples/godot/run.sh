@@ -16,12 +16,15 @@ home="$(mktemp -d)"
 trap 'rm -rf "$home"' EXIT
 mkdir -p "$home/.local/share" "$home/.config" "$home/.cache"
 status=0
+# xvfb-run -a takes the first free display from -n on; two runs started at once from the same
+# number can race for it, so each starts from its own random one.
+display=$((100 + RANDOM % 5000))
 # Godot runs in the project's folder; the scripts resolve relative paths against the caller's.
-STYLC_CALLER_DIR="$PWD" HOME="$home" LIBGL_ALWAYS_SOFTWARE=1 timeout 120 xvfb-run -a godot3 --path "$here" --audio-driver Dummy \
+STYLC_CALLER_DIR="$PWD" HOME="$home" LIBGL_ALWAYS_SOFTWARE=1 timeout 120 xvfb-run -a -n "$display" godot3 --path "$here" --audio-driver Dummy \
   --video-driver GLES3 -s "$script" -- "$@" 2> "$home/stderr" || status=$?
 grep -v -e "Invalid locale 'C'" -e "Unsupported locale 'C'" -e "translation.cpp" "$home/stderr" >&2 || true
 if grep -q "SHADER ERROR" "$home/stderr"; then
-  echo "render.sh: error: Godot could not compile the shader (above)" >&2
+  echo "run.sh: error: Godot could not compile the shader (above)" >&2
   exit 1
 fi
 exit "$status"
