@@ -8,22 +8,18 @@
 // the CPU reference, which reads the atlas, cannot see it.
 #include <gtest/gtest.h>
 
-#include "exact_maps.h"
-#include "harness.h"
-#include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
-#include <OpenImageIO/imageio.h>
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "exact_maps.h"
+#include "harness.h"
 
 namespace {
 namespace fs = std::filesystem;

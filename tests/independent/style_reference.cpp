@@ -125,7 +125,7 @@ std::optional<Expr> parse_behavior(const std::string& text, std::string& error) 
 }
 
 std::optional<StyleReference> StyleReference::load(const fs::path& path, const std::array<double, 9>& view,
-                                                   int map_resolution_override, std::string& why) {
+                                                   std::string& why) {
   const YAML::Node doc = YAML::LoadFile(path.string());
   StyleReference r;
   for (const auto& l : doc["lights"]) {
@@ -144,7 +144,6 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
   }
   int default_resolution = 256;
   if (doc["quality"] && doc["quality"]["map_resolution"]) default_resolution = doc["quality"]["map_resolution"].as<int>();
-  if (map_resolution_override > 0) default_resolution = map_resolution_override;
   const std::string format = doc["quality"] && doc["quality"]["atlas_format"] ? doc["quality"]["atlas_format"].as<std::string>() : "unorm8";
   const double steps = format == "unorm8" ? 255.0 : format == "unorm16" ? 65535.0 : 0.0;
   for (const auto& m : doc["maps"]) {

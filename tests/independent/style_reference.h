@@ -12,7 +12,6 @@
 #include <array>
 #include <filesystem>
 #include <map>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,7 +33,7 @@ class StyleReference {
   // The style at `path`, with world-to-view rotation `view` (row-major 3x3 of the view matrix).
   // nullopt with `why` set when the style uses what the reference does not cover yet.
   static std::optional<StyleReference> load(const std::filesystem::path& path, const std::array<double, 9>& view,
-                                            int map_resolution_override, std::string& why);
+                                            std::string& why);
   // Straight RGBA at a covered pixel with view-space normal n and position p (perspective view).
   Value shade(const Vec3& n, const Vec3& p) const;
 
@@ -42,7 +41,6 @@ class StyleReference {
   struct Map {
     std::vector<Value> texels;
     bool constant = false;
-    bool color = false;
   };
   struct Layer {
     Expr behavior;

@@ -33,7 +33,7 @@ Agreement compare(const fs::path& style, const std::string& mesh, const fs::path
   std::array<double, 9> rotation;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) rotation[3 * r + c] = view["view_matrix"][r][c];
-  auto reference = StyleReference::load(style, rotation, 0, skipped);
+  auto reference = StyleReference::load(style, rotation, skipped);
   if (!reference) return a;
   const Image normal = read_image(dir / "views" / "gbuffer_normal.exr");
   const Image position = read_image(dir / "views" / "view_position.exr");
