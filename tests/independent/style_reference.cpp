@@ -93,7 +93,7 @@ struct Parser {
 };
 
 // What the reference does not evaluate yet (the header says why).
-const std::set<std::string> kNotCovered = {"curvature", "thickness", "offset", "texture"};
+const std::set<std::string> kNotCovered = {"offset", "texture"};
 
 bool covered(const Expr& e, std::string& why) {
   if (kNotCovered.count(e.name)) {
@@ -142,9 +142,16 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
                   view[6] * d[0] + view[7] * d[1] + view[8] * d[2]};
     r.lights_[l.first.as<std::string>()] = unit(dv, {0, 0, 1});
   }
-  int default_resolution = 256;
-  if (doc["quality"] && doc["quality"]["map_resolution"]) default_resolution = doc["quality"]["map_resolution"].as<int>();
-  const std::string format = doc["quality"] && doc["quality"]["atlas_format"] ? doc["quality"]["atlas_format"].as<std::string>() : "unorm8";
+  const YAML::Node quality = doc["quality"], params = doc["params"];
+  const auto knob = [&](const char* key, const std::string& fallback) {
+    return quality && quality[key] ? quality[key].as<std::string>() : fallback;
+  };
+  if (params && params["curvature_scale"]) r.curvature_scale_ = params["curvature_scale"].as<double>();
+  if (params && params["thickness_range"]) r.thickness_range_ = params["thickness_range"].as<double>();
+  r.curvature_width_ = std::stoi(knob("curvature_width", "1"));
+  const bool cross_stencil = knob("curvature_estimator", "stencil") == "stencil" && knob("curvature_stencil", "cross") == "cross";
+  const int default_resolution = std::stoi(knob("map_resolution", "256"));
+  const std::string format = knob("atlas_format", "unorm8");
   const double steps = format == "unorm8" ? 255.0 : format == "unorm16" ? 65535.0 : 0.0;
   for (const auto& m : doc["maps"]) {
     const YAML::Node map = m.second;
@@ -171,6 +178,10 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
       return std::nullopt;
     }
     if (!covered(*behavior, why)) return std::nullopt;
+    if (!cross_stencil && l["behavior"].as<std::string>().find("curvature") != std::string::npos) {
+      why = "curvature by another estimator or stencil than the cross";
+      return std::nullopt;
+    }
     Layer layer;
     layer.behavior = *behavior;
     if (l["value_map"]) layer.value_map = l["value_map"].as<std::string>();
@@ -182,7 +193,7 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
   return r;
 }
 
-double StyleReference::eval(const Expr& e, const Vec3& n, const Vec3& v) const {
+double StyleReference::eval(const Expr& e, const Surface& s, const Vec3& n, const Vec3& v) const {
   if (e.name.empty()) return e.number;
   const auto light = [&]() -> const Vec3& {
     // One-light shorthand: with exactly one light its name may be left out.
@@ -196,30 +207,33 @@ double StyleReference::eval(const Expr& e, const Vec3& n, const Vec3& v) const {
     return 1 - acos_clamped(dot(n, h)) / kPi;
   }
   if (e.name == "silhouette") return 1 - 2 * acos_clamped(std::max(dot(n, v), 0.0)) / kPi;
+  if (e.name == "curvature") return 0.5 * (1 + std::tanh(curvature_scale_ * s.kappa));
+  if (e.name == "thickness")  // no back face drawn (an open mesh): thin
+    return s.back_depth > 0 ? std::min(std::abs(s.depth - s.back_depth) / thickness_range_, 1.0) : 0.0;
   if (e.name == "multiply") {
     double p = 1;
-    for (const Expr& a : e.args) p *= eval(a, n, v);
+    for (const Expr& a : e.args) p *= eval(a, s, n, v);
     return p;
   }
   if (e.name == "screen") {
     double p = 1;
-    for (const Expr& a : e.args) p *= 1 - eval(a, n, v);
+    for (const Expr& a : e.args) p *= 1 - eval(a, s, n, v);
     return 1 - p;
   }
-  if (e.name == "invert") return 1 - eval(e.args[0], n, v);
+  if (e.name == "invert") return 1 - eval(e.args[0], s, n, v);
   if (e.name == "map") {
     const Map& m = maps_.at(e.args[1].name);
-    return lookup(m.texels, m.constant, eval(e.args[0], n, v))[0];
+    return lookup(m.texels, m.constant, eval(e.args[0], s, n, v))[0];
   }
   throw std::runtime_error("unknown behavior " + e.name);
 }
 
-Value StyleReference::shade(const Vec3& normal, const Vec3& p) const {
-  const Vec3 n = unit(normal, {0, 0, 1});
-  const Vec3 v = unit({-p[0], -p[1], -p[2]}, {0, 0, 1});
+Value StyleReference::shade(const Surface& s) const {
+  const Vec3 n = unit(s.n, {0, 0, 1});
+  const Vec3 v = unit({-s.p[0], -s.p[1], -s.p[2]}, {0, 0, 1});
   Value stack{0, 0, 0, 0};  // straight colour and alpha, from transparent black
   for (const Layer& l : layers_) {
-    double value = eval(l.behavior, n, v);
+    double value = eval(l.behavior, s, n, v);
     if (!l.value_map.empty()) {
       const Map& m = maps_.at(l.value_map);
       value = lookup(m.texels, m.constant, value)[0];

@@ -6,9 +6,10 @@
 // shaders, so a compiler that drops a visible layer, swaps operands or lights, folds a constant
 // wrongly or loses a blend mode disagrees with it.
 //
-// Covered: diffuse, specular, silhouette, multiply (and *), screen, invert, map, value and
-// colour maps, opacity, enabled, every blend mode. Not yet: curvature, thickness, noise (offset,
-// texture, perturb) and LIC: a style using one is reported as not covered.
+// Covered: diffuse, specular, silhouette, curvature (its cross stencil, gbuffer_reference.h),
+// thickness, multiply (and *), screen, invert, map, value and colour maps, opacity, enabled,
+// every blend mode. Not yet: noise (offset, texture, perturb), LIC, and curvature's other
+// estimators and stencils: a style using one is reported as not covered.
 #include <array>
 #include <filesystem>
 #include <map>
@@ -22,6 +23,13 @@ namespace independent {
 
 using Vec3 = std::array<double, 3>;
 
+// What a pixel's parametrizations read: its view-space normal and position, curvature's kappa
+// and the front and back depths.
+struct Surface {
+  Vec3 n, p;
+  double kappa = 0, depth = 0, back_depth = 0;
+};
+
 struct Expr {
   std::string name;  // a call, a base parametrization, or "" for a number
   double number = 0;
@@ -34,8 +42,10 @@ class StyleReference {
   // nullopt with `why` set when the style uses what the reference does not cover yet.
   static std::optional<StyleReference> load(const std::filesystem::path& path, const std::array<double, 9>& view,
                                             std::string& why);
-  // Straight RGBA at a covered pixel with view-space normal n and position p (perspective view).
-  Value shade(const Vec3& n, const Vec3& p) const;
+  // Straight RGBA at a covered pixel (perspective view).
+  Value shade(const Surface& s) const;
+  // quality.curvature_width: the stencil's reach in pixels.
+  int curvature_width() const { return curvature_width_; }
 
  private:
   struct Map {
@@ -47,10 +57,12 @@ class StyleReference {
     std::string value_map, color_map, blend = "normal";
     double opacity = 1;
   };
-  double eval(const Expr& e, const Vec3& n, const Vec3& v) const;
+  double eval(const Expr& e, const Surface& s, const Vec3& n, const Vec3& v) const;
   std::map<std::string, Vec3> lights_;  // view space, unit
   std::map<std::string, Map> maps_;
   std::vector<Layer> layers_;
+  double curvature_scale_ = 1, thickness_range_ = 1;
+  int curvature_width_ = 1;
 };
 
 // The behavior grammar of docs/style-format.md; nullopt with `error` set on a syntax error.

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "gbuffer_reference.h"
 #include "harness.h"
 #include "style_reference.h"
 
@@ -35,17 +36,27 @@ Agreement compare(const fs::path& style, const std::string& mesh, const fs::path
     for (int c = 0; c < 3; ++c) rotation[3 * r + c] = view["view_matrix"][r][c];
   auto reference = StyleReference::load(style, rotation, skipped);
   if (!reference) return a;
-  const Image normal = read_image(dir / "views" / "gbuffer_normal.exr");
-  const Image position = read_image(dir / "views" / "view_position.exr");
+  GBufferImages g;
+  g.normal = read_image(dir / "views" / "gbuffer_normal.exr");
+  g.position = read_image(dir / "views" / "view_position.exr");
+  // Drawn only for a style that reads them (curvature, thickness): empty otherwise.
+  if (fs::exists(dir / "views" / "gbuffer_depth.exr")) g.depth = read_image(dir / "views" / "gbuffer_depth.exr");
+  if (fs::exists(dir / "views" / "gbuffer_back_depth.exr")) g.back_depth = read_image(dir / "views" / "gbuffer_back_depth.exr");
   const Image out = read_image(dir / "out.exr");
-  EXPECT_TRUE(normal.width == out.width && position.width == out.width && out.width == 160) << style;
-  if (normal.width != out.width || position.width != out.width) return a;
+  EXPECT_TRUE(g.normal.width == out.width && g.position.width == out.width && out.width == 160) << style;
+  if (g.normal.width != out.width || g.position.width != out.width) return a;
   for (int y = 0; y < out.height; ++y)
     for (int x = 0; x < out.width; ++x) {
-      const float* n = normal.at(x, y);
+      const float* n = g.normal.at(x, y);
       if (!(n[3] > 0.5f)) continue;
-      const float* p = position.at(x, y);
-      const Value want = reference->shade({n[0], n[1], n[2]}, {p[0], p[1], p[2]});
+      const float* p = g.position.at(x, y);
+      Surface s{{n[0], n[1], n[2]}, {p[0], p[1], p[2]}};
+      if (g.depth.width == out.width) {
+        s.depth = g.depth.at(x, y)[0];
+        s.kappa = mean_curvature(g, x, y, reference->curvature_width());
+      }
+      if (g.back_depth.width == out.width) s.back_depth = g.back_depth.at(x, y)[0];
+      const Value want = reference->shade(s);
       const float* got = out.at(x, y);
       double e = 0;
       for (int c = 0; c < 4; ++c) e = std::max(e, std::abs(static_cast<double>(got[c]) - want[c]));
@@ -71,8 +82,9 @@ TEST(StyleReference, ParsesTheGrammarOfTheDocs) {
 }
 
 // The corpus, each style the reference covers: 99.9 % of the covered pixels within 2/255
-// (measured: all of them, 1.95/255 at worst). The margin is for a constant map's nearest texel,
-// where the float and the double input may fall on either side of a texel boundary.
+// (measured: 24 styles on two meshes, all within but one pixel in each of one generated style's
+// images, 2.18/255 at worst). The margin is for a constant map's nearest texel, where the float
+// and the double input may fall on either side of a texel boundary.
 TEST(StyleReference, StylrunAgreesWithTheStyleEvaluatedFromItsFile) {
   const fs::path dir = fs::temp_directory_path() / ("style-reference-" + std::to_string(getpid()));
   fs::create_directories(dir);
