@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test demo clean bench bench-startup fuzz fuzz-styles test-sanitized
+.PHONY: all deps configure build test demo clean bench bench-startup fuzz fuzz-styles test-sanitized mutants
 
 all: build
 
@@ -42,6 +42,15 @@ fuzz: deps
 
 fuzz-styles: build
 	@bash scripts/fuzz-styles.sh $(BUILD)
+
+# The mutant run (docs/independent-checks.md): a test-only build with the deliberate compiler
+# faults of compiler/src/mutants/ compiled in, each switched on in turn against --validate and
+# the independent checks; fails unless every one is caught. About half an hour on 2 cores.
+MUTANTS_BUILD ?= build-mutants
+mutants: deps
+	@cmake -S . -B $(MUTANTS_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTYLC_MUTANTS=ON -DSTYLC_WITH_CLIENTS=OFF -DSTYLC_WITH_BENCH=OFF >/dev/null
+	@cmake --build $(MUTANTS_BUILD) -j $(JOBS) --target stylc stylrun stylc_mutants stylc_exact_atlas_tests stylc_style_reference_tests
+	@python3 tests/mutants/run_mutants.py $(MUTANTS_BUILD) --doc
 
 # The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer (build-sanitized/).
 test-sanitized: deps

@@ -74,7 +74,12 @@ add_library(stylc_compiler STATIC
 target_include_directories(stylc_compiler PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                           PRIVATE src)
-target_compile_definitions(stylc_compiler PUBLIC STYLC_VERSION="${PROJECT_VERSION}")
+# A mutant build says so in every --version and generated header.
+if(STYLC_MUTANTS)
+  target_compile_definitions(stylc_compiler PUBLIC STYLC_VERSION="${PROJECT_VERSION}-mutants")
+else()
+  target_compile_definitions(stylc_compiler PUBLIC STYLC_VERSION="${PROJECT_VERSION}")
+endif()
 target_link_libraries(stylc_compiler
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json PNG::PNG ${CMAKE_DL_LIBS}
           glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
@@ -103,6 +108,16 @@ file(RELATIVE_PATH STYLC_MODULE_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE
 set_source_files_properties(src/image/image_io.cpp PROPERTIES COMPILE_DEFINITIONS
   "STYLC_IMAGE_MODULE_BUILD_PATH=\"$<TARGET_FILE:stylc_image>\";STYLC_IMAGE_MODULE_INSTALL_PATH=\"${CMAKE_INSTALL_FULL_LIBDIR}/stylc/libstylc_image.so\";STYLC_IMAGE_MODULE_FROM_BINDIR=\"${STYLC_MODULE_FROM_BINDIR}\"")
 add_dependencies(stylc_compiler stylc_image)
+
+# The mutant build (make mutants, docs/independent-checks.md): the deliberate faults of
+# src/mutants/ compiled in, each switched on by STYLC_MUTANT=NAME. Test only: never installed.
+if(STYLC_MUTANTS)
+  target_sources(stylc_compiler PRIVATE src/mutants/mutants.cpp)
+  target_compile_definitions(stylc_compiler PRIVATE STYLC_MUTANTS)
+  add_executable(stylc_mutants src/mutants/list_mutants.cpp src/mutants/mutants.cpp)
+  target_include_directories(stylc_mutants PRIVATE src)
+  target_compile_definitions(stylc_mutants PRIVATE STYLC_MUTANTS)
+endif()
 
 add_executable(stylc cli/main.cpp)
 target_link_libraries(stylc PRIVATE stylc_compiler)

@@ -15,6 +15,12 @@ gtest_discover_tests(stylc_cli_tests TEST_PREFIX "cli." WORKING_DIRECTORY ${CMAK
 add_subdirectory(schema)
 add_subdirectory(independent)
 
+# The mutant run is make mutants (its own build); here only its table and hooks must agree.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME mutants.TableAndHooksAgree COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutants/check_hooks.py)
+endif()
+
 # The grammar-based random style generator and its fixed-seed sample (needs the runtime).
 if(STYLC_WITH_RUNTIME AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stylegen/CMakeLists.txt)
   add_subdirectory(stylegen)

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "corpus.h"
 #include "images.h"
 #include "options.h"
 #include "staged_files.h"
@@ -281,6 +282,8 @@ int run(const cli::Options& o) {
     if (!o.debug_views.empty() && i == 0)
       write_debug_views(o.debug_views, renderer, compiled ? &*compiled : nullptr, frame, staged);
     if (!o.export_view.empty() && i == 0) write_view_json(o.export_view, frame, staged);
+    if (!o.write_corpus.empty() && i == 0)
+      cli::write_corpus_entry(o.write_corpus, *compiled, renderer, frame, ctx.driver_description(), o.tolerance);
     if (o.repeat > 0 && i == 0) print_timing(renderer, gpu_mesh, bounds, view, o, ctx);
     if (!o.output.empty()) {
       const FloatImage img = cli::over_background(renderer.color(), o.background);
@@ -320,6 +323,12 @@ int main(int argc, char** argv) {
       for (const DeviceInfo& d : list_devices())
         std::cout << d.index << ": " << d.name << " (" << device_type_name(d.type) << ")\n";
       return 0;
+    }
+    if (!options.check_corpus.empty()) {
+      ContextOptions copts;
+      copts.device = options.device;
+      Context ctx(copts);
+      return cli::check_corpus(options.check_corpus, ctx, std::cout) ? 0 : 1;
     }
     return run(options);
   } catch (const std::exception& e) {

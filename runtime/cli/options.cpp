@@ -11,6 +11,7 @@ namespace stylrun::cli {
 
 const char* const kHelp = R"(usage: stylrun STYLE.yaml [options] -o OUT.png
        stylrun --manifest OUT.json [options] -o OUT.png
+       stylrun --check-corpus DIR [--device NAME]
 
 Renders a mesh with a compiled style on Vulkan (Mesa lavapipe by default), headless.
 
@@ -34,6 +35,11 @@ options:
   --export-mesh FILE.gltf  the mesh as stylrun draws it (normals, tangents, mean curvature), for
                            a client to draw the same
   --export-view FILE.json  the first frame's camera, projection, lights and object sphere
+  --write-corpus DIR       the frame as a conformance corpus entry (a new folder): the compiled
+                           passes, the G-buffer, the uniforms and the CPU reference's image
+                           with --tolerance (STYLE.yaml, deferred; docs/conformance.md)
+  --check-corpus DIR       replay every corpus entry of DIR on --device and print a pass/fail
+                           table; exit 1 unless every entry passes
   --validate               compare with the CPU reference; exit 1 above the tolerance
   --tolerance X            max abs error on covered pixels (default 2/255)
   --device NAME            cpu (lavapipe, default), gpu, an index or part of a name
@@ -160,6 +166,8 @@ Options parse_options(int argc, char** argv) {
     } else if (arg == "--debug-views") o.debug_views = value();
     else if (arg == "--export-mesh") o.export_mesh = value();
     else if (arg == "--export-view") o.export_view = value();
+    else if (arg == "--write-corpus") o.write_corpus = value();
+    else if (arg == "--check-corpus") o.check_corpus = value();
     else if (arg == "--validate") o.validate = true;
     else if (arg == "--tolerance") {
       o.tolerance = number(value(), "--tolerance");
@@ -176,17 +184,26 @@ Options parse_options(int argc, char** argv) {
   }
   if (o.help || o.version || o.list_devices) return o;
   if (positional.size() > 1) throw UsageError("more than one style given");
+  if (!o.check_corpus.empty()) {
+    // A replay draws nothing: every input is in the corpus.
+    if (!positional.empty() || !o.manifest.empty() || !o.output.empty() || !o.write_corpus.empty() || o.validate ||
+        !o.debug_views.empty() || o.repeat > 0 || !o.export_mesh.empty() || !o.export_view.empty())
+      throw UsageError("--check-corpus replays a corpus: give it with --device only");
+    return o;
+  }
   if (!positional.empty()) o.style = positional[0];
   if (o.style.empty() == o.manifest.empty()) throw UsageError("give a STYLE.yaml or --manifest OUT.json (one of them)");
   if (!o.quality.empty() && o.style.empty())
     throw UsageError("--quality needs a STYLE.yaml: a manifest's shaders are already compiled");
   if (o.forward && o.style.empty())
     throw UsageError("--mode needs a STYLE.yaml: a manifest says its own mode");
+  if (!o.write_corpus.empty() && (o.style.empty() || o.forward || o.frames > 1))
+    throw UsageError("--write-corpus records the deferred passes of one frame of a STYLE.yaml: not with --manifest, --mode forward or --frames");
   if (o.forward && (o.validate || !o.debug_views.empty()))
     throw UsageError("--validate and --debug-views check the deferred passes against the CPU reference: run them without --mode forward");
   if (o.output.empty() && o.debug_views.empty() && !o.validate && o.repeat == 0 && o.export_mesh.empty() &&
-      o.export_view.empty())
-    throw UsageError("nothing to do: give -o, --debug-views, --validate, --repeat, --export-mesh or --export-view");
+      o.export_view.empty() && o.write_corpus.empty())
+    throw UsageError("nothing to do: give -o, --debug-views, --validate, --repeat, --export-mesh, --export-view or --write-corpus");
   return o;
 }
 

@@ -30,6 +30,8 @@ struct Options {
   std::string debug_views;
   std::string export_mesh;  // --export-mesh FILE.gltf
   std::string export_view;  // --export-view FILE.json
+  std::string write_corpus;  // --write-corpus DIR: this frame as a conformance corpus entry
+  std::string check_corpus;  // --check-corpus DIR: replay a corpus on --device instead of rendering
   bool validate = false;
   double tolerance = 2.0 / 255.0;
   std::string device;

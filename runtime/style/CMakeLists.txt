@@ -4,7 +4,8 @@ add_library(stylc_style_runtime STATIC
   src/style_plan.cpp
   src/spirv_reflection.cpp
   src/style_renderer.cpp
-  src/validation.cpp)
+  src/validation.cpp
+  src/image_passes.cpp)
 target_include_directories(stylc_style_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stylc_style_runtime
   PUBLIC stylc_runtime stylc_compiler stylc_reference
@@ -31,7 +32,8 @@ add_executable(stylc_style_tests
   tests/hard_cases_lic_test.cpp
   tests/hard_cases_mesh_test.cpp
   tests/continuity_test.cpp
-  tests/hard_cases_every_node_test.cpp)
+  tests/hard_cases_every_node_test.cpp
+  tests/corpus_test.cpp)
 target_link_libraries(stylc_style_tests PRIVATE stylc_style_runtime stylc_runtime_test_support GTest::gtest_main
                       nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_include_directories(stylc_style_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../tests)

@@ -5,6 +5,7 @@
 
 #include "image/image_file.h"
 #include "stylc/diagnostics.h"
+#include "mutants/mutants.h"
 
 namespace stylc {
 namespace {
@@ -102,7 +103,9 @@ std::optional<BakedMap> bake_map(const Map& map, Diagnostics& diags) {
     // Pixel j of the row sits at parameter j / (W - 1), like a texel; resampled linearly.
     for (int i = 0; i < n; ++i) out.texels[i] = lookup(*row, out.filter, param_of(i, n));
   } else {
-    for (int i = 0; i < n; ++i) out.texels[i] = evaluate_stops(map.stops, map.interpolation, param_of(i, n));
+    const Interpolation interpolation = mutant("bake-ignores-constant") ? Interpolation::Linear : map.interpolation;
+    for (int i = 0; i < n; ++i)
+      out.texels[i] = evaluate_stops(map.stops, interpolation, param_of(mutant("bake-shifts-texels") ? i - 1 : i, n));
   }
   double work = 0;
   for (const PaintOp& op : map.paint)
@@ -143,7 +146,7 @@ bool is_identity_map(const Map& map) {
   if (map.interpolation != Interpolation::Linear || map.stops.size() < 2) return false;
   if (map.stops.front().position != 0 || map.stops.back().position != 1) return false;
   for (const MapStop& s : map.stops)
-    if (std::abs(s.value[0] - s.position) > 1e-12) return false;
+    if (std::abs(s.value[0] - s.position) > 1e-12 && !mutant("identity-map-ignores-values")) return false;
   for (size_t i = 1; i < map.stops.size(); ++i)
     if (map.stops[i].position == map.stops[i - 1].position) return false;
   return true;

@@ -4,6 +4,7 @@
 
 #include "stylc/diagnostics.h"
 #include "stylc/noise.h"
+#include "mutants/mutants.h"
 
 namespace stylc {
 
@@ -301,7 +302,7 @@ class Writer {
   // evaluates exactly these float values (noise_params()).
   std::string noise(const Noise& nz) {
     const NoiseParams p = noise_params(nz, in_.module.quality);
-    const std::string seed = std::to_string(static_cast<uint32_t>(p.seed)) + "u";
+    const std::string seed = std::to_string(static_cast<uint32_t>(p.seed) + (mutant("emit-noise-seed") ? 1u : 0u)) + "u";
     // In object space the position and the footprint are both scaled by 1 / radius.
     const bool object = nz.space == Noise::Space::Object;
     const std::string position = object ? "noise_p" : "position";
@@ -390,7 +391,8 @@ class Writer {
     std::string out = "\n  // layer '" + comment_text(l.name) + "' (" + comment_text(in_.source_name) + ":" +
                       std::to_string(l.span.line) + ")";
     // The first layer composites onto transparent black, where every mode is source-over.
-    const BlendMode mode = index == 0 ? BlendMode::Normal : l.blend;
+    BlendMode mode = index == 0 ? BlendMode::Normal : l.blend;
+    if (mutant("emit-multiply-blend-as-normal") && mode == BlendMode::Multiply) mode = BlendMode::Normal;
     out += std::string(": ") + blend_name(l.blend) + " blend, opacity " + glsl_float(l.opacity) + ", color map " +
            (l.color_map >= 0 ? "'" + comment_text(in_.module.maps[l.color_map].name) + "'" : std::string("grey")) + "\n";
     emit_needed(l.behavior, out);
@@ -409,7 +411,12 @@ class Writer {
     } else {
       values["mode"] = blend_name(mode);
       functions_.insert(std::string("blend_") + blend_name(mode));
-      out += "  " + tpl("layer_blend", values) + "\n";
+      std::string line = tpl("layer_blend", values);
+      if (mutant("emit-overlay-swaps-operands") && mode == BlendMode::Overlay) {
+        const std::string right = "stylc_backdrop(stack), " + color + ".rgb", swapped = color + ".rgb, stylc_backdrop(stack)";
+        line.replace(line.find(right), right.size(), swapped);
+      }
+      out += "  " + line + "\n";
     }
     return out;
   }

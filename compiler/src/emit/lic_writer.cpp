@@ -5,6 +5,7 @@
 
 #include "emit/glsl_writer.h"
 #include "stylc/lic.h"
+#include "mutants/mutants.h"
 
 namespace stylc {
 
@@ -39,7 +40,7 @@ std::string write_lic_glsl(const LicInput& in) {
   if (!binds(in.resources, "stylc_lic_guide")) declarations += "#define stylc_lic_guide stylc_lic_noise\n";
   const std::string noise_channel = std::to_string(in.pass.noise_channel % 4);
   const std::string rotate = lic.rotate == 90 ? "true" : "false";
-  const std::string steps = std::to_string(lic_steps(lic, in.module.quality));
+  const std::string steps = std::to_string(lic_steps(lic, in.module.quality) - (mutant("emit-lic-step-off-by-one") ? 1 : 0));
   std::string field_text = tangent ? std::string("along the projected tangents") : "along " + guide_text(in.pass.guide_channel);
   if (lic.rotate) field_text += ", turned 90 degrees";
   std::string filter;

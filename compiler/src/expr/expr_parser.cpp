@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "stylc/diagnostics.h"
+#include "mutants/mutants.h"
 
 namespace stylc {
 namespace {
@@ -132,6 +133,7 @@ class Parser {
       if (!rhs) return std::nullopt;
       call.args.push_back(std::move(*rhs));
     }
+    if (mutant("parser-drops-last-factor") && call.args.size() > 2) call.args.pop_back();
     return call;
   }
 

@@ -1,4 +1,5 @@
 #include "lower/lower.h"
+#include "mutants/mutants.h"
 
 namespace stylc {
 namespace {
@@ -58,7 +59,7 @@ ir::Module lower(const Style& style) {
   m.lights = style.lights;
   m.maps = style.maps;
   m.noises = style.noises;
-  m.params = {{"curvature_scale", style.curvature_scale.value, style.curvature_scale.span},
+  m.params = {{"curvature_scale", (mutant("lower-flips-curvature") ? -1 : 1) * style.curvature_scale.value, style.curvature_scale.span},
               {"thickness_range", style.thickness_range.value, style.thickness_range.span}};
   for (const Layer& l : style.layers) {
     ir::Layer out;
@@ -67,8 +68,8 @@ ir::Module lower(const Style& style) {
     out.behavior = lower_behavior(m, l.behavior);
     out.color_map = l.color_map;
     out.blend = l.blend;
-    out.opacity = l.opacity;
-    out.enabled = l.enabled;
+    out.opacity = mutant("lower-drops-opacity") ? 1.0 : l.opacity;
+    out.enabled = l.enabled || mutant("lower-keeps-disabled");
     m.layers.push_back(std::move(out));
   }
   return m;

@@ -5,6 +5,7 @@
 #include "resolve/keys.h"
 #include "resolve/sections.h"
 #include "resolve/values.h"
+#include "mutants/mutants.h"
 
 namespace stylc {
 namespace {
@@ -63,7 +64,7 @@ void resolve_direction(ResolveContext& ctx, const SNode& node, LightDraft& d) {
   auto el = read_number(ctx, *d.elevation, "elevation", Range{-90, 90});
   if (!az || !el) return;
   // Azimuth turns about +Y from +Z toward +X; elevation is the angle above the XZ plane.
-  const double a = *az * std::numbers::pi / 180, e = *el * std::numbers::pi / 180;
+  const double a = *az * std::numbers::pi / 180, e = (mutant("resolve-flips-elevation") ? -*el : *el) * std::numbers::pi / 180;
   d.light.direction = {std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)};
 }
 
@@ -78,6 +79,8 @@ void resolve_lights(ResolveContext& ctx, const SNode& node) {
     resolve_direction(ctx, value, draft);
     ctx.style.lights.push_back(std::move(draft.light));
   });
+  if (mutant("resolve-swaps-lights") && ctx.style.lights.size() >= 2)
+    std::swap(ctx.style.lights[0].direction, ctx.style.lights[1].direction);
 }
 
 }  // namespace stylc

@@ -7,6 +7,7 @@
 
 #include "transforms/rebuilder.h"
 #include "transforms/transform.h"
+#include "mutants/mutants.h"
 
 namespace stylc {
 
@@ -19,7 +20,7 @@ ir::Module eliminate_common_subexpressions(const ir::Module& m) {
     uint64_t bits = 0;
     double v = n.value == 0 ? 0.0 : n.value;  // -0 and 0 are one constant
     std::memcpy(&bits, &v, sizeof bits);
-    Key key{static_cast<int>(n.op), n.ref, bits, n.args};
+    Key key{static_cast<int>(n.op), mutant("cse-ignores-reference") ? 0 : n.ref, bits, n.args};
     auto it = seen.find(key);
     if (it != seen.end()) return it->second;
     ir::NodeId id = b.add(std::move(n));

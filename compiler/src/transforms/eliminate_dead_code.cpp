@@ -4,6 +4,7 @@
 // since writers declare only what analyze() finds in live nodes.
 #include "transforms/rebuilder.h"
 #include "transforms/transform.h"
+#include "mutants/mutants.h"
 
 namespace stylc {
 namespace {
@@ -18,11 +19,13 @@ bool color_alpha_is(int map, double alpha, TransformContext& ctx) {
 }
 
 bool invisible(const ir::Layer& l, TransformContext& ctx) {
+  if (mutant("dce-drops-screen-layers") && l.blend == BlendMode::Screen) return true;
   return !l.enabled || l.opacity == 0 || (l.color_map >= 0 && color_alpha_is(l.color_map, 0, ctx));
 }
 
 bool opaque(const ir::Layer& l, TransformContext& ctx) {
-  return l.blend == BlendMode::Normal && l.opacity == 1 && (l.color_map < 0 || color_alpha_is(l.color_map, 1, ctx));
+  return l.blend == BlendMode::Normal && (l.opacity == 1 || mutant("dce-ignores-opacity")) &&
+         (l.color_map < 0 || color_alpha_is(l.color_map, 1, ctx));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // scale 0 is its operand.
 #include "transforms/rebuilder.h"
 #include "transforms/transform.h"
+#include "mutants/mutants.h"
 
 namespace stylc {
 namespace {
@@ -34,7 +35,7 @@ NodeId fold_nary(Rebuilder& b, Node n) {
     if (an.op == n.op) {
       for (auto it = an.args.rbegin(); it != an.args.rend(); ++it) work.push_back(*it);
     } else if (an.op == Op::Const) {
-      keep *= mul ? an.value : 1 - an.value;
+      keep *= mul || mutant("fold-screen-as-product") ? an.value : 1 - an.value;
     } else {
       rest.push_back(a);
     }
@@ -66,6 +67,7 @@ ir::Module fold_constants(const ir::Module& m, TransformContext& ctx) {
       case Op::Map: {
         const Node& a = cur[n.args[0]];
         if (a.op != Op::Const) break;
+        if (mutant("fold-map-of-constant")) return n.args[0];
         const BakedMap* baked = ctx.maps.baked(n.ref);
         const auto* texels = ctx.maps.quantized(n.ref);
         if (!baked || !texels) break;

@@ -7,11 +7,6 @@
 namespace stylrun {
 namespace {
 
-// How far GPU arithmetic may move a parameter before a map lookup. lavapipe's acos differs
-// from the double one by up to 5e-5 (measured: diffuse behaviors, 1 - acos / pi), so a
-// parameter that close to a hard step lands on either side of it.
-constexpr double kStepBias = 1e-4;
-
 std::vector<float> as_vector(const FloatImage& img) { return img.pixels; }
 
 }  // namespace

@@ -37,67 +37,28 @@ GBufferFixture::GBufferFixture(const stylc::CompileResult& c, const GBufferImage
     : compiled_(c), uniforms_(u), plan_(plan_from(c)) {
   seen_.width = g.width;
   seen_.height = g.height;
-  const std::vector<uint8_t> bytes = pack_uniforms(c.resources, u);
-  uniform_bytes_.resize(bytes.size());
-  if (!bytes.empty()) std::memcpy(uniform_bytes_.data(), bytes.data(), bytes.size());  // data() may be null
-  if (plan_.atlas.width > 0)
-    inputs_.emplace_back("atlas", std::make_unique<GpuImage>(GpuImage::texture(gpu(), plan_.atlas, plan_.atlas_format)));
+  const std::vector<uint8_t> packed = pack_uniforms(c.resources, u);
+  std::vector<std::byte> bytes(packed.size());
+  if (!packed.empty()) std::memcpy(bytes.data(), packed.data(), packed.size());  // data() may be null
   GBufferImages input = g;
+  std::map<GBufferChannel, FloatImage> images;
   for (GBufferChannel ch : plan_.gbuffer.list()) {
     FloatImage img(static_cast<uint32_t>(g.width), static_cast<uint32_t>(g.height), channel_count(ch));
     img.pixels = channel_data(input, ch);
     EXPECT_EQ(img.pixels.size(), static_cast<size_t>(g.width) * g.height * channel_count(ch))
         << "the test's G-buffer lacks " << channel_name(ch);
     img.pixels.resize(static_cast<size_t>(g.width) * g.height * channel_count(ch));
-    auto image = std::make_unique<GpuImage>(GpuImage::texture(gpu(), img, channel_format(ch)));
-    channel_data(seen_, ch) = image->read_back().pixels;
-    inputs_.emplace_back(std::string("gbuffer:") + channel_name(ch), std::move(image));
+    images.emplace(ch, std::move(img));
   }
-  for (const PassPlan& p : plan_.passes) {
-    FullscreenPassDesc desc;
-    desc.name = "pass '" + p.name + "'";
-    desc.fragment_spirv = p.fragment_spirv;
-    desc.bindings = bindings(p);
-    desc.outputs.clear();
-    for (const auto& [name, format] : p.outputs) desc.outputs.push_back(format);
-    desc.extent = {static_cast<uint32_t>(g.width), static_cast<uint32_t>(g.height)};
-    passes_.push_back(std::make_unique<FullscreenPass>(gpu(), desc));
-    passes_.back()->run();
-  }
+  passes_ = std::make_unique<ImagePasses>(gpu(), plan_, images, bytes);
+  for (GBufferChannel ch : plan_.gbuffer.list()) channel_data(seen_, ch) = passes_->gbuffer_image(ch).read_back().pixels;
 }
 
 GBufferFixture::~GBufferFixture() = default;
 
-std::vector<PassBinding> GBufferFixture::bindings(const PassPlan& pass) const {
-  std::vector<PassBinding> out;
-  for (const auto& [binding, resource] : pass.inputs) {
-    if (resource == "uniforms") {
-      out.push_back(UniformBinding{binding, uniform_bytes_});
-      continue;
-    }
-    const GpuImage* image = nullptr;
-    for (const auto& [name, img] : inputs_)
-      if (name == resource) image = img.get();
-    if (resource.rfind("pass:", 0) == 0) {
-      for (size_t p = 0; p < passes_.size(); ++p)
-        for (size_t o = 0; o < plan_.passes[p].outputs.size(); ++o)
-          if (plan_.passes[p].outputs[o].first == resource.substr(5)) image = &passes_[p]->output(o);
-    }
-    if (!image) ADD_FAILURE() << "no image for " << resource;
-    out.push_back(ImageBinding{binding, image});
-  }
-  return out;
-}
+FloatImage GBufferFixture::color() const { return passes_->color(); }
 
-FloatImage GBufferFixture::color() const { return passes_.back()->read_back(); }
-
-FloatImage GBufferFixture::output(const std::string& name) const {
-  for (size_t p = 0; p < passes_.size(); ++p)
-    for (size_t o = 0; o < plan_.passes[p].outputs.size(); ++o)
-      if (plan_.passes[p].outputs[o].first == name) return passes_[p]->read_back(o);
-  ADD_FAILURE() << "no output " << name;
-  return {};
-}
+FloatImage GBufferFixture::output(const std::string& name) const { return passes_->output(name); }
 
 FloatImage GBufferFixture::node_view(stylc::ir::NodeId node) {
   std::string error;
@@ -107,7 +68,7 @@ FloatImage GBufferFixture::node_view(stylc::ir::NodeId node) {
   FullscreenPassDesc desc;
   desc.name = "debug view";
   desc.fragment_spirv = *spirv;
-  desc.bindings = bindings(plan_.passes.back());
+  desc.bindings = passes_->bindings(plan_.passes.back());
   desc.outputs = {VK_FORMAT_R32G32B32A32_SFLOAT};
   desc.extent = {static_cast<uint32_t>(seen_.width), static_cast<uint32_t>(seen_.height)};
   FullscreenPass pass(gpu(), desc);

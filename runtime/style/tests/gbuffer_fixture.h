@@ -1,13 +1,15 @@
 #pragma once
-// A compiled style run on a G-buffer a test built by hand (uploaded as textures in the formats the
-// G-buffer pass would write), every pass of its plan in order: pre-pass, LIC passes, style pass.
-// For hard cases no rasterizer produces: NaN normals, zero tangents, exact symmetric fields.
+// A compiled style run on a G-buffer a test built by hand (stylrun/image_passes.h: uploaded as
+// textures in the formats the G-buffer pass would write), every pass of its plan in order, with
+// the CPU reference beside it. For hard cases no rasterizer produces: NaN normals, zero
+// tangents, exact symmetric fields.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "gbuffer_images.h"
 #include "stylrun/fullscreen_pass.h"
+#include "stylrun/image_passes.h"
 #include "stylrun/style_plan.h"
 #include "stylrun/validation.h"
 #include "uniform_values.h"
@@ -34,14 +36,11 @@ class GBufferFixture {
   ValidationReport validate(double tolerance = 2.0 / 255.0);
 
  private:
-  std::vector<PassBinding> bindings(const PassPlan& pass) const;
   const stylc::CompileResult& compiled_;
   UniformValues uniforms_;
   StylePlan plan_;
   GBufferImages seen_;
-  std::vector<std::byte> uniform_bytes_;
-  std::vector<std::pair<std::string, std::unique_ptr<GpuImage>>> inputs_;  // "gbuffer:NAME", "atlas"
-  std::vector<std::unique_ptr<FullscreenPass>> passes_;
+  std::unique_ptr<ImagePasses> passes_;
 };
 
 // Every value finite.

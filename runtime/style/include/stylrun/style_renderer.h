@@ -63,6 +63,8 @@ class StyleRenderer {
   void set_scissor_enabled(bool enabled) { scissor_enabled_ = enabled; }
   // The rectangle the last render() drew the style passes over (nullopt: the whole image).
   std::optional<VkRect2D> scissor() const { return scissor_; }
+  // The uniform block of the last render(), std140, as the passes read it.
+  const std::vector<std::byte>& uniform_bytes() const { return uniform_bytes_; }
 
  private:
   std::vector<PassBinding> bindings(const PassPlan& pass) const;

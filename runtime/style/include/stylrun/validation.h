@@ -23,6 +23,12 @@ struct ValidationReport {
   std::string text() const;
 };
 
+// How far GPU arithmetic may move a parameter before a map lookup. lavapipe's acos differs
+// from the double one by up to 5e-5 (measured: diffuse behaviors, 1 - acos / pi), so a
+// parameter that close to a hard step lands on either side of it: the reference is also
+// evaluated with every lookup biased by -+kStepBias, and a pixel may match any of the three.
+constexpr double kStepBias = 1e-4;
+
 GBufferImages read_gbuffer(const GBuffer& gbuffer);
 UniformValues reference_uniforms(const stylc::Style& style, const FrameUniforms& frame);
 
