@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test demo clean bench bench-startup fuzz fuzz-styles test-sanitized mutants
+.PHONY: all deps configure build test demo clean bench bench-startup fuzz fuzz-styles test-sanitized mutants corpus
 
 all: build
 
@@ -42,6 +42,11 @@ fuzz: deps
 
 fuzz-styles: build
 	@bash scripts/fuzz-styles.sh $(BUILD)
+
+# The conformance corpus for Vulkan drivers (docs/conformance.md): every example style and 300
+# generated ones recorded on lavapipe into build/corpus/, then replayed there (minutes).
+corpus: build
+	@bash scripts/conformance-corpus.sh $(BUILD)
 
 # The mutant run (docs/independent-checks.md): a test-only build with the deliberate compiler
 # faults of compiler/src/mutants/ compiled in, each switched on in turn against --validate and

@@ -172,6 +172,23 @@ void write_corpus_entry(const fs::path& dir, const stylc::CompileResult& compile
     low[i] = std::min({plain.color[i], below.color[i], above.color[i]});
     high[i] = std::max({plain.color[i], below.color[i], above.color[i]});
   }
+  // An entry must pass on the device that wrote it: a frame the reference does not trust here
+  // (a parameter at a hard map step that the GPU's rounding puts a texel away) is no test of
+  // another driver.
+  const FloatImage drawn = renderer.color();
+  size_t over = 0, covered = 0;
+  for (size_t p = 0; p * 4 < drawn.pixels.size(); ++p) {
+    if (!(g.normal[p * 4 + 3] > 0.5f)) continue;
+    ++covered;
+    double beyond = 0;
+    for (size_t c = 0; c < 4; ++c) beyond = std::max({beyond, low[p * 4 + c] - drawn.pixels[p * 4 + c], drawn.pixels[p * 4 + c] - high[p * 4 + c]});
+    over += !(beyond <= tolerance);
+  }
+  if (covered == 0)
+    throw Error("--write-corpus " + dir.string() + ": not written: the mesh covers no pixel of this view, so the entry would compare nothing");
+  if (over > 0)
+    throw Error("--write-corpus " + dir.string() + ": not written: on " + rendered_on + " itself " + std::to_string(over) +
+                " covered pixels are beyond the tolerance of the reference (stylrun --validate says where)");
   write_exr(folder.file("expected.exr"), as_image(plain.color, g.width, g.height));
   write_exr(folder.file("expected_low.exr"), as_image(low, g.width, g.height));
   write_exr(folder.file("expected_high.exr"), as_image(high, g.width, g.height));

@@ -2,7 +2,8 @@
 # computed from their definitions (exact_atlas_test.cpp), and stylrun's images against the style
 # evaluated from its file (style_reference_test.cpp). Both read the style with yaml-cpp and the
 # images with OpenImageIO.
-add_library(stylc_independent STATIC exact_maps.cpp gbuffer_reference.cpp harness.cpp style_reference.cpp)
+add_library(stylc_independent STATIC exact_maps.cpp gbuffer_reference.cpp harness.cpp lic_reference.cpp noise_reference.cpp
+                                          style_reference.cpp)
 target_link_libraries(stylc_independent PUBLIC GTest::gtest yaml-cpp nlohmann_json::nlohmann_json PkgConfig::OIIO)
 target_compile_definitions(stylc_independent PUBLIC STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -14,10 +14,8 @@ struct Neighbour {
 // centre's where it has no length.
 Neighbour neighbour(const GBufferImages& g, int x, int y, double depth, const double centre[3]) {
   Neighbour q;
-  if (x < 0 || y < 0 || x >= g.normal.width || y >= g.normal.height) return q;
+  if (!g.same_surface(x, y, depth)) return q;
   const float* n = g.normal.at(x, y);
-  const double d = g.depth.at(x, y)[0];
-  if (!(n[3] > 0.5) || !(std::abs(d - depth) <= 0.05 * depth)) return q;
   const double l = std::sqrt(double(n[0]) * n[0] + double(n[1]) * n[1] + double(n[2]) * n[2]);
   q.usable = true;
   q.nx = l > 0 ? n[0] / l : centre[0];

@@ -92,19 +92,6 @@ struct Parser {
   }
 };
 
-// What the reference does not evaluate yet (the header says why).
-const std::set<std::string> kNotCovered = {"offset", "texture"};
-
-bool covered(const Expr& e, std::string& why) {
-  if (kNotCovered.count(e.name)) {
-    why = "uses " + e.name;
-    return false;
-  }
-  for (const Expr& a : e.args)
-    if (!covered(a, why)) return false;
-  return true;
-}
-
 double blend(const std::string& mode, double cb, double cs) {
   if (mode == "multiply") return cb * cs;
   if (mode == "screen") return cb + cs - cb * cs;
@@ -149,6 +136,24 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
   if (params && params["curvature_scale"]) r.curvature_scale_ = params["curvature_scale"].as<double>();
   if (params && params["thickness_range"]) r.thickness_range_ = params["thickness_range"].as<double>();
   r.curvature_width_ = std::stoi(knob("curvature_width", "1"));
+  if (knob("noise_subpixel", "keep") != "keep" || knob("lic_field", "full") != "full") {
+    why = "quality.noise_subpixel: drop or quality.lic_field: half";
+    return std::nullopt;
+  }
+  const int octaves_max = std::stoi(knob("noise_octaves_max", "8"));
+  const double steps_scale = std::stod(knob("lic_steps_scale", "1"));
+  for (const auto& n : doc["noise"]) {
+    Noise noise{parse_noise(n.second, octaves_max), std::nullopt};
+    if (const YAML::Node lic = n.second["lic"]) {
+      LicDef d;
+      d.tangent = lic["field"] && lic["field"].as<std::string>() == "tangent";
+      d.rotate90 = lic["rotate"] && lic["rotate"].as<int>() == 90;
+      if (lic["length"]) d.length = lic["length"].as<double>();
+      d.steps = static_cast<int>(std::lround((lic["steps"] ? lic["steps"].as<double>() : 8.0) * steps_scale));
+      noise.lic = d;
+    }
+    r.noises_[n.first.as<std::string>()] = noise;
+  }
   const bool cross_stencil = knob("curvature_estimator", "stencil") == "stencil" && knob("curvature_stencil", "cross") == "cross";
   const int default_resolution = std::stoi(knob("map_resolution", "256"));
   const std::string format = knob("atlas_format", "unorm8");
@@ -167,17 +172,20 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
   }
   for (const auto& l : doc["layers"]) {
     if (l["enabled"] && !l["enabled"].as<bool>()) continue;
-    if (l["perturb"]) {
-      why = "a layer is perturbed by noise";
-      return std::nullopt;
-    }
     std::string error;
     auto behavior = parse_behavior(l["behavior"].as<std::string>(), error);
     if (!behavior) {
       why = "behavior '" + l["behavior"].as<std::string>() + "': " + error;
       return std::nullopt;
     }
-    if (!covered(*behavior, why)) return std::nullopt;
+    // perturb: [{offset: {noise, scale}}, {texture: {noise}}], in order: the same as wrapping
+    // the behavior in offset() and texture() (style-format.md's table of perturbations).
+    for (const auto& entry : l["perturb"]) {
+      if (const YAML::Node o = entry["offset"])
+        behavior = Expr{"offset", 0, {*behavior, Expr{o["noise"].as<std::string>(), 0, {}}, Expr{"", o["scale"].as<double>(), {}}}};
+      else
+        behavior = Expr{"texture", 0, {*behavior, Expr{entry["texture"]["noise"].as<std::string>(), 0, {}}}};
+    }
     if (!cross_stencil && l["behavior"].as<std::string>().find("curvature") != std::string::npos) {
       why = "curvature by another estimator or stencil than the cross";
       return std::nullopt;
@@ -193,8 +201,75 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
   return r;
 }
 
-double StyleReference::eval(const Expr& e, const Surface& s, const Vec3& n, const Vec3& v) const {
+void StyleReference::set_frame(const GBufferImages& g, const Vec3& centre, double radius, double map_bias) {
+  frame_ = &g;
+  centre_ = centre;
+  radius_ = radius;
+  map_bias_ = map_bias;
+  noise_images_.clear();
+  expr_images_.clear();
+  lic_images_.clear();
+}
+
+StyleReference::Pixel StyleReference::pixel(int x, int y) const {
+  const GBufferImages& g = *frame_;
+  const float* n = g.normal.at(x, y);
+  const float* p = g.view_position.at(x, y);
+  Pixel px{x, y, {}, {}, {}};
+  px.s.n = {n[0], n[1], n[2]};
+  px.s.p = {p[0], p[1], p[2]};
+  // Each image only where the style reads it (stylrun's debug views write what it drew).
+  if (g.depth.width) {
+    px.s.depth = g.depth.at(x, y)[0];
+    px.s.kappa = mean_curvature(g, x, y, curvature_width_);
+  }
+  if (g.back_depth.width) px.s.back_depth = g.back_depth.at(x, y)[0];
+  if (g.position.width) px.s.model = {g.position.at(x, y)[0], g.position.at(x, y)[1], g.position.at(x, y)[2]};
+  px.n = unit(px.s.n, {0, 0, 1});
+  px.v = unit({-px.s.p[0], -px.s.p[1], -px.s.p[2]}, {0, 0, 1});
+  return px;
+}
+
+const std::vector<double>& StyleReference::image_of(const Expr& e) const {
+  auto it = expr_images_.find(&e);
+  if (it != expr_images_.end()) return it->second;
+  const GBufferImages& g = *frame_;
+  std::vector<double> img(static_cast<size_t>(g.normal.width) * g.normal.height, 0.0);  // 0 where not covered
+  for (int y = 0; y < g.normal.height; ++y)
+    for (int x = 0; x < g.normal.width; ++x)
+      if (g.covered(x, y)) img[static_cast<size_t>(y) * g.normal.width + x] = eval(e, pixel(x, y));
+  return expr_images_[&e] = std::move(img);
+}
+
+double StyleReference::noise_value(const std::string& name, const Expr& guide, const Pixel& p) const {
+  const Noise& n = noises_.at(name);
+  const GBufferImages& g = *frame_;
+  const size_t w = g.normal.width, at = static_cast<size_t>(p.y) * w + p.x;
+  auto& image = noise_images_[name];
+  if (image.empty()) {
+    image.assign(w * g.normal.height, 0.0);
+    for (int y = 0; y < g.normal.height; ++y)
+      for (int x = 0; x < g.normal.width; ++x) {
+        if (!g.covered(x, y)) continue;
+        const float* m = g.position.at(x, y);
+        Vec3 q{m[0], m[1], m[2]};
+        if (n.def.object_space)
+          for (int i = 0; i < 3; ++i) q[i] = (q[i] - centre_[i]) / radius_;
+        image[static_cast<size_t>(y) * w + x] = noise_at(n.def, q);
+      }
+  }
+  if (!n.lic) return image[at];
+  auto& smeared = lic_images_[{name, &guide}];
+  if (smeared.empty()) smeared.assign(image.size(), std::nan(""));
+  if (std::isnan(smeared[at]))
+    smeared[at] = lic_at(*n.lic, image, n.lic->tangent ? image : image_of(guide), g, p.x, p.y);
+  return smeared[at];
+}
+
+double StyleReference::eval(const Expr& e, const Pixel& px) const {
   if (e.name.empty()) return e.number;
+  const Surface& s = px.s;
+  const Vec3 &n = px.n, &v = px.v;
   const auto light = [&]() -> const Vec3& {
     // One-light shorthand: with exactly one light its name may be left out.
     if (e.args.empty()) return lights_.begin()->second;
@@ -212,36 +287,38 @@ double StyleReference::eval(const Expr& e, const Surface& s, const Vec3& n, cons
     return s.back_depth > 0 ? std::min(std::abs(s.depth - s.back_depth) / thickness_range_, 1.0) : 0.0;
   if (e.name == "multiply") {
     double p = 1;
-    for (const Expr& a : e.args) p *= eval(a, s, n, v);
+    for (const Expr& a : e.args) p *= eval(a, px);
     return p;
   }
   if (e.name == "screen") {
     double p = 1;
-    for (const Expr& a : e.args) p *= 1 - eval(a, s, n, v);
+    for (const Expr& a : e.args) p *= 1 - eval(a, px);
     return 1 - p;
   }
-  if (e.name == "invert") return 1 - eval(e.args[0], s, n, v);
+  if (e.name == "invert") return 1 - eval(e.args[0], px);
   if (e.name == "map") {
     const Map& m = maps_.at(e.args[1].name);
-    return lookup(m.texels, m.constant, eval(e.args[0], s, n, v))[0];
+    return lookup(m.texels, m.constant, eval(e.args[0], px) + map_bias_)[0];
   }
+  if (e.name == "offset")
+    return std::clamp(eval(e.args[0], px) + e.args[2].number * (noise_value(e.args[1].name, e.args[0], px) - 0.5), 0.0, 1.0);
+  if (e.name == "texture") return eval(e.args[0], px) * noise_value(e.args[1].name, e.args[0], px);
   throw std::runtime_error("unknown behavior " + e.name);
 }
 
-Value StyleReference::shade(const Surface& s) const {
-  const Vec3 n = unit(s.n, {0, 0, 1});
-  const Vec3 v = unit({-s.p[0], -s.p[1], -s.p[2]}, {0, 0, 1});
+Value StyleReference::shade(int x, int y) const {
+  const Pixel px = pixel(x, y);
   Value stack{0, 0, 0, 0};  // straight colour and alpha, from transparent black
   for (const Layer& l : layers_) {
-    double value = eval(l.behavior, s, n, v);
+    double value = eval(l.behavior, px);
     if (!l.value_map.empty()) {
       const Map& m = maps_.at(l.value_map);
-      value = lookup(m.texels, m.constant, value)[0];
+      value = lookup(m.texels, m.constant, value + map_bias_)[0];
     }
     Value src{value, value, value, 1};
     if (!l.color_map.empty()) {
       const Map& m = maps_.at(l.color_map);
-      src = lookup(m.texels, m.constant, value);
+      src = lookup(m.texels, m.constant, value + map_bias_);
     }
     const double as = src[3] * l.opacity, ab = stack[3];
     const double ao = as + ab * (1 - as);

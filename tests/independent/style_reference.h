@@ -7,9 +7,11 @@
 // wrongly or loses a blend mode disagrees with it.
 //
 // Covered: diffuse, specular, silhouette, curvature (its cross stencil, gbuffer_reference.h),
-// thickness, multiply (and *), screen, invert, map, value and colour maps, opacity, enabled,
-// every blend mode. Not yet: noise (offset, texture, perturb), LIC, and curvature's other
-// estimators and stencils: a style using one is reported as not covered.
+// thickness, multiply (and *), screen, invert, map, solid noise (offset, texture, perturb;
+// noise_reference.h) and its line integral convolution (lic_reference.h), value and colour
+// maps, opacity, enabled, every blend mode. Not covered: curvature's other estimators and
+// stencils, quality.noise_subpixel: drop and quality.lic_field: half: a style using one is
+// reported as not covered.
 #include <array>
 #include <filesystem>
 #include <map>
@@ -18,15 +20,18 @@
 #include <vector>
 
 #include "exact_maps.h"
+#include "gbuffer_reference.h"
+#include "lic_reference.h"
+#include "noise_reference.h"
 
 namespace independent {
 
 using Vec3 = std::array<double, 3>;
 
-// What a pixel's parametrizations read: its view-space normal and position, curvature's kappa
-// and the front and back depths.
+// What a pixel's parametrizations read: its view-space normal and position, curvature's kappa,
+// the front and back depths and the model-space position (noise).
 struct Surface {
-  Vec3 n, p;
+  Vec3 n, p, model{0, 0, 0};
   double kappa = 0, depth = 0, back_depth = 0;
 };
 
@@ -42,10 +47,13 @@ class StyleReference {
   // nullopt with `why` set when the style uses what the reference does not cover yet.
   static std::optional<StyleReference> load(const std::filesystem::path& path, const std::array<double, 9>& view,
                                             std::string& why);
-  // Straight RGBA at a covered pixel (perspective view).
-  Value shade(const Surface& s) const;
-  // quality.curvature_width: the stencil's reach in pixels.
-  int curvature_width() const { return curvature_width_; }
+  // The frame to shade: the G-buffer stylrun drew (kept by pointer) and the object's bounding
+  // sphere, which places object-space noise. `map_bias` is added to every map lookup's
+  // parameter: at a hard step of a map, a parameter that float32 and double compute an ulp
+  // apart takes either side's colour, and both are right; evaluating at +-1e-4 brackets that.
+  void set_frame(const GBufferImages& g, const Vec3& centre, double radius, double map_bias = 0);
+  // Straight RGBA at covered pixel (x, y) of the frame (perspective view).
+  Value shade(int x, int y) const;
 
  private:
   struct Map {
@@ -53,16 +61,37 @@ class StyleReference {
     bool constant = false;
   };
   struct Layer {
-    Expr behavior;
+    Expr behavior;  // with its perturbations folded in as offset() and texture()
     std::string value_map, color_map, blend = "normal";
     double opacity = 1;
   };
-  double eval(const Expr& e, const Surface& s, const Vec3& n, const Vec3& v) const;
+  struct Noise {
+    NoiseDef def;
+    std::optional<LicDef> lic;
+  };
+  struct Pixel {
+    int x, y;
+    Surface s;
+    Vec3 n, v;  // unit normal and view vector
+  };
+  Pixel pixel(int x, int y) const;
+  double eval(const Expr& e, const Pixel& p) const;
+  // d_N at the pixel: the noise, or its convolution along the gradient of `guide` (the
+  // expression it perturbs). Images are computed once per frame, when first needed.
+  double noise_value(const std::string& name, const Expr& guide, const Pixel& p) const;
+  const std::vector<double>& image_of(const Expr& e) const;
   std::map<std::string, Vec3> lights_;  // view space, unit
   std::map<std::string, Map> maps_;
+  std::map<std::string, Noise> noises_;
   std::vector<Layer> layers_;
   double curvature_scale_ = 1, thickness_range_ = 1;
   int curvature_width_ = 1;
+  const GBufferImages* frame_ = nullptr;
+  Vec3 centre_{0, 0, 0};
+  double radius_ = 1, map_bias_ = 0;
+  mutable std::map<std::string, std::vector<double>> noise_images_;
+  mutable std::map<const Expr*, std::vector<double>> expr_images_;   // a LIC guide over the frame
+  mutable std::map<std::pair<std::string, const Expr*>, std::vector<double>> lic_images_;  // NaN: not yet
 };
 
 // The behavior grammar of docs/style-format.md; nullopt with `error` set on a syntax error.

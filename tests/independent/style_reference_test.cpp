@@ -38,28 +38,37 @@ Agreement compare(const fs::path& style, const std::string& mesh, const fs::path
   if (!reference) return a;
   GBufferImages g;
   g.normal = read_image(dir / "views" / "gbuffer_normal.exr");
-  g.position = read_image(dir / "views" / "view_position.exr");
-  // Drawn only for a style that reads them (curvature, thickness): empty otherwise.
-  if (fs::exists(dir / "views" / "gbuffer_depth.exr")) g.depth = read_image(dir / "views" / "gbuffer_depth.exr");
-  if (fs::exists(dir / "views" / "gbuffer_back_depth.exr")) g.back_depth = read_image(dir / "views" / "gbuffer_back_depth.exr");
+  g.view_position = read_image(dir / "views" / "view_position.exr");
+  // Drawn only for a style that reads them (curvature, thickness, noise, tangent LIC): empty otherwise.
+  for (auto [image, file] : {std::pair{&g.depth, "gbuffer_depth.exr"}, {&g.back_depth, "gbuffer_back_depth.exr"},
+                             {&g.position, "gbuffer_position.exr"}, {&g.tangent, "gbuffer_tangent.exr"}})
+    if (fs::exists(dir / "views" / file)) *image = read_image(dir / "views" / file);
   const Image out = read_image(dir / "out.exr");
-  EXPECT_TRUE(g.normal.width == out.width && g.position.width == out.width && out.width == 160) << style;
-  if (g.normal.width != out.width || g.position.width != out.width) return a;
-  for (int y = 0; y < out.height; ++y)
-    for (int x = 0; x < out.width; ++x) {
-      const float* n = g.normal.at(x, y);
-      if (!(n[3] > 0.5f)) continue;
-      const float* p = g.position.at(x, y);
-      Surface s{{n[0], n[1], n[2]}, {p[0], p[1], p[2]}};
-      if (g.depth.width == out.width) {
-        s.depth = g.depth.at(x, y)[0];
-        s.kappa = mean_curvature(g, x, y, reference->curvature_width());
+  EXPECT_TRUE(g.normal.width == out.width && g.view_position.width == out.width && out.width == 160) << style;
+  if (g.normal.width != out.width || g.view_position.width != out.width) return a;
+  // The reference plain and with its map lookups moved by -+1e-4: a pixel is within the
+  // tolerance of the range the three span (style_reference.h, set_frame).
+  const auto& object = view["object"];
+  const Vec3 centre{object["center"][0], object["center"][1], object["center"][2]};
+  std::vector<Value> low(static_cast<size_t>(out.width) * out.height), high = low;
+  for (double bias : {0.0, -1e-4, 1e-4}) {
+    reference->set_frame(g, centre, object["radius"], bias);
+    size_t i = 0;
+    for (int y = 0; y < out.height; ++y)
+      for (int x = 0; x < out.width; ++x, ++i) {
+        if (!g.covered(x, y)) continue;
+        const Value v = reference->shade(x, y);
+        if (bias == 0) low[i] = high[i] = v;
+        for (int c = 0; c < 4; ++c) low[i][c] = std::min(low[i][c], v[c]), high[i][c] = std::max(high[i][c], v[c]);
       }
-      if (g.back_depth.width == out.width) s.back_depth = g.back_depth.at(x, y)[0];
-      const Value want = reference->shade(s);
+  }
+  size_t i = 0;
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x, ++i) {
+      if (!g.covered(x, y)) continue;
       const float* got = out.at(x, y);
       double e = 0;
-      for (int c = 0; c < 4; ++c) e = std::max(e, std::abs(static_cast<double>(got[c]) - want[c]));
+      for (int c = 0; c < 4; ++c) e = std::max({e, low[i][c] - got[c], got[c] - high[i][c]});
       ++a.covered;
       a.within += e <= 2.0 / 255;
       if (e > a.worst) a = {a.covered, a.within, e, x, y};
@@ -81,10 +90,10 @@ TEST(StyleReference, ParsesTheGrammarOfTheDocs) {
   EXPECT_FALSE(parse_behavior("a b", error));
 }
 
-// The corpus, each style the reference covers: 99.9 % of the covered pixels within 2/255
-// (measured: 24 styles on two meshes, all within but one pixel in each of one generated style's
-// images, 2.18/255 at worst). The margin is for a constant map's nearest texel, where the float
-// and the double input may fall on either side of a texel boundary.
+// The corpus, each style the reference covers: 99.9 % of the covered pixels within 2/255 of the
+// reference's range (measured: 34 styles on two meshes, all within but one pixel of one
+// generated style, 6.1/255). The margin is for what the +-1e-4 range does not bracket: a
+// parameter carried through two steep maps (that style: a 1000-texel ramp into a constant map).
 TEST(StyleReference, StylrunAgreesWithTheStyleEvaluatedFromItsFile) {
   const fs::path dir = fs::temp_directory_path() / ("style-reference-" + std::to_string(getpid()));
   fs::create_directories(dir);
@@ -97,6 +106,7 @@ TEST(StyleReference, StylrunAgreesWithTheStyleEvaluatedFromItsFile) {
       std::string skipped;
       const Agreement a = compare(style, mesh, dir, skipped);
       if (!skipped.empty()) {
+        std::cout << style.filename().string() << ": not covered: " << skipped << "\n";
         ++not_covered;
         break;
       }
@@ -111,7 +121,7 @@ TEST(StyleReference, StylrunAgreesWithTheStyleEvaluatedFromItsFile) {
     }
   }
   std::cout << checked << " style and mesh pairs checked, " << not_covered << " styles not covered yet\n";
-  EXPECT_GE(checked, 10);
+  EXPECT_GE(checked, 60);
   fs::remove_all(dir);
 }
 

@@ -14,6 +14,8 @@ const MutantInfo kMutants[] = {
     {"parser-drops-last-factor", "expr/expr_parser.cpp", "a * b * c parses as a * b: the last factor of a product of three or more is lost"},
     {"resolve-swaps-lights", "resolve/resolve_lights.cpp", "the first two lights exchange their directions"},
     {"resolve-flips-elevation", "resolve/resolve_lights.cpp", "elevation is measured below the XZ plane instead of above"},
+    {"resolve-noise-drops-octave", "resolve/resolve_noise.cpp", "a gradient noise of several octaves loses its finest"},
+    {"resolve-lic-steps-off-by-one", "resolve/resolve_noise.cpp", "a LIC takes one sample fewer each way than its `steps` (in the module: validation follows it)"},
     {"lower-drops-opacity", "lower/lower.cpp", "every layer is lowered at opacity 1"},
     {"lower-keeps-disabled", "lower/lower.cpp", "`enabled: false` layers are lowered as enabled"},
     {"lower-flips-curvature", "lower/lower.cpp", "the curvature_scale parameter is lowered with its sign flipped: convex reads as concave"},

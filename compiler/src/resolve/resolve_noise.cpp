@@ -2,6 +2,7 @@
 #include "resolve/keys.h"
 #include "resolve/sections.h"
 #include "resolve/values.h"
+#include "mutants/mutants.h"
 
 namespace stylc {
 namespace {
@@ -34,7 +35,8 @@ const KeyRule<Lic> kLicKeys[] = {
      }},
     {"steps", false,
      [](ResolveContext& ctx, const SNode& v, Lic& l) {
-       if (auto x = read_integer(ctx, v, "lic steps", 1, 64)) l.steps = static_cast<int>(*x);
+       if (auto x = read_integer(ctx, v, "lic steps", 1, 64))
+         l.steps = static_cast<int>(*x) - (mutant("resolve-lic-steps-off-by-one") && *x > 1 ? 1 : 0);
      }},
 };
 
@@ -53,7 +55,8 @@ const KeyRule<NoiseDraft> kNoiseKeys[] = {
     {"octaves", false,
      [](ResolveContext& ctx, const SNode& v, NoiseDraft& d) {
        d.gradient_only.push_back(&v);
-       if (auto x = read_integer(ctx, v, "noise octaves", 1, 16)) d.noise.octaves = static_cast<int>(*x);
+       if (auto x = read_integer(ctx, v, "noise octaves", 1, 16))
+         d.noise.octaves = static_cast<int>(*x) - (mutant("resolve-noise-drops-octave") && *x > 1 ? 1 : 0);
      }},
     {"lacunarity", false,
      [](ResolveContext& ctx, const SNode& v, NoiseDraft& d) {
