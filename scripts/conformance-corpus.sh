@@ -60,7 +60,8 @@ check_s=$(($(date +%s) - started - write_s))
 tail -1 "$table"
 grep -E ' FAIL' "$table" | head -20 || true
 if [[ -z ${CORPUS_NO_DOC:-} ]]; then
-  passes=$(awk 'NR > 2 && NF >= 6 && $2 ~ /^[0-9]+$/ { n[$2]++ } END { for (k in n) printf "%s%d with %d pass%s", (c++ ? ", " : ""), n[k], k, (k == 1 ? "" : "es") }' "$table")
+  passes=$(awk 'NR > 2 && NF >= 6 && $2 ~ /^[0-9]+$/ { print $2 }' "$table" | sort -n | uniq -c |
+    awk '{ printf "%s%d with %d pass%s", (NR > 1 ? ", " : ""), $1, $2, ($2 == 1 ? "" : "es") }')
   mesa=$(dpkg-query -W -f='${Version}' mesa-vulkan-drivers 2>/dev/null || echo unknown)
   summary="Last run ($(date -u +%Y-%m-%d), $(nproc) cores, Mesa $mesa, lavapipe): $written entries from $(ls styles/*.yaml | wc -l) example styles (on the knot) and $GENERATED generated ones (seeds $SEED to $((SEED + GENERATED - 1)), each on the knot from the view the generator gives it), $SIZE: $passes. Refused because lavapipe itself does not pass them: ${#refused[@]}${refused:+ (${refused[*]})}. Written in $write_s s, replayed in $check_s s.
 

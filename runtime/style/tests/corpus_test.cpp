@@ -1,7 +1,8 @@
 // The conformance corpus as a driver developer uses it: entries written by --write-corpus replay
 // on lavapipe and pass; an entry whose inputs no longer produce its expected image fails its row
 // (and the run) while the others still pass; an entry that names a file outside its folder is
-// refused; an entry is written once, completely or not at all.
+// refused; an entry is written once, completely or not at all, and only for a frame that covers
+// pixels.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -89,6 +90,12 @@ TEST(Corpus, AnEntryReadsOnlyItsOwnFolderAndIsWrittenOnce) {
   r = run("--check-corpus " + dir.path().string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("\"stylc_corpus\" must be 1"), std::string::npos) << r.out;
+
+  // A frame that compares nothing is no entry: the plane seen edge-on from behind covers no pixel.
+  r = run("styles/toon.yaml --mesh builtin:plane --camera 165,15 --size 32x32 --write-corpus " + (dir / "empty").string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("covers no pixel"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "empty"));
 
   EXPECT_EQ(run("--check-corpus " + (dir / "nothing").string()).status, 1);
   // A replay takes only --device; a corpus entry is one frame of a deferred STYLE.yaml.
