@@ -9,5 +9,5 @@ void main() {
 {{inputs}}
   vec4 stack = vec4(0.0);  // premultiplied RGBA; the stack starts transparent black
 {{layers}}
-  out_color = stylc_output(stack);
+  out_color = {{output}};
 }

@@ -22,7 +22,7 @@ vec4 stylc_shade(StylcSurface s) {
 {{inputs}}
   vec4 stack = vec4(0.0);  // premultiplied RGBA; the stack starts transparent black
 {{layers}}
-  return stylc_output(stack);
+  return {{output}};
 }
 
 void main() {

@@ -18,7 +18,15 @@
 @color_nearest: stylc_map_nearest({{row}}, {{res}}, {{a}})
 @color_grey: vec4(vec3({{a}}), 1.0)
 @layer_normal: stack = stylc_source_over(stack, {{color}}.rgb, {{color}}.a * {{opacity}}, {{color}}.rgb);
-@layer_blend: stack = stylc_source_over(stack, {{color}}.rgb, {{color}}.a * {{opacity}}, mix({{color}}.rgb, stylc_blend_{{mode}}(stylc_backdrop(stack), {{color}}.rgb), stack.a));
+@layer_blend: stack = stylc_source_over(stack, {{color}}.rgb, {{color}}.a * {{opacity}}, mix({{color}}.rgb, stylc_blend_{{mode}}({{cb}}, {{cs}}), stack.a));
+// Over an opaque base (the first layer covers the pixel: opacity 1, every texel of its colour
+// map opaque, or grey) the stack's alpha stays 1: source-over is then a mix of straight colours,
+// and neither the backdrop nor the output divides by alpha.
+@layer_opaque_base: stack = vec4({{color}}.rgb, 1.0);
+@layer_normal_opaque: stack.rgb = mix(stack.rgb, {{color}}.rgb, clamp({{color}}.a * {{opacity}}, 0.0, 1.0));
+@layer_blend_opaque: stack.rgb = mix(stack.rgb, stylc_blend_{{mode}}({{cb}}, {{cs}}), clamp({{color}}.a * {{opacity}}, 0.0, 1.0));
+@output: stylc_output(stack)
+@output_opaque: vec4(clamp(stack.rgb, 0.0, 1.0), 1.0)
 // G-buffer reads at the top of main(), each emitted only when a live node needs it.
 @input_size: ivec2 size = textureSize(g_normal, 0);
 @input_normal: vec4 normal_px = texelFetch(g_normal, px, 0);

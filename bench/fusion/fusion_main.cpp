@@ -32,16 +32,20 @@ constexpr double kImageTolerance = 2.0 / 255;  // the bar `stylrun --validate` u
 struct Study {
   fs::path style;        // relative to the source folder
   fs::path handwritten;  // empty: none
+  // stylc's shader for the style as it was before the opaque-stack specialization (the golden of
+  // 2026-12-17), frozen: what the generated code gained is measured against it in the same run.
+  fs::path baseline;
   double goal = 0;       // required per-layer / fused ratio; 0: none
   const char* goal_text = "";
 };
 
 const Study kStudies[] = {
-    {"styles/toon.yaml", "bench/fusion/handwritten/toon.frag"},
-    {"styles/edge-light.yaml", "bench/fusion/handwritten/edge-light.frag"},
-    {"styles/curvature-highlight.yaml", "bench/fusion/handwritten/curvature-highlight.frag"},
-    {"bench/fusion/four-independent.yaml", "", 1.4, "four independent layers: fused >= 1.4x faster than per-layer"},
-    {"bench/fusion/four-shared.yaml", "", 2.0, "four layers sharing parametrizations: fused >= 2x faster than per-layer"},
+    {"styles/toon.yaml", "bench/fusion/handwritten/toon.frag", "bench/fusion/baseline/toon.frag"},
+    {"styles/edge-light.yaml", "bench/fusion/handwritten/edge-light.frag", "bench/fusion/baseline/edge-light.frag"},
+    {"styles/curvature-highlight.yaml", "bench/fusion/handwritten/curvature-highlight.frag",
+     "bench/fusion/baseline/curvature-highlight.frag"},
+    {"bench/fusion/four-independent.yaml", "", "", 1.4, "four independent layers: fused >= 1.4x faster than per-layer"},
+    {"bench/fusion/four-shared.yaml", "", "", 2.0, "four layers sharing parametrizations: fused >= 2x faster than per-layer"},
 };
 
 stylc::CompileResult compile_text(const fs::path& path, const std::string& text, bool optimize = false,
@@ -99,6 +103,10 @@ struct Case {
   std::unique_ptr<ExtraPass> fused_builtin;
   size_t builtin_instructions = 0;
   bench::Timing pair_builtin_ms;
+  std::unique_ptr<ExtraPass> baseline;  // the frozen shader of Study::baseline
+  size_t baseline_instructions = 0;
+  bench::Timing pair_baseline_ms;
+  ImageDiff baseline_diff;
   std::vector<std::vector<double>> layer_pass_ms;  // every call, warm-up rounds included
   bench::Timing fused_ms, renderer_ms, layers_ms, hand_ms, optimized_ms;
   bench::Timing pair_fused_ms, pair_hand_ms;  // the focused fused-against-hand-written rounds
@@ -167,6 +175,14 @@ void build_case(Case& c, const bench::Scene& scene, const bench::Options& opt) {
     c.fused_builtin = std::make_unique<ExtraPass>(ctx, *c.builtin_plan, c.fused->renderer());
     c.fused_builtin->set_frame(frame);
     c.fused_builtin->run(c.scissor);
+  }
+  if (!c.study.baseline.empty()) {
+    const auto spirv = glsl_to_spirv(read_text(fs::path(bench::source_dir()) / c.study.baseline), c.study.baseline.string());
+    c.baseline_instructions = stylc::spirv_instruction_count(spirv);
+    c.baseline = std::make_unique<ExtraPass>(ctx, *c.hand_plan, c.fused->renderer(), spirv);
+    c.baseline->set_frame(frame);
+    c.baseline->run(c.scissor);
+    c.baseline_diff = image_diff(c.baseline->read_back(), fused_image, kImageTolerance);
   }
 }
 
@@ -301,29 +317,37 @@ std::string report(const std::vector<Case>& cases, const bench::Options& opt, co
     if (c.layers.size() == 1)
       md << "- (" << c.name << " has one layer: its per-layer pass runs the fused shader itself, so its per-layer ÷ fused, "
          << ci_text(ratio_ci(c.fused_ms, c.layers_ms), 3) << ", is another such check.)\n";
-  md << "\nFused against hand-written is a 5 % question, finer than the scatter of the main rounds, so it is measured "
-        "again on its own: the two alone, with the fused shader also compiled with `acos: builtin` (all three through "
-        "the same pass mechanism), alternating, "
+  md << "\nFused against hand-written is a 3 % question, finer than the scatter of the main rounds, so it is measured "
+        "again on its own: the two alone, with the fused shader also compiled with `acos: builtin`, and the frozen "
+        "baseline (`bench/fusion/baseline/`: stylc's shader before the opaque-stack specialization), all four through "
+        "the same pass mechanism, alternating, "
      << 3 * opt.repeats << " rounds per style.\n\n";
   for (const Case& c : cases) {
     if (!c.hand) continue;
     const RatioCi r = ratio_ci(c.pair_hand_ms, c.pair_fused_ms);
-    md << "- " << c.name << ", fused within 5 % of hand-written: **" << verdict(r, 1.05, false) << "**: fused takes "
+    md << "- " << c.name << ", fused within 3 % of hand-written: **" << verdict(r, 1.03, false) << "**: fused takes "
        << ci_text(r, 3) << " the hand-written time; fused " << spread(c.pair_fused_ms) << " ms, hand-written "
        << spread(c.pair_hand_ms) << " ms; SPIR-V " << c.fused_instructions << " against " << c.hand_instructions
        << " instructions.\n";
+    if (c.baseline)
+      md << "  - against the frozen baseline: fused takes " << ci_text(ratio_ci(c.pair_baseline_ms, c.pair_fused_ms), 3)
+         << " its time (" << spread(c.pair_baseline_ms) << " ms, " << c.baseline_instructions
+         << " SPIR-V instructions; image " << diff_text(c.baseline_diff) << "); the baseline takes "
+         << ci_text(ratio_ci(c.pair_hand_ms, c.pair_baseline_ms), 3) << " the hand-written time.\n";
     const RatioCi b = ratio_ci(c.pair_hand_ms, c.pair_builtin_ms);
     md << "  - with `acos: builtin` (the driver's acos, which the hand-written shader calls; stylc's default is a "
           "float32-accurate polynomial): **"
-       << verdict(b, 1.05, false) << "**: " << ci_text(b, 3) << " the hand-written time, " << spread(c.pair_builtin_ms)
+       << verdict(b, 1.03, false) << "**: " << ci_text(b, 3) << " the hand-written time, " << spread(c.pair_builtin_ms)
        << " ms, " << c.builtin_instructions << " SPIR-V instructions.\n";
   }
-  md << "\nWhere fused and hand-written differ: stylc's shader is generic where the hand-written one uses what it knows "
-        "about the style — the stack is composited premultiplied with a division for every blend's backdrop and for "
-        "the output (hand-written: the base is opaque, so no alpha at all), every normal is normalized with a "
+  md << "\nWhere fused and hand-written still differ: stylc's acos is a float32-accurate polynomial by default "
+        "(`acos: builtin` above is the driver's, which Vulkan bounds only loosely), every normal is normalized with a "
         "fallback for zero and NaN vectors (hand-written: covered pixels have unit normals), the view vector "
-        "selects between perspective and orthographic, map lookups floor and clamp their texel index, and each "
-        "curvature neighbour is normalized with a fallback. The image is the same either way (columns above).\n";
+        "selects between perspective and orthographic, map lookups clamp their parameter and texel index even for a "
+        "NaN, and each curvature neighbour is normalized with a fallback. Over an opaque base layer stylc now keeps "
+        "the stack as straight colour with no alpha and no division, as the hand-written shaders do; before, the "
+        "stack was composited premultiplied with a division for every blend's backdrop and for the output (the "
+        "frozen baseline). The image is the same either way (columns above).\n";
   return md.str();
 }
 
@@ -379,11 +403,13 @@ int main(int argc, char** argv) try {
     if (!c.hand) continue;
     const std::vector<bench::Timing> p = bench::measure_interleaved(
         {[&c] { return value(c.fused_pass->run(c.scissor)); }, [&c] { return value(c.hand->run(c.scissor)); },
-         [&c] { return value(c.fused_builtin->run(c.scissor)); }},
+         [&c] { return value(c.fused_builtin->run(c.scissor)); },
+         [&c] { return c.baseline ? value(c.baseline->run(c.scissor)) : 0.0; }},
         3 * opt.repeats, opt.warmup);
     c.pair_fused_ms = p[0];
     c.pair_hand_ms = p[1];
     c.pair_builtin_ms = p[2];
+    c.pair_baseline_ms = p[3];
   }
   bench::write_text_file((fs::path(opt.out) / "fusion.md").string(), report(cases, opt, scene));
   std::printf("wrote %s/fusion.md\n", opt.out.c_str());

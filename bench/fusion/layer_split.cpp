@@ -57,6 +57,11 @@ vec3 bench_blend_overlay(vec3 cb, vec3 cs) {
   return mix(bench_blend_multiply(cs, 2.0 * cb), bench_blend_screen(cs, 2.0 * cb - 1.0), greaterThan(cb, vec3(0.5)));
 }
 vec3 bench_backdrop(vec4 stack) { return stack.a > 0.0 ? clamp(stack.rgb / stack.a, 0.0, 1.0) : vec3(0.0); }
+vec4 bench_source_over(vec4 stack, vec3 cs, float as, vec3 mixed) {
+  as = clamp(as, 0.0, 1.0);
+  return vec4(as * mixed + (1.0 - as) * stack.rgb, as + stack.a * (1.0 - as));
+}
+vec4 bench_output(vec4 stack) { return vec4(bench_backdrop(stack), clamp(stack.a, 0.0, 1.0)); }
 )";
 
 // The arguments of the call whose "(" is at `open`, split at top-level commas; `close` is
@@ -79,7 +84,28 @@ std::vector<std::string> call_arguments(const std::string& s, size_t open, size_
 
 }  // namespace
 
-std::string start_from_previous(const std::string& glsl, unsigned binding, const std::string& blend) {
+// An opaque layer alone is written over an opaque base (templates/nodes.glsl, layer_opaque_base):
+// stylc drops the compositing it does not need. Here the layer lies over the composite so far, so
+// it is put back in the generic form, with the benchmark's own copies of the functions.
+std::string generic_stack(const std::string& glsl) {
+  const std::string base = "  stack = vec4(", opaque_output = "out_color = vec4(clamp(stack.rgb, 0.0, 1.0), 1.0);";
+  const size_t at = glsl.find(base), out = glsl.find(opaque_output);
+  if (at == std::string::npos || out == std::string::npos) return glsl;
+  const size_t end = glsl.find(".rgb, 1.0);", at);
+  if (end == std::string::npos) throw std::runtime_error("stylc's opaque base layer is no longer vec4(C.rgb, 1.0)");
+  const std::string color = glsl.substr(at + base.size(), end - at - base.size());
+  std::string s = glsl;
+  s.replace(out, opaque_output.size(), "out_color = bench_output(stack);");
+  s.replace(at, end + std::string(".rgb, 1.0);").size() - at,
+            "  stack = stylc_source_over(stack, " + color + ".rgb, " + color + ".a * 1.0, " + color + ".rgb);");
+  return s;
+}
+
+std::string start_from_previous(const std::string& original, unsigned binding, const std::string& blend) {
+  // Over an opaque base, the layers above it write `stack.rgb = ...`: not a one-layer shader.
+  if (original.find("  stack.rgb = ") != std::string::npos)
+    throw std::runtime_error("stylc's shader composites more than one layer: this benchmark rewrites one-layer shaders");
+  const std::string glsl = generic_stack(original);
   const std::string stack_init = "vec4 stack = vec4(0.0);";
   const std::string output_decl = "layout(location = 0) out vec4 out_color;";
   const std::string composite = "stack = stylc_source_over(";
@@ -97,6 +123,8 @@ std::string start_from_previous(const std::string& glsl, unsigned binding, const
     args[3] = " mix(" + cs + ", bench_blend_" + blend + "(bench_backdrop(stack), " + cs + "), stack.a)";
     s.replace(open + 1, close - open - 1, args[0] + "," + args[1] + "," + args[2] + "," + args[3]);
   }
+  const size_t named = s.find("stack = stylc_source_over(");
+  s.replace(named, std::string("stack = stylc_source_over(").size(), "stack = bench_source_over(");
   s.replace(init, stack_init.size(),
             "vec4 bench_prev = texelFetch(bench_previous, px, 0);\n"
             "  vec4 stack = vec4(bench_prev.rgb * bench_prev.a, bench_prev.a);  // the composite so far, premultiplied");

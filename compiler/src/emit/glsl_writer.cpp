@@ -73,10 +73,8 @@ class Writer {
       functions_.insert("composite");
     } else {
       for (size_t i = 0; i < in_.module.layers.size(); ++i) layers += layer(in_.module.layers[i], i);
-      // stylc_output() writes the stack even when no layer can show (all disabled or at opacity
-      // 0): the image is then transparent.
-      functions_.insert("composite");
     }
+    const std::string out = output();  // before the functions: it may need the compositing ones
     std::string gbuffer;
     for (GBuffer g : in_.requirements.gbuffer) gbuffer += std::string(gbuffer.empty() ? "" : ", ") + gbuffer_name(g);
     return render(in_.templates.file("fragment.glsl"),
@@ -87,7 +85,8 @@ class Writer {
                    {"declarations", declarations()},
                    {"functions", in_.templates.functions(functions_, snippet_choices(in_.module.quality), snippet_values(in_.module.quality))},
                    {"inputs", input_block},
-                   {"layers", layers}});
+                   {"layers", layers},
+                   {"output", out}});
   }
 
  private:
@@ -148,7 +147,7 @@ class Writer {
     const std::string input_block = forward_inputs();  // first: it decides the noise footprint
     std::string layers;
     for (size_t i = 0; i < in_.module.layers.size(); ++i) layers += layer(in_.module.layers[i], i);
-    functions_.insert("composite");
+    const std::string out = output();
     std::string images;
     auto reads = [&](VaryingId id) { return std::find(in_.varyings.begin(), in_.varyings.end(), id) != in_.varyings.end(); };
     const std::string varyings = varying_declarations(in_.varyings);
@@ -169,7 +168,8 @@ class Writer {
                    {"functions", in_.templates.functions(functions_, snippet_choices(in_.module.quality), snippet_values(in_.module.quality))},
                    {"inputs", input_block},
                    {"layers", layers},
-                   {"surface", surface}});
+                   {"surface", surface},
+                   {"output", out}});
   }
 
   // The material's own fragment's values, from the StylcSurface; images only for what lies at
@@ -387,6 +387,27 @@ class Writer {
     }
   }
 
+  // The first layer hides everything below it: opacity 1 and a colour every texel of whose map
+  // is opaque (after quantization), or grey. Dead-code elimination has dropped every layer under
+  // an opaque one, so only the first can be.
+  bool opaque_base() const {
+    if (in_.module.layers.empty() || in_.debug_node) return false;
+    const ir::Layer& l = in_.module.layers[0];
+    if (l.opacity != 1) return false;
+    if (l.color_map < 0) return true;
+    for (const Color& c : in_.atlas->texels(atlas_row_.at(l.color_map)))
+      if (c[3] != 1) return false;
+    return true;
+  }
+
+  // stylc_output() writes the stack even when no layer can show (all disabled or at opacity 0):
+  // the image is then transparent.
+  std::string output() {
+    if (opaque_base()) return tpl("output_opaque", {});
+    functions_.insert("composite");
+    return tpl("output", {});
+  }
+
   std::string layer(const ir::Layer& l, size_t index) {
     std::string out = "\n  // layer '" + comment_text(l.name) + "' (" + comment_text(in_.source_name) + ":" +
                       std::to_string(l.span.line) + ")";
@@ -404,19 +425,22 @@ class Writer {
     const bool medium = in_.module.quality.precision == Quality::Precision::Medium;
     out += std::string("  ") + (medium ? "mediump " : "") + "vec4 " + color + " = " +
            (l.color_map >= 0 ? map_lookup("color", l.color_map, v) : tpl("color_grey", {{"a", v}})) + ";\n";
-    functions_.insert("composite");
+    const bool opaque = opaque_base();
     std::map<std::string, std::string> values{{"color", color}, {"opacity", glsl_float(l.opacity)}};
-    if (mode == BlendMode::Normal) {
-      out += "  " + tpl("layer_normal", values) + "\n";
+    if (index == 0 && opaque) {
+      out += "  " + tpl("layer_opaque_base", values) + "\n";
+    } else if (mode == BlendMode::Normal) {
+      if (!opaque) functions_.insert("composite");
+      out += "  " + tpl(opaque ? "layer_normal_opaque" : "layer_normal", values) + "\n";
     } else {
+      if (!opaque) functions_.insert("composite");
       values["mode"] = blend_name(mode);
+      // B(backdrop, source): over an opaque stack the backdrop is the stack's colour itself.
+      values["cb"] = opaque ? "clamp(stack.rgb, 0.0, 1.0)" : "stylc_backdrop(stack)";
+      values["cs"] = color + ".rgb";
+      if (mutant("emit-overlay-swaps-operands") && mode == BlendMode::Overlay) std::swap(values["cb"], values["cs"]);
       functions_.insert(std::string("blend_") + blend_name(mode));
-      std::string line = tpl("layer_blend", values);
-      if (mutant("emit-overlay-swaps-operands") && mode == BlendMode::Overlay) {
-        const std::string right = "stylc_backdrop(stack), " + color + ".rgb", swapped = color + ".rgb, stylc_backdrop(stack)";
-        line.replace(line.find(right), right.size(), swapped);
-      }
-      out += "  " + line + "\n";
+      out += "  " + tpl(opaque ? "layer_blend_opaque" : "layer_blend", values) + "\n";
     }
     return out;
   }

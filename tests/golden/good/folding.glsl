@@ -16,24 +16,6 @@ vec3 stylc_blend_add(vec3 cb, vec3 cs) {
   return min(cb + cs, vec3(1.0));
 }
 
-// W3C Compositing and Blending Level 1: source-over with a separable blend mode B,
-//   co = as * ((1 - ab) cs + ab B(cb, cs)) + (1 - as) ab cb,  ao = as + ab (1 - as),
-// kept premultiplied (stack.rgb = ab cb) so no division happens until the end. `mixed` is
-// (1 - ab) cs + ab B(cb, cs), which is cs for the normal mode.
-vec4 stylc_source_over(vec4 stack, vec3 cs, float as, vec3 mixed) {
-  as = clamp(as, 0.0, 1.0);
-  return vec4(as * mixed + (1.0 - as) * stack.rgb, as + stack.a * (1.0 - as));
-}
-
-vec3 stylc_backdrop(vec4 stack) {
-  return stack.a > 0.0 ? clamp(stack.rgb / stack.a, 0.0, 1.0) : vec3(0.0);
-}
-
-// Straight (not premultiplied) alpha, as PNG and the manifest's output expect.
-vec4 stylc_output(vec4 stack) {
-  return vec4(stylc_backdrop(stack), clamp(stack.a, 0.0, 1.0));
-}
-
 // quality.curvature_mapping: exact. 0.5 (1 + tanh y) written as the logistic 1 / (1 + exp(-2y)):
 // no tanh overflow, and the exponent is clamped so exp stays finite for any curvature scale.
 float stylc_curvature_map(float y) {
@@ -151,13 +133,13 @@ void main() {
   float p1 = stylc_silhouette(n, v);
   float p3 = p0 * p1 * 0.9019608;
   vec4 c0 = vec4(vec3(p3), 1.0);
-  stack = stylc_source_over(stack, c0.rgb, c0.a * 1.0, c0.rgb);
+  stack = vec4(c0.rgb, 1.0);
 
   // layer 'layer2' (tests/golden/good/folding.yaml:11): add blend, opacity 1.0, color map grey
   float p4 = stylc_curvature(px, size, n, depth, u.curvature_scale);
   float p6 = 1.0 - (1.0 - p4) * (1.0 - 0.25);
   vec4 c1 = vec4(vec3(p6), 1.0);
-  stack = stylc_source_over(stack, c1.rgb, c1.a * 1.0, mix(c1.rgb, stylc_blend_add(stylc_backdrop(stack), c1.rgb), stack.a));
+  stack.rgb = mix(stack.rgb, stylc_blend_add(clamp(stack.rgb, 0.0, 1.0), c1.rgb), clamp(c1.a * 1.0, 0.0, 1.0));
 
-  out_color = stylc_output(stack);
+  out_color = vec4(clamp(stack.rgb, 0.0, 1.0), 1.0);
 }

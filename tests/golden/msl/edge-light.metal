@@ -24,16 +24,16 @@ static inline __attribute__((always_inline))
 float3 stylc_safe_normalize(thread const float3& v, thread const float3& fallback)
 {
     float len2 = dot(v, v);
-    float3 _191;
+    float3 _117;
     if (len2 > 9.9999996826552253889678874634872e-21)
     {
-        _191 = v * rsqrt(len2);
+        _117 = v * rsqrt(len2);
     }
     else
     {
-        _191 = fallback;
+        _117 = fallback;
     }
-    return _191;
+    return _117;
 }
 
 static inline __attribute__((always_inline))
@@ -41,18 +41,18 @@ float3 stylc_view_vector(thread const int2& px, thread const int2& size, thread 
 {
     float2 ndc = float2((((float(px.x) + 0.5) / float(size.x)) * 2.0) - 1.0, float(STYLC_ROWS_DOWN) * (1.0 - (((float(px.y) + 0.5) / float(size.y)) * 2.0)));
     float3 p = float3((ndc * view.xy) * depth, -depth);
-    float3 _578;
+    float3 _507;
     if (view.z > 0.5)
     {
-        _578 = float3(0.0, 0.0, 1.0);
+        _507 = float3(0.0, 0.0, 1.0);
     }
     else
     {
         float3 param = -p;
         float3 param_1 = float3(0.0, 0.0, 1.0);
-        _578 = stylc_safe_normalize(param, param_1);
+        _507 = stylc_safe_normalize(param, param_1);
     }
-    return _578;
+    return _507;
 }
 
 static inline __attribute__((always_inline))
@@ -60,16 +60,16 @@ float stylc_acos(thread const float& a)
 {
     float x = fast::min(abs(a), 1.0);
     float r = sqrt(1.0 - x) * (1.5707962512969970703125 + (x * ((-0.21459989249706268310546875) + (x * (0.088999263942241668701171875 + (x * ((-0.0503127835690975189208984375) + (x * (0.03133547306060791015625 + (x * ((-0.01780898682773113250732421875) + (x * (0.0072454507462680339813232421875 + (x * (-0.001441480708308517932891845703125)))))))))))))));
-    float _462;
+    float _391;
     if (a < 0.0)
     {
-        _462 = 3.1415927410125732421875 - r;
+        _391 = 3.1415927410125732421875 - r;
     }
     else
     {
-        _462 = r;
+        _391 = r;
     }
-    return _462;
+    return _391;
 }
 
 static inline __attribute__((always_inline))
@@ -90,13 +90,6 @@ float4 stylc_map_linear(thread const int& row, thread const int& res, thread con
 }
 
 static inline __attribute__((always_inline))
-float4 stylc_source_over(thread const float4& stack, thread const float3& cs, thread float& as, thread const float3& mixed)
-{
-    as = fast::clamp(as, 0.0, 1.0);
-    return float4((mixed * as) + (stack.xyz * (1.0 - as)), as + (stack.w * (1.0 - as)));
-}
-
-static inline __attribute__((always_inline))
 float stylc_silhouette(thread const float3& n, thread const float3& v)
 {
     float param = fast::max(dot(n, v), 0.0);
@@ -108,33 +101,33 @@ float3 stylc_curvature_neighbour(thread const int2& px, thread const int2& size,
 {
     int2 q = px + int2(offset.x, offset.y * STYLC_ROWS_DOWN);
     ok = false;
-    bool _221 = any(q < int2(0));
-    bool _229;
-    if (!_221)
+    bool _148 = any(q < int2(0));
+    bool _156;
+    if (!_148)
     {
-        _229 = any(q >= size);
+        _156 = any(q >= size);
     }
     else
     {
-        _229 = _221;
+        _156 = _148;
     }
-    if (_229)
+    if (_156)
     {
         return n;
     }
     float4 nq = g_normal.read(uint2(q), 0);
     float zq = g_depth.read(uint2(q), 0).x;
-    bool _253 = nq.w > 0.5;
-    bool _264;
-    if (_253)
+    bool _181 = nq.w > 0.5;
+    bool _192;
+    if (_181)
     {
-        _264 = abs(zq - depth) <= (0.0500000007450580596923828125 * depth);
+        _192 = abs(zq - depth) <= (0.0500000007450580596923828125 * depth);
     }
     else
     {
-        _264 = _253;
+        _192 = _181;
     }
-    ok = _264;
+    ok = _192;
     float3 param = nq.xyz;
     float3 param_1 = n;
     return stylc_safe_normalize(param, param_1);
@@ -167,36 +160,36 @@ float2 stylc_curvature_derivatives(thread const int2& px, thread const int2& siz
     float3 param_3 = n;
     float param_4 = depth;
     bool param_5;
-    float3 _313 = stylc_curvature_neighbour(param, param_1, param_2, param_3, param_4, param_5, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
+    float3 _242 = stylc_curvature_neighbour(param, param_1, param_2, param_3, param_4, param_5, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
     bool ue = param_5;
-    float3 e = _313;
+    float3 e = _242;
     int2 param_6 = px;
     int2 param_7 = size;
     int2 param_8 = int2(-1, 0);
     float3 param_9 = n;
     float param_10 = depth;
     bool param_11;
-    float3 _329 = stylc_curvature_neighbour(param_6, param_7, param_8, param_9, param_10, param_11, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
+    float3 _258 = stylc_curvature_neighbour(param_6, param_7, param_8, param_9, param_10, param_11, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
     bool uw = param_11;
-    float3 west = _329;
+    float3 west = _258;
     int2 param_12 = px;
     int2 param_13 = size;
     int2 param_14 = int2(0, -1);
     float3 param_15 = n;
     float param_16 = depth;
     bool param_17;
-    float3 _344 = stylc_curvature_neighbour(param_12, param_13, param_14, param_15, param_16, param_17, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
+    float3 _273 = stylc_curvature_neighbour(param_12, param_13, param_14, param_15, param_16, param_17, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
     bool un = param_17;
-    float3 north = _344;
+    float3 north = _273;
     int2 param_18 = px;
     int2 param_19 = size;
     int2 param_20 = int2(0, 1);
     float3 param_21 = n;
     float param_22 = depth;
     bool param_23;
-    float3 _359 = stylc_curvature_neighbour(param_18, param_19, param_20, param_21, param_22, param_23, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
+    float3 _288 = stylc_curvature_neighbour(param_18, param_19, param_20, param_21, param_22, param_23, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
     bool us = param_23;
-    float3 south = _359;
+    float3 south = _288;
     float param_24 = e.x;
     bool param_25 = ue;
     float param_26 = west.x;
@@ -230,31 +223,9 @@ float stylc_curvature(thread const int2& px, thread const int2& size, thread con
 }
 
 static inline __attribute__((always_inline))
-float3 stylc_backdrop(thread const float4& stack)
-{
-    float3 _144;
-    if (stack.w > 0.0)
-    {
-        _144 = fast::clamp(stack.xyz / float3(stack.w), float3(0.0), float3(1.0));
-    }
-    else
-    {
-        _144 = float3(0.0);
-    }
-    return _144;
-}
-
-static inline __attribute__((always_inline))
 float3 stylc_blend_screen(thread const float3& cb, thread const float3& cs)
 {
     return (cb + cs) - (cb * cs);
-}
-
-static inline __attribute__((always_inline))
-float4 stylc_output(thread const float4& stack)
-{
-    float4 param = stack;
-    return float4(stylc_backdrop(param), fast::clamp(stack.w, 0.0, 1.0));
 }
 
 fragment main0_out main0(constant StyleUniforms& u [[buffer(0)]], texture2d<float> g_normal [[texture(1)]], texture2d<float> g_depth [[texture(2)]], texture2d<float> stylc_atlas [[texture(3)]], sampler g_normalSmplr [[sampler(1)]], sampler g_depthSmplr [[sampler(2)]], sampler stylc_atlasSmplr [[sampler(3)]], float4 gl_FragCoord [[position]])
@@ -285,50 +256,42 @@ fragment main0_out main0(constant StyleUniforms& u [[buffer(0)]], texture2d<floa
     int param_9 = 256;
     float param_10 = p0;
     float4 c0 = stylc_map_linear(param_8, param_9, param_10, stylc_atlas, stylc_atlasSmplr);
-    float4 param_11 = stack;
-    float3 param_12 = c0.xyz;
-    float param_13 = c0.w * 1.0;
-    float3 param_14 = c0.xyz;
-    float4 _671 = stylc_source_over(param_11, param_12, param_13, param_14);
-    stack = _671;
-    float3 param_15 = n;
-    float3 param_16 = v;
-    float p1 = stylc_silhouette(param_15, param_16);
-    int param_17 = 1;
-    int param_18 = 256;
-    float param_19 = p1;
-    float p2 = stylc_map_linear(param_17, param_18, param_19, stylc_atlas, stylc_atlasSmplr).x;
-    int2 param_20 = px;
-    int2 param_21 = size;
-    float3 param_22 = n;
-    float param_23 = depth;
-    float param_24 = u.curvature_scale;
-    float p3 = stylc_curvature(param_20, param_21, param_22, param_23, param_24, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
-    int param_25 = 2;
-    int param_26 = 256;
-    float param_27 = p3;
-    float p4 = stylc_map_linear(param_25, param_26, param_27, stylc_atlas, stylc_atlasSmplr).x;
+    stack = float4(c0.xyz, 1.0);
+    float3 param_11 = n;
+    float3 param_12 = v;
+    float p1 = stylc_silhouette(param_11, param_12);
+    int param_13 = 1;
+    int param_14 = 256;
+    float param_15 = p1;
+    float p2 = stylc_map_linear(param_13, param_14, param_15, stylc_atlas, stylc_atlasSmplr).x;
+    int2 param_16 = px;
+    int2 param_17 = size;
+    float3 param_18 = n;
+    float param_19 = depth;
+    float param_20 = u.curvature_scale;
+    float p3 = stylc_curvature(param_16, param_17, param_18, param_19, param_20, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
+    int param_21 = 2;
+    int param_22 = 256;
+    float param_23 = p3;
+    float p4 = stylc_map_linear(param_21, param_22, param_23, stylc_atlas, stylc_atlasSmplr).x;
     float p5 = 1.0 - ((1.0 - p2) * (1.0 - p4));
-    int param_28 = 3;
-    int param_29 = 256;
-    float param_30 = p0;
-    float p6 = stylc_map_linear(param_28, param_29, param_30, stylc_atlas, stylc_atlasSmplr).x;
+    int param_24 = 3;
+    int param_25 = 256;
+    float param_26 = p0;
+    float p6 = stylc_map_linear(param_24, param_25, param_26, stylc_atlas, stylc_atlasSmplr).x;
     float p7 = p5 * p6;
-    int param_31 = 4;
-    int param_32 = 256;
-    float param_33 = p7;
-    float4 c1 = stylc_map_linear(param_31, param_32, param_33, stylc_atlas, stylc_atlasSmplr);
-    float4 param_34 = stack;
-    float3 param_35 = stylc_backdrop(param_34);
-    float3 param_36 = c1.xyz;
-    float4 param_37 = stack;
-    float3 param_38 = c1.xyz;
-    float param_39 = c1.w * 1.0;
-    float3 param_40 = mix(c1.xyz, stylc_blend_screen(param_35, param_36), float3(stack.w));
-    float4 _757 = stylc_source_over(param_37, param_38, param_39, param_40);
-    stack = _757;
-    float4 param_41 = stack;
-    out.out_color = stylc_output(param_41);
+    int param_27 = 4;
+    int param_28 = 256;
+    float param_29 = p7;
+    float4 c1 = stylc_map_linear(param_27, param_28, param_29, stylc_atlas, stylc_atlasSmplr);
+    float4 _655 = stack;
+    float3 param_30 = fast::clamp(stack.xyz, float3(0.0), float3(1.0));
+    float3 param_31 = c1.xyz;
+    float3 _672 = mix(_655.xyz, stylc_blend_screen(param_30, param_31), float3(fast::clamp(c1.w * 1.0, 0.0, 1.0)));
+    stack.x = _672.x;
+    stack.y = _672.y;
+    stack.z = _672.z;
+    out.out_color = float4(fast::clamp(stack.xyz, float3(0.0), float3(1.0)), 1.0);
     return out;
 }
 

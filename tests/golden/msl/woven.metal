@@ -20,16 +20,16 @@ static inline __attribute__((always_inline))
 float3 stylc_safe_normalize(thread const float3& v, thread const float3& fallback)
 {
     float len2 = dot(v, v);
-    float3 _227;
+    float3 _153;
     if (len2 > 9.9999996826552253889678874634872e-21)
     {
-        _227 = v * rsqrt(len2);
+        _153 = v * rsqrt(len2);
     }
     else
     {
-        _227 = fallback;
+        _153 = fallback;
     }
-    return _227;
+    return _153;
 }
 
 static inline __attribute__((always_inline))
@@ -37,16 +37,16 @@ float stylc_acos(thread const float& a)
 {
     float x = fast::min(abs(a), 1.0);
     float r = sqrt(1.0 - x) * (1.5707962512969970703125 + (x * ((-0.21459989249706268310546875) + (x * (0.088999263942241668701171875 + (x * ((-0.0503127835690975189208984375) + (x * (0.03133547306060791015625 + (x * ((-0.01780898682773113250732421875) + (x * (0.0072454507462680339813232421875 + (x * (-0.001441480708308517932891845703125)))))))))))))));
-    float _150;
+    float _76;
     if (a < 0.0)
     {
-        _150 = 3.1415927410125732421875 - r;
+        _76 = 3.1415927410125732421875 - r;
     }
     else
     {
-        _150 = r;
+        _76 = r;
     }
-    return _150;
+    return _76;
 }
 
 static inline __attribute__((always_inline))
@@ -64,35 +64,6 @@ float4 stylc_map_linear(thread const int& row, thread const int& res, thread con
     int a = clamp(int(f), 0, res - 1);
     int b = min((a + 1), (res - 1));
     return mix(stylc_atlas.read(uint2(int2(a, row)), 0), stylc_atlas.read(uint2(int2(b, row)), 0), float4(fast::clamp(t - f, 0.0, 1.0)));
-}
-
-static inline __attribute__((always_inline))
-float4 stylc_source_over(thread const float4& stack, thread const float3& cs, thread float& as, thread const float3& mixed)
-{
-    as = fast::clamp(as, 0.0, 1.0);
-    return float4((mixed * as) + (stack.xyz * (1.0 - as)), as + (stack.w * (1.0 - as)));
-}
-
-static inline __attribute__((always_inline))
-float3 stylc_backdrop(thread const float4& stack)
-{
-    float3 _81;
-    if (stack.w > 0.0)
-    {
-        _81 = fast::clamp(stack.xyz / float3(stack.w), float3(0.0), float3(1.0));
-    }
-    else
-    {
-        _81 = float3(0.0);
-    }
-    return _81;
-}
-
-static inline __attribute__((always_inline))
-float4 stylc_output(thread const float4& stack)
-{
-    float4 param = stack;
-    return float4(stylc_backdrop(param), fast::clamp(stack.w, 0.0, 1.0));
 }
 
 fragment main0_out main0(constant StyleUniforms& u [[buffer(0)]], texture2d<float> g_normal [[texture(1)]], texture2d<float> stylc_atlas [[texture(2)]], texture2d<float> g_lic0 [[texture(3)]], texture2d<float> g_lic1 [[texture(4)]], sampler g_normalSmplr [[sampler(1)]], sampler stylc_atlasSmplr [[sampler(2)]], sampler g_lic0Smplr [[sampler(3)]], sampler g_lic1Smplr [[sampler(4)]], float4 gl_FragCoord [[position]])
@@ -121,14 +92,8 @@ fragment main0_out main0(constant StyleUniforms& u [[buffer(0)]], texture2d<floa
     int param_5 = 256;
     float param_6 = p5;
     float4 c0 = stylc_map_linear(param_4, param_5, param_6, stylc_atlas, stylc_atlasSmplr);
-    float4 param_7 = stack;
-    float3 param_8 = c0.xyz;
-    float param_9 = c0.w * 1.0;
-    float3 param_10 = c0.xyz;
-    float4 _333 = stylc_source_over(param_7, param_8, param_9, param_10);
-    stack = _333;
-    float4 param_11 = stack;
-    out.out_color = stylc_output(param_11);
+    stack = float4(c0.xyz, 1.0);
+    out.out_color = float4(fast::clamp(stack.xyz, float3(0.0), float3(1.0)), 1.0);
     return out;
 }
 

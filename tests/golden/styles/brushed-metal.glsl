@@ -13,24 +13,6 @@ layout(set = 0, binding = 4) uniform sampler2D g_lic0;
 
 layout(location = 0) out vec4 out_color;
 
-// W3C Compositing and Blending Level 1: source-over with a separable blend mode B,
-//   co = as * ((1 - ab) cs + ab B(cb, cs)) + (1 - as) ab cb,  ao = as + ab (1 - as),
-// kept premultiplied (stack.rgb = ab cb) so no division happens until the end. `mixed` is
-// (1 - ab) cs + ab B(cb, cs), which is cs for the normal mode.
-vec4 stylc_source_over(vec4 stack, vec3 cs, float as, vec3 mixed) {
-  as = clamp(as, 0.0, 1.0);
-  return vec4(as * mixed + (1.0 - as) * stack.rgb, as + stack.a * (1.0 - as));
-}
-
-vec3 stylc_backdrop(vec4 stack) {
-  return stack.a > 0.0 ? clamp(stack.rgb / stack.a, 0.0, 1.0) : vec3(0.0);
-}
-
-// Straight (not premultiplied) alpha, as PNG and the manifest's output expect.
-vec4 stylc_output(vec4 stack) {
-  return vec4(stylc_backdrop(stack), clamp(stack.a, 0.0, 1.0));
-}
-
 // Texel i of a map of resolution `res` holds its value at i / (res - 1): sampling at texel
 // centres, interpolated here rather than by the sampler, so no filter setting or 8-bit filter
 // weight changes the result. The index is clamped even for a NaN parameter.
@@ -113,14 +95,14 @@ void main() {
   float p1 = texelFetch(g_lic0, px, 0).r;
   float p2 = stylc_offset(p0, p1, 0.5);
   vec4 c0 = stylc_map_linear(0, 256, p2);
-  stack = stylc_source_over(stack, c0.rgb, c0.a * 1.0, c0.rgb);
+  stack = vec4(c0.rgb, 1.0);
 
   // layer 'highlight' (styles/brushed-metal.yaml:35): normal blend, opacity 1.0, color map 'highlight'
   float p3 = stylc_specular(n, u.light_key.xyz, v);
   float p4 = stylc_offset(p3, p1, 0.25);
   float p5 = stylc_map_linear(1, 256, p4).r;
   vec4 c1 = stylc_map_linear(2, 256, p5);
-  stack = stylc_source_over(stack, c1.rgb, c1.a * 1.0, c1.rgb);
+  stack.rgb = mix(stack.rgb, c1.rgb, clamp(c1.a * 1.0, 0.0, 1.0));
 
-  out_color = stylc_output(stack);
+  out_color = vec4(clamp(stack.rgb, 0.0, 1.0), 1.0);
 }

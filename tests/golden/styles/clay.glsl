@@ -32,24 +32,6 @@ vec3 stylc_blend_overlay(vec3 cb, vec3 cs) {
   return mix(lo, hi, greaterThan(cb, vec3(0.5)));
 }
 
-// W3C Compositing and Blending Level 1: source-over with a separable blend mode B,
-//   co = as * ((1 - ab) cs + ab B(cb, cs)) + (1 - as) ab cb,  ao = as + ab (1 - as),
-// kept premultiplied (stack.rgb = ab cb) so no division happens until the end. `mixed` is
-// (1 - ab) cs + ab B(cb, cs), which is cs for the normal mode.
-vec4 stylc_source_over(vec4 stack, vec3 cs, float as, vec3 mixed) {
-  as = clamp(as, 0.0, 1.0);
-  return vec4(as * mixed + (1.0 - as) * stack.rgb, as + stack.a * (1.0 - as));
-}
-
-vec3 stylc_backdrop(vec4 stack) {
-  return stack.a > 0.0 ? clamp(stack.rgb / stack.a, 0.0, 1.0) : vec3(0.0);
-}
-
-// Straight (not premultiplied) alpha, as PNG and the manifest's output expect.
-vec4 stylc_output(vec4 stack) {
-  return vec4(stylc_backdrop(stack), clamp(stack.a, 0.0, 1.0));
-}
-
 // quality.curvature_mapping: exact. 0.5 (1 + tanh y) written as the logistic 1 / (1 + exp(-2y)):
 // no tanh overflow, and the exponent is clamped so exp stays finite for any curvature scale.
 float stylc_curvature_map(float y) {
@@ -185,24 +167,24 @@ void main() {
   // layer 'base' (styles/clay.yaml:35): normal blend, opacity 1.0, color map 'clay'
   float p0 = stylc_diffuse(n, u.light_key.xyz);
   vec4 c0 = stylc_map_linear(0, 512, p0);
-  stack = stylc_source_over(stack, c0.rgb, c0.a * 1.0, c0.rgb);
+  stack = vec4(c0.rgb, 1.0);
 
   // layer 'cavity' (styles/clay.yaml:38): multiply blend, opacity 0.6, color map grey
   float p1 = stylc_curvature(px, size, n, depth, u.curvature_scale);
   float p2 = stylc_map_linear(1, 256, p1).r;
   vec4 c1 = vec4(vec3(p2), 1.0);
-  stack = stylc_source_over(stack, c1.rgb, c1.a * 0.6, mix(c1.rgb, stylc_blend_multiply(stylc_backdrop(stack), c1.rgb), stack.a));
+  stack.rgb = mix(stack.rgb, stylc_blend_multiply(clamp(stack.rgb, 0.0, 1.0), c1.rgb), clamp(c1.a * 0.6, 0.0, 1.0));
 
   // layer 'tint' (styles/clay.yaml:43): overlay blend, opacity 0.35, color map 'facing_tint'
   float p3 = stylc_silhouette(n, v);
   vec4 c2 = stylc_map_linear(2, 256, p3);
-  stack = stylc_source_over(stack, c2.rgb, c2.a * 0.35, mix(c2.rgb, stylc_blend_overlay(stylc_backdrop(stack), c2.rgb), stack.a));
+  stack.rgb = mix(stack.rgb, stylc_blend_overlay(clamp(stack.rgb, 0.0, 1.0), c2.rgb), clamp(c2.a * 0.35, 0.0, 1.0));
 
   // layer 'sheen' (styles/clay.yaml:48): add blend, opacity 0.5, color map 'sheen_color'
   float p4 = stylc_specular(n, u.light_key.xyz, v);
   float p5 = stylc_map_linear(3, 256, p4).r;
   vec4 c3 = stylc_map_linear(4, 256, p5);
-  stack = stylc_source_over(stack, c3.rgb, c3.a * 0.5, mix(c3.rgb, stylc_blend_add(stylc_backdrop(stack), c3.rgb), stack.a));
+  stack.rgb = mix(stack.rgb, stylc_blend_add(clamp(stack.rgb, 0.0, 1.0), c3.rgb), clamp(c3.a * 0.5, 0.0, 1.0));
 
-  out_color = stylc_output(stack);
+  out_color = vec4(clamp(stack.rgb, 0.0, 1.0), 1.0);
 }

@@ -16,24 +16,6 @@ vec3 stylc_blend_screen(vec3 cb, vec3 cs) {
   return cb + cs - cb * cs;
 }
 
-// W3C Compositing and Blending Level 1: source-over with a separable blend mode B,
-//   co = as * ((1 - ab) cs + ab B(cb, cs)) + (1 - as) ab cb,  ao = as + ab (1 - as),
-// kept premultiplied (stack.rgb = ab cb) so no division happens until the end. `mixed` is
-// (1 - ab) cs + ab B(cb, cs), which is cs for the normal mode.
-vec4 stylc_source_over(vec4 stack, vec3 cs, float as, vec3 mixed) {
-  as = clamp(as, 0.0, 1.0);
-  return vec4(as * mixed + (1.0 - as) * stack.rgb, as + stack.a * (1.0 - as));
-}
-
-vec3 stylc_backdrop(vec4 stack) {
-  return stack.a > 0.0 ? clamp(stack.rgb / stack.a, 0.0, 1.0) : vec3(0.0);
-}
-
-// Straight (not premultiplied) alpha, as PNG and the manifest's output expect.
-vec4 stylc_output(vec4 stack) {
-  return vec4(stylc_backdrop(stack), clamp(stack.a, 0.0, 1.0));
-}
-
 // quality.curvature_mapping: exact. 0.5 (1 + tanh y) written as the logistic 1 / (1 + exp(-2y)):
 // no tanh overflow, and the exponent is clamped so exp stays finite for any curvature scale.
 float stylc_curvature_map(float y) {
@@ -160,7 +142,7 @@ void main() {
   // layer 'base' (styles/edge-light.yaml:34): normal blend, opacity 1.0, color map 'orange'
   float p0 = stylc_diffuse(n, u.light_key.xyz);
   vec4 c0 = stylc_map_linear(0, 256, p0);
-  stack = stylc_source_over(stack, c0.rgb, c0.a * 1.0, c0.rgb);
+  stack = vec4(c0.rgb, 1.0);
 
   // layer 'edge' (styles/edge-light.yaml:37): screen blend, opacity 1.0, color map 'cyan'
   float p1 = stylc_silhouette(n, v);
@@ -171,7 +153,7 @@ void main() {
   float p6 = stylc_map_linear(3, 256, p0).r;
   float p7 = p5 * p6;
   vec4 c1 = stylc_map_linear(4, 256, p7);
-  stack = stylc_source_over(stack, c1.rgb, c1.a * 1.0, mix(c1.rgb, stylc_blend_screen(stylc_backdrop(stack), c1.rgb), stack.a));
+  stack.rgb = mix(stack.rgb, stylc_blend_screen(clamp(stack.rgb, 0.0, 1.0), c1.rgb), clamp(c1.a * 1.0, 0.0, 1.0));
 
-  out_color = stylc_output(stack);
+  out_color = vec4(clamp(stack.rgb, 0.0, 1.0), 1.0);
 }

@@ -9,24 +9,6 @@ layout(set = 0, binding = 2) uniform sampler2D g_depth;
 
 layout(location = 0) out vec4 out_color;
 
-// W3C Compositing and Blending Level 1: source-over with a separable blend mode B,
-//   co = as * ((1 - ab) cs + ab B(cb, cs)) + (1 - as) ab cb,  ao = as + ab (1 - as),
-// kept premultiplied (stack.rgb = ab cb) so no division happens until the end. `mixed` is
-// (1 - ab) cs + ab B(cb, cs), which is cs for the normal mode.
-vec4 stylc_source_over(vec4 stack, vec3 cs, float as, vec3 mixed) {
-  as = clamp(as, 0.0, 1.0);
-  return vec4(as * mixed + (1.0 - as) * stack.rgb, as + stack.a * (1.0 - as));
-}
-
-vec3 stylc_backdrop(vec4 stack) {
-  return stack.a > 0.0 ? clamp(stack.rgb / stack.a, 0.0, 1.0) : vec3(0.0);
-}
-
-// Straight (not premultiplied) alpha, as PNG and the manifest's output expect.
-vec4 stylc_output(vec4 stack) {
-  return vec4(stylc_backdrop(stack), clamp(stack.a, 0.0, 1.0));
-}
-
 // quality.curvature_mapping: exact. 0.5 (1 + tanh y) written as the logistic 1 / (1 + exp(-2y)):
 // no tanh overflow, and the exponent is clamped so exp stays finite for any curvature scale.
 float stylc_curvature_map(float y) {
@@ -111,7 +93,7 @@ void main() {
   // layer 'curvature' (styles/parametrizations.yaml:18): normal blend, opacity 1.0, color map grey
   float p0 = stylc_curvature(px, size, n, depth, u.curvature_scale);
   vec4 c0 = vec4(vec3(p0), 1.0);
-  stack = stylc_source_over(stack, c0.rgb, c0.a * 1.0, c0.rgb);
+  stack = vec4(c0.rgb, 1.0);
 
-  out_color = stylc_output(stack);
+  out_color = vec4(clamp(stack.rgb, 0.0, 1.0), 1.0);
 }
