@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "stylc/output.h"
@@ -75,9 +74,11 @@ fs::path entry_file(const fs::path& entry, const nlohmann::json& j, const std::s
 
 struct Row {
   std::string name, result = "FAIL", why;
-  size_t passes = 0, covered = 0, over = 0;
-  double difference = 0;  // the largest |device - expected| over covered pixels and channels
+  size_t passes = 0;
+  ErrorStats stats;  // as --validate counts them (image_compare.h)
 };
+
+std::vector<double> as_doubles(const FloatImage& img) { return {img.pixels.begin(), img.pixels.end()}; }
 
 void check_entry(const fs::path& entry, const Context& ctx, Row& row) {
   std::ifstream in(entry / "entry.json");
@@ -101,10 +102,10 @@ void check_entry(const fs::path& entry, const Context& ctx, Row& row) {
   std::error_code ec;
   const uintmax_t size = fs::file_size(uniforms, ec);
   if (ec || size > kMaxUniformBytes) throw Error(uniforms.filename().string() + ": missing or larger than 64 KiB");
+  std::vector<std::byte> bytes(size);
   std::ifstream ub(uniforms, std::ios::binary);
-  std::vector<char> raw((std::istreambuf_iterator<char>(ub)), std::istreambuf_iterator<char>());
-  std::vector<std::byte> bytes(raw.size());
-  std::transform(raw.begin(), raw.end(), bytes.begin(), [](char c) { return static_cast<std::byte>(c); });
+  if (!ub.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
+    throw Error("cannot read " + uniforms.filename().string());
   const FloatImage expected = read_image(entry_file(entry, j, "expected"));
   const FloatImage low = read_image(entry_file(entry, j, "expected_low"));
   const FloatImage high = read_image(entry_file(entry, j, "expected_high"));
@@ -117,27 +118,18 @@ void check_entry(const fs::path& entry, const Context& ctx, Row& row) {
     throw Error("the expected images are not RGBA at the G-buffer's size");
 
   ImagePasses passes(ctx, plan, gbuffer, bytes);
-  const FloatImage got = passes.color();
   row.passes = plan.passes.size();
-  bool finite = true;
-  for (uint32_t y = 0; y < normal.height; ++y)
-    for (uint32_t x = 0; x < normal.width; ++x) {
-      if (!(normal.at(x, y, 3) > 0.5f)) continue;
-      ++row.covered;
-      // Beyond the tolerance outside [low, high], the range the reference spans with its map
-      // lookups biased either way (validation.h's kStepBias).
-      double beyond = 0;
-      for (uint32_t c = 0; c < 4; ++c) {
-        const double g = got.at(x, y, c);
-        if (!std::isfinite(g)) finite = false;
-        beyond = std::max({beyond, low.at(x, y, c) - g, g - high.at(x, y, c)});
-        row.difference = std::max(row.difference, std::abs(g - expected.at(x, y, c)));
-      }
-      row.over += beyond > tolerance || !std::isfinite(beyond);
-    }
-  row.result = finite && row.over == 0 && row.covered > 0 ? "pass" : "FAIL";
-  if (!finite) row.why = "non-finite values";
-  else if (row.covered == 0) row.why = "no covered pixel";
+  // --validate's rule: within the tolerance of expected.exr, or of the range [low, high] the
+  // reference spans with its map lookups biased either way (validation.h's kStepBias).
+  GBufferImages coverage;
+  coverage.width = static_cast<int>(normal.width);
+  coverage.height = static_cast<int>(normal.height);
+  coverage.normal = normal.pixels;
+  const std::vector<double> e = as_doubles(expected), lo = as_doubles(low), hi = as_doubles(high);
+  row.stats = compare_images(passes.color().pixels, {&e, &lo, &hi}, 4, coverage, tolerance);
+  row.result = row.stats.passes(tolerance) && row.stats.covered > 0 ? "pass" : "FAIL";
+  if (row.stats.non_finite) row.why = "non-finite values";
+  else if (row.stats.covered == 0) row.why = "no covered pixel";
 }
 
 }  // namespace
@@ -175,20 +167,13 @@ void write_corpus_entry(const fs::path& dir, const stylc::CompileResult& compile
   // An entry must pass on the device that wrote it: a frame the reference does not trust here
   // (a parameter at a hard map step that the GPU's rounding puts a texel away) is no test of
   // another driver.
-  const FloatImage drawn = renderer.color();
-  size_t over = 0, covered = 0;
-  for (size_t p = 0; p * 4 < drawn.pixels.size(); ++p) {
-    if (!(g.normal[p * 4 + 3] > 0.5f)) continue;
-    ++covered;
-    double beyond = 0;
-    for (size_t c = 0; c < 4; ++c) beyond = std::max({beyond, low[p * 4 + c] - drawn.pixels[p * 4 + c], drawn.pixels[p * 4 + c] - high[p * 4 + c]});
-    over += !(beyond <= tolerance);
-  }
-  if (covered == 0)
+  const ErrorStats drawn = compare_images(renderer.color().pixels, {&plain.color, &below.color, &above.color}, 4, g, tolerance);
+  if (drawn.covered == 0)
     throw Error("--write-corpus " + dir.string() + ": not written: the mesh covers no pixel of this view, so the entry would compare nothing");
-  if (over > 0)
-    throw Error("--write-corpus " + dir.string() + ": not written: on " + rendered_on + " itself " + std::to_string(over) +
-                " covered pixels are beyond the tolerance of the reference (stylrun --validate says where)");
+  if (!drawn.passes(tolerance))
+    throw Error("--write-corpus " + dir.string() + ": not written: on " + rendered_on + " itself " +
+                std::to_string(drawn.over_tolerance + drawn.non_finite) +
+                " pixels are beyond the tolerance of the reference (stylrun --validate says where)");
   write_exr(folder.file("expected.exr"), as_image(plain.color, g.width, g.height));
   write_exr(folder.file("expected_low.exr"), as_image(low, g.width, g.height));
   write_exr(folder.file("expected_high.exr"), as_image(high, g.width, g.height));
@@ -224,7 +209,7 @@ bool check_corpus(const fs::path& dir, const Context& ctx, std::ostream& out) {
   std::sort(entries.begin(), entries.end());
   out << "conformance corpus " << dir.string() << ": " << entries.size() << " entries on " << ctx.driver_description() << "\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-40s %6s %8s %6s %10s  %s\n", "entry", "passes", "covered", "over", "max diff", "result");
+  std::snprintf(line, sizeof line, "%-40s %6s %8s %6s %10s  %s\n", "entry", "passes", "covered", "over", "max error", "result");
   out << line;
   size_t passed = 0;
   for (const fs::path& e : entries) {
@@ -237,8 +222,8 @@ bool check_corpus(const fs::path& dir, const Context& ctx, std::ostream& out) {
       row.why = x.what();
     }
     passed += row.result == "pass";
-    std::snprintf(line, sizeof line, "%-40s %6zu %8zu %6zu %6.2f/255  %s", row.name.c_str(), row.passes, row.covered, row.over,
-                  row.difference * 255, row.result.c_str());
+    std::snprintf(line, sizeof line, "%-40s %6zu %8zu %6zu %6.2f/255  %s", row.name.c_str(), row.passes, row.stats.covered,
+                  row.stats.over_tolerance, row.stats.max_abs * 255, row.result.c_str());
     out << line << (row.why.empty() ? "" : " (" + row.why + ")") << "\n";
   }
   out << passed << " of " << entries.size() << " entries pass on " << ctx.driver_description() << "\n";

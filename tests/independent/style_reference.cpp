@@ -186,10 +186,12 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
       else
         behavior = Expr{"texture", 0, {*behavior, Expr{entry["texture"]["noise"].as<std::string>(), 0, {}}}};
     }
-    if (!cross_stencil && l["behavior"].as<std::string>().find("curvature") != std::string::npos) {
+    const bool curvature = l["behavior"].as<std::string>().find("curvature") != std::string::npos;
+    if (!cross_stencil && curvature) {
       why = "curvature by another estimator or stencil than the cross";
       return std::nullopt;
     }
+    r.uses_curvature_ = r.uses_curvature_ || curvature;
     Layer layer;
     layer.behavior = *behavior;
     if (l["value_map"]) layer.value_map = l["value_map"].as<std::string>();
@@ -221,7 +223,7 @@ StyleReference::Pixel StyleReference::pixel(int x, int y) const {
   // Each image only where the style reads it (stylrun's debug views write what it drew).
   if (g.depth.width) {
     px.s.depth = g.depth.at(x, y)[0];
-    px.s.kappa = mean_curvature(g, x, y, curvature_width_);
+    if (uses_curvature_) px.s.kappa = mean_curvature(g, x, y, curvature_width_);
   }
   if (g.back_depth.width) px.s.back_depth = g.back_depth.at(x, y)[0];
   if (g.position.width) px.s.model = {g.position.at(x, y)[0], g.position.at(x, y)[1], g.position.at(x, y)[2]};

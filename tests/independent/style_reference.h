@@ -86,6 +86,7 @@ class StyleReference {
   std::vector<Layer> layers_;
   double curvature_scale_ = 1, thickness_range_ = 1;
   int curvature_width_ = 1;
+  bool uses_curvature_ = false;  // kappa is computed only for a style that reads it
   const GBufferImages* frame_ = nullptr;
   Vec3 centre_{0, 0, 0};
   double radius_ = 1, map_bias_ = 0;

@@ -57,6 +57,7 @@ class Writer {
       if (atlas_row_.size() <= static_cast<size_t>(in.atlas->rows[r].map)) atlas_row_.resize(in.atlas->rows[r].map + 1, -1);
       atlas_row_[in.atlas->rows[r].map] = static_cast<int>(r);
     }
+    opaque_base_ = first_layer_is_opaque();
   }
 
   std::string write() {
@@ -390,7 +391,7 @@ class Writer {
   // The first layer hides everything below it: opacity 1 and a colour every texel of whose map
   // is opaque (after quantization), or grey. Dead-code elimination has dropped every layer under
   // an opaque one, so only the first can be.
-  bool opaque_base() const {
+  bool first_layer_is_opaque() const {
     if (in_.module.layers.empty() || in_.debug_node) return false;
     const ir::Layer& l = in_.module.layers[0];
     if (l.opacity != 1) return false;
@@ -403,7 +404,7 @@ class Writer {
   // stylc_output() writes the stack even when no layer can show (all disabled or at opacity 0):
   // the image is then transparent.
   std::string output() {
-    if (opaque_base()) return tpl("output_opaque", {});
+    if (opaque_base_) return tpl("output_opaque", {});
     functions_.insert("composite");
     return tpl("output", {});
   }
@@ -425,7 +426,7 @@ class Writer {
     const bool medium = in_.module.quality.precision == Quality::Precision::Medium;
     out += std::string("  ") + (medium ? "mediump " : "") + "vec4 " + color + " = " +
            (l.color_map >= 0 ? map_lookup("color", l.color_map, v) : tpl("color_grey", {{"a", v}})) + ";\n";
-    const bool opaque = opaque_base();
+    const bool opaque = opaque_base_;
     std::map<std::string, std::string> values{{"color", color}, {"opacity", glsl_float(l.opacity)}};
     if (index == 0 && opaque) {
       out += "  " + tpl("layer_opaque_base", values) + "\n";
@@ -449,6 +450,7 @@ class Writer {
   Diagnostics& diags_;
   std::vector<bool> emitted_;
   std::vector<int> atlas_row_;  // by Module::maps index
+  bool opaque_base_ = false;    // the first layer covers its pixel: the stack's alpha stays 1
   std::set<std::string> functions_;
   bool footprint_ = false;  // the pixel footprint is computed (inputs() decides)
 };

@@ -1,15 +1,9 @@
 #include "stylrun/image_passes.h"
 
 #include "stylrun/error.h"
+#include "stylrun/pixel_format.h"
 
 namespace stylrun {
-namespace {
-
-uint32_t channel_count(GBufferChannel c) {
-  return c == GBufferChannel::depth || c == GBufferChannel::back_depth || c == GBufferChannel::mean_curvature ? 1 : 4;
-}
-
-}  // namespace
 
 ImagePasses::ImagePasses(const Context& ctx, const StylePlan& plan, const std::map<GBufferChannel, FloatImage>& gbuffer,
                          const std::vector<std::byte>& uniforms)
@@ -23,12 +17,13 @@ ImagePasses::ImagePasses(const Context& ctx, const StylePlan& plan, const std::m
     auto it = gbuffer.find(ch);
     if (it == gbuffer.end()) throw Error(style + " reads G-buffer channel '" + std::string(channel_name(ch)) + "', which is not given");
     const FloatImage& img = it->second;
+    const uint32_t channels = pixel_format_info(channel_format(ch)).channels;
     if (gbuffer_.empty()) extent_ = {img.width, img.height};
-    if (img.width != extent_.width || img.height != extent_.height || img.channels != channel_count(ch) || img.width == 0)
+    if (img.width != extent_.width || img.height != extent_.height || img.channels != channels || img.width == 0)
       throw Error(style + ": G-buffer channel '" + std::string(channel_name(ch)) + "' is " + std::to_string(img.width) + "x" +
                   std::to_string(img.height) + " with " + std::to_string(img.channels) + " channels, expected " +
                   std::to_string(extent_.width) + "x" + std::to_string(extent_.height) + " with " +
-                  std::to_string(channel_count(ch)));
+                  std::to_string(channels));
     gbuffer_[ch] = std::make_unique<GpuImage>(GpuImage::texture(ctx, img, channel_format(ch)));
   }
   if (gbuffer_.empty()) throw Error(style + " reads no G-buffer channel: nothing gives the image's size");
