@@ -24,6 +24,10 @@
 namespace fs = std::filesystem;
 using namespace stylrun;
 using namespace stylbench;
+using bench::RatioCi;
+using bench::ci_text;
+using bench::ratio_ci;
+using bench::verdict;
 
 namespace {
 
@@ -193,40 +197,6 @@ bool selected(const std::string& name, const std::string& filter) {
   for (std::string w; std::getline(words, w, ',');)
     if (!w.empty() && name.find(w) != std::string::npos) return true;
   return false;
-}
-
-// The median of the per-round ratios b[i] / a[i] and a distribution-free 95 % confidence
-// interval for it (the order statistics at ranks n/2 -+ 0.98 sqrt(n)): on a machine shared with
-// other work single ratios scatter widely, their median much less.
-struct RatioCi {
-  double median = 0, lo = 0, hi = 0;
-  size_t n = 0;
-};
-
-RatioCi ratio_ci(const bench::Timing& a, const bench::Timing& b) {
-  std::vector<double> r = bench::ratio_spread(a, b).samples;
-  std::sort(r.begin(), r.end());
-  RatioCi ci;
-  ci.n = r.size();
-  if (r.empty()) return ci;
-  ci.median = bench::summarize(r).median;
-  const double half = 0.98 * std::sqrt(double(r.size()));
-  const long lo = std::max(0L, long(std::floor(double(r.size()) / 2 - half)));
-  const long hi = std::min(long(r.size()) - 1, long(std::ceil(double(r.size()) / 2 + half)) - 1);
-  ci.lo = r[size_t(lo)];
-  ci.hi = r[size_t(std::max(lo, hi))];
-  return ci;
-}
-
-std::string ci_text(const RatioCi& c, int decimals) {
-  return bench::fixed(c.median, decimals) + "x (95 % CI " + bench::fixed(c.lo, decimals) + " – " + bench::fixed(c.hi, decimals) +
-         ", " + std::to_string(c.n) + " rounds)";
-}
-
-// Met when the whole confidence interval meets the goal, not met when none of it does.
-std::string verdict(const RatioCi& c, double goal, bool at_least) {
-  const bool all = at_least ? c.lo >= goal : c.hi <= goal, none = at_least ? c.hi < goal : c.lo > goal;
-  return all ? "met" : none ? "not met" : "undecided (within this run's noise)";
 }
 
 std::string diff_text(const ImageDiff& d) {

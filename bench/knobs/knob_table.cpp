@@ -32,6 +32,7 @@ std::vector<Knob> make_table() {
   t.push_back(values("noise_subpixel", "drop octaves finer than the pixel footprint", {"keep", "drop"}));
   t.push_back(values("lic_steps_scale", "LIC samples along each streamline (its length stays)", {"0.25", "0.5", "1", "2"}));
   t.push_back(values("lic_field", "LIC directions computed at every pixel or in a half-resolution field pass", {"full", "half"}));
+  t.push_back(values("lic_resolution", "LIC filtered at every pixel or at a quarter of them, upsampled edge-aware", {"full", "half"}));
   return t;
 }
 

@@ -407,6 +407,53 @@ TEST(LicKernel, ResultIsContinuousWhereTheStreamlineLeavesTheSurface) {
 // the guide differenced 2 pixels away (checked against that difference by hand on a cubic guide,
 // where differences 1 and 2 pixels away disagree), the threshold stays 1e-4 per pixel, and an
 // uncovered field sample leaves its 2 x 2 block unsmeared.
+// quality.lic_resolution: half: the even pixels are the full filter; the others the mean of the
+// even neighbours on their own surface, never one across a depth jump.
+TEST(LicKernel, AHalfResolutionOutputUpsamplesOnlyFromTheSameSurface) {
+  Scene s(41, 40);  // odd width: the last column is even, a half texel of its own
+  s.random_noise(12);
+  auto g = [](double x, double y) { return 0.01 * x + 0.004 * y; };
+  for (int y = 0; y < s.h; ++y)
+    for (int x = 0; x < s.w; ++x) {
+      s.guide[s.at(x, y)] = static_cast<float>(g(x, y));
+      if (x >= 25) s.depth[s.at(x, y)] = 2.0f;  // a second surface behind, from column 25 on
+    }
+  s.coverage[s.at(10, 10)] = 0.0f;
+  LicParams full{false, false, 5.0f, 5};
+  LicParams half = full;
+  half.output_stride = 2;
+  const LicImages img = s.images();
+  const LicHalfImage h = lic_half_image(img, half);
+  ASSERT_EQ(h.width, 21);
+  ASSERT_EQ(h.height, 20);
+  EXPECT_TRUE(std::isnan(h.key[5 * h.width + 5])) << "the uncovered pixel (10, 10) has no surface";
+  EXPECT_EQ(h.key[3 * h.width + 20], 2.0f);
+  const std::vector<float> up = lic_image(img, half);
+  for (int y = 0; y < s.h; ++y)
+    for (int x = 0; x < s.w; ++x) {
+      if (s.coverage[s.at(x, y)] < 0.5f) continue;
+      const float v = up[s.at(x, y)];
+      if (x % 2 == 0 && y % 2 == 0) {
+        EXPECT_EQ(v, static_cast<float>(lic_at(img, full, x, y))) << x << "," << y;
+        continue;
+      }
+      // The distinct even neighbours (clamped to the last even pixel) on the same side of column 25 and
+      // covered, equally weighted.
+      std::set<std::pair<int, int>> around;
+      for (int ey : {y - y % 2, y + y % 2})
+        for (int ex : {x - x % 2, x + x % 2}) around.insert({std::min(ex, 2 * (h.width - 1)), std::min(ey, 2 * (h.height - 1))});
+      double sum = 0;
+      int n = 0;
+      for (const auto& [cx, cy] : around) {
+        if ((cx >= 25) != (x >= 25) || s.coverage[s.at(cx, cy)] < 0.5f) continue;
+        sum += lic_at(img, full, cx, cy);
+        ++n;
+      }
+      ASSERT_GT(n, 0) << x << "," << y;
+      EXPECT_NEAR(v, sum / n, 1e-6) << x << "," << y;
+    }
+}
+
 TEST(LicKernel, AHalfResolutionFieldTakesTheEvenPixelsDirection) {
   Scene s(40, 40);
   s.random_noise(10);

@@ -76,12 +76,30 @@ TEST(Partition, TangentFieldsNeedTangentsAndNoGuide) {
   const auto gbuffer = m["gbuffer"].get<std::vector<std::string>>();
   EXPECT_NE(std::find(gbuffer.begin(), gbuffer.end(), "tangent"), gbuffer.end());
   EXPECT_NE(std::find(gbuffer.begin(), gbuffer.end(), "position"), gbuffer.end());
-  // The LIC pass reads the noise, coverage, depth and tangents; no guide binding.
+  // The LIC pass reads the noise (with the surface key beside it), coverage and tangents; no
+  // guide binding, and no depth: the key is the depth.
   std::vector<std::string> inputs;
   for (const auto& in : m["passes"][1]["inputs"]) inputs.push_back(in["resource"]);
-  EXPECT_EQ(inputs, (std::vector<std::string>{"pass:pre0", "gbuffer:normal", "gbuffer:depth", "gbuffer:tangent"}));
+  EXPECT_EQ(inputs, (std::vector<std::string>{"pass:pre0", "gbuffer:normal", "gbuffer:tangent"}));
   // Every pass's shader compiled and validated (compile() checks each one).
   for (const auto& pass : r.passes) EXPECT_FALSE(pass.spirv.empty()) << pass.name;
+}
+
+// Channel 0 of every pre-pass attachment is the surface key, so that a LIC sample tests the
+// surface and reads its noise in one fetch; nothing else lands there.
+TEST(Partition, EveryAttachmentStartsWithTheSurfaceKey) {
+  CompileResult r = compile_text(kHead + "  - behavior: texture(diffuse, strokes) * texture(diffuse, hatch)\n"
+                                 "  - behavior: offset(silhouette, brushed, 0.3)\n    blend: screen\n");
+  ASSERT_TRUE(r.ok) << r.diagnostics_text;
+  const PassLayout& layout = r.module.passes;
+  ASSERT_GT(layout.channels.size(), 4u);
+  for (size_t k = 0; k < layout.channels.size(); ++k)
+    EXPECT_EQ(layout.channels[k].kind == PrepassChannel::Kind::Surface, k % 4 == 0) << k;
+  for (const LicPass& l : layout.lics) {
+    EXPECT_NE(l.noise_channel % 4, 0);
+    if (l.guide_channel >= 0) EXPECT_NE(l.guide_channel % 4, 0);
+  }
+  EXPECT_NE(r.passes[0].glsl.find("uintBitsToFloat(0x7fc00000u)"), std::string::npos) << "uncovered: a NaN key";
 }
 
 TEST(Partition, AStyleWithoutLicReadsNoPositionForLicPurposes) {
@@ -90,6 +108,35 @@ TEST(Partition, AStyleWithoutLicReadsNoPositionForLicPurposes) {
   auto m = nlohmann::json::parse(r.manifest);
   EXPECT_EQ(m["gbuffer"], nlohmann::json::array({"normal"}));
   EXPECT_EQ(m["passes"].size(), 1u);
+}
+
+// quality.lic_resolution: half: every LIC pass is drawn at half resolution and writes the
+// surface key beside its result; the style pass upsamples against its own depth.
+TEST(Partition, AHalfResolutionLicIsUpsampledByTheStylePass) {
+  const std::string layers = "  - behavior: texture(diffuse, strokes)\n  - behavior: offset(silhouette, brushed, 0.3)\n    blend: screen\n";
+  CompileResult r = compile_text("quality: { lic_resolution: half }\n" + kHead + layers);
+  ASSERT_TRUE(r.ok) << r.diagnostics_text;
+  auto m = nlohmann::json::parse(r.manifest);
+  for (const auto& pass : m["passes"]) EXPECT_EQ(pass["resolution"], pass["role"] == "lic" ? "half" : "full") << pass["name"];
+  const PassArtifact& style = r.passes.back();
+  ASSERT_EQ(style.name, "style");
+  EXPECT_NE(style.glsl.find("stylc_lic_upsample(g_lic0, px, depth)"), std::string::npos);
+  EXPECT_NE(style.glsl.find("stylc_lic_upsample(g_lic1, px, depth)"), std::string::npos);
+  EXPECT_NE(style.glsl.find("uniform sampler2D g_depth;"), std::string::npos) << "the upsample compares depths";
+  for (int i = 1; i <= 2; ++i) {
+    EXPECT_NE(r.passes[i].glsl.find("ivec2 px = 2 * ivec2(gl_FragCoord.xy);"), std::string::npos) << r.passes[i].name;
+    EXPECT_NE(r.passes[i].glsl.find("texelFetch(stylc_lic_noise, px, 0).r, 0.0, 1.0);"), std::string::npos)
+        << r.passes[i].name << ": the key in .g";
+  }
+  // At full resolution the style pass reads the texel itself, and a style without LIC is unchanged.
+  CompileResult full = compile_text(kHead + layers);
+  ASSERT_TRUE(full.ok);
+  EXPECT_EQ(full.passes.back().glsl.find("stylc_lic_upsample"), std::string::npos);
+  EXPECT_NE(full.passes.back().glsl.find("texelFetch(g_lic0, px, 0).r"), std::string::npos);
+  CompileResult plain = compile_text("quality: { lic_resolution: half }\n" + kHead + "  - behavior: texture(diffuse, plain)\n");
+  CompileResult plain_full = compile_text(kHead + "  - behavior: texture(diffuse, plain)\n");
+  ASSERT_TRUE(plain.ok && plain_full.ok);
+  EXPECT_EQ(plain.spirv, plain_full.spirv);
 }
 
 // quality.lic_field: half: one half-resolution field pass per distinct field, between the
@@ -108,11 +155,12 @@ TEST(Partition, AHalfResolutionFieldIsAPassSharedByTheLicsItGuides) {
     for (const auto& in : p[i]["inputs"]) out.push_back(in["resource"]);
     return out;
   };
-  EXPECT_EQ(inputs(1), (std::vector<std::string>{"pass:pre0", "gbuffer:normal", "gbuffer:depth"}));
+  EXPECT_EQ(inputs(1), (std::vector<std::string>{"pass:pre0", "gbuffer:normal"}));
   EXPECT_EQ(inputs(2), (std::vector<std::string>{"gbuffer:normal", "gbuffer:tangent"}));
-  EXPECT_EQ(inputs(3), (std::vector<std::string>{"pass:pre0", "pass:field0", "gbuffer:normal", "gbuffer:depth"}));
+  EXPECT_EQ(inputs(3), (std::vector<std::string>{"pass:pre0", "pass:field0", "gbuffer:normal"}));
   EXPECT_EQ(inputs(4), inputs(3));
-  EXPECT_EQ(inputs(5), (std::vector<std::string>{"pass:pre0", "pass:field1", "gbuffer:normal", "gbuffer:depth"}));
+  // Channels: key, strokes, the guide, hatch | key, brushed.
+  EXPECT_EQ(inputs(5), (std::vector<std::string>{"pass:pre1", "pass:field1", "gbuffer:normal"}));
   for (const auto& pass : r.passes) EXPECT_EQ(pass.half_resolution, pass.kind == "field") << pass.name;
   // The pre-pass stores the guide once, for the field pass; with full fields nothing changes.
   CompileResult full = compile_text(kHead + "  - behavior: texture(diffuse, strokes) * texture(diffuse, hatch)\n");

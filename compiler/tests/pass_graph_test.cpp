@@ -49,9 +49,8 @@ TEST(PassGraph, LicPassesReadThePrepassAndTheFieldAndFeedTheStylePass) {
   EXPECT_EQ(names, (std::vector<std::string>{"pre", "field0", "lic0", "lic1", "style"}));
   EXPECT_TRUE(plans[1].half_resolution);
   EXPECT_FALSE(plans[2].half_resolution);
-  EXPECT_EQ(resources_of(plans[1]), (std::vector<std::string>{"pass:pre0", "gbuffer:normal", "gbuffer:depth"}));
-  EXPECT_EQ(resources_of(plans[2]),
-            (std::vector<std::string>{"pass:pre0", "pass:field0", "gbuffer:normal", "gbuffer:depth"}));
+  EXPECT_EQ(resources_of(plans[1]), (std::vector<std::string>{"pass:pre0", "gbuffer:normal"}));
+  EXPECT_EQ(resources_of(plans[2]), (std::vector<std::string>{"pass:pre0", "pass:field0", "gbuffer:normal"}));
   const std::vector<std::string> style = resources_of(plans[4]);
   EXPECT_EQ(std::vector<std::string>(style.end() - 2, style.end()), (std::vector<std::string>{"pass:lic0", "pass:lic1"}));
   // The pre-pass evaluates the guide and the noises at the model-space position.

@@ -128,4 +128,16 @@ TEST(QualityKnobs, LicFieldTakesFullOrHalfAndNamesTheChoicesOtherwise) {
   EXPECT_NE(c.diagnostics_text.find(":3:14: error:"), std::string::npos) << c.diagnostics_text;
 }
 
+TEST(QualityKnobs, LicResolutionTakesFullOrHalf) {
+  Quality q;
+  std::string error;
+  EXPECT_TRUE(apply_quality_setting("lic_resolution=half", q, error)) << error;
+  EXPECT_EQ(q.lic_resolution, Quality::LicResolution::Half);
+  EXPECT_FALSE(apply_quality_setting("lic_resolution=quarter", q, error));
+  EXPECT_NE(error.find("expected full or half"), std::string::npos) << error;
+  CompileResult c = compile_with("stylc: 1\nquality:\n  lic_resolution: 2\nlayers: [ { behavior: diffuse } ]\n", {});
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.diagnostics_text.find(":3:19: error:"), std::string::npos) << c.diagnostics_text;
+}
+
 }  // namespace stylc::test

@@ -296,6 +296,8 @@ void compute_lic(const stylc::CompileResult& c, const GBufferImages& g, PixelEva
       if (!eval.run(x, y)) continue;  // Lic nodes read 0 here; no guide depends on one
       for (size_t k = 0; k < layout.channels.size(); ++k) {
         const stylc::PrepassChannel& ch = layout.channels[k];
+        // The surface key is not read here: the LIC below tests coverage and depth themselves.
+        if (ch.kind == stylc::PrepassChannel::Kind::Surface) continue;
         channels[k][g.pixel(x, y)] = static_cast<float>(ch.kind == stylc::PrepassChannel::Kind::Noise ? eval.noise_at(ch.noise)
                                                                                                      : eval.value(ch.node));
       }
@@ -319,6 +321,7 @@ void compute_lic(const stylc::CompileResult& c, const GBufferImages& g, PixelEva
     params.half_length = static_cast<float>(lic.length) * static_cast<float>(g.height) / 1080.0f;
     params.steps = stylc::lic_steps(lic, c.style.quality);
     params.field_stride = c.style.quality.lic_field == stylc::Quality::LicField::Half ? 2 : 1;
+    params.output_stride = c.style.quality.lic_resolution == stylc::Quality::LicResolution::Half ? 2 : 1;
     eval.set_lic(l.node, stylc::lic_image(img, params));
   }
 }

@@ -25,15 +25,17 @@
 // L <= 0).
 //
 // Samplers the including shader declares (sampler2D, read with texelFetch, no filtering):
-//   stylc_lic_noise  the noise n, in channel `noise_channel` (0..3 = r, g, b, a);
+//   stylc_lic_noise  the noise n, in channel `noise_channel` (1..3 = g, b, a);
 //   stylc_lic_guide  the guide g (the parametrization being perturbed), channel `guide_channel`;
 //                    where noise and guide share one packed image, or for a tangent pass, write
 //                    `#define stylc_lic_guide stylc_lic_noise` before this snippet (and in a
 //                    field pass, `#define stylc_lic_noise stylc_lic_guide`; a tangent field
-//                    pass also names `stylc_lic_guide` and `g_depth` after `g_normal`: it
-//                    reads neither);
-//   g_normal         coverage in .a (> 0.5 = covered);
-//   g_depth          positive linear view depth in .r.
+//                    pass names `stylc_lic_guide` after `g_normal`: it reads neither);
+//   g_normal         coverage in .a (> 0.5 = covered).
+// Channel 0 (.r) of both packed images is the surface key: the positive linear view depth where
+// covered, NaN elsewhere (compiler/include/stylc/pass_layout.h). One fetch then says whether a
+// texel is on the centre's surface and gives its value; the key is a copy of the G-buffer's
+// depth, so the test is the same as reading coverage and depth themselves.
 // A channel index selects instead of a dot() with a mask: 0 * inf in an unused channel would be
 // NaN, an index never reads the other channels.
 
@@ -43,13 +45,14 @@ const int STYLC_LIC_FIELD_TANGENT = 1;
 // under its own name so that both snippets can be in one shader).
 const float STYLC_LIC_DEPTH_JUMP = 0.05;
 
-// Covered and on the centre's surface. NaN coverage or depth fails both comparisons.
-bool stylc_lic_same_surface(ivec2 q, float zp, float jump) {
-  return texelFetch(g_normal, q, 0).a > 0.5 && abs(texelFetch(g_depth, q, 0).r - zp) <= jump;
+// A texel's key on the centre's surface (depth zp): covered (a NaN key fails) and no relative
+// depth jump above 5 %.
+bool stylc_lic_on_surface(float key, float zp, float jump) {
+  return abs(key - zp) <= jump;
 }
 
-bool stylc_lic_usable_neighbour(ivec2 q, ivec2 size, float zp, float jump) {
-  return all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, size)) && stylc_lic_same_surface(q, zp, jump);
+bool stylc_lic_in_image(ivec2 q, ivec2 size) {
+  return all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, size));
 }
 
 // Central difference of the guide along dir, one-sided where only one neighbour is on the same
@@ -57,12 +60,14 @@ bool stylc_lic_usable_neighbour(ivec2 q, ivec2 size, float zp, float jump) {
 float stylc_lic_guide_derivative(ivec2 px, ivec2 size, ivec2 dir, int channel, float zp, float jump) {
   ivec2 pa = px + dir;
   ivec2 pb = px - dir;
-  bool ua = stylc_lic_usable_neighbour(pa, size, zp, jump);
-  bool ub = stylc_lic_usable_neighbour(pb, size, zp, jump);
-  float c = texelFetch(stylc_lic_guide, px, 0)[channel];
   // Fetches only where the neighbour is in the image (an out-of-range texelFetch is undefined).
-  float a = ua ? texelFetch(stylc_lic_guide, pa, 0)[channel] : 0.0;
-  float b = ub ? texelFetch(stylc_lic_guide, pb, 0)[channel] : 0.0;
+  vec4 ta = stylc_lic_in_image(pa, size) ? texelFetch(stylc_lic_guide, pa, 0) : vec4(uintBitsToFloat(0x7fc00000u));
+  vec4 tb = stylc_lic_in_image(pb, size) ? texelFetch(stylc_lic_guide, pb, 0) : vec4(uintBitsToFloat(0x7fc00000u));
+  bool ua = stylc_lic_on_surface(ta.r, zp, jump);
+  bool ub = stylc_lic_on_surface(tb.r, zp, jump);
+  float c = texelFetch(stylc_lic_guide, px, 0)[channel];
+  float a = ua ? ta[channel] : 0.0;
+  float b = ub ? tb[channel] : 0.0;
   if (ua && ub) return 0.5 * (a - b);
   if (ua) return a - c;
   if (ub) return c - b;
@@ -91,7 +96,7 @@ bool stylc_lic_direction(ivec2 px, ivec2 size, int guide_channel, int field, vec
   if (field == STYLC_LIC_FIELD_TANGENT) {
     g = vec2(tangent.x, -tangent.y * float(STYLC_ROWS_DOWN));  // view +y is up; rows go down (or up)
   } else {
-    float zp = texelFetch(g_depth, px, 0).r;
+    float zp = texelFetch(stylc_lic_guide, px, 0).r;  // the key: covered here
     float jump = STYLC_LIC_DEPTH_JUMP * zp;
     // Per pixel whatever the stride (a power of two: the product is exact), so that the
     // flat-guide threshold below means the same thing at either field resolution.
@@ -117,9 +122,15 @@ vec4 stylc_lic_field(ivec2 px, ivec2 size, int guide_channel, int field, vec3 ta
   return stylc_lic_direction(px, size, guide_channel, field, tangent, false, stride, d) ? vec4(d, 1.0, 0.0) : vec4(0.0);
 }
 
-// The texel q as a sample may use: 1 when it is in the image and on the centre's surface.
-float stylc_lic_texel_on_surface(ivec2 q, ivec2 size, float zp, float jump) {
-  return stylc_lic_usable_neighbour(q, size, zp, jump) ? 1.0 : 0.0;
+// One bilinear tap: where texel q is in the image and on the centre's surface, adds its
+// bilinear weight w to covered and w times its noise to value; elsewhere nothing. One fetch.
+void stylc_lic_tap(ivec2 q, ivec2 size, int noise_channel, float zp, float jump, float w, inout float covered,
+                   inout float value) {
+  if (!stylc_lic_in_image(q, size)) return;  // an out-of-range texelFetch is undefined
+  vec4 t = texelFetch(stylc_lic_noise, q, 0);
+  if (!stylc_lic_on_surface(t.r, zp, jump)) return;
+  covered += w;
+  value += w * t[noise_channel];
 }
 
 // First-order (straight-line) LIC along the unit direction d: Hann-weighted samples on
@@ -128,7 +139,7 @@ float stylc_lic_texel_on_surface(ivec2 q, ivec2 size, float zp, float jump) {
 // samples' on-surface bilinear fractions: the result moves continuously with d, even where a
 // streamline runs into a silhouette. px is covered; centre is the noise there.
 float stylc_lic_convolve(ivec2 px, ivec2 size, int noise_channel, float centre, vec2 d, float half_length, int steps) {
-  float zp = texelFetch(g_depth, px, 0).r;
+  float zp = texelFetch(stylc_lic_noise, px, 0).r;  // the key: px is covered
   float jump = STYLC_LIC_DEPTH_JUMP * zp;
   int s_count = clamp(steps, 1, 64);
   float step = half_length / float(s_count);
@@ -148,18 +159,14 @@ float stylc_lic_convolve(ivec2 px, ivec2 size, int noise_channel, float centre, 
       ivec2 q1 = q0 + 1;
       float ax = qx - fx;
       float ay = qy - fy;
-      // Bilinear weights of the on-surface texels (by hand: exact weights, same as the CPU).
-      float w00 = stylc_lic_texel_on_surface(q0, size, zp, jump) * ((1.0 - ax) * (1.0 - ay));
-      float w10 = stylc_lic_texel_on_surface(ivec2(q1.x, q0.y), size, zp, jump) * (ax * (1.0 - ay));
-      float w01 = stylc_lic_texel_on_surface(ivec2(q0.x, q1.y), size, zp, jump) * ((1.0 - ax) * ay);
-      float w11 = stylc_lic_texel_on_surface(q1, size, zp, jump) * (ax * ay);
-      // Fetches only where the weight is not 0 (an out-of-range texelFetch is undefined).
+      // Bilinear weights of the on-surface texels (by hand: exact weights, same as the CPU),
+      // summed in the CPU's order.
+      float covered_part = 0.0;
       float value = 0.0;
-      if (w00 > 0.0) value += w00 * texelFetch(stylc_lic_noise, q0, 0)[noise_channel];
-      if (w10 > 0.0) value += w10 * texelFetch(stylc_lic_noise, ivec2(q1.x, q0.y), 0)[noise_channel];
-      if (w01 > 0.0) value += w01 * texelFetch(stylc_lic_noise, ivec2(q0.x, q1.y), 0)[noise_channel];
-      if (w11 > 0.0) value += w11 * texelFetch(stylc_lic_noise, q1, 0)[noise_channel];
-      float covered_part = w00 + w10 + w01 + w11;
+      stylc_lic_tap(q0, size, noise_channel, zp, jump, (1.0 - ax) * (1.0 - ay), covered_part, value);
+      stylc_lic_tap(ivec2(q1.x, q0.y), size, noise_channel, zp, jump, ax * (1.0 - ay), covered_part, value);
+      stylc_lic_tap(ivec2(q0.x, q1.y), size, noise_channel, zp, jump, (1.0 - ax) * ay, covered_part, value);
+      stylc_lic_tap(q1, size, noise_channel, zp, jump, ax * ay, covered_part, value);
       float weight = stylc_lic_hann(float(k) / float(s_count)) * carried;
       sum_w += weight * covered_part;
       sum_wn += weight * value;

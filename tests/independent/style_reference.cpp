@@ -136,8 +136,9 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
   if (params && params["curvature_scale"]) r.curvature_scale_ = params["curvature_scale"].as<double>();
   if (params && params["thickness_range"]) r.thickness_range_ = params["thickness_range"].as<double>();
   r.curvature_width_ = std::stoi(knob("curvature_width", "1"));
-  if (knob("noise_subpixel", "keep") != "keep" || knob("lic_field", "full") != "full") {
-    why = "quality.noise_subpixel: drop or quality.lic_field: half";
+  if (knob("noise_subpixel", "keep") != "keep" || knob("lic_field", "full") != "full" ||
+      knob("lic_resolution", "full") != "full") {
+    why = "quality.noise_subpixel: drop, quality.lic_field: half or quality.lic_resolution: half";
     return std::nullopt;
   }
   const int octaves_max = std::stoi(knob("noise_octaves_max", "8"));

@@ -10,8 +10,8 @@
 // thickness, multiply (and *), screen, invert, map, solid noise (offset, texture, perturb;
 // noise_reference.h) and its line integral convolution (lic_reference.h), value and colour
 // maps, opacity, enabled, every blend mode. Not covered: curvature's other estimators and
-// stencils, quality.noise_subpixel: drop and quality.lic_field: half: a style using one is
-// reported as not covered.
+// stencils, quality.noise_subpixel: drop, quality.lic_field: half and quality.lic_resolution:
+// half: a style using one is reported as not covered.
 #include <array>
 #include <filesystem>
 #include <map>

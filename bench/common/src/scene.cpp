@@ -23,7 +23,17 @@ Scene::Scene(const std::string& mesh) : mesh_name_(mesh) {
 StyleRun::StyleRun(const Scene& scene, stylc::CompileResult compiled, uint32_t width, uint32_t height)
     : compiled_(std::move(compiled)), width_(width), height_(height) {
   plan_ = std::make_unique<stylrun::StylePlan>(stylrun::plan_from(compiled_));
-  renderer_ = std::make_unique<stylrun::StyleRenderer>(scene.context(), *plan_, VkExtent2D{width, height});
+  start(scene);
+}
+
+StyleRun::StyleRun(const Scene& scene, stylrun::StylePlan plan, uint32_t width, uint32_t height)
+    : width_(width), height_(height) {
+  plan_ = std::make_unique<stylrun::StylePlan>(std::move(plan));
+  start(scene);
+}
+
+void StyleRun::start(const Scene& scene) {
+  renderer_ = std::make_unique<stylrun::StyleRenderer>(scene.context(), *plan_, VkExtent2D{width_, height_});
   frame_ = renderer_->render(scene.gpu_mesh(), scene.bounds(), scene.view());
 }
 

@@ -1,7 +1,10 @@
 #include "bench/timing.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+
+#include "bench/markdown.h"
 
 namespace bench {
 
@@ -40,6 +43,31 @@ Timing ratio_spread(const Timing& a, const Timing& b) {
   for (size_t i = 0; i < a.samples.size(); ++i)
     if (a.samples[i] > 0) r.push_back(b.samples[i] / a.samples[i]);
   return summarize(std::move(r));
+}
+
+RatioCi ratio_ci(const Timing& a, const Timing& b) {
+  std::vector<double> r = ratio_spread(a, b).samples;
+  std::sort(r.begin(), r.end());
+  RatioCi ci;
+  ci.n = r.size();
+  if (r.empty()) return ci;
+  ci.median = summarize(r).median;
+  const double half = 0.98 * std::sqrt(double(r.size()));
+  const long lo = std::max(0L, long(std::floor(double(r.size()) / 2 - half)));
+  const long hi = std::min(long(r.size()) - 1, long(std::ceil(double(r.size()) / 2 + half)) - 1);
+  ci.lo = r[size_t(lo)];
+  ci.hi = r[size_t(std::max(lo, hi))];
+  return ci;
+}
+
+std::string ci_text(const RatioCi& c, int decimals) {
+  return fixed(c.median, decimals) + "x (95 % CI " + fixed(c.lo, decimals) + " – " + fixed(c.hi, decimals) + ", " +
+         std::to_string(c.n) + " rounds)";
+}
+
+std::string verdict(const RatioCi& c, double goal, bool at_least) {
+  const bool all = at_least ? c.lo >= goal : c.hi <= goal, none = at_least ? c.hi < goal : c.lo > goal;
+  return all ? "met" : none ? "not met" : "undecided (within this run's noise)";
 }
 
 }  // namespace bench

@@ -18,6 +18,9 @@ struct LicParams {
   // (quality.lic_field: half): pixel (x, y) takes the direction computed at the even pixel
   // (x - x % 2, y - y % 2), its guide differenced 2 pixels away.
   int field_stride = 1;
+  // 1: the filter at every pixel. 2: quality.lic_resolution: half: at the even pixels only,
+  // then every covered pixel takes lic_upsample of them.
+  int output_stride = 1;
 };
 
 // Every image is width * height, row-major, row 0 at the top, addressed per texel (no filtering).
@@ -43,8 +46,21 @@ bool lic_direction(const LicImages& img, const LicParams& p, int x, int y, float
 float lic_hann(float u);
 // One pixel: n(x, y) exactly where there is no smearing (including uncovered pixels).
 double lic_at(const LicImages& img, const LicParams& p, int x, int y);
-// Every pixel, 0 where uncovered.
+// Every pixel, 0 where uncovered; with output_stride 2 the upsample of the even pixels' filter.
 std::vector<float> lic_image(const LicImages& img, const LicParams& p);
+
+// The half-resolution image a LIC pass writes with quality.lic_resolution: half, ((width + 1) / 2)
+// x ((height + 1) / 2): texel h holds the filter at pixel 2h and its surface key (depth where
+// covered, NaN elsewhere).
+struct LicHalfImage {
+  int width = 0, height = 0;
+  std::vector<float> value, key;
+};
+LicHalfImage lic_half_image(const LicImages& img, const LicParams& p);
+// The value at full-resolution pixel (x, y), depth zp (templates/lib/lic_upsample.glsl): the
+// bilinear mean of the texels around it whose key is within the 5 % depth jump of zp, or the plain
+// bilinear mean where none is.
+float lic_upsample(const LicHalfImage& half, int x, int y, float zp);
 
 // steps times quality.lic_steps_scale, rounded, in 1..64: what the shader and the reference use.
 int lic_steps(const Lic& lic, const Quality& q);

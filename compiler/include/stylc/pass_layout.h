@@ -3,7 +3,9 @@
 // turns it into the passes a back end emits). Everything fuses into the one style pass, except
 // line integral convolution, which needs neighbouring pixels of a computed image:
 //   1. a pre-pass writes every scalar the LIC passes read (each smeared noise, and the guide of
-//      each gradient field), packed four to an RGBA32F attachment;
+//      each gradient field), packed four to an RGBA32F attachment, whose channel 0 is always the
+//      surface key: the depth where covered, NaN elsewhere. A LIC sample then tests whether a
+//      texel is on the centre's surface and reads its value in one fetch;
 //   2. with quality.lic_field: half, one field pass per distinct direction field (a guide, or
 //      the tangents), at half resolution: the LIC passes read their directions from it, and
 //      LIC passes turning the same field by different angles share it;
@@ -17,7 +19,8 @@
 namespace stylc {
 
 struct PrepassChannel {
-  enum class Kind { Noise, Node } kind = Kind::Noise;
+  // Surface: the key (depth where covered, NaN elsewhere), channel 0 of every attachment.
+  enum class Kind { Noise, Node, Surface } kind = Kind::Noise;
   int noise = -1;      // Noise: Module::noises index
   uint32_t node = 0;   // Node: the guide expression (an ir::NodeId)
 };

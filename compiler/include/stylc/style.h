@@ -96,6 +96,9 @@ struct Quality {
   double lic_steps_scale = 1.0;
   // Half: the LIC directions come from a field pass at half resolution in each axis.
   enum class LicField { Full, Half } lic_field = LicField::Full;
+  // Half: each LIC pass filters at the even pixels only, a quarter of them, and the style pass
+  // takes an edge-aware upsample (stylc::lic_upsample): no sample from across a depth jump.
+  enum class LicResolution { Full, Half } lic_resolution = LicResolution::Full;
   // Auto: nearest for stepped maps, linear otherwise.
   enum class MapFilter { Auto, Nearest, Linear } map_filter = MapFilter::Auto;
   // Exact: 0.5 (1 + tanh y) as a logistic; Rational: a Pade form of tanh, clamped.

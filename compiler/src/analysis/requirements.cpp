@@ -36,6 +36,8 @@ Requirements analyze_live(const ir::Module& m, std::vector<bool> live) {
     // reads its result as an image.
     if (n.op == Op::Lic) {
       r.lics.push_back(static_cast<ir::NodeId>(i));
+      // A half-resolution LIC is upsampled against the pixel's own depth.
+      if (m.quality.lic_resolution == Quality::LicResolution::Half) r.gbuffer.insert(GBuffer::Depth);
       continue;
     }
     switch (info.ref) {

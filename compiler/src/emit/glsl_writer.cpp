@@ -204,20 +204,24 @@ class Writer {
     return out;
   }
 
-  // The pre-pass of the LIC passes: each channel's scalar, four to an attachment. Uncovered
-  // pixels write 0, and no value is NaN (every node is NaN-free), so the LIC filters never
-  // spread a NaN along a streak.
+  // The pre-pass of the LIC passes: each channel's scalar, four to an attachment, channel 0 of
+  // each the surface key (pass_layout.h). Uncovered pixels write 0 with a NaN key, and no value
+  // is NaN (every node is NaN-free): the LIC filters test the key before they use a value, so
+  // they never spread a NaN along a streak.
   std::string write_prepass() {
     const PassLayout& layout = in_.module.passes;
     std::string clear, outputs, body, names;
     for (int a = 0; a < layout.attachments(); ++a) {
-      clear += "stylc_pre_" + std::to_string(a) + " = vec4(0.0); ";
+      clear += "stylc_pre_" + std::to_string(a) + " = vec4(uintBitsToFloat(0x7fc00000u), 0.0, 0.0, 0.0); ";
       outputs += "layout(location = " + std::to_string(a) + ") out vec4 stylc_pre_" + std::to_string(a) + ";\n";
     }
     const std::string input_block = inputs(clear);
     std::vector<std::string> values;
     for (const PrepassChannel& c : layout.channels) {
-      if (c.kind == PrepassChannel::Kind::Noise) {
+      if (c.kind == PrepassChannel::Kind::Surface) {
+        values.push_back("depth");  // covered here: the input block returned where not
+        names += std::string(names.empty() ? "" : ", ") + "the surface key";
+      } else if (c.kind == PrepassChannel::Kind::Noise) {
         values.push_back(noise(in_.module.noises[c.noise]));
         names += std::string(names.empty() ? "" : ", ") + "noise '" + comment_text(in_.module.noises[c.noise].name) + "'";
       } else {
@@ -361,7 +365,12 @@ class Writer {
       }
       case Op::Invert: return tpl(ir::op_info(n.op).snippet, {{"a", a(0)}});
       case Op::Map: return map_lookup("map", n.ref, a(0));
-      case Op::Lic: return tpl("lic_read", {{"image", "g_lic" + std::to_string(in_.module.passes.lic_index(id))}});
+      case Op::Lic: {
+        const std::string image = "g_lic" + std::to_string(in_.module.passes.lic_index(id));
+        if (in_.module.quality.lic_resolution == Quality::LicResolution::Full) return tpl("lic_read", {{"image", image}});
+        functions_.insert("lic_upsample");
+        return tpl("lic_read_half", {{"image", image}});
+      }
       case Op::Offset:
         functions_.insert(ir::op_info(n.op).snippet);
         return tpl(ir::op_info(n.op).snippet, {{"a", a(0)}, {"b", a(1)}, {"value", glsl_float(n.value)}});

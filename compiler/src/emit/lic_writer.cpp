@@ -35,6 +35,7 @@ std::string write_lic_glsl(const LicInput& in) {
   const Noise& noise = in.module.noises[in.pass.noise];
   const Lic& lic = *noise.lic;
   const bool tangent = lic.field == Lic::Field::Tangent;
+  const bool half = in.module.quality.lic_resolution == Quality::LicResolution::Half;
   std::string declarations = sampler_declarations(in.resources);
   // The snippet reads a guide sampler by name; a tangent pass or one reading a field has none.
   if (!binds(in.resources, "stylc_lic_guide")) declarations += "#define stylc_lic_guide stylc_lic_noise\n";
@@ -64,15 +65,19 @@ std::string write_lic_glsl(const LicInput& in) {
                  {"functions", in.templates.functions({"lic"})},
                  {"noise_channel", noise_channel},
                  {"length", glsl_float(lic.length)},
-                 {"filter", filter}});
+                 {"filter", filter},
+                 {"px", half ? "2 * ivec2(gl_FragCoord.xy)" : "ivec2(gl_FragCoord.xy)"},
+                 {"key", half ? "texelFetch(stylc_lic_noise, px, 0).r" : "0.0"},
+                 {"resolution_text", half ? ";\n// at half resolution: texel h holds the filter at pixel 2h in .r and its surface key in .g"
+                                          : ""}});
 }
 
 std::string write_field_glsl(const FieldInput& in) {
   const bool tangent = in.field.guide_channel < 0;
   std::string declarations = sampler_declarations(in.resources);
-  // lic.glsl names a noise and a guide sampler, and depth; a field pass reads only what its
-  // field needs, and the snippet's other names stand for a bound one (never read).
-  if (tangent) declarations += "#define stylc_lic_guide g_normal\n#define g_depth g_normal\n";
+  // lic.glsl names a noise and a guide sampler; a field pass reads only what its field needs,
+  // and the snippet's other names stand for a bound one (never read).
+  if (tangent) declarations += "#define stylc_lic_guide g_normal\n";
   declarations += "#define stylc_lic_noise stylc_lic_guide\n";
   return render(in.templates.file("field_pass.glsl"),
                 {{"version", STYLC_VERSION},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 // Everything below is float32 in the order templates/lib/lic.glsl computes it: the GPU does the
 // same operations, so the two differ only by the GPU's division/sqrt ulps (docs/noise.md).
@@ -151,10 +152,55 @@ double lic_at(const LicImages& img, const LicParams& p, int x, int y) {
 
 std::vector<float> lic_image(const LicImages& img, const LicParams& p) {
   std::vector<float> out(static_cast<size_t>(img.width) * img.height, 0.0f);
+  if (p.output_stride == 2) {
+    const LicHalfImage half = lic_half_image(img, p);
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x)
+        if (covered(img, x, y))
+          out[static_cast<size_t>(y) * img.width + x] = lic_upsample(half, x, y, img.depth[static_cast<size_t>(y) * img.width + x]);
+    return out;
+  }
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x)
       if (covered(img, x, y)) out[static_cast<size_t>(y) * img.width + x] = static_cast<float>(lic_at(img, p, x, y));
   return out;
+}
+
+LicHalfImage lic_half_image(const LicImages& img, const LicParams& p) {
+  LicHalfImage half;
+  half.width = (img.width + 1) / 2;
+  half.height = (img.height + 1) / 2;
+  const size_t n = static_cast<size_t>(half.width) * half.height;
+  half.value.assign(n, 0.0f);
+  half.key.assign(n, std::numeric_limits<float>::quiet_NaN());
+  for (int hy = 0; hy < half.height; ++hy)
+    for (int hx = 0; hx < half.width; ++hx) {
+      const int x = 2 * hx, y = 2 * hy;
+      const size_t i = static_cast<size_t>(hy) * half.width + hx;
+      // Uncovered: the pass returns the noise there, which the pre-pass wrote as 0.
+      half.value[i] = static_cast<float>(lic_at(img, p, x, y));
+      if (covered(img, x, y)) half.key[i] = img.depth[static_cast<size_t>(y) * img.width + x];
+    }
+  return half;
+}
+
+float lic_upsample(const LicHalfImage& half, int x, int y, float zp) {
+  const int hx0 = x / 2, hy0 = y / 2;
+  const int ox = x - 2 * hx0, oy = y - 2 * hy0;
+  const float jump = kLicDepthJump * zp;
+  const float w = (ox == 1 ? 0.5f : 1.0f) * (oy == 1 ? 0.5f : 1.0f);
+  float sum_w = 0.0f, sum = 0.0f, plain = 0.0f;
+  for (int j = 0; j <= oy; ++j)
+    for (int i = 0; i <= ox; ++i) {
+      const int hx = std::min(hx0 + i, half.width - 1), hy = std::min(hy0 + j, half.height - 1);
+      const size_t k = static_cast<size_t>(hy) * half.width + hx;
+      plain += w * half.value[k];
+      if (std::fabs(half.key[k] - zp) <= jump) {  // a NaN key fails
+        sum_w += w;
+        sum += w * half.value[k];
+      }
+    }
+  return sum_w > 0.0f ? sum / sum_w : plain;
 }
 
 int lic_steps(const Lic& lic, const Quality& q) {

@@ -13,6 +13,8 @@ PassLayout partition(const ir::Module& m, const Requirements& style_pass, Diagno
       if (e.kind == c.kind && (c.kind == PrepassChannel::Kind::Noise ? e.noise == c.noise : e.node == c.node))
         return static_cast<int>(i);
     }
+    // Every attachment starts with the surface key (pass_layout.h).
+    if (layout.channels.size() % 4 == 0) layout.channels.push_back({PrepassChannel::Kind::Surface, -1, 0});
     layout.channels.push_back(c);
     return static_cast<int>(layout.channels.size() - 1);
   };

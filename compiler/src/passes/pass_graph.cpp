@@ -33,16 +33,16 @@ PassRequirements deferred_requirements(const ir::Module& m) {
   for (const PrepassChannel& c : m.passes.channels)
     if (c.kind == PrepassChannel::Kind::Node) guides.push_back(c.node);
   r.prepass = analyze_nodes(m, guides);
+  // Depth for the surface key.
+  r.prepass.gbuffer.insert(GBuffer::Depth);
   for (const LicPass& l : m.passes.lics) {
     r.prepass.gbuffer.insert(GBuffer::Position);
     r.prepass.noises.push_back(l.noise);
   }
-  // The field and LIC passes read coverage, depth (streaks stop at jumps), and the tangents for
-  // tangent fields.
-  for (const LicPass& l : m.passes.lics) {
-    r.lic.gbuffer.insert(GBuffer::Depth);
+  // The field and LIC passes read coverage, the tangents for tangent fields, and depth (streaks
+  // stop at jumps) from the pre-pass's surface key.
+  for (const LicPass& l : m.passes.lics)
     if (m.noises[l.noise].lic->field == Lic::Field::Tangent) r.lic.gbuffer.insert(GBuffer::Tangent);
-  }
   r.all = merge(merge(r.style, r.prepass), r.lic);
   return r;
 }
@@ -119,6 +119,7 @@ std::vector<PassPlan> plan_passes(const ir::Module& m, const PassRequirements& r
       lic.resources = plan_lic_resources(l.noise_channel / 4, l.guide_channel >= 0 ? l.guide_channel / 4 : -1,
                                          m.noises[l.noise].lic->field == Lic::Field::Tangent, l.field);
       lic.outputs.push_back({lic.name, "rgba32f"});
+      lic.half_resolution = m.quality.lic_resolution == Quality::LicResolution::Half;
       out.push_back(std::move(lic));
     }
   }

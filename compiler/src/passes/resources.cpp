@@ -127,7 +127,6 @@ ResourcePlan plan_lic_resources(int noise_attachment, int guide_attachment, bool
   if (field >= 0) add_image(plan, "stylc_field", "pass:field" + std::to_string(field), "rgba32f");
   else if (guide_attachment >= 0) add_image(plan, "stylc_lic_guide", "pass:pre" + std::to_string(guide_attachment), "rgba32f");
   add_image(plan, "g_normal", "gbuffer:normal", gbuffer_format(GBuffer::Normal));
-  add_image(plan, "g_depth", "gbuffer:depth", gbuffer_format(GBuffer::Depth));
   if (tangent_field && field < 0) add_image(plan, "g_tangent", "gbuffer:tangent", gbuffer_format(GBuffer::Tangent));
   return plan;
 }
@@ -136,8 +135,7 @@ ResourcePlan plan_field_resources(int guide_attachment) {
   ResourcePlan plan;
   if (guide_attachment >= 0) add_image(plan, "stylc_lic_guide", "pass:pre" + std::to_string(guide_attachment), "rgba32f");
   add_image(plan, "g_normal", "gbuffer:normal", gbuffer_format(GBuffer::Normal));
-  if (guide_attachment >= 0) add_image(plan, "g_depth", "gbuffer:depth", gbuffer_format(GBuffer::Depth));
-  else add_image(plan, "g_tangent", "gbuffer:tangent", gbuffer_format(GBuffer::Tangent));
+  if (guide_attachment < 0) add_image(plan, "g_tangent", "gbuffer:tangent", gbuffer_format(GBuffer::Tangent));
   return plan;
 }
 

@@ -14,6 +14,7 @@ const std::vector<std::string> kAtlasFormats = {"unorm8", "unorm16", "float32"};
 const std::vector<std::string> kAcosModes = {"exact", "approx", "builtin"};
 const std::vector<std::string> kPrecisions = {"high", "medium"};
 const std::vector<std::string> kLicFields = {"full", "half"};
+const std::vector<std::string> kLicResolutions = {"full", "half"};
 const std::vector<std::string> kMapFilters = {"auto", "nearest", "linear"};
 const std::vector<std::string> kCurvatureMappings = {"exact", "rational"};
 const std::vector<std::string> kCurvatureStencils = {"cross", "box"};
@@ -53,6 +54,10 @@ const KeyRule<Quality> kQualityKeys[] = {
     {"lic_field", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
        if (auto i = read_enum(ctx, v, "lic field resolution", kLicFields)) q.lic_field = static_cast<Q::LicField>(*i);
+     }},
+    {"lic_resolution", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "lic resolution", kLicResolutions)) q.lic_resolution = static_cast<Q::LicResolution>(*i);
      }},
     {"map_filter", false,
      [](ResolveContext& ctx, const SNode& v, Q& q) {
@@ -148,6 +153,7 @@ std::vector<std::string> quality_settings(const Quality& q) {
   number("noise_octaves_max", q.noise_octaves_max, d.noise_octaves_max);
   number("lic_steps_scale", q.lic_steps_scale, d.lic_steps_scale);
   choice("lic_field", q.lic_field, d.lic_field, kLicFields);
+  choice("lic_resolution", q.lic_resolution, d.lic_resolution, kLicResolutions);
   choice("map_filter", q.map_filter, d.map_filter, kMapFilters);
   choice("curvature_mapping", q.curvature_mapping, d.curvature_mapping, kCurvatureMappings);
   choice("curvature_stencil", q.curvature_stencil, d.curvature_stencil, kCurvatureStencils);

@@ -151,8 +151,9 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
     const std::string resolution = pass.contains("resolution") ? get<std::string>(pass, "resolution", w) : "full";
     if (resolution != "full" && resolution != "half") throw Error(w + " '" + p.name + "': unknown resolution \"" + resolution + "\"");
     p.half_resolution = resolution == "half";
-    // Only a field pass's shader addresses its texels as half-resolution ones.
-    if (p.half_resolution && p.role != "field") throw Error(w + " '" + p.name + "': only a field pass can have resolution \"half\"");
+    // Only field and LIC passes' shaders address their texels as half-resolution ones.
+    if (p.half_resolution && p.role != "field" && p.role != "lic")
+      throw Error(w + " '" + p.name + "': only a field or LIC pass can have resolution \"half\"");
     const std::string kind = pass.contains("kind") ? get<std::string>(pass, "kind", w) : "fullscreen";
     if (kind != "fullscreen" && kind != "mesh") throw Error(w + " '" + p.name + "': unknown kind \"" + kind + "\"");
     p.mesh = kind == "mesh";

@@ -175,10 +175,12 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
 
 std::optional<double> StyleRenderer::rerun_style() {
   std::optional<double> total = 0.0;
+  pass_ms_.assign(passes_.size(), std::nullopt);
   for (size_t p = 0; p < passes_.size(); ++p) {
     if (plan_.passes[p].role == "surface") continue;  // render() drew the G-buffer
     const bool half = plan_.passes[p].half_resolution;
     const auto ms = passes_[p]->run(half && scissor_ ? std::optional<VkRect2D>(half_rect(*scissor_)) : scissor_);
+    pass_ms_[p] = ms;
     total = ms && total ? std::optional<double>(*total + *ms) : std::nullopt;
   }
   return total;

@@ -33,6 +33,19 @@ bool all_finite(const FloatImage& image) {
   return true;
 }
 
+bool prepass_values_finite(const FloatImage& pre, const GBufferImages& g) {
+  if (pre.channels != 4 || static_cast<int>(pre.width) != g.width || static_cast<int>(pre.height) != g.height) return false;
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      for (int ch = 1; ch < 4; ++ch)
+        if (!std::isfinite(pre.at(x, y, ch))) return false;
+      const float key = pre.at(x, y, 0), depth = g.depth[g.pixel(x, y)];
+      const bool same = key == depth || (std::isnan(key) && std::isnan(depth));
+      if (g.covered(x, y) ? !same : !std::isnan(key)) return false;
+    }
+  return true;
+}
+
 GBufferFixture::GBufferFixture(const stylc::CompileResult& c, const GBufferImages& g, const UniformValues& u)
     : compiled_(c), uniforms_(u), plan_(plan_from(c)) {
   seen_.width = g.width;

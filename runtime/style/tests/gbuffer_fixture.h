@@ -45,5 +45,8 @@ class GBufferFixture {
 
 // Every value finite.
 bool all_finite(const FloatImage& image);
+// A pre-pass attachment's values: channels 1..3 finite everywhere; channel 0, the surface key,
+// `g`'s depth where covered (a NaN depth stays NaN) and NaN elsewhere. `g`: the fixture's seen().
+bool prepass_values_finite(const FloatImage& pre, const GBufferImages& g);
 
 }  // namespace stylrun::test

@@ -22,7 +22,8 @@ TEST_F(HardCasesEveryNode, EveryNodeOnTheHardGBufferIsFiniteAndMatchesTheReferen
   u.curvature_scale = 1e6f;
   u.thickness_range = 0.25f;
   GBufferFixture f(c, hard_gbuffer(), u);
-  for (const char* pass : {"pre0", "lic0", "lic1"}) EXPECT_TRUE(all_finite(f.output(pass))) << pass;
+  EXPECT_TRUE(prepass_values_finite(f.output("pre0"), f.seen()));
+  for (const char* pass : {"lic0", "lic1"}) EXPECT_TRUE(all_finite(f.output(pass))) << pass;
   EXPECT_TRUE(all_finite(f.color()));
   for (stylc::ir::NodeId id = 0; id < c.module.nodes.size(); ++id)
     EXPECT_TRUE(all_finite(f.node_view(id))) << "node " << id << " (" << stylc::ir::op_name(c.module.nodes[id].op) << ")";

@@ -105,7 +105,7 @@ TEST_F(HardCasesLic, CriticalPointsAreFiniteUnsmearedAndMatchTheReference) {
     const GBufferImages g = field_gbuffer(f);
     GBufferFixture fx(c, g, ortho());
     const FloatImage pre = fx.output("pre0"), lic = fx.output("lic0"), color = fx.color();
-    ASSERT_TRUE(all_finite(pre));
+    ASSERT_TRUE(prepass_values_finite(pre, fx.seen()));
     ASSERT_TRUE(all_finite(lic));
     ASSERT_TRUE(all_finite(color));
     ValidationReport report = fx.validate();

@@ -154,13 +154,13 @@ TEST(Stylrun, PrecompiledQualitySettingsAndHalfResolutionPasses) {
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("unknown resolution \"quarter\""), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "q.png"));
-  // Only a field pass's shader is written for half-resolution texels.
+  // Only field and LIC passes' shaders are written for half-resolution texels.
   m["passes"][1]["resolution"] = "half";
   m["passes"].back()["resolution"] = "half";
   std::ofstream(dir / "w.json") << m.dump();
   r = run("--manifest " + (dir / "w.json").string() + " --size 16x16 -o " + (dir / "q.png").string());
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("only a field pass can have resolution \"half\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("only a field or LIC pass can have resolution \"half\""), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "q.png"));
 }
 

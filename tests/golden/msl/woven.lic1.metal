@@ -14,85 +14,85 @@ struct main0_out
 };
 
 static inline __attribute__((always_inline))
-bool stylc_lic_same_surface(thread const int2& q, thread const float& zp, thread const float& jump, texture2d<float> g_normal, sampler g_normalSmplr, texture2d<float> g_depth, sampler g_depthSmplr)
+bool stylc_lic_in_image(thread const int2& q, thread const int2& size)
 {
-    bool _98 = g_normal.read(uint2(q), 0).w > 0.5;
-    bool _113;
-    if (_98)
+    bool _99 = all(q >= int2(0));
+    bool _106;
+    if (_99)
     {
-        _113 = abs(g_depth.read(uint2(q), 0).x - zp) <= jump;
+        _106 = all(q < size);
     }
     else
     {
-        _113 = _98;
+        _106 = _99;
     }
-    return _113;
+    return _106;
 }
 
 static inline __attribute__((always_inline))
-bool stylc_lic_usable_neighbour(thread const int2& q, thread const int2& size, thread const float& zp, thread const float& jump, texture2d<float> g_normal, sampler g_normalSmplr, texture2d<float> g_depth, sampler g_depthSmplr)
+bool stylc_lic_on_surface(thread const float& key, thread const float& zp, thread const float& jump)
 {
-    bool _120 = all(q >= int2(0));
-    bool _127;
-    if (_120)
-    {
-        _127 = all(q < size);
-    }
-    else
-    {
-        _127 = _120;
-    }
-    bool _137;
-    if (_127)
-    {
-        int2 param = q;
-        float param_1 = zp;
-        float param_2 = jump;
-        _137 = stylc_lic_same_surface(param, param_1, param_2, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
-    }
-    else
-    {
-        _137 = _127;
-    }
-    return _137;
+    return abs(key - zp) <= jump;
 }
 
 static inline __attribute__((always_inline))
-float stylc_lic_guide_derivative(thread const int2& px, thread const int2& size, thread const int2& dir, thread const int& channel, thread const float& zp, thread const float& jump, texture2d<float> g_normal, sampler g_normalSmplr, texture2d<float> g_depth, sampler g_depthSmplr, texture2d<float> stylc_lic_guide, sampler stylc_lic_guideSmplr)
+float stylc_lic_guide_derivative(thread const int2& px, thread const int2& size, thread const int2& dir, thread const int& channel, thread const float& zp, thread const float& jump, texture2d<float> stylc_lic_guide, sampler stylc_lic_guideSmplr)
 {
     int2 pa = px + dir;
     int2 pb = px - dir;
     int2 param = pa;
     int2 param_1 = size;
-    float param_2 = zp;
-    float param_3 = jump;
-    bool ua = stylc_lic_usable_neighbour(param, param_1, param_2, param_3, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
-    int2 param_4 = pb;
-    int2 param_5 = size;
-    float param_6 = zp;
-    float param_7 = jump;
-    bool ub = stylc_lic_usable_neighbour(param_4, param_5, param_6, param_7, g_normal, g_normalSmplr, g_depth, g_depthSmplr);
+    float4 _125;
+    if (stylc_lic_in_image(param, param_1))
+    {
+        _125 = stylc_lic_guide.read(uint2(pa), 0);
+    }
+    else
+    {
+        _125 = float4(as_type<float>(2143289344u));
+    }
+    float4 ta = _125;
+    int2 param_2 = pb;
+    int2 param_3 = size;
+    float4 _148;
+    if (stylc_lic_in_image(param_2, param_3))
+    {
+        _148 = stylc_lic_guide.read(uint2(pb), 0);
+    }
+    else
+    {
+        _148 = float4(as_type<float>(2143289344u));
+    }
+    float4 tb = _148;
+    float param_4 = ta.x;
+    float param_5 = zp;
+    float param_6 = jump;
+    bool ua = stylc_lic_on_surface(param_4, param_5, param_6);
+    float param_7 = tb.x;
+    float param_8 = zp;
+    float param_9 = jump;
+    bool ub = stylc_lic_on_surface(param_7, param_8, param_9);
     float c = stylc_lic_guide.read(uint2(px), 0)[channel];
-    float _178;
+    float _187;
     if (ua)
     {
-        _178 = stylc_lic_guide.read(uint2(pa), 0)[channel];
+        _187 = ta[channel];
     }
     else
     {
-        _178 = 0.0;
+        _187 = 0.0;
     }
-    float a = _178;
-    float _192;
+    float a = _187;
+    float _198;
     if (ub)
     {
-        _192 = stylc_lic_guide.read(uint2(pb), 0)[channel];
+        _198 = tb[channel];
     }
     else
     {
-        _192 = 0.0;
+        _198 = 0.0;
     }
-    float b = _192;
+    float b = _198;
     if (ua && ub)
     {
         return 0.5 * (a - b);
@@ -109,7 +109,7 @@ float stylc_lic_guide_derivative(thread const int2& px, thread const int2& size,
 }
 
 static inline __attribute__((always_inline))
-bool stylc_lic_direction(thread const int2& px, thread const int2& size, thread const int& guide_channel, thread const int& field, thread const float3& tangent, thread const bool& rotate90, thread const int& stride, thread float2& d, texture2d<float> g_normal, sampler g_normalSmplr, texture2d<float> g_depth, sampler g_depthSmplr, texture2d<float> stylc_lic_guide, sampler stylc_lic_guideSmplr)
+bool stylc_lic_direction(thread const int2& px, thread const int2& size, thread const int& guide_channel, thread const int& field, thread const float3& tangent, thread const bool& rotate90, thread const int& stride, thread float2& d, texture2d<float> stylc_lic_guide, sampler stylc_lic_guideSmplr, texture2d<float> g_normal, sampler g_normalSmplr)
 {
     d = float2(0.0);
     if (!(g_normal.read(uint2(px), 0).w > 0.5))
@@ -123,7 +123,7 @@ bool stylc_lic_direction(thread const int2& px, thread const int2& size, thread 
     }
     else
     {
-        float zp = g_depth.read(uint2(px), 0).x;
+        float zp = stylc_lic_guide.read(uint2(px), 0).x;
         float jump = 0.0500000007450580596923828125 * zp;
         float per_pixel = (stride == 2) ? 0.5 : 1.0;
         int2 param = px;
@@ -132,30 +132,30 @@ bool stylc_lic_direction(thread const int2& px, thread const int2& size, thread 
         int param_3 = guide_channel;
         float param_4 = zp;
         float param_5 = jump;
-        g.x = stylc_lic_guide_derivative(param, param_1, param_2, param_3, param_4, param_5, g_normal, g_normalSmplr, g_depth, g_depthSmplr, stylc_lic_guide, stylc_lic_guideSmplr) * per_pixel;
+        g.x = stylc_lic_guide_derivative(param, param_1, param_2, param_3, param_4, param_5, stylc_lic_guide, stylc_lic_guideSmplr) * per_pixel;
         int2 param_6 = px;
         int2 param_7 = size;
         int2 param_8 = int2(0, stride);
         int param_9 = guide_channel;
         float param_10 = zp;
         float param_11 = jump;
-        g.y = stylc_lic_guide_derivative(param_6, param_7, param_8, param_9, param_10, param_11, g_normal, g_normalSmplr, g_depth, g_depthSmplr, stylc_lic_guide, stylc_lic_guideSmplr) * per_pixel;
+        g.y = stylc_lic_guide_derivative(param_6, param_7, param_8, param_9, param_10, param_11, stylc_lic_guide, stylc_lic_guideSmplr) * per_pixel;
     }
     if (rotate90)
     {
         g = float2(-g.y, g.x);
     }
-    bool _357 = any(isnan(g));
-    bool _364;
-    if (!_357)
+    bool _363 = any(isnan(g));
+    bool _370;
+    if (!_363)
     {
-        _364 = any(isinf(g));
+        _370 = any(isinf(g));
     }
     else
     {
-        _364 = _357;
+        _370 = _363;
     }
-    if (_364)
+    if (_370)
     {
         return false;
     }
@@ -176,13 +176,24 @@ bool stylc_lic_direction(thread const int2& px, thread const int2& size, thread 
 }
 
 static inline __attribute__((always_inline))
-float stylc_lic_texel_on_surface(thread const int2& q, thread const int2& size, thread const float& zp, thread const float& jump, texture2d<float> g_normal, sampler g_normalSmplr, texture2d<float> g_depth, sampler g_depthSmplr)
+void stylc_lic_tap(thread const int2& q, thread const int2& size, thread const int& noise_channel, thread const float& zp, thread const float& jump, thread const float& w, thread float& covered, thread float& value, texture2d<float> stylc_lic_noise, sampler stylc_lic_noiseSmplr)
 {
     int2 param = q;
     int2 param_1 = size;
-    float param_2 = zp;
-    float param_3 = jump;
-    return float(stylc_lic_usable_neighbour(param, param_1, param_2, param_3, g_normal, g_normalSmplr, g_depth, g_depthSmplr));
+    if (!stylc_lic_in_image(param, param_1))
+    {
+        return;
+    }
+    float4 t = stylc_lic_noise.read(uint2(q), 0);
+    float param_2 = t.x;
+    float param_3 = zp;
+    float param_4 = jump;
+    if (!stylc_lic_on_surface(param_2, param_3, param_4))
+    {
+        return;
+    }
+    covered += w;
+    value += (w * t[noise_channel]);
 }
 
 static inline __attribute__((always_inline))
@@ -195,9 +206,9 @@ float stylc_lic_hann(thread const float& u)
 }
 
 static inline __attribute__((always_inline))
-float stylc_lic_convolve(thread const int2& px, thread const int2& size, thread const int& noise_channel, thread const float& centre, thread const float2& d, thread const float& half_length, thread const int& steps, texture2d<float> g_normal, sampler g_normalSmplr, texture2d<float> g_depth, sampler g_depthSmplr, texture2d<float> stylc_lic_noise, sampler stylc_lic_noiseSmplr)
+float stylc_lic_convolve(thread const int2& px, thread const int2& size, thread const int& noise_channel, thread const float& centre, thread const float2& d, thread const float& half_length, thread const int& steps, texture2d<float> stylc_lic_noise, sampler stylc_lic_noiseSmplr)
 {
-    float zp = g_depth.read(uint2(px), 0).x;
+    float zp = stylc_lic_noise.read(uint2(px), 0).x;
     float jump = 0.0500000007450580596923828125 * zp;
     int s_count = clamp(steps, 1, 64);
     float _step = half_length / float(s_count);
@@ -211,27 +222,27 @@ float stylc_lic_convolve(thread const int2& px, thread const int2& size, thread 
             float t = float(side * k) * _step;
             float qx = float(px.x) + (d.x * t);
             float qy = float(px.y) + (d.y * t);
-            bool _499 = qx > (-1.0);
-            bool _507;
-            if (_499)
+            bool _530 = qx > (-1.0);
+            bool _538;
+            if (_530)
             {
-                _507 = qx < float(size.x);
+                _538 = qx < float(size.x);
             }
             else
             {
-                _507 = _499;
+                _538 = _530;
             }
-            bool _510 = _507 && (qy > (-1.0));
-            bool _518;
-            if (_510)
+            bool _541 = _538 && (qy > (-1.0));
+            bool _549;
+            if (_541)
             {
-                _518 = qy < float(size.y);
+                _549 = qy < float(size.y);
             }
             else
             {
-                _518 = _510;
+                _549 = _541;
             }
-            if (!_518)
+            if (!_549)
             {
                 break;
             }
@@ -241,46 +252,54 @@ float stylc_lic_convolve(thread const int2& px, thread const int2& size, thread 
             int2 q1 = q0 + int2(1);
             float ax = qx - fx;
             float ay = qy - fy;
+            float covered_part = 0.0;
+            float value = 0.0;
             int2 param = q0;
             int2 param_1 = size;
-            float param_2 = zp;
-            float param_3 = jump;
-            float w00 = stylc_lic_texel_on_surface(param, param_1, param_2, param_3, g_normal, g_normalSmplr, g_depth, g_depthSmplr) * ((1.0 - ax) * (1.0 - ay));
-            int2 param_4 = int2(q1.x, q0.y);
-            int2 param_5 = size;
-            float param_6 = zp;
-            float param_7 = jump;
-            float w10 = stylc_lic_texel_on_surface(param_4, param_5, param_6, param_7, g_normal, g_normalSmplr, g_depth, g_depthSmplr) * (ax * (1.0 - ay));
-            int2 param_8 = int2(q0.x, q1.y);
+            int param_2 = noise_channel;
+            float param_3 = zp;
+            float param_4 = jump;
+            float param_5 = (1.0 - ax) * (1.0 - ay);
+            float param_6 = covered_part;
+            float param_7 = value;
+            stylc_lic_tap(param, param_1, param_2, param_3, param_4, param_5, param_6, param_7, stylc_lic_noise, stylc_lic_noiseSmplr);
+            covered_part = param_6;
+            value = param_7;
+            int2 param_8 = int2(q1.x, q0.y);
             int2 param_9 = size;
-            float param_10 = zp;
-            float param_11 = jump;
-            float w01 = stylc_lic_texel_on_surface(param_8, param_9, param_10, param_11, g_normal, g_normalSmplr, g_depth, g_depthSmplr) * ((1.0 - ax) * ay);
-            int2 param_12 = q1;
-            int2 param_13 = size;
-            float param_14 = zp;
-            float param_15 = jump;
-            float w11 = stylc_lic_texel_on_surface(param_12, param_13, param_14, param_15, g_normal, g_normalSmplr, g_depth, g_depthSmplr) * (ax * ay);
-            float value = 0.0;
-            if (w00 > 0.0)
-            {
-                value += (w00 * stylc_lic_noise.read(uint2(q0), 0)[noise_channel]);
-            }
-            if (w10 > 0.0)
-            {
-                value += (w10 * stylc_lic_noise.read(uint2(int2(q1.x, q0.y)), 0)[noise_channel]);
-            }
-            if (w01 > 0.0)
-            {
-                value += (w01 * stylc_lic_noise.read(uint2(int2(q0.x, q1.y)), 0)[noise_channel]);
-            }
-            if (w11 > 0.0)
-            {
-                value += (w11 * stylc_lic_noise.read(uint2(q1), 0)[noise_channel]);
-            }
-            float covered_part = ((w00 + w10) + w01) + w11;
-            float param_16 = float(k) / float(s_count);
-            float weight = stylc_lic_hann(param_16) * carried;
+            int param_10 = noise_channel;
+            float param_11 = zp;
+            float param_12 = jump;
+            float param_13 = ax * (1.0 - ay);
+            float param_14 = covered_part;
+            float param_15 = value;
+            stylc_lic_tap(param_8, param_9, param_10, param_11, param_12, param_13, param_14, param_15, stylc_lic_noise, stylc_lic_noiseSmplr);
+            covered_part = param_14;
+            value = param_15;
+            int2 param_16 = int2(q0.x, q1.y);
+            int2 param_17 = size;
+            int param_18 = noise_channel;
+            float param_19 = zp;
+            float param_20 = jump;
+            float param_21 = (1.0 - ax) * ay;
+            float param_22 = covered_part;
+            float param_23 = value;
+            stylc_lic_tap(param_16, param_17, param_18, param_19, param_20, param_21, param_22, param_23, stylc_lic_noise, stylc_lic_noiseSmplr);
+            covered_part = param_22;
+            value = param_23;
+            int2 param_24 = q1;
+            int2 param_25 = size;
+            int param_26 = noise_channel;
+            float param_27 = zp;
+            float param_28 = jump;
+            float param_29 = ax * ay;
+            float param_30 = covered_part;
+            float param_31 = value;
+            stylc_lic_tap(param_24, param_25, param_26, param_27, param_28, param_29, param_30, param_31, stylc_lic_noise, stylc_lic_noiseSmplr);
+            covered_part = param_30;
+            value = param_31;
+            float param_32 = float(k) / float(s_count);
+            float weight = stylc_lic_hann(param_32) * carried;
             sum_w += (weight * covered_part);
             sum_wn += (weight * value);
             carried *= covered_part;
@@ -294,20 +313,20 @@ float stylc_lic_convolve(thread const int2& px, thread const int2& size, thread 
 }
 
 static inline __attribute__((always_inline))
-float stylc_lic(thread const int2& px, thread const int2& size, thread const int& noise_channel, thread const int& guide_channel, thread const int& field, thread const float3& tangent, thread const bool& rotate90, thread const float& half_length, thread const int& steps, texture2d<float> g_normal, sampler g_normalSmplr, texture2d<float> g_depth, sampler g_depthSmplr, texture2d<float> stylc_lic_guide, sampler stylc_lic_guideSmplr, texture2d<float> stylc_lic_noise, sampler stylc_lic_noiseSmplr)
+float stylc_lic(thread const int2& px, thread const int2& size, thread const int& noise_channel, thread const int& guide_channel, thread const int& field, thread const float3& tangent, thread const bool& rotate90, thread const float& half_length, thread const int& steps, texture2d<float> stylc_lic_guide, sampler stylc_lic_guideSmplr, texture2d<float> g_normal, sampler g_normalSmplr, texture2d<float> stylc_lic_noise, sampler stylc_lic_noiseSmplr)
 {
     float centre = stylc_lic_noise.read(uint2(px), 0)[noise_channel];
-    bool _736 = !(half_length > 0.0);
-    bool _742;
-    if (!_736)
+    bool _723 = !(half_length > 0.0);
+    bool _729;
+    if (!_723)
     {
-        _742 = isinf(half_length);
+        _729 = isinf(half_length);
     }
     else
     {
-        _742 = _736;
+        _729 = _723;
     }
-    if (_742)
+    if (_729)
     {
         return centre;
     }
@@ -319,9 +338,9 @@ float stylc_lic(thread const int2& px, thread const int2& size, thread const int
     bool param_5 = rotate90;
     int param_6 = 1;
     float2 param_7;
-    bool _762 = stylc_lic_direction(param, param_1, param_2, param_3, param_4, param_5, param_6, param_7, g_normal, g_normalSmplr, g_depth, g_depthSmplr, stylc_lic_guide, stylc_lic_guideSmplr);
+    bool _749 = stylc_lic_direction(param, param_1, param_2, param_3, param_4, param_5, param_6, param_7, stylc_lic_guide, stylc_lic_guideSmplr, g_normal, g_normalSmplr);
     float2 d = param_7;
-    if (!_762)
+    if (!_749)
     {
         return centre;
     }
@@ -332,10 +351,10 @@ float stylc_lic(thread const int2& px, thread const int2& size, thread const int
     float2 param_12 = d;
     float param_13 = half_length;
     int param_14 = steps;
-    return stylc_lic_convolve(param_8, param_9, param_10, param_11, param_12, param_13, param_14, g_normal, g_normalSmplr, g_depth, g_depthSmplr, stylc_lic_noise, stylc_lic_noiseSmplr);
+    return stylc_lic_convolve(param_8, param_9, param_10, param_11, param_12, param_13, param_14, stylc_lic_noise, stylc_lic_noiseSmplr);
 }
 
-fragment main0_out main0(texture2d<float> stylc_lic_noise [[texture(0)]], texture2d<float> stylc_lic_guide [[texture(1)]], texture2d<float> g_normal [[texture(2)]], texture2d<float> g_depth [[texture(3)]], sampler stylc_lic_noiseSmplr [[sampler(0)]], sampler stylc_lic_guideSmplr [[sampler(1)]], sampler g_normalSmplr [[sampler(2)]], sampler g_depthSmplr [[sampler(3)]], float4 gl_FragCoord [[position]])
+fragment main0_out main0(texture2d<float> stylc_lic_noise [[texture(0)]], texture2d<float> stylc_lic_guide [[texture(1)]], texture2d<float> g_normal [[texture(2)]], sampler stylc_lic_noiseSmplr [[sampler(0)]], sampler stylc_lic_guideSmplr [[sampler(1)]], sampler g_normalSmplr [[sampler(2)]], float4 gl_FragCoord [[position]])
 {
     main0_out out = {};
     int2 px = int2(gl_FragCoord.xy);
@@ -343,14 +362,14 @@ fragment main0_out main0(texture2d<float> stylc_lic_noise [[texture(0)]], textur
     float half_length = (14.0 * float(size.y)) / 1080.0;
     int2 param = px;
     int2 param_1 = size;
-    int param_2 = 2;
-    int param_3 = 1;
+    int param_2 = 3;
+    int param_3 = 2;
     int param_4 = 0;
     float3 param_5 = float3(0.0);
     bool param_6 = true;
     float param_7 = half_length;
     int param_8 = 12;
-    out.out_lic = float4(stylc_lic(param, param_1, param_2, param_3, param_4, param_5, param_6, param_7, param_8, g_normal, g_normalSmplr, g_depth, g_depthSmplr, stylc_lic_guide, stylc_lic_guideSmplr, stylc_lic_noise, stylc_lic_noiseSmplr), 0.0, 0.0, 1.0);
+    out.out_lic = float4(stylc_lic(param, param_1, param_2, param_3, param_4, param_5, param_6, param_7, param_8, stylc_lic_guide, stylc_lic_guideSmplr, g_normal, g_normalSmplr, stylc_lic_noise, stylc_lic_noiseSmplr), 0.0, 0.0, 1.0);
     return out;
 }
 

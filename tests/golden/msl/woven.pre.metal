@@ -401,19 +401,20 @@ float stylc_noise_gradient(thread const float3& p, thread const float& frequency
     return stylc_noise_amplitude(param_14, param_15);
 }
 
-fragment main0_out main0(constant StyleUniforms& u [[buffer(0)]], texture2d<float> g_normal [[texture(1)]], texture2d<float> g_position [[texture(2)]], sampler g_normalSmplr [[sampler(1)]], sampler g_positionSmplr [[sampler(2)]], float4 gl_FragCoord [[position]])
+fragment main0_out main0(constant StyleUniforms& u [[buffer(0)]], texture2d<float> g_normal [[texture(1)]], texture2d<float> g_depth [[texture(2)]], texture2d<float> g_position [[texture(3)]], sampler g_normalSmplr [[sampler(1)]], sampler g_depthSmplr [[sampler(2)]], sampler g_positionSmplr [[sampler(3)]], float4 gl_FragCoord [[position]])
 {
     main0_out out = {};
     int2 px = int2(gl_FragCoord.xy);
     float4 normal_px = g_normal.read(uint2(px), 0);
     if (!(normal_px.w > 0.5))
     {
-        out.stylc_pre_0 = float4(0.0);
+        out.stylc_pre_0 = float4(as_type<float>(2143289344u), 0.0, 0.0, 0.0);
         return out;
     }
     float3 param = normal_px.xyz;
     float3 param_1 = float3(0.0, 0.0, 1.0);
     float3 n = stylc_safe_normalize(param, param_1);
+    float depth = g_depth.read(uint2(px), 0).x;
     float3 position = g_position.read(uint2(px), 0).xyz;
     float3 noise_p = (position - u.object.xyz) * u.object.w;
     float3 param_2 = n;
@@ -435,7 +436,7 @@ fragment main0_out main0(constant StyleUniforms& u [[buffer(0)]], texture2d<floa
     float param_17 = 1.60000002384185791015625;
     uint param_18 = 2u;
     float param_19 = 0.0;
-    out.stylc_pre_0 = float4(stylc_noise_gradient(param_4, param_5, param_6, param_7, param_8, param_9, param_10, param_11), p0, stylc_noise_gradient(param_12, param_13, param_14, param_15, param_16, param_17, param_18, param_19), 0.0);
+    out.stylc_pre_0 = float4(depth, stylc_noise_gradient(param_4, param_5, param_6, param_7, param_8, param_9, param_10, param_11), p0, stylc_noise_gradient(param_12, param_13, param_14, param_15, param_16, param_17, param_18, param_19));
     return out;
 }
 

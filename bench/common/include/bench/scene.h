@@ -37,6 +37,9 @@ class Scene {
 class StyleRun {
  public:
   StyleRun(const Scene& scene, stylc::CompileResult compiled, uint32_t width, uint32_t height);
+  // A compiled style read from disk, as an engine loads it (stylrun::load_plan): for shaders
+  // kept frozen in bench/ as a baseline. compiled() is then empty.
+  StyleRun(const Scene& scene, stylrun::StylePlan plan, uint32_t width, uint32_t height);
   StyleRun(const StyleRun&) = delete;
   StyleRun& operator=(const StyleRun&) = delete;
 
@@ -49,6 +52,7 @@ class StyleRun {
   stylrun::FloatImage output_float() const { return renderer_->color(); }
   const stylc::CompileResult& compiled() const { return compiled_; }
   stylrun::StyleRenderer& renderer() { return *renderer_; }
+  const stylrun::StylePlan& plan() const { return *plan_; }
   const stylrun::FrameUniforms& frame() const { return frame_; }
   uint32_t width() const { return width_; }
   uint32_t height() const { return height_; }
@@ -58,6 +62,7 @@ class StyleRun {
   std::unique_ptr<stylrun::StylePlan> plan_;  // the renderer keeps a reference: lives as long
   std::unique_ptr<stylrun::StyleRenderer> renderer_;
   stylrun::FrameUniforms frame_;
+  void start(const Scene& scene);
   uint32_t width_, height_;
 };
 

@@ -2,7 +2,9 @@
 // Timing statistics. lavapipe runs on the same (shared, noisy) CPU cores as everything else,
 // so a comparison is measured in one run with the candidates interleaved (A B A B ...): drift
 // of the machine's load then hits every candidate alike.
+#include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace bench {
@@ -24,5 +26,19 @@ std::vector<Timing> measure_interleaved(const std::vector<std::function<double()
 // Per-round ratios b[i] / a[i] of two interleaved series (same length), summarized: a noise
 // band for the ratio of medians.
 Timing ratio_spread(const Timing& a, const Timing& b);
+
+// The median of the per-round ratios b[i] / a[i] and a distribution-free 95 % confidence
+// interval for it (the order statistics at ranks n/2 -+ 0.98 sqrt(n)): on a machine shared with
+// other work single ratios scatter widely, their median much less.
+struct RatioCi {
+  double median = 0, lo = 0, hi = 0;
+  size_t n = 0;
+};
+RatioCi ratio_ci(const Timing& a, const Timing& b);
+// "1.234x (95 % CI 1.200 – 1.250, 15 rounds)"
+std::string ci_text(const RatioCi& c, int decimals);
+// Against a goal on the ratio (at_least: ratio >= goal; else ratio <= goal): "met" when the
+// whole interval meets it, "not met" when none of it does, else "undecided (...)".
+std::string verdict(const RatioCi& c, double goal, bool at_least);
 
 }  // namespace bench

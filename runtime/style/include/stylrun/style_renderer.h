@@ -54,6 +54,9 @@ class StyleRenderer {
   std::optional<double> style_ms() const { return style_ms_; }
   // Runs the style's passes again (same inputs) and returns their GPU time: for benchmarks.
   std::optional<double> rerun_style();
+  // Each pass's GPU time in the last rerun_style(), in the plan's order (nullopt: a surface pass,
+  // drawn by render(), or no timestamps): where a style's time goes, for benchmarks.
+  const std::vector<std::optional<double>>& pass_ms() const { return pass_ms_; }
   // Another fragment shader with the style pass's bindings (a debug view) over the last frame.
   FloatImage run_with(const std::vector<uint32_t>& spirv, const std::string& name);
   // An earlier pass's output by its manifest name ("pre0", "lic0"), as last rendered.
@@ -80,6 +83,7 @@ class StyleRenderer {
   std::optional<VkRect2D> scissor_;
   bool scissor_enabled_ = true;
   std::optional<double> gbuffer_ms_, style_ms_;
+  std::vector<std::optional<double>> pass_ms_;
   RowOrder rows_ = RowOrder::down;
   std::map<GBufferChannel, GpuImage> upside_down_;  // RowOrder::up: the G-buffer as GL stores it
 };
