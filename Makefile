@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test demo clean bench bench-startup fuzz fuzz-styles test-sanitized mutants corpus
+.PHONY: all deps configure build test demo clean bench bench-startup bench-live fuzz fuzz-styles test-sanitized mutants corpus
 
 all: build
 
@@ -31,6 +31,10 @@ bench: build
 	@bash scripts/measure-accuracy.sh $(BUILD)
 
 # Process start-up and per-style compile time against glslangValidator (docs/build-systems.md).
+bench-live: build
+	@node bench/live/latency.mjs --out $(BUILD)/live-latency.md
+	@python3 scripts/replace-doc-section.py docs/live.md '<!-- latency:begin -->' '<!-- latency:end -->' "$$(cat $(BUILD)/live-latency.md)"
+
 bench-startup: build
 	@python3 bench/startup/startup.py $(BUILD) --out $(BUILD)/startup.md
 	@python3 scripts/replace-doc-section.py docs/build-systems.md '<!-- startup:begin -->' '<!-- startup:end -->' "$$(cat $(BUILD)/startup.md)"

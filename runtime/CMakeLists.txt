@@ -173,4 +173,5 @@ gtest_discover_tests(stylc_runtime_io_tests TEST_PREFIX "runtime.")
 
 # --- running compiled styles: the plan, renderer, validation, and the stylrun command line ----
 add_subdirectory(style)
+add_subdirectory(serve)
 add_subdirectory(cli)

@@ -11,6 +11,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtinygltf-dev libstb-dev libpng-dev ninja-build libspirv-cross-c-shared-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  # stylrun --serve's HTTP server (runtime/serve).
+  libcpp-httplib-dev
   python3 python3-jsonschema python3-yaml
   # The OpenGL 3.3 client (examples/opengl): EGL without a window on Mesa's llvmpipe, libepoxy.
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri

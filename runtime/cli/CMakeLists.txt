@@ -1,2 +1,2 @@
 add_executable(stylrun main.cpp options.cpp images.cpp staged_files.cpp corpus.cpp)
-target_link_libraries(stylrun PRIVATE stylc_style_runtime nlohmann_json::nlohmann_json)
+target_link_libraries(stylrun PRIVATE stylc_style_runtime stylc_live nlohmann_json::nlohmann_json)

@@ -11,6 +11,7 @@
 #include "corpus.h"
 #include "images.h"
 #include "options.h"
+#include "stylrun/live_server.h"
 #include "staged_files.h"
 #include "stylc/compiler.h"
 #include "stylrun/error.h"
@@ -322,6 +323,19 @@ int main(int argc, char** argv) {
     if (options.list_devices) {
       for (const DeviceInfo& d : list_devices())
         std::cout << d.index << ": " << d.name << " (" << device_type_name(d.type) << ")\n";
+      return 0;
+    }
+    if (options.serve) {
+      LiveOptions live;
+      live.style = options.style;
+      live.mesh = options.mesh;
+      live.mesh_options = options.mesh_options;
+      live.width = options.width;
+      live.height = options.height;
+      live.port = options.port;
+      live.quality = options.quality;
+      live.device = options.device;
+      serve_live(live, [](const std::string& url) { std::cout << url << std::endl; });
       return 0;
     }
     if (!options.check_corpus.empty()) {

@@ -12,6 +12,7 @@ namespace stylrun::cli {
 const char* const kHelp = R"(usage: stylrun STYLE.yaml [options] -o OUT.png
        stylrun --manifest OUT.json [options] -o OUT.png
        stylrun --check-corpus DIR [--device NAME]
+       stylrun --serve STYLE.yaml [--mesh M] [--port P] [--size WxH]
 
 Renders a mesh with a compiled style on Vulkan (Mesa lavapipe by default), headless.
 
@@ -40,6 +41,12 @@ options:
                            with --tolerance (STYLE.yaml, deferred; docs/conformance.md)
   --check-corpus DIR       replay every corpus entry of DIR on --device and print a pass/fail
                            table; exit 1 unless every entry passes
+  --serve                  serve a live page on 127.0.0.1 (its URL is the first line on standard
+                           output): orbit the camera and drag the lights with the mouse; each
+                           save of STYLE.yaml or an image it reads shows at once, or its
+                           diagnostics over the last good image (default size 512x512;
+                           docs/live.md)
+  --port P                 with --serve: the port (default: any free one)
   --validate               compare with the CPU reference; exit 1 above the tolerance
   --tolerance X            max abs error on covered pixels (default 2/255)
   --device NAME            cpu (lavapipe, default), gpu, an index or part of a name
@@ -114,6 +121,7 @@ Options parse_options(int argc, char** argv) {
         throw UsageError("--size must be whole numbers from 1 to 16384, got " + parts[0] + "x" + parts[1]);
       o.width = static_cast<uint32_t>(w);
       o.height = static_cast<uint32_t>(h);
+      o.size_given = true;
     } else if (arg == "--camera") {
       auto parts = split(value(), ',');
       if (parts.size() < 2 || parts.size() > 3) throw UsageError("--camera takes AZ,EL[,DIST]");
@@ -179,6 +187,11 @@ Options parse_options(int argc, char** argv) {
       const float n = number(value(), "--repeat");
       if (n != std::floor(n) || n < 0 || n > 10000) throw UsageError("--repeat must be a whole number from 0 to 10000");
       o.repeat = static_cast<int>(n);
+    } else if (arg == "--serve") o.serve = true;
+    else if (arg == "--port") {
+      const float n = number(value(), "--port");
+      if (n != std::floor(n) || n < 1 || n > 65535) throw UsageError("--port must be a whole number from 1 to 65535");
+      o.port = static_cast<int>(n);
     } else if (arg.size() > 1 && arg[0] == '-') throw UsageError("unknown option '" + arg + "'");
     else positional.push_back(arg);
   }
@@ -192,6 +205,17 @@ Options parse_options(int argc, char** argv) {
     return o;
   }
   if (!positional.empty()) o.style = positional[0];
+  if (o.port && !o.serve) throw UsageError("--port goes with --serve");
+  if (o.serve) {
+    // The page renders what the style file says, as it changes: one STYLE.yaml, and nothing that
+    // writes files or renders other frames.
+    if (o.style.empty() || !o.manifest.empty()) throw UsageError("--serve needs a STYLE.yaml (not --manifest): it recompiles it as it changes");
+    if (!o.output.empty() || o.validate || !o.debug_views.empty() || o.repeat > 0 || !o.export_mesh.empty() ||
+        !o.export_view.empty() || !o.write_corpus.empty() || o.frames > 1 || o.forward)
+      throw UsageError("--serve takes --mesh, --normals, --size, --quality, --device and --port only");
+    if (!o.size_given) o.width = o.height = 512;
+    return o;
+  }
   if (o.style.empty() == o.manifest.empty()) throw UsageError("give a STYLE.yaml or --manifest OUT.json (one of them)");
   if (!o.quality.empty() && o.style.empty())
     throw UsageError("--quality needs a STYLE.yaml: a manifest's shaders are already compiled");

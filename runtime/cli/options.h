@@ -38,6 +38,9 @@ struct Options {
   bool vulkan_validation = false;
   bool list_devices = false;
   int repeat = 0;  // extra style-pass runs for timing
+  bool serve = false;    // --serve: the live page (docs/live.md)
+  int port = 0;          // --port, with --serve (0: any free port)
+  bool size_given = false;
   bool help = false, version = false;
 };
 

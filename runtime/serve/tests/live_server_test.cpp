@@ -1,0 +1,291 @@
+// stylrun --serve as a user runs it: a child process on a style file in a temporary folder, its
+// URL read from its first line of output, then HTTP to 127.0.0.1 only (a few dozen requests, each
+// with a timeout). A frame equals stylrun's own image of the same view; a saved edit shows as a
+// new version with a new image; a broken file gives its located diagnostics while the last good
+// image is still served; the server refuses other hosts, names no file, and listens on loopback.
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "stylc/image_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kToon =
+    "stylc: 1\n"
+    "lights: { key: { azimuth: 40, elevation: 35 } }\n"
+    "maps:\n"
+    "  bands: { stops: [[0, '#203050'], [0.55, '#6080c0'], [0.8, '#f0e0c0']], interpolation: constant }\n"
+    "layers:\n"
+    "  - behavior: diffuse(key)\n"
+    "    color_map: bands\n";
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::random_device rd;
+    path = fs::temp_directory_path() / ("stylc-live-" + std::to_string(rd()));
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+// Replaces the file in one rename, as editors that save atomically do.
+void save(const fs::path& file, const std::string& text) {
+  const fs::path tmp = file.string() + ".tmp";
+  std::ofstream(tmp) << text;
+  fs::rename(tmp, file);
+}
+
+// The server as a child process; killed at the end of the test.
+class Server {
+ public:
+  Server(const std::vector<std::string>& args) {
+    int out[2];
+    if (pipe(out) != 0) throw std::runtime_error("pipe");
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(out[1], STDOUT_FILENO);
+      close(out[0]);
+      close(out[1]);
+      std::vector<char*> argv;
+      static std::string bin = STYLRUN_BIN;
+      argv.push_back(bin.data());
+      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      execv(bin.c_str(), argv.data());
+      _exit(127);
+    }
+    close(out[1]);
+    out_ = out[0];
+    // The first line is the URL; 60 s at most for the Vulkan context and the first compile.
+    std::string line;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (line.find('\n') == std::string::npos && std::chrono::steady_clock::now() < until) {
+      pollfd p{out_, POLLIN, 0};
+      if (::poll(&p, 1, 1000) <= 0) continue;
+      char c;
+      if (read(out_, &c, 1) != 1) break;
+      line += c;
+    }
+    url_ = line.substr(0, line.find('\n'));
+  }
+  ~Server() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      int status = 0;
+      waitpid(pid_, &status, 0);
+    }
+    if (out_ >= 0) close(out_);
+  }
+  const std::string& url() const { return url_; }
+  int port() const {
+    const auto colon = url_.rfind(':');
+    return colon == std::string::npos ? -1 : std::atoi(url_.c_str() + colon + 1);
+  }
+  httplib::Client client() const {
+    httplib::Client c("127.0.0.1", port());
+    c.set_connection_timeout(5);
+    c.set_read_timeout(20);
+    return c;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int out_ = -1;
+  std::string url_;
+};
+
+nlohmann::json state(const Server& s, std::optional<uint64_t> after = std::nullopt) {
+  auto c = s.client();
+  auto r = c.Get(after ? "/state?after=" + std::to_string(*after) : std::string("/state"));
+  if (!r || r->status != 200) return nullptr;
+  return nlohmann::json::parse(r->body);
+}
+
+// Waits (a bounded number of long polls) until the version passes `v`.
+nlohmann::json next_state(const Server& s, uint64_t v) {
+  for (int i = 0; i < 3; ++i) {
+    nlohmann::json j = state(s, v);
+    if (!j.is_null() && j["version"].get<uint64_t>() > v) return j;
+  }
+  return nullptr;
+}
+
+std::string frame(const Server& s, const std::string& q = "az=30&el=20") {
+  auto c = s.client();
+  auto r = c.Get("/frame?" + q);
+  return r && r->status == 200 ? r->body : std::string();
+}
+
+int status_of(const Server& s, const std::string& path, const httplib::Headers& headers = {}) {
+  auto c = s.client();
+  auto r = c.Get(path, headers);
+  return r ? r->status : -1;
+}
+
+std::string run(const std::string& command) {
+  std::string out;
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  pclose(p);
+  return out;
+}
+
+}  // namespace
+
+TEST(LiveServer, AFrameIsStylrunsImageOfTheSameView) {
+  TempDir dir;
+  const fs::path style = dir.path / "toon.yaml";
+  save(style, kToon);
+  Server s({"--serve", style.string(), "--mesh", "builtin:knot", "--size", "96x80"});
+  ASSERT_EQ(s.url().rfind("http://127.0.0.1:", 0), 0u) << "first line: " << s.url();
+  auto c = s.client();
+  auto page = c.Get("/");
+  ASSERT_TRUE(page && page->status == 200);
+  EXPECT_NE(page->body.find("live.js"), std::string::npos);
+  auto js = c.Get("/live.js");
+  ASSERT_TRUE(js && js->status == 200);
+  EXPECT_NE(js->body.find("stylcLive"), std::string::npos);
+  const nlohmann::json st = state(s);
+  ASSERT_FALSE(st.is_null());
+  EXPECT_TRUE(st["ok"].get<bool>());
+  EXPECT_EQ(st["width"], 96);
+  ASSERT_EQ(st["lights"].size(), 1u);
+  EXPECT_EQ(st["lights"][0]["name"], "key");
+  EXPECT_NEAR(st["lights"][0]["azimuth"].get<double>(), 40, 1e-3);
+  EXPECT_NEAR(st["lights"][0]["elevation"].get<double>(), 35, 1e-3);
+  // Another view, and the light moved, against stylrun's image of the same.
+  const float az = 75, el = -10;
+  const float laz = 120 * 3.14159265f / 180, lel = 50 * 3.14159265f / 180;
+  std::ostringstream q;
+  q << "az=" << az << "&el=" << el << "&light.key=" << std::cos(lel) * std::sin(laz) << "," << std::sin(lel) << ","
+    << std::cos(lel) * std::cos(laz);
+  const std::string bytes = frame(s, q.str());
+  ASSERT_EQ(bytes.size(), 96u * 80u * 4u);
+  const fs::path ref = dir.path / "ref.png";
+  const std::string out = run(std::string(STYLRUN_BIN) + " " + style.string() + " --mesh builtin:knot --size 96x80 --camera 75,-10 --light key=120,50 -o " + ref.string());
+  std::string error;
+  auto img = stylc::image::read(ref.string(), size_t{1} << 26, error);
+  ASSERT_TRUE(img) << error << "\n" << out;
+  ASSERT_EQ(img->data.size(), bytes.size());
+  int differ = 0, covered = 0;
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    const int a = static_cast<unsigned char>(bytes[i]), b = static_cast<int>(std::lround(img->data[i] * 255));
+    differ += std::abs(a - b) > 1;
+    if (i % 4 == 3) covered += a > 0;
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_GT(covered, 96 * 80 / 10);
+  EXPECT_NE(frame(s), bytes) << "the camera and light the request names are used";
+}
+
+TEST(LiveServer, AnEditShowsAndABrokenFileShowsItsDiagnosticsOverTheLastGoodImage) {
+  TempDir dir;
+  const fs::path style = dir.path / "toon.yaml";
+  save(style, kToon);
+  Server s({"--serve", style.string(), "--mesh", "builtin:sphere", "--size", "64x64"});
+  const nlohmann::json first = state(s);
+  ASSERT_FALSE(first.is_null()) << s.url();
+  const uint64_t v0 = first["version"].get<uint64_t>();
+  const std::string before = frame(s);
+  ASSERT_FALSE(before.empty());
+
+  std::string edited = kToon;
+  edited.replace(edited.find("#6080c0"), 7, "#c04020");
+  save(style, edited);
+  const nlohmann::json second = next_state(s, v0);
+  ASSERT_FALSE(second.is_null()) << "no new version after the edit";
+  EXPECT_TRUE(second["ok"].get<bool>()) << second["diagnostics"];
+  const std::string after = frame(s);
+  ASSERT_EQ(after.size(), before.size());
+  EXPECT_NE(after, before);
+
+  std::string broken = edited;
+  broken.replace(broken.find("diffuse(key)"), 12, "diffuse(kee)");
+  save(style, broken);
+  const nlohmann::json third = next_state(s, second["version"].get<uint64_t>());
+  ASSERT_FALSE(third.is_null());
+  EXPECT_FALSE(third["ok"].get<bool>());
+  EXPECT_TRUE(third["good"].get<bool>());
+  const std::string diag = third["diagnostics"].get<std::string>();
+  EXPECT_NE(diag.find("toon.yaml:6:"), std::string::npos) << diag;
+  EXPECT_NE(diag.find("error"), std::string::npos) << diag;
+  EXPECT_EQ(frame(s), after) << "the last good image is still served";
+
+  save(style, kToon);
+  const nlohmann::json fixed = next_state(s, third["version"].get<uint64_t>());
+  ASSERT_FALSE(fixed.is_null());
+  EXPECT_TRUE(fixed["ok"].get<bool>());
+  EXPECT_EQ(fixed["diagnostics"], "");
+  EXPECT_EQ(frame(s), before);
+}
+
+TEST(LiveServer, ServesNoFileRefusesOtherHostsAndListensOnLoopbackOnly) {
+  TempDir dir;
+  const fs::path style = dir.path / "toon.yaml";
+  save(style, kToon);
+  std::ofstream(dir.path / "secret.txt") << "not for the page\n";
+  Server s({"--serve", style.string(), "--size", "32x32"});
+  ASSERT_GT(s.port(), 0) << s.url();
+  EXPECT_EQ(status_of(s, "/"), 200);
+  for (const char* path : {"/toon.yaml", "/secret.txt", "/../secret.txt", "/%2e%2e/secret.txt", "/etc/passwd", "/page/../toon.yaml"})
+    EXPECT_EQ(status_of(s, path), 404) << path;
+  EXPECT_EQ(status_of(s, "/", {{"Host", "evil.example:" + std::to_string(s.port())}}), 403);
+  EXPECT_EQ(status_of(s, "/state", {{"Host", "127.0.0.1:1"}}), 403);
+  EXPECT_EQ(status_of(s, "/frame?az=abc"), 400);
+  EXPECT_EQ(status_of(s, "/frame?light.key=1,2"), 400);
+  EXPECT_EQ(status_of(s, "/frame?light.key=0,0,0"), 400);
+  EXPECT_EQ(status_of(s, "/state?after=x"), 400);
+  // The kernel's tables of listening TCP sockets: this port once, at 127.0.0.1 (0100007F), and
+  // not on IPv6.
+  char port_hex[8];
+  std::snprintf(port_hex, sizeof port_hex, "%04X", s.port());
+  auto listening = [&](const char* table) {
+    std::vector<std::string> addresses;
+    std::ifstream in(table);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      std::string slot, local, remote, st;
+      fields >> slot >> local >> remote >> st;
+      const auto colon = local.find(':');
+      if (st == "0A" && colon != std::string::npos && local.substr(colon + 1) == port_hex)  // 0A: LISTEN
+        addresses.push_back(local.substr(0, colon));
+    }
+    return addresses;
+  };
+  EXPECT_EQ(listening("/proc/net/tcp"), std::vector<std::string>{"0100007F"});
+  EXPECT_TRUE(listening("/proc/net/tcp6").empty());
+}
+
+TEST(LiveServer, BadArgumentsAreUsageErrors) {
+  TempDir dir;
+  const fs::path style = dir.path / "toon.yaml";
+  save(style, kToon);
+  for (const std::string& args : {std::string("--serve"), "--serve " + style.string() + " -o x.png",
+                                  "--serve " + style.string() + " --port 0", style.string() + " --port 8080 -o x.png"}) {
+    const std::string out = run(std::string(STYLRUN_BIN) + " " + args + "; echo status=$?");
+    EXPECT_NE(out.find("status=2"), std::string::npos) << args << ": " << out;
+  }
+}

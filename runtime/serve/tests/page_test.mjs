@@ -1,0 +1,156 @@
+// stylrun --serve's page in a real browser (node --test; headless Chromium with SwiftShader,
+// driven by playwright-core from examples/three's lockfile): the canvas shows the server's frame
+// of the page's view; dragging orbits the camera and shift-dragging moves the light, each drawing
+// a new frame; saving an edit draws the new version; a broken file shows its located diagnostic
+// over the last good image. Traffic: the page and this test talk to 127.0.0.1 only, a bounded
+// number of requests, every wait with a limit.
+//   STYLRUN=build/bin/stylrun STYLC_SOURCE_DIR=. node --test runtime/serve/tests/page_test.mjs
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { spawn } from "node:child_process";
+import { mkdtemp, rename, rm, writeFile } from "node:fs/promises";
+import os from "node:os";
+import path from "node:path";
+import { pathToFileURL } from "node:url";
+
+const root = process.env.STYLC_SOURCE_DIR || ".";
+const stylrun = process.env.STYLRUN || path.join(root, "build/bin/stylrun");
+const { chromium } = await import(pathToFileURL(path.join(root, "examples/three/node_modules/playwright-core/index.mjs")));
+
+const toon = `stylc: 1
+lights: { key: { azimuth: 40, elevation: 35 } }
+maps:
+  bands: { stops: [[0, '#203050'], [0.55, '#6080c0'], [0.8, '#f0e0c0']], interpolation: constant }
+layers:
+  - behavior: diffuse(key)
+    color_map: bands
+`;
+
+async function save(file, text) {
+  await writeFile(file + ".tmp", text);
+  await rename(file + ".tmp", file);
+}
+
+// The server's first line is its URL.
+function start(style, size) {
+  const child = spawn(stylrun, ["--serve", style, "--mesh", "builtin:knot", "--size", size], { stdio: ["ignore", "pipe", "inherit"] });
+  const url = new Promise((ok, fail) => {
+    let out = "";
+    const timer = setTimeout(() => fail(new Error("no URL from stylrun --serve in 60 s")), 60000);
+    child.stdout.on("data", (d) => {
+      out += d;
+      if (out.includes("\n")) { clearTimeout(timer); ok(out.split("\n")[0]); }
+    });
+    child.on("exit", (code) => fail(new Error("stylrun --serve exited with " + code)));
+  });
+  return { child, url };
+}
+
+async function until(page, fn, arg, what) {
+  try {
+    await page.waitForFunction(fn, arg, { timeout: 30000, polling: 20 });
+  } catch {
+    throw new Error("timed out waiting for " + what);
+  }
+}
+
+test("the live page draws, orbits, reloads on save and shows diagnostics", async () => {
+  const dir = await mkdtemp(path.join(os.tmpdir(), "stylc-page-"));
+  const style = path.join(dir, "toon.yaml");
+  await save(style, toon);
+  const server = start(style, "160x128");
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
+    args: ["--headless=new", "--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader"],
+  });
+  try {
+    const url = await server.url;
+    assert.match(url, /^http:\/\/127\.0\.0\.1:\d+\/$/);
+    const page = await browser.newPage();
+    const errors = [];
+    page.on("pageerror", (e) => errors.push(String(e)));
+    await page.goto(url);
+    await until(page, () => window.stylcLive && window.stylcLive.drawn > 0, null, "the first frame");
+
+    // The canvas holds the server's frame of the page's own view, byte for byte.
+    const shown = await page.evaluate(async () => {
+      const c = document.getElementById("canvas");
+      const live = window.stylcLive;
+      const pixels = Array.from(c.getContext("2d").getImageData(0, 0, c.width, c.height).data);
+      const q = new URLSearchParams({ az: live.camera.azimuth.toFixed(3), el: live.camera.elevation.toFixed(3) });
+      for (const [name, l] of Object.entries(live.lights)) {
+        const az = l.azimuth * Math.PI / 180, el = l.elevation * Math.PI / 180;
+        q.set("light." + name, [Math.cos(el) * Math.sin(az), Math.sin(el), Math.cos(el) * Math.cos(az)].map((v) => v.toFixed(6)).join(","));
+      }
+      const frame = Array.from(new Uint8Array(await (await fetch("/frame?" + q)).arrayBuffer()));
+      return { pixels, frame, width: c.width, height: c.height };
+    });
+    assert.equal(shown.width, 160);
+    assert.equal(shown.height, 128);
+    assert.equal(shown.frame.length, 160 * 128 * 4);
+    // Transparent pixels come back from a 2D canvas as 0 in every channel: compare covered ones.
+    let covered = 0, differ = 0;
+    for (let i = 0; i < shown.frame.length; i += 4) {
+      if (shown.frame[i + 3] !== 255) continue;
+      ++covered;
+      for (let c = 0; c < 3; ++c) differ += Math.abs(shown.frame[i + c] - shown.pixels[i + c]) > 1;
+    }
+    assert.ok(covered > 160 * 128 / 10, `only ${covered} covered pixels`);
+    assert.equal(differ, 0);
+
+    // Dragging orbits the camera; shift-dragging moves the light. Each draws a new frame.
+    const box = await page.locator("#canvas").boundingBox();
+    const image = () => page.evaluate(() => {
+      const c = document.getElementById("canvas");
+      return Array.from(c.getContext("2d").getImageData(0, 0, c.width, c.height).data).join(",");
+    });
+    const before = await image();
+    const drawn = await page.evaluate(() => window.stylcLive.drawn);
+    await page.mouse.move(box.x + 80, box.y + 64);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 120, box.y + 74, { steps: 4 });
+    await page.mouse.up();
+    await until(page, (n) => window.stylcLive.drawn > n, drawn, "a frame after the drag");
+    const camera = await page.evaluate(() => window.stylcLive.camera);
+    assert.equal(camera.azimuth, 30 - 20);    // the camera turns against the drag: 0.5 degree a pixel
+    assert.equal(camera.elevation, 20 + 5);
+    await page.waitForTimeout(200);  // the last requested view's frame
+    const orbited = await image();
+    assert.notEqual(orbited, before);
+    const light = await page.evaluate(() => ({ ...window.stylcLive.lights.key }));
+    await page.keyboard.down("Shift");
+    await page.mouse.move(box.x + 80, box.y + 64);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 40, box.y + 64, { steps: 4 });
+    await page.mouse.up();
+    await page.keyboard.up("Shift");
+    const moved = await page.evaluate(() => window.stylcLive.lights.key);
+    assert.equal(moved.azimuth, light.azimuth - 20);
+    await page.waitForTimeout(200);
+    assert.notEqual(await image(), orbited);
+
+    // A saved edit draws the new version.
+    const v0 = await page.evaluate(() => window.stylcLive.state.version);
+    await save(style, toon.replace("#6080c0", "#c04020"));
+    const written = Date.now();
+    await until(page, (v) => window.stylcLive.version > v, v0, "the edited version's frame");
+    const v1 = await page.evaluate(() => window.stylcLive.version);
+    const latency = await page.evaluate((v) => window.stylcLive.drawnAt[v], v1) - written;
+    console.log(`edit to new pixels: ${latency} ms (160x128; bench/live measures the goal)`);
+
+    // A broken file: the located diagnostic over the last good image, which stays.
+    const good = await image();
+    await save(style, toon.replace("diffuse(key)", "diffuse(kee)"));
+    await until(page, () => document.getElementById("diagnostics").textContent.includes("toon.yaml:6:"), null,
+                "the diagnostic");
+    assert.equal(await page.locator("#diagnostics").isVisible(), true);
+    assert.equal(await image(), good);
+    await save(style, toon);
+    await until(page, () => document.getElementById("diagnostics").textContent === "", null, "the diagnostic to go");
+    assert.deepEqual(errors, []);
+  } finally {
+    await browser.close();
+    server.child.kill("SIGTERM");
+    await rm(dir, { recursive: true, force: true });
+  }
+});
