@@ -8,19 +8,15 @@
 //   node bench/live/latency.mjs [--repeats N] [--out FILE.md]      (make bench-live)
 //
 // Everything runs on this machine: the server and the page talk over 127.0.0.1 only.
-import { spawn } from "node:child_process";
-import { mkdtemp, readFile, rename, rm, writeFile } from "node:fs/promises";
+import { mkdtemp, readFile, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
-import { fileURLToPath, pathToFileURL } from "node:url";
+import { launchBrowser, root, save, startServer } from "../../runtime/serve/tools/live_session.mjs";
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
-const { chromium } = await import(pathToFileURL(path.join(root, "examples/three/node_modules/playwright-core/index.mjs")));
 const args = process.argv.slice(2);
 const opt = (name, fallback) => (args.includes(name) ? args[args.indexOf(name) + 1] : fallback);
 const repeats = Number(opt("--repeats", "7"));
 const out = opt("--out", "");
-const stylrun = process.env.STYLRUN || path.join(root, "build/bin/stylrun");
 const source = await readFile(path.join(root, "bench/cost/artist-two-layer.yaml"), "utf8");
 
 // The two kinds of edit, each a function of the edit number (every edit differs from the last).
@@ -31,28 +27,15 @@ const mapEdit = (k) => source.replace("#d8692a", "#d869" + (0x10 + (k % 200)).to
 for (const [name, f] of [["shader", shaderEdit], ["map", mapEdit]])
   if (f(1) === source || f(1) === f(2)) throw new Error(`latency.mjs: the ${name} edit does not change bench/cost/artist-two-layer.yaml`);
 
-async function save(file, text) {
-  await writeFile(file + ".tmp", text);
-  await rename(file + ".tmp", file);
-}
-
 const median = (v) => { const s = [...v].sort((a, b) => a - b); return s.length % 2 ? s[s.length >> 1] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2; };
 const spread = (v) => `${median(v).toFixed(0)} (${Math.min(...v).toFixed(0)} – ${Math.max(...v).toFixed(0)})`;
 
 const dir = await mkdtemp(path.join(os.tmpdir(), "stylc-latency-"));
 const style = path.join(dir, "two-layer.yaml");
 await save(style, source);
-const child = spawn(stylrun, ["--serve", style, "--mesh", "builtin:knot", "--size", "512x512"], { stdio: ["ignore", "pipe", "inherit"] });
-const url = await new Promise((ok, fail) => {
-  let text = "";
-  const timer = setTimeout(() => fail(new Error("no URL in 60 s")), 60000);
-  child.stdout.on("data", (d) => { text += d; if (text.includes("\n")) { clearTimeout(timer); ok(text.split("\n")[0]); } });
-  child.on("exit", (c) => fail(new Error("stylrun --serve exited with " + c)));
-});
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-  args: ["--headless=new", "--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader"],
-});
+const server = startServer(style, ["--mesh", "builtin:knot", "--size", "512x512"]);
+const url = await server.url;
+const browser = await launchBrowser();
 const results = {};
 try {
   const page = await browser.newPage();
@@ -88,7 +71,7 @@ try {
   results["camera move"] = times;
 } finally {
   await browser.close();
-  child.kill("SIGTERM");
+  server.child.kill("SIGTERM");
   await rm(dir, { recursive: true, force: true });
 }
 

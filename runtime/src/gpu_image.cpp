@@ -76,12 +76,6 @@ GpuImage GpuImage::depth_buffer(const Context& ctx, VkExtent2D extent, VkFormat 
 GpuImage GpuImage::texture(const Context& ctx, VkExtent2D extent, VkFormat format,
                            std::span<const std::byte> texels) {
   const PixelFormatInfo& info = pixel_format_info(format);
-  const size_t expected = size_t{extent.width} * extent.height * info.bytes_per_pixel();
-  if (texels.size() != expected) {
-    throw Error("texture data has " + std::to_string(texels.size()) + " bytes; a " +
-                std::to_string(extent.width) + "x" + std::to_string(extent.height) + " " + info.name +
-                " texture needs " + std::to_string(expected));
-  }
   if (!ctx.supports_format(format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT |
                                        VK_FORMAT_FEATURE_TRANSFER_SRC_BIT)) {
     throw Error(std::string("the Vulkan device cannot sample format ") + info.name);
@@ -90,23 +84,35 @@ GpuImage GpuImage::texture(const Context& ctx, VkExtent2D extent, VkFormat forma
   GpuImage image(ctx, extent, format,
                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                  VK_IMAGE_ASPECT_COLOR_BIT);
-  GpuBuffer staging = GpuBuffer::host_visible(ctx, texels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  image.upload(texels);
+  return image;
+}
+
+void GpuImage::upload(std::span<const std::byte> texels) {
+  const PixelFormatInfo& info = pixel_format_info(format_);
+  const size_t expected = size_t{extent_.width} * extent_.height * info.bytes_per_pixel();
+  if (texels.size() != expected) {
+    throw Error("texture data has " + std::to_string(texels.size()) + " bytes; a " +
+                std::to_string(extent_.width) + "x" + std::to_string(extent_.height) + " " + info.name +
+                " texture needs " + std::to_string(expected));
+  }
+  GpuBuffer staging = GpuBuffer::host_visible(*ctx_, texels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   staging.write(texels);
-  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    sync::image_barrier(cmd, image.image(), VK_IMAGE_LAYOUT_UNDEFINED,
+  ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
+    // Every texel is replaced: the old contents need not be kept (UNDEFINED).
+    sync::image_barrier(cmd, image(), VK_IMAGE_LAYOUT_UNDEFINED,
                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
                         VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {extent.width, extent.height, 1};
-    vkCmdCopyBufferToImage(cmd, staging.get(), image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+    region.imageExtent = {extent_.width, extent_.height, 1};
+    vkCmdCopyBufferToImage(cmd, staging.get(), image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                            1, &region);
-    sync::image_barrier(cmd, image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kRestingLayout,
+    sync::image_barrier(cmd, image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kRestingLayout,
                         VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                         sync::kRestingStages, sync::kRestingReads);
   });
-  image.mark_written();
-  return image;
+  mark_written();
 }
 
 GpuImage GpuImage::texture(const Context& ctx, const FloatImage& image, VkFormat format) {
@@ -121,6 +127,14 @@ GpuImage GpuImage::texture(const Context& ctx, const FloatImage& image, VkFormat
 }
 
 FloatImage GpuImage::read_back() const {
+  const PixelFormatInfo& info = pixel_format_info(format_);
+  const std::vector<std::byte> texels = read_back_texels();
+  FloatImage out(extent_.width, extent_.height, info.channels);
+  decode_texels(info, texels, out.pixels);
+  return out;
+}
+
+std::vector<std::byte> GpuImage::read_back_texels() const {
   if (!has_contents_) throw Error("read_back of an image nothing has been rendered into");
   const PixelFormatInfo& info = pixel_format_info(format_);
   const VkDeviceSize bytes = VkDeviceSize{extent_.width} * extent_.height * info.bytes_per_pixel();
@@ -148,9 +162,7 @@ FloatImage GpuImage::read_back() const {
   });
   std::vector<std::byte> texels(bytes);
   staging.read(texels);
-  FloatImage out(extent_.width, extent_.height, info.channels);
-  decode_texels(info, texels, out.pixels);
-  return out;
+  return texels;
 }
 
 }  // namespace stylrun

@@ -33,8 +33,15 @@ class GpuImage {
   bool has_contents() const { return has_contents_; }
   void mark_written() { has_contents_ = true; }
 
+  // Replaces a texture's texels (tightly packed rows of its format, row 0 first) in place, so
+  // that what samples it keeps its binding: a map edit in the live server.
+  void upload(std::span<const std::byte> texels);
+
   // Copies the image to host memory and converts it to floats (one channel per format channel).
   FloatImage read_back() const;
+  // The texels as the format stores them, rows packed, row 0 first: for a caller that sends
+  // them on as they are (the live server's RGBA8 frames), without converting each value twice.
+  std::vector<std::byte> read_back_texels() const;
 
  private:
   GpuImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,

@@ -6,7 +6,7 @@
 "use strict";
 
 const live = window.stylcLive = { version: -1, drawn: 0, drawnAt: {}, state: null, camera: { azimuth: 30, elevation: 20 },
-                                  lights: {}, selected: null, error: null };
+                                  lights: {}, selected: null, error: null, panelsVersion: -1, panelsDrawn: 0, probe: null };
 const canvas = document.getElementById("canvas");
 const context = canvas.getContext("2d");
 const diagnostics = document.getElementById("diagnostics");
@@ -49,7 +49,107 @@ async function requestFrame() {
   } finally {
     inFlight = false;
     if (wanted) requestFrame();
+    else if (!drag) schedulePanels();
   }
+}
+
+// The side panels (RR-9225 fig. 10): each layer's behavior in grey beside its colour, each base
+// parametrization, each map as a strip. Drawn when the image settles (not during a drag): each
+// thumbnail is a server render of one node's debug view.
+let panelTimer = null;
+function schedulePanels() {
+  clearTimeout(panelTimer);
+  panelTimer = setTimeout(drawPanels, 150);
+}
+
+function thumbnail(bytes, width, height, size, colorize) {
+  const full = document.createElement("canvas");
+  full.width = width;
+  full.height = height;
+  const data = new Uint8ClampedArray(bytes);
+  if (colorize) for (let i = 0; i < data.length; i += 4) if (data[i + 3]) colorize(data, i);
+  full.getContext("2d").putImageData(new ImageData(data, width, height), 0, 0);
+  const c = document.createElement("canvas");
+  c.width = size;
+  c.height = Math.round(size * height / width);
+  c.getContext("2d").drawImage(full, 0, 0, c.width, c.height);
+  return c;
+}
+
+async function drawPanels() {
+  if (!live.state || !live.state.good) return;
+  try {
+    const panels = await (await fetch("/panels", { cache: "no-store" })).json();
+    let atlas = null;
+    if (panels.atlas) {
+      const res = await fetch("/atlas", { cache: "no-store" });
+      atlas = { width: Number(res.headers.get("X-Width")), height: Number(res.headers.get("X-Height")),
+                bytes: new Uint8Array(await res.arrayBuffer()) };
+    }
+    const rows = Object.fromEntries(panels.maps.map((m) => [m.name, m]));
+    const { width, height } = live.state;
+    const view = async (node) => new Uint8Array(await (await fetch(`/view?node=${node}&` + query(), { cache: "no-store" })).arrayBuffer());
+    const layerBox = document.createElement("div");
+    for (const l of panels.layers) {
+      const grey = await view(l.node);
+      const row = document.createElement("div");
+      row.className = "row";
+      const map = l.color_map !== null && atlas ? rows[l.color_map] : null;
+      // The colour the layer's map gives that behavior (nearest texel), as the style pass looks it up.
+      const colorize = map ? (d, i) => {
+        const t = Math.min(map.resolution - 1, Math.round(d[i] / 255 * (map.resolution - 1)));
+        const k = (map.row * atlas.width + t) * 4;
+        for (let c = 0; c < 4; ++c) d[i + c] = atlas.bytes[k + c];
+      } : null;
+      const label = document.createElement("span");
+      label.textContent = `${l.name}: ${l.blend}, opacity ${l.opacity}${l.enabled ? "" : ", disabled"}${l.color_map ? ", map " + l.color_map : ""}`;
+      row.append(thumbnail(grey, width, height, 96), thumbnail(grey, width, height, 96, colorize), label);
+      layerBox.append(row);
+    }
+    const paramBox = document.createElement("div");
+    paramBox.className = "thumbs";
+    for (const p of panels.parametrizations) {
+      const t = document.createElement("div");
+      t.className = "thumb";
+      t.append(thumbnail(await view(p.node), width, height, 96), p.label);
+      paramBox.append(t);
+    }
+    const mapBox = document.createElement("div");
+    for (const m of panels.maps) {
+      const row = document.createElement("div");
+      row.className = "row";
+      const strip = atlas.bytes.slice(m.row * atlas.width * 4, (m.row * atlas.width + m.resolution) * 4);
+      const c = thumbnail(strip, m.resolution, 1, 256);
+      c.height = 14;
+      c.getContext("2d").drawImage(thumbnail(strip, m.resolution, 1, m.resolution), 0, 0, 256, 14);
+      const label = document.createElement("span");
+      label.textContent = `${m.name} (${m.kind})`;
+      row.append(c, label);
+      mapBox.append(row);
+    }
+    document.getElementById("layers").replaceChildren(...layerBox.childNodes);
+    document.getElementById("params").replaceChildren(...paramBox.childNodes);
+    document.getElementById("maps").replaceChildren(...mapBox.childNodes);
+    live.panelsVersion = panels.version;
+    live.panelsDrawn += 1;
+  } catch (e) {
+    live.error = "panels: " + e;
+  }
+}
+
+// Every node's value at the clicked pixel, from the server's CPU reference.
+async function probe(x, y) {
+  const res = await fetch(`/probe?x=${x}&y=${y}&` + query(), { cache: "no-store" });
+  const box = document.getElementById("probe");
+  if (!res.ok) { box.textContent = await res.text(); return; }
+  const p = live.probe = await res.json();
+  const table = document.createElement("table");
+  const line = (a, b) => { const tr = table.insertRow(); tr.insertCell().textContent = a; tr.insertCell().textContent = b; };
+  line("pixel", `${p.x}, ${p.y}${p.covered ? "" : " (background)"}`);
+  line("colour", p.color.map((v) => v.toFixed(3)).join(" "));
+  for (const l of p.layers) line("layer " + l.name, l.behavior.toFixed(4));
+  for (const n of p.nodes) line("%" + n.node + " " + n.label, n.value.toFixed(4));
+  box.replaceChildren(table);
 }
 
 function showState(s) {
@@ -100,12 +200,14 @@ async function poll() {
 let drag = null;
 canvas.addEventListener("contextmenu", (e) => e.preventDefault());
 canvas.addEventListener("pointerdown", (e) => {
-  drag = { x: e.clientX, y: e.clientY, light: (e.shiftKey || e.button === 2) && live.selected !== null };
+  drag = { x: e.clientX, y: e.clientY, light: (e.shiftKey || e.button === 2) && live.selected !== null, moved: false,
+           px: Math.floor(e.offsetX), py: Math.floor(e.offsetY) };
   canvas.setPointerCapture(e.pointerId);
 });
 canvas.addEventListener("pointermove", (e) => {
   if (!drag) return;
   const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
+  if (dx || dy) drag.moved = true;
   drag.x = e.clientX;
   drag.y = e.clientY;
   const target = drag.light ? live.lights[live.selected] : live.camera;
@@ -115,6 +217,11 @@ canvas.addEventListener("pointermove", (e) => {
   target.elevation = Math.max(-89, Math.min(89, target.elevation - sign * dy * 0.5));
   requestFrame();
 });
-canvas.addEventListener("pointerup", () => { drag = null; });
+canvas.addEventListener("pointerup", () => {
+  const click = drag && !drag.moved ? drag : null;
+  drag = null;
+  if (click) probe(click.px, click.py);
+  else schedulePanels();
+});
 
 poll();

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -22,6 +23,7 @@
 #include "stylrun/gpu_mesh.h"
 #include "stylrun/style_plan.h"
 #include "stylrun/style_renderer.h"
+#include "stylrun/validation.h"
 
 namespace stylrun {
 namespace {
@@ -53,6 +55,36 @@ Stamp stamp(const std::string& path) {
 
 // A light's world direction as azimuth and elevation in degrees (y up, azimuth from +z toward +x),
 // the page's handles.
+// Whether two plans run the same code on the same bindings, so that only the atlas's texels (and
+// the defaults of lights and params, read at each render) can differ: a map edit.
+bool same_code(const StylePlan& a, const StylePlan& b) {
+  if (a.forward != b.forward || a.gbuffer.bits() != b.gbuffer.bits() || a.uniform_size != b.uniform_size ||
+      a.uniforms.size() != b.uniforms.size() || a.passes.size() != b.passes.size() || a.light_names != b.light_names ||
+      a.atlas.width != b.atlas.width || a.atlas.height != b.atlas.height || a.atlas.channels != b.atlas.channels ||
+      a.atlas_format != b.atlas_format)
+    return false;
+  for (size_t i = 0; i < a.uniforms.size(); ++i) {
+    const UniformMember &x = a.uniforms[i], &y = b.uniforms[i];
+    if (x.name != y.name || x.semantic != y.semantic || x.offset != y.offset || x.size != y.size || x.light != y.light ||
+        x.param != y.param)
+      return false;
+  }
+  for (size_t i = 0; i < a.passes.size(); ++i) {
+    const PassPlan &x = a.passes[i], &y = b.passes[i];
+    if (x.name != y.name || x.role != y.role || x.mesh != y.mesh || x.back_faces != y.back_faces ||
+        x.varyings != y.varyings || x.half_resolution != y.half_resolution || x.fragment_spirv != y.fragment_spirv ||
+        x.inputs != y.inputs || x.outputs != y.outputs)
+      return false;
+  }
+  return true;
+}
+
+// Whether two views put the mesh at the same pixels (the lights do not matter to a G-buffer).
+bool same_camera(const OrbitParams& a, const OrbitParams& b) {
+  return a.azimuth_deg == b.azimuth_deg && a.elevation_deg == b.elevation_deg && a.distance == b.distance &&
+         a.fov_y_deg == b.fov_y_deg && a.framing_margin == b.framing_margin;
+}
+
 nlohmann::json light_json(const std::string& name, const glm::vec3& d) {
   const float el = glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f)));
   const float az = glm::degrees(std::atan2(d.x, d.z));
@@ -92,6 +124,10 @@ class LiveServer {
     });
     svr.Get("/state", [this](const httplib::Request& req, httplib::Response& res) { state(req, res); });
     svr.Get("/frame", [this](const httplib::Request& req, httplib::Response& res) { frame(req, res); });
+    svr.Get("/panels", [this](const httplib::Request&, httplib::Response& res) { panels(res); });
+    svr.Get("/view", [this](const httplib::Request& req, httplib::Response& res) { node_view(req, res); });
+    svr.Get("/atlas", [this](const httplib::Request&, httplib::Response& res) { atlas(res); });
+    svr.Get("/probe", [this](const httplib::Request& req, httplib::Response& res) { probe(req, res); });
     svr.set_error_handler([](const httplib::Request&, httplib::Response& res) {
       if (res.body.empty()) res.set_content(std::to_string(res.status) + "\n", "text/plain");
     });
@@ -115,17 +151,27 @@ class LiveServer {
     co.output_path = fs::path(o_.style).stem().string() + ".spv";
     // The stamps are taken before reading, so a write during the compile triggers another one.
     std::vector<Stamp> stamps = {stamp(o_.style)};
+    const auto t0 = Clock::now();
     stylc::CompileResult r = stylc::compile(co);
+    const auto t1 = Clock::now();
     std::unique_ptr<StylePlan> plan;
     std::unique_ptr<StyleRenderer> renderer;
+    std::unique_ptr<stylc::CompileResult> compiled;  // kept for the panels and the probe
+    bool atlas_only = false;  // the same code as the current renderer's: only the atlas is uploaded
     std::string diagnostics = r.diagnostics_text;
     if (r.ok) {
+      compiled = std::make_unique<stylc::CompileResult>(r);
       for (const std::string& d : r.dependencies)
         if (d != o_.style) stamps.push_back(stamp(d));
       try {
         plan = std::make_unique<StylePlan>(plan_from(r));
         std::lock_guard<std::mutex> gpu(gpu_);
-        renderer = std::make_unique<StyleRenderer>(*ctx_, *plan, VkExtent2D{o_.width, o_.height});
+        atlas_only = renderer_ && same_code(*plan_, *plan);
+        // Otherwise the last renderer's G-buffer where it has this style's channels: an edit that
+        // keeps them (most shader edits) then draws no mesh for its first frame.
+        if (!atlas_only)
+          renderer = std::make_unique<StyleRenderer>(*ctx_, *plan, VkExtent2D{o_.width, o_.height}, RowOrder::down,
+                                                     GBufferPrecision::manifest, renderer_ ? renderer_->shared_gbuffer() : nullptr);
       } catch (const std::exception& e) {
         diagnostics += std::string("stylrun: error: ") + e.what() + "\n";
         plan.reset();
@@ -137,12 +183,28 @@ class LiveServer {
       for (const Stamp& s : stamps_)
         if (s.path != o_.style) stamps.push_back(stamp(s.path));
     }
+    const auto t2 = Clock::now();
     std::lock_guard<std::mutex> gpu(gpu_);
     std::lock_guard<std::mutex> lock(mutex_);
+    compile_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    renderer_ms_ = std::chrono::duration<double, std::milli>(t2 - t1).count();
     stamps_ = std::move(stamps);
-    ok_ = renderer != nullptr;
+    ok_ = renderer != nullptr || atlas_only;
     diagnostics_ = diagnostics;
-    if (renderer) {
+    if (atlas_only) {
+      // The renderer refers to *plan_: the new plan takes its place, at the same address.
+      *plan_ = std::move(*plan);
+      try {
+        renderer_->reload_atlas();
+      } catch (const std::exception& e) {
+        ok_ = false;
+        diagnostics_ += std::string("stylrun: error: ") + e.what() + "\n";
+      }
+      lights_ = world_lights(*plan_, ViewSettings{});
+      compiled_ = std::move(compiled);
+    } else if (renderer) {
+      compiled_ = std::move(compiled);
+      if (!renderer_ || renderer->shared_gbuffer() != renderer_->shared_gbuffer()) gbuffer_view_.reset();
       renderer_.reset();  // before the plan it refers to
       plan_ = std::move(plan);
       renderer_ = std::move(renderer);
@@ -176,7 +238,9 @@ class LiveServer {
             {"width", o_.width},
             {"height", o_.height},
             {"lights", lights},
-            {"camera", {{"azimuth", view_.orbit.azimuth_deg}, {"elevation", view_.orbit.elevation_deg}}}};
+            {"camera", {{"azimuth", view_.orbit.azimuth_deg}, {"elevation", view_.orbit.elevation_deg}}},
+            // Where the last change's time went, in ms: the compile, and making its renderer.
+            {"timings", {{"compile", compile_ms_}, {"renderer", renderer_ms_}}}};
   }
 
   void state(const httplib::Request& req, httplib::Response& res) {
@@ -210,13 +274,15 @@ class LiveServer {
     }
   }
 
-  void frame(const httplib::Request& req, httplib::Response& res) {
+  // The view a request names (az, el in degrees; light.NAME=x,y,z world directions), or nullopt
+  // with a 400 in res.
+  static std::optional<ViewSettings> request_view(const httplib::Request& req, httplib::Response& res) {
     ViewSettings view;
     const auto az = number(req, "az", 30), el = number(req, "el", 20);
     if (!az || !el) {
       res.status = 400;
       res.set_content("az, el: numbers (degrees)\n", "text/plain");
-      return;
+      return std::nullopt;
     }
     view.orbit.azimuth_deg = *az;
     view.orbit.elevation_deg = std::clamp(*el, -89.0f, 89.0f);
@@ -228,37 +294,192 @@ class LiveServer {
           !(x * x + y * y + z * z > 1e-12f)) {
         res.status = 400;
         res.set_content(key + ": a direction x,y,z\n", "text/plain");
-        return;
+        return std::nullopt;
       }
       view.light_overrides[key.substr(6)] = glm::normalize(glm::vec3(x, y, z));
     }
-    std::lock_guard<std::mutex> gpu(gpu_);
-    uint64_t version = 0;
+    return view;
+  }
+
+  // Renders the current good style from `view` (gpu_ held); the G-buffer only where the camera
+  // moved. False, with a 409, before the style has ever compiled.
+  bool render_view(const ViewSettings& view, httplib::Response& res, uint64_t& version, FrameUniforms& frame) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!renderer_) {
         res.status = 409;
         res.set_content("the style has not compiled yet\n", "text/plain");
-        return;
+        return false;
       }
       version = version_;
       view_ = view;
     }
+    const bool draw = !gbuffer_view_ || !same_camera(*gbuffer_view_, view.orbit);
+    frame = renderer_->render(*gpu_mesh_, bounds_, view, draw);
+    gbuffer_view_ = view.orbit;
+    return true;
+  }
+
+  // RGBA floats as an RGBA8 target stores them (NaN as 0): v * 255 + 0.5 truncated, lround's
+  // result for these non-negative values at a tenth of its cost over a million values.
+  static std::string rgba8(const float* v, size_t n) {
+    std::string bytes(n, '\0');
+    for (size_t i = 0; i < n; ++i)
+      bytes[i] = static_cast<char>(static_cast<int>((v[i] > 0.0f ? std::min(v[i], 1.0f) : 0.0f) * 255.0f + 0.5f));
+    return bytes;
+  }
+
+  // The frame, view and probe routes: the request's view rendered, then `answer(version,
+  // uniforms)` with the GPU held; an exception is a 500 with its message.
+  template <class Answer>
+  void with_view(const httplib::Request& req, httplib::Response& res, Answer answer) {
+    const auto view = request_view(req, res);
+    if (!view) return;
+    std::lock_guard<std::mutex> gpu(gpu_);
+    uint64_t version = 0;
+    FrameUniforms frame_uniforms;
     try {
-      renderer_->render(*gpu_mesh_, bounds_, view);
-      const FloatImage img = renderer_->color();
-      std::string bytes(img.pixels.size(), '\0');
-      for (size_t i = 0; i < img.pixels.size(); ++i) {
-        const float v = img.pixels[i];
-        bytes[i] = static_cast<char>(std::lround(std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 1.0f) * 255.0f));
-      }
-      res.set_header("X-Stylc-Version", std::to_string(version));
-      res.set_header("Cache-Control", "no-store");
-      res.set_content(std::move(bytes), "application/octet-stream");
+      if (render_view(*view, res, version, frame_uniforms)) answer(version, frame_uniforms);
     } catch (const std::exception& e) {
       res.status = 500;
       res.set_content(std::string("stylrun: error: ") + e.what() + "\n", "text/plain");
     }
+  }
+
+  void frame(const httplib::Request& req, httplib::Response& res) {
+    const auto t0 = Clock::now();
+    with_view(req, res, [&](uint64_t version, const FrameUniforms&) {
+      // The runtime keeps every output in float32 (style_plan.cpp): read back as it is, then 8 bits.
+      const std::vector<std::byte> texels = renderer_->color_texels();
+      const size_t values = size_t{o_.width} * o_.height * 4;
+      if (texels.size() != values * sizeof(float)) throw Error("the style pass's output is not RGBA32F");
+      std::vector<float> floats(values);
+      std::memcpy(floats.data(), texels.data(), texels.size());
+      std::string bytes = rgba8(floats.data(), values);
+      res.set_header("X-Stylc-Version", std::to_string(version));
+      res.set_header("X-Stylc-Render-Ms", std::to_string(std::chrono::duration<double, std::milli>(Clock::now() - t0).count()));
+      res.set_header("Cache-Control", "no-store");
+      res.set_content(std::move(bytes), "application/octet-stream");
+    });
+  }
+
+  // What the page shows beside the image (RR-9225 fig. 10): each layer (its behavior's node, its
+  // blend, opacity and colour map), each base parametrization and noise, and each map's atlas row.
+  void panels(httplib::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!compiled_) {
+      res.status = 409;
+      res.set_content("the style has not compiled yet\n", "text/plain");
+      return;
+    }
+    const stylc::ir::Module& m = compiled_->module;
+    nlohmann::json layers = nlohmann::json::array(), params = nlohmann::json::array(), maps = nlohmann::json::array();
+    for (const stylc::ir::Layer& l : m.layers)
+      layers.push_back({{"name", l.name}, {"node", l.behavior}, {"blend", stylc::blend_name(l.blend)}, {"opacity", l.opacity},
+                        {"enabled", l.enabled}, {"color_map", l.color_map >= 0 ? nlohmann::json(m.maps[l.color_map].name) : nullptr}});
+    for (stylc::ir::NodeId id = 0; id < m.nodes.size(); ++id)
+      if (stylc::ir::op_info(m.nodes[id].op).parametrization || m.nodes[id].noise().valid())
+        params.push_back({{"node", id}, {"label", node_label(m, id)}});
+    const nlohmann::json manifest = nlohmann::json::parse(compiled_->manifest, nullptr, false);
+    nlohmann::json atlas = nullptr;
+    if (!manifest.is_discarded() && manifest.contains("atlas") && manifest["atlas"].is_object()) {
+      atlas = {{"width", manifest["atlas"]["width"]}, {"height", manifest["atlas"]["height"]}};
+      for (const auto& r : manifest["atlas"]["rows"])
+        maps.push_back({{"name", r["map"]}, {"row", r["row"]}, {"resolution", r["resolution"]}, {"kind", r["kind"]}});
+    }
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(nlohmann::json{{"version", version_}, {"layers", layers}, {"parametrizations", params}, {"maps", maps},
+                                   {"atlas", atlas}}
+                        .dump(),
+                    "application/json");
+  }
+
+  static std::string node_label(const stylc::ir::Module& m, stylc::ir::NodeId id) {
+    const stylc::ir::Node& n = m.nodes[id];
+    std::string s = stylc::ir::op_name(n.op);
+    if (n.light().valid()) s += "(" + m.light(n.light()).name + ")";
+    if (n.noise().valid()) s += " " + m.noise(n.noise()).name;
+    return s;
+  }
+
+  // One node's value as a grey image from the request's view (the debug view `stylrun
+  // --debug-views` writes), RGBA8 like a frame.
+  void node_view(const httplib::Request& req, httplib::Response& res) {
+    with_view(req, res, [&](uint64_t version, const FrameUniforms&) {
+      size_t node = 0;
+      try {
+        node = std::stoul(req.get_param_value("node"));
+      } catch (const std::exception&) {
+        node = SIZE_MAX;
+      }
+      if (node >= compiled_->module.nodes.size()) {
+        res.status = 400;
+        res.set_content("node: a node number of the current style\n", "text/plain");
+        return;
+      }
+      std::string error;
+      const auto spirv = stylc::compile_debug_view(*compiled_, static_cast<stylc::ir::NodeId>(node), error);
+      if (!spirv) throw Error(error);
+      const FloatImage img = renderer_->run_with(*spirv, "node " + std::to_string(node));
+      res.set_header("X-Stylc-Version", std::to_string(version));
+      res.set_header("Cache-Control", "no-store");
+      res.set_content(rgba8(img.pixels.data(), img.pixels.size()), "application/octet-stream");
+    });
+  }
+
+  // The map atlas as the style pass samples it: RGBA8, its size in X-Width and X-Height.
+  void atlas(httplib::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!plan_ || plan_->atlas.width == 0) {
+      res.status = 404;
+      res.set_content("this style has no map\n", "text/plain");
+      return;
+    }
+    const FloatImage& a = plan_->atlas;
+    std::vector<float> rgba(size_t{a.width} * a.height * 4, 1.0f);
+    for (size_t p = 0; p < size_t{a.width} * a.height; ++p)
+      for (uint32_t c = 0; c < std::min<uint32_t>(a.channels, 4); ++c) rgba[p * 4 + c] = a.pixels[p * a.channels + c];
+    res.set_header("X-Width", std::to_string(a.width));
+    res.set_header("X-Height", std::to_string(a.height));
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(rgba8(rgba.data(), rgba.size()), "application/octet-stream");
+  }
+
+  // Every node's value at one pixel of the request's view, from the CPU reference (double
+  // precision) on the G-buffer the GPU drew: what the probe shows.
+  void probe(const httplib::Request& req, httplib::Response& res) {
+    long x = -1, y = -1;
+    try {
+      x = std::stol(req.get_param_value("x"));
+      y = std::stol(req.get_param_value("y"));
+    } catch (const std::exception&) {
+    }
+    if (x < 0 || y < 0 || x >= static_cast<long>(o_.width) || y >= static_cast<long>(o_.height)) {
+      res.status = 400;
+      res.set_content("x, y: a pixel of the image\n", "text/plain");
+      return;
+    }
+    with_view(req, res, [&](uint64_t version, const FrameUniforms& frame_uniforms) {
+      const stylc::CompileResult& c = *compiled_;
+      const GBufferImages g = read_gbuffer(renderer_->gbuffer());
+      const ReferenceImage ref = evaluate_reference(c, g, reference_uniforms(c.style, frame_uniforms), {}, true);
+      const size_t p = g.pixel(static_cast<int>(x), static_cast<int>(y));
+      nlohmann::json nodes = nlohmann::json::array(), layers = nlohmann::json::array();
+      for (stylc::ir::NodeId id = 0; id < c.module.nodes.size(); ++id)
+        nodes.push_back({{"node", id}, {"label", node_label(c.module, id)}, {"value", ref.nodes[id][p]}});
+      for (size_t i = 0; i < c.module.layers.size(); ++i)
+        layers.push_back({{"name", c.module.layers[i].name}, {"behavior", ref.behaviors[i][p]}});
+      res.set_header("Cache-Control", "no-store");
+      res.set_content(nlohmann::json{{"version", version},
+                                     {"x", x},
+                                     {"y", y},
+                                     {"covered", g.covered(static_cast<int>(x), static_cast<int>(y))},
+                                     {"color", {ref.color[p * 4], ref.color[p * 4 + 1], ref.color[p * 4 + 2], ref.color[p * 4 + 3]}},
+                                     {"layers", layers},
+                                     {"nodes", nodes}}
+                          .dump(),
+                      "application/json");
+    });
   }
 
   LiveOptions o_;
@@ -273,13 +494,16 @@ class LiveServer {
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   uint64_t version_ = 0;
+  double compile_ms_ = 0, renderer_ms_ = 0;
   bool ok_ = false;
   std::string diagnostics_;
   std::vector<Stamp> stamps_;
   std::unique_ptr<StylePlan> plan_;
   std::unique_ptr<StyleRenderer> renderer_;
+  std::unique_ptr<stylc::CompileResult> compiled_;  // the good compile behind plan_
   std::map<std::string, glm::vec3> lights_;
   ViewSettings view_;
+  std::optional<OrbitParams> gbuffer_view_;  // the camera the (shared) G-buffer holds; gpu_ guards it
 };
 
 }  // namespace

@@ -239,6 +239,27 @@ TEST(LiveServer, AnEditShowsAndABrokenFileShowsItsDiagnosticsOverTheLastGoodImag
   EXPECT_TRUE(fixed["ok"].get<bool>());
   EXPECT_EQ(fixed["diagnostics"], "");
   EXPECT_EQ(frame(s), before);
+
+  // A new shader (the colour edits above only uploaded the atlas): its first frame reuses the
+  // G-buffer of the same view, and is still stylrun's image of the edited file.
+  std::string shader = kToon;
+  shader.replace(shader.find("diffuse(key)"), 12, "invert(diffuse(key))");
+  save(style, shader);
+  const nlohmann::json fourth = next_state(s, fixed["version"].get<uint64_t>());
+  ASSERT_FALSE(fourth.is_null());
+  ASSERT_TRUE(fourth["ok"].get<bool>()) << fourth["diagnostics"];
+  const std::string inverted = frame(s);
+  const fs::path ref = dir.path / "ref.png";
+  run(std::string(STYLRUN_BIN) + " " + style.string() + " --mesh builtin:sphere --size 64x64 -o " + ref.string());
+  std::string error;
+  auto img = stylc::image::read(ref.string(), size_t{1} << 24, error);
+  ASSERT_TRUE(img) << error;
+  ASSERT_EQ(img->data.size(), inverted.size());
+  int differ = 0;
+  for (size_t i = 0; i < inverted.size(); ++i)
+    differ += std::abs(static_cast<unsigned char>(inverted[i]) - static_cast<int>(std::lround(img->data[i] * 255))) > 1;
+  EXPECT_EQ(differ, 0);
+  EXPECT_NE(inverted, before);
 }
 
 TEST(LiveServer, ServesNoFileRefusesOtherHostsAndListensOnLoopbackOnly) {
@@ -277,6 +298,57 @@ TEST(LiveServer, ServesNoFileRefusesOtherHostsAndListensOnLoopbackOnly) {
   };
   EXPECT_EQ(listening("/proc/net/tcp"), std::vector<std::string>{"0100007F"});
   EXPECT_TRUE(listening("/proc/net/tcp6").empty());
+}
+
+// The panels of the page: the layer stack, the base parametrizations and the maps, each node as
+// its debug view, the atlas; the probe's values come from the CPU reference and agree with the
+// frame's pixel.
+TEST(LiveServer, PanelsViewsAtlasAndProbeDescribeTheStyle) {
+  TempDir dir;
+  const fs::path style = dir.path / "toon.yaml";
+  save(style, kToon);
+  Server s({"--serve", style.string(), "--mesh", "builtin:sphere", "--size", "48x48"});
+  auto c = s.client();
+  auto r = c.Get("/panels");
+  ASSERT_TRUE(r && r->status == 200) << s.url();
+  const nlohmann::json p = nlohmann::json::parse(r->body);
+  ASSERT_EQ(p["layers"].size(), 1u);
+  EXPECT_EQ(p["layers"][0]["color_map"], "bands");
+  EXPECT_EQ(p["layers"][0]["blend"], "normal");
+  ASSERT_EQ(p["parametrizations"].size(), 1u);
+  EXPECT_EQ(p["parametrizations"][0]["label"], "diffuse(key)");
+  ASSERT_EQ(p["maps"].size(), 1u);
+  EXPECT_EQ(p["maps"][0]["name"], "bands");
+  const std::string frame_bytes = frame(s);
+  ASSERT_EQ(frame_bytes.size(), 48u * 48u * 4u);
+  // The behavior's grey view: the diffuse parametrization itself here.
+  auto v = c.Get("/view?node=" + std::to_string(p["layers"][0]["node"].get<int>()) + "&az=30&el=20");
+  ASSERT_TRUE(v && v->status == 200);
+  ASSERT_EQ(v->body.size(), frame_bytes.size());
+  EXPECT_EQ(status_of(s, "/view?node=99999"), 400);
+  auto a = c.Get("/atlas");
+  ASSERT_TRUE(a && a->status == 200);
+  const int aw = std::stoi(a->get_header_value("X-Width")), ah = std::stoi(a->get_header_value("X-Height"));
+  EXPECT_EQ(a->body.size(), size_t(aw) * ah * 4);
+  // The first covered pixel of the frame, probed.
+  size_t at = 0;
+  while (at < 48 * 48 && static_cast<unsigned char>(frame_bytes[at * 4 + 3]) != 255) ++at;
+  ASSERT_LT(at, 48u * 48u);
+  const int x = static_cast<int>(at % 48), y = static_cast<int>(at / 48);
+  auto q = c.Get("/probe?x=" + std::to_string(x) + "&y=" + std::to_string(y) + "&az=30&el=20");
+  ASSERT_TRUE(q && q->status == 200);
+  const nlohmann::json probe = nlohmann::json::parse(q->body);
+  EXPECT_TRUE(probe["covered"].get<bool>());
+  for (int ch = 0; ch < 3; ++ch)
+    EXPECT_NEAR(probe["color"][ch].get<double>() * 255, static_cast<unsigned char>(frame_bytes[at * 4 + ch]), 1.0) << ch;
+  const double behavior = probe["layers"][0]["behavior"].get<double>();
+  const double grey = static_cast<unsigned char>(v->body[at * 4]) / 255.0;
+  EXPECT_NEAR(behavior, grey, 1.0 / 255) << "the probe and the grey view agree";
+  bool found = false;
+  for (const auto& n : probe["nodes"]) found = found || (n["label"] == "diffuse(key)" && std::abs(n["value"].get<double>() - behavior) < 1e-12);
+  EXPECT_TRUE(found) << probe.dump();
+  EXPECT_EQ(status_of(s, "/probe?x=-1&y=0"), 400);
+  EXPECT_EQ(status_of(s, "/probe?x=48&y=0"), 400);
 }
 
 TEST(LiveServer, BadArgumentsAreUsageErrors) {

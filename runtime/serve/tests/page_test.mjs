@@ -7,15 +7,10 @@
 //   STYLRUN=build/bin/stylrun STYLC_SOURCE_DIR=. node --test runtime/serve/tests/page_test.mjs
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { spawn } from "node:child_process";
-import { mkdtemp, rename, rm, writeFile } from "node:fs/promises";
+import { mkdtemp, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
-import { pathToFileURL } from "node:url";
-
-const root = process.env.STYLC_SOURCE_DIR || ".";
-const stylrun = process.env.STYLRUN || path.join(root, "build/bin/stylrun");
-const { chromium } = await import(pathToFileURL(path.join(root, "examples/three/node_modules/playwright-core/index.mjs")));
+import { launchBrowser, save, startServer } from "../tools/live_session.mjs";
 
 const toon = `stylc: 1
 lights: { key: { azimuth: 40, elevation: 35 } }
@@ -25,26 +20,6 @@ layers:
   - behavior: diffuse(key)
     color_map: bands
 `;
-
-async function save(file, text) {
-  await writeFile(file + ".tmp", text);
-  await rename(file + ".tmp", file);
-}
-
-// The server's first line is its URL.
-function start(style, size) {
-  const child = spawn(stylrun, ["--serve", style, "--mesh", "builtin:knot", "--size", size], { stdio: ["ignore", "pipe", "inherit"] });
-  const url = new Promise((ok, fail) => {
-    let out = "";
-    const timer = setTimeout(() => fail(new Error("no URL from stylrun --serve in 60 s")), 60000);
-    child.stdout.on("data", (d) => {
-      out += d;
-      if (out.includes("\n")) { clearTimeout(timer); ok(out.split("\n")[0]); }
-    });
-    child.on("exit", (code) => fail(new Error("stylrun --serve exited with " + code)));
-  });
-  return { child, url };
-}
 
 async function until(page, fn, arg, what) {
   try {
@@ -58,11 +33,8 @@ test("the live page draws, orbits, reloads on save and shows diagnostics", async
   const dir = await mkdtemp(path.join(os.tmpdir(), "stylc-page-"));
   const style = path.join(dir, "toon.yaml");
   await save(style, toon);
-  const server = start(style, "160x128");
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-    args: ["--headless=new", "--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader"],
-  });
+  const server = startServer(style, ["--mesh", "builtin:knot", "--size", "160x128"]);
+  const browser = await launchBrowser();
   try {
     const url = await server.url;
     assert.match(url, /^http:\/\/127\.0\.0\.1:\d+\/$/);
@@ -97,6 +69,24 @@ test("the live page draws, orbits, reloads on save and shows diagnostics", async
     }
     assert.ok(covered > 160 * 128 / 10, `only ${covered} covered pixels`);
     assert.equal(differ, 0);
+
+    // The panels: the layer's behavior and colour, the parametrization, the map strip.
+    await until(page, () => window.stylcLive.panelsDrawn > 0, null, "the panels");
+    assert.equal(await page.locator("#layers canvas").count(), 2);
+    assert.match(await page.locator("#params").textContent(), /diffuse\(key\)/);
+    assert.match(await page.locator("#maps").textContent(), /bands/);
+    // A click (no drag) probes the pixel: the reference's colour there is the canvas's.
+    const at = (shown.frame.findIndex((v, i) => i % 4 === 3 && v === 255) - 3) / 4;
+    const px = at % 160, py = Math.floor(at / 160);
+    const canvasBox = await page.locator("#canvas").boundingBox();
+    await page.mouse.click(canvasBox.x + px + 0.5, canvasBox.y + py + 0.5);
+    await until(page, () => window.stylcLive.probe !== null, null, "the probe");
+    const probed = await page.evaluate(() => window.stylcLive.probe);
+    assert.equal(probed.x, px);
+    assert.equal(probed.y, py);
+    assert.equal(probed.covered, true);
+    for (let c = 0; c < 3; ++c) assert.ok(Math.abs(probed.color[c] * 255 - shown.pixels[at * 4 + c]) <= 1, `channel ${c}`);
+    assert.match(await page.locator("#probe").textContent(), /diffuse\(key\)/);
 
     // Dragging orbits the camera; shift-dragging moves the light. Each draws a new frame.
     const box = await page.locator("#canvas").boundingBox();

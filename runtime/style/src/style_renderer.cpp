@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "stylrun/error.h"
+#include "stylrun/pixel_format.h"
 
 namespace stylrun {
 namespace {
@@ -58,10 +59,12 @@ std::map<std::string, glm::vec3> world_lights(const StylePlan& plan, const ViewS
 }
 
 StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent, RowOrder rows,
-                             GBufferPrecision precision)
+                             GBufferPrecision precision, std::shared_ptr<GBuffer> reuse)
     : ctx_(ctx), plan_(plan), extent_(extent), uniform_bytes_(plan.uniform_size), rows_(rows) {
   if (plan.forward && rows == RowOrder::up) throw Error("style '" + plan.name + "': a forward style runs with Vulkan's row order only");
-  if (!plan.forward) gbuffer_.emplace(ctx, plan.gbuffer, extent, precision);
+  const bool fits = reuse && precision == GBufferPrecision::manifest && reuse->channels().bits() == plan.gbuffer.bits() &&
+                    reuse->extent().width == extent.width && reuse->extent().height == extent.height;
+  if (!plan.forward) gbuffer_ = fits ? std::move(reuse) : std::make_shared<GBuffer>(ctx, plan.gbuffer, extent, precision);
   // The whole image: the object's screen rectangle is computed for rows going down.
   if (rows_ == RowOrder::up) scissor_enabled_ = false;
   if (plan.atlas.width > 0) atlas_.emplace(GpuImage::texture(ctx, plan.atlas, plan.atlas_format));
@@ -117,7 +120,8 @@ const GBuffer& StyleRenderer::gbuffer() const {
   return *gbuffer_;
 }
 
-FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view) {
+FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view,
+                                    bool draw_gbuffer) {
   const VkExtent2D e = extent_;
   FrameUniforms u;
   u.camera = orbit_camera(view.orbit, bounds, static_cast<float>(e.width) / static_cast<float>(e.height));
@@ -161,7 +165,7 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
     style_ms_ = rerun_style();
     return u;
   }
-  gbuffer_ms_ = gbuffer_->render(mesh, u.camera);
+  gbuffer_ms_ = draw_gbuffer || rows_ == RowOrder::up ? gbuffer_->render(mesh, u.camera) : std::optional<double>(0.0);
   if (rows_ == RowOrder::up) {
     for (GBufferChannel c : plan_.gbuffer.list())
       upside_down_.insert_or_assign(c, GpuImage::texture(ctx_, flip_rows(gbuffer_->read_back(c)), gbuffer_->image(c).format()));
@@ -184,6 +188,21 @@ std::optional<double> StyleRenderer::rerun_style() {
     total = ms && total ? std::optional<double>(*total + *ms) : std::nullopt;
   }
   return total;
+}
+
+void StyleRenderer::reload_atlas() {
+  if (!atlas_ || atlas_->extent().width != plan_.atlas.width || atlas_->extent().height != plan_.atlas.height ||
+      atlas_->format() != plan_.atlas_format)
+    throw Error("style '" + plan_.name + "': the atlas changed size or format: a new renderer is needed");
+  const PixelFormatInfo& info = pixel_format_info(plan_.atlas_format);
+  std::vector<std::byte> texels(plan_.atlas.pixels.size() * info.bytes_per_channel);
+  encode_texels(info, plan_.atlas.pixels, texels);
+  atlas_->upload(texels);
+}
+
+std::vector<std::byte> StyleRenderer::color_texels() const {
+  if (rows_ == RowOrder::up) throw Error("color_texels: rows going up are turned back by color() only");
+  return passes_.back()->output(0).read_back_texels();
 }
 
 FloatImage StyleRenderer::color() const {

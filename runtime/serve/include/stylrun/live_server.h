@@ -32,7 +32,7 @@ struct LiveOptions {
   int port = 0;                      // 0: any free port
   std::vector<std::string> quality;  // --quality KEY=VALUE
   std::string device;
-  int poll_ms = 10;                  // how often the watcher looks at the files
+  int poll_ms = 5;                   // how often the watcher looks at the files
 };
 
 // Serves until the process is stopped. `ready` is called once with the page's URL after the

@@ -40,14 +40,26 @@ enum class RowOrder { down, up };
 
 class StyleRenderer {
  public:
+  // `reuse`: another renderer's G-buffer (shared_gbuffer()), taken instead of a new one where it
+  // has this deferred style's channels and extent at the manifest's precision; otherwise ignored.
+  // The live server keeps one across edits of a style, so that an edit need not draw the mesh.
   StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent, RowOrder rows = RowOrder::down,
-                GBufferPrecision precision = GBufferPrecision::manifest);
+                GBufferPrecision precision = GBufferPrecision::manifest, std::shared_ptr<GBuffer> reuse = nullptr);
   ~StyleRenderer();
 
-  // Renders the G-buffer and the style; returns the uniforms it used.
-  FrameUniforms render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view);
+  // Renders the G-buffer and the style; returns the uniforms it used. draw_gbuffer false skips
+  // the G-buffer, for a caller that knows it already holds this mesh from this view (a shared
+  // one, drawn by another renderer with the same view): only the style's passes run.
+  FrameUniforms render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view, bool draw_gbuffer = true);
+  std::shared_ptr<GBuffer> shared_gbuffer() const { return gbuffer_; }
+  // Uploads the plan's atlas again, into the same texture: for a caller that changed the plan's
+  // atlas texels in place (same size and format), a map edit that leaves every shader as it was.
+  void reload_atlas();
   // Straight RGBA floats of the last render, row 0 at the top.
   FloatImage color() const;
+  // The same as the style pass's image holds it (RGBA32F: the runtime keeps every output in
+  // float32), row 0 at the top; RowOrder::down only.
+  std::vector<std::byte> color_texels() const;
   // The G-buffer stylrun rendered (deferred styles; a forward style's is its surface passes').
   const GBuffer& gbuffer() const;
   std::optional<double> gbuffer_ms() const { return gbuffer_ms_; }
@@ -76,7 +88,7 @@ class StyleRenderer {
   const Context& ctx_;
   const StylePlan& plan_;
   VkExtent2D extent_;
-  std::optional<GBuffer> gbuffer_;  // deferred styles
+  std::shared_ptr<GBuffer> gbuffer_;  // deferred styles
   std::optional<GpuImage> atlas_;
   std::vector<std::unique_ptr<FullscreenPass>> passes_;  // the plan's, in order
   std::vector<std::byte> uniform_bytes_;
