@@ -8,7 +8,7 @@
 //   node bench/live/latency.mjs [--repeats N] [--out FILE.md]      (make bench-live)
 //
 // Everything runs on this machine: the server and the page talk over 127.0.0.1 only.
-import { mkdtemp, readFile, rm } from "node:fs/promises";
+import { mkdtemp, readFile, rm, writeFile } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
 import { launchBrowser, root, save, startServer } from "../../runtime/serve/tools/live_session.mjs";
@@ -44,12 +44,14 @@ try {
   for (const [name, edit] of [["shader edit", shaderEdit], ["map edit", mapEdit]]) {
     const times = [];
     for (let k = 0; k <= repeats; ++k) {  // edit 0 is a warm-up
-      const v = await page.evaluate(() => window.stylcLive.version);
+      const [v, panels] = await page.evaluate(() => [window.stylcLive.version, window.stylcLive.panelsDrawn]);
       await save(style, edit(k + 1));
       const written = Date.now();
       await page.waitForFunction((n) => window.stylcLive.version > n, v, { timeout: 30000, polling: 2 });
       const drawn = await page.evaluate(() => window.stylcLive.drawnAt[window.stylcLive.version]);
       if (k > 0) times.push(drawn - written);
+      // The artist looks before the next save: the panels of this version are drawn first.
+      await page.waitForFunction((n) => window.stylcLive.panelsDrawn > n, panels, { timeout: 30000 });
     }
     results[name] = times;
   }
@@ -57,7 +59,7 @@ try {
   const box = await page.locator("#canvas").boundingBox();
   const times = [];
   for (let k = 0; k <= repeats; ++k) {
-    const n = await page.evaluate(() => window.stylcLive.drawn);
+    const [n, panels] = await page.evaluate(() => [window.stylcLive.drawn, window.stylcLive.panelsDrawn]);
     await page.mouse.move(box.x + 200, box.y + 200);
     await page.mouse.down();
     const t0 = Date.now();
@@ -65,7 +67,7 @@ try {
     await page.waitForFunction((c) => window.stylcLive.drawn > c, n, { timeout: 30000, polling: 2 });
     const t1 = await page.evaluate(() => Date.now());
     await page.mouse.up();
-    await page.waitForTimeout(100);
+    await page.waitForFunction((c) => window.stylcLive.panelsDrawn > c, panels, { timeout: 30000 });
     if (k > 0) times.push(t1 - t0);
   }
   results["camera move"] = times;
@@ -80,7 +82,8 @@ let md = `Measured by \`bench/live/latency.mjs\` (\`make bench-live\`) on ${new 
          `${os.cpus().length} CPUs, load average ${os.loadavg()[0].toFixed(2)} at the end; the server on lavapipe, the page ` +
          `in headless Chromium (SwiftShader). \`bench/cost/artist-two-layer.yaml\` on \`builtin:knot\` at 512x512; ` +
          `${repeats} edits of each kind after a warm-up edit, median (min – max) in ms from the end of the file's write ` +
-         `(a rename, as editors save) to the new version's pixels on the page's canvas. Goal: 100 ms.\n\n`;
+         `(a rename, as editors save) to the new version's pixels on the page's canvas, each edit made once the page ` +
+         `had drawn the last one's panels (an edit during them waits for the thumbnail being rendered). Goal: 100 ms.\n\n`;
 md += "| change | ms | goal met |\n|---|---|---|\n";
 for (const [name, t] of Object.entries(results)) md += `| ${name} | ${spread(t)} | ${median(t) <= 100 ? "yes" : "no"} |\n`;
 if (out) await writeFile(out, md);

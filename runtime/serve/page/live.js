@@ -76,8 +76,11 @@ function thumbnail(bytes, width, height, size, colorize) {
   return c;
 }
 
+// Abandoned as soon as a frame is wanted or a newer version came: the image comes first.
 async function drawPanels() {
   if (!live.state || !live.state.good) return;
+  const version = live.state.version;
+  const stale = () => drag || inFlight || wanted || live.state.version !== version;
   try {
     const panels = await (await fetch("/panels", { cache: "no-store" })).json();
     let atlas = null;
@@ -91,6 +94,7 @@ async function drawPanels() {
     const view = async (node) => new Uint8Array(await (await fetch(`/view?node=${node}&` + query(), { cache: "no-store" })).arrayBuffer());
     const layerBox = document.createElement("div");
     for (const l of panels.layers) {
+      if (stale()) return;
       const grey = await view(l.node);
       const row = document.createElement("div");
       row.className = "row";
@@ -109,6 +113,7 @@ async function drawPanels() {
     const paramBox = document.createElement("div");
     paramBox.className = "thumbs";
     for (const p of panels.parametrizations) {
+      if (stale()) return;
       const t = document.createElement("div");
       t.className = "thumb";
       t.append(thumbnail(await view(p.node), width, height, 96), p.label);
@@ -132,6 +137,7 @@ async function drawPanels() {
     document.getElementById("maps").replaceChildren(...mapBox.childNodes);
     live.panelsVersion = panels.version;
     live.panelsDrawn += 1;
+    live.panelsAt = Date.now();
   } catch (e) {
     live.error = "panels: " + e;
   }

@@ -211,16 +211,19 @@ FloatImage StyleRenderer::color() const {
 }
 
 FloatImage StyleRenderer::run_with(const std::vector<uint32_t>& spirv, const std::string& name) {
-  FullscreenPassDesc desc;
-  desc.name = name;
-  desc.fragment_spirv = spirv;
   if (plan_.forward) throw Error("style '" + plan_.name + "' is forward: debug views run deferred");
-  desc.bindings = bindings(plan_.passes.back());
-  desc.outputs = {VK_FORMAT_R32G32B32A32_SFLOAT};
-  desc.extent = extent_;
-  FullscreenPass pass(ctx_, desc);
-  pass.run(scissor_);
-  return pass.read_back();
+  auto& pass = views_[spirv];
+  if (!pass) {
+    FullscreenPassDesc desc;
+    desc.name = name;
+    desc.fragment_spirv = spirv;
+    desc.bindings = bindings(plan_.passes.back());
+    desc.outputs = {VK_FORMAT_R32G32B32A32_SFLOAT};
+    desc.extent = extent_;
+    pass = std::make_unique<FullscreenPass>(ctx_, desc);
+  }
+  pass->run(scissor_);
+  return pass->read_back();
 }
 
 }  // namespace stylrun

@@ -70,6 +70,8 @@ class StyleRenderer {
   // drawn by render(), or no timestamps): where a style's time goes, for benchmarks.
   const std::vector<std::optional<double>>& pass_ms() const { return pass_ms_; }
   // Another fragment shader with the style pass's bindings (a debug view) over the last frame.
+  // Each shader's pass is kept (by its SPIR-V) for the renderer's life: the live page asks for
+  // the same views again after every camera move, and making a pipeline is what costs.
   FloatImage run_with(const std::vector<uint32_t>& spirv, const std::string& name);
   // An earlier pass's output by its manifest name ("pre0", "lic0"), as last rendered.
   FloatImage read_output(const std::string& name) const;
@@ -91,6 +93,7 @@ class StyleRenderer {
   std::shared_ptr<GBuffer> gbuffer_;  // deferred styles
   std::optional<GpuImage> atlas_;
   std::vector<std::unique_ptr<FullscreenPass>> passes_;  // the plan's, in order
+  std::map<std::vector<uint32_t>, std::unique_ptr<FullscreenPass>> views_;  // run_with's, by SPIR-V
   std::vector<std::byte> uniform_bytes_;
   std::optional<VkRect2D> scissor_;
   bool scissor_enabled_ = true;
