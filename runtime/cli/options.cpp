@@ -44,8 +44,8 @@ options:
   --serve                  serve a live page on 127.0.0.1 (its URL is the first line on standard
                            output): orbit the camera and drag the lights with the mouse; each
                            save of STYLE.yaml or an image it reads shows at once, or its
-                           diagnostics over the last good image (default size 512x512;
-                           docs/live.md)
+                           diagnostics over the last good image (default size 512x512,
+                           at most 1024x1024; docs/live.md)
   --port P                 with --serve: the port (default: any free one)
   --validate               compare with the CPU reference; exit 1 above the tolerance
   --tolerance X            max abs error on covered pixels (default 2/255)
@@ -214,6 +214,9 @@ Options parse_options(int argc, char** argv) {
         !o.export_view.empty() || !o.write_corpus.empty() || o.frames > 1 || o.forward)
       throw UsageError("--serve takes --mesh, --normals, --size, --quality, --device and --port only");
     if (!o.size_given) o.width = o.height = 512;
+    // Every frame, view and probe is made at this size, the probe keeping every node's value for
+    // every pixel (8 bytes each): the page is for looking, not for final renders.
+    if (o.width > 1024 || o.height > 1024) throw UsageError("--serve draws at most 1024x1024 (use -o for larger images)");
     return o;
   }
   if (o.style.empty() == o.manifest.empty()) throw UsageError("give a STYLE.yaml or --manifest OUT.json (one of them)");

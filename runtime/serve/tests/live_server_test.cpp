@@ -356,7 +356,8 @@ TEST(LiveServer, BadArgumentsAreUsageErrors) {
   const fs::path style = dir.path / "toon.yaml";
   save(style, kToon);
   for (const std::string& args : {std::string("--serve"), "--serve " + style.string() + " -o x.png",
-                                  "--serve " + style.string() + " --port 0", style.string() + " --port 8080 -o x.png"}) {
+                                  "--serve " + style.string() + " --port 0", style.string() + " --port 8080 -o x.png",
+                                  "--serve " + style.string() + " --size 2048x512"}) {
     const std::string out = run(std::string(STYLRUN_BIN) + " " + args + "; echo status=$?");
     EXPECT_NE(out.find("status=2"), std::string::npos) << args << ": " << out;
   }
