@@ -73,9 +73,23 @@ GpuImage GpuImage::depth_buffer(const Context& ctx, VkExtent2D extent, VkFormat 
                   VK_IMAGE_ASPECT_DEPTH_BIT);
 }
 
+namespace {
+
+// Before any image is made: a wrong size must not allocate first and fail after.
+void check_texel_bytes(VkExtent2D extent, const PixelFormatInfo& info, size_t bytes) {
+  const size_t expected = size_t{extent.width} * extent.height * info.bytes_per_pixel();
+  if (bytes != expected) {
+    throw Error("texture data has " + std::to_string(bytes) + " bytes; a " + std::to_string(extent.width) + "x" +
+                std::to_string(extent.height) + " " + info.name + " texture needs " + std::to_string(expected));
+  }
+}
+
+}  // namespace
+
 GpuImage GpuImage::texture(const Context& ctx, VkExtent2D extent, VkFormat format,
                            std::span<const std::byte> texels) {
   const PixelFormatInfo& info = pixel_format_info(format);
+  check_texel_bytes(extent, info, texels.size());
   if (!ctx.supports_format(format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT |
                                        VK_FORMAT_FEATURE_TRANSFER_SRC_BIT)) {
     throw Error(std::string("the Vulkan device cannot sample format ") + info.name);
@@ -89,13 +103,7 @@ GpuImage GpuImage::texture(const Context& ctx, VkExtent2D extent, VkFormat forma
 }
 
 void GpuImage::upload(std::span<const std::byte> texels) {
-  const PixelFormatInfo& info = pixel_format_info(format_);
-  const size_t expected = size_t{extent_.width} * extent_.height * info.bytes_per_pixel();
-  if (texels.size() != expected) {
-    throw Error("texture data has " + std::to_string(texels.size()) + " bytes; a " +
-                std::to_string(extent_.width) + "x" + std::to_string(extent_.height) + " " + info.name +
-                " texture needs " + std::to_string(expected));
-  }
+  check_texel_bytes(extent_, pixel_format_info(format_), texels.size());
   GpuBuffer staging = GpuBuffer::host_visible(*ctx_, texels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   staging.write(texels);
   ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
