@@ -28,7 +28,7 @@ constexpr double kBar = 1.0 / 255.0;
 constexpr double kSameErrorGoal = 1.3;  // style passes at least 1.3x faster than the baseline
 constexpr double kFastGoal = 2.0;       // a setting at least 2x faster than the default
 
-// The settings tried for the 2x goal (docs/quality.md describes each knob).
+// The settings tried for the 2x goal (docs/style-format.md, "quality", describes each knob).
 const std::vector<std::vector<std::string>> kFastSettings = {
     {"lic_resolution=half"},
     {"lic_resolution=half", "lic_field=half"},

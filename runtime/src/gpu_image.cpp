@@ -135,14 +135,6 @@ GpuImage GpuImage::texture(const Context& ctx, const FloatImage& image, VkFormat
 }
 
 FloatImage GpuImage::read_back() const {
-  const PixelFormatInfo& info = pixel_format_info(format_);
-  const std::vector<std::byte> texels = read_back_texels();
-  FloatImage out(extent_.width, extent_.height, info.channels);
-  decode_texels(info, texels, out.pixels);
-  return out;
-}
-
-std::vector<std::byte> GpuImage::read_back_texels() const {
   if (!has_contents_) throw Error("read_back of an image nothing has been rendered into");
   const PixelFormatInfo& info = pixel_format_info(format_);
   const VkDeviceSize bytes = VkDeviceSize{extent_.width} * extent_.height * info.bytes_per_pixel();
@@ -170,7 +162,9 @@ std::vector<std::byte> GpuImage::read_back_texels() const {
   });
   std::vector<std::byte> texels(bytes);
   staging.read(texels);
-  return texels;
+  FloatImage out(extent_.width, extent_.height, info.channels);
+  decode_texels(info, texels, out.pixels);
+  return out;
 }
 
 }  // namespace stylrun

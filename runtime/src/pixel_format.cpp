@@ -57,7 +57,11 @@ void encode_texels(const PixelFormatInfo& format, std::span<const float> values,
     if (format.kind == Kind::unorm) {
       const double max = format.bytes_per_channel == 1 ? 255.0 : 65535.0;
       const double clamped = std::isnan(v) ? 0.0 : std::clamp(static_cast<double>(v), 0.0, 1.0);
-      const auto q = static_cast<uint32_t>(std::lround(clamped * max));
+      // lround's result without its cost (the live server encodes a million values a frame): a
+      // float times 255 or 65535 has at most 40 significant bits, so wherever the sum can reach
+      // the next integer (the product at least 2^-14) adding 0.5 in double is exact, and
+      // truncating it rounds half away from zero as lround does.
+      const auto q = static_cast<uint32_t>(clamped * max + 0.5);
       if (format.bytes_per_channel == 1) {
         const auto b = static_cast<uint8_t>(q);
         std::memcpy(dst, &b, 1);

@@ -39,9 +39,6 @@ class GpuImage {
 
   // Copies the image to host memory and converts it to floats (one channel per format channel).
   FloatImage read_back() const;
-  // The texels as the format stores them, rows packed, row 0 first: for a caller that sends
-  // them on as they are (the live server's RGBA8 frames), without converting each value twice.
-  std::vector<std::byte> read_back_texels() const;
 
  private:
   GpuImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,

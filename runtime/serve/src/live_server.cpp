@@ -7,7 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <cstring>
+#include <span>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -21,6 +21,7 @@
 #include "stylrun/context.h"
 #include "stylrun/error.h"
 #include "stylrun/gpu_mesh.h"
+#include "stylrun/pixel_format.h"
 #include "stylrun/style_plan.h"
 #include "stylrun/style_renderer.h"
 #include "stylrun/validation.h"
@@ -53,8 +54,6 @@ Stamp stamp(const std::string& path) {
   return s;
 }
 
-// A light's world direction as azimuth and elevation in degrees (y up, azimuth from +z toward +x),
-// the page's handles.
 // Whether two plans run the same code on the same bindings, so that only the atlas's texels (and
 // the defaults of lights and params, read at each render) can differ: a map edit.
 bool same_code(const StylePlan& a, const StylePlan& b) {
@@ -85,6 +84,8 @@ bool same_camera(const OrbitParams& a, const OrbitParams& b) {
          a.fov_y_deg == b.fov_y_deg && a.framing_margin == b.framing_margin;
 }
 
+// A light's world direction as azimuth and elevation in degrees (y up, azimuth from +z toward +x),
+// the page's handles.
 nlohmann::json light_json(const std::string& name, const glm::vec3& d) {
   const float el = glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f)));
   const float az = glm::degrees(std::atan2(d.x, d.z));
@@ -160,11 +161,11 @@ class LiveServer {
     bool atlas_only = false;  // the same code as the current renderer's: only the atlas is uploaded
     std::string diagnostics = r.diagnostics_text;
     if (r.ok) {
-      compiled = std::make_unique<stylc::CompileResult>(r);
       for (const std::string& d : r.dependencies)
         if (d != o_.style) stamps.push_back(stamp(d));
       try {
         plan = std::make_unique<StylePlan>(plan_from(r));
+        compiled = std::make_unique<stylc::CompileResult>(std::move(r));
         std::lock_guard<std::mutex> gpu(gpu_);
         atlas_only = renderer_ && same_code(*plan_, *plan);
         // Otherwise the last renderer's G-buffer where it has this style's channels: an edit that
@@ -200,7 +201,6 @@ class LiveServer {
         ok_ = false;
         diagnostics_ += std::string("stylrun: error: ") + e.what() + "\n";
       }
-      lights_ = world_lights(*plan_, ViewSettings{});
       compiled_ = std::move(compiled);
     } else if (renderer) {
       compiled_ = std::move(compiled);
@@ -208,7 +208,6 @@ class LiveServer {
       renderer_.reset();  // before the plan it refers to
       plan_ = std::move(plan);
       renderer_ = std::move(renderer);
-      lights_ = world_lights(*plan_, ViewSettings{});
     }
     ++version_;
     changed_.notify_all();
@@ -229,7 +228,8 @@ class LiveServer {
 
   nlohmann::json state_json() const {
     nlohmann::json lights = nlohmann::json::array();
-    for (const auto& [name, d] : lights_) lights.push_back(light_json(name, d));
+    if (plan_)
+      for (const auto& [name, d] : world_lights(*plan_, ViewSettings{})) lights.push_back(light_json(name, d));
     return {{"version", version_},
             {"ok", ok_},
             {"good", renderer_ != nullptr},
@@ -320,12 +320,11 @@ class LiveServer {
     return true;
   }
 
-  // RGBA floats as an RGBA8 target stores them (NaN as 0): v * 255 + 0.5 truncated, lround's
-  // result for these non-negative values at a tenth of its cost over a million values.
-  static std::string rgba8(const float* v, size_t n) {
-    std::string bytes(n, '\0');
-    for (size_t i = 0; i < n; ++i)
-      bytes[i] = static_cast<char>(static_cast<int>((v[i] > 0.0f ? std::min(v[i], 1.0f) : 0.0f) * 255.0f + 0.5f));
+  // RGBA floats as an RGBA8 target stores them, by the runtime's own encoder (stylrun -o's too).
+  static std::string rgba8(const FloatImage& img) {
+    std::string bytes(img.pixels.size(), '\0');
+    encode_texels(pixel_format_info(VK_FORMAT_R8G8B8A8_UNORM), img.pixels,
+                  std::span<std::byte>(reinterpret_cast<std::byte*>(bytes.data()), bytes.size()));
     return bytes;
   }
 
@@ -349,13 +348,7 @@ class LiveServer {
   void frame(const httplib::Request& req, httplib::Response& res) {
     const auto t0 = Clock::now();
     with_view(req, res, [&](uint64_t version, const FrameUniforms&) {
-      // The runtime keeps every output in float32 (style_plan.cpp): read back as it is, then 8 bits.
-      const std::vector<std::byte> texels = renderer_->color_texels();
-      const size_t values = size_t{o_.width} * o_.height * 4;
-      if (texels.size() != values * sizeof(float)) throw Error("the style pass's output is not RGBA32F");
-      std::vector<float> floats(values);
-      std::memcpy(floats.data(), texels.data(), texels.size());
-      std::string bytes = rgba8(floats.data(), values);
+      std::string bytes = rgba8(renderer_->color());
       res.set_header("X-Stylc-Version", std::to_string(version));
       res.set_header("X-Stylc-Render-Ms", std::to_string(std::chrono::duration<double, std::milli>(Clock::now() - t0).count()));
       res.set_header("Cache-Control", "no-store");
@@ -380,12 +373,12 @@ class LiveServer {
     for (stylc::ir::NodeId id = 0; id < m.nodes.size(); ++id)
       if (stylc::ir::op_info(m.nodes[id].op).parametrization || m.nodes[id].noise().valid())
         params.push_back({{"node", id}, {"label", node_label(m, id)}});
-    const nlohmann::json manifest = nlohmann::json::parse(compiled_->manifest, nullptr, false);
     nlohmann::json atlas = nullptr;
-    if (!manifest.is_discarded() && manifest.contains("atlas") && manifest["atlas"].is_object()) {
-      atlas = {{"width", manifest["atlas"]["width"]}, {"height", manifest["atlas"]["height"]}};
-      for (const auto& r : manifest["atlas"]["rows"])
-        maps.push_back({{"name", r["map"]}, {"row", r["row"]}, {"resolution", r["resolution"]}, {"kind", r["kind"]}});
+    if (const auto& a = compiled_->atlas) {
+      atlas = {{"width", a->width}, {"height", a->height}};
+      for (const stylc::AtlasRow& r : a->rows)
+        maps.push_back({{"name", m.maps[r.map].name}, {"row", r.row}, {"resolution", r.resolution},
+                        {"kind", r.kind == stylc::MapKind::Color ? "color" : "value"}});
     }
     res.set_header("Cache-Control", "no-store");
     res.set_content(nlohmann::json{{"version", version_}, {"layers", layers}, {"parametrizations", params}, {"maps", maps},
@@ -423,7 +416,7 @@ class LiveServer {
       const FloatImage img = renderer_->run_with(*spirv, "node " + std::to_string(node));
       res.set_header("X-Stylc-Version", std::to_string(version));
       res.set_header("Cache-Control", "no-store");
-      res.set_content(rgba8(img.pixels.data(), img.pixels.size()), "application/octet-stream");
+      res.set_content(rgba8(img), "application/octet-stream");
     });
   }
 
@@ -435,14 +428,11 @@ class LiveServer {
       res.set_content("this style has no map\n", "text/plain");
       return;
     }
-    const FloatImage& a = plan_->atlas;
-    std::vector<float> rgba(size_t{a.width} * a.height * 4, 1.0f);
-    for (size_t p = 0; p < size_t{a.width} * a.height; ++p)
-      for (uint32_t c = 0; c < std::min<uint32_t>(a.channels, 4); ++c) rgba[p * 4 + c] = a.pixels[p * a.channels + c];
+    const FloatImage& a = plan_->atlas;  // RGBA, as the texture holds it
     res.set_header("X-Width", std::to_string(a.width));
     res.set_header("X-Height", std::to_string(a.height));
     res.set_header("Cache-Control", "no-store");
-    res.set_content(rgba8(rgba.data(), rgba.size()), "application/octet-stream");
+    res.set_content(rgba8(a), "application/octet-stream");
   }
 
   // Every node's value at one pixel of the request's view, from the CPU reference (double
@@ -501,7 +491,6 @@ class LiveServer {
   std::unique_ptr<StylePlan> plan_;
   std::unique_ptr<StyleRenderer> renderer_;
   std::unique_ptr<stylc::CompileResult> compiled_;  // the good compile behind plan_
-  std::map<std::string, glm::vec3> lights_;
   ViewSettings view_;
   std::optional<OrbitParams> gbuffer_view_;  // the camera the (shared) G-buffer holds; gpu_ guards it
 };

@@ -200,11 +200,6 @@ void StyleRenderer::reload_atlas() {
   atlas_->upload(texels);
 }
 
-std::vector<std::byte> StyleRenderer::color_texels() const {
-  if (rows_ == RowOrder::up) throw Error("color_texels: rows going up are turned back by color() only");
-  return passes_.back()->output(0).read_back_texels();
-}
-
 FloatImage StyleRenderer::color() const {
   FloatImage img = passes_.back()->read_back();
   return rows_ == RowOrder::up ? flip_rows(std::move(img)) : img;

@@ -57,9 +57,6 @@ class StyleRenderer {
   void reload_atlas();
   // Straight RGBA floats of the last render, row 0 at the top.
   FloatImage color() const;
-  // The same as the style pass's image holds it (RGBA32F: the runtime keeps every output in
-  // float32), row 0 at the top; RowOrder::down only.
-  std::vector<std::byte> color_texels() const;
   // The G-buffer stylrun rendered (deferred styles; a forward style's is its surface passes').
   const GBuffer& gbuffer() const;
   std::optional<double> gbuffer_ms() const { return gbuffer_ms_; }
