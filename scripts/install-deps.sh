@@ -13,6 +13,8 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   # stylrun --serve's HTTP server (runtime/serve).
   libcpp-httplib-dev
+  # stylfit's least-squares solves (fit/).
+  libeigen3-dev
   python3 python3-jsonschema python3-yaml
   # The OpenGL 3.3 client (examples/opengl): EGL without a window on Mesa's llvmpipe, libepoxy.
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
