@@ -1,5 +1,6 @@
 # The compiler library, one folder per stage (read, resolve, lower, transforms, analysis, passes,
-# bake, emit, backend, manifest), and the stylc command line over it.
+# bake, emit, backend, manifest), edits of a style's text for editors (edit), and the stylc command
+# line over it.
 
 set(STYLC_TEMPLATE_DIR ${CMAKE_SOURCE_DIR}/templates)
 file(GLOB_RECURSE STYLC_TEMPLATE_FILES CONFIGURE_DEPENDS ${STYLC_TEMPLATE_DIR}/*.glsl)
@@ -16,6 +17,9 @@ add_library(stylc_compiler STATIC
   src/diag/diagnostics.cpp
   src/diag/suggest.cpp
   src/reader/yaml_reader.cpp
+  src/edit/text_extent.cpp
+  src/edit/style_edit.cpp
+  src/edit/style_outline.cpp
   src/expr/expr_parser.cpp
   src/resolve/values.cpp
   src/resolve/resolver.cpp

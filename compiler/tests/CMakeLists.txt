@@ -31,7 +31,8 @@ add_executable(stylc_unit_tests
   pass_graph_test.cpp
   forward_mode_test.cpp
   target_test.cpp
-  godot_target_test.cpp)
+  godot_target_test.cpp
+  style_edit_test.cpp)
 target_link_libraries(stylc_unit_tests PRIVATE stylc_compiler GTest::gtest_main PkgConfig::OIIO)
 # The stages' own tests see the stages' headers; nothing else outside src/ does.
 target_include_directories(stylc_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)

@@ -186,6 +186,7 @@ function showState(s) {
   diagnostics.textContent = s.ok ? "" : s.diagnostics;
   statusLine.textContent = s.style + ", version " + s.version + (s.ok ? "" : s.good ? ": errors, showing the last good image" : ": errors");
   requestFrame();
+  document.dispatchEvent(new CustomEvent("stylc-state", { detail: s }));
 }
 
 async function poll() {

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "page_files.h"
+#include "style_file_edits.h"
 #include "stylc/compiler.h"
 #include "stylrun/context.h"
 #include "stylrun/error.h"
@@ -123,12 +124,22 @@ class LiveServer {
     svr.Get("/live.js", [](const httplib::Request&, httplib::Response& res) {
       res.set_content(live_page::kLiveJs, "text/javascript");
     });
+    svr.Get("/edit.js", [](const httplib::Request&, httplib::Response& res) {
+      res.set_content(live_page::kEditJs, "text/javascript");
+    });
     svr.Get("/state", [this](const httplib::Request& req, httplib::Response& res) { state(req, res); });
     svr.Get("/frame", [this](const httplib::Request& req, httplib::Response& res) { frame(req, res); });
     svr.Get("/panels", [this](const httplib::Request&, httplib::Response& res) { panels(res); });
     svr.Get("/view", [this](const httplib::Request& req, httplib::Response& res) { node_view(req, res); });
     svr.Get("/atlas", [this](const httplib::Request&, httplib::Response& res) { atlas(res); });
     svr.Get("/probe", [this](const httplib::Request& req, httplib::Response& res) { probe(req, res); });
+    // The page's edits (style_file_edits.h): the outline it edits, and one edit per POST.
+    svr.Get("/source", [this](const httplib::Request&, httplib::Response& res) { answer(res, live::style_source(o_.style)); });
+    svr.set_payload_max_length(1 << 16);
+    svr.Post("/edit", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!from_this_page(req, res)) return;
+      answer(res, live::edit_style_file(o_.style, req.body));
+    });
     svr.set_error_handler([](const httplib::Request&, httplib::Response& res) {
       if (res.body.empty()) res.set_content(std::to_string(res.status) + "\n", "text/plain");
     });
@@ -142,6 +153,26 @@ class LiveServer {
   }
 
  private:
+  static void answer(httplib::Response& res, const live::EditAnswer& a) {
+    res.status = a.status;
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(a.body.dump(), "application/json");
+  }
+
+  // A write must come from this server's own page. Another site's page can send a POST to
+  // 127.0.0.1 with its own Origin, or, without a preflight, only as a "simple" request
+  // (text/plain, a form): so JSON is required, and any Origin must be this server's.
+  bool from_this_page(const httplib::Request& req, httplib::Response& res) const {
+    const std::string port = std::to_string(port_);
+    const std::string origin = req.get_header_value("Origin");
+    const bool json = req.get_header_value("Content-Type").rfind("application/json", 0) == 0;
+    if (json && (origin.empty() || origin == "http://127.0.0.1:" + port || origin == "http://localhost:" + port)) return true;
+    res.status = 403;
+    res.set_content("stylrun --serve takes edits only from its own page (Content-Type: application/json, its own Origin)\n",
+                    "text/plain");
+    return false;
+  }
+
   // Compiles the style and, when it compiles, makes its renderer; a style with errors keeps the
   // last good renderer and publishes its diagnostics. Either way the version moves on.
   void recompile() {

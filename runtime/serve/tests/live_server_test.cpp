@@ -270,6 +270,8 @@ TEST(LiveServer, ServesNoFileRefusesOtherHostsAndListensOnLoopbackOnly) {
   Server s({"--serve", style.string(), "--size", "32x32"});
   ASSERT_GT(s.port(), 0) << s.url();
   EXPECT_EQ(status_of(s, "/"), 200);
+  EXPECT_EQ(status_of(s, "/edit.js"), 200);
+  EXPECT_EQ(status_of(s, "/edit"), 404);  // edits are POSTs only
   for (const char* path : {"/toon.yaml", "/secret.txt", "/../secret.txt", "/%2e%2e/secret.txt", "/etc/passwd", "/page/../toon.yaml"})
     EXPECT_EQ(status_of(s, path), 404) << path;
   EXPECT_EQ(status_of(s, "/", {{"Host", "evil.example:" + std::to_string(s.port())}}), 403);
@@ -361,4 +363,58 @@ TEST(LiveServer, BadArgumentsAreUsageErrors) {
     const std::string out = run(std::string(STYLRUN_BIN) + " " + args + "; echo status=$?");
     EXPECT_NE(out.find("status=2"), std::string::npos) << args << ": " << out;
   }
+}
+
+// The page's edits over HTTP: /source names the text, /edit writes one typed value into it and
+// the loop shows it; an edit on a text the file no longer holds, a malformed one and one sent by
+// another site are refused, and the file keeps every byte.
+TEST(LiveServer, EditsAreWrittenOnlyFromThisPageOnTheTextItRead) {
+  TempDir dir;
+  const fs::path style = dir.path / "toon.yaml";
+  const std::string commented = "# my toon\n" + kToon;
+  save(style, commented);
+  Server s({"--serve", style.string(), "--size", "32x32"});
+  ASSERT_GT(s.port(), 0) << s.url();
+  auto c = s.client();
+  auto source = c.Get("/source");
+  ASSERT_TRUE(source && source->status == 200);
+  const auto outline = nlohmann::json::parse(source->body);
+  EXPECT_EQ(outline["layers"][0]["name"], "layer1");
+  EXPECT_EQ(outline["maps"][0]["stops"][1]["position"], 0.55);
+  const std::string base = outline["base"];
+  const uint64_t v0 = state(s)["version"];
+  const std::string before = frame(s);
+  auto post = [&](const std::string& body, const httplib::Headers& headers = {}, const char* type = "application/json") {
+    auto r = c.Post("/edit", headers, body, type);
+    return r ? std::pair{r->status, r->body} : std::pair{-1, std::string()};
+  };
+  auto read = [&] {
+    std::ifstream in(style, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string edit = R"({"base":")" + base + R"(","op":"set","path":["maps","bands","stops",1,1],"value":{"color":"#c04020"}})";
+  // Another site's page: a form or text/plain needs no preflight, and its Origin is its own.
+  EXPECT_EQ(post(edit, {}, "text/plain").first, 403);
+  EXPECT_EQ(post(edit, {{"Origin", "http://evil.example"}}).first, 403);
+  EXPECT_EQ(read(), commented);
+  auto [status, body] = post(R"({"base":")" + base + R"(","op":"set","path":["layers",0,"blend"],"value":{"word":"add\nstylc: 2"}})");
+  EXPECT_EQ(status, 400);
+  EXPECT_NE(body.find("a word is"), std::string::npos) << body;
+  EXPECT_EQ(post("{not json").first, 400);
+  EXPECT_EQ(read(), commented);
+  // The edit: one value's text, the comment kept; the loop shows it.
+  std::tie(status, body) = post(edit, {{"Origin", "http://127.0.0.1:" + std::to_string(s.port())}});
+  ASSERT_EQ(status, 200) << body;
+  std::string expected = commented;
+  expected.replace(expected.find("'#6080c0'"), 9, "\"#c04020\"");
+  EXPECT_EQ(read(), expected);
+  const auto next = next_state(s, v0);
+  ASSERT_FALSE(next.is_null());
+  EXPECT_TRUE(next["ok"]) << next["diagnostics"];
+  EXPECT_NE(frame(s), before);
+  // The same base again: the file is no longer that text.
+  std::tie(status, body) = post(edit);
+  EXPECT_EQ(status, 409);
+  EXPECT_NE(body.find("changed since the page read it"), std::string::npos) << body;
+  EXPECT_EQ(read(), expected);
 }

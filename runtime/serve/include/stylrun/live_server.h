@@ -5,16 +5,22 @@
 // changes on disk, and the page shows the new image, or the located diagnostics over the last
 // good one.
 //
-// Routes (all GET; a request whose Host is not this server's own address is refused, so another
+// Routes (GET but for /edit; a request whose Host is not this server's own address is refused, so another
 // site cannot reach it through DNS rebinding; nothing else is served, no file path is ever read
 // from a request):
-//   /, /live.js        the page (compiled into the binary)
+//   /, /live.js, /edit.js  the page (compiled into the binary)
 //   /state[?after=V]   JSON {version, ok, diagnostics, style, width, height, lights, camera};
 //                      with `after`, waits (at most 10 s) until the version passes V
 //   /frame?az=&el=&light.NAME=x,y,z
 //                      the current good style rendered from that orbit (degrees) with those
 //                      world light directions: width * height * 4 bytes of RGBA8, row 0 at the
 //                      top, header X-Stylc-Version
+//   /panels, /view?node=N&..., /atlas, /probe?x=&y=&...
+//                      what the page shows beside the image: the layers, parametrizations and
+//                      maps; one node's debug view; the map atlas; every node's value at a pixel
+//   /source            JSON {base, layers, maps}: the style file as written, for the page's edits
+//   POST /edit         JSON {base, op, path, value | from, to}: one edit written into STYLE.yaml
+//                      if it is still the text `base` names (else 409); JSON from this page only
 #include <cstdint>
 #include <functional>
 #include <string>
