@@ -48,35 +48,48 @@ VkFormat parse_pixel_format(std::string_view name) {
   throw Error("unknown pixel format \"" + std::string(name) + "\" (known: " + known + ")");
 }
 
+namespace {
+
+// One loop per format, the format's case chosen once outside it: the live server encodes and
+// decodes a million values a frame, and a branch per value cost it milliseconds.
+template <class T, class Encode>
+void encode_as(std::span<const float> values, std::byte* dst, Encode encode) {
+  for (size_t i = 0; i < values.size(); ++i) {
+    const T t = encode(values[i]);
+    std::memcpy(dst + i * sizeof(T), &t, sizeof(T));
+  }
+}
+
+template <class T, class Decode>
+void decode_as(const std::byte* src, std::span<float> out, Decode decode) {
+  for (size_t i = 0; i < out.size(); ++i) {
+    T t;
+    std::memcpy(&t, src + i * sizeof(T), sizeof(T));
+    out[i] = decode(t);
+  }
+}
+
+// lround's result without its cost: a float times 255 or 65535 has at most 40 significant bits,
+// so wherever the sum can reach the next integer (the product at least 2^-14) adding 0.5 in
+// double is exact, and truncating it rounds half away from zero as lround does.
+template <class T>
+T unorm(float v) {
+  constexpr double max = sizeof(T) == 1 ? 255.0 : 65535.0;
+  const double clamped = std::isnan(v) ? 0.0 : std::clamp(static_cast<double>(v), 0.0, 1.0);
+  return static_cast<T>(static_cast<uint32_t>(clamped * max + 0.5));
+}
+
+}  // namespace
+
 void encode_texels(const PixelFormatInfo& format, std::span<const float> values, std::span<std::byte> out) {
   if (out.size() != values.size() * format.bytes_per_channel) {
     throw Error(std::string("encode_texels: size mismatch for ") + format.name);
   }
   std::byte* dst = out.data();
-  for (float v : values) {
-    if (format.kind == Kind::unorm) {
-      const double max = format.bytes_per_channel == 1 ? 255.0 : 65535.0;
-      const double clamped = std::isnan(v) ? 0.0 : std::clamp(static_cast<double>(v), 0.0, 1.0);
-      // lround's result without its cost (the live server encodes a million values a frame): a
-      // float times 255 or 65535 has at most 40 significant bits, so wherever the sum can reach
-      // the next integer (the product at least 2^-14) adding 0.5 in double is exact, and
-      // truncating it rounds half away from zero as lround does.
-      const auto q = static_cast<uint32_t>(clamped * max + 0.5);
-      if (format.bytes_per_channel == 1) {
-        const auto b = static_cast<uint8_t>(q);
-        std::memcpy(dst, &b, 1);
-      } else {
-        const auto s = static_cast<uint16_t>(q);
-        std::memcpy(dst, &s, 2);
-      }
-    } else if (format.bytes_per_channel == 2) {
-      const uint16_t h = glm::packHalf1x16(v);
-      std::memcpy(dst, &h, 2);
-    } else {
-      std::memcpy(dst, &v, 4);
-    }
-    dst += format.bytes_per_channel;
-  }
+  if (format.kind == Kind::unorm && format.bytes_per_channel == 1) encode_as<uint8_t>(values, dst, unorm<uint8_t>);
+  else if (format.kind == Kind::unorm) encode_as<uint16_t>(values, dst, unorm<uint16_t>);
+  else if (format.bytes_per_channel == 2) encode_as<uint16_t>(values, dst, [](float v) { return static_cast<uint16_t>(glm::packHalf1x16(v)); });
+  else if (!values.empty()) std::memcpy(dst, values.data(), values.size_bytes());
 }
 
 void decode_texels(const PixelFormatInfo& format, std::span<const std::byte> bytes, std::span<float> out) {
@@ -84,24 +97,14 @@ void decode_texels(const PixelFormatInfo& format, std::span<const std::byte> byt
     throw Error(std::string("decode_texels: size mismatch for ") + format.name);
   }
   const std::byte* src = bytes.data();
-  for (float& v : out) {
-    if (format.kind == Kind::unorm && format.bytes_per_channel == 1) {
-      uint8_t b;
-      std::memcpy(&b, src, 1);
-      v = static_cast<float>(b) / 255.0f;
-    } else if (format.kind == Kind::unorm) {
-      uint16_t s;
-      std::memcpy(&s, src, 2);
-      v = static_cast<float>(s) / 65535.0f;
-    } else if (format.bytes_per_channel == 2) {
-      uint16_t h;
-      std::memcpy(&h, src, 2);
-      v = glm::unpackHalf1x16(h);
-    } else {
-      std::memcpy(&v, src, 4);
-    }
-    src += format.bytes_per_channel;
-  }
+  if (format.kind == Kind::unorm && format.bytes_per_channel == 1)
+    decode_as<uint8_t>(src, out, [](uint8_t b) { return static_cast<float>(b) / 255.0f; });
+  else if (format.kind == Kind::unorm)
+    decode_as<uint16_t>(src, out, [](uint16_t s) { return static_cast<float>(s) / 65535.0f; });
+  else if (format.bytes_per_channel == 2)
+    decode_as<uint16_t>(src, out, [](uint16_t h) { return glm::unpackHalf1x16(h); });
+  else if (!out.empty())
+    std::memcpy(out.data(), src, out.size_bytes());
 }
 
 }  // namespace stylrun

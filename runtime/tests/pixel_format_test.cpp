@@ -33,5 +33,22 @@ TEST(PixelFormat, EncodesAndDecodesEveryKind) {
   EXPECT_THROW(pixel_format_info(VK_FORMAT_B8G8R8A8_SRGB), Error);
 }
 
+// Every 8-bit code comes back from its own value and from just either side of its rounding
+// bounds; NaN is 0, as a unorm target stores it.
+TEST(PixelFormat, Unorm8RoundsToTheNearestCode) {
+  const PixelFormatInfo& info = pixel_format_info(VK_FORMAT_R8G8B8A8_UNORM);
+  std::vector<float> values;
+  std::vector<int> want;
+  for (int k = 0; k < 256; ++k) {
+    values.insert(values.end(), {k / 255.0f, std::nextafter((k - 0.5f) / 255.0f, 1.0f), std::nextafter((k + 0.5f) / 255.0f, 0.0f)});
+    want.insert(want.end(), {k, k, k});
+  }
+  values.insert(values.end(), {std::nanf(""), -1.0f, 7.0f, 0.5f / 255.0f});
+  want.insert(want.end(), {0, 0, 255, 1});  // half a code rounds away from zero
+  std::vector<std::byte> bytes(values.size());
+  encode_texels(info, values, bytes);
+  for (size_t i = 0; i < values.size(); ++i) EXPECT_EQ(static_cast<int>(bytes[i]), want[i]) << "value " << values[i];
+}
+
 }  // namespace
 }  // namespace stylrun
