@@ -1,5 +1,6 @@
 // The screenshot of the live page in docs/live.md: `stylrun --serve styles/edge-light.yaml` in
-// headless Chromium, after its panels are drawn and one pixel is probed.
+// headless Chromium, after its panels are drawn, one pixel is probed and a map's stop is picked
+// for editing.
 //   node scripts/render-live-screenshot.mjs [OUT.png]      (default docs/images/live-page.png)
 import path from "node:path";
 import { launchBrowser, root, startServer } from "../runtime/serve/tools/live_session.mjs";
@@ -14,6 +15,8 @@ try {
   const box = await page.locator("#canvas").boundingBox();
   await page.mouse.click(box.x + 300, box.y + 200);
   await page.waitForFunction(() => window.stylcLive.probe !== null, null, { timeout: 60000 });
+  await page.locator(".track .stop").nth(1).click();  // a click without a drag picks the stop
+  await page.locator(".pick input").waitFor({ timeout: 10000 });
   await page.screenshot({ path: out, fullPage: true });
   console.log("wrote " + out);
 } finally {

@@ -44,8 +44,9 @@ options:
   --serve                  serve a live page on 127.0.0.1 (its URL is the first line on standard
                            output): orbit the camera and drag the lights with the mouse; each
                            save of STYLE.yaml or an image it reads shows at once, or its
-                           diagnostics over the last good image (default size 512x512,
-                           at most 1024x1024; docs/live.md)
+                           diagnostics over the last good image; the page's edits (stops,
+                           colours, blend, opacity, order) are written into STYLE.yaml
+                           (default size 512x512, at most 1024x1024; docs/live.md)
   --port P                 with --serve: the port (default: any free one)
   --validate               compare with the CPU reference; exit 1 above the tolerance
   --tolerance X            max abs error on covered pixels (default 2/255)

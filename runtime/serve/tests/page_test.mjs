@@ -29,6 +29,16 @@ async function until(page, fn, arg, what) {
   }
 }
 
+// Drags stop k of a map's strip by dx CSS pixels with the mouse.
+async function dragStop(page, map, k, dx) {
+  const box = await page.locator(`.track[data-map="${map}"] .stop`).nth(k).boundingBox();
+  const x = box.x + box.width / 2, y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + dx, y, { steps: 4 });
+  await page.mouse.up();
+}
+
 // `fn(page, style)` with the page of `stylrun --serve` on a file NAME holding `text` (160x128 on
 // the knot); fails on any error the page throws; cleans up whatever happens.
 async function withPage(name, text, fn) {
@@ -193,14 +203,7 @@ test("edits in the page are written into the file and shown", () => withPage("st
     await page.evaluate(() => window.stylcEdit.loading);
   }
 
-  await step("dragging a stop", async () => {
-    const handle = page.locator('.track[data-map="bands"] .stop').nth(1);
-    const box = await handle.boundingBox();
-    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
-    await page.mouse.down();
-    await page.mouse.move(box.x + box.width / 2 + 20, box.y + box.height / 2, { steps: 4 });
-    await page.mouse.up();
-  }, (t) => t.replace("[0.55, '#6080c0']", "[0.628, '#6080c0']"));  // 20 px of a 256 px track
+  await step("dragging a stop", () => dragStop(page, "bands", 1, 20), (t) => t.replace("[0.55, '#6080c0']", "[0.628, '#6080c0']"));  // 20 px of a 256 px track
 
   await step("a stop's colour", async () => {
     await page.locator('.track[data-map="bands"] .stop').nth(0).click();
@@ -238,4 +241,57 @@ test("edits in the page are written into the file and shown", () => withPage("st
   assert.equal(refused.status, 409);
   assert.match(refused.body.error, /stack\.yaml changed since the page read it/);
   assert.equal(await readFile(style, "utf8"), saved);
+}));
+
+// The issue's walk-through: RR-9225's toon (fig. 14a) with a rim light, built from an empty file
+// with a text editor (the structure: lights, maps, layers) and the page (stops, colours, blend,
+// opacity); every step shows, and the file ends as the two wrote it.
+test("a style built from an empty file with an editor and the page", () => withPage("mine.yaml", "", async (page, style) => {
+  await until(page, () => window.stylcLive.state && document.getElementById("diagnostics").textContent.includes("empty style file"),
+              null, "the empty file's diagnostic");
+  assert.equal(await page.evaluate(() => window.stylcLive.drawn), 0);
+  let text = `stylc: 1
+lights: { key: { azimuth: 35, elevation: 40 } }
+maps:
+  tones: { stops: [[0, "#4a3658"], [0.5, "#c97f6a"], [0.8, "#efb48c"], [0.95, "#fde2c4"]], interpolation: constant }
+layers:
+  - name: base
+    behavior: diffuse(key)
+    color_map: tones
+`;
+  await save(style, text);  // the editor: the first layer
+  await until(page, () => window.stylcLive.drawn > 0 && window.stylcEdit.source, null, "the first image and its editor");
+  const written = async (n, what) => {
+    await until(page, (k) => window.stylcEdit.written >= k, n, what);
+    await until(page, () => window.stylcEdit.source && window.stylcEdit.loading, null, "the editor");
+    await page.evaluate(() => window.stylcEdit.loading);
+  };
+  // The page: the terminator's band a little later, the hot spot warmer.
+  await dragStop(page, "tones", 1, 8);
+  await written(1, "the stop");
+  await page.locator('.track[data-map="tones"] .stop').nth(3).click();
+  await page.locator(".stop-color").evaluate((input) => { input.value = "#ffd8a8"; input.dispatchEvent(new Event("change")); });
+  await written(2, "the colour");
+  text = text.replace("[0.5, ", "[0.531, ").replace('"#fde2c4"', '"#ffd8a8"');
+  assert.equal(await readFile(style, "utf8"), text);
+  // The editor again: a rim layer, on the file as the page left it.
+  text += "  - name: rim\n    behavior: silhouette\n    color_map: rim\n";
+  text = text.replace("layers:\n", "  rim: { stops: [[0.6, \"#00000000\"], [1, \"#8fd3ff\"]] }\nlayers:\n");
+  const before = await page.evaluate(() => window.stylcLive.version);
+  await save(style, text);
+  await until(page, (v) => window.stylcLive.version > v && window.stylcEdit.source && window.stylcEdit.source.layers.length === 2,
+              before, "the rim");
+  await page.evaluate(() => window.stylcEdit.loading);
+  // The page: the rim screened over the tones at 60 %.
+  await page.locator(".layer-edit .blend").nth(1).selectOption("screen");
+  await written(3, "the blend");
+  await page.locator(".layer-edit .opacity").nth(1).evaluate((input) => { input.value = "0.6"; input.dispatchEvent(new Event("change")); });
+  await written(4, "the opacity");
+  text += "    blend: screen\n    opacity: 0.6\n";
+  assert.equal(await readFile(style, "utf8"), text);
+  const last = await page.evaluate(() => window.stylcLive.version);
+  await until(page, () => window.stylcLive.state.ok && window.stylcLive.version === window.stylcLive.state.version, null,
+              "the last version's frame");
+  assert.ok(await page.evaluate(() => window.stylcLive.version) >= last);
+  assert.equal(await page.locator("#diagnostics").textContent(), "");
 }));
