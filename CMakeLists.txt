@@ -45,6 +45,8 @@ add_subdirectory(runtime/reference)
 option(STYLC_WITH_RUNTIME "Build the Vulkan runtime (stylrun)" ON)
 if(STYLC_WITH_RUNTIME)
   add_subdirectory(runtime)
+  # stylfit: a style inferred from painted examples (docs/fit.md); it renders with the runtime.
+  add_subdirectory(fit)
 endif()
 add_subdirectory(tests)
 # Clients that run stylc's output in other APIs and compare with stylrun (docs/integration.md).

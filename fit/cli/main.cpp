@@ -1,0 +1,189 @@
+// stylfit: infers a style from painted examples (RR-9225 sec. 10.4).
+// Exit status: 0 success, 1 input errors, 2 usage errors. Outputs are written atomically, and
+// only once everything has succeeded.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "stylc/compiler.h"
+#include "stylfit/fit.h"
+#include "stylrun/error.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: stylfit --mesh M --sample VIEW.json=PAINTING.png [--sample ...] -o STYLE.yaml
+               [--report REPORT.md] [--max-layers N]
+
+Infers a style whose render reproduces the paintings: each sample is a view (the view.json that
+`stylrun --debug-views DIR` writes into DIR, or `--export-view FILE`) and a painting of that view,
+PNG or EXR, at the size the view was rendered; its alpha is the painted mask, so sparse strokes
+work. The style's lights are named as in the samples.
+
+  --mesh M            the mesh the views show (a file, or builtin:NAME as stylrun takes it)
+  --sample V=P        a view and its painting; at most 8
+  -o STYLE.yaml       the style written
+  --report FILE.md    what was fitted, held-out errors, near-ties, regions no style expresses
+  --max-layers N      at most N layers (1..4, default 3)
+  --help, --version
+)";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::string mesh, output, report;
+  std::vector<std::pair<std::string, std::string>> samples;
+  int max_layers = 3;
+  bool help = false, version = false;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") o.help = true;
+    else if (a == "--version") o.version = true;
+    else if (a == "--mesh") o.mesh = value();
+    else if (a == "-o" || a == "--output") o.output = value();
+    else if (a == "--report") o.report = value();
+    else if (a == "--max-layers") {
+      const std::string v = value();
+      if (v.size() != 1 || v[0] < '1' || v[0] > '4') throw UsageError("--max-layers takes 1 to 4, not '" + v + "'");
+      o.max_layers = v[0] - '0';
+    } else if (a == "--sample") {
+      const std::string v = value();
+      // VIEW.json=PAINTING: split after ".json" when there is one, so a '=' in a folder name works.
+      size_t eq = v.find(".json=");
+      eq = eq != std::string::npos ? eq + 5 : v.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 >= v.size())
+        throw UsageError("--sample takes VIEW.json=PAINTING.png, not '" + v + "'");
+      o.samples.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+    } else {
+      throw UsageError("unknown option '" + a + "'");
+    }
+  }
+  if (o.help || o.version) return o;
+  if (o.mesh.empty()) throw UsageError("--mesh is required");
+  if (o.samples.empty()) throw UsageError("give at least one --sample VIEW.json=PAINTING.png");
+  if (o.output.empty()) throw UsageError("-o STYLE.yaml is required");
+  if (o.samples.size() > stylfit::kMaxSamples)
+    throw UsageError(std::to_string(o.samples.size()) + " samples: at most " + std::to_string(stylfit::kMaxSamples));
+  // An output must not replace an input, nor the other output.
+  auto same = [](const std::string& a, const std::string& b) {
+    std::error_code ec;
+    return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+  };
+  for (const auto& out : {o.output, o.report}) {
+    if (out.empty()) continue;
+    for (const auto& [v, p] : o.samples)
+      if (same(out, v) || same(out, p)) throw UsageError("the output " + out + " would overwrite an input");
+    if (same(out, o.mesh)) throw UsageError("the output " + out + " would overwrite the mesh");
+    std::error_code ec;
+    if (fs::is_directory(out, ec)) throw UsageError("the output " + out + " is a folder");
+  }
+  if (!o.report.empty() && same(o.output, o.report)) throw UsageError("-o and --report name the same file");
+  return o;
+}
+
+// Written to a temporary file beside the target, then renamed over it: a reader never sees half
+// a file and a failure leaves the old one.
+class Staged {
+ public:
+  void add(const std::string& path, const std::string& text) {
+    const fs::path target(path);
+    const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".stylfit-" + std::to_string(getpid()));
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw stylfit::InputError(path + ": error: cannot write");
+    }
+    files_.emplace_back(tmp, target);
+  }
+  void commit() {
+    for (const auto& [tmp, target] : files_) {
+      std::error_code ec;
+      fs::rename(tmp, target, ec);
+      if (ec) throw stylfit::InputError(target.string() + ": error: cannot write: " + ec.message());
+    }
+    files_.clear();
+  }
+  ~Staged() {
+    for (const auto& f : files_) {
+      std::error_code ec;
+      fs::remove(f.first, ec);
+    }
+  }
+
+ private:
+  std::vector<std::pair<fs::path, fs::path>> files_;
+};
+
+int run(const Options& o) {
+  std::vector<stylfit::Sample> samples;
+  for (const auto& [view, painting] : o.samples) samples.push_back(stylfit::load_sample(view, painting));
+  stylfit::check_samples(samples);
+  const stylfit::Scene scene(o.mesh);
+  stylfit::FitOptions fo;
+  fo.select.max_layers = o.max_layers;
+  const stylfit::FitResult fit = stylfit::fit_style(scene, samples, fo);
+  const std::string style = stylfit::style_text(fit, samples, fs::path(o.output).stem().string());
+  // The style must compile as written, or it is stylfit's bug, never the user's file.
+  stylfit::compile_text(style, o.output);
+  Staged staged;
+  staged.add(o.output, style);
+  if (!o.report.empty()) staged.add(o.report, stylfit::report_text(fit, samples, o.mesh, o.output));
+  staged.commit();
+  for (size_t j = 0; j < fit.selection.layers.size(); ++j)
+    std::cout << "layer " << j + 1 << ": " << fit.behavior(j) << " (" << (j ? stylfit::blend_name(fit.selection.layers[j].blend) : "base")
+              << ", " << (fit.selection.layers[j].map.banded ? "banded" : "smooth") << "), held-out RMSE "
+              << fit.selection.layers[j].cv_rmse << "\n";
+  for (const auto& f : fit.flags)
+    std::cout << "stylfit: warning: " << samples[f.sample].painting_file << ": " << f.pixels
+              << " painted pixels no style reproduces (a cast shadow?), see the report\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  try {
+    o = parse(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "stylfit: error: " << e.what() << "\nstylfit: note: run 'stylfit --help' for usage\n";
+    return 2;
+  }
+  if (o.help) {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (o.version) {
+    std::cout << "stylfit " << stylc::version() << "\n";
+    return 0;
+  }
+  try {
+    return run(o);
+  } catch (const stylfit::InputError& e) {
+    std::cerr << e.what() << "\n";
+  } catch (const stylrun::Error& e) {
+    std::cerr << "stylfit: error: " << e.what() << "\n";
+  } catch (const std::bad_alloc&) {
+    std::cerr << "stylfit: error: out of memory\n";
+  } catch (const std::exception& e) {
+    std::cerr << "stylfit: error: " << e.what() << "\n";
+  }
+  return 1;
+}

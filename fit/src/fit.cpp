@@ -1,0 +1,92 @@
+#include "stylfit/fit.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stylfit/residuals.h"
+
+namespace stylfit {
+
+FitResult fit_style(const Scene& scene, const std::vector<Sample>& samples, const FitOptions& o) {
+  check_samples(samples);
+  FitResult result;
+  for (const auto& l : samples[0].view.lights) result.lights.push_back(l.name);
+  result.candidates = make_candidates(result.lights, scene.bounds().radius, o.products);
+  const bool spatial = samples.size() == 1;
+  result.spatial_folds = spatial;
+  result.folds = spatial ? 4 : static_cast<int>(samples.size());
+
+  // Painted pixels on the mesh, per sample.
+  std::vector<stylrun::GBufferImages> gbuffers;
+  std::vector<std::vector<uint32_t>> painted(samples.size());
+  size_t total = 0;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const Sample& s = samples[i];
+    gbuffers.push_back(scene.gbuffer(s.view, s.painting.width, s.painting.height));
+    const stylrun::GBufferImages& g = gbuffers.back();
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x)
+        if (g.covered(x, y) && s.painting.at(x, y, 3) > 0.5f) painted[i].push_back(static_cast<uint32_t>(g.pixel(x, y)));
+    if (painted[i].empty())
+      throw InputError(s.painting_file + ": error: no painted pixel lies on the mesh in this view (" + s.view.file + ")");
+    total += painted[i].size();
+  }
+  // Beyond max_pixels, every k-th pixel: the fit's cost is linear in pixels, its accuracy is not.
+  const size_t stride = std::max<size_t>(1, (total + o.max_pixels - 1) / o.max_pixels);
+  Observations obs;
+  obs.folds = result.folds;
+  obs.values.resize(result.candidates.list.size());
+  for (size_t i = 0; i < samples.size(); ++i) {
+    std::vector<uint32_t> used;
+    for (size_t k = 0; k < painted[i].size(); k += stride) used.push_back(painted[i][k]);
+    const auto values = evaluate_candidates(result.candidates, samples[i].view, gbuffers[i], used);
+    const uint32_t w = samples[i].painting.width;
+    for (uint32_t p : used) {
+      const uint32_t x = p % w, y = p / w;
+      const int bx = static_cast<int>(x) / o.block, by = static_cast<int>(y) / o.block;
+      obs.fold.push_back(static_cast<uint8_t>(spatial ? (bx % 2) + 2 * (by % 2) : static_cast<int>(i)));
+      obs.sample.push_back(static_cast<uint32_t>(i));
+      obs.pixel.push_back(p);
+      for (int c = 0; c < 3; ++c) obs.paint.push_back(samples[i].painting.at(x, y, c));
+    }
+    for (size_t c = 0; c < values.size(); ++c) obs.values[c].insert(obs.values[c].end(), values[c].begin(), values[c].end());
+  }
+  result.selection = select_layers(result.candidates, obs, o.select);
+
+  // The stack on every painted pixel (not only the strided ones), for the flags and the report.
+  CandidateSet chosen;
+  chosen.curvature_scales = result.candidates.curvature_scales;
+  chosen.thickness_ranges = result.candidates.thickness_ranges;
+  std::vector<FittedLayer> layers = result.selection.layers;
+  for (size_t j = 0; j < layers.size(); ++j) {
+    chosen.list.push_back(result.candidates.list[layers[j].candidate]);
+    layers[j].candidate = j;
+  }
+  for (size_t i = 0; i < samples.size(); ++i) {
+    Observations all;
+    all.values = evaluate_candidates(chosen, samples[i].view, gbuffers[i], painted[i]);
+    all.fold.assign(painted[i].size(), 0);
+    const std::vector<float> predicted = composite(layers, all);
+    SampleFit sf;
+    sf.painted = painted[i].size();
+    const Sample& s = samples[i];
+    sf.fitted = stylrun::FloatImage(s.painting.width, s.painting.height, 4, 0.0f);
+    double sse = 0;
+    for (size_t k = 0; k < painted[i].size(); ++k) {
+      const uint32_t x = painted[i][k] % s.painting.width, y = painted[i][k] / s.painting.width;
+      for (int c = 0; c < 3; ++c) {
+        sf.fitted.at(x, y, c) = predicted[k * 3 + c];
+        const double e = predicted[k * 3 + c] - s.painting.at(x, y, c);
+        sse += e * e;
+      }
+      sf.fitted.at(x, y, 3) = 1;
+    }
+    sf.rmse = std::sqrt(sse / (3.0 * static_cast<double>(sf.painted)));
+    sf.psnr = sf.rmse > 0 ? -20 * std::log10(sf.rmse) : 99;
+    result.samples.push_back(std::move(sf));
+  }
+  find_flags(samples, result);
+  return result;
+}
+
+}  // namespace stylfit

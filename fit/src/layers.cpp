@@ -1,0 +1,95 @@
+#include "stylfit/layers.h"
+
+#include <algorithm>
+
+namespace stylfit {
+
+const char* blend_name(Blend b) {
+  switch (b) {
+    case Blend::base: return "normal";
+    case Blend::normal: return "normal";
+    case Blend::screen: return "screen";
+    case Blend::multiply: return "multiply";
+  }
+  return "normal";
+}
+
+std::array<double, 4> layer_color(const FittedLayer& layer, double t) {
+  const std::vector<double> u = layer.map.at(t);
+  const auto clamp = [](double v) { return std::clamp(v, 0.0, 1.0); };
+  switch (layer.blend) {
+    case Blend::base:
+    case Blend::screen: return {clamp(u[0]), clamp(u[1]), clamp(u[2]), 1};
+    case Blend::multiply: return {clamp(1 - u[0]), clamp(1 - u[1]), clamp(1 - u[2]), 1};
+    case Blend::normal: {
+      const double a = clamp(u[0]);
+      // Where the layer is (nearly) transparent its colour is unidentified: a c / a would blow up.
+      if (a < 1e-3) return {0, 0, 0, a};
+      return {clamp(u[1] / a), clamp(u[2] / a), clamp(u[3] / a), a};
+    }
+  }
+  return {0, 0, 0, 1};
+}
+
+namespace {
+
+// out = A Cb + B for a fixed layer with colour k at one pixel, channel c.
+void affine(Blend blend, const std::array<double, 4>& k, int c, double& A, double& B) {
+  switch (blend) {
+    case Blend::base: A = 0, B = k[c]; return;
+    case Blend::normal: A = 1 - k[3], B = k[3] * k[c]; return;
+    case Blend::screen: A = 1 - k[c], B = k[c]; return;
+    case Blend::multiply: A = k[c], B = 0; return;
+  }
+}
+
+}  // namespace
+
+std::vector<float> composite(const std::vector<FittedLayer>& layers, const Observations& obs) {
+  std::vector<float> out(obs.size() * 3, 0.0f);
+  for (const FittedLayer& l : layers) {
+    const std::vector<float>& t = obs.values[l.candidate];
+    for (size_t k = 0; k < obs.size(); ++k) {
+      const auto col = layer_color(l, t[k]);
+      for (int c = 0; c < 3; ++c) {
+        double A = 1, B = 0;
+        affine(l.blend, col, c, A, B);
+        out[k * 3 + c] = static_cast<float>(A * out[k * 3 + c] + B);
+      }
+    }
+  }
+  return out;
+}
+
+MapData layer_data(const Observations& obs, size_t candidate, Blend blend, const std::vector<float>& below,
+                   const std::vector<float>& above_a, const std::vector<float>& above_b) {
+  MapData d;
+  d.m = blend == Blend::normal ? 4 : 3;
+  d.diagonal = blend != Blend::normal;
+  d.folds = obs.folds;
+  d.t = obs.values[candidate];
+  d.fold = obs.fold;
+  d.y.resize(obs.size() * 3);
+  d.r.assign(obs.size() * 3 * d.m, 0.0f);
+  for (size_t k = 0; k < obs.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      const size_t i = k * 3 + c;
+      const double A = above_a.empty() ? 1.0 : above_a[i], B = above_b.empty() ? 0.0 : above_b[i];
+      const double cb = blend == Blend::base ? 0.0 : below[i];
+      float* r = &d.r[i * d.m];
+      // y = P - B - A (the part of out that does not depend on u); r = A d(out)/du.
+      d.y[i] = static_cast<float>(obs.paint[i] - B - A * cb);
+      switch (blend) {
+        case Blend::base: r[c] = static_cast<float>(A); break;
+        case Blend::normal:
+          r[0] = static_cast<float>(-A * cb);
+          r[1 + c] = static_cast<float>(A);
+          break;
+        case Blend::screen: r[c] = static_cast<float>(A * (1 - cb)); break;
+        case Blend::multiply: r[c] = static_cast<float>(-A * cb); break;
+      }
+    }
+  return d;
+}
+
+}  // namespace stylfit

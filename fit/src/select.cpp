@@ -1,0 +1,154 @@
+// Greedy layer selection, models chosen by held-out error (folds of samples or spatial blocks).
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "stylfit/layers.h"
+
+namespace stylfit {
+namespace {
+
+constexpr size_t kScreenPixels = 12000;
+
+std::vector<size_t> stride_indices(size_t n, size_t at_most) {
+  std::vector<size_t> idx;
+  const size_t step = std::max<size_t>(1, (n + at_most - 1) / at_most);
+  for (size_t k = 0; k < n; k += step) idx.push_back(k);
+  return idx;
+}
+
+Observations subset(const Observations& obs, const std::vector<size_t>& idx) {
+  Observations s;
+  s.folds = obs.folds;
+  for (size_t k : idx) {
+    s.fold.push_back(obs.fold[k]);
+    s.sample.push_back(obs.sample[k]);
+    s.pixel.push_back(obs.pixel[k]);
+    for (int c = 0; c < 3; ++c) s.paint.push_back(obs.paint[k * 3 + c]);
+  }
+  s.values.resize(obs.values.size());
+  for (size_t c = 0; c < obs.values.size(); ++c)
+    for (size_t k : idx) s.values[c].push_back(obs.values[c][k]);
+  return s;
+}
+
+std::vector<float> pick(const std::vector<float>& v, const std::vector<size_t>& idx) {
+  std::vector<float> out;
+  if (v.empty()) return out;
+  for (size_t k : idx)
+    for (int c = 0; c < 3; ++c) out.push_back(v[k * 3 + c]);
+  return out;
+}
+
+// The affine effect (A, B per pixel and channel) of layers[from..] on their backdrop.
+void above(const std::vector<FittedLayer>& layers, size_t from, const Observations& obs, std::vector<float>& A,
+           std::vector<float>& B) {
+  A.assign(obs.size() * 3, 1.0f);
+  B.assign(obs.size() * 3, 0.0f);
+  for (size_t j = from; j < layers.size(); ++j) {
+    const std::vector<float>& t = obs.values[layers[j].candidate];
+    for (size_t k = 0; k < obs.size(); ++k) {
+      const auto col = layer_color(layers[j], t[k]);
+      for (int c = 0; c < 3; ++c) {
+        double a = 1, b = 0;
+        switch (layers[j].blend) {
+          case Blend::base: a = 0, b = col[c]; break;
+          case Blend::normal: a = 1 - col[3], b = col[3] * col[c]; break;
+          case Blend::screen: a = 1 - col[c], b = col[c]; break;
+          case Blend::multiply: a = col[c], b = 0; break;
+        }
+        const size_t i = k * 3 + c;
+        A[i] = static_cast<float>(a * A[i]);
+        B[i] = static_cast<float>(a * B[i] + b);
+      }
+    }
+  }
+}
+
+bool compatible(const Candidate& c, int curvature, int thickness) {
+  return (c.curvature < 0 || curvature < 0 || c.curvature == curvature) &&
+         (c.thickness < 0 || thickness < 0 || c.thickness == thickness);
+}
+
+struct Trial {
+  size_t candidate;
+  Blend blend;
+  double score;
+  MapFit fit;
+};
+
+}  // namespace
+
+Selection select_layers(const CandidateSet& set, const Observations& obs, const SelectOptions& o) {
+  Selection sel;
+  const std::vector<size_t> screen_idx = stride_indices(obs.size(), kScreenPixels);
+  const Observations small = subset(obs, screen_idx);
+  double current_mse = std::numeric_limits<double>::infinity();
+  for (int step = 0; step < o.max_layers; ++step) {
+    const std::vector<float> below = step == 0 ? std::vector<float>{} : composite(sel.layers, obs);
+    const std::vector<float> below_small = pick(below, screen_idx);
+    const std::vector<Blend> blends =
+        step == 0 ? std::vector<Blend>{Blend::base} : std::vector<Blend>{Blend::normal, Blend::screen, Blend::multiply};
+    // Screening: every candidate and blend by the training error of an 8-band map on few pixels.
+    std::vector<Trial> trials;
+    for (size_t c = 0; c < set.list.size(); ++c) {
+      if (!compatible(set.list[c], sel.curvature, sel.thickness)) continue;
+      for (Blend b : blends) {
+        const MapData d = layer_data(small, c, b, below_small, {}, {});
+        trials.push_back({c, b, screen_error(d, 64, 8), {}});
+      }
+    }
+    std::sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.score < b.score; });
+    if (trials.size() > static_cast<size_t>(o.shortlist)) trials.resize(o.shortlist);
+    // The shortlist by cross-validation on every pixel.
+    for (Trial& t : trials) {
+      const MapData d = layer_data(obs, t.candidate, t.blend, below, {}, {});
+      t.fit = fit_map(d);
+      // A product must beat a single parametrization by 1 %: the simpler one wins a tie.
+      t.score = t.fit.cv_mse() * (1 + 0.01 * (set.list[t.candidate].factors - 1));
+    }
+    std::sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.score < b.score; });
+    if (trials.empty()) break;
+    const Trial& best = trials[0];
+    const double mse = best.fit.cv_mse();
+    if (step > 0 && !(mse < o.min_gain * current_mse)) break;
+    FittedLayer layer;
+    layer.candidate = best.candidate;
+    layer.blend = best.blend;
+    layer.map = best.fit.model;
+    layer.cv_rmse = std::sqrt(mse);
+    std::vector<NearTie> ties;
+    for (size_t k = 1; k < trials.size(); ++k)
+      if (std::sqrt(trials[k].fit.cv_mse()) <= o.tie_ratio * layer.cv_rmse && trials[k].candidate != best.candidate)
+        ties.push_back({trials[k].candidate, trials[k].blend, std::sqrt(trials[k].fit.cv_mse())});
+    sel.layers.push_back(layer);
+    sel.ties.push_back(ties);
+    if (set.list[best.candidate].curvature >= 0) sel.curvature = set.list[best.candidate].curvature;
+    if (set.list[best.candidate].thickness >= 0) sel.thickness = set.list[best.candidate].thickness;
+    current_mse = mse;
+    // Backfitting: each layer below refitted with the new ones fixed over it, twice round.
+    if (sel.layers.size() > 1) {
+      for (int sweep = 0; sweep < 2; ++sweep)
+        for (size_t j = 0; j < sel.layers.size(); ++j) {
+          std::vector<FittedLayer> lower(sel.layers.begin(), sel.layers.begin() + static_cast<long>(j));
+          const std::vector<float> cb = j == 0 ? std::vector<float>{} : composite(lower, obs);
+          std::vector<float> A, B;
+          above(sel.layers, j + 1, obs, A, B);
+          const MapData d = layer_data(obs, sel.layers[j].candidate, sel.layers[j].blend, cb, A, B);
+          MapFitOptions mo;
+          mo.banded = sel.layers[j].map.banded;
+          mo.smooth = !sel.layers[j].map.banded;
+          const MapFit f = fit_map(d, mo);
+          sel.layers[j].map = f.model;
+          if (j + 1 == sel.layers.size()) {
+            current_mse = std::min(current_mse, f.cv_mse());
+            sel.layers[j].cv_rmse = std::sqrt(current_mse);
+          }
+        }
+    }
+    if (std::sqrt(current_mse) < o.good_enough) break;
+  }
+  return sel;
+}
+
+}  // namespace stylfit

@@ -1,0 +1,181 @@
+// stylfit end to end: paintings rendered by stylrun (independent of the fitter), fitted by the
+// stylfit binary, the fitted style checked by stylrun --validate and rendered from a held-out view.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "stylrun/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kMesh = fs::path(STYLRUN_TEST_MESH_DIR) / "spot.obj";
+const std::string kToon = std::string(STYLC_SOURCE_DIR) + "/styles/toon.yaml";
+
+struct Result {
+  int status = -1;
+  std::string out;
+};
+
+Result run(const std::string& cmd) {
+  Result r;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
+  const int s = pclose(p);
+  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  return r;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class FitRender : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(kMesh)) GTEST_SKIP() << "no sample meshes at " << STYLRUN_TEST_MESH_DIR;
+    dir = fs::temp_directory_path() / ("stylfit-test-" + std::to_string(getpid()) + "-" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override {
+    if (!dir.empty()) fs::remove_all(dir);
+  }
+  // stylrun's painting and view of `style` from `camera` (AZ,EL).
+  void paint(const std::string& style, const std::string& camera, const std::string& name, const std::string& size = "160x160") {
+    const Result r = run(std::string(STYLRUN_BIN) + " " + style + " --mesh " + kMesh.string() + " --size " + size +
+                      " --camera " + camera + " --debug-views " + (dir / name).string() + " -o " +
+                      (dir / (name + ".png")).string());
+    ASSERT_EQ(r.status, 0) << r.out;
+  }
+  std::string sample(const std::string& name) const {
+    return " --sample " + (dir / name / "view.json").string() + "=" + (dir / (name + ".png")).string();
+  }
+  Result fit(const std::string& args) const { return run(std::string(STYLFIT_BIN) + " --mesh " + kMesh.string() + args); }
+  fs::path dir;
+};
+
+// PSNR over the pixels both images cover, RGB.
+double psnr(const fs::path& a, const fs::path& b) {
+  const stylrun::FloatImage x = stylrun::read_image(a), y = stylrun::read_image(b);
+  EXPECT_EQ(x.width, y.width);
+  double sse = 0;
+  size_t n = 0;
+  for (size_t p = 0; p < size_t{x.width} * x.height; ++p) {
+    if (x.pixels[p * 4 + 3] < 0.5f || y.pixels[p * 4 + 3] < 0.5f) continue;
+    for (int c = 0; c < 3; ++c) {
+      const double d = x.pixels[p * 4 + c] - y.pixels[p * 4 + c];
+      sse += d * d;
+      ++n;
+    }
+  }
+  return n ? -10 * std::log10(std::max(sse / n, 1e-12)) : 0;
+}
+
+TEST_F(FitRender, ToonFromOneViewPredictsAHeldOutView) {
+  paint(kToon, "30,20", "a");
+  const fs::path style = dir / "fit.yaml", report = dir / "fit.md";
+  const Result r = fit(sample("a") + " -o " + style.string() + " --report " + report.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string text = read(style);
+  EXPECT_NE(text.find("behavior: \"diffuse(key)\""), std::string::npos) << text;
+  EXPECT_NE(text.find("interpolation: constant"), std::string::npos) << text;  // toon bands
+  EXPECT_NE(read(report).find("No region"), std::string::npos) << read(report);
+  // The style is valid as stylc and stylrun see it.
+  EXPECT_EQ(run(std::string(STYLC_BIN) + " " + style.string() + " --check").status, 0);
+  const Result v = run(std::string(STYLRUN_BIN) + " " + style.string() + " --mesh " + kMesh.string() + " --size 96x96 --validate");
+  EXPECT_EQ(v.status, 0) << v.out;
+  // A view 80 degrees away, the light moved too: rendered by stylrun from both styles.
+  const std::string held = " --mesh " + kMesh.string() + " --size 160x160 --camera 110,35 --light key=-20,50 -o ";
+  ASSERT_EQ(run(std::string(STYLRUN_BIN) + " " + kToon + held + (dir / "want.png").string()).status, 0);
+  ASSERT_EQ(run(std::string(STYLRUN_BIN) + " " + style.string() + held + (dir / "got.png").string()).status, 0);
+  EXPECT_GT(psnr(dir / "want.png", dir / "got.png"), 35.0);
+}
+
+TEST_F(FitRender, CastShadowIsFlagged) {
+  paint(kToon, "30,20", "a");
+  // A cast shadow: a disc on the lit side painted in the shadow tone (#4a3658), which no
+  // function of the surface and the light at a pixel draws.
+  stylrun::FloatImage img = stylrun::read_image(dir / "a.png");
+  size_t shadowed = 0;
+  for (uint32_t y = 0; y < img.height; ++y)
+    for (uint32_t x = 0; x < img.width; ++x) {
+      if (img.at(x, y, 3) < 0.5f || img.at(x, y, 0) < 0.6f) continue;  // lit pixels only
+      if (std::hypot(x - 95.0, y - 70.0) > 22) continue;
+      img.at(x, y, 0) = 0x4a / 255.0f, img.at(x, y, 1) = 0x36 / 255.0f, img.at(x, y, 2) = 0x58 / 255.0f;
+      ++shadowed;
+    }
+  ASSERT_GT(shadowed, 300u);
+  stylrun::write_png(dir / "a.png", img);
+  const fs::path report = dir / "fit.md";
+  const Result r = fit(sample("a") + " -o " + (dir / "fit.yaml").string() + " --report " + report.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("no style reproduces"), std::string::npos) << r.out;
+  EXPECT_NE(read(report).find("**flagged**"), std::string::npos) << read(report);
+}
+
+TEST_F(FitRender, BadInputsAreLocatedAndWriteNothing) {
+  paint(kToon, "30,20", "a");
+  const fs::path out = dir / "out.yaml";
+  {
+    std::ofstream keep(out);
+    keep << "old\n";
+  }
+  const std::string o = " -o " + out.string();
+  auto expect = [&](const std::string& args, int status, const std::string& message) {
+    const Result r = fit(args + o);
+    EXPECT_EQ(r.status, status) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+    EXPECT_EQ(read(out), "old\n") << "the output changed on " << args;
+  };
+  const std::string painting = (dir / "a.png").string();
+  expect(" --sample " + (dir / "none.json").string() + "=" + painting, 1, "none.json: error: no such file");
+  {
+    std::ofstream bad(dir / "bad.json");
+    bad << "{\n  \"view_matrix\": [[1, 0, 0, 0],\n  ]\n}\n";
+  }
+  expect(" --sample " + (dir / "bad.json").string() + "=" + painting, 1, "bad.json:3:3: error: malformed JSON");
+  // A painting of another size than its view (the view's G-buffer beside view.json says so).
+  stylrun::write_png(dir / "small.png", stylrun::FloatImage(80, 80, 4, 1.0f));
+  expect(" --sample " + (dir / "a" / "view.json").string() + "=" + (dir / "small.png").string(), 1,
+         "small.png: error: the painting is 80x80 but its view");
+  stylrun::write_png(dir / "wide.png", stylrun::FloatImage(200, 100, 4, 1.0f));
+  expect(" --sample " + (dir / "a" / "view.json").string() + "=" + (dir / "wide.png").string(), 1, "aspect");
+  stylrun::write_png(dir / "empty.png", stylrun::FloatImage(160, 160, 4, 0.0f));
+  expect(" --sample " + (dir / "a" / "view.json").string() + "=" + (dir / "empty.png").string(), 1,
+         "empty.png: error: no painted pixels");
+  stylrun::write_png(dir / "huge.png", stylrun::FloatImage(2048, 2048, 4, 1.0f));
+  expect(" --sample " + (dir / "a" / "view.json").string() + "=" + (dir / "huge.png").string(), 1, "larger than stylfit's limit");
+  // Lights named differently across samples.
+  paint(std::string(STYLC_SOURCE_DIR) + "/styles/two-lights.yaml", "60,20", "b");
+  expect(sample("a") + sample("b"), 1, "every sample must name the same lights");
+  // Another mesh than the views show.
+  {
+    const Result r = run(std::string(STYLFIT_BIN) + " --mesh builtin:torus" + sample("a") + o);
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_NE(r.out.find("not rendered of this mesh"), std::string::npos) << r.out;
+  }
+  // Usage errors: exit 2.
+  expect(sample("a") + " --max-layers 9", 2, "--max-layers takes 1 to 4");
+  expect(" --sample nonsense", 2, "--sample takes VIEW.json=PAINTING.png");
+  expect(" --sample " + (dir / "a" / "view.json").string() + "=" + out.string(), 2, "would overwrite an input");
+  const Result r = run(std::string(STYLFIT_BIN) + sample("a") + o);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("--mesh is required"), std::string::npos);
+  // No temporary file left beside the output.
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".out.yaml"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,141 @@
+// The map fitters on synthetic data with known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "stylfit/layers.h"
+#include "stylfit/map_fit.h"
+
+namespace stylfit {
+namespace {
+
+// n pixels with t spread over [0, 1], the folds in contiguous runs (as spatial blocks are).
+MapData base_data(size_t n, const std::function<std::array<double, 3>(double)>& f, double noise, unsigned seed = 1) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> g(0, noise > 0 ? noise : 1);
+  MapData d;
+  d.m = 3;
+  d.folds = 4;
+  for (size_t k = 0; k < n; ++k) {
+    const double t = u(rng);
+    d.t.push_back(static_cast<float>(t));
+    d.fold.push_back(static_cast<uint8_t>((k / 50) % 4));
+    const auto c = f(t);
+    for (int ch = 0; ch < 3; ++ch) {
+      d.y.push_back(static_cast<float>(c[ch] + (noise > 0 ? g(rng) : 0)));
+      for (int e = 0; e < 3; ++e) d.r.push_back(e == ch ? 1.0f : 0.0f);
+    }
+  }
+  return d;
+}
+
+std::array<double, 3> bands(double t) {
+  if (t < 0.3) return {0.1, 0.2, 0.3};
+  if (t < 0.55) return {0.8, 0.4, 0.2};
+  if (t < 0.8) return {0.5, 0.9, 0.1};
+  return {1.0, 1.0, 0.9};
+}
+
+TEST(MapFit, BandedRecoversBreakpointsAndColours) {
+  const MapData d = base_data(20000, bands, 0);
+  const MapFit f = fit_map(d);
+  ASSERT_TRUE(f.model.banded);
+  ASSERT_EQ(f.model.stops(), 4);
+  const double edges[] = {0, 0.3, 0.55, 0.8};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(f.model.positions[k], edges[k], 1e-3) << "band " << k;
+    const auto want = bands(edges[k] + 0.01);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(f.model.values[k * 3 + c], want[c], 1e-5);
+  }
+  EXPECT_LT(f.cv_mse(), 1e-3);  // held out on bins: the bins on an edge hold both colours
+}
+
+TEST(MapFit, BandedWithNoiseKeepsTheBandCount) {
+  const MapData d = base_data(20000, bands, 0.03, 7);
+  const MapFit f = fit_banded(d, 128, 8);
+  EXPECT_EQ(f.model.stops(), 4);  // more bands only fit noise, which held-out folds punish
+  EXPECT_NEAR(f.model.positions[2], 0.55, 4e-3);
+}
+
+// No channel is linear in t: a line costs no penalty, and any weight fits it.
+std::array<double, 3> ramp(double t) { return {0.5 + 0.4 * std::sin(6 * t), 0.5 + 0.4 * std::cos(5 * t), 0.2 + 0.7 * t * t * t}; }
+
+TEST(MapFit, SmoothPenaltyChosenByCrossValidation) {
+  // Clean data: the smallest penalties fit best; noisy data: cross-validation must smooth more.
+  const MapFit clean = fit_smooth(base_data(5000, ramp, 0), 64);
+  const MapFit noisy = fit_smooth(base_data(5000, ramp, 0.1, 3), 64);
+  EXPECT_LT(clean.model.lambda, noisy.model.lambda);
+  // The noisy fit lies far closer to the truth than the noise (0.1): the penalty averaged it out.
+  double err = 0;
+  for (int i = 0; i <= 100; ++i) {
+    const double t = i / 100.0;
+    const auto want = ramp(t);
+    const auto got = noisy.model.at(t);
+    for (int c = 0; c < 3; ++c) err = std::max(err, std::abs(got[c] - want[c]));
+  }
+  EXPECT_LT(err, 0.05);
+  // A smooth truth is fitted by a smooth map, not by bands.
+  EXPECT_FALSE(fit_map(base_data(5000, ramp, 0.01, 4)).model.banded);
+}
+
+TEST(MapFit, LayerOverKnownBackdropRecoversAlphaAndColour) {
+  // A white highlight whose alpha ramps with t, normal-blended over a backdrop that varies
+  // independently of t: the (alpha, alpha colour) fit must recover both.
+  Observations obs;
+  obs.folds = 2;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<float> below;
+  obs.values.resize(1);
+  for (int k = 0; k < 8000; ++k) {
+    const double t = u(rng), a = std::clamp((t - 0.6) / 0.3, 0.0, 1.0);
+    obs.values[0].push_back(static_cast<float>(t));
+    obs.fold.push_back(static_cast<uint8_t>((k / 100) % 2));
+    obs.sample.push_back(0);
+    obs.pixel.push_back(k);
+    const double cb[3] = {u(rng) * 0.5, u(rng) * 0.5, 0.3};
+    const double cs[3] = {1.0, 0.95, 0.8};
+    for (int c = 0; c < 3; ++c) {
+      below.push_back(static_cast<float>(cb[c]));
+      obs.paint.push_back(static_cast<float>((1 - a) * cb[c] + a * cs[c]));
+    }
+  }
+  const MapData d = layer_data(obs, 0, Blend::normal, below, {}, {});
+  MapFitOptions o;
+  o.banded = false;
+  FittedLayer layer;
+  layer.blend = Blend::normal;
+  layer.map = fit_map(d, o).model;
+  for (double t : {0.2, 0.75, 0.95}) {
+    const auto col = layer_color(layer, t);
+    EXPECT_NEAR(col[3], std::clamp((t - 0.6) / 0.3, 0.0, 1.0), 0.03) << t;
+    if (t > 0.7) {
+      EXPECT_NEAR(col[2], 0.8, 0.03) << t;
+    }
+  }
+}
+
+TEST(MapFit, ScreeningRanksTheTrueParameterFirst) {
+  Observations obs;
+  obs.folds = 2;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0, 1);
+  obs.values.resize(2);
+  for (int k = 0; k < 4000; ++k) {
+    const double t = u(rng), other = 0.5 * t + 0.5 * u(rng);
+    obs.values[0].push_back(static_cast<float>(other));
+    obs.values[1].push_back(static_cast<float>(t));
+    obs.fold.push_back(k % 2);
+    const auto c = bands(t);
+    for (int ch = 0; ch < 3; ++ch) obs.paint.push_back(static_cast<float>(c[ch]));
+  }
+  const double wrong = screen_error(layer_data(obs, 0, Blend::base, {}, {}, {}), 64, 8);
+  const double right = screen_error(layer_data(obs, 1, Blend::base, {}, {}, {}), 64, 8);
+  // 64 bins: the bins that hold a band edge mix two colours, so `right` is not zero.
+  EXPECT_LT(right * 20, wrong);
+}
+
+}  // namespace
+}  // namespace stylfit
