@@ -37,8 +37,16 @@ const server = startServer(style, ["--mesh", "builtin:knot", "--size", "512x512"
 const url = await server.url;
 const browser = await launchBrowser();
 const results = {};
+// Where each change's time went, per change kind: the frame's parts as the page timed them
+// (live.frameTiming) and, for edits, the server's compile and renderer times (/state's timings).
+const parts = {};
+const record = async (name) => {
+  const p = await page.evaluate(() => ({ ...window.stylcLive.frameTiming, ...window.stylcLive.state.timings }));
+  (parts[name] ||= []).push(p);
+};
+let page;
 try {
-  const page = await browser.newPage();
+  page = await browser.newPage();
   await page.goto(url);
   await page.waitForFunction(() => window.stylcLive && window.stylcLive.drawn > 0, null, { timeout: 60000 });
   for (const [name, edit] of [["shader edit", shaderEdit], ["map edit", mapEdit]]) {
@@ -49,7 +57,10 @@ try {
       const written = Date.now();
       await page.waitForFunction((n) => window.stylcLive.version > n, v, { timeout: 30000, polling: 2 });
       const drawn = await page.evaluate(() => window.stylcLive.drawnAt[window.stylcLive.version]);
-      if (k > 0) times.push(drawn - written);
+      if (k > 0) {
+        times.push(drawn - written);
+        await record(name);
+      }
       // The artist looks before the next save: the panels of this version are drawn first.
       await page.waitForFunction((n) => window.stylcLive.panelsDrawn > n, panels, { timeout: 30000 });
     }
@@ -68,7 +79,10 @@ try {
     const t1 = await page.evaluate(() => Date.now());
     await page.mouse.up();
     await page.waitForFunction((c) => window.stylcLive.panelsDrawn > c, panels, { timeout: 30000 });
-    if (k > 0) times.push(t1 - t0);
+    if (k > 0) {
+      times.push(t1 - t0);
+      await record("camera move");
+    }
   }
   results["camera move"] = times;
 } finally {
@@ -86,5 +100,19 @@ let md = `Measured by \`bench/live/latency.mjs\` (\`make bench-live\`) on ${new 
          `had drawn the last one's panels (an edit during them waits for the thumbnail being rendered). Goal: 100 ms.\n\n`;
 md += "| change | ms | goal met |\n|---|---|---|\n";
 for (const [name, t] of Object.entries(results)) md += `| ${name} | ${spread(t)} | ${median(t) <= 100 ? "yes" : "no"} |\n`;
+// The parts, medians in ms: compile and renderer (edits only: the last change's, from /state),
+// the server's time for the frame (render, read back, encode), the rest of the wait for the
+// response (the request, the queue), the 1 MiB body, and putting it on the canvas.
+const m = (name, key) => median(parts[name].map((p) => p[key])).toFixed(1);
+md += "\nWhere the time goes (medians, ms): the compile and the new renderer (edits; the server's own timings), " +
+      "the server's time for the frame (render, read back, encode), the rest of the wait for the response, " +
+      "the body's transfer, and putting it on the canvas.\n\n";
+md += "| change | compile | renderer | frame on the server | rest of the response | body | canvas |\n|---|---|---|---|---|---|---|\n";
+for (const name of Object.keys(results)) {
+  const edit = name !== "camera move";
+  const response = median(parts[name].map((p) => p.response - p.server)).toFixed(1);
+  md += `| ${name} | ${edit ? m(name, "compile") : "–"} | ${edit ? m(name, "renderer") : "–"} | ${m(name, "server")} | ` +
+        `${response} | ${m(name, "body")} | ${m(name, "draw")} |\n`;
+}
 if (out) await writeFile(out, md);
 process.stdout.write(md);

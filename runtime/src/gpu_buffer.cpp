@@ -94,16 +94,21 @@ void GpuBuffer::write(std::span<const std::byte> data, VkDeviceSize offset) {
   }
 }
 
-void GpuBuffer::read(std::span<std::byte> out, VkDeviceSize offset) const {
+std::span<const std::byte> GpuBuffer::mapped_for_reading() const {
   if (!mapped_) throw Error("GpuBuffer::read on a buffer that is not host-visible");
-  if (offset > size_ || out.size() > size_ - offset) throw Error("GpuBuffer::read out of range");
   if (!coherent_) {
     VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
     range.memory = memory_.get();
     range.size = VK_WHOLE_SIZE;
     vk_check(vkInvalidateMappedMemoryRanges(ctx_->device(), 1, &range), "vkInvalidateMappedMemoryRanges");
   }
-  std::memcpy(out.data(), mapped_ + offset, out.size());
+  return {mapped_, static_cast<size_t>(size_)};
+}
+
+void GpuBuffer::read(std::span<std::byte> out, VkDeviceSize offset) const {
+  if (offset > size_ || out.size() > size_ - offset) throw Error("GpuBuffer::read out of range");
+  const auto mapped = mapped_for_reading();
+  std::memcpy(out.data(), mapped.data() + offset, out.size());
 }
 
 }  // namespace stylrun

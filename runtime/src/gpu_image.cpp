@@ -138,7 +138,9 @@ FloatImage GpuImage::read_back() const {
   if (!has_contents_) throw Error("read_back of an image nothing has been rendered into");
   const PixelFormatInfo& info = pixel_format_info(format_);
   const VkDeviceSize bytes = VkDeviceSize{extent_.width} * extent_.height * info.bytes_per_pixel();
-  GpuBuffer staging = GpuBuffer::host_visible(*ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, /*cached=*/true);
+  if (!read_buffer_ || read_buffer_->size() != bytes)
+    read_buffer_.emplace(GpuBuffer::host_visible(*ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, /*cached=*/true));
+  const GpuBuffer& staging = *read_buffer_;
   ctx_->submit_and_wait([&](VkCommandBuffer cmd) {
     sync::image_barrier(cmd, image(), kRestingLayout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                         sync::kRestingStages, sync::kRestingWrites, VK_PIPELINE_STAGE_TRANSFER_BIT,
@@ -160,10 +162,8 @@ FloatImage GpuImage::read_back() const {
     vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0,
                          nullptr, 1, &to_host, 0, nullptr);
   });
-  std::vector<std::byte> texels(bytes);
-  staging.read(texels);
   FloatImage out(extent_.width, extent_.height, info.channels);
-  decode_texels(info, texels, out.pixels);
+  decode_texels(info, staging.mapped_for_reading().first(bytes), out.pixels);
   return out;
 }
 

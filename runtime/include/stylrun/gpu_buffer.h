@@ -32,6 +32,8 @@ class GpuBuffer {
   // (invalidating first). Offsets and sizes are in bytes and must lie within the buffer.
   void write(std::span<const std::byte> data, VkDeviceSize offset = 0);
   void read(std::span<std::byte> out, VkDeviceSize offset = 0) const;
+  // The whole mapped buffer, invalidated first, to read in place without a copy.
+  std::span<const std::byte> mapped_for_reading() const;
 
  private:
   GpuBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage,

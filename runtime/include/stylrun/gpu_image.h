@@ -4,8 +4,11 @@
 #include <cstddef>
 #include <span>
 
+#include <optional>
+
 #include "stylrun/context.h"
 #include "stylrun/float_image.h"
+#include "stylrun/gpu_buffer.h"
 #include "stylrun/vk_handle.h"
 
 namespace stylrun {
@@ -38,6 +41,9 @@ class GpuImage {
   void upload(std::span<const std::byte> texels);
 
   // Copies the image to host memory and converts it to floats (one channel per format channel).
+  // The host buffer is kept for the next read-back: fresh memory costs a page fault per 4 KiB
+  // on first touch, a third of a 512x512 float frame's read-back in a VM (the live server reads
+  // one a frame). Not for two threads at once, like every other call on one Context.
   FloatImage read_back() const;
 
  private:
@@ -51,6 +57,7 @@ class GpuImage {
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkExtent2D extent_{};
   bool has_contents_ = false;
+  mutable std::optional<GpuBuffer> read_buffer_;  // read_back's, once it has run
 };
 
 }  // namespace stylrun

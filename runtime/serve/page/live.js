@@ -32,13 +32,19 @@ async function requestFrame() {
   inFlight = true;
   wanted = false;
   try {
+    const t0 = performance.now();
     const res = await fetch("/frame?" + query(), { cache: "no-store" });
     if (!res.ok) throw new Error(await res.text());
+    const t1 = performance.now();
     const version = Number(res.headers.get("X-Stylc-Version"));
     const bytes = new Uint8ClampedArray(await res.arrayBuffer());
+    const t2 = performance.now();
     const { width, height } = live.state;
     if (bytes.length !== width * height * 4) throw new Error("a frame of " + bytes.length + " bytes");
     context.putImageData(new ImageData(bytes, width, height), 0, 0);
+    // Where the last frame's time went, in ms (the latency benchmark reports it).
+    live.frameTiming = { server: Number(res.headers.get("X-Stylc-Render-Ms")), response: t1 - t0, body: t2 - t1,
+                         draw: performance.now() - t2 };
     live.version = version;
     live.drawn += 1;
     if (!(version in live.drawnAt)) live.drawnAt[version] = Date.now();

@@ -1,6 +1,7 @@
 #include "stylrun/live_server.h"
 
 #include <httplib.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <atomic>
@@ -379,9 +380,17 @@ class LiveServer {
   void frame(const httplib::Request& req, httplib::Response& res) {
     const auto t0 = Clock::now();
     with_view(req, res, [&](uint64_t version, const FrameUniforms&) {
-      std::string bytes = rgba8(renderer_->color());
+      const auto rendered = Clock::now();
+      const FloatImage color = renderer_->color();
+      const auto read = Clock::now();
+      std::string bytes = rgba8(color);
+      const auto encoded = Clock::now();
+      auto ms = [](Clock::time_point a, Clock::time_point b) { return std::to_string(std::chrono::duration<double, std::milli>(b - a).count()); };
       res.set_header("X-Stylc-Version", std::to_string(version));
-      res.set_header("X-Stylc-Render-Ms", std::to_string(std::chrono::duration<double, std::milli>(Clock::now() - t0).count()));
+      res.set_header("X-Stylc-Render-Ms", ms(t0, encoded));
+      // Where that went (the W3C Server Timing header; the page's and the benchmark's breakdown).
+      res.set_header("Server-Timing", "render;dur=" + ms(t0, rendered) + ", read;dur=" + ms(rendered, read) +
+                                          ", encode;dur=" + ms(read, encoded));
       res.set_header("Cache-Control", "no-store");
       res.set_content(std::move(bytes), "application/octet-stream");
     });
@@ -529,6 +538,17 @@ class LiveServer {
 }  // namespace
 
 void serve_live(const LiveOptions& options, const std::function<void(const std::string& url)>& ready) {
+#ifdef __GLIBC__
+  // Each frame allocates megabytes (the float image, its bytes), on whichever of httplib's
+  // threads answers. By default glibc maps blocks that large afresh and gives them back when they
+  // are freed, and every first touch of a 4 KiB page of fresh memory is a page fault: in a VM
+  // that was a third of a 512x512 frame's time on the server. Kept in the heap and never given
+  // back, the memory of one frame is the next one's (at the cost of keeping the largest frame's,
+  // or probe's, memory until the server stops).
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1024 << 20);
+  mallopt(M_ARENA_MAX, 2);
+#endif
   LiveServer server(options);
   server.run(ready);
 }
