@@ -3,18 +3,19 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 set(page_sources ${CMAKE_CURRENT_SOURCE_DIR}/page/index.html ${CMAKE_CURRENT_SOURCE_DIR}/page/live.js
-                 ${CMAKE_CURRENT_SOURCE_DIR}/page/edit.js)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/page/edit.js ${CMAKE_CURRENT_SOURCE_DIR}/page/paint.js)
 set(page_header ${CMAKE_CURRENT_BINARY_DIR}/generated/page_files.h)
 add_custom_command(
   OUTPUT ${page_header}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${page_header} "-DFILES=${page_sources}" "-DNAMES=kIndexHtml;kLiveJs;kEditJs"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${page_header} "-DFILES=${page_sources}" "-DNAMES=kIndexHtml;kLiveJs;kEditJs;kPaintJs"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_page.cmake
   DEPENDS ${page_sources} ${CMAKE_CURRENT_SOURCE_DIR}/embed_page.cmake
   COMMENT "Embedding the live page"
   VERBATIM)
-add_library(stylc_live STATIC src/live_server.cpp src/style_file_edits.cpp ${page_header})
+add_library(stylc_live STATIC src/live_server.cpp src/style_file_edits.cpp src/page_fit.cpp ${page_header})
 target_include_directories(stylc_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(stylc_live PUBLIC stylc_style_runtime PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+# stylfit (fit/) fits the strokes painted in the page.
+target_link_libraries(stylc_live PUBLIC stylc_style_runtime PRIVATE stylc_fit PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 
 add_executable(stylc_live_tests tests/live_server_test.cpp)
 target_link_libraries(stylc_live_tests PRIVATE stylc_style_runtime PkgConfig::HTTPLIB nlohmann_json::nlohmann_json GTest::gtest_main)

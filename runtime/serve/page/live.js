@@ -237,4 +237,5 @@ canvas.addEventListener("pointerup", () => {
   else schedulePanels();
 });
 
-poll();
+// Once every script of the page has run (edit.js and paint.js listen for each new state).
+document.addEventListener("DOMContentLoaded", poll);

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "page_files.h"
+#include "page_fit.h"
 #include "style_file_edits.h"
 #include "stylc/compiler.h"
 #include "stylrun/context.h"
@@ -96,7 +97,7 @@ nlohmann::json light_json(const std::string& name, const glm::vec3& d) {
 
 class LiveServer {
  public:
-  explicit LiveServer(const LiveOptions& o) : o_(o) {
+  explicit LiveServer(const LiveOptions& o) : o_(o), fit_(o.mesh) {
     const Mesh mesh = load_mesh(o.mesh, o.mesh_options);
     bounds_ = bounding_sphere(mesh);
     ContextOptions copts;
@@ -128,6 +129,9 @@ class LiveServer {
     svr.Get("/edit.js", [](const httplib::Request&, httplib::Response& res) {
       res.set_content(live_page::kEditJs, "text/javascript");
     });
+    svr.Get("/paint.js", [](const httplib::Request&, httplib::Response& res) {
+      res.set_content(live_page::kPaintJs, "text/javascript");
+    });
     svr.Get("/state", [this](const httplib::Request& req, httplib::Response& res) { state(req, res); });
     svr.Get("/frame", [this](const httplib::Request& req, httplib::Response& res) { frame(req, res); });
     svr.Get("/panels", [this](const httplib::Request&, httplib::Response& res) { panels(res); });
@@ -136,10 +140,27 @@ class LiveServer {
     svr.Get("/probe", [this](const httplib::Request& req, httplib::Response& res) { probe(req, res); });
     // The page's edits (style_file_edits.h): the outline it edits, and one edit per POST.
     svr.Get("/source", [this](const httplib::Request&, httplib::Response& res) { answer(res, live::style_source(o_.style)); });
-    svr.set_payload_max_length(1 << 16);
+    // The largest body is a painting (RGBA8 at the image's size); an edit is at most 64 KiB.
+    constexpr size_t kMaxEdit = 1 << 16;
+    svr.set_payload_max_length(std::max<size_t>(kMaxEdit, size_t{o_.width} * o_.height * 4));
     svr.Post("/edit", [this](const httplib::Request& req, httplib::Response& res) {
-      if (!from_this_page(req, res)) return;
+      if (!from_this_page(req, res, "application/json")) return;
+      if (req.body.size() > kMaxEdit) return answer(res, {413, {{"error", "an edit is at most 64 KiB"}}});
       answer(res, live::edit_style_file(o_.style, req.body));
+    });
+    // Strokes painted over the page's image of the request's view, fitted by stylfit into a style
+    // that replaces the file (page_fit.h).
+    svr.Post("/fit", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!from_this_page(req, res, "application/octet-stream")) return;
+      if (o_.mesh_options.missing_normals != MissingNormals::standard)
+        return answer(res, {400, {{"error", "painting draws the mesh with its standard normals: serve it without --normals"}}});
+      if (req.body.size() != size_t{o_.width} * o_.height * 4)
+        return answer(res, {400, {{"error", "the painting is " + std::to_string(o_.width) + "x" + std::to_string(o_.height) +
+                                                 " RGBA8 pixels, row 0 at the top"}}});
+      std::optional<FrameUniforms> frame;
+      with_view(req, res, [&](uint64_t, const FrameUniforms& f) { frame = f; });
+      if (!frame) return;  // the view's error is in res
+      answer(res, fit_.fit(o_.style, req.get_param_value("base"), *frame, req.body, o_.width, o_.height));
     });
     svr.set_error_handler([](const httplib::Request&, httplib::Response& res) {
       if (res.body.empty()) res.set_content(std::to_string(res.status) + "\n", "text/plain");
@@ -162,14 +183,15 @@ class LiveServer {
 
   // A write must come from this server's own page. Another site's page can send a POST to
   // 127.0.0.1 with its own Origin, or, without a preflight, only as a "simple" request
-  // (text/plain, a form): so JSON is required, and any Origin must be this server's.
-  bool from_this_page(const httplib::Request& req, httplib::Response& res) const {
+  // (text/plain, a form): so `type` (never a simple one) is required, and any Origin must be
+  // this server's.
+  bool from_this_page(const httplib::Request& req, httplib::Response& res, const std::string& type) const {
     const std::string port = std::to_string(port_);
     const std::string origin = req.get_header_value("Origin");
-    const bool json = req.get_header_value("Content-Type").rfind("application/json", 0) == 0;
-    if (json && (origin.empty() || origin == "http://127.0.0.1:" + port || origin == "http://localhost:" + port)) return true;
+    const bool typed = req.get_header_value("Content-Type").rfind(type, 0) == 0;
+    if (typed && (origin.empty() || origin == "http://127.0.0.1:" + port || origin == "http://localhost:" + port)) return true;
     res.status = 403;
-    res.set_content("stylrun --serve takes edits only from its own page (Content-Type: application/json, its own Origin)\n",
+    res.set_content("stylrun --serve takes writes only from its own page (Content-Type: " + type + ", its own Origin)\n",
                     "text/plain");
     return false;
   }
@@ -533,6 +555,7 @@ class LiveServer {
   std::unique_ptr<stylc::CompileResult> compiled_;  // the good compile behind plan_
   ViewSettings view_;
   std::optional<OrbitParams> gbuffer_view_;  // the camera the (shared) G-buffer holds; gpu_ guards it
+  live::PageFit fit_;
 };
 
 }  // namespace

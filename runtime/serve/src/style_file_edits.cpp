@@ -127,24 +127,25 @@ EditAnswer style_source(const std::string& style_path) {
   return {200, json{{"base", text_hash(*text)}, {"layers", layers}, {"maps", maps}}};
 }
 
-EditAnswer edit_style_file(const std::string& style_path, const std::string& request_body) {
-  // One edit at a time: each starts from the file the previous one wrote.
-  static std::mutex one_at_a_time;
-  std::lock_guard<std::mutex> lock(one_at_a_time);
-  const json request = json::parse(request_body, nullptr, false);
-  if (request.is_discarded() || !request.is_object()) return fail(400, "an edit is a JSON object");
-  const auto base = request.find("base");
-  if (base == request.end() || !base->is_string()) return fail(400, "base: the hash /source gave for the text edited");
-  std::string error;
-  const auto edit = parse_edit(request, error);
-  if (!edit) return fail(400, error);
+namespace {
+
+// The write both kinds of change share: `change` makes the new text from the current one (or
+// fails with an answer), and it is written only if the file holds the text `base` names, read
+// again right before the rename; `backup` also keeps the old text as STYLE.yaml~.
+// One write at a time (of either kind): each starts from the file the previous one wrote.
+std::mutex one_write_at_a_time;
+
+template <class Change>
+EditAnswer write_if_unchanged(const std::string& style_path, const std::string& base, bool backup, Change change) {
+  std::lock_guard<std::mutex> lock(one_write_at_a_time);
   const std::string name = fs::path(style_path).filename().string();
   const std::string conflict = name + " changed since the page read it (saved in an editor?): the edit was not written";
+  std::string error;
   const auto text = read_style(style_path, error);
   if (!text) return fail(409, error);
-  if (text_hash(*text) != *base) return fail(409, conflict);
-  const auto edited = stylc::apply_style_edit(*text, *edit, error);
-  if (!edited) return fail(400, name + ": " + error);
+  if (text_hash(*text) != base) return fail(409, conflict);
+  std::optional<std::string> changed;
+  if (EditAnswer refused = change(*text, changed); !changed) return refused;
   // The file once more, right before the rename: a save between the two reads is a conflict too.
   const auto now = read_style(style_path, error);
   if (!now || *now != *text) return fail(409, conflict);
@@ -152,9 +153,33 @@ EditAnswer edit_style_file(const std::string& style_path, const std::string& req
   std::error_code ec;
   const fs::path target = fs::is_symlink(style_path, ec) ? fs::canonical(style_path, ec) : fs::path(style_path);
   stylc::OutputSet out;
-  out.add_text(target.string(), *edited);
+  out.add_text(target.string(), *changed);
+  if (backup) out.add_text(target.string() + "~", *text);
   if (!out.commit(error)) return fail(500, name + ": " + error);
-  return {200, json{{"base", text_hash(*edited)}}};
+  return {200, json{{"base", text_hash(*changed)}}};
+}
+
+}  // namespace
+
+EditAnswer edit_style_file(const std::string& style_path, const std::string& request_body) {
+  const json request = json::parse(request_body, nullptr, false);
+  if (request.is_discarded() || !request.is_object()) return fail(400, "an edit is a JSON object");
+  const auto base = request.find("base");
+  if (base == request.end() || !base->is_string()) return fail(400, "base: the hash /source gave for the text edited");
+  std::string error;
+  const auto edit = parse_edit(request, error);
+  if (!edit) return fail(400, error);
+  return write_if_unchanged(style_path, *base, false, [&](const std::string& text, std::optional<std::string>& out) {
+    out = stylc::apply_style_edit(text, *edit, error);
+    return fail(400, fs::path(style_path).filename().string() + ": " + error);
+  });
+}
+
+EditAnswer replace_style_file(const std::string& style_path, const std::string& base, const std::string& text) {
+  return write_if_unchanged(style_path, base, true, [&](const std::string&, std::optional<std::string>& out) {
+    out = text;
+    return EditAnswer{};
+  });
 }
 
 }  // namespace stylrun::live

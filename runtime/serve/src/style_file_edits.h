@@ -21,4 +21,9 @@ EditAnswer style_source(const std::string& style_path);
 // {base, op: "move", path, from, to}.
 EditAnswer edit_style_file(const std::string& style_path, const std::string& request_body);
 
+// Replaces the whole file by `text` (a style stylfit wrote for the page's strokes) if it still
+// holds the text `base` names; its old text is kept beside it as STYLE.yaml~. Both files are
+// written, or neither.
+EditAnswer replace_style_file(const std::string& style_path, const std::string& base, const std::string& text);
+
 }  // namespace stylrun::live

@@ -271,6 +271,7 @@ TEST(LiveServer, ServesNoFileRefusesOtherHostsAndListensOnLoopbackOnly) {
   ASSERT_GT(s.port(), 0) << s.url();
   EXPECT_EQ(status_of(s, "/"), 200);
   EXPECT_EQ(status_of(s, "/edit.js"), 200);
+  EXPECT_EQ(status_of(s, "/paint.js"), 200);
   EXPECT_EQ(status_of(s, "/edit"), 404);  // edits are POSTs only
   for (const char* path : {"/toon.yaml", "/secret.txt", "/../secret.txt", "/%2e%2e/secret.txt", "/etc/passwd", "/page/../toon.yaml"})
     EXPECT_EQ(status_of(s, path), 404) << path;
@@ -417,4 +418,18 @@ TEST(LiveServer, EditsAreWrittenOnlyFromThisPageOnTheTextItRead) {
   EXPECT_EQ(status, 409);
   EXPECT_NE(body.find("changed since the page read it"), std::string::npos) << body;
   EXPECT_EQ(read(), expected);
+  // A painting to fit: only from this page, at the image's size, with something painted.
+  const std::string fit = "/fit?az=30&el=20&base=" + nlohmann::json::parse(c.Get("/source")->body)["base"].get<std::string>();
+  const std::string blank(32 * 32 * 4, '\0');
+  auto post_fit = [&](const std::string& bytes, const char* type) {
+    auto r = c.Post(fit, bytes, type);
+    return r ? std::pair{r->status, r->body} : std::pair{-1, std::string()};
+  };
+  EXPECT_EQ(post_fit(blank, "text/plain").first, 403);
+  EXPECT_EQ(post_fit(blank.substr(4), "application/octet-stream").first, 400);
+  std::tie(status, body) = post_fit(blank, "application/octet-stream");
+  EXPECT_EQ(status, 400);
+  EXPECT_NE(body.find("no painted pixel lies on the mesh"), std::string::npos) << body;
+  EXPECT_EQ(read(), expected);
+  EXPECT_FALSE(fs::exists(style.string() + "~"));
 }

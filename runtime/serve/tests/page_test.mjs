@@ -295,3 +295,57 @@ layers:
   assert.ok(await page.evaluate(() => window.stylcLive.version) >= last);
   assert.equal(await page.locator("#diagnostics").textContent(), "");
 }));
+
+// Painting in the page (RR-9225 sec. 10.4 through stylfit): two strokes over the image, one in
+// a lit band's colour and one in the shadow's, then "fit": the file becomes the fitted style (its
+// old text kept as FILE~), and the page's new image shows each stroke's colour where it was.
+test("strokes painted in the page are fitted into the style", () => withPage("toon.yaml", toon, async (page, style) => {
+  await until(page, () => window.stylcLive.drawn > 0 && window.stylcEdit.source, null, "the first frame");
+  const pixel = () => page.evaluate(() => {
+    const c = document.getElementById("canvas");
+    return Array.from(c.getContext("2d").getImageData(0, 0, c.width, c.height).data);
+  });
+  const before = await pixel();
+  // A covered pixel of each of two bands, well inside it (its neighbours 4 px around the same).
+  const at = (x, y) => before.slice((y * 160 + x) * 4, (y * 160 + x) * 4 + 4);
+  const find = (hex) => {
+    const want = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+    for (let y = 8; y < 120; ++y)
+      for (let x = 8; x < 152; ++x)
+        if ([[0, 0], [4, 0], [-4, 0], [0, 4], [0, -4]].every(([dx, dy]) => {
+          const p = at(x + dx, y + dy);
+          return p[3] === 255 && want.every((v, c) => Math.abs(p[c] - v) <= 2);
+        })) return [x, y];
+    return null;
+  };
+  const [light, dark] = ["#f0e0c0", "#6080c0", "#203050"].map(find).filter((p) => p !== null);
+  assert.ok(light && dark, `pixels of two bands: ${light}, ${dark}`);
+  await page.locator("#paint-mode").check();
+  const box = await page.locator("#strokes").boundingBox();
+  const stroke = async ([x, y], color) => {
+    await page.locator("#paint-color").evaluate((input, c) => { input.value = c; }, color);
+    await page.mouse.move(box.x + x - 3, box.y + y);
+    await page.mouse.down();
+    await page.mouse.move(box.x + x + 3, box.y + y, { steps: 3 });
+    await page.mouse.up();
+  };
+  // Colours of the painter's own, not the style's: the fit must bring them back.
+  await stroke(light, "#f8d070");
+  await stroke(dark, "#402060");
+  const version = await page.evaluate(() => window.stylcLive.version);
+  await page.locator("#paint-fit").click();
+  await until(page, () => window.stylcPaint.fitted > 0 || window.stylcPaint.error, null, "the fit");
+  assert.equal(await page.evaluate(() => window.stylcPaint.error), null);
+  assert.equal(await readFile(style + "~", "utf8"), toon);
+  assert.match(await readFile(style, "utf8"), /^# Inferred by stylfit/);
+  await until(page, (v) => window.stylcLive.version > v && window.stylcLive.state.ok, version, "the fitted style's frame");
+  await page.waitForTimeout(200);
+  const after = await pixel();
+  const near = ([x, y], hex) => {
+    const p = after.slice((y * 160 + x) * 4, (y * 160 + x) * 4 + 3);
+    return [1, 3, 5].every((i, c) => Math.abs(p[c] - parseInt(hex.slice(i, i + 2), 16)) <= 12);
+  };
+  assert.ok(near(light, "#f8d070"), "the lit stroke's colour");
+  assert.ok(near(dark, "#402060"), "the dark stroke's colour");
+  assert.match(await page.locator("#fit-status").textContent(), /replaced by the fitted style/);
+}));
