@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "reader/yaml_reader.h"
 #include "resolve/resolver.h"
@@ -189,6 +192,63 @@ TEST(StyleEdit, OutlineReadsLayersAndStopsAsWritten) {
   EXPECT_FALSE(o->maps[1].stops[1].color);
   EXPECT_EQ(o->maps[1].stops[1].value[0], 1.0);
   EXPECT_FALSE(outline_style("a: [", error));
+}
+
+// Every edit the page makes, on every example style as its author wrote it: the result resolves,
+// holds the new value and the same layers otherwise (or the edit is refused with a reason).
+TEST(StyleEdit, EveryPageEditOnEveryExampleStyle) {
+  namespace fs = std::filesystem;
+  size_t styles = 0, made = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(STYLC_SOURCE_DIR) / "styles")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++styles;
+    std::ifstream in(entry.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string original = text.str();
+    const std::string name = entry.path().filename().string();
+    const auto before = resolve(original);
+    ASSERT_TRUE(before) << name;
+    std::string error;
+    const auto outline = outline_style(original, error);
+    ASSERT_TRUE(outline) << name << ": " << error;
+    auto check = [&](const StyleEdit& e, auto holds) {
+      const auto out = apply_style_edit(original, e, error);
+      if (!out) {
+        EXPECT_FALSE(error.empty()) << name;
+        return;
+      }
+      ++made;
+      const auto after = resolve(*out);
+      ASSERT_TRUE(after) << name << ", " << edit_path_text(e.path) << ":\n" << *out;
+      ASSERT_EQ(after->layers.size(), before->layers.size()) << name;
+      holds(*after);
+    };
+    for (size_t i = 0; i < before->layers.size(); ++i) {
+      check(set({"layers", i, "opacity"}, number(0.25)), [&](const Style& s) { EXPECT_EQ(s.layers[i].opacity, 0.25) << name; });
+      check(set({"layers", i, "blend"}, word("screen")), [&](const Style& s) { EXPECT_EQ(s.layers[i].blend, BlendMode::Screen) << name; });
+      check(set({"layers", i, "enabled"}, boolean(!before->layers[i].enabled)),
+            [&](const Style& s) { EXPECT_NE(s.layers[i].enabled, before->layers[i].enabled) << name; });
+      if (i + 1 < before->layers.size())
+        check(move_layer(i, i + 1), [&](const Style& s) {
+          EXPECT_EQ(s.layers[i].name, before->layers[i + 1].name) << name;
+          EXPECT_EQ(s.layers[i + 1].name, before->layers[i].name) << name;
+        });
+    }
+    for (const OutlineMap& m : outline->maps)
+      for (size_t k = 0; k < m.stops.size(); ++k) {
+        const size_t index = static_cast<size_t>(&m - outline->maps.data());
+        const double lo = k > 0 ? *m.stops[k - 1].position : 0, hi = k + 1 < m.stops.size() ? *m.stops[k + 1].position : 1;
+        const double mid = std::round((lo + hi) * 500) / 1000;  // between its neighbours, as a drag leaves it
+        check(set({"maps", m.name, "stops", k, size_t{0}}, number(std::clamp(mid, lo, hi))),
+              [&](const Style& s) { EXPECT_NEAR(s.maps[index].stops[k].position, std::clamp(mid, lo, hi), 1e-12) << name; });
+        if (m.stops[k].color)
+          check(set({"maps", m.name, "stops", k, size_t{1}}, color("#336699")),
+                [&](const Style& s) { EXPECT_NEAR(s.maps[index].stops[k].value[2], 0x99 / 255.0, 1e-12) << name; });
+      }
+  }
+  EXPECT_GE(styles, 15u);
+  EXPECT_GT(made, 200u);
 }
 
 }  // namespace
