@@ -1,6 +1,6 @@
 // stylrun --serve's page in a real browser (node --test; headless Chromium with SwiftShader,
 // driven by playwright-core from examples/three's lockfile): the canvas shows the server's frame
-// of the page's view; dragging orbits the camera and shift-dragging moves the light, each drawing
+// of the page's view, which is stylrun -o's PNG of it; dragging orbits the camera and shift-dragging moves the light, each drawing
 // a new frame; saving an edit draws the new version; a broken file shows its located diagnostic
 // over the last good image. Traffic: the page and this test talk to 127.0.0.1 only, a bounded
 // number of requests, every wait with a limit.
@@ -10,7 +10,9 @@ import assert from "node:assert/strict";
 import { mkdtemp, readFile, rm } from "node:fs/promises";
 import os from "node:os";
 import path from "node:path";
-import { launchBrowser, save, startServer } from "../tools/live_session.mjs";
+import { execFile } from "node:child_process";
+import { promisify } from "node:util";
+import { launchBrowser, save, startServer, stylrun } from "../tools/live_session.mjs";
 
 const toon = `stylc: 1
 lights: { key: { azimuth: 40, elevation: 35 } }
@@ -91,6 +93,23 @@ test("the live page draws, orbits, reloads on save and shows diagnostics", () =>
   }
   assert.ok(covered > 160 * 128 / 10, `only ${covered} covered pixels`);
   assert.equal(differ, 0);
+  // And the frame is stylrun's own image of that view: its PNG, decoded by the browser.
+  const png = path.join(path.dirname(style), "stylrun.png");
+  await promisify(execFile)(stylrun, [style, "--mesh", "builtin:knot", "--size", "160x128", "-o", png]);
+  const decoded = await page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = "data:image/png;base64," + b64;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height);
+    const g = c.getContext("2d");
+    g.drawImage(img, 0, 0);
+    return Array.from(g.getImageData(0, 0, img.width, img.height).data);
+  }, (await readFile(png)).toString("base64"));
+  assert.equal(decoded.length, shown.frame.length);
+  let unlike = 0;
+  for (let i = 0; i < decoded.length; i += 4)
+    if (shown.frame[i + 3] === 255) for (let c = 0; c < 4; ++c) unlike += decoded[i + c] !== shown.frame[i + c];
+  assert.equal(unlike, 0, "the canvas's frame against stylrun -o's PNG");
 
   // The panels: the layer's behavior and colour, the parametrization, the map strip.
   await until(page, () => window.stylcLive.panelsDrawn > 0, null, "the panels");

@@ -8,7 +8,7 @@ import path from "node:path";
 import { fileURLToPath, pathToFileURL } from "node:url";
 
 export const root = process.env.STYLC_SOURCE_DIR || path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
-const stylrun = process.env.STYLRUN || path.join(root, "build/bin/stylrun");
+export const stylrun = process.env.STYLRUN || path.join(root, "build/bin/stylrun");
 
 // Replaces the file in one rename, as editors that save atomically do.
 export async function save(file, text) {
