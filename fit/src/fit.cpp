@@ -51,7 +51,39 @@ FitResult fit_style(const Scene& scene, const std::vector<Sample>& samples, cons
     }
     for (size_t c = 0; c < values.size(); ++c) obs.values[c].insert(obs.values[c].end(), values[c].begin(), values[c].end());
   }
+  result.observed = obs.size();
+  obs.usable.assign(obs.values.size(), 1);
+  for (size_t c = 0; c < obs.values.size(); ++c)
+    for (float v : obs.values[c])
+      if (!std::isfinite(v)) {
+        obs.usable[c] = 0;
+        break;
+      }
   result.selection = select_layers(result.candidates, obs, o.select);
+  // Trimmed least squares: paint the stack misses by far more than the noise (a cast shadow, a
+  // painted detail) would pull every map toward it and can win a wrong behavior the choice;
+  // such pixels are left out and the stack chosen again, twice at most. They are what the
+  // flags report.
+  for (int round = 0; round < 2; ++round) {
+    const std::vector<float> predicted = composite(result.selection.layers, obs);
+    std::vector<float> abs_err(predicted.size());
+    for (size_t i = 0; i < predicted.size(); ++i) abs_err[i] = std::abs(predicted[i] - obs.paint[i]);
+    std::vector<float> sorted = abs_err;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+    // The first round only takes gross misses: a fit pulled by a large region has large errors
+    // everywhere, and its noise estimate with them. The second, on the cleaner fit, goes down to
+    // four sigma of the noise.
+    const double threshold = round == 0 ? 0.25 : std::max(0.1, 4 * 1.4826 * sorted[sorted.size() / 2]);
+    std::vector<size_t> keep;
+    for (size_t k = 0; k < obs.size(); ++k) {
+      const float e = std::max({abs_err[k * 3], abs_err[k * 3 + 1], abs_err[k * 3 + 2]});
+      if (e <= threshold) keep.push_back(k);
+    }
+    if (obs.size() - keep.size() < std::max<size_t>(20, obs.size() / 200)) break;
+    result.trimmed = obs.size() - keep.size();
+    const Observations kept = subset(obs, keep);
+    result.selection = select_layers(result.candidates, kept, o.select);
+  }
 
   // The stack on every painted pixel (not only the strided ones), for the flags and the report.
   CandidateSet chosen;

@@ -92,4 +92,20 @@ MapData layer_data(const Observations& obs, size_t candidate, Blend blend, const
   return d;
 }
 
+Observations subset(const Observations& obs, const std::vector<size_t>& idx) {
+  Observations s;
+  s.folds = obs.folds;
+  for (size_t k : idx) {
+    s.fold.push_back(obs.fold[k]);
+    s.sample.push_back(obs.sample[k]);
+    s.pixel.push_back(obs.pixel[k]);
+    for (int c = 0; c < 3; ++c) s.paint.push_back(obs.paint[k * 3 + c]);
+  }
+  s.usable = obs.usable;
+  s.values.resize(obs.values.size());
+  for (size_t c = 0; c < obs.values.size(); ++c)
+    for (size_t k : idx) s.values[c].push_back(obs.values[c][k]);
+  return s;
+}
+
 }  // namespace stylfit

@@ -62,7 +62,10 @@ double cost(const Stats& s) {
   return std::max(0.0, s.yy - u.dot(s.b));
 }
 
-double error_of(const Stats& s, const Vec& u) { return std::max(0.0, s.yy - 2 * u.dot(s.b) + u.dot(s.G * u)); }
+double error_of(const Stats& s, const Vec& u) {
+  const double e = s.yy - 2 * u.dot(s.b) + u.dot(s.G * u);
+  return std::isfinite(e) ? std::max(0.0, e) : kInf;
+}
 
 // Prefix sums of per-bin statistics: prefix[i] holds bins [0, i).
 struct Prefix {
@@ -183,34 +186,42 @@ struct Train {
 // two colours becomes a band of its own in the DP, and a sliver once its edge is refined.
 std::vector<int> refine(const Train& train, std::vector<int> cut, int fine_bins, size_t pixels) {
   const auto end_of = [&](size_t k) { return k + 1 < cut.size() ? cut[k + 1] : fine_bins; };
-  for (int sweep = 0; sweep < 2; ++sweep)
-    for (size_t k = 1; k < cut.size(); ++k) {
-      const int lo = cut[k - 1] + 1, hi = end_of(k) - 1;
-      const int from = std::max(lo, cut[k] - 2 * kRefine), to = std::min(hi, cut[k] + 2 * kRefine);
-      double best = train.band(cut[k - 1], cut[k]) + train.band(cut[k], end_of(k));
-      for (int c = from; c <= to; ++c) {
-        const double e = train.band(cut[k - 1], c) + train.band(c, end_of(k));
-        if (e < best - 1e-12) {
-          best = e;
-          cut[k] = c;
+  const auto sweep = [&]() {
+    for (int round = 0; round < 2; ++round)
+      for (size_t k = 1; k < cut.size(); ++k) {
+        const int lo = cut[k - 1] + 1, hi = end_of(k) - 1;
+        const int from = std::max(lo, cut[k] - 2 * kRefine), to = std::min(hi, cut[k] + 2 * kRefine);
+        double best = train.band(cut[k - 1], cut[k]) + train.band(cut[k], end_of(k));
+        for (int c = from; c <= to; ++c) {
+          const double e = train.band(cut[k - 1], c) + train.band(c, end_of(k));
+          if (e < best - 1e-12) {
+            best = e;
+            cut[k] = c;
+          }
         }
       }
-    }
-  // A band narrower than three fine bins (1/700 of the range) is a sliver of pixels that sit on
-  // an edge (float rounding puts a few on either side): it goes to the neighbour it costs least.
-  for (bool merged = true; merged && cut.size() > 1;) {
-    merged = false;
-    for (size_t k = 0; k < cut.size() && !merged; ++k) {
-      if (end_of(k) - cut[k] >= 3) continue;
-      const auto rise = [&](size_t b) {  // removing boundary b (1..size-1)
-        return train.band(cut[b - 1], end_of(b)) - train.band(cut[b - 1], cut[b]) - train.band(cut[b], end_of(b));
-      };
-      size_t drop = k == 0 ? 1 : k;
-      if (k > 0 && k + 1 < cut.size() && rise(k + 1) < rise(k)) drop = k + 1;
-      cut.erase(cut.begin() + static_cast<long>(drop));
-      merged = true;
+  };
+  sweep();
+  // A band narrower than 1/50 of the range is taken for the edge between its neighbours, not
+  // a band: pixels on an edge that float rounding or a soft brush put between two colours. An
+  // inner one becomes a single edge at its middle; one at an end joins its neighbour.
+  const int min_width = std::max(3, fine_bins / 50);
+  for (bool changed = true; changed && cut.size() > 1;) {
+    changed = false;
+    for (size_t k = 0; k < cut.size() && !changed; ++k) {
+      if (end_of(k) - cut[k] >= min_width) continue;
+      if (k == 0) {
+        cut.erase(cut.begin() + 1);
+      } else if (k + 1 == cut.size()) {
+        cut.erase(cut.begin() + static_cast<long>(k));
+      } else {
+        cut[k] = (cut[k] + cut[k + 1]) / 2;
+        cut.erase(cut.begin() + static_cast<long>(k + 1));
+      }
+      changed = true;
     }
   }
+  sweep();
   // Merging: a boundary stays when removing it costs more than a BIC-like price of its
   // parameters at the residual noise level.
   for (bool merged = true; merged && cut.size() > 1;) {
@@ -232,6 +243,97 @@ std::vector<int> refine(const Train& train, std::vector<int> cut, int fine_bins,
     }
   }
   return cut;
+}
+
+}  // namespace
+
+namespace {
+
+// Band edges as ramps of width w: a pixel's weights over the band values.
+void ramp_weights(const std::vector<double>& edges, double w, double t, size_t& lo, double& s) {
+  size_t band = 0;
+  while (band + 1 < edges.size() && edges[band + 1] <= t) ++band;
+  lo = band, s = 0;
+  if (w <= 0) return;
+  // Within w/2 of the edge below or above: blend the two bands linearly across the ramp.
+  if (band > 0 && t < edges[band] + w / 2) lo = band - 1, s = (t - (edges[band] - w / 2)) / w;
+  else if (band + 1 < edges.size() && t >= edges[band + 1] - w / 2) lo = band, s = (t - (edges[band + 1] - w / 2)) / w;
+}
+
+// Chooses by cross-validation whether the bands' edges are steps or ramps (widths from a
+// 1024-texel step to 1/32), the edges fixed where the segmentation put them. A ramp up to 1/255
+// (what a flat-painted map baked at 256 texels and read linearly has) turns the model into a
+// piecewise linear one with two stops per band. A wider one is taken for blur in the paint (a
+// brush's soft edge, a blurred scan): the bands stay hard, and only their held-out error is
+// that of the ramps, so that they compete fairly with a smooth map, which would keep the blur.
+void soften(const MapData& d, MapFit& fit) {
+  const std::vector<double> edges = fit.model.positions;
+  const size_t S = edges.size();
+  const int n = static_cast<int>(S) * d.m;
+  if (S < 2 || n > 64) return;
+  const double widths[] = {0, 1.0 / 1024, 1.0 / 512, 1.0 / 255, 1.0 / 128, 1.0 / 64, 1.0 / 32};
+  double best_cv = kInf, hard_cv = kInf, best_w = 0;
+  Eigen::VectorXd best_x;
+  for (double w : widths) {
+    std::vector<Eigen::MatrixXd> G(d.folds, Eigen::MatrixXd::Zero(n, n));
+    std::vector<Eigen::VectorXd> b(d.folds, Eigen::VectorXd::Zero(n));
+    std::vector<double> yy(d.folds, 0);
+    for (size_t k = 0; k < d.size(); ++k) {
+      size_t lo;
+      double s;
+      ramp_weights(edges, w, d.t[k], lo, s);
+      const int f = d.fold[k];
+      for (int c = 0; c < 3; ++c) {
+        const float* r = &d.r[(k * 3 + c) * d.m];
+        const double y = d.y[k * 3 + c];
+        Eigen::VectorXd row = Eigen::VectorXd::Zero(n);
+        for (int e = 0; e < d.m; ++e) {
+          row[lo * d.m + e] += (1 - s) * r[e];
+          if (s > 0) row[(lo + 1) * d.m + e] += s * r[e];
+        }
+        G[f].selfadjointView<Eigen::Lower>().rankUpdate(row);
+        b[f] += row * y;
+        yy[f] += y * y;
+      }
+    }
+    Eigen::MatrixXd Ga = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd ba = Eigen::VectorXd::Zero(n);
+    for (int f = 0; f < d.folds; ++f) {
+      G[f] = G[f].selfadjointView<Eigen::Lower>();
+      Ga += G[f];
+      ba += b[f];
+    }
+    const double ridge = 1e-9 * std::max(Ga.diagonal().mean(), 1e-12);
+    double cv = 0;
+    for (int f = 0; f < d.folds; ++f) {
+      Eigen::MatrixXd A = Ga - G[f];
+      A.diagonal().array() += ridge;
+      const Eigen::VectorXd x = A.ldlt().solve(ba - b[f]);
+      cv += std::max(0.0, yy[f] - 2 * x.dot(b[f]) + x.dot(G[f] * x));
+    }
+    if (w == 0) hard_cv = cv;
+    // A ramp must earn its place (5 % less held-out error): blur in the paint is no reason.
+    if (cv < best_cv * (w == 0 ? 1.0 : 0.95)) {
+      Ga.diagonal().array() += ridge;
+      best_cv = cv, best_w = w, best_x = Ga.ldlt().solve(ba);
+    }
+  }
+  if (best_w == 0 || !(hard_cv > 0)) return;
+  fit.cv_sse *= best_cv / hard_cv;
+  if (best_w > 1.0 / 255 + 1e-9) return;
+  MapModel soft;
+  soft.banded = false;
+  soft.m = d.m;
+  soft.edge_width = best_w;
+  for (size_t k = 0; k < S; ++k) {
+    const double from = k == 0 ? 0 : std::min(edges[k] + best_w / 2, 1.0);
+    const double to = k + 1 < S ? std::max(edges[k + 1] - best_w / 2, from) : 1;
+    for (double p : {from, to}) {
+      soft.positions.push_back(p);
+      for (int e = 0; e < d.m; ++e) soft.values.push_back(best_x[k * d.m + e]);
+    }
+  }
+  fit.model = std::move(soft);
 }
 
 }  // namespace
@@ -350,6 +452,15 @@ MapFit fit_banded(const MapData& d, int bins, int max_segments) {
       const Vec u = value(held[band]);
       for (int e = 0; e < d.m; ++e) fit.model.values[band * d.m + e] = u[e];
     }
+  // Neighbours that came out the same once their pixels were split exactly were one band.
+  for (size_t band = fit.model.positions.size(); band-- > 1;) {
+    double diff = 0;
+    for (int e = 0; e < d.m; ++e) diff = std::max(diff, std::abs(fit.model.values[band * d.m + e] - fit.model.values[(band - 1) * d.m + e]));
+    if (diff < 2e-3) {
+      fit.model.positions.erase(fit.model.positions.begin() + static_cast<long>(band));
+      fit.model.values.erase(fit.model.values.begin() + static_cast<long>(band * d.m), fit.model.values.begin() + static_cast<long>((band + 1) * d.m));
+    }
+  }
   for (size_t k = 0; k < d.size(); ++k) {
     const std::vector<double> u = fit.model.at(d.t[k]);
     for (int c = 0; c < 3; ++c) {
@@ -358,6 +469,7 @@ MapFit fit_banded(const MapData& d, int bins, int max_segments) {
       fit.train_sse += v * v;
     }
   }
+  soften(d, fit);
   return fit;
 }
 

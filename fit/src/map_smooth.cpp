@@ -80,7 +80,10 @@ Eigen::VectorXd solve(const Eigen::MatrixXd& G, const Eigen::VectorXd& b, const 
   return A.ldlt().solve(b);
 }
 
-double error(const Normal& f, const Eigen::VectorXd& x) { return std::max(0.0, f.yy - 2 * x.dot(f.b) + x.dot(f.G * x)); }
+double error(const Normal& f, const Eigen::VectorXd& x) {
+  const double e = f.yy - 2 * x.dot(f.b) + x.dot(f.G * x);
+  return std::isfinite(e) ? std::max(0.0, e) : std::numeric_limits<double>::infinity();
+}
 
 // One sub-problem: the CV error of each lambda, and the unknowns at the best one on all data.
 struct Sub {
@@ -130,6 +133,8 @@ MapFit fit_smooth(const MapData& d, int knots) {
   fit.model.values.assign(static_cast<size_t>(knots + 1) * d.m, 0.0);
   fit.samples = d.size() * 3;
   fit.cv_sse = 0;
+  double tmin = 1, tmax = 0;
+  for (float t : d.t) tmin = std::min<double>(tmin, t), tmax = std::max<double>(tmax, t);
   if (d.diagonal) {
     for (int c = 0; c < 3; ++c) {
       const Sub s = fit_sub(d, knots, c);
@@ -145,6 +150,14 @@ MapFit fit_smooth(const MapData& d, int knots) {
     fit.train_sse = s.train;
     fit.model.lambda = s.lambda;
   }
+  // Beyond the values the paint shows, the map holds its last fitted value: the penalty would
+  // extend it as a line, which runs out of [0, 1] on a view that sees more of the range.
+  const int i0 = std::clamp(static_cast<int>(std::floor(tmin * knots)), 0, knots);
+  const int i1 = std::clamp(static_cast<int>(std::ceil(tmax * knots)), i0, knots);
+  for (int i = 0; i <= knots; ++i)
+    if (i < i0 || i > i1)
+      for (int e = 0; e < d.m; ++e)
+        fit.model.values[static_cast<size_t>(i) * d.m + e] = fit.model.values[static_cast<size_t>(i < i0 ? i0 : i1) * d.m + e];
   return fit;
 }
 
@@ -158,11 +171,16 @@ std::vector<double> MapModel::at(double t) const {
     for (int e = 0; e < m; ++e) u[e] = values[s * m + e];
     return u;
   }
-  const int knots = static_cast<int>(positions.size()) - 1;
-  const double x = t * knots;
-  const int i = std::min(static_cast<int>(x), knots - 1);
-  const double w = x - i;
-  for (int e = 0; e < m; ++e) u[e] = (1 - w) * values[static_cast<size_t>(i) * m + e] + w * values[static_cast<size_t>(i + 1) * m + e];
+  // Piecewise linear between stops at any positions (uniform knots, or soft-edged bands).
+  const auto hi = std::upper_bound(positions.begin(), positions.end(), t);
+  if (hi == positions.begin() || hi == positions.end()) {
+    const size_t k = hi == positions.begin() ? 0 : positions.size() - 1;
+    for (int e = 0; e < m; ++e) u[e] = values[k * m + e];
+    return u;
+  }
+  const size_t i = static_cast<size_t>(hi - positions.begin()) - 1;
+  const double span = positions[i + 1] - positions[i], w = span > 0 ? (t - positions[i]) / span : 1;
+  for (int e = 0; e < m; ++e) u[e] = (1 - w) * values[i * m + e] + w * values[(i + 1) * m + e];
   return u;
 }
 
@@ -173,9 +191,10 @@ MapFit fit_map(const MapData& data, const MapFitOptions& o) {
   if (o.smooth) best = fit_smooth(data, data.diagonal ? o.knots : o.knots / 2);
   if (o.banded) {
     MapFit b = fit_banded(data, o.bins, o.max_segments);
-    // A banded map must beat the smooth one by 2 %: with noisy paint the two are close, and a
-    // smooth map degrades gracefully where a misplaced band edge does not.
-    if (!o.smooth || b.cv_sse < 0.98 * best.cv_sse) best = std::move(b);
+    // Bands win unless the smooth map is clearly better (15 % less held-out error): blurred
+    // paint favours a smooth map's ramps at the edges on the paint itself, while the sharp bands
+    // it was blurred from are what a held-out render needs.
+    if (!o.smooth || b.cv_sse < 1.15 * best.cv_sse) best = std::move(b);
   }
   return best;
 }

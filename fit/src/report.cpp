@@ -50,7 +50,9 @@ std::string report_text(const FitResult& fit, const std::vector<Sample>& samples
   for (size_t j = 0; j < fit.selection.layers.size(); ++j) {
     const FittedLayer& l = fit.selection.layers[j];
     r << "| " << j + 1 << " | `" << fit.behavior(j) << "` | " << (j == 0 ? "base (opaque)" : blend_name(l.blend)) << " | "
-      << (l.map.banded ? "banded (constant stops)" : "smooth (linear stops, penalty " + fmt("%g", l.map.lambda) + ")") << " | "
+      << (l.map.banded ? std::string("banded (constant stops)")
+          : l.map.edge_width > 0 ? "banded with ramps " + fmt("%.4f", l.map.edge_width) + " wide (linear stops)"
+                                 : "smooth (linear stops, penalty " + fmt("%g", l.map.lambda) + ")") << " | "
       << l.map.stops() << " | " << fmt("%.4f", l.cv_rmse) << " | " << psnr(l.cv_rmse) << " |\n";
   }
   const Selection& s = fit.selection;
@@ -68,6 +70,9 @@ std::string report_text(const FitResult& fit, const std::vector<Sample>& samples
     }
   if (!any) r << "None: no other candidate comes within 10 % of the chosen layers' held-out error.\n";
   r << "\n## What no style expresses\n\n";
+  if (fit.trimmed)
+    r << fit.trimmed << " of the " << fit.observed << " painted pixels used were left out of the final fit: the "
+      << "first fit missed them by far more than the paint's noise (trimmed least squares).\n\n";
   r << "Paint noise (robust estimate): " << fmt("%.4f", fit.noise) << "; a pixel counts as unexplained above "
     << fmt("%.3f", fit.threshold) << ".\n\n";
   if (fit.flags.empty()) {

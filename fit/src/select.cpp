@@ -17,21 +17,6 @@ std::vector<size_t> stride_indices(size_t n, size_t at_most) {
   return idx;
 }
 
-Observations subset(const Observations& obs, const std::vector<size_t>& idx) {
-  Observations s;
-  s.folds = obs.folds;
-  for (size_t k : idx) {
-    s.fold.push_back(obs.fold[k]);
-    s.sample.push_back(obs.sample[k]);
-    s.pixel.push_back(obs.pixel[k]);
-    for (int c = 0; c < 3; ++c) s.paint.push_back(obs.paint[k * 3 + c]);
-  }
-  s.values.resize(obs.values.size());
-  for (size_t c = 0; c < obs.values.size(); ++c)
-    for (size_t k : idx) s.values[c].push_back(obs.values[c][k]);
-  return s;
-}
-
 std::vector<float> pick(const std::vector<float>& v, const std::vector<size_t>& idx) {
   std::vector<float> out;
   if (v.empty()) return out;
@@ -83,7 +68,7 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
   Selection sel;
   const std::vector<size_t> screen_idx = stride_indices(obs.size(), kScreenPixels);
   const Observations small = subset(obs, screen_idx);
-  double current_mse = std::numeric_limits<double>::infinity();
+  double current_mse = std::numeric_limits<double>::infinity(), current_train = current_mse;
   for (int step = 0; step < o.max_layers; ++step) {
     const std::vector<float> below = step == 0 ? std::vector<float>{} : composite(sel.layers, obs);
     const std::vector<float> below_small = pick(below, screen_idx);
@@ -93,6 +78,11 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     std::vector<Trial> trials;
     for (size_t c = 0; c < set.list.size(); ++c) {
       if (!compatible(set.list[c], sel.curvature, sel.thickness)) continue;
+      if (!obs.usable.empty() && !obs.usable[c]) continue;
+      // A behavior already in the stack would only refine its map: the map fit does that.
+      bool used = false;
+      for (const FittedLayer& l : sel.layers) used = used || l.candidate == c;
+      if (used) continue;
       for (Blend b : blends) {
         const MapData d = layer_data(small, c, b, below_small, {}, {});
         trials.push_back({c, b, screen_error(d, 64, 8), {}});
@@ -111,7 +101,11 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     if (trials.empty()) break;
     const Trial& best = trials[0];
     const double mse = best.fit.cv_mse();
-    if (step > 0 && !(mse < o.min_gain * current_mse)) break;
+    // A layer must pay on held-out paint and on the paint itself: its held-out error is measured
+    // with the layers below fixed (fitted on every pixel), so where they already reproduce the
+    // paint exactly any new layer would look perfect there.
+    const double train = best.fit.samples ? best.fit.train_sse / best.fit.samples : 0;
+    if (step > 0 && !(mse < o.min_gain * current_mse && train < o.min_gain * current_train)) break;
     FittedLayer layer;
     layer.candidate = best.candidate;
     layer.blend = best.blend;
@@ -126,6 +120,7 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     if (set.list[best.candidate].curvature >= 0) sel.curvature = set.list[best.candidate].curvature;
     if (set.list[best.candidate].thickness >= 0) sel.thickness = set.list[best.candidate].thickness;
     current_mse = mse;
+    current_train = train;
     // Backfitting: each layer below refitted with the new ones fixed over it, twice round.
     if (sel.layers.size() > 1) {
       for (int sweep = 0; sweep < 2; ++sweep)
@@ -136,8 +131,9 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
           above(sel.layers, j + 1, obs, A, B);
           const MapData d = layer_data(obs, sel.layers[j].candidate, sel.layers[j].blend, cb, A, B);
           MapFitOptions mo;
-          mo.banded = sel.layers[j].map.banded;
-          mo.smooth = !sel.layers[j].map.banded;
+          const bool banded = sel.layers[j].map.banded || sel.layers[j].map.edge_width > 0;
+          mo.banded = banded;
+          mo.smooth = !banded;
           const MapFit f = fit_map(d, mo);
           sel.layers[j].map = f.model;
           if (j + 1 == sel.layers.size()) {
@@ -146,7 +142,14 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
           }
         }
     }
-    if (std::sqrt(current_mse) < o.good_enough) break;
+    if (sel.layers.size() > 1) {
+      // The stack's training error after backfitting.
+      const std::vector<float> now = composite(sel.layers, obs);
+      double sse = 0;
+      for (size_t i = 0; i < now.size(); ++i) sse += (now[i] - obs.paint[i]) * double(now[i] - obs.paint[i]);
+      current_train = now.empty() ? 0 : sse / now.size();
+    }
+    if (std::sqrt(std::min(current_mse, current_train)) < o.good_enough) break;
   }
   return sel;
 }

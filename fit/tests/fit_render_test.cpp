@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -51,7 +52,8 @@ class FitRender : public ::testing::Test {
     fs::create_directories(dir);
   }
   void TearDown() override {
-    if (!dir.empty()) fs::remove_all(dir);
+    // STYLFIT_TEST_KEEP=1 keeps the paintings, views and fitted styles for a look.
+    if (!dir.empty() && !std::getenv("STYLFIT_TEST_KEEP")) fs::remove_all(dir);
   }
   // stylrun's painting and view of `style` from `camera` (AZ,EL).
   void paint(const std::string& style, const std::string& camera, const std::string& name, const std::string& size = "160x160") {
@@ -91,7 +93,10 @@ TEST_F(FitRender, ToonFromOneViewPredictsAHeldOutView) {
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string text = read(style);
   EXPECT_NE(text.find("behavior: \"diffuse(key)\""), std::string::npos) << text;
-  EXPECT_NE(text.find("interpolation: constant"), std::string::npos) << text;  // toon bands
+  // Toon bands: a few stops (constant, or linear ones around each edge), not a smooth ramp.
+  size_t stops = 0;
+  for (size_t at = text.find("      - ["); at != std::string::npos; at = text.find("      - [", at + 1)) ++stops;
+  EXPECT_LE(stops, 10u) << text;
   EXPECT_NE(read(report).find("No region"), std::string::npos) << read(report);
   // The style is valid as stylc and stylrun see it.
   EXPECT_EQ(run(std::string(STYLC_BIN) + " " + style.string() + " --check").status, 0);

@@ -40,8 +40,14 @@ struct Observations {
   std::vector<uint8_t> fold;  // n: the held-out sample, or spatial block, of each pixel
   std::vector<uint32_t> sample, pixel;       // n: where it came from (y * width + x)
   std::vector<std::vector<float>> values;    // [candidate][n]
+  // A candidate with a NaN or infinite value anywhere (the reference gives them where a formula
+  // breaks down) is never chosen: a style that makes them would show them.
+  std::vector<uint8_t> usable;               // [candidate]
   size_t size() const { return fold.size(); }
 };
+
+// The observations at the indices `idx` (in order).
+Observations subset(const Observations& obs, const std::vector<size_t>& idx);
 
 // The stack's colour at every observed pixel (layers[0] must be the base).
 std::vector<float> composite(const std::vector<FittedLayer>& layers, const Observations& obs);

@@ -43,6 +43,10 @@ struct MapModel {
   std::vector<double> positions;  // smooth: the knots i / K; banded: each segment's start (the first 0)
   std::vector<double> values;     // positions.size() * m
   double lambda = 0;              // smooth: the penalty cross-validation chose
+  // Banded maps whose edges are ramps (as a flat-painted map baked at 256 texels and read
+  // linearly has): the ramps' width; the model is then piecewise linear (banded false) with two
+  // stops per band.
+  double edge_width = 0;
   std::vector<double> at(double t) const;
   int stops() const { return static_cast<int>(positions.size()); }
 };

@@ -1,0 +1,461 @@
+// bench/fit: stylfit against ground truth (docs/fit.md, cases A-F of issue #17).
+//
+// Ground truth comes from the example styles and from generated noise-free styles, rendered by
+// the runtime (StyleRenderer, as stylrun -o draws them) on four meshes; stylfit fits from one and
+// from three samples; the fitted style is rendered again and compared with the clean render under
+// held-out views and held-out lights. Writes the Markdown fragment to --out and the worked
+// example's pictures to --images.
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "bench/machine.h"
+#include "bench/markdown.h"
+#include "matcap.h"
+#include "stylfit/fit.h"
+#include "stylrun/image_io.h"
+
+namespace fs = std::filesystem;
+using stylrun::FloatImage;
+
+namespace {
+
+constexpr uint32_t kSize = 192;
+
+struct View {
+  float az, el;
+};
+// Training views (the first is the one-sample case), held-out views, and held-out lights (seen
+// from the first training view). The ground truth's key light is at azimuth 35, elevation 40.
+const View kTrain[] = {{30, 20}, {-50, 10}, {140, 25}};
+const View kHeldViews[] = {{85, 40}, {-110, 0}};
+const View kHeldLights[] = {{-60, 30}, {100, 10}};
+
+glm::vec3 direction(View v) {
+  const float az = glm::radians(v.az), el = glm::radians(v.el);
+  return {std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)};
+}
+
+stylrun::ViewSettings settings(View camera, const View* light = nullptr) {
+  stylrun::ViewSettings s;
+  s.orbit.azimuth_deg = camera.az;
+  s.orbit.elevation_deg = camera.el;
+  if (light) s.light_overrides["key"] = direction(*light);
+  return s;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string hex(std::mt19937& rng) {
+  std::uniform_int_distribution<int> d(20, 240);
+  char buf[10];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", d(rng), d(rng), d(rng));
+  return buf;
+}
+
+struct Truth {
+  std::string name;
+  std::string text;
+  std::vector<std::string> behaviors;  // what stylfit should find, layer by layer
+};
+
+// A generated one-layer style: a behavior, three or four stops of random colours.
+Truth one_layer(int seed) {
+  std::mt19937 rng(1000 + seed);
+  const char* behaviors[] = {"silhouette", "diffuse(key)", "specular(key)", "diffuse(key)"};
+  const char* interpolation[] = {"linear", "smooth", "linear", "constant"};
+  const std::string behavior = behaviors[seed % 4];
+  std::ostringstream t;
+  t << "stylc: 1\nlights:\n  key: { azimuth: 35, elevation: 40 }\nmaps:\n  m:\n    stops: [";
+  std::vector<double> p = {0};
+  std::uniform_real_distribution<double> u(0.2, 0.9);
+  const int stops = 3 + seed % 2;
+  for (int k = 1; k < stops; ++k) p.push_back(u(rng));
+  std::sort(p.begin(), p.end());
+  for (int k = 0; k < stops; ++k) t << (k ? ", " : "") << "[" << p[k] << ", \"" << hex(rng) << "\"]";
+  t << "]\n    interpolation: " << interpolation[seed % 4] << "\nlayers:\n  - behavior: " << behavior << "\n    color_map: m\n";
+  return {std::string("generated ") + behavior + " " + interpolation[seed % 4], t.str(), {behavior}};
+}
+
+// A generated two-layer style: a smooth diffuse ramp and a rim of silhouette over it.
+Truth two_layer(int seed) {
+  std::mt19937 rng(2000 + seed);
+  std::ostringstream t;
+  const std::string rim = hex(rng);
+  t << "stylc: 1\nlights:\n  key: { azimuth: 35, elevation: 40 }\nmaps:\n"
+    << "  ramp: { stops: [[0, \"" << hex(rng) << "\"], [0.5, \"" << hex(rng) << "\"], [1, \"" << hex(rng)
+    << "\"]], interpolation: smooth }\n"
+    << "  rim: { stops: [[0, \"" << rim << "ff\"], [0.35, \"" << rim << "00\"]] }\n"
+    << "layers:\n  - behavior: diffuse(key)\n    color_map: ramp\n  - behavior: silhouette\n    color_map: rim\n";
+  return {"generated diffuse ramp + silhouette rim", t.str(), {"diffuse(key)", "silhouette"}};
+}
+
+double psnr(const FloatImage& want, const FloatImage& got) {
+  double sse = 0;
+  size_t n = 0;
+  for (size_t p = 0; p < size_t{want.width} * want.height; ++p) {
+    if (want.pixels[p * 4 + 3] < 0.5f) continue;
+    for (int c = 0; c < 3; ++c) {
+      const double d = std::clamp(want.pixels[p * 4 + c], 0.0f, 1.0f) - std::clamp(got.pixels[p * 4 + c], 0.0f, 1.0f);
+      sse += d * d;
+      ++n;
+    }
+  }
+  return n ? -10 * std::log10(std::max(sse / n, 1e-10)) : 0;
+}
+
+// Gaussian blur (sigma 1 pixel) over the covered pixels only, then Gaussian noise.
+FloatImage blur_and_noise(const FloatImage& img, double sigma_noise, unsigned seed) {
+  FloatImage out = img;
+  const int r = 3;
+  double k[2 * r + 1];
+  for (int i = -r; i <= r; ++i) k[i + r] = std::exp(-0.5 * i * i);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0, sigma_noise);
+  for (uint32_t y = 0; y < img.height; ++y)
+    for (uint32_t x = 0; x < img.width; ++x) {
+      if (img.at(x, y, 3) < 0.5f) continue;
+      double s[3] = {0, 0, 0}, w = 0;
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+          const int xx = int(x) + dx, yy = int(y) + dy;
+          if (xx < 0 || yy < 0 || xx >= int(img.width) || yy >= int(img.height) || img.at(xx, yy, 3) < 0.5f) continue;
+          const double ww = k[dx + r] * k[dy + r];
+          for (int c = 0; c < 3; ++c) s[c] += ww * img.at(xx, yy, c);
+          w += ww;
+        }
+      for (int c = 0; c < 3; ++c) out.at(x, y, c) = static_cast<float>(std::clamp(s[c] / w + g(rng), 0.0, 1.0));
+    }
+  return out;
+}
+
+// Brush strokes (discs of radius 3 along random walks) until `fraction` of the object is painted;
+// the rest gets alpha 0.
+FloatImage strokes(const FloatImage& img, double fraction, unsigned seed) {
+  std::vector<uint32_t> covered;
+  for (uint32_t p = 0; p < img.width * img.height; ++p)
+    if (img.pixels[p * 4 + 3] > 0.5f) covered.push_back(p);
+  FloatImage out = img;
+  for (uint32_t p = 0; p < img.width * img.height; ++p) out.pixels[p * 4 + 3] = 0;
+  std::mt19937 rng(seed);
+  size_t painted = 0;
+  const size_t want = static_cast<size_t>(fraction * covered.size());
+  while (painted < want) {
+    const uint32_t start = covered[rng() % covered.size()];
+    double x = start % img.width, y = start / img.width, a = std::uniform_real_distribution<double>(0, 6.283)(rng);
+    for (int step = 0; step < 12 && painted < want; ++step) {
+      for (int dy = -3; dy <= 3; ++dy)
+        for (int dx = -3; dx <= 3; ++dx) {
+          const int xx = int(x) + dx, yy = int(y) + dy;
+          if (dx * dx + dy * dy > 9 || xx < 0 || yy < 0 || xx >= int(img.width) || yy >= int(img.height)) continue;
+          if (img.at(xx, yy, 3) < 0.5f || out.at(xx, yy, 3) > 0.5f) continue;
+          out.at(xx, yy, 3) = 1;
+          ++painted;
+        }
+      a += std::normal_distribution<double>(0, 0.3)(rng);
+      x += 2.5 * std::cos(a), y += 2.5 * std::sin(a);
+    }
+  }
+  return out;
+}
+
+// A cast shadow: pixels whose surface point sees the key light through a sphere floating between
+// the object and the light are painted in the toon style's shadow tone (#4a3658).
+FloatImage cast_shadow(const FloatImage& img, const stylfit::SampleView& view, const stylrun::GBufferImages& g,
+                       const stylrun::BoundingSphere& bounds, const glm::vec3& light, size_t* shadowed) {
+  FloatImage out = img;
+  const glm::vec3 side = glm::normalize(glm::cross(light, glm::vec3(0, 1, 0)));
+  const glm::vec3 centre = bounds.center + 1.5f * bounds.radius * light + 0.25f * bounds.radius * side;
+  const float radius = 0.4f * bounds.radius;
+  const glm::mat4 to_world = glm::inverse(view.view);
+  *shadowed = 0;
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      if (!g.covered(x, y)) continue;
+      const float d = g.depth[g.pixel(x, y)];
+      const float nx = (x + 0.5f) / g.width * 2 - 1, ny = 1 - (y + 0.5f) / g.height * 2;
+      const glm::vec3 p = glm::vec3(to_world * glm::vec4(nx * view.view_uniform.x * d, ny * view.view_uniform.y * d, -d, 1));
+      // Ray p + s light, s > 0, against the sphere.
+      const glm::vec3 oc = p - centre;
+      const float b = glm::dot(oc, light), c = glm::dot(oc, oc) - radius * radius;
+      if (b * b - c < 0 || -b < 0) continue;
+      out.at(x, y, 0) = 0x4a / 255.0f, out.at(x, y, 1) = 0x36 / 255.0f, out.at(x, y, 2) = 0x58 / 255.0f;
+      ++*shadowed;
+    }
+  return out;
+}
+
+struct Bench {
+  const stylfit::Scene& scene;
+  std::string mesh_label;
+  double fit_seconds = 0;
+  int fits = 0;
+
+  FloatImage render(const stylc::CompileResult& c, const stylrun::ViewSettings& s, stylrun::FrameUniforms* u = nullptr) {
+    return scene.render(c, s, kSize, kSize, u);
+  }
+  // Clean paintings of the truth from the first `count` training views.
+  std::vector<stylfit::Sample> samples(const stylc::CompileResult& truth, int count) {
+    std::vector<stylfit::Sample> out;
+    for (int i = 0; i < count; ++i) {
+      stylrun::FrameUniforms u;
+      stylfit::Sample s;
+      s.painting = render(truth, settings(kTrain[i]), &u);
+      s.view = stylfit::view_from_frame(u);
+      s.view.file = "view" + std::to_string(i + 1) + ".json";
+      s.painting_file = "painting" + std::to_string(i + 1) + ".png";
+      out.push_back(std::move(s));
+    }
+    return out;
+  }
+  std::string truth_text;  // for STYLFIT_BENCH_DUMP
+  stylfit::FitResult fit(const std::vector<stylfit::Sample>& samples, stylc::CompileResult* compiled) {
+    const auto t0 = std::chrono::steady_clock::now();
+    stylfit::FitResult r = stylfit::fit_style(scene, samples);
+    fit_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++fits;
+    const std::string text = stylfit::style_text(r, samples, "fitted");
+    *compiled = stylfit::compile_text(text, "fitted.yaml");
+    // STYLFIT_BENCH_DUMP=DIR keeps every fitted style and report, for looking into a figure.
+    if (const char* dump = std::getenv("STYLFIT_BENCH_DUMP")) {
+      const std::string stem = (fs::path(dump) / (mesh_label + "-" + std::to_string(fits))).string();
+      bench::write_text_file(stem + ".yaml", text);
+      bench::write_text_file(stem + ".truth.yaml", truth_text);
+      bench::write_text_file(stem + ".md", stylfit::report_text(r, samples, mesh_label, stem + ".yaml"));
+    }
+    return r;
+  }
+  // The worst PSNR over the held-out views, and over the held-out lights.
+  std::pair<double, double> held_out(const stylc::CompileResult& truth, const stylc::CompileResult& fitted) {
+    double views = 1e9, lights = 1e9;
+    for (View v : kHeldViews) views = std::min(views, psnr(render(truth, settings(v)), render(fitted, settings(v))));
+    for (const View& l : kHeldLights)
+      lights = std::min(lights, psnr(render(truth, settings(kTrain[0], &l)), render(fitted, settings(kTrain[0], &l))));
+    return {views, lights};
+  }
+};
+
+std::string behaviors(const stylfit::FitResult& r) {
+  std::string s;
+  for (size_t j = 0; j < r.selection.layers.size(); ++j)
+    s += (j ? " + " : "") + std::string("`") + r.behavior(j) + "`" +
+         (j ? std::string(" (") + stylfit::blend_name(r.selection.layers[j].blend) + ")" : "");
+  return s;
+}
+
+bool same_behaviors(const stylfit::FitResult& r, const std::vector<std::string>& want) {
+  if (r.selection.layers.size() != want.size()) return false;
+  for (size_t j = 0; j < want.size(); ++j)
+    if (r.behavior(j) != want[j]) return false;
+  return true;
+}
+
+std::string db(double v) { return bench::fixed(v, 1); }
+
+FloatImage side_by_side(const std::vector<FloatImage>& images) {
+  FloatImage out(kSize * images.size(), kSize, 4, 1.0f);
+  for (size_t i = 0; i < images.size(); ++i)
+    for (uint32_t y = 0; y < kSize; ++y)
+      for (uint32_t x = 0; x < kSize; ++x) {
+        const float a = images[i].at(x, y, 3);
+        for (int c = 0; c < 3; ++c) out.at(i * kSize + x, y, c) = images[i].at(x, y, c) * a + (1 - a);  // over white
+        out.at(i * kSize + x, y, 3) = 1;
+      }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string out_path, images_dir, only, mesh_dir = STYLRUN_TEST_MESH_DIR;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--out") out_path = argv[i + 1];
+    else if (a == "--images") images_dir = argv[i + 1];
+    else if (a == "--meshes") mesh_dir = argv[i + 1];
+    else if (a == "--only") only = argv[i + 1];
+    else {
+      std::cerr << "usage: stylc_bench_fit --out FILE.md [--images DIR] [--meshes DIR] [--only MESH]\n";
+      return 2;
+    }
+  }
+  if (out_path.empty()) {
+    std::cerr << "usage: stylc_bench_fit --out FILE.md [--images DIR] [--meshes DIR] [--only MESH]\n";
+    return 2;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const char* meshes[] = {"spot", "stanford-bunny", "suzanne", "teapot"};
+  const Truth toon{"styles/toon.yaml", read(fs::path(STYLC_SOURCE_DIR) / "styles/toon.yaml"), {"diffuse(key)"}};
+  std::vector<std::vector<std::string>> rows_a, rows_b, rows_c, rows_d, rows_e, rows_f;
+  int met[6] = {0}, total[6] = {0}, false_flags = 0, clean_fits = 0;
+  std::string machine;
+  for (int m = 0; m < 4; ++m) {
+    if (!only.empty() && only != meshes[m]) continue;
+    const std::string mesh = (fs::path(mesh_dir) / (std::string(meshes[m]) + ".obj")).string();
+    stylfit::Scene scene(mesh);
+    if (machine.empty()) machine = bench::machine_line(bench::describe_machine(scene.context()));
+    Bench b{scene, meshes[m]};
+    std::cerr << "bench/fit: " << meshes[m] << "\n";
+    const Truth truths[] = {toon, one_layer(m)};
+    for (const Truth& truth : truths) {
+      const stylc::CompileResult gt = stylfit::compile_text(truth.text, "truth.yaml");
+      b.truth_text = truth.text;
+      for (int count : {1, 3}) {
+        const auto samples = b.samples(gt, count);
+        // A: clean, full paintings.
+        stylc::CompileResult fitted;
+        const stylfit::FitResult r = b.fit(samples, &fitted);
+        const auto [views, lights] = b.held_out(gt, fitted);
+        const bool right = same_behaviors(r, truth.behaviors);
+        const bool ok = right && std::min(views, lights) >= 40;
+        met[0] += ok, ++total[0];
+        ++clean_fits;
+        false_flags += !r.flags.empty();
+        rows_a.push_back({meshes[m], truth.name, std::to_string(count), behaviors(r), db(views), db(lights), ok ? "met" : "**not met**"});
+        // E: the MatCap from the same samples, on the held-out lights.
+        if (&truth == &truths[0]) {
+          std::vector<benchfit::MatcapPixel> px;
+          for (int i = 0; i < count; ++i) {
+            const auto g = scene.gbuffer(samples[i].view, kSize, kSize);
+            for (int y = 0; y < g.height; ++y)
+              for (int x = 0; x < g.width; ++x) {
+                if (!g.covered(x, y)) continue;
+                const size_t p = g.pixel(x, y);
+                const uint8_t fold = count > 1 ? i : (x / 16 % 2) + 2 * (y / 16 % 2);
+                px.push_back({g.normal[p * 4], g.normal[p * 4 + 1],
+                              {samples[i].painting.pixels[p * 4], samples[i].painting.pixels[p * 4 + 1], samples[i].painting.pixels[p * 4 + 2]},
+                              fold});
+              }
+          }
+          const benchfit::Matcap cap = benchfit::fit_matcap(px, count > 1 ? count : 4);
+          double cap_psnr = 1e9;
+          for (const View& l : kHeldLights) {
+            stylrun::FrameUniforms u;
+            const FloatImage want = b.render(gt, settings(kTrain[0], &l), &u);
+            const auto g = scene.gbuffer(stylfit::view_from_frame(u), kSize, kSize);
+            FloatImage got(kSize, kSize, 4, 0.0f);
+            for (int y = 0; y < g.height; ++y)
+              for (int x = 0; x < g.width; ++x) {
+                if (!g.covered(x, y)) continue;
+                const size_t p = g.pixel(x, y);
+                const auto c = cap.at(g.normal[p * 4], g.normal[p * 4 + 1]);
+                for (int k = 0; k < 3; ++k) got.pixels[p * 4 + k] = static_cast<float>(c[k]);
+                got.pixels[p * 4 + 3] = 1;
+              }
+            cap_psnr = std::min(cap_psnr, psnr(want, got));
+          }
+          const bool e_ok = lights - cap_psnr >= 3;
+          met[4] += e_ok, ++total[4];
+          rows_e.push_back({meshes[m], std::to_string(count), db(lights), db(cap_psnr), db(lights - cap_psnr), e_ok ? "met" : "**not met**"});
+
+          // B: noise sigma 0.03 and a 1-pixel blur, against the clean render.
+          std::vector<stylfit::Sample> noisy = samples;
+          for (size_t i = 0; i < noisy.size(); ++i) noisy[i].painting = blur_and_noise(samples[i].painting, 0.03, 7 + i);
+          stylc::CompileResult fb;
+          const stylfit::FitResult rb = b.fit(noisy, &fb);
+          const auto hb = b.held_out(gt, fb);
+          const bool b_ok = std::min(hb.first, hb.second) >= 32;
+          met[1] += b_ok, ++total[1];
+          rows_b.push_back({meshes[m], truth.name, std::to_string(count), behaviors(rb), db(hb.first), db(hb.second), b_ok ? "met" : "**not met**"});
+
+          // C: strokes over 5 % of the object.
+          std::vector<stylfit::Sample> sparse = samples;
+          for (size_t i = 0; i < sparse.size(); ++i) sparse[i].painting = strokes(samples[i].painting, 0.05, 11 + i);
+          stylc::CompileResult fc;
+          const stylfit::FitResult rc = b.fit(sparse, &fc);
+          const auto hc = b.held_out(gt, fc);
+          const bool c_ok = std::min(hc.first, hc.second) >= 32;
+          met[2] += c_ok, ++total[2];
+          rows_c.push_back({meshes[m], truth.name, std::to_string(count), behaviors(rc), db(hc.first), db(hc.second), c_ok ? "met" : "**not met**"});
+
+          // F: a cast shadow painted into the samples.
+          std::vector<stylfit::Sample> shadowed = samples;
+          size_t shadow_pixels = 0;
+          for (size_t i = 0; i < shadowed.size(); ++i) {
+            const auto g = scene.gbuffer(samples[i].view, kSize, kSize);
+            size_t n = 0;
+            shadowed[i].painting = cast_shadow(samples[i].painting, samples[i].view, g, scene.bounds(), direction({35, 40}), &n);
+            shadow_pixels += n;
+          }
+          stylc::CompileResult ff;
+          const stylfit::FitResult rf = b.fit(shadowed, &ff);
+          const bool f_ok = !rf.flags.empty();
+          met[5] += f_ok, ++total[5];
+          size_t flagged = 0;
+          for (const auto& f : rf.flags) flagged += f.pixels;
+          rows_f.push_back({meshes[m], std::to_string(count), std::to_string(shadow_pixels), f_ok ? "yes" : "no",
+                            std::to_string(rf.flags.size()) + " (" + std::to_string(flagged) + " px)", f_ok ? "met" : "**not met**"});
+        }
+      }
+    }
+    // D: two layers.
+    const Truth two = two_layer(m);
+    const stylc::CompileResult gt = stylfit::compile_text(two.text, "truth.yaml");
+    b.truth_text = two.text;
+    for (int count : {1, 3}) {
+      const auto samples = b.samples(gt, count);
+      stylc::CompileResult fitted;
+      const stylfit::FitResult r = b.fit(samples, &fitted);
+      const auto [views, lights] = b.held_out(gt, fitted);
+      const bool ok = std::min(views, lights) >= 30;
+      met[3] += ok, ++total[3];
+      ++clean_fits;
+      false_flags += !r.flags.empty();
+      rows_d.push_back({meshes[m], two.name, std::to_string(count), behaviors(r), db(views), db(lights), ok ? "met" : "**not met**"});
+      // The worked example's pictures (docs/fit.md): the first mesh, three samples.
+      if (!images_dir.empty() && m == 0 && count == 3) {
+        fs::create_directories(images_dir);
+        stylrun::write_png(fs::path(images_dir) / "fit-painting.png", side_by_side({samples[0].painting, samples[1].painting, samples[2].painting}));
+        stylrun::write_png(fs::path(images_dir) / "fit-fitted.png",
+                           side_by_side({b.render(fitted, settings(kTrain[0])), b.render(fitted, settings(kTrain[1])), b.render(fitted, settings(kTrain[2]))}));
+        stylrun::write_png(fs::path(images_dir) / "fit-heldout.png",
+                           side_by_side({b.render(gt, settings(kHeldViews[0])), b.render(fitted, settings(kHeldViews[0])),
+                                         b.render(gt, settings(kTrain[0], &kHeldLights[0])), b.render(fitted, settings(kTrain[0], &kHeldLights[0]))}));
+        bench::write_text_file((fs::path(images_dir) / "fit-example.yaml").string(), stylfit::style_text(r, samples, "fitted"));
+      }
+    }
+    std::cerr << "  " << b.fits << " fits, " << bench::fixed(b.fit_seconds / b.fits, 2) << " s each\n";
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::ostringstream md;
+  auto verdict = [&](int k) { return std::to_string(met[k]) + " of " + std::to_string(total[k]) + (met[k] == total[k] ? ": **met**" : ": **not met**"); };
+  md << "Measured by `make bench-fit` (`stylc_bench_fit`, " << bench::fixed(seconds, 0) << " s) on " << machine << ". Images "
+     << kSize << "x" << kSize << "; training views (azimuth, elevation) (30, 20), (-50, 10), (140, 25) with the key light at (35, 40); "
+     << "held-out views (85, 40), (-110, 0); held-out lights (-60, 30), (100, 10) seen from the first view. PSNR over the object's pixels, "
+     << "RGB, against the clean render of the ground truth; each figure is the worst of the two held-out views or lights.\n\n";
+  md << "| case | goal | result |\n|---|---|---|\n";
+  md << "| A | noise-free, one layer: the right behavior, held-out PSNR >= 40 dB | " << verdict(0) << " |\n";
+  md << "| B | noise sigma 0.03 and a 1-pixel blur: >= 32 dB | " << verdict(1) << " |\n";
+  md << "| C | strokes over 5 % of the object: >= 32 dB | " << verdict(2) << " |\n";
+  md << "| D | two-layer ground truth: >= 30 dB | " << verdict(3) << " |\n";
+  md << "| E | >= 3 dB better than a MatCap on held-out lights | " << verdict(4) << " |\n";
+  md << "| F | a cast shadow flagged by the report | " << verdict(5) << "; false flags on the " << clean_fits
+     << " clean fits of A and D: " << false_flags << " |\n\n";
+  const std::vector<std::string> head = {"mesh", "ground truth", "samples", "layers found", "held-out views dB", "held-out lights dB", "goal"};
+  md << "**A. Noise-free, one layer** (goal: the ground truth's behavior, >= 40 dB)\n\n" << bench::markdown_table(head, rows_a) << "\n";
+  md << "**B. Noise sigma 0.03, 1-pixel blur** (>= 32 dB against the clean render)\n\n" << bench::markdown_table(head, rows_b) << "\n";
+  md << "**C. Strokes over 5 % of the object** (>= 32 dB)\n\n" << bench::markdown_table(head, rows_c) << "\n";
+  md << "**D. Two-layer ground truth** (>= 30 dB)\n\n" << bench::markdown_table(head, rows_d) << "\n";
+  md << "**E. Against a MatCap on held-out lights** (toon; the MatCap: a 24x24 bilinear lit sphere by view-space normal, "
+        "second-difference penalty by cross-validation, the same folds)\n\n"
+     << bench::markdown_table({"mesh", "samples", "stylfit dB", "MatCap dB", "gain dB", "goal"}, rows_e) << "\n";
+  md << "**F. A cast shadow** (toon, a sphere between the object and the key light; shadowed pixels painted in the shadow tone)\n\n"
+     << bench::markdown_table({"mesh", "samples", "shadowed pixels", "flagged", "regions", "goal"}, rows_f);
+  bench::write_text_file(out_path, md.str());
+  std::cout << md.str();
+  return 0;
+}
