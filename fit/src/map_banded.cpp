@@ -202,10 +202,12 @@ std::vector<int> refine(const Train& train, std::vector<int> cut, int fine_bins,
       }
   };
   sweep();
-  // A band narrower than 1/50 of the range is taken for the edge between its neighbours, not
-  // a band: pixels on an edge that float rounding or a soft brush put between two colours. An
-  // inner one becomes a single edge at its middle; one at an end joins its neighbour.
-  const int min_width = std::max(3, fine_bins / 50);
+  // A band narrower than 1/25 of the range is taken for the edge between its neighbours, not
+  // a band: pixels on an edge that float rounding or a soft brush put between two colours (a
+  // one-pixel blur spans 0.04 of diffuse near the terminator, where it changes slowly). An
+  // inner one becomes a single edge at its middle; one at an end joins its neighbour. Bands
+  // narrower than that are out of reach of stylfit.
+  const int min_width = std::max(3, fine_bins / 25);
   for (bool changed = true; changed && cut.size() > 1;) {
     changed = false;
     for (size_t k = 0; k < cut.size() && !changed; ++k) {
@@ -261,7 +263,7 @@ void ramp_weights(const std::vector<double>& edges, double w, double t, size_t& 
 }
 
 // Chooses by cross-validation whether the bands' edges are steps or ramps (widths from a
-// 1024-texel step to 1/32), the edges fixed where the segmentation put them. A ramp up to 1/255
+// 1024-texel step to 1/16), the edges fixed where the segmentation put them. A ramp up to 1/255
 // (what a flat-painted map baked at 256 texels and read linearly has) turns the model into a
 // piecewise linear one with two stops per band. A wider one is taken for blur in the paint (a
 // brush's soft edge, a blurred scan): the bands stay hard, and only their held-out error is
@@ -271,7 +273,7 @@ void soften(const MapData& d, MapFit& fit) {
   const size_t S = edges.size();
   const int n = static_cast<int>(S) * d.m;
   if (S < 2 || n > 64) return;
-  const double widths[] = {0, 1.0 / 1024, 1.0 / 512, 1.0 / 255, 1.0 / 128, 1.0 / 64, 1.0 / 32};
+  const double widths[] = {0, 1.0 / 1024, 1.0 / 512, 1.0 / 255, 1.0 / 128, 1.0 / 64, 1.0 / 32, 1.0 / 16};
   double best_cv = kInf, hard_cv = kInf, best_w = 0;
   Eigen::VectorXd best_x;
   for (double w : widths) {

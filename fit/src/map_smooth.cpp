@@ -191,10 +191,10 @@ MapFit fit_map(const MapData& data, const MapFitOptions& o) {
   if (o.smooth) best = fit_smooth(data, data.diagonal ? o.knots : o.knots / 2);
   if (o.banded) {
     MapFit b = fit_banded(data, o.bins, o.max_segments);
-    // Bands win unless the smooth map is clearly better (15 % less held-out error): blurred
+    // Bands win unless the smooth map is clearly better (25 % less held-out error: eight bands approximating a smooth ramp under noise of 0.03 lose by more): blurred
     // paint favours a smooth map's ramps at the edges on the paint itself, while the sharp bands
     // it was blurred from are what a held-out render needs.
-    if (!o.smooth || b.cv_sse < 1.15 * best.cv_sse) best = std::move(b);
+    if (!o.smooth || b.cv_sse < 1.25 * best.cv_sse) best = std::move(b);
   }
   return best;
 }

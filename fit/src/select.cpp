@@ -55,6 +55,26 @@ bool compatible(const Candidate& c, int curvature, int thickness) {
          (c.thickness < 0 || thickness < 0 || c.thickness == thickness);
 }
 
+// Each layer refitted with the others fixed, bottom to top, twice round; the top layer's
+// held-out MSE after the last round.
+double backfit(std::vector<FittedLayer>& layers, const Observations& obs) {
+  double top = std::numeric_limits<double>::infinity();
+  for (int sweep = 0; sweep < 2; ++sweep)
+    for (size_t j = 0; j < layers.size(); ++j) {
+      std::vector<FittedLayer> lower(layers.begin(), layers.begin() + static_cast<long>(j));
+      const std::vector<float> cb = j == 0 ? std::vector<float>{} : composite(lower, obs);
+      std::vector<float> A, B;
+      above(layers, j + 1, obs, A, B);
+      const MapData d = layer_data(obs, layers[j].candidate, layers[j].blend, cb, A, B);
+      // Both families again: with the layers over it fitted, a base that looked banded (the
+      // rim's error was its own) may now be smooth, or the other way round.
+      const MapFit f = fit_map(d);
+      layers[j].map = f.model;
+      if (j + 1 == layers.size()) top = f.cv_mse();
+    }
+  return top;
+}
+
 struct Trial {
   size_t candidate;
   Blend blend;
@@ -94,8 +114,9 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     for (Trial& t : trials) {
       const MapData d = layer_data(obs, t.candidate, t.blend, below, {}, {});
       t.fit = fit_map(d);
-      // A product must beat a single parametrization by 1 %: the simpler one wins a tie.
-      t.score = t.fit.cv_mse() * (1 + 0.01 * (set.list[t.candidate].factors - 1));
+      // A product must beat a single parametrization by 10 %: over the few views of a fit a
+      // product can match a base parametrization closely and then part from it elsewhere.
+      t.score = t.fit.cv_mse() * (1 + 0.1 * (set.list[t.candidate].factors - 1));
     }
     std::sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.score < b.score; });
     if (trials.empty()) break;
@@ -123,24 +144,8 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     current_train = train;
     // Backfitting: each layer below refitted with the new ones fixed over it, twice round.
     if (sel.layers.size() > 1) {
-      for (int sweep = 0; sweep < 2; ++sweep)
-        for (size_t j = 0; j < sel.layers.size(); ++j) {
-          std::vector<FittedLayer> lower(sel.layers.begin(), sel.layers.begin() + static_cast<long>(j));
-          const std::vector<float> cb = j == 0 ? std::vector<float>{} : composite(lower, obs);
-          std::vector<float> A, B;
-          above(sel.layers, j + 1, obs, A, B);
-          const MapData d = layer_data(obs, sel.layers[j].candidate, sel.layers[j].blend, cb, A, B);
-          MapFitOptions mo;
-          const bool banded = sel.layers[j].map.banded || sel.layers[j].map.edge_width > 0;
-          mo.banded = banded;
-          mo.smooth = !banded;
-          const MapFit f = fit_map(d, mo);
-          sel.layers[j].map = f.model;
-          if (j + 1 == sel.layers.size()) {
-            current_mse = std::min(current_mse, f.cv_mse());
-            sel.layers[j].cv_rmse = std::sqrt(current_mse);
-          }
-        }
+      current_mse = std::min(current_mse, backfit(sel.layers, obs));
+      sel.layers.back().cv_rmse = std::sqrt(current_mse);
     }
     if (sel.layers.size() > 1) {
       // The stack's training error after backfitting.
@@ -150,6 +155,32 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
       current_train = now.empty() ? 0 : sse / now.size();
     }
     if (std::sqrt(std::min(current_mse, current_train)) < o.good_enough) break;
+  }
+  // Greedy choice fits the base before the layers over it exist, so the base may have taken a
+  // product that imitates them (diffuse times silhouette for a diffuse ramp under a rim). Each
+  // layer's behavior is tried against every base parametrization once the stack is there, the
+  // stack backfitted, and a swap kept when it lowers the held-out error by 5 %.
+  if (sel.layers.size() > 1) {
+    double best = sel.layers.back().cv_rmse * sel.layers.back().cv_rmse;
+    for (size_t j = 0; j < sel.layers.size(); ++j)
+      for (size_t c = 0; c < set.list.size(); ++c) {
+        const Candidate& cand = set.list[c];
+        if (cand.factors != 1 || (!obs.usable.empty() && !obs.usable[c])) continue;
+        if (!compatible(cand, sel.curvature, sel.thickness)) continue;
+        bool used = false;
+        for (const FittedLayer& l : sel.layers) used = used || l.candidate == c;
+        if (used) continue;
+        std::vector<FittedLayer> trial = sel.layers;
+        trial[j].candidate = c;
+        const double cv = backfit(trial, obs);
+        if (cv < 0.95 * best) {
+          best = cv;
+          trial.back().cv_rmse = std::sqrt(cv);
+          sel.layers = trial;
+          if (cand.curvature >= 0) sel.curvature = cand.curvature;
+          if (cand.thickness >= 0) sel.thickness = cand.thickness;
+        }
+      }
   }
   return sel;
 }

@@ -67,7 +67,7 @@ struct SelectOptions {
   int max_layers = 3;
   int shortlist = 12;         // candidates fitted with cross-validation after screening
   double tie_ratio = 1.10;    // a near-tie: held-out RMSE within 10 % of the best
-  double min_gain = 0.8;      // a layer is added only when it cuts the held-out MSE below this fraction
+  double min_gain = 0.5;      // a layer is added only when it halves the held-out and the training MSE
   double good_enough = 0.004; // RMSE below which no layer is added (about 48 dB)
 };
 
