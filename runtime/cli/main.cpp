@@ -19,6 +19,7 @@
 #include "stylrun/mesh.h"
 #include "stylrun/style_renderer.h"
 #include "stylrun/validation.h"
+#include "stylrun/view_json.h"
 
 namespace fs = std::filesystem;
 using namespace stylrun;
@@ -64,12 +65,6 @@ std::string node_name(const stylc::CompileResult& c, const stylc::ir::Node& n) {
   if (n.light().valid()) s += "_" + c.module.light(n.light()).name;
   if (n.noise().valid()) s += "_" + c.module.noise(n.noise()).name;
   return s;
-}
-
-nlohmann::json matrix_json(const glm::mat4& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({m[0][r], m[1][r], m[2][r], m[3][r]});  // row-major
-  return rows;
 }
 
 void write_view_json(const fs::path& path, const FrameUniforms& frame, StagedFiles& staged);
@@ -126,22 +121,11 @@ void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc
   write_view_json(dir / "view.json", frame, staged);
 }
 
-// The camera, projection, lights (view space) and object sphere of a frame, as a client needs
-// them to draw the same image.
+// The frame's view.json (stylrun/view_json.h), staged.
 void write_view_json(const fs::path& path, const FrameUniforms& frame, StagedFiles& staged) {
-  nlohmann::json view{{"view_matrix", matrix_json(frame.camera.view)},
-                      {"projection_matrix", matrix_json(frame.camera.projection)},
-                      {"matrix_layout", "row-major; the projection flips Y (row 0 is the top)"},
-                      {"eye", {frame.camera.eye.x, frame.camera.eye.y, frame.camera.eye.z}},
-                      {"target", {frame.camera.target.x, frame.camera.target.y, frame.camera.target.z}},
-                      {"fov_y_degrees", glm::degrees(frame.camera.fov_y)},
-                      {"view_uniform", {frame.view.x, frame.view.y, frame.view.z, frame.view.w}},
-                      // The mesh's bounding sphere, as the "object" uniform gives it to object-space noise.
-                      {"object", {{"center", {frame.object.x, frame.object.y, frame.object.z}}, {"radius", 1.0f / frame.object.w}}}};
-  for (const auto& [name, v] : frame.lights) view["lights"][name] = {{"view_direction", {v.x, v.y, v.z}}, {"intensity", v.w}};
   const fs::path staged_path = staged.stage(path);
   std::ofstream out(staged_path);
-  out << view.dump(2) << "\n";
+  out << view_json_text(frame);
   if (!out.flush()) throw Failure("cannot write " + path.string());
 }
 

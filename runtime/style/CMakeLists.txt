@@ -5,7 +5,8 @@ add_library(stylc_style_runtime STATIC
   src/spirv_reflection.cpp
   src/style_renderer.cpp
   src/validation.cpp
-  src/image_passes.cpp)
+  src/image_passes.cpp
+  src/view_json.cpp)
 target_include_directories(stylc_style_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stylc_style_runtime
   PUBLIC stylc_runtime stylc_compiler stylc_reference

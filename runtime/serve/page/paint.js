@@ -67,7 +67,7 @@ fitButton.onclick = async () => {
     paint.fitted += 1;
     paint.error = null;
     fitStatus.textContent = `${live.state.style} replaced by the fitted style (the old text is in ${live.state.style}~): ` +
-                            answer.layers.join(", ");
+                            answer.summary.join("; ");
     brush.clearRect(0, 0, strokes.width, strokes.height);
   } catch (e) {
     paint.error = String(e.message || e);

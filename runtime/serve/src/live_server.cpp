@@ -97,7 +97,7 @@ nlohmann::json light_json(const std::string& name, const glm::vec3& d) {
 
 class LiveServer {
  public:
-  explicit LiveServer(const LiveOptions& o) : o_(o), fit_(o.mesh) {
+  explicit LiveServer(const LiveOptions& o) : o_(o) {
     const Mesh mesh = load_mesh(o.mesh, o.mesh_options);
     bounds_ = bounding_sphere(mesh);
     ContextOptions copts;
@@ -149,7 +149,7 @@ class LiveServer {
       answer(res, live::edit_style_file(o_.style, req.body));
     });
     // Strokes painted over the page's image of the request's view, fitted by stylfit into a style
-    // that replaces the file (page_fit.h).
+    // that replaces the file (page_fit.h). The fit runs while the page goes on drawing frames.
     svr.Post("/fit", [this](const httplib::Request& req, httplib::Response& res) {
       if (!from_this_page(req, res, "application/octet-stream")) return;
       if (o_.mesh_options.missing_normals != MissingNormals::standard)
@@ -160,7 +160,9 @@ class LiveServer {
       std::optional<FrameUniforms> frame;
       with_view(req, res, [&](uint64_t, const FrameUniforms& f) { frame = f; });
       if (!frame) return;  // the view's error is in res
-      answer(res, fit_.fit(o_.style, req.get_param_value("base"), *frame, req.body, o_.width, o_.height));
+      FloatImage painting(o_.width, o_.height, 4);
+      for (size_t i = 0; i < req.body.size(); ++i) painting.pixels[i] = static_cast<unsigned char>(req.body[i]) / 255.0f;
+      answer(res, live::fit_painting(o_.style, req.get_param_value("base"), o_.mesh, *frame, painting));
     });
     svr.set_error_handler([](const httplib::Request&, httplib::Response& res) {
       if (res.body.empty()) res.set_content(std::to_string(res.status) + "\n", "text/plain");
@@ -555,7 +557,6 @@ class LiveServer {
   std::unique_ptr<stylc::CompileResult> compiled_;  // the good compile behind plan_
   ViewSettings view_;
   std::optional<OrbitParams> gbuffer_view_;  // the camera the (shared) G-buffer holds; gpu_ guards it
-  live::PageFit fit_;
 };
 
 }  // namespace

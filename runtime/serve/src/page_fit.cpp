@@ -1,41 +1,90 @@
 #include "page_fit.h"
 
 #include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <random>
+#include <sstream>
 
-#include "stylfit/fit.h"
-#include "stylfit/sample.h"
-#include "stylfit/scene.h"
+#include "child_process.h"
+#include "stylrun/image_io.h"
+#include "stylrun/view_json.h"
 
 namespace stylrun::live {
+namespace {
 
-PageFit::PageFit(std::string mesh) : mesh_(std::move(mesh)) {}
-PageFit::~PageFit() = default;
+namespace fs = std::filesystem;
+using nlohmann::json;
 
-EditAnswer PageFit::fit(const std::string& style_path, const std::string& base, const FrameUniforms& frame,
-                        const std::string& rgba8, uint32_t width, uint32_t height) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  stylfit::Sample sample;
-  sample.view = stylfit::view_from_frame(frame);
-  sample.view.file = "the page's view";
-  sample.painting_file = "the page's strokes";
-  sample.painting = FloatImage(width, height, 4);
-  for (size_t i = 0; i < rgba8.size(); ++i) sample.painting.pixels[i] = static_cast<unsigned char>(rgba8[i]) / 255.0f;
-  stylfit::FitResult result;
-  try {
-    if (!scene_) scene_ = std::make_unique<stylfit::Scene>(mesh_);
-    result = stylfit::fit_style(*scene_, {sample});
-  } catch (const stylfit::InputError& e) {
-    return {400, nlohmann::json{{"error", e.what()}}};
+constexpr auto kFitLimit = std::chrono::seconds(120);
+
+// A folder of its own for one fit, removed with everything in it.
+struct WorkDir {
+  fs::path path;
+  WorkDir() {
+    std::random_device rd;
+    path = fs::temp_directory_path() / ("stylrun-fit-" + std::to_string(rd()) + std::to_string(rd()));
+    fs::create_directory(path);  // throws if it exists: never someone else's folder
   }
-  const std::string stem = std::filesystem::path(style_path).stem().string();
-  const std::string text = stylfit::style_text(result, {sample}, stem);
-  EditAnswer written = replace_style_file(style_path, base, text);
-  if (written.status != 200) return written;
-  nlohmann::json layers = nlohmann::json::array();
-  for (size_t j = 0; j < result.selection.layers.size(); ++j) layers.push_back(result.behavior(j));
-  written.body["layers"] = layers;
-  written.body["report"] = stylfit::report_text(result, {sample}, mesh_, std::filesystem::path(style_path).filename().string());
-  return written;
+  ~WorkDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// stylfit's messages are "FILE: error: ..." about the temporary files: the page names them
+// the page's strokes and view.
+std::string page_words(std::string text, const WorkDir& dir) {
+  for (const auto& [from, to] : {std::pair{(dir.path / "painting.png").string(), std::string("the page's strokes")},
+                                 std::pair{(dir.path / "view.json").string(), std::string("the page's view")}})
+    for (size_t at; (at = text.find(from)) != std::string::npos;) text.replace(at, from.size(), to);
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+EditAnswer fit_painting(const std::string& style_path, const std::string& base, const std::string& mesh,
+                        const FrameUniforms& frame, const FloatImage& painting) {
+  // One fit at a time: each is seconds of both cores.
+  static std::mutex one_fit;
+  std::lock_guard<std::mutex> lock(one_fit);
+  try {
+    WorkDir dir;
+    {
+      std::ofstream view(dir.path / "view.json");
+      view << view_json_text(frame);
+      if (!view.flush()) return {500, json{{"error", "cannot write the view for stylfit"}}};
+    }
+    write_png(dir.path / "painting.png", painting);
+    const std::string fitted = (dir.path / "fitted.yaml").string(), report = (dir.path / "report.md").string();
+    const ChildResult r = run_child({beside_this_program("stylfit"), "--mesh", mesh, "--sample",
+                                     (dir.path / "view.json").string() + "=" + (dir.path / "painting.png").string(), "-o",
+                                     fitted, "--report", report},
+                                    kFitLimit);
+    if (!r.started) return {500, json{{"error", "cannot run stylfit (it is built beside stylrun)"}}};
+    if (r.timed_out) return {500, json{{"error", "stylfit took more than 120 s: stopped"}}};
+    if (r.exit_code != 0)
+      return {r.exit_code == 1 ? 400 : 500, json{{"error", page_words(r.err.empty() ? "stylfit failed" : r.err, dir)}}};
+    EditAnswer written = replace_style_file(style_path, base, read_text(fitted));
+    if (written.status != 200) return written;
+    json summary = json::array();
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);)
+      if (!line.empty()) summary.push_back(line);
+    written.body["summary"] = summary;
+    written.body["report"] = read_text(report);
+    return written;
+  } catch (const std::exception& e) {
+    return {500, json{{"error", std::string("cannot fit the strokes: ") + e.what()}}};
+  }
 }
 
 }  // namespace stylrun::live

@@ -429,7 +429,8 @@ TEST(LiveServer, EditsAreWrittenOnlyFromThisPageOnTheTextItRead) {
   EXPECT_EQ(post_fit(blank.substr(4), "application/octet-stream").first, 400);
   std::tie(status, body) = post_fit(blank, "application/octet-stream");
   EXPECT_EQ(status, 400);
-  EXPECT_NE(body.find("no painted pixel lies on the mesh"), std::string::npos) << body;
+  // stylfit's own message, about the page's strokes (not the temporary file they were in).
+  EXPECT_NE(body.find("the page's strokes: error: no painted pixel"), std::string::npos) << body;
   EXPECT_EQ(read(), expected);
   EXPECT_FALSE(fs::exists(style.string() + "~"));
 }
