@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test demo clean bench bench-startup bench-live fuzz fuzz-styles test-sanitized mutants corpus
+.PHONY: all deps configure build test demo clean bench bench-startup bench-live bench-fit fuzz fuzz-styles test-sanitized mutants corpus
 
 all: build
 
@@ -34,6 +34,11 @@ bench: build
 bench-live: build
 	@node bench/live/latency.mjs --out $(BUILD)/live-latency.md
 	@python3 scripts/replace-doc-section.py docs/live.md '<!-- latency:begin -->' '<!-- latency:end -->' "$$(cat $(BUILD)/live-latency.md)"
+
+# stylfit against ground truth (cases A-F of docs/fit.md), a few minutes on lavapipe.
+bench-fit: build
+	@$(BUILD)/bin/stylc_bench_fit --out $(BUILD)/fit-bench.md --images docs/images
+	@python3 scripts/replace-doc-section.py docs/fit.md '<!-- fit:begin -->' '<!-- fit:end -->' "$$(cat $(BUILD)/fit-bench.md)"
 
 bench-startup: build
 	@python3 bench/startup/startup.py $(BUILD) --out $(BUILD)/startup.md

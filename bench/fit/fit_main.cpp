@@ -19,6 +19,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "bench/machine.h"
+#include "bench/scene.h"
 #include "bench/markdown.h"
 #include "matcap.h"
 #include "stylfit/fit.h"
@@ -214,7 +215,9 @@ struct Bench {
     for (int i = 0; i < count; ++i) {
       stylrun::FrameUniforms u;
       stylfit::Sample s;
+      // 8 bits a channel, as the PNG that stylrun -o writes holds it.
       s.painting = render(truth, settings(kTrain[i]), &u);
+      s.painting.pixels = bench::quantize_unorm8(s.painting.pixels);
       s.view = stylfit::view_from_frame(u);
       s.view.file = "view" + std::to_string(i + 1) + ".json";
       s.painting_file = "painting" + std::to_string(i + 1) + ".png";
@@ -302,7 +305,7 @@ int main(int argc, char** argv) {
   const Truth toon{"styles/toon.yaml", read(fs::path(STYLC_SOURCE_DIR) / "styles/toon.yaml"), {"diffuse(key)"}};
   std::vector<std::vector<std::string>> rows_a, rows_b, rows_c, rows_d, rows_e, rows_f;
   int met[6] = {0}, total[6] = {0}, false_flags = 0, clean_fits = 0;
-  std::string machine;
+  std::string machine, example;
   for (int m = 0; m < 4; ++m) {
     if (!only.empty() && only != meshes[m]) continue;
     const std::string mesh = (fs::path(mesh_dir) / (std::string(meshes[m]) + ".obj")).string();
@@ -325,7 +328,8 @@ int main(int argc, char** argv) {
         met[0] += ok, ++total[0];
         ++clean_fits;
         false_flags += !r.flags.empty();
-        rows_a.push_back({meshes[m], truth.name, std::to_string(count), behaviors(r), db(views), db(lights), ok ? "met" : "**not met**"});
+        rows_a.push_back({meshes[m], truth.name, std::to_string(count), behaviors(r) + (r.flags.empty() ? "" : " (flagged)"), db(views),
+                          db(lights), ok ? "met" : "**not met**"});
         // E: the MatCap from the same samples, on the held-out lights.
         if (&truth == &truths[0]) {
           std::vector<benchfit::MatcapPixel> px;
@@ -415,18 +419,31 @@ int main(int argc, char** argv) {
       met[3] += ok, ++total[3];
       ++clean_fits;
       false_flags += !r.flags.empty();
-      rows_d.push_back({meshes[m], two.name, std::to_string(count), behaviors(r), db(views), db(lights), ok ? "met" : "**not met**"});
-      // The worked example's pictures (docs/fit.md): the first mesh, three samples.
-      if (!images_dir.empty() && m == 0 && count == 3) {
-        fs::create_directories(images_dir);
-        stylrun::write_png(fs::path(images_dir) / "fit-painting.png", side_by_side({samples[0].painting, samples[1].painting, samples[2].painting}));
-        stylrun::write_png(fs::path(images_dir) / "fit-fitted.png",
-                           side_by_side({b.render(fitted, settings(kTrain[0])), b.render(fitted, settings(kTrain[1])), b.render(fitted, settings(kTrain[2]))}));
-        stylrun::write_png(fs::path(images_dir) / "fit-heldout.png",
-                           side_by_side({b.render(gt, settings(kHeldViews[0])), b.render(fitted, settings(kHeldViews[0])),
-                                         b.render(gt, settings(kTrain[0], &kHeldLights[0])), b.render(fitted, settings(kTrain[0], &kHeldLights[0]))}));
-        bench::write_text_file((fs::path(images_dir) / "fit-example.yaml").string(), stylfit::style_text(r, samples, "fitted"));
-      }
+      rows_d.push_back({meshes[m], two.name, std::to_string(count), behaviors(r) + (r.flags.empty() ? "" : " (flagged)"), db(views),
+                        db(lights), ok ? "met" : "**not met**"});
+    }
+    // The worked example of docs/fit.md: styles/cel.yaml (three layers) on the teapot from two
+    // views, as its commands do it with stylrun and stylfit.
+    if (!images_dir.empty() && std::string(meshes[m]) == "teapot") {
+      const stylc::CompileResult cel = stylfit::compile_text(read(fs::path(STYLC_SOURCE_DIR) / "styles/cel.yaml"), "cel.yaml");
+      const auto samples = b.samples(cel, 2);
+      stylc::CompileResult fitted;
+      const stylfit::FitResult r = b.fit(samples, &fitted);
+      const auto [views, lights] = b.held_out(cel, fitted);
+      std::cerr << "  worked example: " << behaviors(r) << ", held-out " << db(views) << " / " << db(lights) << " dB\n";
+      fs::create_directories(images_dir);
+      stylrun::write_png(fs::path(images_dir) / "fit-painting.png", side_by_side({samples[0].painting, samples[1].painting}));
+      stylrun::write_png(fs::path(images_dir) / "fit-fitted.png",
+                         side_by_side({b.render(fitted, settings(kTrain[0])), b.render(fitted, settings(kTrain[1]))}));
+      stylrun::write_png(fs::path(images_dir) / "fit-heldout.png",
+                         side_by_side({b.render(cel, settings(kHeldViews[0])), b.render(fitted, settings(kHeldViews[0])),
+                                       b.render(cel, settings(kTrain[0], &kHeldLights[0])), b.render(fitted, settings(kTrain[0], &kHeldLights[0]))}));
+      // The fitted style and report beside the table (not among the pictures), for docs/fit.md.
+      const fs::path dir = fs::path(out_path).parent_path();
+      bench::write_text_file((dir / "fit-example.yaml").string(), stylfit::style_text(r, samples, "cel-fit"));
+      bench::write_text_file((dir / "fit-example.md").string(), stylfit::report_text(r, samples, meshes[m], "cel-fit.yaml"));
+      example = "The worked example (styles/cel.yaml on the teapot, two samples): " + behaviors(r) + "; held-out views " + db(views) +
+                " dB, held-out lights " + db(lights) + " dB.\n\n";
     }
     std::cerr << "  " << b.fits << " fits, " << bench::fixed(b.fit_seconds / b.fits, 2) << " s each\n";
   }
@@ -437,6 +454,7 @@ int main(int argc, char** argv) {
      << kSize << "x" << kSize << "; training views (azimuth, elevation) (30, 20), (-50, 10), (140, 25) with the key light at (35, 40); "
      << "held-out views (85, 40), (-110, 0); held-out lights (-60, 30), (100, 10) seen from the first view. PSNR over the object's pixels, "
      << "RGB, against the clean render of the ground truth; each figure is the worst of the two held-out views or lights.\n\n";
+  md << example;
   md << "| case | goal | result |\n|---|---|---|\n";
   md << "| A | noise-free, one layer: the right behavior, held-out PSNR >= 40 dB | " << verdict(0) << " |\n";
   md << "| B | noise sigma 0.03 and a 1-pixel blur: >= 32 dB | " << verdict(1) << " |\n";
@@ -444,7 +462,7 @@ int main(int argc, char** argv) {
   md << "| D | two-layer ground truth: >= 30 dB | " << verdict(3) << " |\n";
   md << "| E | >= 3 dB better than a MatCap on held-out lights | " << verdict(4) << " |\n";
   md << "| F | a cast shadow flagged by the report | " << verdict(5) << "; false flags on the " << clean_fits
-     << " clean fits of A and D: " << false_flags << " |\n\n";
+     << " clean fits of A and D: " << false_flags << " (marked in their tables) |\n\n";
   const std::vector<std::string> head = {"mesh", "ground truth", "samples", "layers found", "held-out views dB", "held-out lights dB", "goal"};
   md << "**A. Noise-free, one layer** (goal: the ground truth's behavior, >= 40 dB)\n\n" << bench::markdown_table(head, rows_a) << "\n";
   md << "**B. Noise sigma 0.03, 1-pixel blur** (>= 32 dB against the clean render)\n\n" << bench::markdown_table(head, rows_b) << "\n";

@@ -76,8 +76,6 @@ Options parse(int argc, char** argv) {
   if (o.mesh.empty()) throw UsageError("--mesh is required");
   if (o.samples.empty()) throw UsageError("give at least one --sample VIEW.json=PAINTING.png");
   if (o.output.empty()) throw UsageError("-o STYLE.yaml is required");
-  if (o.samples.size() > stylfit::kMaxSamples)
-    throw UsageError(std::to_string(o.samples.size()) + " samples: at most " + std::to_string(stylfit::kMaxSamples));
   // An output must not replace an input, nor the other output.
   auto same = [](const std::string& a, const std::string& b) {
     std::error_code ec;
@@ -132,6 +130,10 @@ class Staged {
 };
 
 int run(const Options& o) {
+  // Counted before any is read: each costs a G-buffer and every candidate's values.
+  if (o.samples.size() > stylfit::kMaxSamples)
+    throw stylfit::InputError("stylfit: error: " + std::to_string(o.samples.size()) + " samples, more than the limit of " +
+                              std::to_string(stylfit::kMaxSamples));
   std::vector<stylfit::Sample> samples;
   for (const auto& [view, painting] : o.samples) samples.push_back(stylfit::load_sample(view, painting));
   stylfit::check_samples(samples);
@@ -148,7 +150,11 @@ int run(const Options& o) {
   staged.commit();
   for (size_t j = 0; j < fit.selection.layers.size(); ++j)
     std::cout << "layer " << j + 1 << ": " << fit.behavior(j) << " (" << (j ? stylfit::blend_name(fit.selection.layers[j].blend) : "base")
-              << ", " << (fit.selection.layers[j].map.banded ? "banded" : "smooth") << "), held-out RMSE "
+              << ", "
+              << (fit.selection.layers[j].map.banded              ? "banded"
+                  : fit.selection.layers[j].map.edge_width > 0 ? "banded, ramped edges"
+                                                                 : "smooth")
+              << "), held-out RMSE "
               << fit.selection.layers[j].cv_rmse << "\n";
   for (const auto& f : fit.flags)
     std::cout << "stylfit: warning: " << samples[f.sample].painting_file << ": " << f.pixels

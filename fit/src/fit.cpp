@@ -85,6 +85,8 @@ FitResult fit_style(const Scene& scene, const std::vector<Sample>& samples, cons
     result.selection = select_layers(result.candidates, kept, o.select);
   }
 
+  if (result.selection.layers.empty())
+    throw InputError(samples[0].painting_file + ": error: no candidate behavior reproduces the paint (every one is undefined somewhere on it)");
   // The stack on every painted pixel (not only the strided ones), for the flags and the report.
   CandidateSet chosen;
   chosen.curvature_scales = result.candidates.curvature_scales;

@@ -17,9 +17,11 @@ std::string num(double v) {
   return buf;
 }
 
-// Banded maps are looked up at the nearest texel: 1024 texels put each band edge within 1/2046
-// of where it was fitted (the default 256 would move it by up to 1/510).
-constexpr int kBandedResolution = 1024;
+// Banded maps are looked up at the nearest texel: 4096 texels put each band edge within 1/8190
+// of where it was fitted (the default 256 would move it by up to 1/510). Between bands of very
+// different colours that matters: at 1024 texels, the half-texel shift of an edge alone cost
+// 2 dB on the teapot.
+constexpr int kBandedResolution = 4096;
 
 }  // namespace
 

@@ -166,6 +166,11 @@ TEST_F(FitRender, BadInputsAreLocatedAndWriteNothing) {
   // Lights named differently across samples.
   paint(std::string(STYLC_SOURCE_DIR) + "/styles/two-lights.yaml", "60,20", "b");
   expect(sample("a") + sample("b"), 1, "every sample must name the same lights");
+  {
+    std::string nine;
+    for (int i = 0; i < 9; ++i) nine += sample("a");
+    expect(nine, 1, "stylfit: error: 9 samples, more than the limit of 8");
+  }
   // Another mesh than the views show.
   {
     const Result r = run(std::string(STYLFIT_BIN) + " --mesh builtin:torus" + sample("a") + o);
