@@ -96,9 +96,15 @@ FitResult fit_style(const Scene& scene, const std::vector<Sample>& samples, cons
     chosen.list.push_back(result.candidates.list[layers[j].candidate]);
     layers[j].candidate = j;
   }
+  result.painted_range.assign(layers.size(), {1.0, 0.0});
   for (size_t i = 0; i < samples.size(); ++i) {
     Observations all;
     all.values = evaluate_candidates(chosen, samples[i].view, gbuffers[i], painted[i]);
+    for (size_t j = 0; j < layers.size(); ++j)
+      for (float v : all.values[j]) {
+        result.painted_range[j].first = std::min<double>(result.painted_range[j].first, v);
+        result.painted_range[j].second = std::max<double>(result.painted_range[j].second, v);
+      }
     all.fold.assign(painted[i].size(), 0);
     const std::vector<float> predicted = composite(layers, all);
     SampleFit sf;

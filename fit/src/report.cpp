@@ -46,15 +46,24 @@ std::string report_text(const FitResult& fit, const std::vector<Sample>& samples
       r << "The samples light the object from different directions: the style's lights are those of sample 1 "
            "(`stylrun --light NAME=AZ,EL` sets others).\n";
   }
-  r << "\n## Layers\n\n| layer | behavior | blend | map | stops | held-out RMSE of the stack | PSNR |\n|---|---|---|---|---|---|---|\n";
+  r << "\n## Layers\n\n| layer | behavior | blend | map | stops | painted range | held-out RMSE of the stack | PSNR |\n"
+       "|---|---|---|---|---|---|---|---|\n";
   for (size_t j = 0; j < fit.selection.layers.size(); ++j) {
     const FittedLayer& l = fit.selection.layers[j];
     r << "| " << j + 1 << " | `" << fit.behavior(j) << "` | " << (j == 0 ? "base (opaque)" : blend_name(l.blend)) << " | "
       << (l.map.banded ? std::string("banded (constant stops)")
           : l.map.edge_width > 0 ? "banded with ramps " + fmt("%.4f", l.map.edge_width) + " wide (linear stops)"
                                  : "smooth (linear stops, penalty " + fmt("%g", l.map.lambda) + ")") << " | "
-      << l.map.stops() << " | " << fmt("%.4f", l.cv_rmse) << " | " << psnr(l.cv_rmse) << " |\n";
+      << l.map.stops() << " | " << fmt("%.3f", fit.painted_range[j].first) << ".." << fmt("%.3f", fit.painted_range[j].second)
+      << " | " << fmt("%.4f", l.cv_rmse) << " | " << psnr(l.cv_rmse) << " |\n";
   }
+  r << "\nThe painted range is where the samples show each behavior: a view or light that shows values outside it "
+       "gets the map's last painted colour there, which nobody painted.";
+  for (size_t j = 0; j < fit.painted_range.size(); ++j)
+    if (fit.painted_range[j].first > 0.1 || fit.painted_range[j].second < 0.9)
+      r << " Layer " << j + 1 << "'s paint covers only " << fmt("%.2f", fit.painted_range[j].first) << " to "
+        << fmt("%.2f", fit.painted_range[j].second) << " of `" << fit.behavior(j) << "`: paint a view (or light) that shows more of it.";
+  r << "\n";
   const Selection& s = fit.selection;
   if (s.curvature >= 0) r << "\n`curvature_scale`: " << fit.candidates.curvature_scales[s.curvature] << ".";
   if (s.thickness >= 0) r << "\n`thickness_range`: " << fit.candidates.thickness_ranges[s.thickness] << ".";

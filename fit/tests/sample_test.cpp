@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "stylfit/sample.h"
+#include "stylrun/camera.h"
+#include "stylrun/view_json.h"
 
 namespace stylfit {
 namespace {
@@ -72,6 +74,44 @@ TEST(Sample, LightsMustAgreeAcrossSamples) {
   }
   EXPECT_THROW(check_samples({}), InputError);
   EXPECT_THROW(check_samples(std::vector<Sample>(kMaxSamples + 1, a)), InputError);
+}
+
+}  // namespace
+}  // namespace stylfit
+
+namespace stylfit {
+namespace {
+
+// stylfit reads the view.json that stylrun writes (stylrun/view_json.h): the same numbers back.
+TEST(Sample, ReadsWhatStylrunWrites) {
+  stylrun::BoundingSphere bounds{{0.1f, 0.2f, 0.3f}, 1.5f};
+  stylrun::OrbitParams orbit;
+  orbit.azimuth_deg = 40;
+  orbit.elevation_deg = 25;
+  stylrun::FrameUniforms frame;
+  frame.camera = stylrun::orbit_camera(orbit, bounds, 1.25f);
+  frame.view = frame.camera.view_uniform();
+  frame.object = {0.1f, 0.2f, 0.3f, 1 / 1.5f};
+  frame.lights["key"] = {glm::normalize(glm::vec3(0.3f, 0.6f, 0.7f)), 0.8f};
+  frame.lights["rim-2"] = {glm::normalize(glm::vec3(-0.5f, 0.1f, -0.8f)), 1.0f};
+  const SampleView want = view_from_frame(frame);
+  const SampleView got = parse_view_json(stylrun::view_json_text(frame), "view.json");
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(got.view[c][r], want.view[c][r], 1e-6f);
+  EXPECT_NEAR(glm::length(got.eye - want.eye), 0.0f, 1e-5f);
+  EXPECT_NEAR(got.fov_y_deg, want.fov_y_deg, 1e-5f);
+  EXPECT_NEAR(got.aspect(), 1.25f, 1e-5f);
+  EXPECT_NEAR(got.object_radius, 1.5f, 1e-5f);
+  ASSERT_EQ(got.lights.size(), 2u);
+  EXPECT_EQ(got.lights[0].name, "key");
+  EXPECT_EQ(got.lights[1].name, "rim-2");
+  EXPECT_NEAR(got.lights[0].intensity, 0.8f, 1e-6f);
+  EXPECT_NEAR(glm::length(got.lights[1].view_direction - want.lights[1].view_direction), 0.0f, 1e-6f);
+  // And the camera drawn again from it is the one that drew the frame.
+  const stylrun::ViewSettings s = view_settings(got, bounds);
+  const stylrun::Camera again = stylrun::orbit_camera(s.orbit, bounds, 1.25f);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(again.view[c][r], frame.camera.view[c][r], 1e-5f);
 }
 
 }  // namespace

@@ -44,6 +44,9 @@ struct FitResult {
   double threshold = 0;  // error above which a pixel counts for a flag
   int folds = 0;
   bool spatial_folds = false;
+  // Per layer: the range of its behavior's values over the painted pixels. A view that shows
+  // values outside it gets colours nobody painted (the map's last painted value).
+  std::vector<std::pair<double, double>> painted_range;
   size_t trimmed = 0;    // painted pixels left out of the final fit as outliers
   size_t observed = 0;   // painted pixels the fit used (all samples; a stride beyond max_pixels)
   std::string behavior(size_t layer) const { return candidates.list[selection.layers[layer].candidate].behavior; }
