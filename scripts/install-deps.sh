@@ -11,8 +11,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtinygltf-dev libstb-dev libpng-dev ninja-build libspirv-cross-c-shared-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
-  # stylrun --serve's HTTP server (runtime/serve).
-  libcpp-httplib-dev
+  # stylrun --serve's HTTP server (runtime/serve), and zlib for its frames.
+  libcpp-httplib-dev zlib1g-dev
   # stylfit's least-squares solves (fit/).
   libeigen3-dev
   python3 python3-jsonschema python3-yaml

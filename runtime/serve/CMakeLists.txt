@@ -15,10 +15,12 @@ add_custom_command(
 add_library(stylc_live STATIC src/live_server.cpp src/style_file_edits.cpp src/page_fit.cpp src/child_process.cpp
             ${page_header})
 target_include_directories(stylc_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(stylc_live PUBLIC stylc_style_runtime PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+# zlib deflates the page's frames (its DecompressionStream inflates them).
+find_package(ZLIB REQUIRED)
+target_link_libraries(stylc_live PUBLIC stylc_style_runtime PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 add_executable(stylc_live_tests tests/live_server_test.cpp)
-target_link_libraries(stylc_live_tests PRIVATE stylc_style_runtime PkgConfig::HTTPLIB nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(stylc_live_tests PRIVATE stylc_style_runtime PkgConfig::HTTPLIB nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(stylc_live_tests PRIVATE STYLRUN_BIN="$<TARGET_FILE:stylrun>" STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The page's painting runs stylfit (fit/), built beside stylrun.
 add_dependencies(stylc_live_tests stylrun stylfit)

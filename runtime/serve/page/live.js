@@ -13,6 +13,15 @@ const diagnostics = document.getElementById("diagnostics");
 const statusLine = document.getElementById("status");
 
 let inFlight = false, wanted = false;
+// A new state is announced to edit.js and paint.js (the "stylc-state" event) once its image is on
+// the canvas, or at once when there is no image to wait for: the image comes first.
+let announce = null;
+function announceState() {
+  if (!announce) return;
+  const s = announce;
+  announce = null;
+  document.dispatchEvent(new CustomEvent("stylc-state", { detail: s }));
+}
 
 function query() {
   const q = new URLSearchParams({ az: live.camera.azimuth.toFixed(3), el: live.camera.elevation.toFixed(3) });
@@ -33,11 +42,13 @@ async function requestFrame() {
   wanted = false;
   try {
     const t0 = performance.now();
-    const res = await fetch("/frame?" + query(), { cache: "no-store" });
+    const res = await fetch("/frame?deflate=1&" + query(), { cache: "no-store" });
     if (!res.ok) throw new Error(await res.text());
     const t1 = performance.now();
     const version = Number(res.headers.get("X-Stylc-Version"));
-    const bytes = new Uint8ClampedArray(await res.arrayBuffer());
+    // Deflated on the server, inflated here: a tenth of the bytes through the browser's processes.
+    const body = res.headers.get("X-Stylc-Encoding") === "deflate" ? new Response(res.body.pipeThrough(new DecompressionStream("deflate"))) : res;
+    const bytes = new Uint8ClampedArray(await body.arrayBuffer());
     const t2 = performance.now();
     const { width, height } = live.state;
     if (bytes.length !== width * height * 4) throw new Error("a frame of " + bytes.length + " bytes");
@@ -49,6 +60,7 @@ async function requestFrame() {
     live.drawn += 1;
     if (!(version in live.drawnAt)) live.drawnAt[version] = Date.now();
     live.error = null;
+    announceState();
   } catch (e) {
     live.error = String(e);
     statusLine.textContent = "frame: " + live.error;
@@ -191,8 +203,9 @@ function showState(s) {
   }
   diagnostics.textContent = s.ok ? "" : s.diagnostics;
   statusLine.textContent = s.style + ", version " + s.version + (s.ok ? "" : s.good ? ": errors, showing the last good image" : ": errors");
-  requestFrame();
-  document.dispatchEvent(new CustomEvent("stylc-state", { detail: s }));
+  announce = s;
+  if (s.good) requestFrame();
+  else announceState();
 }
 
 async function poll() {

@@ -2,6 +2,7 @@
 
 #include <httplib.h>
 #include <malloc.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <atomic>
@@ -376,6 +377,25 @@ class LiveServer {
     return true;
   }
 
+  // zlib's deflate (RFC 1950) of a frame, for a page that asks (`deflate=1`) and inflates it with
+  // the browser's DecompressionStream: fewer bytes through the browser's processes. Level 1: a
+  // 512x512 frame of bands and background goes from 1 MiB to about 60 KiB in 3 ms (run-length
+  // matching alone kept 430 KiB, and took longer).
+  static std::optional<std::string> deflated(const std::string& bytes) {
+    z_stream z{};
+    if (deflateInit2(&z, 1, Z_DEFLATED, 15, 8, Z_DEFAULT_STRATEGY) != Z_OK) return std::nullopt;
+    std::string out(deflateBound(&z, bytes.size()), '\0');
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+    z.avail_in = static_cast<uInt>(bytes.size());
+    z.next_out = reinterpret_cast<Bytef*>(out.data());
+    z.avail_out = static_cast<uInt>(out.size());
+    const int done = deflate(&z, Z_FINISH);
+    out.resize(z.total_out);
+    deflateEnd(&z);
+    if (done != Z_STREAM_END) return std::nullopt;
+    return out;
+  }
+
   // RGBA floats as an RGBA8 target stores them, by the runtime's own encoder (stylrun -o's too).
   static std::string rgba8(const FloatImage& img) {
     std::string bytes(img.pixels.size(), '\0');
@@ -408,6 +428,12 @@ class LiveServer {
       const FloatImage color = renderer_->color();
       const auto read = Clock::now();
       std::string bytes = rgba8(color);
+      if (req.get_param_value("deflate") == "1") {
+        auto z = deflated(bytes);
+        if (!z) throw Error("cannot deflate the frame");
+        bytes = std::move(*z);
+        res.set_header("X-Stylc-Encoding", "deflate");
+      }
       const auto encoded = Clock::now();
       auto ms = [](Clock::time_point a, Clock::time_point b) { return std::to_string(std::chrono::duration<double, std::milli>(b - a).count()); };
       res.set_header("X-Stylc-Version", std::to_string(version));

@@ -9,6 +9,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -198,6 +199,16 @@ TEST(LiveServer, AFrameIsStylrunsImageOfTheSameView) {
   EXPECT_EQ(differ, 0);
   EXPECT_GT(covered, 96 * 80 / 10);
   EXPECT_NE(frame(s), bytes) << "the camera and light the request names are used";
+  // Deflated on request (the page's frames): the same bytes once inflated.
+  auto z = c.Get("/frame?deflate=1&" + q.str());
+  ASSERT_TRUE(z && z->status == 200);
+  EXPECT_EQ(z->get_header_value("X-Stylc-Encoding"), "deflate");
+  EXPECT_LT(z->body.size(), bytes.size() / 4);
+  std::string inflated(bytes.size(), '\0');
+  uLongf size = inflated.size();
+  ASSERT_EQ(uncompress(reinterpret_cast<Bytef*>(inflated.data()), &size, reinterpret_cast<const Bytef*>(z->body.data()), z->body.size()), Z_OK);
+  EXPECT_EQ(size, bytes.size());
+  EXPECT_EQ(inflated, bytes);
 }
 
 TEST(LiveServer, AnEditShowsAndABrokenFileShowsItsDiagnosticsOverTheLastGoodImage) {
