@@ -181,6 +181,25 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
           if (cand.thickness >= 0) sel.thickness = cand.thickness;
         }
       }
+    // The base and the layer over it in the other order, with each blend for the new upper
+    // one: a rim screened over a ramp and a ramp over a rim can agree on the painted views.
+    for (Blend blend : {Blend::normal, Blend::screen, Blend::multiply}) {
+      std::vector<FittedLayer> trial = sel.layers;
+      std::swap(trial[0].candidate, trial[1].candidate);
+      trial[1].blend = blend;
+      // The upper layer starts from nothing (all unknowns 0 is transparent, black screened or
+      // white multiplied: no change), with as many unknowns as its blend has.
+      trial[1].map = MapModel{};
+      trial[1].map.m = blend == Blend::normal ? 4 : 3;
+      trial[1].map.positions = {0.0};
+      trial[1].map.values.assign(trial[1].map.m, 0.0);
+      const double cv = backfit(trial, obs);
+      if (cv < 0.95 * best) {
+        best = cv;
+        trial.back().cv_rmse = std::sqrt(cv);
+        sel.layers = trial;
+      }
+    }
   }
   return sel;
 }
