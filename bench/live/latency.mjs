@@ -15,7 +15,7 @@ import { launchBrowser, root, save, startServer } from "../../runtime/serve/tool
 
 const args = process.argv.slice(2);
 const opt = (name, fallback) => (args.includes(name) ? args[args.indexOf(name) + 1] : fallback);
-const repeats = Number(opt("--repeats", "7"));
+const repeats = Number(opt("--repeats", "15"));
 const out = opt("--out", "");
 const source = await readFile(path.join(root, "bench/cost/artist-two-layer.yaml"), "utf8");
 

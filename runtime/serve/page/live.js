@@ -15,12 +15,13 @@ const statusLine = document.getElementById("status");
 let inFlight = false, wanted = false;
 // A new state is announced to edit.js and paint.js (the "stylc-state" event) once its image is on
 // the canvas, or at once when there is no image to wait for: the image comes first.
-let announce = null;
+let announce = null, announced = () => {};
 function announceState() {
   if (!announce) return;
   const s = announce;
   announce = null;
   document.dispatchEvent(new CustomEvent("stylc-state", { detail: s }));
+  announced();
 }
 
 function query() {
@@ -215,7 +216,13 @@ async function poll() {
       const res = await fetch("/state" + after, { cache: "no-store" });
       if (!res.ok) throw new Error(await res.text());
       const s = await res.json();
-      if (!live.state || s.version !== live.state.version) showState(s);
+      if (!live.state || s.version !== live.state.version) {
+        // The next long poll waits for this version's image (at most a second): a request
+        // beside the frame's slowed its body down in the browser.
+        const drawn = new Promise((ok) => { announced = ok; setTimeout(ok, 1000); });
+        showState(s);
+        await drawn;
+      }
     } catch (e) {
       statusLine.textContent = "disconnected: " + e;
       await new Promise((ok) => setTimeout(ok, 1000));
