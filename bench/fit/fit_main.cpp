@@ -366,25 +366,21 @@ int main(int argc, char** argv) {
           met[4] += e_ok, ++total[4];
           rows_e.push_back({meshes[m], std::to_string(count), db(lights), db(cap_psnr), db(lights - cap_psnr), e_ok ? "met" : "**not met**"});
 
-          // B: noise sigma 0.03 and a 1-pixel blur, against the clean render.
-          std::vector<stylfit::Sample> noisy = samples;
-          for (size_t i = 0; i < noisy.size(); ++i) noisy[i].painting = blur_and_noise(samples[i].painting, 0.03, 7 + i);
-          stylc::CompileResult fb;
-          const stylfit::FitResult rb = b.fit(noisy, &fb);
-          const auto hb = b.held_out(gt, fb);
-          const bool b_ok = std::min(hb.first, hb.second) >= 32;
-          met[1] += b_ok, ++total[1];
-          rows_b.push_back({meshes[m], truth.name, std::to_string(count), behaviors(rb), db(hb.first), db(hb.second), b_ok ? "met" : "**not met**"});
-
+          // B and C: the samples' paintings changed, the fit against the clean render.
+          auto perturbed = [&](auto perturb, int which, std::vector<std::vector<std::string>>& rows) {
+            std::vector<stylfit::Sample> changed = samples;
+            for (size_t i = 0; i < changed.size(); ++i) changed[i].painting = perturb(samples[i].painting, i);
+            stylc::CompileResult fitted;
+            const stylfit::FitResult r = b.fit(changed, &fitted);
+            const auto h = b.held_out(gt, fitted);
+            const bool ok = std::min(h.first, h.second) >= 32;
+            met[which] += ok, ++total[which];
+            rows.push_back({meshes[m], truth.name, std::to_string(count), behaviors(r), db(h.first), db(h.second), ok ? "met" : "**not met**"});
+          };
+          // B: noise sigma 0.03 and a 1-pixel blur.
+          perturbed([](const stylrun::FloatImage& p, size_t i) { return blur_and_noise(p, 0.03, 7 + i); }, 1, rows_b);
           // C: strokes over 5 % of the object.
-          std::vector<stylfit::Sample> sparse = samples;
-          for (size_t i = 0; i < sparse.size(); ++i) sparse[i].painting = strokes(samples[i].painting, 0.05, 11 + i);
-          stylc::CompileResult fc;
-          const stylfit::FitResult rc = b.fit(sparse, &fc);
-          const auto hc = b.held_out(gt, fc);
-          const bool c_ok = std::min(hc.first, hc.second) >= 32;
-          met[2] += c_ok, ++total[2];
-          rows_c.push_back({meshes[m], truth.name, std::to_string(count), behaviors(rc), db(hc.first), db(hc.second), c_ok ? "met" : "**not met**"});
+          perturbed([](const stylrun::FloatImage& p, size_t i) { return strokes(p, 0.05, 11 + i); }, 2, rows_c);
 
           // F: a cast shadow painted into the samples.
           std::vector<stylfit::Sample> shadowed = samples;
