@@ -129,12 +129,12 @@ EditAnswer style_source(const std::string& style_path) {
 
 namespace {
 
-// The write both kinds of change share: `change` makes the new text from the current one (or
-// fails with an answer), and it is written only if the file holds the text `base` names, read
-// again right before the rename; `backup` also keeps the old text as STYLE.yaml~.
 // One write at a time (of either kind): each starts from the file the previous one wrote.
 std::mutex one_write_at_a_time;
 
+// The write both kinds of change share: `change` makes the new text from the current one (or
+// fails with an answer), and it is written only if the file holds the text `base` names, read
+// again right before the rename; `backup` also keeps the old text as STYLE.yaml~.
 template <class Change>
 EditAnswer write_if_unchanged(const std::string& style_path, const std::string& base, bool backup, Change change) {
   std::lock_guard<std::mutex> lock(one_write_at_a_time);
@@ -169,7 +169,7 @@ EditAnswer edit_style_file(const std::string& style_path, const std::string& req
   std::string error;
   const auto edit = parse_edit(request, error);
   if (!edit) return fail(400, error);
-  return write_if_unchanged(style_path, *base, false, [&](const std::string& text, std::optional<std::string>& out) {
+  return write_if_unchanged(style_path, base->get<std::string>(), false, [&](const std::string& text, std::optional<std::string>& out) {
     out = stylc::apply_style_edit(text, *edit, error);
     return fail(400, fs::path(style_path).filename().string() + ": " + error);
   });
