@@ -5,7 +5,8 @@
 // window.stylcEdit is what the tests read.
 "use strict";
 
-const edit = window.stylcEdit = { source: null, written: 0, refused: null, error: null, loading: null };
+// written: edits written; lastBase: the text the last one left; loaded: the text the controls show.
+const edit = window.stylcEdit = { source: null, written: 0, lastBase: null, loaded: null, refused: null, error: null, loading: null };
 const editor = document.getElementById("editor");
 const editStatus = document.getElementById("edit-status");
 const kBlends = ["normal", "multiply", "screen", "overlay", "add"];
@@ -19,9 +20,11 @@ async function send(change) {
     const answer = await res.json();
     if (res.ok) {
       edit.source.base = answer.base;
+      edit.lastBase = answer.base;
       edit.written += 1;
       edit.refused = null;
       editStatus.textContent = "written into the file";
+      loadSource();  // the controls of the text just written (a load begun before it is dropped)
     } else {
       edit.refused = answer.error;
       editStatus.textContent = "not written: " + answer.error;
@@ -119,10 +122,13 @@ function render(source) {
 
 // The file as written now; loaded on every new version (an edit, or a save in an editor).
 async function loadSource() {
+  const writes = edit.written;
   const loading = edit.loading = (async () => {
     const res = await fetch("/source", { cache: "no-store" });
     const source = await res.json();
-    if (loading !== edit.loading) return;  // a newer load started
+    // A newer load started, or an edit was written meanwhile (this text may be from before it;
+    // send() starts a load of its own after each write).
+    if (loading !== edit.loading || writes !== edit.written) return;
     if (!res.ok) {
       edit.source = null;
       editStatus.textContent = "no edits until the file parses: " + source.error;
@@ -130,6 +136,7 @@ async function loadSource() {
       return;
     }
     edit.source = source;
+    edit.loaded = source.base;
     render(source);
   })();
   try {

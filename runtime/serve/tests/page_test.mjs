@@ -218,8 +218,7 @@ test("edits in the page are written into the file and shown", () => withPage("st
                 what + ": the new frame");
     await page.waitForTimeout(100);
     assert.ok(await image() !== before, what + " changed nothing in the image");
-    await until(page, () => window.stylcEdit.loading !== null, null, "the editor");
-    await page.evaluate(() => window.stylcEdit.loading);
+    await until(page, () => window.stylcEdit.loaded === window.stylcEdit.lastBase, null, "the editor of the edited text");
   }
 
   await step("dragging a stop", () => dragStop(page, "bands", 1, 20), (t) => t.replace("[0.55, '#6080c0']", "[0.628, '#6080c0']"));  // 20 px of a 256 px track
@@ -282,8 +281,7 @@ layers:
   await until(page, () => window.stylcLive.drawn > 0 && window.stylcEdit.source, null, "the first image and its editor");
   const written = async (n, what) => {
     await until(page, (k) => window.stylcEdit.written >= k, n, what);
-    await until(page, () => window.stylcEdit.source && window.stylcEdit.loading, null, "the editor");
-    await page.evaluate(() => window.stylcEdit.loading);
+    await until(page, () => window.stylcEdit.loaded === window.stylcEdit.lastBase, null, "the editor of the edited text");
   };
   // The page: the terminator's band a little later, the hot spot warmer.
   await dragStop(page, "tones", 1, 8);
@@ -300,7 +298,6 @@ layers:
   await save(style, text);
   await until(page, (v) => window.stylcLive.version > v && window.stylcEdit.source && window.stylcEdit.source.layers.length === 2,
               before, "the rim");
-  await page.evaluate(() => window.stylcEdit.loading);
   // The page: the rim screened over the tones at 60 %.
   await page.locator(".layer-edit .blend").nth(1).selectOption("screen");
   await written(3, "the blend");
