@@ -45,7 +45,9 @@ options:
                            output): orbit the camera and drag the lights with the mouse; each
                            save of STYLE.yaml or an image it reads shows at once, or its
                            diagnostics over the last good image; the page's edits (stops,
-                           colours, blend, opacity, order) are written into STYLE.yaml
+                           colours, blend, opacity, order) are written into STYLE.yaml, and
+                           strokes painted in it are fitted by stylfit into a style that
+                           replaces it (the old text kept as STYLE.yaml~)
                            (default size 512x512, at most 1024x1024; docs/live.md)
   --port P                 with --serve: the port (default: any free one)
   --validate               compare with the CPU reference; exit 1 above the tolerance

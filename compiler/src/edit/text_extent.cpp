@@ -141,7 +141,7 @@ std::optional<Insertion> mapping_insertion(const Source& src, const SNode& map) 
     const auto value = value_extent(src, e->second);
     if (!value || e->second.span.line != key.span.line) continue;
     // The value must end on the key's line, with only a comment after it.
-    const size_t eol = t.find('\n', begin < value->begin ? value->begin : begin);
+    const size_t eol = t.find('\n', value->begin);
     const size_t line_end = eol == std::string::npos ? t.size() : eol;
     if (value->end > line_end) continue;
     const std::string_view rest = std::string_view(t).substr(value->end, line_end - value->end);
