@@ -130,12 +130,14 @@ async function loadSource() {
     // send() starts a load of its own after each write).
     if (loading !== edit.loading || writes !== edit.written) return;
     if (!res.ok) {
-      edit.source = null;
+      edit.source = edit.loaded = null;
       editStatus.textContent = "no edits until the file parses: " + source.error;
       editor.replaceChildren();
       return;
     }
     edit.source = source;
+    // The same text as the controls show: kept as they are (a stop's open colour picker too).
+    if (source.base === edit.loaded) return;
     edit.loaded = source.base;
     render(source);
   })();
