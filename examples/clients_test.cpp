@@ -117,7 +117,11 @@ TEST_P(ClientTest, MatchesStylrun) {
   const std::string mode_flag = " --mode " + mode + quality_flags(client, style);
   std::vector<std::string> meshes = {"builtin:knot"};
   const fs::path shared = fs::path(STYLC_SOURCE_DIR) / ".." / "shared" / "meshes" / "suzanne.gltf";
-  if (fs::exists(shared)) meshes.push_back(shared.string());
+  if (fs::exists(shared))
+    meshes.push_back(shared.string());
+  else
+    std::cout << "skipped: the comparison on suzanne (the shared meshes are not beside the checkout: no " << shared
+              << ")\n";
   const Process compiled = run(std::string(STYLC_BINARY) + " " + source + " --target " + client.target + mode_flag +
                                " -o " + (dir / ("style" + std::string(client.extension))).string());
   ASSERT_EQ(compiled.status, 0) << compiled.out;

@@ -91,38 +91,43 @@ TEST(StyleReference, ParsesTheGrammarOfTheDocs) {
 }
 
 // The corpus, each style the reference covers: 99.9 % of the covered pixels within 2/255 of the
-// reference's range (measured: 34 styles on two meshes, all within but one pixel of one
+// reference's range (measured: 34 styles on each mesh, all within but one pixel of one
 // generated style, 6.1/255). The margin is for what the +-1e-4 range does not bracket: a
 // parameter carried through two steep maps (that style: a 1000-texel ramp into a constant map).
-TEST(StyleReference, StylrunAgreesWithTheStyleEvaluatedFromItsFile) {
+// At least 30 styles must be covered on each mesh, so a reference that stops covering styles fails.
+void check_corpus_on(const std::string& mesh) {
   const fs::path dir = fs::temp_directory_path() / ("style-reference-" + std::to_string(getpid()));
   fs::create_directories(dir);
-  std::vector<std::string> meshes = {"builtin:knot"};
-  const fs::path suzanne = fs::path(STYLC_SOURCE_DIR) / ".." / "shared" / "meshes" / "suzanne.gltf";
-  if (fs::exists(suzanne)) meshes.push_back(suzanne.string());
   int checked = 0, not_covered = 0;
   for (const fs::path& style : style_corpus()) {
-    for (const std::string& mesh : meshes) {
-      std::string skipped;
-      const Agreement a = compare(style, mesh, dir, skipped);
-      if (!skipped.empty()) {
-        std::cout << style.filename().string() << ": not covered: " << skipped << "\n";
-        ++not_covered;
-        break;
-      }
-      ++checked;
-      const double fraction = a.covered ? static_cast<double>(a.within) / a.covered : 0;
-      std::cout << style.filename().string() << " on " << fs::path(mesh).filename().string() << ": " << 100 * fraction
-                << " % of " << a.covered << " pixels within 2/255, worst " << a.worst * 255 << "/255 at (" << a.worst_x
-                << ", " << a.worst_y << ")\n";
-      EXPECT_GT(a.covered, 1000u) << style;
-      EXPECT_GE(fraction, 0.999) << style << " on " << mesh << ": worst " << a.worst * 255 << "/255 at (" << a.worst_x
-                                 << ", " << a.worst_y << ")";
+    std::string skipped;
+    const Agreement a = compare(style, mesh, dir, skipped);
+    if (!skipped.empty()) {
+      std::cout << style.filename().string() << ": not covered: " << skipped << "\n";
+      ++not_covered;
+      continue;
     }
+    ++checked;
+    const double fraction = a.covered ? static_cast<double>(a.within) / a.covered : 0;
+    std::cout << style.filename().string() << " on " << fs::path(mesh).filename().string() << ": " << 100 * fraction
+              << " % of " << a.covered << " pixels within 2/255, worst " << a.worst * 255 << "/255 at (" << a.worst_x
+              << ", " << a.worst_y << ")\n";
+    EXPECT_GT(a.covered, 1000u) << style;
+    EXPECT_GE(fraction, 0.999) << style << " on " << mesh << ": worst " << a.worst * 255 << "/255 at (" << a.worst_x
+                               << ", " << a.worst_y << ")";
   }
-  std::cout << checked << " style and mesh pairs checked, " << not_covered << " styles not covered yet\n";
-  EXPECT_GE(checked, 60);
+  std::cout << checked << " styles checked on " << mesh << ", " << not_covered << " not covered yet\n";
+  EXPECT_GE(checked, 30);
   fs::remove_all(dir);
+}
+
+TEST(StyleReference, StylrunAgreesWithTheStyleEvaluatedFromItsFile) { check_corpus_on("builtin:knot"); }
+
+// The same on a real mesh, read from ../shared beside the checkout: skipped (and said) without it.
+TEST(StyleReference, StylrunAgreesWithTheStyleEvaluatedFromItsFileOnSuzanne) {
+  const fs::path suzanne = fs::path(STYLC_SOURCE_DIR) / ".." / "shared" / "meshes" / "suzanne.gltf";
+  if (!fs::exists(suzanne)) GTEST_SKIP() << "the shared meshes are not beside the checkout: no " << suzanne;
+  check_corpus_on(suzanne.string());
 }
 
 }  // namespace

@@ -58,7 +58,10 @@ class ForwardTest : public testing::TestWithParam<std::string> {};
 
 TEST_P(ForwardTest, MatchesDeferredOnCoveredPixels) {
   std::vector<std::string> meshes = {"builtin:knot"};
-  if (std::filesystem::exists(mesh_dir())) meshes.push_back((mesh_dir() / "suzanne.gltf").string());
+  if (std::filesystem::exists(mesh_dir()))
+    meshes.push_back((mesh_dir() / "suzanne.gltf").string());
+  else
+    std::cout << "skipped: the comparison on suzanne.gltf (no shared meshes at " << mesh_dir() << ")\n";
   for (const std::string& mesh : meshes) {
     const Rendered deferred = render(compile_file(GetParam()), mesh, 128);
     const Rendered forward = render(compile_file(GetParam(), stylc::ShadingMode::Forward), mesh, 128);
@@ -113,7 +116,10 @@ TEST_P(CurvatureEstimatorTest, ValidatesAndMatchesAcrossModes) {
   const std::string style = "stylc: 1\nparams: { curvature_scale: 0.1 }\nquality: { curvature_estimator: " + GetParam() +
                             " }\nlayers:\n  - behavior: curvature\n";
   std::vector<std::string> meshes = {"builtin:knot"};
-  if (std::filesystem::exists(mesh_dir())) meshes.push_back((mesh_dir() / "spot.gltf").string());
+  if (std::filesystem::exists(mesh_dir()))
+    meshes.push_back((mesh_dir() / "spot.gltf").string());
+  else
+    std::cout << "skipped: the comparison on spot.gltf (no shared meshes at " << mesh_dir() << ")\n";
   for (const std::string& mesh : meshes) {
     Rendered deferred = render(compile_text(style), mesh, 128);
     const ValidationReport report = validate(*deferred.renderer, deferred.compiled, deferred.frame, 2.0 / 255.0);
