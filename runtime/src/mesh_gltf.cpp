@@ -21,12 +21,6 @@ namespace {
 
 using gltf::AccessorReader;
 
-// Required extensions that do not change geometry, or that this loader handles itself
-// (KHR_mesh_quantization: integer attributes, converted by AccessorReader::floats).
-bool extension_supported(const std::string& name) {
-  return name == "KHR_mesh_quantization" || name == "KHR_texture_transform" || name.rfind("KHR_materials_", 0) == 0;
-}
-
 glm::mat4 local_transform(const tinygltf::Node& node) {
   if (node.matrix.size() == 16) {
     glm::dmat4 m;
@@ -157,11 +151,18 @@ class SceneReader {
   }
 
   std::vector<int> root_nodes() const {
+    // A "scene" naming no scene is an error, not the first scene: it would draw another model.
+    if (model_.defaultScene < -1 || (model_.defaultScene >= 0 && static_cast<size_t>(model_.defaultScene) >= model_.scenes.size()))
+      reader_.fail("scene: " + std::to_string(model_.defaultScene) + " is out of range (" + std::to_string(model_.scenes.size()) +
+                   " scene(s))");
     if (!model_.scenes.empty()) {
-      const int scene = model_.defaultScene >= 0 && static_cast<size_t>(model_.defaultScene) < model_.scenes.size()
-                            ? model_.defaultScene
-                            : 0;
-      return model_.scenes[scene].nodes;
+      const size_t scene = model_.defaultScene >= 0 ? static_cast<size_t>(model_.defaultScene) : 0;
+      const std::vector<int>& nodes = model_.scenes[scene].nodes;
+      for (size_t i = 0; i < nodes.size(); ++i)
+        if (nodes[i] < 0 || static_cast<size_t>(nodes[i]) >= model_.nodes.size())
+          reader_.fail("scenes[" + std::to_string(scene) + "].nodes[" + std::to_string(i) + "]: node " + std::to_string(nodes[i]) +
+                       " is out of range (" + std::to_string(model_.nodes.size()) + " node(s))");
+      return nodes;
     }
     std::vector<bool> is_child(model_.nodes.size(), false);
     for (const tinygltf::Node& node : model_.nodes)
@@ -208,6 +209,11 @@ class SceneReader {
       const std::string name = "mesh " + std::to_string(mesh_index) + (mesh.name.empty() ? "" : " '" + mesh.name + "'") +
                                " primitive " + std::to_string(p);
       if (!mode) reader_.fail(name + " has the unknown mode " + std::to_string(prim.mode));
+      // A missing material would silently lose its doubleSided: the back faces would not be drawn.
+      if (prim.material < -1 || (prim.material >= 0 && static_cast<size_t>(prim.material) >= model_.materials.size()))
+        reader_.fail("meshes[" + std::to_string(mesh_index) + "].primitives[" + std::to_string(p) + "].material: " +
+                     std::to_string(prim.material) + " is out of range (" + std::to_string(model_.materials.size()) +
+                     " material(s))");
       if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP && prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
         if (skipped_.insert(static_cast<int64_t>(mesh_index) << 32 | static_cast<int64_t>(p)).second) {
           if (skipped_.size() <= kMaxWarnings) warnings_.push_back(name + " is skipped: its mode " + mode + " has no surface to shade");
@@ -378,10 +384,7 @@ class SceneReader {
 
 Mesh load_gltf(const std::filesystem::path& path, const MeshOptions& options) {
   const std::string what = "glTF file " + path.string();
-  const tinygltf::Model model = gltf::read_model(path, what);
-  for (const std::string& ext : model.extensionsRequired) {
-    if (!extension_supported(ext)) throw Error(what + ": requires the unsupported glTF extension " + ext);
-  }
+  const tinygltf::Model model = gltf::read_model(path, what);  // refuses unsupported required extensions
   Mesh mesh = SceneReader(model, what, options).read();
   finish_mesh(mesh, what);
   return mesh;

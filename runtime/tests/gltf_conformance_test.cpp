@@ -143,6 +143,58 @@ TEST(GltfHostile, HugeCountsAreRefusedBeforeAllocating) {
   EXPECT_NE(e.find("larger than 16777216 vertices"), std::string::npos) << e;
 }
 
+// Files that load into a wrong mesh unless refused (issue #26): each error names the file and
+// the JSON path that is wrong.
+TEST(GltfHostile, InvalidIndicesAndStridesAreLocatedErrorsNotWrongMeshes) {
+  TempDir dir;
+  const std::string mesh = R"("nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)";
+  // byteStride 4 under a 12-byte VEC3: each position would overlap the next.
+  const auto stride = write_gltf(dir, R"("scenes":[{"nodes":[0]}],)" + mesh + R"("bufferViews":[{"buffer":0,"byteLength":36,"byteStride":4}],
+    "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}])", bytes(kTriangle), "stride.gltf");
+  std::string e = error_of(stride);
+  EXPECT_NE(e.find("stride.gltf: accessors[0].bufferView"), std::string::npos) << e;
+  EXPECT_NE(e.find("bufferViews[0].byteStride 4 is less than the accessor's element size, 12 bytes"), std::string::npos) << e;
+  // The element size itself is a valid stride.
+  const auto tight = write_gltf(dir, R"("scenes":[{"nodes":[0]}],)" + mesh + R"("bufferViews":[{"buffer":0,"byteLength":36,"byteStride":12}],
+    "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}])", bytes(kTriangle), "tight.gltf");
+  EXPECT_EQ(load_gltf(tight).triangle_count(), 1u);
+
+  // "scene": 1 of one scene drew scene 0.
+  const auto scene = write_gltf(dir, R"("scene":1,"scenes":[{"nodes":[0]}],)" + mesh + kTriangleParts, bytes(kTriangle), "scene.gltf");
+  e = error_of(scene);
+  EXPECT_NE(e.find("scene.gltf: scene: 1 is out of range (1 scene(s))"), std::string::npos) << e;
+  const auto root = write_gltf(dir, R"("scenes":[{"nodes":[0,5]}],)" + mesh + kTriangleParts, bytes(kTriangle), "root.gltf");
+  e = error_of(root);
+  EXPECT_NE(e.find("root.gltf: scenes[0].nodes[1]: node 5 is out of range (1 node(s))"), std::string::npos) << e;
+
+  // Material 3 of one: its doubleSided was silently lost.
+  const auto material = write_gltf(dir, R"("scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],"materials":[{"doubleSided":true}],
+    "meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0},{"attributes":{"POSITION":0},"material":3}]}],)" +
+                                       kTriangleParts, bytes(kTriangle), "material.gltf");
+  e = error_of(material);
+  EXPECT_NE(e.find("material.gltf: meshes[0].primitives[1].material: 3 is out of range (1 material(s))"), std::string::npos) << e;
+}
+
+// A meshopt file's fallback buffer has no uri, which tinygltf reports as such; the reason to give
+// is the extension, and what stylrun reads instead.
+TEST(GltfHostile, CompressedFilesNameTheirExtension) {
+  TempDir dir;
+  for (const char* ext : {"EXT_meshopt_compression", "KHR_meshopt_compression"}) {
+    const std::string name = std::string(ext) + ".gltf";
+    test::write_file(dir / name, R"({"asset":{"version":"2.0"},"extensionsUsed":[")" + std::string(ext) +
+                                     R"("],"extensionsRequired":[")" + ext + R"("],
+      "buffers":[{"byteLength":36,"extensions":{")" + ext + R"(":{"fallback":true}}}],
+      "bufferViews":[{"buffer":0,"byteLength":36,"extensions":{")" + ext + R"(":{"buffer":0,"byteLength":36,"byteStride":12,"count":3,"mode":"ATTRIBUTES"}}}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],
+      "scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}]})");
+    const std::string e = error_of(dir / name);
+    EXPECT_NE(e.find(name + ": extensionsRequired[0]: requires the unsupported glTF extension " + ext), std::string::npos) << e;
+    EXPECT_NE(e.find("compressed geometry"), std::string::npos) << e;
+    EXPECT_NE(e.find("supports KHR_mesh_quantization, KHR_texture_transform and KHR_materials_*"), std::string::npos) << e;
+    EXPECT_EQ(e.find("uri"), std::string::npos) << e;  // not tinygltf's message
+  }
+}
+
 TEST(GltfFeatures, SparseAccessorsApplyOverTheirBaseOrOverZeros) {
   TempDir dir;
   // Base: the triangle. Sparse: vertex 2 becomes (0, 2, 0). uint16 index 2, then one VEC3.

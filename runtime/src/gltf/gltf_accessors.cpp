@@ -88,6 +88,12 @@ void AccessorReader::visit(const tinygltf::Accessor& acc, const std::string& sem
   if (acc.bufferView >= 0) {  // else: the spec's zeros, which the caller's vector already holds
     const size_t view_stride =
         static_cast<size_t>(acc.bufferView) < model_.bufferViews.size() ? model_.bufferViews[acc.bufferView].byteStride : 0;
+    // A stride below the element would read each element overlapping the next: a wrong mesh, not
+    // an error tinygltf reports (it checks only 4 <= byteStride <= 252).
+    if (view_stride != 0 && view_stride < element_size)
+      fail("accessors[" + std::to_string(&acc - model_.accessors.data()) + "].bufferView (" + semantic + "): bufferViews[" +
+           std::to_string(acc.bufferView) + "].byteStride " + std::to_string(view_stride) +
+           " is less than the accessor's element size, " + std::to_string(element_size) + " bytes");
     const size_t stride = view_stride ? view_stride : element_size;
     const unsigned char* base = range(acc.bufferView, acc.byteOffset, acc.count, element_size, stride, semantic);
     if constexpr (!std::is_null_pointer_v<std::decay_t<Fn>>)

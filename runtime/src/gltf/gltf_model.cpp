@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 
 #include "stylrun/error.h"
 
@@ -93,6 +94,36 @@ std::pair<const char*, size_t> json_text(const std::vector<unsigned char>& bytes
   return {text + 20, length};
 }
 
+// Required extensions that do not change geometry, or that this loader handles itself
+// (KHR_mesh_quantization: integer attributes, converted by AccessorReader::floats).
+bool extension_supported(const std::string& name) {
+  return name == "KHR_mesh_quantization" || name == "KHR_texture_transform" || name.rfind("KHR_materials_", 0) == 0;
+}
+
+void check_required_extensions(const std::vector<std::string>& required, const std::string& what) {
+  for (size_t i = 0; i < required.size(); ++i) {
+    if (extension_supported(required[i])) continue;
+    const bool compressed = required[i] == "EXT_meshopt_compression" || required[i] == "KHR_meshopt_compression" ||
+                            required[i] == "KHR_draco_mesh_compression";
+    throw Error(what + ": extensionsRequired[" + std::to_string(i) + "]: requires the unsupported glTF extension " +
+                required[i] + (compressed ? " (compressed geometry, which stylrun does not decode)" : "") +
+                "; stylrun supports KHR_mesh_quantization, KHR_texture_transform and KHR_materials_* as required "
+                "extensions: write the file without the others");
+  }
+}
+
+// The JSON's extensionsRequired when tinygltf refused the file: a compressed file fails in
+// tinygltf for what the extension does (a meshopt fallback buffer has no uri), and the
+// extension is the reason to give. Empty when the JSON itself does not parse.
+std::vector<std::string> required_extensions(const char* text, size_t size) {
+  const nlohmann::json j = nlohmann::json::parse(text, text + size, nullptr, false);
+  std::vector<std::string> out;
+  if (!j.is_object() || !j.contains("extensionsRequired") || !j["extensionsRequired"].is_array()) return out;
+  for (const nlohmann::json& e : j["extensionsRequired"])
+    if (e.is_string()) out.push_back(e.get<std::string>());
+  return out;
+}
+
 }  // namespace
 
 int json_depth(const char* text, size_t size, int limit) {
@@ -148,9 +179,11 @@ tinygltf::Model read_model(const fs::path& path, const std::string& what) {
     throw Error(what + ": cannot parse: " + e.what());
   }
   if (!ok) {
+    check_required_extensions(required_extensions(text, size), what);
     while (!err.empty() && err.back() == '\n') err.pop_back();
     throw Error(what + ": cannot parse: " + (err.empty() ? std::string("unknown error") : err));
   }
+  check_required_extensions(model.extensionsRequired, what);
   return model;
 }
 

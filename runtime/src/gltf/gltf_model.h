@@ -2,8 +2,10 @@
 // Reading a .gltf or .glb file into tinygltf's model, as a hostile file would be read: the file
 // and every buffer it names must be regular files of at most kMaxGltfFileBytes inside the
 // mesh's folder, and the JSON may nest at most kMaxGltfJsonDepth deep (tinygltf converts
-// `extras` recursively, so depth is stack). Nothing else is checked here: indices, offsets and
-// counts are checked where they are used (gltf_accessors.h, mesh_gltf.cpp).
+// `extras` recursively, so depth is stack), and every required extension must be one the loader
+// supports (named, with what is supported, even where tinygltf fails first, as on a meshopt
+// file's fallback buffer). Nothing else is checked here: indices, offsets and counts are checked
+// where they are used (gltf_accessors.h, mesh_gltf.cpp).
 #include <cstdint>
 #include <filesystem>
 #include <string>
