@@ -15,6 +15,13 @@ struct ContextDeleter {
 
 }  // namespace
 
+std::string ShaderVariable::type_name() const {
+  std::string base = is_float ? "" : "non-float ";
+  if (columns > 1) base += "mat" + std::to_string(columns) + (vecsize == columns ? "" : "x" + std::to_string(vecsize));
+  else base += vecsize == 1 ? "float" : "vec" + std::to_string(vecsize);
+  return base + (array ? "[]" : "");
+}
+
 ShaderInterface reflect_fragment_shader(const std::vector<uint32_t>& spirv, const std::string& what) {
   spvc_context raw = nullptr;
   if (spvc_context_create(&raw) != SPVC_SUCCESS) throw Error(what + ": cannot start SPIR-V reflection");
@@ -58,12 +65,19 @@ ShaderInterface reflect_fragment_shader(const std::vector<uint32_t>& spirv, cons
                                    SPVC_RESOURCE_TYPE_SEPARATE_SAMPLERS, SPVC_RESOURCE_TYPE_SUBPASS_INPUT,
                                    SPVC_RESOURCE_TYPE_PUSH_CONSTANT, SPVC_RESOURCE_TYPE_ATOMIC_COUNTER})
     list(other, [&](const spvc_reflected_resource& r) { binding(r, ShaderBinding::Kind::other); });
-  list(SPVC_RESOURCE_TYPE_STAGE_OUTPUT, [&](const spvc_reflected_resource& r) {
-    out.output_locations.push_back(spvc_compiler_get_decoration(compiler, r.id, SpvDecorationLocation));
-  });
-  list(SPVC_RESOURCE_TYPE_STAGE_INPUT, [&](const spvc_reflected_resource& r) {
-    out.input_locations.push_back(spvc_compiler_get_decoration(compiler, r.id, SpvDecorationLocation));
-  });
+  const auto variable = [&](const spvc_reflected_resource& r) {
+    const spvc_type type = spvc_compiler_get_type_handle(compiler, r.type_id);
+    ShaderVariable v;
+    v.location = spvc_compiler_get_decoration(compiler, r.id, SpvDecorationLocation);
+    v.name = r.name ? r.name : "";
+    v.is_float = spvc_type_get_basetype(type) == SPVC_BASETYPE_FP32;
+    v.vecsize = spvc_type_get_vector_size(type);
+    v.columns = spvc_type_get_columns(type);
+    v.array = spvc_type_get_num_array_dimensions(type) > 0;
+    return v;
+  };
+  list(SPVC_RESOURCE_TYPE_STAGE_OUTPUT, [&](const spvc_reflected_resource& r) { out.outputs.push_back(variable(r)); });
+  list(SPVC_RESOURCE_TYPE_STAGE_INPUT, [&](const spvc_reflected_resource& r) { out.inputs.push_back(variable(r)); });
   return out;
 }
 

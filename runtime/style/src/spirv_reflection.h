@@ -21,13 +21,24 @@ struct ShaderUniformMember {
   uint32_t offset = 0, size = 0;
 };
 
+// A stage input or output: its location, name ("" when stripped) and type.
+struct ShaderVariable {
+  uint32_t location = 0;
+  std::string name;
+  bool is_float = false;   // 32-bit float components
+  uint32_t vecsize = 1;    // components per column
+  uint32_t columns = 1;    // > 1: a matrix
+  bool array = false;
+  std::string type_name() const;  // "float", "vec3", "mat4", "int vec2[]", ...
+};
+
 struct ShaderInterface {
   std::vector<ShaderBinding> bindings;
   // The uniform block (stylc emits at most one): its declared size and members.
   uint32_t uniform_block_size = 0;
   std::vector<ShaderUniformMember> uniform_members;
-  std::vector<uint32_t> output_locations;
-  std::vector<uint32_t> input_locations;  // the varyings a mesh pass reads
+  std::vector<ShaderVariable> outputs;
+  std::vector<ShaderVariable> inputs;  // the varyings a mesh pass reads
 };
 
 // Throws stylrun::Error (starting with `what`) when SPIRV-Cross cannot parse the module.

@@ -36,6 +36,15 @@ T get(const json& j, const char* key, const std::string& where) {
   }
 }
 
+// An unsigned field within [0, max]: nlohmann's get<uint32_t> would keep the low 32 bits of
+// 2^40 (0, a valid location) and turn -1 into 4294967295.
+uint32_t get_uint(const json& j, const char* key, const std::string& where, uint32_t max) {
+  const json& v = field(j, key, where);
+  if (!v.is_number_integer() || (v.is_number_unsigned() ? v.get<uint64_t>() > max : (v.get<int64_t>() < 0 || v.get<int64_t>() > max)))
+    throw Error(where + ": \"" + key + "\" is " + v.dump() + ", not a whole number from 0 to " + std::to_string(max));
+  return static_cast<uint32_t>(v.get<uint64_t>());
+}
+
 glm::vec3 vec3_of(const json& j, const std::string& where) {
   if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
     throw Error(where + ": expected [x, y, z] (three numbers)");
@@ -50,6 +59,20 @@ VkFormat atlas_format(const std::string& texel_format, const std::string& where)
 }
 
 constexpr uint32_t kMaxUniformBytes = 16384;
+constexpr uint32_t kMaxU32 = 0xffffffffu;
+
+// The vertex stage stylrun draws with (runtime/shaders/forward.vert) writes these names, of these
+// types, at these locations: the docs/forward.md interface.
+struct Varying {
+  const char* name;
+  const char* type;
+  uint32_t components;
+};
+constexpr Varying kVaryings[] = {{"stylc_normal", "vec3", 3},         {"stylc_tangent", "vec4", 4},
+                                 {"stylc_model_position", "vec3", 3}, {"stylc_view_position", "vec3", 3},
+                                 {"stylc_mean_curvature", "float", 1}};
+
+uint32_t format_components(VkFormat format) { return format == VK_FORMAT_R32_SFLOAT ? 1 : 4; }
 constexpr uint32_t kMaxBinding = 63;
 constexpr size_t kMaxPassOutputs = 8;
 
@@ -115,15 +138,38 @@ void check_interfaces(const StylePlan& plan, const std::string& where) {
                       std::to_string(m->size) + ") in the manifest");
       }
     }
-    // A varying the shader reads that the vertex stage does not write would be undefined.
-    for (uint32_t location : shader.input_locations)
+    // A varying the shader reads that the vertex stage does not write would be undefined, and so
+    // would one of another type (a mat4 at location 0 also reads locations 1 to 3).
+    for (const ShaderVariable& in : shader.inputs) {
+      const uint32_t location = in.location;
       if (!pass.mesh || location >= 32 || !(pass.varyings & (1u << location)))
         throw Error(w + ": the shader reads input location " + std::to_string(location) + ", which the pass's " +
                     (pass.mesh ? "varyings do not list" : "full-screen triangle does not write"));
-    for (uint32_t location : shader.output_locations)
+      const Varying& v = kVaryings[location];  // listed: a location of kVaryings
+      if (!in.is_float || in.columns != 1 || in.array || in.vecsize != v.components)
+        throw Error(w + ": the shader reads input location " + std::to_string(location) + " ('" + in.name + "') as a " +
+                    in.type_name() + ", but the vertex stage writes " + v.name + " there, a " + v.type + " (docs/forward.md)");
+    }
+    // Outputs are attachments in location order; each must be the manifest's output there, with
+    // a component for each of its format's channels.
+    for (const ShaderVariable& out : shader.outputs) {
+      const uint32_t location = out.location;
       if (location >= pass.outputs.size())
         throw Error(w + ": the shader writes output " + std::to_string(location) + ", but the pass has " +
                     std::to_string(pass.outputs.size()) + " output(s)");
+      const std::string& name = pass.outputs[location].first;
+      // stylc names a surface or style output out_NAME: one named after another of the pass's
+      // outputs is at that one's location (a module stripped of its names is checked by type).
+      const auto named = std::find_if(pass.outputs.begin(), pass.outputs.end(), [&](const auto& o) { return "out_" + o.first == out.name; });
+      if (named != pass.outputs.end() && named->first != name)
+        throw Error(w + ": the shader writes '" + out.name + "' at output location " + std::to_string(location) +
+                    ", where the manifest has output \"" + name + "\" (and \"" + named->first + "\" at location " +
+                    std::to_string(named - pass.outputs.begin()) + ")");
+      const uint32_t components = format_components(pass.outputs[location].second);
+      if (!out.is_float || out.columns != 1 || out.array || out.vecsize < components)
+        throw Error(w + ": the shader writes output location " + std::to_string(location) + " ('" + out.name + "') as a " +
+                    out.type_name() + ", too few components for output \"" + name + "\"'s " + std::to_string(components));
+    }
     for (const auto& [name, format] : pass.outputs) {
       earlier_outputs.push_back(name);
       if (pass.role == "surface") surface_outputs.push_back(name);
@@ -168,22 +214,42 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
         throw Error(w + " '" + p.name + "' raster: cull \"" + cull + "\" with depth_test \"" + test +
                     "\" (stylrun draws back/less, the nearest front face, or front/greater, the farthest back face)");
       p.back_faces = cull == "front";
-      // The vertex stage stylrun draws with (runtime/shaders/forward.vert) writes these names at
-      // these locations: the docs/forward.md interface.
-      static const char* const kVaryings[] = {"stylc_normal", "stylc_tangent", "stylc_model_position", "stylc_view_position",
-                                              "stylc_mean_curvature"};
       for (const json& v : field(pass, "varyings", w)) {
         const std::string name = get<std::string>(v, "name", w + " varying");
-        const uint32_t location = get<uint32_t>(v, "location", w + " varying");
-        if (location >= std::size(kVaryings) || name != kVaryings[location])
+        const std::string vw = w + " '" + p.name + "' varying '" + name + "'";
+        const uint32_t location = get_uint(v, "location", vw, kMaxU32);
+        if (location >= std::size(kVaryings) || name != kVaryings[location].name)
           throw Error(w + " '" + p.name + "': varying '" + name + "' at location " + std::to_string(location) +
                       " is not in stylrun's vertex interface (docs/forward.md)");
+        if (v.contains("type") && get<std::string>(v, "type", vw) != kVaryings[location].type)
+          throw Error(vw + ": \"type\" is \"" + v.at("type").get<std::string>() + "\", but the vertex stage writes a " +
+                      kVaryings[location].type + " (docs/forward.md)");
+        if (p.varyings & (1u << location)) throw Error(vw + " is listed twice");
         p.varyings |= 1u << location;
       }
     }
     p.fragment_spirv = load.shader(get<std::string>(pass, "shader", w), get<std::string>(pass, "language", w));
-    for (const json& in : field(pass, "inputs", w)) p.inputs.emplace_back(get<uint32_t>(in, "binding", w), get<std::string>(in, "resource", w));
-    for (const json& out : field(pass, "outputs", w)) {
+    for (const json& in : field(pass, "inputs", w))
+      p.inputs.emplace_back(get_uint(in, "binding", w + " '" + p.name + "' input", kMaxBinding), get<std::string>(in, "resource", w));
+    const json& outputs = field(pass, "outputs", w);
+    if (!outputs.is_array() || outputs.empty() || outputs.size() > kMaxPassOutputs)
+      throw Error(w + " '" + p.name + "': a pass has 1 to " + std::to_string(kMaxPassOutputs) + " outputs");
+    // Attachment i is the output at location i: "location" orders them (the list's order where a
+    // hand-written manifest leaves it out), and every location from 0 is used once.
+    std::vector<const json*> by_location(outputs.size(), nullptr);
+    for (size_t i = 0; i < outputs.size(); ++i) {
+      const json& out = outputs[i];
+      const std::string ow = w + " '" + p.name + "' output '" + get<std::string>(out, "name", w) + "'";
+      const uint32_t location = out.contains("location") ? get_uint(out, "location", ow, static_cast<uint32_t>(kMaxPassOutputs - 1))
+                                                         : static_cast<uint32_t>(i);
+      if (location >= outputs.size() || by_location[location])
+        throw Error(ow + ": location " + std::to_string(location) + " is " + (location >= outputs.size() ? "past" : "already") +
+                    " used; the pass's " + std::to_string(outputs.size()) + " output(s) are at locations 0 to " +
+                    std::to_string(outputs.size() - 1) + ", each once");
+      by_location[location] = &out;
+    }
+    for (const json* out_ptr : by_location) {
+      const json& out = *out_ptr;
       const std::string format = get<std::string>(out, "format", w);
       const std::string name = get<std::string>(out, "name", w);
       if (p.role == "surface") {
@@ -197,6 +263,12 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
         if (!plan.gbuffer.contains(channel)) throw Error(w + " '" + p.name + "': writes \"" + name + "\", which the manifest's gbuffer lacks");
         if ((channel == GBufferChannel::back_depth) != p.back_faces)
           throw Error(w + " '" + p.name + "': back_depth is drawn alone, with front faces culled");
+        static const std::pair<const char*, VkFormat> kFormats[] = {{"rgba16f", VK_FORMAT_R16G16B16A16_SFLOAT},
+                                                                   {"r32f", VK_FORMAT_R32_SFLOAT},
+                                                                   {"rgba32f", VK_FORMAT_R32G32B32A32_SFLOAT}};
+        const auto known = std::find_if(std::begin(kFormats), std::end(kFormats), [&](const auto& f) { return format == f.first; });
+        if (known == std::end(kFormats) || known->second != channel_format(channel))
+          throw Error(w + " '" + p.name + "' output '" + name + "': format \"" + format + "\" is not the G-buffer's format for " + name);
         p.outputs.emplace_back(name, channel_format(channel));
         continue;
       }
@@ -204,14 +276,12 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
       if (format != "rgba32f" && format != "rgba8_unorm") throw Error(w + ": unknown output format \"" + format + "\"");
       p.outputs.emplace_back(name, VK_FORMAT_R32G32B32A32_SFLOAT);
     }
-    if (p.outputs.empty() || p.outputs.size() > kMaxPassOutputs)
-      throw Error(w + " '" + p.name + "': a pass has 1 to " + std::to_string(kMaxPassOutputs) + " outputs");
     plan.passes.push_back(std::move(p));
   }
 
   const json& uniforms = field(m, "uniforms", where);
   if (!uniforms.is_null()) {
-    plan.uniform_size = get<uint32_t>(uniforms, "size", where + " uniforms");
+    plan.uniform_size = get_uint(uniforms, "size", where + " uniforms", kMaxU32);
     // Vulkan guarantees 16 KiB of uniform range; stylc's blocks are a few hundred bytes. Checked
     // before the block is allocated.
     if (plan.uniform_size > kMaxUniformBytes)
@@ -221,8 +291,8 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
       UniformMember member;
       member.name = get<std::string>(u, "name", w);
       member.semantic = get<std::string>(u, "semantic", w);
-      member.offset = get<uint32_t>(u, "offset", w);
-      member.size = get<uint32_t>(u, "size", w);
+      member.offset = get_uint(u, "offset", w + " '" + member.name + "'", kMaxU32);
+      member.size = get_uint(u, "size", w + " '" + member.name + "'", kMaxU32);
       if (uint64_t{member.offset} + member.size > plan.uniform_size) throw Error(w + " '" + member.name + "' lies outside the block");
       if (member.semantic == "light") {
         member.light = get<std::string>(u, "light", w);
@@ -247,7 +317,8 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
   if (!atlas.is_null()) {
     plan.atlas_format = atlas_format(get<std::string>(atlas, "texel_format", where + " atlas"), where);
     plan.atlas = load.atlas(get<std::string>(atlas, "file", where + " atlas"));
-    if (plan.atlas.width != get<uint32_t>(atlas, "width", where) || plan.atlas.height != get<uint32_t>(atlas, "height", where))
+    if (plan.atlas.width != get_uint(atlas, "width", where + " atlas", kMaxU32) ||
+        plan.atlas.height != get_uint(atlas, "height", where + " atlas", kMaxU32))
       throw Error(where + ": the atlas image's size differs from the manifest's");
   }
   check_interfaces(plan, where);

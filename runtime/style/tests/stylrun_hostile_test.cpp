@@ -29,6 +29,11 @@ json read_json(const fs::path& p) {
   return json::parse(in);
 }
 
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 struct ManifestEdit {
   const char* what;
   std::function<void(json&)> edit;
@@ -65,8 +70,14 @@ TEST(StylrunHostile, HandEditedManifestsAreCheckedAgainstTheirShaderBeforeAnyPip
        "is a uniform block, but the manifest binds \"gbuffer:normal\""},
       {"the block where a sampler is", [](json& m) { m["passes"][0]["inputs"][1]["resource"] = "uniforms"; },
        "is a sampler, but the manifest binds \"uniforms\""},
-      {"binding 4294967295", [](json& m) { m["passes"][0]["inputs"][2]["binding"] = 4294967295u; }, "bindings go from 0 to 63"},
-      {"binding -1", [](json& m) { m["passes"][0]["inputs"][2]["binding"] = -1; }, "bindings go from 0 to 63"},
+      {"binding 4294967295", [](json& m) { m["passes"][0]["inputs"][2]["binding"] = 4294967295u; },
+       "\"binding\" is 4294967295, not a whole number from 0 to 63"},
+      {"binding -1", [](json& m) { m["passes"][0]["inputs"][2]["binding"] = -1; }, "\"binding\" is -1, not a whole number from 0 to 63"},
+      // get<uint32_t> kept the low 32 bits: binding 1 and offset 0, valid ones.
+      {"binding 2^32 + 1", [](json& m) { m["passes"][0]["inputs"][2]["binding"] = 4294967297u; },
+       "\"binding\" is 4294967297, not a whole number from 0 to 63"},
+      {"uniform offset 2^40", [](json& m) { m["uniforms"]["members"][0]["offset"] = 1099511627776u; },
+       "\"offset\" is 1099511627776, not a whole number from 0 to 4294967295"},
       {"a binding twice", [](json& m) { m["passes"][0]["inputs"][2]["binding"] = 1; }, "is listed twice"},
       {"atlas null while sampled", [](json& m) { m["atlas"] = nullptr; }, "the manifest's atlas is null"},
       {"uniforms null while bound", [](json& m) { m["uniforms"] = nullptr; }, "the manifest's uniforms are null"},
@@ -114,8 +125,42 @@ TEST(StylrunHostile, HandEditedForwardManifestsAreChecked) {
        "is not a G-buffer channel"},
       {"the prepass dropped", [](json& m) { m["passes"].erase(0); }, "which no earlier surface pass writes"},
       {"an unknown mode", [](json& m) { m["mode"] = "tiled"; }, "unknown mode"},
+      // Issue #26: manifests contradicting their shader or themselves. 2^40 was read as location 0.
+      {"a varying at location 2^40", [](json& m) { m["passes"][1]["varyings"][0]["location"] = 1099511627776u; },
+       "varying 'stylc_normal': \"location\" is 1099511627776, not a whole number from 0 to 4294967295"},
+      {"a mat4 varying", [](json& m) { m["passes"][1]["varyings"][0]["type"] = "mat4"; },
+       "varying 'stylc_normal': \"type\" is \"mat4\", but the vertex stage writes a vec3"},
+      {"a varying listed twice", [](json& m) { m["passes"][1]["varyings"].push_back(m["passes"][1]["varyings"][0]); },
+       "varying 'stylc_normal' is listed twice"},
+      {"swapped output locations", [](json& m) {
+         m["passes"][0]["outputs"][0]["location"] = 1;
+         m["passes"][0]["outputs"][1]["location"] = 0;
+       }, "the shader writes 'out_normal' at output location 0, where the manifest has output \"depth\" (and \"normal\" at location 1)"},
+      {"two outputs at one location", [](json& m) { m["passes"][0]["outputs"][1]["location"] = 0; },
+       "output 'depth': location 0 is already used"},
+      {"an output at location 2^40", [](json& m) { m["passes"][0]["outputs"][1]["location"] = 1099511627776u; },
+       "output 'depth': \"location\" is 1099511627776, not a whole number from 0 to 7"},
+      {"a G-buffer output in another format", [](json& m) { m["passes"][0]["outputs"][0]["format"] = "r32f"; },
+       "output 'normal': format \"r32f\" is not the G-buffer's format for normal"},
   };
   expect_refused(dir.path(), good, cases);
+  // The shader itself reading a matrix where the vertex stage writes stylc_normal (a vec3): it
+  // would read locations 0 to 2 (a mat4 there would overlap stylc_view_position, which glslang
+  // reports itself).
+  ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/edge-light.yaml --mode forward -o " + (dir / "glsl.glsl").string()).c_str()), 0);
+  std::string material = read_file(dir / "glsl.glsl");
+  const std::string declared = "layout(location = 0) in vec3 stylc_normal;";
+  const size_t at = material.find(declared);
+  ASSERT_NE(at, std::string::npos);
+  material.replace(at, declared.size(), "layout(location = 0) in mat3 stylc_normal_m;\n#define stylc_normal stylc_normal_m[0].xyz");
+  write_file(dir / "glsl.glsl", material);
+  const Result mat3 = run("--manifest " + (dir / "glsl.json").string() + " --size 16x16 -o " + (dir / "out.png").string());
+  EXPECT_EQ(mat3.status, 1) << mat3.out;
+  EXPECT_NE(mat3.out.find("pass 'material': the shader reads input location 0 ('stylc_normal_m') as a mat3, but the vertex stage "
+                          "writes stylc_normal there, a vec3"),
+            std::string::npos)
+      << mat3.out;
+  EXPECT_FALSE(fs::exists(dir / "out.png"));
   const Result r = run("--manifest " + (dir / "edge.json").string() + " --size 16x16 -o " + (dir / "out.png").string());
   EXPECT_EQ(r.status, 0) << r.out;
 }
