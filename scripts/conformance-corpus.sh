@@ -27,8 +27,10 @@ trap 'rm -rf "$styles"' EXIT
 started=$(date +%s)
 written=0
 refused=()
-# stylrun refuses an entry that fails on lavapipe itself (a parameter on a hard map step that
-# the GPU's rounding moves a texel): such a frame tests nothing. Those are listed, not fatal.
+# stylrun refuses an entry that fails on lavapipe itself: such a frame tests nothing, and every
+# style belongs in the corpus, so a refusal is a failure of the run (listed, after the others are
+# written, and the exit status is 1). The validator's rule covers hard map steps a value map
+# feeds (docs/conformance.md), where seeds 200089 and 200206 used to be refused.
 record() {
   local name=$1
   shift
@@ -56,6 +58,7 @@ write_s=$(($(date +%s) - started))
 table="$OUT/lavapipe.txt"
 status=0
 "$stylrun" --check-corpus "$OUT" >"$table" || status=$?
+((${#refused[@]} == 0)) || status=1
 check_s=$(($(date +%s) - started - write_s))
 tail -1 "$table"
 grep -E ' FAIL' "$table" | head -20 || true
@@ -63,7 +66,7 @@ if [[ -z ${CORPUS_NO_DOC:-} ]]; then
   passes=$(awk 'NR > 2 && NF >= 6 && $2 ~ /^[0-9]+$/ { print $2 }' "$table" | sort -n | uniq -c |
     awk '{ printf "%s%d with %d pass%s", (NR > 1 ? ", " : ""), $1, $2, ($2 == 1 ? "" : "es") }')
   mesa=$(dpkg-query -W -f='${Version}' mesa-vulkan-drivers 2>/dev/null || echo unknown)
-  summary="Last run ($(date -u +%Y-%m-%d), $(nproc) cores, Mesa $mesa, lavapipe): $written entries from $(ls styles/*.yaml | wc -l) example styles (on the knot) and $GENERATED generated ones (seeds $SEED to $((SEED + GENERATED - 1)), each on the knot from the view the generator gives it), $SIZE: $passes. Refused because lavapipe itself does not pass them: ${#refused[@]}${refused:+ (${refused[*]})}. Written in $write_s s, replayed in $check_s s.
+  summary="Last run ($(date -u +%Y-%m-%d), $(nproc) cores, Mesa $mesa, lavapipe): $written entries from $(ls styles/*.yaml | wc -l) example styles (on the knot) and $GENERATED generated ones (seeds $SEED to $((SEED + GENERATED - 1)), each on the knot from the view the generator gives it), $SIZE: $passes. Refused because lavapipe itself does not pass them (the run fails on any): ${#refused[@]}${refused:+ (${refused[*]})}. Written in $write_s s, replayed in $check_s s.
 
 \`\`\`
 $(head -2 "$table")

@@ -1,12 +1,17 @@
 #include "corpus.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <zlib.h>
 
 #include "stylc/output.h"
 #include "stylrun/error.h"
@@ -18,9 +23,11 @@ namespace stylrun::cli {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr int kFormat = 1;                    // entry.json's "stylc_corpus"
+constexpr int kFormat = 2;                    // entry.json's "stylc_corpus" (2: with "checksums")
 constexpr uint64_t kMaxPixels = 4096 * 4096;  // an entry's image, checked before its passes run
 constexpr uintmax_t kMaxUniformBytes = 65536;
+constexpr uintmax_t kMaxEntryJsonBytes = uintmax_t{1} << 20;
+constexpr uintmax_t kMaxEntryFileBytes = uintmax_t{1} << 30;  // a 4096x4096 RGBA32F EXR is 256 MiB
 
 // The temporary folder an entry is written into; removed unless committed.
 class EntryFolder {
@@ -72,6 +79,81 @@ fs::path entry_file(const fs::path& entry, const nlohmann::json& j, const std::s
   return entry / name;
 }
 
+// A file of the entry, refused unless it is a regular file of at most `max_bytes`: opened without
+// blocking (a FIFO's open waits for a writer) and checked on the open descriptor, so that nothing
+// can swap the file between the check and the read. fn(bytes, count) gets it in pieces.
+template <typename Fn>
+void read_regular(const fs::path& path, uintmax_t max_bytes, Fn&& fn) {
+  const std::string name = path.filename().string();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw Error(name + ": cannot open: " + std::strerror(errno));
+  struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
+  } closer{fd};
+  struct stat st{};
+  if (::fstat(fd, &st) != 0) throw Error(name + ": cannot stat: " + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) throw Error(name + ": not a regular file");
+  if (static_cast<uintmax_t>(st.st_size) > max_bytes) throw Error(name + ": larger than " + std::to_string(max_bytes >> 10) + " KiB");
+  std::vector<char> buffer(std::min<size_t>(static_cast<size_t>(st.st_size), size_t{1} << 20) + 1);
+  uintmax_t total = 0;
+  while (true) {
+    const ssize_t n = ::read(fd, buffer.data(), buffer.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw Error(name + ": cannot read: " + std::strerror(errno));
+    if (n == 0) return;
+    total += static_cast<uintmax_t>(n);
+    if (total > max_bytes) throw Error(name + ": it grew past " + std::to_string(max_bytes >> 10) + " KiB while read");
+    fn(buffer.data(), static_cast<size_t>(n));
+  }
+}
+
+std::string read_regular(const fs::path& path, uintmax_t max_bytes) {
+  std::string bytes;
+  read_regular(path, max_bytes, [&](const char* data, size_t n) { bytes.append(data, n); });
+  return bytes;
+}
+
+std::string crc_of(const fs::path& path) {
+  uLong crc = crc32(0, nullptr, 0);
+  read_regular(path, kMaxEntryFileBytes, [&](const char* data, size_t n) {
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(data), static_cast<uInt>(n));
+  });
+  char hex[9];
+  std::snprintf(hex, sizeof hex, "%08lx", static_cast<unsigned long>(crc));
+  return hex;
+}
+
+// Every file of the entry but entry.json, by name, with its CRC-32: what binds the expected
+// images to the passes, G-buffer and uniforms they were computed from.
+nlohmann::json checksums_of(const fs::path& folder) {
+  nlohmann::json sums = nlohmann::json::object();
+  for (const auto& e : fs::directory_iterator(folder)) {
+    const std::string name = e.path().filename().string();
+    if (name != "entry.json") sums[name] = crc_of(e.path());
+  }
+  return sums;
+}
+
+// The entry's folder holds exactly the files entry.json's "checksums" lists, each unchanged: an
+// expected image copied from another entry, or a shader edited since, would be checked against
+// images it did not make.
+void check_checksums(const fs::path& entry, const nlohmann::json& j) {
+  if (!j.contains("checksums") || !j.at("checksums").is_object())
+    throw Error("entry.json: \"checksums\" (file: CRC-32) is missing");
+  const nlohmann::json& recorded = j.at("checksums");
+  const nlohmann::json found = checksums_of(entry);
+  for (const auto& [name, crc] : recorded.items())
+    if (!found.contains(name)) throw Error("entry.json: \"checksums\" lists " + name + ", which the entry's folder lacks");
+  for (const auto& [name, crc] : found.items()) {
+    if (!recorded.contains(name))
+      throw Error(name + ": not in entry.json's \"checksums\": the entry was not written with it");
+    if (recorded.at(name) != crc)
+      throw Error(name + ": its CRC-32 is " + crc.get<std::string>() + ", entry.json's \"checksums\" records " +
+                  recorded.at(name).dump() + ": not the file this entry was written with");
+  }
+}
+
 struct Row {
   std::string name, result = "FAIL", why;
   size_t passes = 0;
@@ -81,15 +163,21 @@ struct Row {
 std::vector<double> as_doubles(const FloatImage& img) { return {img.pixels.begin(), img.pixels.end()}; }
 
 void check_entry(const fs::path& entry, const Context& ctx, Row& row) {
-  std::ifstream in(entry / "entry.json");
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  const nlohmann::json j = nlohmann::json::parse(read_regular(entry / "entry.json", kMaxEntryJsonBytes), nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw Error("entry.json is not a JSON object");
   if (!j.contains("stylc_corpus") || j.at("stylc_corpus") != kFormat)
     throw Error("entry.json: \"stylc_corpus\" must be " + std::to_string(kFormat));
-  if (!j.contains("tolerance") || !j.at("tolerance").is_number() || !(j.at("tolerance").get<double>() >= 0))
-    throw Error("entry.json: \"tolerance\" (a number >= 0) is missing");
+  // A tolerance of 1 passes any image: the entry would test nothing.
+  if (!j.contains("tolerance") || !j.at("tolerance").is_number() || !(j.at("tolerance").get<double>() >= 0) ||
+      !(j.at("tolerance").get<double>() <= kMaxCorpusTolerance))
+    throw Error("entry.json: \"tolerance\" must be a number from 0 to " + std::to_string(kMaxCorpusTolerance) + " (16/255)" +
+                (j.contains("tolerance") ? ", got " + j.at("tolerance").dump() : ""));
   const double tolerance = j.at("tolerance").get<double>();
+  check_checksums(entry, j);
   const StylePlan plan = load_plan(entry_file(entry, j, "manifest"));
+  if (!j.contains("style") || j.at("style") != plan.name)
+    throw Error("entry.json: \"style\" is " + (j.contains("style") ? j.at("style").dump() : std::string("missing")) +
+                ", but its manifest is of style \"" + plan.name + "\"");
   if (!j.contains("gbuffer") || !j.at("gbuffer").is_object()) throw Error("entry.json: \"gbuffer\" (channel: file) is missing");
   std::map<GBufferChannel, FloatImage> gbuffer;
   for (GBufferChannel ch : plan.gbuffer.list()) {
@@ -98,14 +186,9 @@ void check_entry(const fs::path& entry, const Context& ctx, Row& row) {
       throw Error("G-buffer channel '" + std::string(channel_name(ch)) + "' is larger than 4096x4096");
     gbuffer.emplace(ch, img);
   }
-  const fs::path uniforms = entry_file(entry, j, "uniforms");
-  std::error_code ec;
-  const uintmax_t size = fs::file_size(uniforms, ec);
-  if (ec || size > kMaxUniformBytes) throw Error(uniforms.filename().string() + ": missing or larger than 64 KiB");
-  std::vector<std::byte> bytes(size);
-  std::ifstream ub(uniforms, std::ios::binary);
-  if (!ub.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
-    throw Error("cannot read " + uniforms.filename().string());
+  const std::string block = read_regular(entry_file(entry, j, "uniforms"), kMaxUniformBytes);
+  std::vector<std::byte> bytes(block.size());
+  std::memcpy(bytes.data(), block.data(), block.size());
   const FloatImage expected = read_image(entry_file(entry, j, "expected"));
   const FloatImage low = read_image(entry_file(entry, j, "expected_low"));
   const FloatImage high = read_image(entry_file(entry, j, "expected_high"));
@@ -116,11 +199,14 @@ void check_entry(const fs::path& entry, const Context& ctx, Row& row) {
       high.height != low.height || high.channels != 4 || expected.width != low.width || expected.height != low.height ||
       expected.channels != 4)
     throw Error("the expected images are not RGBA at the G-buffer's size");
+  if (j.value("size", nlohmann::json()) != nlohmann::json::array({normal.width, normal.height}))
+    throw Error("entry.json: \"size\" is " + j.value("size", nlohmann::json()).dump() + ", but its G-buffer is " +
+                std::to_string(normal.width) + "x" + std::to_string(normal.height));
 
   ImagePasses passes(ctx, plan, gbuffer, bytes);
   row.passes = plan.passes.size();
-  // --validate's rule: within the tolerance of expected.exr, or of the range [low, high] the
-  // reference spans with its map lookups biased either way (validation.h's kStepBias).
+  // --validate's rule: within the tolerance of expected.exr, or of the bounds [low, high] the
+  // reference gives with kStepBias allowed at every lookup (validation.h).
   GBufferImages coverage;
   coverage.width = static_cast<int>(normal.width);
   coverage.height = static_cast<int>(normal.height);
@@ -147,7 +233,7 @@ void write_corpus_entry(const fs::path& dir, const stylc::CompileResult& compile
   if (!artifacts.commit(error)) throw Error("--write-corpus: " + error);
 
   // The G-buffer as the GPU held it (normals already half floats), and what the reference
-  // expects on it: every pixel between the lowest and the highest of the three evaluations.
+  // expects on it: every pixel within the bounds of its value with kStepBias allowed at each lookup.
   const GBufferImages g = read_gbuffer(renderer.gbuffer());
   nlohmann::json images = nlohmann::json::object();
   for (GBufferChannel ch : renderer.gbuffer().channels().list()) {
@@ -156,18 +242,13 @@ void write_corpus_entry(const fs::path& dir, const stylc::CompileResult& compile
     images[channel_name(ch)] = name;
   }
   const UniformValues u = reference_uniforms(compiled.style, frame);
-  const ReferenceImage plain = evaluate_reference(compiled, g, u);
-  const ReferenceImage below = evaluate_reference(compiled, g, u, {-kStepBias});
-  const ReferenceImage above = evaluate_reference(compiled, g, u, {+kStepBias});
-  std::vector<double> low = plain.color, high = plain.color;
-  for (size_t i = 0; i < low.size(); ++i) {
-    low[i] = std::min({plain.color[i], below.color[i], above.color[i]});
-    high[i] = std::max({plain.color[i], below.color[i], above.color[i]});
-  }
+  const ReferenceImage plain = evaluate_reference(compiled, g, u, bounded_reference());
+  const std::vector<double>& low = plain.color_low;
+  const std::vector<double>& high = plain.color_high;
   // An entry must pass on the device that wrote it: a frame the reference does not trust here
   // (a parameter at a hard map step that the GPU's rounding puts a texel away) is no test of
   // another driver.
-  const ErrorStats drawn = compare_images(renderer.color().pixels, {&plain.color, &below.color, &above.color}, 4, g, tolerance);
+  const ErrorStats drawn = compare_images(renderer.color().pixels, {&plain.color, &low, &high}, 4, g, tolerance);
   if (drawn.covered == 0)
     throw Error("--write-corpus " + dir.string() + ": not written: the mesh covers no pixel of this view, so the entry would compare nothing");
   if (!drawn.passes(tolerance))
@@ -182,6 +263,7 @@ void write_corpus_entry(const fs::path& dir, const stylc::CompileResult& compile
 
   const nlohmann::json entry{
       {"stylc_corpus", kFormat},
+      {"checksums", checksums_of(folder.file(""))},
       {"style", compiled.style.name},
       {"manifest", manifest},
       {"size", {g.width, g.height}},

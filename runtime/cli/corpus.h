@@ -16,6 +16,9 @@
 
 namespace stylrun::cli {
 
+// The largest tolerance an entry may have: at 1, any image passes and the entry tests nothing.
+constexpr double kMaxCorpusTolerance = 16.0 / 255.0;
+
 // Writes the entry into `dir`, which must not exist: into a temporary folder beside it, renamed
 // into place when complete. Throws stylrun::Error.
 void write_corpus_entry(const std::filesystem::path& dir, const stylc::CompileResult& compiled,

@@ -29,6 +29,38 @@ Vec3 normalized(const Vec3& v, const Vec3& fallback) {
 double angle(double cosine) { return std::acos(std::clamp(cosine, -1.0, 1.0)); }
 
 constexpr double kPi = std::numbers::pi;
+
+// A closed interval of values a GPU's result may take.
+struct Bounds {
+  double lo = 0, hi = 0;
+};
+// Per channel bounds of an RGBA colour.
+struct ColorBounds {
+  Rgba lo{}, hi{};
+};
+
+Bounds product(const Bounds& a, const Bounds& b) {
+  const double p[] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+  return {*std::min_element(std::begin(p), std::end(p)), *std::max_element(std::begin(p), std::end(p))};
+}
+
+// The range of a lookup over parameters [a, b]: its ends and every texel a lookup between them
+// can reach (linear: the texel centres inside, where the piecewise-linear curve bends; nearest:
+// the texels whose cells meet it).
+ColorBounds lookup_range(const std::vector<stylc::Color>& texels, stylc::MapFilter filter, double a, double b) {
+  const stylc::Color ea = stylc::lookup(texels, filter, a), eb = stylc::lookup(texels, filter, b);
+  ColorBounds r;
+  for (int c = 0; c < 4; ++c) r.lo[c] = std::min(ea[c], eb[c]), r.hi[c] = std::max(ea[c], eb[c]);
+  const int n = static_cast<int>(texels.size());
+  if (n < 2 || !(a < b)) return r;  // NaN: the lookup takes texel 0, as the ends did
+  const double ta = std::clamp(a, 0.0, 1.0) * (n - 1), tb = std::clamp(b, 0.0, 1.0) * (n - 1);
+  const bool nearest = filter == stylc::MapFilter::Nearest;
+  const int first = std::clamp(static_cast<int>(nearest ? std::floor(ta + 0.5) : std::ceil(ta)), 0, n - 1);
+  const int last = std::clamp(static_cast<int>(nearest ? std::floor(tb + 0.5) : std::floor(tb)), 0, n - 1);
+  for (int i = first; i <= last; ++i)
+    for (int c = 0; c < 4; ++c) r.lo[c] = std::min(r.lo[c], texels[i][c]), r.hi[c] = std::max(r.hi[c], texels[i][c]);
+  return r;
+}
 constexpr double kDepthJump = 0.05;  // relative depth difference that counts as a discontinuity
 
 class PixelEvaluator {
@@ -53,10 +85,24 @@ class PixelEvaluator {
     n_ = normalized({g_.normal[p * 4], g_.normal[p * 4 + 1], g_.normal[p * 4 + 2]}, {0, 0, 1});
     depth_ = g_.depth.empty() ? 0 : g_.depth[p];
     for (size_t i = 0; i < values_.size(); ++i) values_[i] = node(c_.module.nodes[i]);
+    if (bounded()) {
+      bounds_.resize(values_.size());
+      for (size_t i = 0; i < values_.size(); ++i) bounds_[i] = node_bounds(c_.module.nodes[i], values_[i]);
+    }
     return true;
   }
 
   double value(stylc::ir::NodeId id) const { return values_[id]; }
+  bool bounded() const { return o_.map_allowance > 0; }
+  Bounds bounds(stylc::ir::NodeId id) const { return bounds_[id]; }
+
+  ColorBounds layer_color_bounds(const stylc::ir::Layer& l) const {
+    const Bounds v = bounds_[l.behavior];
+    ColorBounds c = l.color_map >= 0 ? lookup_bounds(l.color_map, v) : ColorBounds{{v.lo, v.lo, v.lo, 1}, {v.hi, v.hi, v.hi, 1}};
+    c.lo[3] *= l.opacity;
+    c.hi[3] *= l.opacity;
+    return c;
+  }
 
   // LIC results by Lic node, computed before the pixels that read them.
   void set_lic(stylc::ir::NodeId node, std::vector<float> image) { lic_[node] = std::move(image); }
@@ -104,6 +150,40 @@ class PixelEvaluator {
   }
 
  private:
+  ColorBounds lookup_bounds(int map, const Bounds& x) const {
+    const auto& [texels, filter] = rows_.at(map);
+    return lookup_range(texels, filter, x.lo - o_.map_allowance, x.hi + o_.map_allowance);
+  }
+
+  // The bounds of node n, whose nominal value is `value`: what GPU arithmetic within the
+  // allowance at every lookup can make of it. Leaves are nominal; the allowance enters at the
+  // lookups, and every other operation is monotone in each argument on [0, 1].
+  Bounds node_bounds(const stylc::ir::Node& n, double value) const {
+    auto arg = [&](size_t i) { return bounds_[n.args[i]]; };
+    switch (n.op) {
+      case Op::Multiply: {
+        Bounds p{1, 1};
+        for (size_t i = 0; i < n.args.size(); ++i) p = product(p, arg(i));
+        return p;
+      }
+      case Op::Screen: {
+        Bounds q{1, 1};
+        for (size_t i = 0; i < n.args.size(); ++i) q = product(q, {1 - arg(i).hi, 1 - arg(i).lo});
+        return {1 - q.hi, 1 - q.lo};
+      }
+      case Op::Invert: return {1 - arg(0).hi, 1 - arg(0).lo};
+      case Op::Map: {
+        const ColorBounds c = lookup_bounds(n.ref, arg(0));
+        return {c.lo[0], c.hi[0]};
+      }
+      case Op::Offset: {
+        const double a = n.value * (arg(1).lo - 0.5), b = n.value * (arg(1).hi - 0.5);
+        return {std::clamp(arg(0).lo + std::min(a, b), 0.0, 1.0), std::clamp(arg(0).hi + std::max(a, b), 0.0, 1.0)};
+      }
+      default: return {value, value};
+    }
+  }
+
   Rgba lookup(int map, double x) {
     const auto& [texels, filter] = rows_.at(map);
     return stylc::lookup(texels, filter, x + o_.map_bias);
@@ -251,6 +331,7 @@ class PixelEvaluator {
   const UniformValues& u_;
   const ReferenceOptions& o_;
   std::vector<double> values_;
+  std::vector<Bounds> bounds_;  // with map_allowance
   std::vector<std::pair<std::vector<stylc::Color>, stylc::MapFilter>> rows_;  // by Style::maps index
   std::map<stylc::ir::NodeId, std::vector<float>> lic_;
   int x_ = 0, y_ = 0;
@@ -279,6 +360,27 @@ void composite(Rgba& backdrop, const Rgba& source, stylc::BlendMode mode) {
     const double co = as * cs + ab * backdrop[c] * (1 - as);  // premultiplied
     out[c] = ao > 0 ? std::clamp(co / ao, 0.0, 1.0) : 0;
   }
+  backdrop = out;
+}
+
+// composite() over boxes of colours and alphas. For fixed alphas every channel of the result
+// is non-decreasing in the source's and the backdrop's (each blend mode is, on [0, 1]), and for
+// fixed colours it is linear-fractional in each alpha, so its extremes lie at the corners of the
+// alpha box: the lowest colours at each corner give the low bound, the highest the high one.
+void composite_bounds(ColorBounds& backdrop, const ColorBounds& source, stylc::BlendMode mode) {
+  ColorBounds out;
+  out.lo.fill(1);
+  out.hi.fill(0);
+  for (double ab : {backdrop.lo[3], backdrop.hi[3]})
+    for (double as : {source.lo[3], source.hi[3]}) {
+      Rgba low{backdrop.lo[0], backdrop.lo[1], backdrop.lo[2], ab}, high{backdrop.hi[0], backdrop.hi[1], backdrop.hi[2], ab};
+      composite(low, {source.lo[0], source.lo[1], source.lo[2], as}, mode);
+      composite(high, {source.hi[0], source.hi[1], source.hi[2], as}, mode);
+      for (int c = 0; c < 4; ++c) {
+        out.lo[c] = std::min({out.lo[c], low[c], high[c]});
+        out.hi[c] = std::max({out.hi[c], low[c], high[c]});
+      }
+    }
   backdrop = out;
 }
 
@@ -336,6 +438,10 @@ ReferenceImage evaluate_reference(const stylc::CompileResult& c, const GBufferIm
   out.behaviors.assign(c.module.layers.size(), std::vector<double>(pixels, 0));
   if (keep_nodes) out.nodes.assign(c.module.nodes.size(), std::vector<double>(pixels, 0));
   PixelEvaluator eval(c, g, u, options);
+  if (eval.bounded()) {
+    out.color_low = out.color_high = out.color;
+    out.behaviors_low = out.behaviors_high = out.behaviors;
+  }
   compute_lic(c, g, eval);
   for (int y = 0; y < g.height; ++y) {
     for (int x = 0; x < g.width; ++x) {
@@ -349,6 +455,19 @@ ReferenceImage evaluate_reference(const stylc::CompileResult& c, const GBufferIm
         composite(stack, eval.layer_color(l), i == 0 ? stylc::BlendMode::Normal : l.blend);
       }
       for (int ch = 0; ch < 4; ++ch) out.color[p * 4 + ch] = stack[ch];
+      if (eval.bounded()) {
+        ColorBounds box;  // transparent black, exactly
+        for (size_t i = 0; i < c.module.layers.size(); ++i) {
+          const stylc::ir::Layer& l = c.module.layers[i];
+          out.behaviors_low[i][p] = eval.bounds(l.behavior).lo;
+          out.behaviors_high[i][p] = eval.bounds(l.behavior).hi;
+          composite_bounds(box, eval.layer_color_bounds(l), i == 0 ? stylc::BlendMode::Normal : l.blend);
+        }
+        for (int ch = 0; ch < 4; ++ch) {
+          out.color_low[p * 4 + ch] = std::min(box.lo[ch], stack[ch]);
+          out.color_high[p * 4 + ch] = std::max(box.hi[ch], stack[ch]);
+        }
+      }
       for (size_t i = 0; keep_nodes && i < c.module.nodes.size(); ++i)
         out.nodes[i][p] = eval.value(static_cast<stylc::ir::NodeId>(i));
     }

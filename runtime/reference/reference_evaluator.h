@@ -15,6 +15,13 @@ struct ReferenceOptions {
   // Added to every map lookup's parameter. Evaluating at +-bias brackets the float rounding of
   // a parameter that sits on a hard step, where one ulp picks the colour of either side.
   double map_bias = 0;
+  // With an allowance a, every value is also bounded: each lookup's parameter may lie anywhere
+  // within a of the bounds of its input, the lookup's bounds being the map's range over that
+  // interval, and the bounds go on through the arithmetic, the next lookups and compositing
+  // (color_low / color_high). A value map's slope widens its output's bounds, and a colour
+  // map's hard step or one-texel paint within them is in the range: a point evaluation at
+  // +-a would step over both.
+  double map_allowance = 0;
 };
 
 struct ReferenceImage {
@@ -23,6 +30,9 @@ struct ReferenceImage {
   std::vector<double> color;                  // straight RGBA; 0 where not covered
   std::vector<std::vector<double>> behaviors;  // per layer of the optimized module
   std::vector<std::vector<double>> nodes;      // per IR node, only when requested
+  // With map_allowance: the bounds of color and behaviors, per pixel (nominal where uncovered).
+  std::vector<double> color_low, color_high;
+  std::vector<std::vector<double>> behaviors_low, behaviors_high;
 };
 
 ReferenceImage evaluate_reference(const stylc::CompileResult& compiled, const GBufferImages& g, const UniformValues& u,

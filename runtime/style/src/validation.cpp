@@ -28,6 +28,12 @@ std::string ValidationReport::text() const {
   return out + buf;
 }
 
+ReferenceOptions bounded_reference() {
+  ReferenceOptions o;
+  o.map_allowance = kStepBias;
+  return o;
+}
+
 GBufferImages read_gbuffer(const GBuffer& gbuffer) {
   GBufferImages g;
   g.width = static_cast<int>(gbuffer.extent().width);
@@ -64,9 +70,7 @@ ValidationReport validate(StyleRenderer& renderer, const stylc::CompileResult& c
   report.tolerance = tolerance;
   const GBufferImages g = read_gbuffer(renderer.gbuffer());
   const UniformValues u = reference_uniforms(c.style, frame);
-  const ReferenceImage ref = evaluate_reference(c, g, u);
-  const ReferenceImage below = evaluate_reference(c, g, u, {-kStepBias});
-  const ReferenceImage above = evaluate_reference(c, g, u, {+kStepBias});
+  const ReferenceImage ref = evaluate_reference(c, g, u, bounded_reference());
 
   for (size_t i = 0; i < c.module.layers.size(); ++i) {
     const stylc::ir::Layer& layer = c.module.layers[i];
@@ -77,10 +81,10 @@ ValidationReport validate(StyleRenderer& renderer, const stylc::CompileResult& c
     // Behaviors are grey: compare the red channel against the reference's scalar.
     std::vector<float> red(gpu.pixels.size() / 4);
     for (size_t p = 0; p < red.size(); ++p) red[p] = gpu.pixels[p * 4];
-    ErrorStats stats = compare_images(red, {&ref.behaviors[i], &below.behaviors[i], &above.behaviors[i]}, 1, g, tolerance);
+    ErrorStats stats = compare_images(red, {&ref.behaviors[i], &ref.behaviors_low[i], &ref.behaviors_high[i]}, 1, g, tolerance);
     report.entries.push_back({"layer '" + layer.name + "' behavior", stats});
   }
-  ErrorStats final_stats = compare_images(as_vector(renderer.color()), {&ref.color, &below.color, &above.color}, 4, g, tolerance);
+  ErrorStats final_stats = compare_images(as_vector(renderer.color()), {&ref.color, &ref.color_low, &ref.color_high}, 4, g, tolerance);
   report.entries.push_back({"final image", final_stats});
   return report;
 }

@@ -25,9 +25,15 @@ struct ValidationReport {
 
 // How far GPU arithmetic may move a parameter before a map lookup. lavapipe's acos differs
 // from the double one by up to 5e-5 (measured: diffuse behaviors, 1 - acos / pi), so a
-// parameter that close to a hard step lands on either side of it: the reference is also
-// evaluated with every lookup biased by -+kStepBias, and a pixel may match any of the three.
+// parameter that close to a hard step lands on either side of it. The reference bounds every
+// value with this allowance at each lookup, carried through each value map's range into the
+// lookups it feeds (ReferenceOptions::map_allowance), and a pixel may lie anywhere within its
+// bounds: a value map's slope multiplies the GPU's error before the colour map's step or
+// one-texel paint, which a point evaluation at +-kStepBias steps over.
 constexpr double kStepBias = 1e-4;
+
+// The reference options --validate and the corpus use: nominal values and their bounds.
+ReferenceOptions bounded_reference();
 
 GBufferImages read_gbuffer(const GBuffer& gbuffer);
 UniformValues reference_uniforms(const stylc::Style& style, const FrameUniforms& frame);
