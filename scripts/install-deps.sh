@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtinygltf-dev libstb-dev libpng-dev ninja-build libspirv-cross-c-shared-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  libcli11-dev
   # stylrun --serve's HTTP server (runtime/serve), and zlib for its frames.
   libcpp-httplib-dev zlib1g-dev
   # stylfit's least-squares solves (fit/).

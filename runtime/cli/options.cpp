@@ -1,10 +1,12 @@
 #include "options.h"
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 
+#include "corpus.h"
 #include "stylc/style.h"
 
 namespace stylrun::cli {
@@ -87,116 +89,163 @@ glm::vec3 direction(float az_deg, float el_deg) {
   return {std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)};
 }
 
+// The value of each option given, in the order given (repeatable options keep every one).
+struct Given {
+  std::optional<std::string> normals, output, size, camera, background, frames, orbit, mode, tolerance, repeat, port;
+  std::vector<std::string> lights, quality, positional;
+};
+
+// The command line's shape, by CLI11: names, values, flags. What the values mean is checked
+// afterwards, by the same rules and messages for every option.
+Given parse_shape(int argc, char** argv, Options& o) {
+  Given g;
+  CLI::App app{"stylrun", "stylrun"};
+  app.set_help_flag();  // kHelp is the help; --help only sets o.help
+  app.allow_extras();   // an unknown option is reported below, in stylrun's words
+  // An option given twice takes its last value, as it always has.
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.add_flag("-h,--help", o.help);
+  app.add_flag("--version", o.version);
+  // Set when given, even to "" (which is then checked as any other value).
+  const auto optional = [&](const char* name, std::optional<std::string>& into) {
+    app.add_option_function<std::string>(name, [&into](const std::string& v) { into = v; });
+  };
+  app.add_option("--manifest", o.manifest);
+  app.add_option("--mesh", o.mesh);
+  optional("--normals", g.normals);
+  optional("-o", g.output);
+  optional("--size", g.size);
+  optional("--camera", g.camera);
+  // One value per occurrence: "--quality A STYLE.yaml" leaves the style positional.
+  app.add_option("--light", g.lights)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->allow_extra_args(false);
+  optional("--background", g.background);
+  optional("--frames", g.frames);
+  optional("--orbit", g.orbit);
+  app.add_option("--quality", g.quality)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->allow_extra_args(false);
+  optional("--mode", g.mode);
+  app.add_option("--debug-views", o.debug_views);
+  app.add_option("--export-mesh", o.export_mesh);
+  app.add_option("--export-view", o.export_view);
+  app.add_option("--write-corpus", o.write_corpus);
+  app.add_option("--check-corpus", o.check_corpus);
+  app.add_flag("--validate", o.validate);
+  optional("--tolerance", g.tolerance);
+  app.add_option("--device", o.device);
+  app.add_flag("--devices", o.list_devices);
+  app.add_flag("--validation,--vulkan-validation", o.vulkan_validation);
+  optional("--repeat", g.repeat);
+  app.add_flag("--serve", o.serve);
+  optional("--port", g.port);
+  app.add_option("style", g.positional)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ArgumentMismatch& e) {
+    // "--size: 1 required TEXT missing": said as stylrun always said it.
+    const std::string what = e.what();
+    throw UsageError("option '" + what.substr(0, what.find(':')) + "' needs a value");
+  } catch (const CLI::ParseError& e) {
+    throw UsageError(e.what());
+  }
+  for (const std::string& extra : app.remaining())
+    throw UsageError(extra.size() > 1 && extra[0] == '-' ? "unknown option '" + extra + "'" : "unexpected argument '" + extra + "'");
+  return g;
+}
+
 }  // namespace
 
 Options parse_options(int argc, char** argv) {
   Options o;
   o.view.orbit.azimuth_deg = 30;
   o.view.orbit.elevation_deg = 20;
-  std::vector<std::string> positional;
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError("option '" + arg + "' needs a value");
-      return argv[++i];
+  const Given g = parse_shape(argc, argv, o);
+  const std::vector<std::string>& positional = g.positional;
+  if (g.normals) {
+    if (g.normals == "flat") o.mesh_options.missing_normals = MissingNormals::flat;
+    else if (g.normals == "smooth") o.mesh_options.missing_normals = MissingNormals::smooth;
+    else throw UsageError("--normals takes flat or smooth");
+  }
+  if (g.output) {
+    o.output = *g.output;
+    // The file's format follows its extension; anything else would be PNG bytes under another name.
+    const std::string ext = std::filesystem::path(o.output).extension().string();
+    if (ext != ".png" && ext != ".exr") throw UsageError("-o " + o.output + ": the image is written as .png or .exr");
+  }
+  if (g.size) {
+    auto parts = split(*g.size, 'x');
+    if (parts.size() != 2) throw UsageError("--size takes WxH, e.g. 1920x1080");
+    const float w = number(parts[0], "--size"), h = number(parts[1], "--size");
+    if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 16384 || h > 16384)
+      throw UsageError("--size must be whole numbers from 1 to 16384, got " + parts[0] + "x" + parts[1]);
+    o.width = static_cast<uint32_t>(w);
+    o.height = static_cast<uint32_t>(h);
+    o.size_given = true;
+  }
+  if (g.camera) {
+    auto parts = split(*g.camera, ',');
+    if (parts.size() < 2 || parts.size() > 3) throw UsageError("--camera takes AZ,EL[,DIST]");
+    o.view.orbit.azimuth_deg = number(parts[0], "--camera");
+    o.view.orbit.elevation_deg = number(parts[1], "--camera");
+    if (std::abs(o.view.orbit.elevation_deg) > 90) throw UsageError("--camera elevation must be in [-90, 90]");
+    if (parts.size() == 3) {
+      o.view.orbit.distance = number(parts[2], "--camera");
+      if (!(*o.view.orbit.distance > 0)) throw UsageError("--camera distance must be positive");
+    }
+  }
+  for (const std::string& v : g.lights) {
+    auto eq = v.find('=');
+    auto parts = eq == std::string::npos ? std::vector<std::string>{} : split(v.substr(eq + 1), ',');
+    if (eq == std::string::npos || eq == 0 || parts.size() != 2) throw UsageError("--light takes NAME=AZ,EL");
+    const float elevation = number(parts[1], "--light");
+    if (elevation < -90 || elevation > 90) throw UsageError("--light: the elevation must be in [-90, 90] degrees, got " + parts[1]);
+    o.view.light_overrides[v.substr(0, eq)] = direction(number(parts[0], "--light"), elevation);
+  }
+  if (g.background) {
+    const std::string& v = *g.background;
+    auto hex = [&](size_t at) {
+      int x = 0;
+      // from_chars would take a sign ("#-1ff00"): two hex digits, nothing else.
+      if (!std::isxdigit(static_cast<unsigned char>(v[at])) || !std::isxdigit(static_cast<unsigned char>(v[at + 1])))
+        throw UsageError("--background takes #rrggbb, got '" + v + "'");
+      auto [p, ec] = std::from_chars(v.data() + at, v.data() + at + 2, x, 16);
+      if (ec != std::errc() || p != v.data() + at + 2) throw UsageError("--background takes #rrggbb");
+      return x / 255.0f;
     };
-    if (arg == "--help" || arg == "-h") o.help = true;
-    else if (arg == "--version") o.version = true;
-    else if (arg == "--manifest") o.manifest = value();
-    else if (arg == "--mesh") o.mesh = value();
-    else if (arg == "--normals") {
-      const std::string v = value();
-      if (v == "flat") o.mesh_options.missing_normals = MissingNormals::flat;
-      else if (v == "smooth") o.mesh_options.missing_normals = MissingNormals::smooth;
-      else throw UsageError("--normals takes flat or smooth");
-    }
-    else if (arg == "-o") {
-      o.output = value();
-      // The file's format follows its extension; anything else would be PNG bytes under another name.
-      const std::string ext = std::filesystem::path(o.output).extension().string();
-      if (ext != ".png" && ext != ".exr") throw UsageError("-o " + o.output + ": the image is written as .png or .exr");
-    }
-    else if (arg == "--size") {
-      auto parts = split(value(), 'x');
-      if (parts.size() != 2) throw UsageError("--size takes WxH, e.g. 1920x1080");
-      const float w = number(parts[0], "--size"), h = number(parts[1], "--size");
-      if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 16384 || h > 16384)
-        throw UsageError("--size must be whole numbers from 1 to 16384, got " + parts[0] + "x" + parts[1]);
-      o.width = static_cast<uint32_t>(w);
-      o.height = static_cast<uint32_t>(h);
-      o.size_given = true;
-    } else if (arg == "--camera") {
-      auto parts = split(value(), ',');
-      if (parts.size() < 2 || parts.size() > 3) throw UsageError("--camera takes AZ,EL[,DIST]");
-      o.view.orbit.azimuth_deg = number(parts[0], "--camera");
-      o.view.orbit.elevation_deg = number(parts[1], "--camera");
-      if (std::abs(o.view.orbit.elevation_deg) > 90) throw UsageError("--camera elevation must be in [-90, 90]");
-      if (parts.size() == 3) {
-        o.view.orbit.distance = number(parts[2], "--camera");
-        if (!(*o.view.orbit.distance > 0)) throw UsageError("--camera distance must be positive");
-      }
-    } else if (arg == "--light") {
-      std::string v = value();
-      auto eq = v.find('=');
-      auto parts = eq == std::string::npos ? std::vector<std::string>{} : split(v.substr(eq + 1), ',');
-      if (eq == std::string::npos || eq == 0 || parts.size() != 2) throw UsageError("--light takes NAME=AZ,EL");
-      const float elevation = number(parts[1], "--light");
-      if (elevation < -90 || elevation > 90) throw UsageError("--light: the elevation must be in [-90, 90] degrees, got " + parts[1]);
-      o.view.light_overrides[v.substr(0, eq)] = direction(number(parts[0], "--light"), elevation);
-    } else if (arg == "--background") {
-      std::string v = value();
-      auto hex = [&](size_t at) {
-        int x = 0;
-        // from_chars would take a sign ("#-1ff00"): two hex digits, nothing else.
-        if (!std::isxdigit(static_cast<unsigned char>(v[at])) || !std::isxdigit(static_cast<unsigned char>(v[at + 1])))
-          throw UsageError("--background takes #rrggbb, got '" + v + "'");
-        auto [p, ec] = std::from_chars(v.data() + at, v.data() + at + 2, x, 16);
-        if (ec != std::errc() || p != v.data() + at + 2) throw UsageError("--background takes #rrggbb");
-        return x / 255.0f;
-      };
-      if (v.size() != 7 || v[0] != '#') throw UsageError("--background takes #rrggbb");
-      o.background = std::array<float, 3>{hex(1), hex(3), hex(5)};
-    } else if (arg == "--frames") {
-      const float n = number(value(), "--frames");
-      if (n != std::floor(n) || n < 1 || n > 1024) throw UsageError("--frames must be a whole number from 1 to 1024");
-      o.frames = static_cast<int>(n);
-    } else if (arg == "--orbit") {
-      std::string v = value();
-      if (v == "camera") o.orbit = Options::Orbit::Camera;
-      else if (v == "light") o.orbit = Options::Orbit::Light;
-      else throw UsageError("--orbit takes light or camera");
-    } else if (arg == "--quality") {
-      std::string v = value(), error;
-      stylc::Quality scratch;
-      if (!stylc::apply_quality_setting(v, scratch, error)) throw UsageError(error);
-      o.quality.push_back(v);
-    } else if (arg == "--mode") {
-      std::string v = value();
-      if (v != "deferred" && v != "forward") throw UsageError("--mode takes deferred or forward");
-      o.forward = v == "forward";
-    } else if (arg == "--debug-views") o.debug_views = value();
-    else if (arg == "--export-mesh") o.export_mesh = value();
-    else if (arg == "--export-view") o.export_view = value();
-    else if (arg == "--write-corpus") o.write_corpus = value();
-    else if (arg == "--check-corpus") o.check_corpus = value();
-    else if (arg == "--validate") o.validate = true;
-    else if (arg == "--tolerance") {
-      o.tolerance = number(value(), "--tolerance");
-      if (!(o.tolerance >= 0)) throw UsageError("--tolerance must not be negative");
-    } else if (arg == "--device") o.device = value();
-    else if (arg == "--devices") o.list_devices = true;
-    else if (arg == "--validation" || arg == "--vulkan-validation") o.vulkan_validation = true;
-    else if (arg == "--repeat") {
-      const float n = number(value(), "--repeat");
-      if (n != std::floor(n) || n < 0 || n > 10000) throw UsageError("--repeat must be a whole number from 0 to 10000");
-      o.repeat = static_cast<int>(n);
-    } else if (arg == "--serve") o.serve = true;
-    else if (arg == "--port") {
-      const float n = number(value(), "--port");
-      if (n != std::floor(n) || n < 1 || n > 65535) throw UsageError("--port must be a whole number from 1 to 65535");
-      o.port = static_cast<int>(n);
-    } else if (arg.size() > 1 && arg[0] == '-') throw UsageError("unknown option '" + arg + "'");
-    else positional.push_back(arg);
+    if (v.size() != 7 || v[0] != '#') throw UsageError("--background takes #rrggbb");
+    o.background = std::array<float, 3>{hex(1), hex(3), hex(5)};
+  }
+  if (g.frames) {
+    const float n = number(*g.frames, "--frames");
+    if (n != std::floor(n) || n < 1 || n > 1024) throw UsageError("--frames must be a whole number from 1 to 1024");
+    o.frames = static_cast<int>(n);
+  }
+  if (g.orbit) {
+    if (g.orbit == "camera") o.orbit = Options::Orbit::Camera;
+    else if (g.orbit == "light") o.orbit = Options::Orbit::Light;
+    else throw UsageError("--orbit takes light or camera");
+  }
+  for (const std::string& v : g.quality) {
+    std::string error;
+    stylc::Quality scratch;
+    if (!stylc::apply_quality_setting(v, scratch, error)) throw UsageError(error);
+    o.quality.push_back(v);
+  }
+  if (g.mode) {
+    if (g.mode != "deferred" && *g.mode != "forward") throw UsageError("--mode takes deferred or forward");
+    o.forward = *g.mode == "forward";
+  }
+  if (g.tolerance) {
+    o.tolerance = number(*g.tolerance, "--tolerance");
+    if (!(o.tolerance >= 0)) throw UsageError("--tolerance must not be negative");
+  }
+  if (g.repeat) {
+    const float n = number(*g.repeat, "--repeat");
+    if (n != std::floor(n) || n < 0 || n > 10000) throw UsageError("--repeat must be a whole number from 0 to 10000");
+    o.repeat = static_cast<int>(n);
+  }
+  if (g.port) {
+    const float n = number(*g.port, "--port");
+    if (n != std::floor(n) || n < 1 || n > 65535) throw UsageError("--port must be a whole number from 1 to 65535");
+    o.port = static_cast<int>(n);
   }
   if (o.help || o.version || o.list_devices) return o;
   if (positional.size() > 1) throw UsageError("more than one style given");
@@ -229,6 +278,8 @@ Options parse_options(int argc, char** argv) {
     throw UsageError("--mode needs a STYLE.yaml: a manifest says its own mode");
   if (!o.write_corpus.empty() && (o.style.empty() || o.forward || o.frames > 1))
     throw UsageError("--write-corpus records the deferred passes of one frame of a STYLE.yaml: not with --manifest, --mode forward or --frames");
+  if (!o.write_corpus.empty() && o.tolerance > kMaxCorpusTolerance)
+    throw UsageError("--write-corpus: an entry's --tolerance is at most 16/255 (at 1 any image passes)");
   if (o.forward && (o.validate || !o.debug_views.empty()))
     throw UsageError("--validate and --debug-views check the deferred passes against the CPU reference: run them without --mode forward");
   if (o.output.empty() && o.debug_views.empty() && !o.validate && o.repeat == 0 && o.export_mesh.empty() &&

@@ -211,4 +211,31 @@ TEST(Stylrun, BadInputIsAMessageExitOneAndNoFile) {
   EXPECT_EQ(files_in(dir.path()), 5u);  // only the inputs written above
 }
 
+// The command line as CLI11 parses it keeps stylrun's own: a repeated option's last value, one
+// value per --quality or --light (the style after them stays the style), its words for an
+// unknown option or a missing value (exit 2), and its help text.
+TEST(Stylrun, TheCommandLineKeepsItsShape) {
+  TempDir dir;
+  const std::string png = (dir / "q.png").string();
+  Result r = run("--quality acos=approx --light key=10,20 styles/toon.yaml --size 8x8 --size 12x10 -o " + png);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const FloatImage img = read_image(png);
+  EXPECT_EQ(img.width, 12u);
+  EXPECT_EQ(img.height, 10u);
+  r = run("styles/toon.yaml --bogus");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("stylrun: error: unknown option '--bogus'"), std::string::npos) << r.out;
+  r = run("styles/toon.yaml --size");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("stylrun: error: option '--size' needs a value"), std::string::npos) << r.out;
+  r = run("styles/toon.yaml --frames '' -o " + png);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("bad number '' in --frames"), std::string::npos) << r.out;
+  r = run("--help");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out.rfind("usage: stylrun STYLE.yaml [options] -o OUT.png\n", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("exit status: 0 success, 1 errors (input, device, validation), 2 usage errors\n"), std::string::npos);
+  EXPECT_EQ(r.out.find("OPTIONS"), std::string::npos) << r.out;  // not CLI11's own help
+}
+
 }  // namespace stylrun::test
