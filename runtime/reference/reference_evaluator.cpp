@@ -282,6 +282,19 @@ void composite(Rgba& backdrop, const Rgba& source, stylc::BlendMode mode) {
   backdrop = out;
 }
 
+// The layers composited at the pixel `eval` ran last, each one's behavior given to `behavior`.
+template <class Behavior>
+Rgba stack_layers(const stylc::CompileResult& c, PixelEvaluator& eval, Behavior behavior) {
+  Rgba stack{0, 0, 0, 0};
+  for (size_t i = 0; i < c.module.layers.size(); ++i) {
+    const stylc::ir::Layer& l = c.module.layers[i];
+    behavior(i, eval.value(l.behavior));
+    // On transparent black every mode is source-over; the first layer's mode cannot matter.
+    composite(stack, eval.layer_color(l), i == 0 ? stylc::BlendMode::Normal : l.blend);
+  }
+  return stack;
+}
+
 }  // namespace
 
 // The LIC passes, as the GPU runs them: the pre-pass's scalars (stored as float, as the
@@ -341,18 +354,26 @@ ReferenceImage evaluate_reference(const stylc::CompileResult& c, const GBufferIm
     for (int x = 0; x < g.width; ++x) {
       if (!eval.run(x, y)) continue;
       const size_t p = g.pixel(x, y);
-      Rgba stack{0, 0, 0, 0};
-      for (size_t i = 0; i < c.module.layers.size(); ++i) {
-        const stylc::ir::Layer& l = c.module.layers[i];
-        out.behaviors[i][p] = eval.value(l.behavior);
-        // On transparent black every mode is source-over; the first layer's mode cannot matter.
-        composite(stack, eval.layer_color(l), i == 0 ? stylc::BlendMode::Normal : l.blend);
-      }
+      const Rgba stack = stack_layers(c, eval, [&](size_t i, double v) { out.behaviors[i][p] = v; });
       for (int ch = 0; ch < 4; ++ch) out.color[p * 4 + ch] = stack[ch];
       for (size_t i = 0; keep_nodes && i < c.module.nodes.size(); ++i)
         out.nodes[i][p] = eval.value(static_cast<stylc::ir::NodeId>(i));
     }
   }
+  return out;
+}
+
+ReferencePixel evaluate_reference_pixel(const stylc::CompileResult& c, const GBufferImages& g, const UniformValues& u,
+                                        int x, int y, const ReferenceOptions& options) {
+  ReferencePixel out;
+  out.behaviors.assign(c.module.layers.size(), 0);
+  out.nodes.assign(c.module.nodes.size(), 0);
+  PixelEvaluator eval(c, g, u, options);
+  compute_lic(c, g, eval);
+  if (!eval.run(x, y)) return out;
+  out.covered = true;
+  out.color = stack_layers(c, eval, [&](size_t i, double v) { out.behaviors[i] = v; });
+  for (size_t i = 0; i < c.module.nodes.size(); ++i) out.nodes[i] = eval.value(static_cast<stylc::ir::NodeId>(i));
   return out;
 }
 

@@ -3,6 +3,7 @@
 // pixel by pixel. It is written from the format's formulas (docs/style-format.md, RR-9225), not
 // from the GLSL snippets, so the GPU and the reference check each other. It reads the same
 // quantized atlas texels and the same uniform values the GPU gets.
+#include <array>
 #include <vector>
 
 #include "gbuffer_images.h"
@@ -27,5 +28,16 @@ struct ReferenceImage {
 
 ReferenceImage evaluate_reference(const stylc::CompileResult& compiled, const GBufferImages& g, const UniformValues& u,
                                   const ReferenceOptions& options = {}, bool keep_nodes = false);
+
+// evaluate_reference's values at one pixel (the live page's probe), in the time and memory of one
+// pixel: only a style with LIC also computes its pre-pass and LIC images, a few floats a pixel.
+struct ReferencePixel {
+  bool covered = false;
+  std::array<double, 4> color{};  // straight RGBA; 0 where not covered
+  std::vector<double> behaviors;  // per layer
+  std::vector<double> nodes;      // per IR node
+};
+ReferencePixel evaluate_reference_pixel(const stylc::CompileResult& compiled, const GBufferImages& g, const UniformValues& u,
+                                        int x, int y, const ReferenceOptions& options = {});
 
 }  // namespace stylrun

@@ -12,14 +12,15 @@ add_custom_command(
   DEPENDS ${page_sources} ${CMAKE_CURRENT_SOURCE_DIR}/embed_page.cmake
   COMMENT "Embedding the live page"
   VERBATIM)
-add_library(stylc_live STATIC src/live_server.cpp src/style_file_edits.cpp src/page_fit.cpp src/child_process.cpp
+add_library(stylc_live STATIC src/live_server.cpp src/style_file_edits.cpp src/style_file_replace.cpp src/page_fit.cpp
+            src/child_process.cpp src/signal_cleanup.cpp src/http_connections.cpp src/request_guard.cpp
             ${page_header})
 target_include_directories(stylc_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # zlib deflates the page's frames (its DecompressionStream inflates them).
 find_package(ZLIB REQUIRED)
 target_link_libraries(stylc_live PUBLIC stylc_style_runtime PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
-add_executable(stylc_live_tests tests/live_server_test.cpp)
+add_executable(stylc_live_tests tests/live_server_test.cpp tests/live_server_hostile_test.cpp)
 target_link_libraries(stylc_live_tests PRIVATE stylc_style_runtime PkgConfig::HTTPLIB nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(stylc_live_tests PRIVATE STYLRUN_BIN="$<TARGET_FILE:stylrun>" STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The page's painting runs stylfit (fit/), built beside stylrun.

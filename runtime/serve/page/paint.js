@@ -66,7 +66,7 @@ fitButton.onclick = async () => {
     if (!res.ok) throw new Error(answer.error);
     paint.fitted += 1;
     paint.error = null;
-    fitStatus.textContent = `${live.state.style} replaced by the fitted style (the old text is in ${live.state.style}~): ` +
+    fitStatus.textContent = `${live.state.style} replaced by the fitted style (the old text is in ${answer.backup}): ` +
                             answer.summary.join("; ");
     brush.clearRect(0, 0, strokes.width, strokes.height);
   } catch (e) {

@@ -1,6 +1,7 @@
 // posix_spawn and poll, by hand: Debian 12 packages no small process library for C++ (the tests
 // and benchmarks fork and exec the same way).
 #include "child_process.h"
+#include "signal_cleanup.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <filesystem>
 
 extern char** environ;
@@ -35,8 +37,25 @@ ChildResult run_child(const std::vector<std::string>& argv, std::chrono::seconds
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  pid_t pid = -1;
-  const int spawned = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  // A process group of its own (killed whole on termination, signal_cleanup.h), with the signals
+  // this server blocks in its threads unblocked and at their defaults.
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t none, stops;
+  sigemptyset(&none);
+  sigemptyset(&stops);
+  for (int sig : {SIGTERM, SIGINT, SIGHUP, SIGPIPE}) sigaddset(&stops, sig);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setsigdefault(&attr, &stops);
+  posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
+  int spawned = -1;
+  const pid_t pid = start_registered_child([&] {
+    pid_t p = -1;
+    spawned = posix_spawn(&p, args[0], &actions, &attr, args.data(), environ);
+    return spawned == 0 ? p : -1;
+  });
+  posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&actions);
   close(out[1]);
   close(err[1]);
@@ -50,7 +69,7 @@ ChildResult run_child(const std::vector<std::string>& argv, std::chrono::seconds
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (left.count() <= 0) {
         r.timed_out = true;
-        kill(pid, SIGKILL);
+        kill(-pid, SIGKILL);
         break;
       }
       if (poll(fds.data(), fds.size(), static_cast<int>(left.count())) < 0) break;
@@ -66,6 +85,13 @@ ChildResult run_child(const std::vector<std::string>& argv, std::chrono::seconds
         }
       }
     }
+    // Its end waited for, but it is not reaped until its group is killed (what it started and left
+    // running goes with it) and unregistered: until then no other group can take its number.
+    siginfo_t info{};
+    while (waitid(P_PID, pid, &info, WEXITED | WNOWAIT) != 0 && errno == EINTR) {
+    }
+    kill(-pid, SIGKILL);
+    unregister_child_group(pid);
     int status = 0;
     waitpid(pid, &status, 0);
     if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);

@@ -19,7 +19,10 @@
 #include <thread>
 
 #include "page_files.h"
+#include "http_connections.h"
 #include "page_fit.h"
+#include "request_guard.h"
+#include "signal_cleanup.h"
 #include "style_file_edits.h"
 #include "stylc/compiler.h"
 #include "stylrun/context.h"
@@ -107,21 +110,14 @@ class LiveServer {
     gpu_mesh_ = std::make_unique<GpuMesh>(*ctx_, mesh);
     view_.orbit.azimuth_deg = 30;  // stylrun's default camera
     view_.orbit.elevation_deg = 20;
-    recompile();
+    recompile(0);
   }
 
   void run(const std::function<void(const std::string&)>& ready) {
-    httplib::Server svr;
+    live::BoundedServer svr;
+    svr.set_default_headers(live::guard_headers());
     svr.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-      // Only this server's own origin: a page elsewhere that rebinds its name to 127.0.0.1 sends
-      // its own Host and is refused.
-      const std::string host = req.get_header_value("Host");
-      if (host != "127.0.0.1:" + std::to_string(port_) && host != "localhost:" + std::to_string(port_)) {
-        res.status = 403;
-        res.set_content("stylrun --serve answers only requests to its own address\n", "text/plain");
-        return httplib::Server::HandlerResponse::Handled;
-      }
-      return httplib::Server::HandlerResponse::Unhandled;
+      return live::allowed(req, res, port_) ? httplib::Server::HandlerResponse::Unhandled : httplib::Server::HandlerResponse::Handled;
     });
     svr.Get("/", [](const httplib::Request&, httplib::Response& res) { res.set_content(live_page::kIndexHtml, "text/html"); });
     svr.Get("/live.js", [](const httplib::Request&, httplib::Response& res) {
@@ -145,14 +141,17 @@ class LiveServer {
     constexpr size_t kMaxEdit = 1 << 16;
     svr.set_payload_max_length(std::max<size_t>(kMaxEdit, size_t{o_.width} * o_.height * 4));
     svr.Post("/edit", [this](const httplib::Request& req, httplib::Response& res) {
-      if (!from_this_page(req, res, "application/json")) return;
+      if (!live::from_this_page(req, res, port_, "application/json")) return;
       if (req.body.size() > kMaxEdit) return answer(res, {413, {{"error", "an edit is at most 64 KiB"}}});
       answer(res, live::edit_style_file(o_.style, req.body));
     });
     // Strokes painted over the page's image of the request's view, fitted by stylfit into a style
     // that replaces the file (page_fit.h). The fit runs while the page goes on drawing frames.
     svr.Post("/fit", [this](const httplib::Request& req, httplib::Response& res) {
-      if (!from_this_page(req, res, "application/octet-stream")) return;
+      if (!live::from_this_page(req, res, port_, "application/octet-stream")) return;
+      // One fit runs, two more may wait for it; each waiting holds a thread of the server.
+      const live::Slot slot(fits_);
+      if (!slot) return answer(res, {503, {{"error", "a fit is running and two more are waiting: try again when they are done"}}});
       if (o_.mesh_options.missing_normals != MissingNormals::standard)
         return answer(res, {400, {{"error", "painting draws the mesh with its standard normals: serve it without --normals"}}});
       if (req.body.size() != size_t{o_.width} * o_.height * 4)
@@ -170,38 +169,37 @@ class LiveServer {
     });
     port_ = o_.port > 0 ? (svr.bind_to_port("127.0.0.1", o_.port) ? o_.port : -1) : svr.bind_to_any_port("127.0.0.1");
     if (port_ <= 0) throw Error("cannot listen on 127.0.0.1" + (o_.port > 0 ? ":" + std::to_string(o_.port) : std::string()));
+    svr.widen_backlog();
     std::thread watcher([this] { watch(); });
+    std::thread compiler([this] { compile_latest(); });
     ready("http://127.0.0.1:" + std::to_string(port_) + "/");
     svr.listen_after_bind();
-    stop_ = true;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wanted_changed_.notify_all();
     watcher.join();
+    compiler.join();
   }
 
  private:
+  // JSON as text, whatever bytes its strings hold: a style file that is not UTF-8 reaches the
+  // diagnostics (the compiler's excerpt of the line) and the outline, and is still answered (each
+  // invalid byte as U+FFFD), never a 500.
+  static std::string json_text(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+
   static void answer(httplib::Response& res, const live::EditAnswer& a) {
     res.status = a.status;
     res.set_header("Cache-Control", "no-store");
-    res.set_content(a.body.dump(), "application/json");
-  }
-
-  // A write must come from this server's own page. Another site's page can send a POST to
-  // 127.0.0.1 with its own Origin, or, without a preflight, only as a "simple" request
-  // (text/plain, a form): so `type` (never a simple one) is required, and any Origin must be
-  // this server's.
-  bool from_this_page(const httplib::Request& req, httplib::Response& res, const std::string& type) const {
-    const std::string port = std::to_string(port_);
-    const std::string origin = req.get_header_value("Origin");
-    const bool typed = req.get_header_value("Content-Type").rfind(type, 0) == 0;
-    if (typed && (origin.empty() || origin == "http://127.0.0.1:" + port || origin == "http://localhost:" + port)) return true;
-    res.status = 403;
-    res.set_content("stylrun --serve takes writes only from its own page (Content-Type: " + type + ", its own Origin)\n",
-                    "text/plain");
-    return false;
+    res.set_content(json_text(a.body), "application/json");
   }
 
   // Compiles the style and, when it compiles, makes its renderer; a style with errors keeps the
-  // last good renderer and publishes its diagnostics. Either way the version moves on.
-  void recompile() {
+  // last good renderer and publishes its diagnostics. Either way the version moves on, unless the
+  // watcher saw a newer change (`wanted_` past `wanted`) meanwhile: then the result is dropped,
+  // and the compile of the newer text follows.
+  void recompile(uint64_t wanted) {
     stylc::CompileOptions co;
     co.style_path = o_.style;
     co.quality.settings = o_.quality;
@@ -244,6 +242,8 @@ class LiveServer {
     const auto t2 = Clock::now();
     std::lock_guard<std::mutex> gpu(gpu_);
     std::lock_guard<std::mutex> lock(mutex_);
+    if (wanted_ != wanted) return;
+    compiling_ = false;
     compile_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
     renderer_ms_ = std::chrono::duration<double, std::milli>(t2 - t1).count();
     stamps_ = std::move(stamps);
@@ -270,16 +270,43 @@ class LiveServer {
     changed_.notify_all();
   }
 
+  // The watcher only notices changes: a compile, however long, runs in compile_latest(), and a
+  // change during it is noticed at once.
   void watch() {
     while (!stop_) {
       std::this_thread::sleep_for(std::chrono::milliseconds(o_.poll_ms));
+      std::unique_lock<std::mutex> lock(mutex_);
       std::vector<Stamp> now;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        for (const Stamp& s : stamps_) now.push_back(stamp(s.path));
-        if (now == stamps_) continue;
+      for (const Stamp& s : stamps_) now.push_back(stamp(s.path));
+      if (now == stamps_) continue;
+      // A style file gone from its name is most often a save under way (the page's own moves it
+      // aside for microseconds, some editors delete and write): it is looked at again once.
+      if (!now[0].exists && stamps_[0].exists && !missing_once_) {
+        missing_once_ = true;
+        continue;
       }
-      recompile();
+      missing_once_ = false;
+      stamps_ = std::move(now);
+      ++wanted_;
+      compiling_ = true;
+      lock.unlock();
+      wanted_changed_.notify_one();
+    }
+  }
+
+  // Compiles the latest change the watcher saw, one compile at a time.
+  void compile_latest() {
+    uint64_t done = 0;
+    for (;;) {
+      uint64_t wanted = 0;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wanted_changed_.wait(lock, [&] { return wanted_ > done || stop_; });
+        if (stop_) return;
+        wanted = wanted_;
+      }
+      recompile(wanted);
+      done = wanted;
     }
   }
 
@@ -290,6 +317,7 @@ class LiveServer {
     return {{"version", version_},
             {"ok", ok_},
             {"good", renderer_ != nullptr},
+            {"compiling", compiling_},
             {"diagnostics", diagnostics_},
             {"style", fs::path(o_.style).filename().string()},
             {"width", o_.width},
@@ -311,10 +339,19 @@ class LiveServer {
         res.set_content("after: a version number\n", "text/plain");
         return;
       }
+      // A few wait at once (each holds one of the server's threads); the others are told to
+      // come back (the page does, a second later).
+      const live::Slot slot(long_polls_);
+      if (!slot) {
+        res.status = 503;
+        res.set_header("Retry-After", "1");
+        res.set_content("too many long polls waiting: try again\n", "text/plain");
+        return;
+      }
       changed_.wait_for(lock, kLongPoll, [&] { return version_ > after || stop_; });
     }
     res.set_header("Cache-Control", "no-store");
-    res.set_content(state_json().dump(), "application/json");
+    res.set_content(json_text(state_json()), "application/json");
   }
 
   // A query number, or the fallback; nullopt (a 400) for anything that is not a finite number.
@@ -471,9 +508,8 @@ class LiveServer {
                         {"kind", r.kind == stylc::MapKind::Color ? "color" : "value"}});
     }
     res.set_header("Cache-Control", "no-store");
-    res.set_content(nlohmann::json{{"version", version_}, {"layers", layers}, {"parametrizations", params}, {"maps", maps},
-                                   {"atlas", atlas}}
-                        .dump(),
+    res.set_content(json_text(nlohmann::json{{"version", version_}, {"layers", layers}, {"parametrizations", params}, {"maps", maps},
+                                   {"atlas", atlas}}),
                     "application/json");
   }
 
@@ -542,22 +578,23 @@ class LiveServer {
     with_view(req, res, [&](uint64_t version, const FrameUniforms& frame_uniforms) {
       const stylc::CompileResult& c = *compiled_;
       const GBufferImages g = read_gbuffer(renderer_->gbuffer());
-      const ReferenceImage ref = evaluate_reference(c, g, reference_uniforms(c.style, frame_uniforms), {}, true);
-      const size_t p = g.pixel(static_cast<int>(x), static_cast<int>(y));
+      // One pixel's evaluation: every node's value over the whole image was 8 bytes a node and
+      // pixel (2 GB for a style of 877 nodes at 512x512), with the GPU held.
+      const ReferencePixel ref =
+          evaluate_reference_pixel(c, g, reference_uniforms(c.style, frame_uniforms), static_cast<int>(x), static_cast<int>(y));
       nlohmann::json nodes = nlohmann::json::array(), layers = nlohmann::json::array();
       for (stylc::ir::NodeId id = 0; id < c.module.nodes.size(); ++id)
-        nodes.push_back({{"node", id}, {"label", node_label(c.module, id)}, {"value", ref.nodes[id][p]}});
+        nodes.push_back({{"node", id}, {"label", node_label(c.module, id)}, {"value", ref.nodes[id]}});
       for (size_t i = 0; i < c.module.layers.size(); ++i)
-        layers.push_back({{"name", c.module.layers[i].name}, {"behavior", ref.behaviors[i][p]}});
+        layers.push_back({{"name", c.module.layers[i].name}, {"behavior", ref.behaviors[i]}});
       res.set_header("Cache-Control", "no-store");
-      res.set_content(nlohmann::json{{"version", version},
-                                     {"x", x},
-                                     {"y", y},
-                                     {"covered", g.covered(static_cast<int>(x), static_cast<int>(y))},
-                                     {"color", {ref.color[p * 4], ref.color[p * 4 + 1], ref.color[p * 4 + 2], ref.color[p * 4 + 3]}},
-                                     {"layers", layers},
-                                     {"nodes", nodes}}
-                          .dump(),
+      res.set_content(json_text({{"version", version},
+                                 {"x", x},
+                                 {"y", y},
+                                 {"covered", ref.covered},
+                                 {"color", ref.color},
+                                 {"layers", layers},
+                                 {"nodes", nodes}}),
                       "application/json");
     });
   }
@@ -573,7 +610,14 @@ class LiveServer {
   std::mutex gpu_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
+  live::Slots long_polls_{8};
+  live::Slots fits_{3};
   uint64_t version_ = 0;
+  // The watcher's count of changes seen, and whether the latest one is still being compiled.
+  uint64_t wanted_ = 0;
+  bool compiling_ = false;
+  bool missing_once_ = false;  // the watcher's: the style file was missing at its last look
+  std::condition_variable wanted_changed_;
   double compile_ms_ = 0, renderer_ms_ = 0;
   bool ok_ = false;
   std::string diagnostics_;
@@ -599,6 +643,8 @@ void serve_live(const LiveOptions& options, const std::function<void(const std::
   mallopt(M_TRIM_THRESHOLD, 1024 << 20);
   mallopt(M_ARENA_MAX, 2);
 #endif
+  // Before any thread starts (Vulkan's, the server's): they all inherit the blocked signals.
+  live::handle_termination_signals();
   LiveServer server(options);
   server.run(ready);
 }

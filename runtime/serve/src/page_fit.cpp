@@ -1,5 +1,6 @@
 #include "page_fit.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -7,6 +8,7 @@
 #include <sstream>
 
 #include "child_process.h"
+#include "signal_cleanup.h"
 #include "stylrun/image_io.h"
 #include "stylrun/view_json.h"
 
@@ -18,19 +20,30 @@ using nlohmann::json;
 
 constexpr auto kFitLimit = std::chrono::seconds(120);
 
-// A folder of its own for one fit, removed with everything in it.
+// A folder of its own for one fit, removed with everything in it (on termination too).
 struct WorkDir {
   fs::path path;
   WorkDir() {
     std::random_device rd;
     path = fs::temp_directory_path() / ("stylrun-fit-" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directory(path);  // throws if it exists: never someone else's folder
+    register_temporary_folder(path.string());
+    if (!fs::create_directory(path)) {  // never someone else's folder
+      unregister_temporary_folder(path.string());
+      throw std::runtime_error(path.string() + " exists");
+    }
   }
   ~WorkDir() {
     std::error_code ec;
     fs::remove_all(path, ec);
+    unregister_temporary_folder(path.string());
   }
 };
+
+// stylfit beside this program; STYLRUN_STYLFIT names another (the tests' stand-in).
+std::string stylfit_program() {
+  const char* other = std::getenv("STYLRUN_STYLFIT");
+  return other && *other ? other : beside_this_program("stylfit");
+}
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -39,12 +52,15 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-// stylfit's messages are "FILE: error: ..." about the temporary files: the page names them
-// the page's strokes and view.
-std::string page_words(std::string text, const WorkDir& dir) {
-  for (const auto& [from, to] : {std::pair{(dir.path / "painting.png").string(), std::string("the page's strokes")},
-                                 std::pair{(dir.path / "view.json").string(), std::string("the page's view")}})
-    for (size_t at; (at = text.find(from)) != std::string::npos;) text.replace(at, from.size(), to);
+// stylfit's messages ("FILE: error: ...") and its report name the temporary files: the page
+// names them the page's strokes, view and fitted style, and no path of the folder is left.
+std::string page_words(std::string text, const WorkDir& dir, const std::string& style_name) {
+  const std::string folder = dir.path.string();
+  for (const auto& [from, to] : {std::pair{folder + "/painting.png", std::string("the page's strokes")},
+                                 std::pair{folder + "/view.json", std::string("the page's view")},
+                                 std::pair{folder + "/fitted.yaml", style_name}, std::pair{folder + "/", std::string()},
+                                 std::pair{folder, std::string("the fit's folder")}})
+    for (size_t at = 0; (at = text.find(from, at)) != std::string::npos; at += to.size()) text.replace(at, from.size(), to);
   while (!text.empty() && text.back() == '\n') text.pop_back();
   return text;
 }
@@ -56,6 +72,10 @@ EditAnswer fit_painting(const std::string& style_path, const std::string& base, 
   // One fit at a time: each is seconds of both cores.
   static std::mutex one_fit;
   std::lock_guard<std::mutex> lock(one_fit);
+  // A fit queued behind another runs only on the text it was painted over: the one before it
+  // may have replaced it.
+  if (EditAnswer stale = check_base(style_path, base); stale.status != 200) return stale;
+  const std::string style_name = fs::path(style_path).filename().string();
   try {
     WorkDir dir;
     {
@@ -65,22 +85,22 @@ EditAnswer fit_painting(const std::string& style_path, const std::string& base, 
     }
     write_png(dir.path / "painting.png", painting);
     const std::string fitted = (dir.path / "fitted.yaml").string(), report = (dir.path / "report.md").string();
-    const ChildResult r = run_child({beside_this_program("stylfit"), "--mesh", mesh, "--sample",
+    const ChildResult r = run_child({stylfit_program(), "--mesh", mesh, "--sample",
                                      (dir.path / "view.json").string() + "=" + (dir.path / "painting.png").string(), "-o",
                                      fitted, "--report", report},
                                     kFitLimit);
     if (!r.started) return {500, json{{"error", "cannot run stylfit (it is built beside stylrun)"}}};
     if (r.timed_out) return {500, json{{"error", "stylfit took more than 120 s: stopped"}}};
     if (r.exit_code != 0)
-      return {r.exit_code == 1 ? 400 : 500, json{{"error", page_words(r.err.empty() ? "stylfit failed" : r.err, dir)}}};
+      return {r.exit_code == 1 ? 400 : 500, json{{"error", page_words(r.err.empty() ? "stylfit failed" : r.err, dir, style_name)}}};
     EditAnswer written = replace_style_file(style_path, base, read_text(fitted));
     if (written.status != 200) return written;
     json summary = json::array();
-    std::istringstream lines(r.out);
+    std::istringstream lines(page_words(r.out, dir, style_name));
     for (std::string line; std::getline(lines, line);)
       if (!line.empty()) summary.push_back(line);
     written.body["summary"] = summary;
-    written.body["report"] = read_text(report);
+    written.body["report"] = page_words(read_text(report), dir, style_name);
     return written;
   } catch (const std::exception& e) {
     return {500, json{{"error", std::string("cannot fit the strokes: ") + e.what()}}};

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "stylc/compiler.h"
-#include "stylc/output.h"
 #include "stylc/style_edit.h"
+#include "style_file_replace.h"
 
 namespace stylrun::live {
 namespace {
@@ -45,6 +45,10 @@ std::string text_hash(const std::string& text) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+std::string conflict_message(const std::string& style_path) {
+  return fs::path(style_path).filename().string() + " changed since the page read it (saved in an editor?): the edit was not written";
 }
 
 json maybe(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
@@ -129,34 +133,27 @@ EditAnswer style_source(const std::string& style_path) {
 
 namespace {
 
-// One write at a time (of either kind): each starts from the file the previous one wrote.
-std::mutex one_write_at_a_time;
-
 // The write both kinds of change share: `change` makes the new text from the current one (or
-// fails with an answer), and it is written only if the file holds the text `base` names, read
-// again right before the rename; `backup` also keeps the old text as STYLE.yaml~.
+// fails with an answer), and it replaces the file only if the file still holds the text `base`
+// names (style_file_replace.h); `backup` also keeps the old text beside it. One write at a time:
+// each starts from the file the previous one wrote.
 template <class Change>
 EditAnswer write_if_unchanged(const std::string& style_path, const std::string& base, bool backup, Change change) {
-  std::lock_guard<std::mutex> lock(one_write_at_a_time);
-  const std::string name = fs::path(style_path).filename().string();
-  const std::string conflict = name + " changed since the page read it (saved in an editor?): the edit was not written";
+  std::lock_guard<std::mutex> lock(style_write_mutex());
   std::string error;
   const auto text = read_style(style_path, error);
   if (!text) return fail(409, error);
-  if (text_hash(*text) != base) return fail(409, conflict);
+  if (text_hash(*text) != base) return fail(409, conflict_message(style_path));
   std::optional<std::string> changed;
   if (EditAnswer refused = change(*text, changed); !changed) return refused;
-  // The file once more, right before the rename: a save between the two reads is a conflict too.
-  const auto now = read_style(style_path, error);
-  if (!now || *now != *text) return fail(409, conflict);
   // A link is followed: the file it names is replaced, the link stays.
   std::error_code ec;
   const fs::path target = fs::is_symlink(style_path, ec) ? fs::canonical(style_path, ec) : fs::path(style_path);
-  stylc::OutputSet out;
-  out.add_text(target.string(), *changed);
-  if (backup) out.add_text(target.string() + "~", *text);
-  if (!out.commit(error)) return fail(500, name + ": " + error);
-  return {200, json{{"base", text_hash(*changed)}}};
+  const Replaced r = replace_if_unchanged(target.string(), *text, *changed, backup);
+  if (r.status != 200) return fail(r.status, r.error);
+  json answer{{"base", text_hash(*changed)}};
+  if (backup) answer["backup"] = r.backup;
+  return {200, answer};
 }
 
 }  // namespace
@@ -173,6 +170,14 @@ EditAnswer edit_style_file(const std::string& style_path, const std::string& req
     out = stylc::apply_style_edit(text, *edit, error);
     return fail(400, fs::path(style_path).filename().string() + ": " + error);
   });
+}
+
+EditAnswer check_base(const std::string& style_path, const std::string& base) {
+  std::string error;
+  const auto text = read_style(style_path, error);
+  if (!text) return fail(409, error);
+  if (text_hash(*text) != base) return fail(409, conflict_message(style_path));
+  return {200, json::object()};
 }
 
 EditAnswer replace_style_file(const std::string& style_path, const std::string& base, const std::string& text) {

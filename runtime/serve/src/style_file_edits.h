@@ -22,8 +22,12 @@ EditAnswer style_source(const std::string& style_path);
 EditAnswer edit_style_file(const std::string& style_path, const std::string& request_body);
 
 // Replaces the whole file by `text` (a style stylfit wrote for the page's strokes) if it still
-// holds the text `base` names; its old text is kept beside it as STYLE.yaml~. Both files are
-// written, or neither.
+// holds the text `base` names; its old text is kept beside it as STYLE.yaml~, or STYLE.yaml.~N~
+// when that exists (named in the answer's `backup`). Both files are written, or neither.
 EditAnswer replace_style_file(const std::string& style_path, const std::string& base, const std::string& text);
+
+// The 409 a change made on `base` gets when the file no longer holds that text (a fit checks
+// before it runs stylfit), or 200.
+EditAnswer check_base(const std::string& style_path, const std::string& base);
 
 }  // namespace stylrun::live

@@ -354,6 +354,11 @@ test("strokes painted in the page are fitted into the style", () => withPage("to
   assert.equal(await page.evaluate(() => window.stylcPaint.error), null);
   assert.equal(await readFile(style + "~", "utf8"), toon);
   assert.match(await readFile(style, "utf8"), /^# Inferred by stylfit/);
+  // stylfit's report names the page's strokes and view, not the fit's temporary files.
+  const answer = await page.evaluate(() => window.stylcPaint.answer);
+  assert.equal(answer.backup, "toon.yaml~");
+  assert.match(answer.report, /`the page's view` \| `the page's strokes`/);
+  assert.doesNotMatch(JSON.stringify(answer), /stylrun-fit-/);
   await until(page, (v) => window.stylcLive.version > v && window.stylcLive.state.ok, version, "the fitted style's frame");
   await page.waitForTimeout(200);
   const after = await pixel();
