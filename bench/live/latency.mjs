@@ -76,7 +76,8 @@ try {
     const t0 = Date.now();
     await page.mouse.move(box.x + 210, box.y + 200);
     await page.waitForFunction((c) => window.stylcLive.drawn > c, n, { timeout: 30000, polling: 2 });
-    const t1 = await page.evaluate(() => Date.now());
+    // When the page drew it, as for the edits (not when this script heard of it, a round trip later).
+    const t1 = await page.evaluate(() => window.stylcLive.lastDrawnAt);
     await page.mouse.up();
     await page.waitForFunction((c) => window.stylcLive.panelsDrawn > c, panels, { timeout: 30000 });
     if (k > 0) {

@@ -59,6 +59,7 @@ async function requestFrame() {
                          draw: performance.now() - t2 };
     live.version = version;
     live.drawn += 1;
+    live.lastDrawnAt = Date.now();
     if (!(version in live.drawnAt)) live.drawnAt[version] = Date.now();
     live.error = null;
     announceState();
