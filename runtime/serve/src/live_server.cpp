@@ -2,6 +2,7 @@
 
 #include <httplib.h>
 #include <malloc.h>
+#include <sys/stat.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -41,23 +42,32 @@ using Clock = std::chrono::steady_clock;
 
 constexpr auto kLongPoll = std::chrono::seconds(10);  // /state?after=V waits at most this long
 
-// What the watcher compares: a file's modification time and size (a missing file is a state too).
+// What the watcher compares: a file's modification time, size and inode (a missing file is a
+// state too). The inode tells a save by rename from the last one even when both fall in one tick
+// of the file system's clock (4 ms here) with the same size.
 struct Stamp {
   std::string path;
-  fs::file_time_type time{};
-  std::uintmax_t size = 0;
+  struct timespec time {};
+  off_t size = 0;
+  dev_t device = 0;
+  ino_t inode = 0;
   bool exists = false;
-  bool operator==(const Stamp& o) const { return path == o.path && time == o.time && size == o.size && exists == o.exists; }
+  bool operator==(const Stamp& o) const {
+    return path == o.path && time.tv_sec == o.time.tv_sec && time.tv_nsec == o.time.tv_nsec && size == o.size &&
+           device == o.device && inode == o.inode && exists == o.exists;
+  }
 };
 
 Stamp stamp(const std::string& path) {
   Stamp s;
   s.path = path;
-  std::error_code ec;
-  s.time = fs::last_write_time(path, ec);
-  if (ec) return s;
-  s.size = fs::file_size(path, ec);
-  s.exists = !ec;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return s;
+  s.time = st.st_mtim;
+  s.size = st.st_size;
+  s.device = st.st_dev;
+  s.inode = st.st_ino;
+  s.exists = true;
   return s;
 }
 
