@@ -2,13 +2,12 @@
 // Exit status: 0 success, 1 input errors, 2 usage errors. Outputs are written atomically, and
 // only once everything has succeeded.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "stylc/compiler.h"
+#include "stylc/output.h"
 #include "stylfit/fit.h"
 #include "stylrun/error.h"
 
@@ -76,58 +75,29 @@ Options parse(int argc, char** argv) {
   if (o.mesh.empty()) throw UsageError("--mesh is required");
   if (o.samples.empty()) throw UsageError("give at least one --sample VIEW.json=PAINTING.png");
   if (o.output.empty()) throw UsageError("-o STYLE.yaml is required");
-  // An output must not replace an input, nor the other output.
-  auto same = [](const std::string& a, const std::string& b) {
-    std::error_code ec;
-    return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
-  };
-  for (const auto& out : {o.output, o.report}) {
-    if (out.empty()) continue;
-    for (const auto& [v, p] : o.samples)
-      if (same(out, v) || same(out, p)) throw UsageError("the output " + out + " would overwrite an input");
-    if (same(out, o.mesh)) throw UsageError("the output " + out + " would overwrite the mesh");
-    std::error_code ec;
-    if (fs::is_directory(out, ec)) throw UsageError("the output " + out + " is a folder");
-  }
-  if (!o.report.empty() && same(o.output, o.report)) throw UsageError("-o and --report name the same file");
   return o;
 }
 
-// Written to a temporary file beside the target, then renamed over it: a reader never sees half
-// a file and a failure leaves the old one.
-class Staged {
- public:
-  void add(const std::string& path, const std::string& text) {
-    const fs::path target(path);
-    const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".stylfit-" + std::to_string(getpid()));
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw stylfit::InputError(path + ": error: cannot write");
-    }
-    files_.emplace_back(tmp, target);
+// The outputs as stylc checks and writes its own (docs/limits.md, "Outputs (stylc)"): none may be
+// an input or the other output, or an existing folder, device or FIFO, and they are written to
+// temporaries and renamed into place together.
+void add_outputs(stylc::OutputSet& set, const Options& o, const std::string& style, const std::string& report) {
+  set.protect(o.mesh);
+  for (const auto& [view, painting] : o.samples) {
+    set.protect(view);
+    set.protect(painting);
+    set.protect((fs::path(view).parent_path() / "gbuffer_normal.png").string());  // read to check the size
   }
-  void commit() {
-    for (const auto& [tmp, target] : files_) {
-      std::error_code ec;
-      fs::rename(tmp, target, ec);
-      if (ec) throw stylfit::InputError(target.string() + ": error: cannot write: " + ec.message());
-    }
-    files_.clear();
-  }
-  ~Staged() {
-    for (const auto& f : files_) {
-      std::error_code ec;
-      fs::remove(f.first, ec);
-    }
-  }
+  set.add_text(o.output, style);
+  if (!o.report.empty()) set.add_text(o.report, report);
+}
 
- private:
-  std::vector<std::pair<fs::path, fs::path>> files_;
-};
+// Checked before anything is read, so that a run that could not write its outputs fails at once.
+bool check_outputs(const Options& o, std::string& error) {
+  stylc::OutputSet set;
+  add_outputs(set, o, "", "");
+  return set.check(error);
+}
 
 int run(const Options& o) {
   // Counted before any is read: each costs a G-buffer and every candidate's values.
@@ -144,10 +114,9 @@ int run(const Options& o) {
   const std::string style = stylfit::style_text(fit, samples, fs::path(o.output).stem().string());
   // The style must compile as written, or it is stylfit's bug, never the user's file.
   stylfit::compile_text(style, o.output);
-  Staged staged;
-  staged.add(o.output, style);
-  if (!o.report.empty()) staged.add(o.report, stylfit::report_text(fit, samples, o.mesh, o.output));
-  staged.commit();
+  stylc::OutputSet out;
+  add_outputs(out, o, style, o.report.empty() ? "" : stylfit::report_text(fit, samples, o.mesh, o.output));
+  if (std::string error; !out.commit(error)) throw stylfit::InputError("stylfit: error: " + error);
   for (size_t j = 0; j < fit.selection.layers.size(); ++j)
     std::cout << "layer " << j + 1 << ": " << fit.behavior(j) << " (" << (j ? stylfit::blend_name(fit.selection.layers[j].blend) : "base")
               << ", "
@@ -180,6 +149,12 @@ int main(int argc, char** argv) {
     std::cout << "stylfit " << stylc::version() << "\n";
     return 0;
   }
+  if (std::string error; !check_outputs(o, error)) {
+    std::cerr << "stylfit: error: " << error << "\n";
+    return 2;
+  }
+  // Before the Vulkan driver starts its threads, which inherit the blocked signals.
+  stylc::handle_termination_signals();
   try {
     return run(o);
   } catch (const stylfit::InputError& e) {

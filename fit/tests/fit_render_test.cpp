@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include "stylrun/image_io.h"
@@ -180,12 +181,37 @@ TEST_F(FitRender, BadInputsAreLocatedAndWriteNothing) {
   // Usage errors: exit 2.
   expect(sample("a") + " --max-layers 9", 2, "--max-layers takes 1 to 4");
   expect(" --sample nonsense", 2, "--sample takes VIEW.json=PAINTING.png");
-  expect(" --sample " + (dir / "a" / "view.json").string() + "=" + out.string(), 2, "would overwrite an input");
+  expect(" --sample " + (dir / "a" / "view.json").string() + "=" + out.string(), 2, "is an input");
   const Result r = run(std::string(STYLFIT_BIN) + sample("a") + o);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("--mesh is required"), std::string::npos);
   // No temporary file left beside the output.
-  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".out.yaml"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".out.tmp-"), std::string::npos);
+}
+
+// The outputs follow stylc's rules (docs/limits.md, "Outputs (stylc)"), checked before anything is
+// read: a FIFO stays a FIFO, an input or the other output is never replaced.
+TEST_F(FitRender, OutputsThatMustNotBeReplacedAreRefused) {
+  const fs::path fifo = dir / "fifo.yaml", view = dir / "v.json", painting = dir / "p.png", kept = dir / "kept.md";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const fs::path& p : {view, painting, kept}) std::ofstream(p) << "old\n";
+  const std::string s = " --sample " + view.string() + "=" + painting.string();
+  auto expect = [&](const std::string& args, const std::string& message) {
+    const Result r = fit(s + args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+    EXPECT_TRUE(fs::is_fifo(fifo)) << args;
+    for (const fs::path& p : {view, painting, kept}) EXPECT_EQ(read(p), "old\n") << p << " changed on " << args;
+  };
+  expect(" -o " + fifo.string(), "'" + fifo.string() + "': it exists and is not a regular file");
+  expect(" -o " + (dir / "o.yaml").string() + " --report " + fifo.string(), "it exists and is not a regular file");
+  expect(" -o " + kept.string() + " --report " + (dir / "." / "kept.md").string(), "two outputs are the same file");
+  expect(" -o " + painting.string(), "is an input");
+  expect(" -o " + (dir / "o.yaml").string() + " --report " + view.string(), "is an input");
+  expect(" -o " + dir.string(), "it exists and is not a regular file");
+  expect(" -o " + (dir / "none" / "o.yaml").string(), "no such folder");
+  // The view's G-buffer beside it is read too.
+  expect(" -o " + (dir / "gbuffer_normal.png").string(), "is an input");
 }
 
 }  // namespace

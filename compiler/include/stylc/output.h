@@ -48,5 +48,10 @@ void remove_all_temporaries_now();
 // from several threads handles termination signals in one thread that takes this lock first, so
 // a set halfway through its renames is never cut (stylc --out-dir does).
 std::mutex& commit_mutex();
+// Blocks SIGINT, SIGTERM and SIGHUP in the calling thread (and so in every thread it starts later)
+// and waits for them in a thread of its own, which takes commit_mutex(), removes every temporary
+// and ends the process by the signal: for a program whose libraries start threads (stylfit's
+// Vulkan driver), where a handler could run in any of them in the middle of a set's renames.
+void handle_termination_signals();
 
 }  // namespace stylc

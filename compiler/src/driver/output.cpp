@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <thread>
 
 #include "bake/atlas.h"
 
@@ -67,6 +68,22 @@ void remove_all_temporaries_now() {
 std::mutex& commit_mutex() {
   static std::mutex m;
   return m;
+}
+
+void handle_termination_signals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&signals, sig);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  std::thread([signals] {
+    int sig = 0;
+    if (sigwait(&signals, &sig) != 0) return;
+    std::lock_guard<std::mutex> lock(commit_mutex());
+    remove_all_temporaries_now();
+    signal(sig, SIG_DFL);
+    pthread_sigmask(SIG_UNBLOCK, &signals, nullptr);
+    raise(sig);
+  }).detach();
 }
 
 OutputSet::~OutputSet() { remove_temporaries(); }
