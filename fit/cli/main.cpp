@@ -113,7 +113,7 @@ int run(const Options& o) {
   const stylfit::FitResult fit = stylfit::fit_style(scene, samples, fo);
   const std::string style = stylfit::style_text(fit, samples, fs::path(o.output).stem().string());
   // The style must compile as written, or it is stylfit's bug, never the user's file.
-  stylfit::compile_text(style, o.output);
+  stylfit::compile_text(style, stylfit::printable_path(o.output));
   stylc::OutputSet out;
   add_outputs(out, o, style, o.report.empty() ? "" : stylfit::report_text(fit, samples, o.mesh, o.output));
   if (std::string error; !out.commit(error)) throw stylfit::InputError("stylfit: error: " + error);

@@ -2,6 +2,7 @@
 // which behaviors the samples cannot tell apart, and what no style can express.
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "stylfit/fit.h"
@@ -15,19 +16,35 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
+// A file name as a Markdown code span inside a table row.
+std::string code(const std::string& path) {
+  std::string out = "`";
+  for (char c : printable_path(path)) out += c == '`' ? std::string("'") : c == '|' ? std::string("\\|") : std::string(1, c);
+  return out + "`";
+}
+
 std::string psnr(double rmse) { return rmse > 0 ? fmt("%.1f dB", -20 * std::log10(rmse)) : "exact"; }
 
 }  // namespace
+
+std::string printable_path(const std::string& path) {
+  using nlohmann::json;
+  // nlohmann's dump replaces what is not well-formed UTF-8 (overlong forms, surrogates, stray bytes).
+  std::string text = json::parse(json(path).dump(-1, ' ', false, json::error_handler_t::replace)).get<std::string>();
+  for (char& c : text)
+    if ((c >= 0 && c < 0x20) || c == 0x7f) c = '?';
+  return text;
+}
 
 std::string report_text(const FitResult& fit, const std::vector<Sample>& samples, const std::string& mesh,
                         const std::string& style_file) {
   std::ostringstream r;
   r << "# stylfit report\n\n";
-  r << "Style written: `" << style_file << "`, mesh `" << mesh << "`.\n\n";
+  r << "Style written: " << code(style_file) << ", mesh " << code(mesh) << ".\n\n";
   r << "## Samples\n\n| # | view | painting | size | painted pixels on the mesh | fitted RMSE | PSNR |\n|---|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < samples.size(); ++i) {
     const SampleFit& s = fit.samples[i];
-    r << "| " << i + 1 << " | `" << samples[i].view.file << "` | `" << samples[i].painting_file << "` | "
+    r << "| " << i + 1 << " | " << code(samples[i].view.file) << " | " << code(samples[i].painting_file) << " | "
       << samples[i].painting.width << "x" << samples[i].painting.height << " | " << s.painted << " | "
       << fmt("%.4f", s.rmse) << " | " << psnr(s.rmse) << " |\n";
   }
@@ -88,7 +105,7 @@ std::string report_text(const FitResult& fit, const std::vector<Sample>& samples
     r << "No region: the style accounts for the paint everywhere (up to isolated pixels at band edges).\n";
   } else {
     for (const ResidualFlag& f : fit.flags)
-      r << "- **flagged**: sample " << f.sample + 1 << " (`" << samples[f.sample].painting_file << "`), " << f.pixels
+      r << "- **flagged**: sample " << f.sample + 1 << " (" << code(samples[f.sample].painting_file) << "), " << f.pixels
         << " pixels in x " << f.x0 << ".." << f.x1 << ", y " << f.y0 << ".." << f.y1 << ", mean error "
         << fmt("%.3f", f.mean_error)
         << ": no behavior of the style format reproduces it. It depends on more than the surface at the pixel and "

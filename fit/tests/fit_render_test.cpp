@@ -214,4 +214,23 @@ TEST_F(FitRender, OutputsThatMustNotBeReplacedAreRefused) {
   expect(" -o " + (dir / "gbuffer_normal.png").string(), "is an input");
 }
 
+// Linux file names are bytes: names that are not UTF-8 work (they were an internal compiler error,
+// the output's name reaching the compiler's JSON), and the report shows them as UTF-8 text.
+TEST_F(FitRender, FileNamesThatAreNotUtf8Work) {
+  paint(kToon, "30,20", "a");
+  const fs::path views = dir / "v\xff", painting = dir / "p\xfe.png", style = dir / "s\xff.yaml", report = dir / "r\xc3.md";
+  fs::create_directories(views);
+  for (const auto& e : fs::directory_iterator(dir / "a")) fs::copy_file(e.path(), views / e.path().filename());
+  fs::copy_file(dir / "a.png", painting);
+  const Result r = fit(" --sample " + (views / "view.json").string() + "=" + painting.string() + " -o " + style.string() +
+                       " --report " + report.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(read(style).find("behavior: \"diffuse(key)\""), std::string::npos);
+  const std::string text = read(report);
+  EXPECT_NE(text.find("v\xef\xbf\xbd/view.json` | `"), std::string::npos) << text;
+  EXPECT_NE(text.find("p\xef\xbf\xbd.png`"), std::string::npos) << text;
+  EXPECT_NE(text.find("s\xef\xbf\xbd.yaml`"), std::string::npos) << text;
+  for (const char* bad : {"\xff", "\xfe", "\xc3."}) EXPECT_EQ(text.find(bad), std::string::npos) << text;
+}
+
 }  // namespace

@@ -58,6 +58,11 @@ FitResult fit_style(const Scene& scene, const std::vector<Sample>& samples, cons
 // layer (banded: constant stops; smooth: linear stops), params for curvature and thickness.
 std::string style_text(const FitResult& fit, const std::vector<Sample>& samples, const std::string& name);
 
+// A file name as text: Linux names are bytes, but the report is Markdown (UTF-8) and the compiler
+// puts a style's name into JSON, so each byte that is not well-formed UTF-8 becomes U+FFFD and a
+// control character '?'.
+std::string printable_path(const std::string& path);
+
 // The report (Markdown): samples, layers with held-out errors, near-ties, flags.
 std::string report_text(const FitResult& fit, const std::vector<Sample>& samples, const std::string& mesh,
                         const std::string& style_file);
