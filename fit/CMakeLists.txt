@@ -24,7 +24,7 @@ target_link_libraries(stylfit PRIVATE stylc_fit)
 
 # --- tests --------------------------------------------------------------------------------
 add_executable(stylc_fit_tests tests/map_fit_test.cpp tests/sample_test.cpp)
-target_link_libraries(stylc_fit_tests PRIVATE stylc_fit GTest::gtest_main)
+target_link_libraries(stylc_fit_tests PRIVATE stylc_fit nlohmann_json::nlohmann_json GTest::gtest_main)
 add_executable(stylc_fit_render_tests tests/fit_render_test.cpp)
 target_link_libraries(stylc_fit_render_tests PRIVATE stylc_fit GTest::gtest_main)
 target_compile_definitions(stylc_fit_render_tests PRIVATE

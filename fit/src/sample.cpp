@@ -39,19 +39,63 @@ const json& field(const json& j, const char* key, const std::string& file, const
   return j.at(key);
 }
 
-double number(const json& j, const std::string& file, const std::string& what) {
-  if (!j.is_number()) fail(file, "'" + what + "' must be a number");
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// A number at `path` (the field's JSON path, e.g. lights.key.view_direction[0]): finite and in
+// [lo, hi], checked in double before anything narrows it to float.
+double number(const json& j, const std::string& file, const std::string& path, double lo, double hi) {
+  if (!j.is_number()) fail(file, "'" + path + "' must be a number");
   const double v = j.get<double>();
-  if (!std::isfinite(v)) fail(file, "'" + what + "' must be finite");
+  if (!std::isfinite(v)) fail(file, "'" + path + "' must be finite");
+  if (!(v >= lo && v <= hi)) fail(file, "'" + path + "' is " + num(v) + ", outside [" + num(lo) + ", " + num(hi) + "]");
   return v;
 }
 
 template <int N>
-std::array<double, N> vector_of(const json& j, const std::string& file, const std::string& what) {
-  if (!j.is_array() || j.size() != N) fail(file, "'" + what + "' must be an array of " + std::to_string(N) + " numbers");
-  std::array<double, N> v{};
-  for (int i = 0; i < N; ++i) v[i] = number(j[i], file, what);
+glm::vec<N, double> vector_of(const json& j, const std::string& file, const std::string& path, double bound) {
+  if (!j.is_array() || j.size() != N) fail(file, "'" + path + "' must be an array of " + std::to_string(N) + " numbers");
+  glm::vec<N, double> v{};
+  for (int i = 0; i < N; ++i) v[i] = number(j[i], file, path + "[" + std::to_string(i) + "]", -bound, bound);
   return v;
+}
+
+// The orbit camera's limits (stylrun/camera.h: float precision), and room for any real light.
+constexpr double kMaxExtent = 1e12, kMinRadius = 1e-9, kMaxLightValue = 1e6;
+// How far view_matrix may be from the orbit camera that eye and target give: float rounding of
+// stylrun's lookAt is about 1e-7.
+constexpr double kMatrixTolerance = 1e-4;
+
+// view_matrix must be the orbit camera's at eye and target: a rotation (no scale, no mirror, no
+// roll about the view direction) that looks from eye to target, and puts eye at the origin.
+// stylfit draws the view again from eye and target, and turns the lights to world space with the
+// matrix: were they to disagree, the fitted style's lights would point elsewhere.
+void check_view_matrix(const glm::dmat4& m, const glm::dvec3& eye, const glm::dvec3& target, const std::string& file) {
+  const auto row = [&](int r) { return glm::dvec3(m[0][r], m[1][r], m[2][r]); };
+  const std::string tol = ", beyond the tolerance of " + num(kMatrixTolerance);
+  for (int c = 0; c < 4; ++c)
+    if (std::abs(m[c][3] - (c == 3 ? 1 : 0)) > kMatrixTolerance)
+      fail(file, "'view_matrix[3]' must be [0, 0, 0, 1]" + tol + ": a view matrix is a rotation and a translation");
+  for (int r = 0; r < 3; ++r)
+    for (int q = 0; q < 3; ++q)
+      if (std::abs(glm::dot(row(r), row(q)) - (r == q ? 1 : 0)) > kMatrixTolerance)
+        fail(file, "'view_matrix' rows 0 to 2 are not orthonormal" + tol + ": it scales or shears, not a camera's rotation");
+  if (glm::dot(glm::cross(row(0), row(1)), row(2)) < 0) fail(file, "'view_matrix' mirrors (its determinant is negative)");
+  const double distance = glm::length(eye - target);
+  const glm::dvec3 back = (eye - target) / distance;
+  if (glm::length(row(2) - back) > kMatrixTolerance)
+    fail(file, "'view_matrix' looks along another direction than from 'eye' to 'target': " +
+                   num(glm::degrees(std::acos(std::clamp(glm::dot(row(2), back), -1.0, 1.0)))) + " degrees apart" + tol);
+  if (std::abs(row(0).y) > kMatrixTolerance || row(1).y < -kMatrixTolerance)
+    fail(file, "'view_matrix' is rolled about the view direction (its x axis is not level, or it is upside down)" + tol +
+                   ": stylrun's orbit camera never is");
+  const glm::dvec3 at = glm::dvec3(m * glm::dvec4(eye, 1.0));
+  if (glm::length(at) > kMatrixTolerance * distance + 1e-6 * glm::length(eye))
+    fail(file, "'view_matrix' puts 'eye' " + num(glm::length(at)) + " from the origin, not at it" + tol +
+                   " of the distance to 'target'");
 }
 
 }  // namespace
@@ -73,32 +117,54 @@ SampleView parse_view_json(const std::string& text, const std::string& file) {
     std::string why = e.what();
     if (const auto colon = why.find(": ", why.find("parse error")); colon != std::string::npos) why = why.substr(colon + 2);
     throw InputError(file + ":" + line_col(text, e.byte) + ": error: malformed JSON: " + why);
+  } catch (const json::out_of_range& e) {
+    // "[json.exception.out_of_range.406] number overflow parsing '1e999'": no byte offset, so the
+    // number is located by its first occurrence.
+    const std::string why = e.what();
+    const size_t open = why.find('\''), close = why.rfind('\'');
+    const std::string token = open < close ? why.substr(open + 1, close - open - 1) : "";
+    const size_t at = token.empty() ? std::string::npos : text.find(token);
+    throw InputError(file + (at != std::string::npos ? ":" + line_col(text, at + 1) : "") + ": error: the number " +
+                     (token.empty() ? why : token) + " is too large for a double");
   }
   if (!j.is_object()) fail(file, "a view must be a JSON object (the view.json of stylrun --debug-views)");
   SampleView v;
   v.file = file;
   const json& rows = field(j, "view_matrix", file);
   if (!rows.is_array() || rows.size() != 4) fail(file, "'view_matrix' must be 4 rows of 4 numbers");
+  glm::dmat4 view(1.0);
   for (int r = 0; r < 4; ++r) {
-    const auto row = vector_of<4>(rows[r], file, "view_matrix");
-    for (int c = 0; c < 4; ++c) v.view[c][r] = static_cast<float>(row[c]);  // row-major in the file
+    const glm::dvec4 row = vector_of<4>(rows[r], file, "view_matrix[" + std::to_string(r) + "]", 10 * kMaxExtent);
+    for (int c = 0; c < 4; ++c) view[c][r] = row[c];  // row-major in the file
   }
-  const auto eye = vector_of<3>(field(j, "eye", file), file, "eye");
-  const auto target = vector_of<3>(field(j, "target", file), file, "target");
-  v.eye = {eye[0], eye[1], eye[2]};
-  v.target = {target[0], target[1], target[2]};
-  v.fov_y_deg = static_cast<float>(number(field(j, "fov_y_degrees", file), file, "fov_y_degrees"));
-  if (!(v.fov_y_deg > 0 && v.fov_y_deg < 180)) fail(file, "'fov_y_degrees' must lie strictly between 0 and 180");
-  const auto vu = vector_of<4>(field(j, "view_uniform", file), file, "view_uniform");
-  v.view_uniform = {vu[0], vu[1], vu[2], vu[3]};
-  if (!(v.view_uniform.x > 0 && v.view_uniform.y > 0)) fail(file, "'view_uniform' must start with two positive numbers");
-  if (v.view_uniform.z != 0) fail(file, "an orthographic view ('view_uniform'[2] != 0) is not supported");
+  const glm::dvec3 eye = vector_of<3>(field(j, "eye", file), file, "eye", kMaxExtent);
+  const glm::dvec3 target = vector_of<3>(field(j, "target", file), file, "target", kMaxExtent);
+  const double distance = glm::length(eye - target);
+  if (!(distance >= kMinRadius && distance >= 1e-6 * std::max(glm::length(eye), glm::length(target))))
+    fail(file, "'eye' and 'target' must differ (by at least 1e-9, and 1e-6 of their distance from the origin)");
+  if (distance > kMaxExtent) fail(file, "'eye' is " + num(distance) + " from 'target', more than " + num(kMaxExtent));
+  check_view_matrix(view, eye, target, file);
+  v.view = glm::mat4(view);
+  v.eye = glm::vec3(eye);
+  v.target = glm::vec3(target);
+  const double fov = number(field(j, "fov_y_degrees", file), file, "fov_y_degrees", 0.01, 179);
+  v.fov_y_deg = static_cast<float>(fov);
+  const glm::dvec4 vu = vector_of<4>(field(j, "view_uniform", file), file, "view_uniform", kMaxExtent);
+  // (tan(fov/2) * aspect, tan(fov/2), 0, 0): the candidates' view rays; the G-buffer is drawn with fov_y_degrees.
+  if (std::abs(vu.y / std::tan(glm::radians(fov) / 2) - 1) > 1e-3)
+    fail(file, "'view_uniform[1]' is " + num(vu.y) + " but 'fov_y_degrees' " + num(fov) + " makes it tan(fov/2) = " +
+                   num(std::tan(glm::radians(fov) / 2)) + " (within 1e-3 of it)");
+  if (!(vu.x >= vu.y / 16384 && vu.x <= vu.y * 16384))
+    fail(file, "'view_uniform[0]' is " + num(vu.x) + ": the aspect ratio view_uniform[0] / view_uniform[1] must lie in [1/16384, 16384]");
+  if (vu.z != 0) fail(file, "an orthographic view ('view_uniform[2]' != 0) is not supported");
+  v.view_uniform = glm::vec4(vu);
   const json& object = field(j, "object", file);
-  const auto centre = vector_of<3>(field(object, "center", file, "object."), file, "object.center");
-  v.object_center = {centre[0], centre[1], centre[2]};
-  v.object_radius = static_cast<float>(number(field(object, "radius", file, "object."), file, "object.radius"));
-  if (!(v.object_radius > 0)) fail(file, "'object.radius' must be positive");
-  if (glm::length(v.eye - v.target) <= 0) fail(file, "'eye' and 'target' must differ");
+  const glm::dvec3 centre = vector_of<3>(field(object, "center", file, "object."), file, "object.center", kMaxExtent);
+  const double radius = number(field(object, "radius", file, "object."), file, "object.radius", kMinRadius, kMaxExtent);
+  if (radius < 1e-7 * glm::length(centre))
+    fail(file, "'object.radius' is " + num(radius) + ", less than 1e-7 of the centre's distance from the origin (float precision)");
+  v.object_center = glm::vec3(centre);
+  v.object_radius = static_cast<float>(radius);
   if (j.contains("lights")) {
     const json& lights = j.at("lights");
     if (!lights.is_object()) fail(file, "'lights' must be an object, light name to its view direction");
@@ -106,15 +172,15 @@ SampleView parse_view_json(const std::string& text, const std::string& file) {
     for (const auto& [name, l] : lights.items()) {
       // The name goes into the generated style: only identifiers, as the format requires.
       if (!is_identifier(name))
-        fail(file, "light name '" + json(name).dump() + "' is not an identifier (a letter or '_', then letters, digits, '_' or '-'; at most 64)");
+        fail(file, "light name '" + json(name).dump(-1, ' ', false, json::error_handler_t::replace) +
+                       "' is not an identifier (a letter or '_', then letters, digits, '_' or '-'; at most 64)");
+      const std::string at = "lights." + name + ".";
       SampleLight s;
       s.name = name;
-      const auto d = vector_of<3>(field(l, "view_direction", file, "lights." + name + "."), file, "lights." + name + ".view_direction");
-      s.view_direction = {d[0], d[1], d[2]};
-      if (!(glm::length(s.view_direction) > 1e-6f)) fail(file, "light '" + name + "': 'view_direction' must be non-zero");
-      s.view_direction = glm::normalize(s.view_direction);
-      if (l.contains("intensity")) s.intensity = static_cast<float>(number(l.at("intensity"), file, "lights." + name + ".intensity"));
-      if (!(s.intensity >= 0)) fail(file, "light '" + name + "': 'intensity' must be >= 0");
+      const glm::dvec3 d = vector_of<3>(field(l, "view_direction", file, at), file, at + "view_direction", kMaxLightValue);
+      if (!(glm::length(d) > 1e-6)) fail(file, "light '" + name + "': 'view_direction' must be non-zero");
+      s.view_direction = glm::vec3(glm::normalize(d));
+      if (l.contains("intensity")) s.intensity = static_cast<float>(number(l.at("intensity"), file, at + "intensity", 0, kMaxLightValue));
       v.lights.push_back(s);
     }
   }
@@ -227,12 +293,13 @@ stylrun::ViewSettings view_settings(const SampleView& view, const stylrun::Bound
   if (glm::length(view.target - bounds.center) > tol || std::abs(view.object_radius - bounds.radius) > tol)
     fail(view.file, "this view was not rendered of this mesh (its bounding sphere or target differs from the mesh's)");
   stylrun::ViewSettings s;
-  const glm::vec3 d = view.eye - view.target;
-  const float dist = glm::length(d);
-  const glm::vec3 toward = d / dist;
-  s.orbit.distance = dist;
-  s.orbit.elevation_deg = glm::degrees(std::asin(std::clamp(toward.y, -1.0f, 1.0f)));
-  s.orbit.azimuth_deg = glm::degrees(std::atan2(toward.x, toward.z));
+  // The angles from the matrix's rows, toward the eye and up (the orbit camera's up is the derivative of
+  // the former by elevation): unlike eye - target, they keep the azimuth looking straight down or up.
+  const glm::vec3 toward(view.view[0][2], view.view[1][2], view.view[2][2]), up(view.view[0][1], view.view[1][1], view.view[2][1]);
+  const float el = std::atan2(toward.y, up.y);
+  s.orbit.distance = glm::length(view.eye - view.target);
+  s.orbit.elevation_deg = glm::degrees(el);
+  s.orbit.azimuth_deg = glm::degrees(std::atan2(std::cos(el) * toward.x - std::sin(el) * up.x, std::cos(el) * toward.z - std::sin(el) * up.z));
   s.orbit.fov_y_deg = view.fov_y_deg;
   for (const auto& l : view.lights) s.light_overrides[l.name] = world_direction(view, l.view_direction);
   return s;
