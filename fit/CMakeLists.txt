@@ -2,6 +2,7 @@
 # with the runtime, evaluates candidates with the compiler and the CPU reference, and fits maps
 # with Eigen; the command line is a thin layer over it.
 find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(CLI11 2.1 CONFIG REQUIRED)
 
 add_library(stylc_fit STATIC
   src/candidates.cpp
@@ -20,7 +21,7 @@ target_link_libraries(stylc_fit PUBLIC stylc_style_runtime Eigen3::Eigen PRIVATE
 target_compile_options(stylc_fit PRIVATE -Wno-missing-field-initializers)
 
 add_executable(stylfit cli/main.cpp)
-target_link_libraries(stylfit PRIVATE stylc_fit)
+target_link_libraries(stylfit PRIVATE stylc_fit CLI11::CLI11)
 
 # --- tests --------------------------------------------------------------------------------
 add_executable(stylc_fit_tests tests/map_fit_test.cpp tests/sample_test.cpp)

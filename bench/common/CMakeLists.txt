@@ -1,6 +1,7 @@
 # The shared harness of bench/ (see include/bench/harness.h): compile with quality overrides,
 # render at WxH, GPU-timestamp timing, error against the double-precision reference, SPIR-V
 # counts, markdown tables, PNGs and Pareto plots.
+find_package(CLI11 2.1 CONFIG REQUIRED)
 add_library(stylc_bench_common STATIC
   src/bitmap_font.cpp
   src/compile.cpp
@@ -12,7 +13,7 @@ add_library(stylc_bench_common STATIC
   src/scene.cpp
   src/timing.cpp)
 target_include_directories(stylc_bench_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(stylc_bench_common PUBLIC stylc_style_runtime PRIVATE PkgConfig::OIIO)
+target_link_libraries(stylc_bench_common PUBLIC stylc_style_runtime PRIVATE PkgConfig::OIIO CLI11::CLI11)
 target_compile_definitions(stylc_bench_common PRIVATE STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(stylc_bench_common PRIVATE -Wno-missing-field-initializers)
 

@@ -16,6 +16,7 @@
 #include <random>
 #include <sstream>
 
+#include <CLI/CLI.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "bench/machine.h"
@@ -285,20 +286,26 @@ FloatImage side_by_side(const std::vector<FloatImage>& images) {
 
 int main(int argc, char** argv) {
   std::string out_path, images_dir, only, mesh_dir = STYLRUN_TEST_MESH_DIR;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    if (a == "--out") out_path = argv[i + 1];
-    else if (a == "--images") images_dir = argv[i + 1];
-    else if (a == "--meshes") mesh_dir = argv[i + 1];
-    else if (a == "--only") only = argv[i + 1];
-    else {
-      std::cerr << "usage: stylc_bench_fit --out FILE.md [--images DIR] [--meshes DIR] [--only MESH]\n";
-      return 2;
-    }
-  }
-  if (out_path.empty()) {
-    std::cerr << "usage: stylc_bench_fit --out FILE.md [--images DIR] [--meshes DIR] [--only MESH]\n";
+  const char* usage = "usage: stylc_bench_fit --out FILE.md [--images DIR] [--meshes DIR] [--only MESH]\n";
+  CLI::App app("", "stylc_bench_fit");
+  app.set_help_flag();
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  bool help = false;
+  app.add_flag("-h,--help", help);
+  app.add_option("--out", out_path);
+  app.add_option("--images", images_dir);
+  app.add_option("--meshes", mesh_dir);
+  app.add_option("--only", only);
+  try {
+    app.parse(argc, argv);
+    if (!help && out_path.empty()) throw CLI::RequiredError("--out");
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << "\n" << usage;
     return 2;
+  }
+  if (help) {
+    std::cout << usage;
+    return 0;
   }
   const auto start = std::chrono::steady_clock::now();
   const char* meshes[] = {"spot", "stanford-bunny", "suzanne", "teapot"};

@@ -1,6 +1,7 @@
 // stylfit: infers a style from painted examples (RR-9225 sec. 10.4).
 // Exit status: 0 success, 1 input errors, 2 usage errors. Outputs are written atomically, and
 // only once everything has succeeded.
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -42,35 +43,39 @@ struct Options {
   bool help = false, version = false;
 };
 
+// VIEW.json=PAINTING, split after ".json" when there is one, so that a '=' in a folder name works;
+// npos when it is not of that form.
+size_t sample_split(const std::string& v) {
+  size_t eq = v.find(".json=");
+  eq = eq != std::string::npos ? eq + 5 : v.find('=');
+  return eq == 0 || eq == std::string::npos || eq + 1 >= v.size() ? std::string::npos : eq;
+}
+
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") o.help = true;
-    else if (a == "--version") o.version = true;
-    else if (a == "--mesh") o.mesh = value();
-    else if (a == "-o" || a == "--output") o.output = value();
-    else if (a == "--report") o.report = value();
-    else if (a == "--max-layers") {
-      const std::string v = value();
-      if (v.size() != 1 || v[0] < '1' || v[0] > '4') throw UsageError("--max-layers takes 1 to 4, not '" + v + "'");
-      o.max_layers = v[0] - '0';
-    } else if (a == "--sample") {
-      const std::string v = value();
-      // VIEW.json=PAINTING: split after ".json" when there is one, so a '=' in a folder name works.
-      size_t eq = v.find(".json=");
-      eq = eq != std::string::npos ? eq + 5 : v.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 >= v.size())
-        throw UsageError("--sample takes VIEW.json=PAINTING.png, not '" + v + "'");
-      o.samples.emplace_back(v.substr(0, eq), v.substr(eq + 1));
-    } else {
-      throw UsageError("unknown option '" + a + "'");
-    }
+  CLI::App app("stylfit", "stylfit");
+  app.set_help_flag();  // kHelp instead: its layout is the documented one
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last one given wins
+  app.add_flag("-h,--help", o.help);
+  app.add_flag("--version", o.version);
+  app.add_option("--mesh", o.mesh);
+  app.add_option("-o,--output", o.output);
+  app.add_option("--report", o.report);
+  app.add_option("--max-layers", o.max_layers)->check(CLI::Validator(
+      [](std::string& v) { return v.size() == 1 && v[0] >= '1' && v[0] <= '4' ? "" : "takes 1 to 4, not '" + v + "'"; }, "1..4"));
+  std::vector<std::string> samples;
+  app.add_option("--sample", samples)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->allow_extra_args(false)  // one value each: --sample V=P --sample V=P
+      ->check(CLI::Validator(
+          [](std::string& v) { return sample_split(v) != std::string::npos ? "" : "takes VIEW.json=PAINTING.png, not '" + v + "'"; },
+          "VIEW.json=PAINTING"));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    throw UsageError(e.what());
   }
+  for (const std::string& v : samples) o.samples.emplace_back(v.substr(0, sample_split(v)), v.substr(sample_split(v) + 1));
   if (o.help || o.version) return o;
   if (o.mesh.empty()) throw UsageError("--mesh is required");
   if (o.samples.empty()) throw UsageError("give at least one --sample VIEW.json=PAINTING.png");

@@ -179,12 +179,19 @@ TEST_F(FitRender, BadInputsAreLocatedAndWriteNothing) {
     EXPECT_NE(r.out.find("not rendered of this mesh"), std::string::npos) << r.out;
   }
   // Usage errors: exit 2.
-  expect(sample("a") + " --max-layers 9", 2, "--max-layers takes 1 to 4");
-  expect(" --sample nonsense", 2, "--sample takes VIEW.json=PAINTING.png");
+  expect(sample("a") + " --max-layers 9", 2, "--max-layers: takes 1 to 4, not '9'");
+  expect(" --sample nonsense", 2, "--sample: takes VIEW.json=PAINTING.png, not 'nonsense'");
+  expect(sample("a") + " --frobnicate", 2, "stylfit: error: The following argument was not expected: --frobnicate");
   expect(" --sample " + (dir / "a" / "view.json").string() + "=" + out.string(), 2, "is an input");
   const Result r = run(std::string(STYLFIT_BIN) + sample("a") + o);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("--mesh is required"), std::string::npos);
+  const Result missing = run(std::string(STYLFIT_BIN) + " --mesh " + kMesh.string() + sample("a") + o + " --report");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.out.find("stylfit: error: --report: 1 required"), std::string::npos) << missing.out;
+  const Result help = run(std::string(STYLFIT_BIN) + " --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_EQ(help.out.rfind("usage: stylfit --mesh M --sample VIEW.json=PAINTING.png", 0), 0u) << help.out;
   // No temporary file left beside the output.
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".out.tmp-"), std::string::npos);
 }

@@ -1,51 +1,57 @@
 #include "bench/options.h"
 
+#include <CLI/CLI.hpp>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 namespace bench {
-namespace {
-[[noreturn]] void usage_error(const std::string& usage, const std::string& message) {
-  std::fprintf(stderr, "error: %s\n%s", message.c_str(), usage.c_str());
-  std::exit(2);
-}
 
-int positive(const std::string& usage, const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  const long n = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end || n < 0 || n > 1000000) usage_error(usage, flag + " takes a non-negative integer, got '" + v + "'");
-  return static_cast<int>(n);
+Options parse_command_line(int argc, char** argv) {
+  Options o;
+  CLI::App app("", argc > 0 ? argv[0] : "bench");
+  app.set_help_flag();  // each program's own usage text instead
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  std::string size;
+  app.add_flag("-h,--help", o.help);
+  app.add_option("--styles", o.styles);
+  app.add_option("--repeats", o.repeats)->check(CLI::Range(0, 1000000));
+  app.add_option("--warmup", o.warmup)->check(CLI::Range(0, 1000000));
+  app.add_option("--mesh", o.mesh);
+  app.add_option("--out", o.out);
+  app.add_option("--size", size);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    throw UsageError(e.what());
+  }
+  o.repeats = std::max(1, o.repeats);
+  if (!size.empty()) {
+    const auto part = [](const std::string& s, uint32_t& v) {
+      const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+      return !s.empty() && ec == std::errc() && end == s.data() + s.size();
+    };
+    const size_t x = size.find('x');
+    if (x == std::string::npos || !part(size.substr(0, x), o.width) || !part(size.substr(x + 1), o.height))
+      throw UsageError("--size takes WxH, e.g. 1920x1080");
+    if (o.width == 0 || o.height == 0 || o.width > 8192 || o.height > 8192) throw UsageError("--size must be between 1x1 and 8192x8192");
+  }
+  return o;
 }
-}  // namespace
 
 Options parse_options(int argc, char** argv, const std::string& usage) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
+  try {
+    const Options o = parse_command_line(argc, argv);
+    if (o.help) {
       std::fputs(usage.c_str(), stdout);
       std::exit(0);
     }
-    if (i + 1 >= argc) usage_error(usage, "unknown option or missing value: " + a);
-    const std::string v = argv[++i];
-    if (a == "--styles") o.styles = v;
-    else if (a == "--repeats") o.repeats = std::max(1, positive(usage, a, v));
-    else if (a == "--warmup") o.warmup = positive(usage, a, v);
-    else if (a == "--mesh") o.mesh = v;
-    else if (a == "--out") o.out = v;
-    else if (a == "--size") {
-      const auto x = v.find('x');
-      if (x == std::string::npos) usage_error(usage, "--size takes WxH, e.g. 1920x1080");
-      o.width = static_cast<uint32_t>(positive(usage, a, v.substr(0, x)));
-      o.height = static_cast<uint32_t>(positive(usage, a, v.substr(x + 1)));
-      if (o.width == 0 || o.height == 0 || o.width > 8192 || o.height > 8192)
-        usage_error(usage, "--size must be between 1x1 and 8192x8192");
-    } else {
-      usage_error(usage, "unknown option " + a);
-    }
+    return o;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "error: %s\n%s", e.what(), usage.c_str());
+    std::exit(2);
   }
-  return o;
 }
 
 }  // namespace bench

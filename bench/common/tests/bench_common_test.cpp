@@ -4,9 +4,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "bench/bitmap_font.h"
 #include "bench/harness.h"
+#include "bench/options.h"
 
 namespace bench {
 namespace {
@@ -146,6 +149,51 @@ TEST(Compile, SettingsChangeArtifactsOrNot) {
   EXPECT_FALSE(rejected_setting("map_resolution=64").has_value());
   EXPECT_TRUE(rejected_setting("no_such_knob=1").has_value());
   EXPECT_THROW(compile_style(style, {"map_resolution=banana"}), std::runtime_error);
+}
+
+// The command line every bench shares (CLI11): values parsed, usage errors named; parse_options
+// exits 2 with the message and the program's usage on them.
+std::vector<char*> argv_of(std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  return argv;
+}
+
+std::string usage_error(std::vector<std::string> args) {
+  args.insert(args.begin(), "bench");
+  std::vector<char*> argv = argv_of(args);
+  try {
+    parse_command_line(static_cast<int>(argv.size()), argv.data());
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Options, ParsesValuesAndRefusesUsageErrorsWithExit2) {
+  std::vector<std::string> args{"bench", "--size", "640x360", "--repeats", "0", "--warmup", "2", "--styles", "toon,cel", "--out=dir"};
+  std::vector<char*> argv = argv_of(args);
+  const Options o = parse_command_line(static_cast<int>(argv.size()), argv.data());
+  EXPECT_EQ(o.width, 640u);
+  EXPECT_EQ(o.height, 360u);
+  EXPECT_EQ(o.repeats, 1);  // at least one timed round
+  EXPECT_EQ(o.warmup, 2);
+  EXPECT_EQ(o.styles, "toon,cel");
+  EXPECT_EQ(o.out, "dir");
+  EXPECT_EQ(o.mesh, "builtin:knot");
+  EXPECT_EQ(usage_error({"--frobnicate", "1"}), "The following arguments were not expected: 1 --frobnicate");
+  EXPECT_EQ(usage_error({"--repeats", "-1"}), "--repeats: Value -1 not in range 0 to 1000000");
+  EXPECT_EQ(usage_error({"--size", "640x"}), "--size takes WxH, e.g. 1920x1080");
+  EXPECT_EQ(usage_error({"--size", "99999999999x1"}), "--size takes WxH, e.g. 1920x1080");
+  EXPECT_EQ(usage_error({"--size", "9000x10"}), "--size must be between 1x1 and 8192x8192");
+  EXPECT_EQ(usage_error({"--out"}), "--out: 1 required TEXT missing");
+  EXPECT_EQ(usage_error({"--help"}), "");
+  // The process: exit 2, the message, then the program's usage.
+  std::vector<std::string> bad{"bench", "--size", "0x0"};
+  std::vector<char*> bad_argv = argv_of(bad);
+  testing::FLAGS_gtest_death_test_style = "threadsafe";  // the runtime's libraries start threads
+  EXPECT_EXIT(parse_options(3, bad_argv.data(), "usage: bench\n"), testing::ExitedWithCode(2),
+              "error: --size must be between 1x1 and 8192x8192\nusage: bench");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 //   --mesh M       builtin:knot (default), any stylrun mesh
 //   --out DIR      where the markdown fragment and PNGs go              (default: bench-out)
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 namespace bench {
@@ -18,7 +19,15 @@ struct Options {
   int warmup = 1;
   std::string mesh = "builtin:knot";
   std::string out = "bench-out";
+  bool help = false;
 };
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The options parsed with CLI11; throws UsageError on a bad one.
+Options parse_command_line(int argc, char** argv);
 
 // Exits with status 2 and `usage` on a bad option; --help prints `usage` and exits 0.
 Options parse_options(int argc, char** argv, const std::string& usage);
