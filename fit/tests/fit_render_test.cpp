@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include "stylrun/image_io.h"
@@ -178,14 +179,65 @@ TEST_F(FitRender, BadInputsAreLocatedAndWriteNothing) {
     EXPECT_NE(r.out.find("not rendered of this mesh"), std::string::npos) << r.out;
   }
   // Usage errors: exit 2.
-  expect(sample("a") + " --max-layers 9", 2, "--max-layers takes 1 to 4");
-  expect(" --sample nonsense", 2, "--sample takes VIEW.json=PAINTING.png");
-  expect(" --sample " + (dir / "a" / "view.json").string() + "=" + out.string(), 2, "would overwrite an input");
+  expect(sample("a") + " --max-layers 9", 2, "--max-layers: takes 1 to 4, not '9'");
+  expect(" --sample nonsense", 2, "--sample: takes VIEW.json=PAINTING.png, not 'nonsense'");
+  expect(sample("a") + " --frobnicate", 2, "stylfit: error: The following argument was not expected: --frobnicate");
+  expect(" --sample " + (dir / "a" / "view.json").string() + "=" + out.string(), 2, "is an input");
   const Result r = run(std::string(STYLFIT_BIN) + sample("a") + o);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("--mesh is required"), std::string::npos);
+  const Result missing = run(std::string(STYLFIT_BIN) + " --mesh " + kMesh.string() + sample("a") + o + " --report");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.out.find("stylfit: error: --report: 1 required"), std::string::npos) << missing.out;
+  const Result help = run(std::string(STYLFIT_BIN) + " --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_EQ(help.out.rfind("usage: stylfit --mesh M --sample VIEW.json=PAINTING.png", 0), 0u) << help.out;
   // No temporary file left beside the output.
-  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".out.yaml"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".out.tmp-"), std::string::npos);
+}
+
+// The outputs follow stylc's rules (docs/limits.md, "Outputs (stylc)"), checked before anything is
+// read: a FIFO stays a FIFO, an input or the other output is never replaced.
+TEST_F(FitRender, OutputsThatMustNotBeReplacedAreRefused) {
+  const fs::path fifo = dir / "fifo.yaml", view = dir / "v.json", painting = dir / "p.png", kept = dir / "kept.md";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const fs::path& p : {view, painting, kept}) std::ofstream(p) << "old\n";
+  const std::string s = " --sample " + view.string() + "=" + painting.string();
+  auto expect = [&](const std::string& args, const std::string& message) {
+    const Result r = fit(s + args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+    EXPECT_TRUE(fs::is_fifo(fifo)) << args;
+    for (const fs::path& p : {view, painting, kept}) EXPECT_EQ(read(p), "old\n") << p << " changed on " << args;
+  };
+  expect(" -o " + fifo.string(), "'" + fifo.string() + "': it exists and is not a regular file");
+  expect(" -o " + (dir / "o.yaml").string() + " --report " + fifo.string(), "it exists and is not a regular file");
+  expect(" -o " + kept.string() + " --report " + (dir / "." / "kept.md").string(), "two outputs are the same file");
+  expect(" -o " + painting.string(), "is an input");
+  expect(" -o " + (dir / "o.yaml").string() + " --report " + view.string(), "is an input");
+  expect(" -o " + dir.string(), "it exists and is not a regular file");
+  expect(" -o " + (dir / "none" / "o.yaml").string(), "no such folder");
+  // The view's G-buffer beside it is read too.
+  expect(" -o " + (dir / "gbuffer_normal.png").string(), "is an input");
+}
+
+// Linux file names are bytes: names that are not UTF-8 work (they were an internal compiler error,
+// the output's name reaching the compiler's JSON), and the report shows them as UTF-8 text.
+TEST_F(FitRender, FileNamesThatAreNotUtf8Work) {
+  paint(kToon, "30,20", "a");
+  const fs::path views = dir / "v\xff", painting = dir / "p\xfe.png", style = dir / "s\xff.yaml", report = dir / "r\xc3.md";
+  fs::create_directories(views);
+  for (const auto& e : fs::directory_iterator(dir / "a")) fs::copy_file(e.path(), views / e.path().filename());
+  fs::copy_file(dir / "a.png", painting);
+  const Result r = fit(" --sample " + (views / "view.json").string() + "=" + painting.string() + " -o " + style.string() +
+                       " --report " + report.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(read(style).find("behavior: \"diffuse(key)\""), std::string::npos);
+  const std::string text = read(report);
+  EXPECT_NE(text.find("v\xef\xbf\xbd/view.json` | `"), std::string::npos) << text;
+  EXPECT_NE(text.find("p\xef\xbf\xbd.png`"), std::string::npos) << text;
+  EXPECT_NE(text.find("s\xef\xbf\xbd.yaml`"), std::string::npos) << text;
+  for (const char* bad : {"\xff", "\xfe", "\xc3."}) EXPECT_EQ(text.find(bad), std::string::npos) << text;
 }
 
 }  // namespace
