@@ -16,7 +16,8 @@ packages=(
   libcpp-httplib-dev zlib1g-dev
   # stylfit's least-squares solves (fit/).
   libeigen3-dev
-  libcli11-dev  # command-line parsing (CLI11): stylfit, the bench programs
+  # Command-line parsing (CLI11): stylrun, stylfit, the bench programs.
+  libcli11-dev
   python3 python3-jsonschema python3-yaml
   # The OpenGL 3.3 client (examples/opengl): EGL without a window on Mesa's llvmpipe, libepoxy.
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
