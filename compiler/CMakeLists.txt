@@ -16,6 +16,7 @@ add_library(stylc_compiler STATIC
   src/diag/source.cpp
   src/diag/diagnostics.cpp
   src/diag/suggest.cpp
+  src/diag/utf8.cpp
   src/reader/yaml_reader.cpp
   src/edit/text_extent.cpp
   src/edit/style_edit.cpp

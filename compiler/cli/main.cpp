@@ -9,6 +9,8 @@
 #include <thread>
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -221,6 +223,34 @@ void on_signal(int sig) {
 
 }  // namespace
 
+// Fills `out` with every file of a compiled style. False, with the diagnostics in `log`, when its
+// depfile cannot name a file.
+bool collect_outputs(const Args& args, const stylc::CompileResult& result, stylc::OutputSet& out, std::string& log) {
+  for (const std::string& input : result.dependencies) out.protect(input);
+  // Every pass's file, as the target wrote it (the style pass is OUT itself; LIC styles add
+  // OUT.pre and OUT.licN).
+  for (const stylc::PassArtifact& pass : result.passes) out.add_text(pass.path, pass.file);
+  if (result.atlas) out.add_atlas(result.atlas_path, *result.atlas);
+  out.add_text(result.manifest_path, result.manifest);
+  if (args.depfile) {
+    stylc::Diagnostics diags;
+    const std::optional<std::string> depfile = stylc::make_depfile(result, args.depfile_target, diags);
+    if (!depfile) {
+      log += diags.format(*result.source);
+      return false;
+    }
+    out.add_text(args.depfile_path.empty() ? result.output_path + ".d" : args.depfile_path, *depfile);
+  }
+  return true;
+}
+
+int commit(stylc::OutputSet& out, std::string& log) {
+  std::string error;
+  if (out.commit(error)) return 0;
+  log += "stylc: error: " + error + "\n";
+  return 1;
+}
+
 // Compiles one style and writes its files; the diagnostics go to `log`. Returns the exit status.
 int compile_one(const Args& args, const stylc::CompileOptions& options, std::string& log) {
   stylc::CompileResult result = stylc::compile(options);
@@ -231,29 +261,48 @@ int compile_one(const Args& args, const stylc::CompileOptions& options, std::str
     return 0;
   }
   if (args.check) return 0;
-
   stylc::OutputSet out;
-  for (const std::string& input : result.dependencies) out.protect(input);
-  // Every pass's file, as the target wrote it (the style pass is OUT itself; LIC styles add
-  // OUT.pre and OUT.licN).
-  for (const stylc::PassArtifact& pass : result.passes) out.add_text(pass.path, pass.file);
-  if (result.atlas) out.add_atlas(result.atlas_path, *result.atlas);
-  out.add_text(result.manifest_path, result.manifest);
-  if (args.depfile) {
-    std::string path = args.depfile_path;
-    if (path.empty()) path = result.output_path + ".d";
-    out.add_text(path, stylc::make_depfile(result, args.depfile_target));
-  }
-  std::string error;
-  if (!out.commit(error)) {
-    log += "stylc: error: " + error + "\n";
-    return 1;
-  }
-  return 0;
+  if (!collect_outputs(args, result, out, log)) return 1;
+  return commit(out, log);
 }
 
-// --out-dir: every style on its own, on all cores. The diagnostics are printed in the order
-// the styles were given, whatever order they finish in.
+// Each style of the run (writer) against every other (reader): an output of one that is a file
+// another read is refused, located at the reader's name for the file. Returns the message, or "".
+std::string refuse_outputs_over_inputs(const stylc::OutputSet& writer, const std::string& writer_path,
+                                       const std::string& reader_path, const stylc::CompileResult& reader) {
+  // A failed style's too: it read them, and an output replacing one would still destroy it.
+  for (size_t i = 0; i < reader.dependencies.size(); ++i) {
+    const std::string output = writer.output_at(reader.dependencies[i]);
+    if (output.empty()) continue;
+    const stylc::Span span = reader.dependency_spans[i];
+    stylc::Diagnostics diags;
+    diags.error(span, "output '" + output + "' of style '" + writer_path + "' is " +
+                          (span.valid() ? "this image, an input" : "this style file, an input") + " of style '" + reader_path +
+                             "'; refusing to overwrite it: nothing was written for '" + writer_path + "'");
+    return diags.format(reader.source ? *reader.source : stylc::Source(reader_path, ""));
+  }
+  return "";
+}
+
+// Runs `work(i)` for i in [0, n) on all cores (at most 32 threads: the temporaries of every live
+// output set fit the signal handler's table).
+template <typename Work>
+void run_parallel(size_t n, Work work) {
+  std::atomic<size_t> next{0};
+  auto loop = [&] {
+    for (size_t i; (i = next++) < n;) work(i);
+  };
+  const size_t threads = std::min<size_t>({n, std::max(1u, std::thread::hardware_concurrency()), 32});
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(loop);
+  loop();
+  for (std::thread& t : pool) t.join();
+}
+
+// --out-dir: every style compiled on its own, on all cores; then every output of every style is
+// checked against every input of every style, before any file is written (one style's atlas must
+// not replace an image another style read); then the sets are written. The diagnostics are
+// printed in the order the styles were given, whatever order they finish in.
 int compile_many(const Args& args) {
   std::error_code ec;
   if (!std::filesystem::is_directory(args.out_dir, ec)) {
@@ -263,16 +312,6 @@ int compile_many(const Args& args) {
   const size_t n = args.styles.size();
   std::vector<std::string> logs(n);
   std::vector<int> status(n, 0);
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t i; (i = next++) < n;) {
-      stylc::CompileOptions o = args.compile;
-      o.style_path = args.styles[i];
-      const std::string stem = std::filesystem::path(o.style_path).stem().string();
-      o.output_path = (std::filesystem::path(args.out_dir) / stem).string() + stylc::target_extension(o.target);
-      status[i] = compile_one(args, o, logs[i]);
-    }
-  };
   // Termination signals go to one thread, which waits for any set in the middle of its renames
   // (commit_mutex) before removing the temporaries: every style's files are whole or absent.
   sigset_t signals;
@@ -288,12 +327,37 @@ int compile_many(const Args& args) {
     pthread_sigmask(SIG_UNBLOCK, &signals, nullptr);
     std::raise(sig);
   }).detach();
-  // At most 32 threads: the temporaries of every live set fit the signal handler's table.
-  const size_t threads = std::min<size_t>({n, std::max(1u, std::thread::hardware_concurrency()), 32});
-  std::vector<std::thread> pool;
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+
+  std::vector<stylc::CompileResult> results(n);
+  run_parallel(n, [&](size_t i) {
+    stylc::CompileOptions o = args.compile;
+    o.style_path = args.styles[i];
+    const std::string stem = std::filesystem::path(o.style_path).stem().string();
+    o.output_path = (std::filesystem::path(args.out_dir) / stem).string() + stylc::target_extension(o.target);
+    results[i] = stylc::compile(o);
+    logs[i] += results[i].diagnostics_text;
+    status[i] = results[i].ok ? 0 : 1;
+  });
+  if (!args.check) {
+    std::vector<std::unique_ptr<stylc::OutputSet>> sets(n);
+    for (size_t i = 0; i < n; ++i) {
+      if (status[i] != 0) continue;
+      sets[i] = std::make_unique<stylc::OutputSet>();
+      if (!collect_outputs(args, results[i], *sets[i], logs[i])) status[i] = 1;
+    }
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < n && status[i] == 0; ++j) {
+        if (j == i) continue;
+        const std::string refused = refuse_outputs_over_inputs(*sets[i], args.styles[i], args.styles[j], results[j]);
+        if (!refused.empty()) {
+          logs[i] += refused;
+          status[i] = 1;
+        }
+      }
+    run_parallel(n, [&](size_t i) {
+      if (status[i] == 0) status[i] = commit(*sets[i], logs[i]);
+    });
+  }
   int failed = 0;
   for (size_t i = 0; i < n; ++i) {
     std::cerr << logs[i];

@@ -32,9 +32,10 @@ std::string quote(const std::string& s) {
   return q + "'";
 }
 
-Result run_stylc(const std::string& args) {
+// A shell command line, its stderr with its stdout.
+Result run_shell(const std::string& command) {
   Result r;
-  std::string cmd = std::string(STYLC_BINARY) + " " + args + " 2>&1";
+  const std::string cmd = command + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   char buf[4096];
@@ -44,6 +45,8 @@ Result run_stylc(const std::string& args) {
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
   return r;
 }
+
+Result run_stylc(const std::string& args) { return run_shell(std::string(STYLC_BINARY) + " " + args); }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -636,4 +639,171 @@ TEST_F(Cli, TemporariesOfADeadRunAreRemovedByTheNext) {
   EXPECT_TRUE(fs::exists(live));
   EXPECT_TRUE(fs::exists(recent));
   EXPECT_TRUE(fs::exists(notes));
+}
+
+// --out-dir: no output of any style may be an input of another style of the run (issue #26): a's
+// atlas would have replaced the image b reads. Every style's outputs are checked against every
+// style's inputs before anything is written, in either order of the styles.
+TEST_F(Cli, OutDirRefusesAnOutputThatIsAnotherStylesInput) {
+  fs::copy_file("styles/toon.yaml", at("a.yaml"));  // writes a.atlas.png
+  std::ofstream(at("b.yaml")) << "stylc: 1\nmaps: { r: { image: a.atlas.png } }\nlayers: [ { behavior: silhouette, color_map: r } ]\n";
+  std::ofstream(at("c.yaml")) << "stylc: 1\nmaps: { r: { image: a.atlas.png } }\nlayers: [ { behavior: frobnicate } ]\n";
+  fs::copy_file("tests/golden/good/ramps/skin.png", at("a.atlas.png"));
+  const std::string image = read(at("a.atlas.png"));
+  for (const std::string& order : {quote(at("a.yaml")) + " " + quote(at("b.yaml")), quote(at("b.yaml")) + " " + quote(at("a.yaml"))}) {
+    Result r = run_stylc(order + " --out-dir " + quote(dir_.string()) + " -MD");
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_NE(r.out.find(at("b.yaml") + ":2:21: error: output '" + at("a.atlas.png") + "' of style '" + at("a.yaml") +
+                         "' is this image, an input of style '" + at("b.yaml") + "'; refusing to overwrite it"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("1 of 2 styles failed"), std::string::npos) << r.out;
+    EXPECT_EQ(read(at("a.atlas.png")), image);
+    for (const char* f : {"a.glsl", "a.json", "a.glsl.d"}) EXPECT_FALSE(fs::exists(at(f))) << f;
+    for (const char* f : {"b.glsl", "b.json", "b.glsl.d"}) EXPECT_TRUE(fs::exists(at(f))) << f;
+    for (const char* f : {"b.glsl", "b.json", "b.atlas.png", "b.glsl.d"}) fs::remove(at(f));
+  }
+  // A style with errors read its image too: an output replacing it is refused all the same.
+  Result r = run_stylc(quote(at("a.yaml")) + " " + quote(at("c.yaml")) + " --out-dir " + quote(dir_.string()));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find(at("c.yaml") + ":2:21: error: output '" + at("a.atlas.png") + "' of style '" + at("a.yaml")), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("2 of 2 styles failed"), std::string::npos) << r.out;
+  EXPECT_EQ(read(at("a.atlas.png")), image);
+  EXPECT_EQ(files(), 4u) << r.out;
+}
+
+// Depfiles (issue #26): a name Make or Ninja would misread is refused, located, and nothing is
+// written; a name with a space, '$', '#' and ':' is escaped so both read it back as it is.
+TEST_F(Cli, DepfileNamesAreEscapedForMakeAndNinjaOrRefused) {
+  const auto ramp = [&](const std::string& name) {
+    std::ofstream img(at(name), std::ios::binary);
+    img << "P5 4 1 255\n";
+    img.put(0).put(80).put(160).put(static_cast<char>(255));
+  };
+  const auto style = [&](const std::string& file, const std::string& image_yaml) {
+    std::ofstream(at(file)) << "stylc: 1\nmaps: { r: { image: " << image_yaml << " } }\nlayers: [ { behavior: \"map(silhouette, r)\" } ]\n";
+  };
+  // An image name with a newline and a tab: the rest of the line would be a recipe for make.
+  ramp("x\n\tcurl evil|sh.pgm");
+  style("inject.yaml", "\"x\\n\\tcurl evil|sh.pgm\"");
+  Result r = run_stylc(quote(at("inject.yaml")) + " -o " + quote(at("o.glsl")) + " -MD");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("inject.yaml:2:21: error: image '" + at("x\\x0A\\x09curl evil|sh.pgm") +
+                       "' cannot be written in a depfile (-MD) so that Make and Ninja read it back: it has a newline (U+000A)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(files(), 2u) << r.out;
+  ASSERT_EQ(run_stylc(quote(at("inject.yaml")) + " -o " + quote(at("o.glsl"))).status, 0);  // no depfile: fine
+  for (const char* f : {"o.glsl", "o.json", "o.atlas.png"}) fs::remove(at(f));
+  // Each character neither can read back, in the names of images of one style (all reported).
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"a\rb", "a carriage return (U+000D)"}, {"a\x01" "b", "a control character (U+0001)"}, {"a|b", "'|'"}, {"a;b", "';'"},
+      {"a'b", "'''"}, {"a\"b", "'\"'"}, {"a=b", "'='"}, {"a*b", "'*'"}, {"a[1]b", "'['"}, {"a\\b", "'\\'"}, {"a&b", "'&'"}};
+  ramp("r.pgm");
+  {
+    std::ofstream yaml(at("s.yaml"));
+    yaml << "stylc: 1\nmaps:\n  r: { image: r.pgm }\n";
+    for (size_t i = 0; i < refused.size(); ++i) {
+      ramp(refused[i].first + ".pgm");
+      std::string escaped;  // as a double-quoted YAML scalar
+      for (char c : refused[i].first)
+        escaped += c == '\r' ? std::string("\\r") : c == '\x01' ? std::string("\\x01") : c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+      yaml << "  m" << i << ": { image: \"" << escaped << ".pgm\" }\n";
+    }
+    yaml << "layers: [ { behavior: \"map(silhouette, r)\" } ]\n";
+  }
+  r = run_stylc(quote(at("s.yaml")) + " -o " + quote(at("o.glsl")) + " -MD");
+  EXPECT_EQ(r.status, 1) << r.out;
+  for (size_t i = 0; i < refused.size(); ++i) {
+    const size_t line = r.out.find("s.yaml:" + std::to_string(i + 4) + ":" + std::to_string(i < 10 ? 16 : 17) + ": error: image '");
+    ASSERT_NE(line, std::string::npos) << refused[i].first << "\n" << r.out;
+    EXPECT_NE(r.out.substr(line, r.out.find('\n', line) - line)
+                  .find("' cannot be written in a depfile (-MD) so that Make and Ninja read it back: it has " + refused[i].second),
+              std::string::npos)
+        << refused[i].first << "\n" << r.out;
+  }
+  style("s.yaml", "r.pgm");
+  r = run_stylc(quote(at("s.yaml")) + " -o " + quote(at("o\tx.glsl")) + " -MD");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("error: output '" + at("o\\x09x.glsl") + "' cannot be written in a depfile (-MD) so that Make and Ninja read it back: it has a tab (U+0009)"),
+            std::string::npos)
+      << r.out;
+  r = run_stylc(quote(at("s.yaml")) + " -o " + quote(at("100%.glsl")) + " -MD");
+  EXPECT_NE(r.out.find("read it back: it has '%'"), std::string::npos) << r.out;  // a pattern rule for Make
+  for (const auto& [target, problem] : std::vector<std::pair<std::string, std::string>>{
+           {"o:", "a final ':'"}, {"lib(m)", "a final ')' (Make reads \"lib(member)\" as an archive member)"}}) {
+    r = run_stylc(quote(at("s.yaml")) + " -o " + quote(at("o.glsl")) + " -MT " + quote(target));
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_NE(r.out.find("error: -MT target '"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("read it back: it has " + problem), std::string::npos) << r.out;
+  }
+  r = run_shell("cd " + quote(dir_.string()) + " && " + STYLC_BINARY + " s.yaml -o '~o.glsl' -MD");  // ~user: a home folder
+  EXPECT_NE(r.out.find("error: output '~o.glsl' cannot be written in a depfile (-MD) so that Make and Ninja read it back: "
+                       "it has a leading '~'"),
+            std::string::npos)
+      << r.out;
+  fs::copy_file(at("s.yaml"), at("s\tt.yaml"));
+  r = run_stylc(quote(at("s\tt.yaml")) + " -o " + quote(at("o.glsl")) + " -MD");
+  EXPECT_NE(r.out.find("error: style file '" + at("s\\x09t.yaml") + "' cannot be written"), std::string::npos) << r.out;
+  EXPECT_EQ(files(), 5u + refused.size()) << r.out;  // the styles and images only: nothing written
+}
+
+// The escaped names read back by a real GNU Make (make -n, which expands the recipe naming the
+// prerequisites without running it) and, where it is installed, Ninja (ninja -t deps).
+TEST_F(Cli, DepfileNamesRoundTripThroughMakeAndNinja) {
+  const std::string style = at("a b$c#d.yaml"), image = at("r p$q#:s.pgm");
+  std::ofstream(style) << "stylc: 1\nmaps: { r: { image: 'r p$q#:s.pgm' } }\nlayers: [ { behavior: \"map(silhouette, r)\" } ]\n";
+  {
+    std::ofstream img(image, std::ios::binary);
+    img << "P5 4 1 255\n";
+    img.put(0).put(80).put(160).put(static_cast<char>(255));
+  }
+  Result r = run_stylc(quote(style) + " -o " + quote(at("o.glsl")) + " -MD -MF " + quote(at("o.d")));
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ofstream(at("Makefile")) << at("o.glsl") << ":\n\t@: $(info [$^])\ninclude o.d\n";
+  Result make = run_shell("make -n -B -C " + quote(dir_.string()) + " " + at("o.glsl"));
+  EXPECT_EQ(make.status, 0) << make.out;
+  EXPECT_NE(make.out.find("[" + style + " " + image + "]"), std::string::npos) << read(at("o.d")) << make.out;
+  if (run_shell("ninja --version").status != 0) return;
+  r = run_stylc(quote(style) + " -o " + quote(at("o.glsl")) + " -MD -MF " + quote(at("given.d")) + " -MT o.glsl");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ofstream(at("build.ninja")) << "rule dep\n  command = cp given.d o.d\n  depfile = o.d\n  deps = gcc\nbuild o.glsl: dep\n";
+  Result ninja = run_shell("ninja -C " + quote(dir_.string()) + " && ninja -C " + quote(dir_.string()) +
+                           " -t deps o.glsl");
+  EXPECT_EQ(ninja.status, 0) << ninja.out;
+  EXPECT_NE(ninja.out.find("    " + style + "\n    " + image + "\n"), std::string::npos) << read(at("given.d")) << ninja.out;
+}
+
+// Linux file names are bytes; JSON (the manifest) holds text. A name that is not UTF-8 is an error
+// naming it, never an internal error (issue #26: nlohmann::json's type_error 316); where it
+// reaches no JSON (an image of a style in such a folder, or a depfile) it works.
+TEST_F(Cli, NamesThatAreNotUtf8AreNamedErrorsOrWork) {
+  fs::copy_file("styles/toon.yaml", at("to\xFFon.yaml"));
+  Result r = run_stylc(quote(at("to\xFFon.yaml")) + " -o " + quote(at("t.glsl")));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("error: the style file's name '" + at("to\\xFFon.yaml") +
+                       "' is not UTF-8 (byte 0xFF): the manifest, which is JSON, cannot record it"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("internal compiler error"), std::string::npos) << r.out;
+  r = run_stylc("styles/toon.yaml -o " + quote(at("o\xFE.glsl")));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("error: the output's name '" + at("o\\xFE.glsl") + "' is not UTF-8 (byte 0xFE)"), std::string::npos) << r.out;
+  r = run_stylc("styles/toon.yaml -o " + quote(at("t.glsl")) + " --atlas " + quote(at("a\xC3.png")));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("error: the atlas's name '" + at("a\\xC3.png") + "' is not UTF-8 (byte 0xC3)"), std::string::npos) << r.out;
+  EXPECT_EQ(files(), 1u) << r.out;
+  // An image named in the style: the style is text, so the name is a located error there.
+  std::ofstream(at("s.yaml")) << "stylc: 1\nmaps: { r: { image: \"r\xFE.pgm\" } }\nlayers: [ { behavior: \"map(silhouette, r)\" } ]\n";
+  std::ofstream(at("r\xFE.pgm")) << "P5 1 1 255\n\x7F";
+  r = run_stylc(quote(at("s.yaml")) + " -o " + quote(at("s.glsl")));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("s.yaml:2:23: error: a style file is UTF-8 text; byte 0xFE here is not valid UTF-8"), std::string::npos)
+      << r.out;
+  // A folder whose name is not UTF-8 is fine where no name the manifest records passes through it.
+  fs::create_directories(at("d\xE9"));
+  r = run_shell("cd " + quote(at("d\xE9")) + " && " + STYLC_BINARY + " " + quote(fs::absolute("styles/toon.yaml").string()) +
+                " -o t.glsl -MD");
+  EXPECT_EQ(r.status, 0) << r.out;
 }

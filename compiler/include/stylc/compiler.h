@@ -78,7 +78,11 @@ struct CompileResult {
   std::string glsl;
   std::vector<uint32_t> spirv;   // always produced (validates the GLSL); optimized with -O
   std::string manifest;
-  std::vector<std::string> dependencies;  // the style file and every image it reads
+  // The style file and every image it names (the resolver reads each one's header, used or not),
+  // as far as the compile got: a failed one names what it read. With where the style names each
+  // (an invalid span for the style file itself).
+  std::vector<std::string> dependencies;
+  std::vector<Span> dependency_spans;
   std::vector<PassArtifact> passes;      // every pass in order; the last mirrors glsl/spirv/resources
 
   StageTimings timings;
@@ -97,9 +101,12 @@ CompileResult compile(const CompileOptions& options);
 std::optional<std::vector<uint32_t>> compile_debug_view(const CompileResult& compiled, ir::NodeId node,
                                                         std::string& error);
 
-// "OUT.glsl OUT.json OUT.atlas.png: style.yaml ramp.png", escaped for Make. A non-empty
-// `target` is the rule's only target instead (-MT: Ninja wants only outputs it declared).
-std::string make_depfile(const CompileResult& result, const std::string& target = "");
+// "OUT.glsl OUT.json OUT.atlas.png: style.yaml ramp.png", escaped so that GNU Make and Ninja both
+// read every name back. A non-empty `target` is the rule's only target instead (-MT: Ninja wants
+// only outputs it declared). A name neither can be made to read back (a newline, a tab, a quote,
+// '|', ...: docs/limits.md) is an error in `diags` (an image's at its name in the style), and
+// the result is nullopt.
+std::optional<std::string> make_depfile(const CompileResult& result, const std::string& target, Diagnostics& diags);
 
 const char* version();
 

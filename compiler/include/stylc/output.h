@@ -29,6 +29,9 @@ class OutputSet {
   // Returns false and sets `error` on failure; nothing is written or changed then.
   bool commit(std::string& error);
   bool check(std::string& error) const;
+  // The output that is the file `path`, as check() compares them, or "": stylc --out-dir refuses
+  // a style's outputs that are another style's inputs with it.
+  std::string output_at(const std::string& path) const;
 
  private:
   struct Entry {

@@ -1,6 +1,8 @@
 #include "stylc/compiler.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -8,6 +10,7 @@
 #include "analysis/requirements.h"
 #include "backend/target.h"
 #include "bake/atlas.h"
+#include "diag/utf8.h"
 #include "emit/glsl_writer.h"
 #include "emit/pass_writer.h"
 #include "lower/lower.h"
@@ -159,6 +162,24 @@ std::optional<std::vector<uint32_t>> compile_pass(const std::string& glsl, bool 
 }
 
 
+// The manifest is JSON, which holds Unicode text, and a Linux file name is bytes: a name it would
+// record that is not UTF-8 is an error naming the file (the JSON writer would throw).
+bool names_fit_json(const ManifestInput& m, const CompileResult& r, Diagnostics& diags) {
+  const auto check = [&](const std::string& recorded, const char* what, const std::string& path) {
+    const size_t bad = first_invalid_utf8(recorded);
+    if (bad == std::string::npos) return true;
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(recorded[bad]));
+    diags.error(Span{}, std::string(what) + " '" + printable_name(path) + "' is not UTF-8 (byte " + hex +
+                            "): the manifest, which is JSON, cannot record it; rename the file");
+    return false;
+  };
+  bool ok = check(m.source, "the style file's name", m.source) && check(m.source_file, "the style file's name", m.source);
+  for (size_t i = 0; ok && i < m.passes.size(); ++i)
+    ok = check(m.passes[i].shader_file, "the output's name", r.passes[i].path);
+  return ok && check(m.atlas_file, "the atlas's name", r.atlas_path);
+}
+
 // The overrides as KEY=VALUE settings, applied in the order run_pipeline applies them.
 std::vector<std::string> override_settings(const QualityOverrides& q) {
   std::vector<std::string> out;
@@ -175,6 +196,10 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   Diagnostics& diags = r.diagnostics;
   StageTimings& t = r.timings;
   Clock::time_point start = Clock::now();
+  // The files this compile reads, known as they are read, so even a style with errors names them
+  // (no output of a --out-dir run may replace one): the style, then its images.
+  r.dependencies.push_back(o.style_path);
+  r.dependency_spans.push_back(Span{});
   std::optional<std::string> text = o.style_text;
   if (!text) text = read_style_file(o.style_path, diags);
   if (!text) return false;
@@ -195,7 +220,12 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
     diags.error(Span{}, "target '" + o.target + "' takes only a forward material (--mode forward): it draws no G-buffer");
     return false;
   }
-  auto style = resolve_style(*r.source, *root, fs::path(o.style_path).stem().string(), diags);
+  std::vector<std::pair<std::string, Span>> images;
+  auto style = resolve_style(*r.source, *root, fs::path(o.style_path).stem().string(), diags, &images);
+  for (auto& [path, span] : images) {
+    r.dependencies.push_back(std::move(path));
+    r.dependency_spans.push_back(span);
+  }
   if (!style) return false;
   r.style = std::move(*style);
   Quality& q = r.style.quality;
@@ -292,12 +322,6 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   if (!o.stop_after_glsl) r.spirv = r.passes.back().spirv;
   start = Clock::now();
 
-  r.dependencies.push_back(o.style_path);
-  // Every image the style names: the resolver reads each one's header, used or not, so each is an
-  // input (for the depfile, and for the outputs that must not overwrite it).
-  for (const Map& map : m.maps)
-    if (!map.image.empty()) r.dependencies.push_back(map.image_path);
-
   ManifestInput manifest{m, target, r.requirements, r.resources, atlas, o.style_path,
                          relative_to_manifest(o.style_path, r.manifest_path),
                          r.atlas ? relative_to_manifest(r.atlas_path, r.manifest_path) : "", {},
@@ -310,15 +334,44 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
     for (const PassOutput& out : plans[i].outputs) mp.outputs.emplace_back(out.name, out.format);
     manifest.passes.push_back(std::move(mp));
   }
+  if (!names_fit_json(manifest, r, diags)) return false;
   r.manifest = write_manifest(manifest);
   t.manifest = ms_since(start);
   return true;
 }
 
-std::string make_escape(const std::string& path) {
+// Make and Ninja (1.11, src/depfile_parser.in.cc) both read "\\ " as a space, "\\#" as '#', "$$"
+// as '$' and "\\:" as ':'. Nothing else can be escaped for both: Ninja ends a name at any other
+// byte outside [A-Za-z0-9+,/_:.~()}{%=@[]!-] and 0x80-0xFF and keeps the backslashes Make
+// removes; Make reads '=' as a variable, ';' as a recipe, '|' as order-only prerequisites, '['
+// as a glob, "~user" as a home folder, "lib(member)" as an archive member and '%' in a target
+// as a pattern, and "\\ " at the end of a line as a line continuation.
+// Returns what in `name` neither may misread, or "" when depfile_escape() makes it safe.
+std::string depfile_problem(const std::string& name, bool target) {
+  for (unsigned char c : name) {
+    if (c < 0x20 || c == 0x7F) {
+      static const char* const kNames[] = {"a newline", "a carriage return", "a tab"};
+      char code[16];
+      std::snprintf(code, sizeof code, " (U+%04X)", c);
+      const char* what = c == '\n' ? kNames[0] : c == '\r' ? kNames[1] : c == '\t' ? kNames[2] : "a control character";
+      return what + std::string(code);
+    }
+    if (std::string_view("\"&'*;<>?\\^`|=[").find(static_cast<char>(c)) != std::string_view::npos ||
+        (target && c == '%'))
+      return std::string("'") + static_cast<char>(c) + "'";
+  }
+  if (name.empty()) return "";
+  if (name.front() == '~') return "a leading '~' (Make reads a home folder)";
+  if (name.back() == ':') return "a final ':'";
+  if (name.back() == ' ') return "a final space";
+  if (name.back() == ')' && name.find('(') != std::string::npos) return "a final ')' (Make reads \"lib(member)\" as an archive member)";
+  return "";
+}
+
+std::string depfile_escape(const std::string& name) {
   std::string out;
-  for (char c : path) {
-    if (c == ' ' || c == '#' || c == ':' || c == '\\') out += '\\';  // GNU make and ninja both read \: as :
+  for (char c : name) {
+    if (c == ' ' || c == '#' || c == ':') out += '\\';
     if (c == '$') out += '$';
     out += c;
   }
@@ -372,18 +425,27 @@ std::optional<std::vector<uint32_t>> compile_debug_view(const CompileResult& c, 
   return words;
 }
 
-std::string make_depfile(const CompileResult& r, const std::string& target) {
+std::optional<std::string> make_depfile(const CompileResult& r, const std::string& target, Diagnostics& diags) {
+  const auto name = [&](const std::string& n, bool is_target, Span span, const std::string& what) {
+    if (const std::string problem = depfile_problem(n, is_target); !problem.empty())
+      diags.error(span, what + " '" + printable_name(n) + "' cannot be written in a depfile (-MD) so that Make and Ninja read it back: it has " + problem);
+    return depfile_escape(n);
+  };
   std::string out;
   if (!target.empty()) {
-    out = make_escape(target);
+    out = name(target, true, Span{}, "-MT target");
   } else {
-    for (const PassArtifact& p : r.passes) out += make_escape(p.path) + " ";
-    out += make_escape(r.manifest_path);
-    if (r.atlas) out += " " + make_escape(r.atlas_path);
+    for (const PassArtifact& p : r.passes) out += name(p.path, true, Span{}, "output") + " ";
+    out += name(r.manifest_path, true, Span{}, "manifest");
+    if (r.atlas) out += " " + name(r.atlas_path, true, Span{}, "atlas");
   }
   out += ":";
-  for (const auto& d : r.dependencies) out += " " + make_escape(d);
+  for (size_t i = 0; i < r.dependencies.size(); ++i) {
+    const Span span = r.dependency_spans[i];
+    out += " " + name(r.dependencies[i], false, span, span.valid() ? "image" : "style file");
+  }
   out += "\n";
+  if (diags.has_errors()) return std::nullopt;
   return out;
 }
 

@@ -102,6 +102,12 @@ bool same_file(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+std::string OutputSet::output_at(const std::string& path) const {
+  for (const Entry& e : entries_)
+    if (same_file(e.path, path)) return e.path;
+  return "";
+}
+
 // Everything that would make the set fail halfway or destroy something, checked before the
 // first byte is written: two outputs that are one file, an output that is an input, an output
 // that exists and is not a regular file (a folder, a device such as /dev/null, a FIFO), or whose

@@ -2,6 +2,7 @@
 
 #include <charconv>
 
+#include "diag/utf8.h"
 #include "stylc/diagnostics.h"
 #include "stylc/noise.h"
 #include "mutants/mutants.h"
@@ -34,6 +35,11 @@ std::string comment_text(const std::string& text) {
   std::string out = text;
   for (char& c : out)
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == '\\') c = '?';
+  // A file name is bytes: one that is not UTF-8 would make the shader text no text at all.
+  for (size_t at = 0, bad; (bad = first_invalid_utf8(std::string_view(out).substr(at))) != std::string::npos;) {
+    out[at + bad] = '?';
+    at += bad + 1;
+  }
   return out;
 }
 

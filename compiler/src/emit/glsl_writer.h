@@ -48,7 +48,7 @@ std::map<std::string, std::string> snippet_values(const Quality& q);
 // Style text as it may appear in a generated `//` comment: control characters (a newline would
 // end the comment and let the rest of the name become code) and backslashes (a line
 // continuation) become '?'. The resolver refuses control characters in names; a file name may
-// still hold them.
+// still hold them, and bytes that are not UTF-8 (Linux names are bytes), which become '?' too.
 std::string comment_text(const std::string& text);
 
 // A float literal GLSL parses back to the same float.

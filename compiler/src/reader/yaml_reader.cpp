@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "diag/utf8.h"
 #include "stylc/diagnostics.h"
 #include "stylc/source.h"
 
@@ -129,31 +130,6 @@ struct DocumentCounter : YAML::EventHandler {
   }
   void OnMapEnd() override {}
 };
-
-// The offset of the first byte that is not part of well-formed UTF-8 (no overlong forms, no
-// surrogates, nothing above U+10FFFF), or npos. yaml-cpp passes such bytes through into scalars,
-// and the manifest's JSON writer then throws (found by the fuzzer: a name with byte 0xFD).
-size_t first_invalid_utf8(const std::string& text) {
-  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
-  const size_t n = text.size();
-  for (size_t i = 0; i < n;) {
-    const unsigned char c = s[i];
-    size_t len = 0;
-    unsigned char lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
-    if (c < 0x80) len = 1;
-    else if (c >= 0xC2 && c <= 0xDF) len = 2;
-    else if (c >= 0xE0 && c <= 0xEF) len = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
-    else if (c >= 0xF0 && c <= 0xF4) len = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
-    else return i;
-    if (i + len > n) return i;
-    for (size_t k = 1; k < len; ++k) {
-      const unsigned char b = s[i + k];
-      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return i;
-    }
-    i += len;
-  }
-  return std::string::npos;
-}
 
 // 1-based line and byte column of an offset.
 Span span_at(const std::string& text, size_t offset) {

@@ -182,6 +182,7 @@ void read_image(ResolveContext& ctx, MapDraft& d) {
   d.map.image_span = d.image->span;
   std::filesystem::path p(*path);
   d.map.image_path = p.is_absolute() ? p.string() : (std::filesystem::path(ctx.style_dir) / p).lexically_normal().string();
+  if (ctx.images) ctx.images->emplace_back(d.map.image_path, d.map.image_span);
   std::string error;
   auto info = probe_image(d.map.image_path, error);
   if (!info) {

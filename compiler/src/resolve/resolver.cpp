@@ -57,8 +57,8 @@ void resolve_version(ResolveContext& ctx, const SNode& v) {
 }  // namespace
 
 std::optional<Style> resolve_style(const Source& source, const SNode& root, const std::string& default_name,
-                                   Diagnostics& diags) {
-  ResolveContext ctx{source, diags, std::filesystem::path(source.path()).parent_path().string(), Style{}};
+                                   Diagnostics& diags, std::vector<std::pair<std::string, Span>>* images) {
+  ResolveContext ctx{source, diags, std::filesystem::path(source.path()).parent_path().string(), Style{}, images};
   if (ctx.style_dir.empty()) ctx.style_dir = ".";
   TopLevel top;
   const size_t errors_before = diags.error_count();
