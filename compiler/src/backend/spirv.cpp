@@ -20,6 +20,17 @@ void init_glslang() {
 
 constexpr spv_target_env kEnv = SPV_ENV_VULKAN_1_0;
 
+// Without friendly names. SPIRV-Tools' FriendlyNameMapper makes each repeated OpName unique by
+// trying NAME_1, NAME_2, ... in turn, quadratic in the repeats, and glslang names the argument
+// temporary of every call "param": thousands of them in a 64-layer style, where naming them took
+// 100 of the compile's 105 s (issue #26). Messages name ids (%123) instead; they only ever
+// report a stylc bug. The module keeps its names: SPIRV-Cross writes them into the targets.
+spvtools::ValidatorOptions validator_options() {
+  spvtools::ValidatorOptions options;
+  options.SetFriendlyNames(false);
+  return options;
+}
+
 }  // namespace
 
 std::optional<std::vector<uint32_t>> compile_glsl_fragment(const std::string& glsl, std::string& log) {
@@ -94,7 +105,7 @@ std::string validate_spirv(const std::vector<uint32_t>& words) {
   tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& pos, const char* msg) {
     messages += "spirv-val: " + std::string(msg) + " (word " + std::to_string(pos.index) + ")\n";
   });
-  if (tools.Validate(words)) return {};
+  if (tools.Validate(words.data(), words.size(), validator_options())) return {};
   return messages.empty() ? "spirv-val: invalid module\n" : messages;
 }
 
@@ -108,8 +119,10 @@ std::optional<std::vector<uint32_t>> run_optimizer(const std::vector<uint32_t>& 
     log += "spirv-opt: " + std::string(msg) + "\n";
   });
   add(opt);
+  spvtools::OptimizerOptions options;  // spirv-opt validates its input first
+  options.set_validator_options(validator_options());
   std::vector<uint32_t> out;
-  if (!opt.Run(words.data(), words.size(), &out)) return std::nullopt;
+  if (!opt.Run(words.data(), words.size(), &out, options)) return std::nullopt;
   return out;
 }
 
