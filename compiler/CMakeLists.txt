@@ -132,13 +132,15 @@ target_include_directories(stylc PRIVATE src)
 # The CMake package (docs/build-systems.md): stylc, the compiler library and its headers, the image
 # module, and stylcConfig.cmake with stylc_add_style().
 set_target_properties(stylc_compiler PROPERTIES EXPORT_NAME compiler)
-install(TARGETS stylc stylc_compiler EXPORT stylcTargets
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# Two export sets, so that a project without C or C++ (an asset-only project(NAME NONE), where
+# the library's dependencies cannot be found: FindThreads needs a language) imports the tool only.
+install(TARGETS stylc EXPORT stylcToolTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS stylc_compiler EXPORT stylcCompilerTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS stylc_image LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stylc)
 install(DIRECTORY include/stylc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(STYLC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/stylc)
-install(EXPORT stylcTargets NAMESPACE stylc:: DESTINATION ${STYLC_CMAKE_DIR})
+install(EXPORT stylcToolTargets NAMESPACE stylc:: DESTINATION ${STYLC_CMAKE_DIR})
+install(EXPORT stylcCompilerTargets NAMESPACE stylc:: DESTINATION ${STYLC_CMAKE_DIR})
 include(CMakePackageConfigHelpers)
 configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/stylcConfig.cmake.in
                               ${CMAKE_CURRENT_BINARY_DIR}/stylcConfig.cmake INSTALL_DESTINATION ${STYLC_CMAKE_DIR})

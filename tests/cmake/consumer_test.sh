@@ -4,7 +4,8 @@
 #   1. a clean build compiles every style once per target (and the embedding example);
 #   2. a second build does nothing;
 #   3. touching an image one style reads rebuilds that style alone;
-#   4. a broken style fails the build with stylc's located diagnostic.
+#   4. a broken style fails the build with stylc's located diagnostic;
+#   5. an asset-only project (project(NAME NONE)) finds the package and uses stylc_add_style.
 # usage: consumer_test.sh BUILD_DIR SOURCE_DIR "Ninja"|"Unix Makefiles"
 set -euo pipefail
 BUILD=$1
@@ -73,4 +74,25 @@ build image || { cat "$T/image.log"; fail "build after touching the image"; }
 printf 'stylc: 1\nlayers:\n  - behavior: frobnicate\n' > "$P/styles/rim.yaml"
 if build broken; then fail "a broken style built"; fi
 grep -q 'rim.yaml:3:15: error: unknown name .frobnicate.' "$T/broken.log" || { cat "$T/broken.log"; fail "no located diagnostic"; }
+# 5. An asset-only project, project(NAME NONE): no compiler, so the library's dependencies cannot
+#    be found (FindThreads needs C or CXX); find_package(stylc) and stylc_add_style work all the
+#    same, and asking for the library is an error saying why.
+A="$T/assets"
+mkdir -p "$A/styles"
+cp "$SRC/styles/toon.yaml" "$A/styles/"
+cat > "$A/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.20)
+project(assets NONE)
+find_package(stylc 0.1 REQUIRED)
+stylc_add_style(assets STYLES styles/toon.yaml)
+CMAKE
+cmake -S "$A" -B "$T/ab" -G "$GEN" -DCMAKE_PREFIX_PATH="$T/prefix" > "$T/assets.log" 2>&1 ||
+  { cat "$T/assets.log"; fail "configure an asset-only project"; }
+cmake --build "$T/ab" >> "$T/assets.log" 2>&1 || { cat "$T/assets.log"; fail "build an asset-only project"; }
+[ -s "$T/ab/assets/toon.glsl" ] && [ -s "$T/ab/assets/toon.json" ] || fail "asset-only project: no toon.glsl"
+sed -i 's/REQUIRED)/REQUIRED COMPONENTS compiler)/' "$A/CMakeLists.txt"
+if cmake -S "$A" -B "$T/ab2" -G "$GEN" -DCMAKE_PREFIX_PATH="$T/prefix" > "$T/assets2.log" 2>&1; then
+  fail "an asset-only project found stylc's compiler component"
+fi
+grep -q "needs C or CXX enabled" "$T/assets2.log" || { cat "$T/assets2.log"; fail "no reason for the missing component"; }
 echo "consumer project OK with $GEN"
