@@ -36,7 +36,9 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(SPIRV_CROSS_C REQUIRED IMPORTED_TARGET spirv-cross-c-shared)
 find_package(GTest REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# -Werror=switch: a switch over an enum that misses a case is an error, not a warning and a
+# fall-through to a default value (the reference evaluator returned 0 for a missing op).
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Werror=switch)
 
 enable_testing()
 add_subdirectory(compiler)
