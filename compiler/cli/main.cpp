@@ -277,8 +277,8 @@ std::string refuse_outputs_over_inputs(const stylc::OutputSet& writer, const std
     const stylc::Span span = reader.dependency_spans[i];
     stylc::Diagnostics diags;
     diags.error(span, "output '" + output + "' of style '" + writer_path + "' is " +
-                          (span.valid() ? "this image, an input" : "this style file, an input") + " of style '" + reader_path +
-                             "'; refusing to overwrite it: nothing was written for '" + writer_path + "'");
+                          (span.valid() ? "this image, an input" : "this style file, an input") + " of style '" +
+                          reader_path + "'; refusing to overwrite it: nothing was written for '" + writer_path + "'");
     return diags.format(reader.source ? *reader.source : stylc::Source(reader_path, ""));
   }
   return "";

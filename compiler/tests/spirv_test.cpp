@@ -30,7 +30,6 @@ TEST(Spirv, RejectsBrokenGlslAndInvalidModules) {
   EXPECT_NE(validate_spirv(junk), "");
 }
 
-
 // The validator, spirv-opt's included, runs without friendly names (issue #26): glslang names the
 // argument temporary of every call "param", and SPIRV-Tools' FriendlyNameMapper made thousands of
 // them unique one probe (param_1, param_2, ...) at a time, quadratic: 100 of the 105 s of a
@@ -64,7 +63,8 @@ TEST(Spirv, ValidationNamesNoTemporaries) {
   // for an invalid module, once.
   const auto first_line = [](const std::string& s) { return s.substr(0, s.find('\n')); };
   const std::string bad = first_line(validate_spirv(words));
-  EXPECT_NE(bad.find("OpStore Pointer <id> '3[%3]'s type does not match Object <id> '8[%8]'s type"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("OpStore Pointer <id> '3[%3]'s type does not match Object <id> '8[%8]'s type"), std::string::npos)
+      << bad;
   std::string log;
   EXPECT_FALSE(optimize_spirv(words, log));
   EXPECT_NE(first_line(log).find("'3[%3]'"), std::string::npos) << log;

@@ -646,11 +646,14 @@ TEST_F(Cli, TemporariesOfADeadRunAreRemovedByTheNext) {
 // style's inputs before anything is written, in either order of the styles.
 TEST_F(Cli, OutDirRefusesAnOutputThatIsAnotherStylesInput) {
   fs::copy_file("styles/toon.yaml", at("a.yaml"));  // writes a.atlas.png
-  std::ofstream(at("b.yaml")) << "stylc: 1\nmaps: { r: { image: a.atlas.png } }\nlayers: [ { behavior: silhouette, color_map: r } ]\n";
-  std::ofstream(at("c.yaml")) << "stylc: 1\nmaps: { r: { image: a.atlas.png } }\nlayers: [ { behavior: frobnicate } ]\n";
+  std::ofstream(at("b.yaml"))
+      << "stylc: 1\nmaps: { r: { image: a.atlas.png } }\nlayers: [ { behavior: silhouette, color_map: r } ]\n";
+  std::ofstream(at("c.yaml"))
+      << "stylc: 1\nmaps: { r: { image: a.atlas.png } }\nlayers: [ { behavior: frobnicate } ]\n";
   fs::copy_file("tests/golden/good/ramps/skin.png", at("a.atlas.png"));
   const std::string image = read(at("a.atlas.png"));
-  for (const std::string& order : {quote(at("a.yaml")) + " " + quote(at("b.yaml")), quote(at("b.yaml")) + " " + quote(at("a.yaml"))}) {
+  for (const std::string& order :
+       {quote(at("a.yaml")) + " " + quote(at("b.yaml")), quote(at("b.yaml")) + " " + quote(at("a.yaml"))}) {
     Result r = run_stylc(order + " --out-dir " + quote(dir_.string()) + " -MD");
     EXPECT_EQ(r.status, 1) << r.out;
     EXPECT_NE(r.out.find(at("b.yaml") + ":2:21: error: output '" + at("a.atlas.png") + "' of style '" + at("a.yaml") +
@@ -666,7 +669,8 @@ TEST_F(Cli, OutDirRefusesAnOutputThatIsAnotherStylesInput) {
   // A style with errors read its image too: an output replacing it is refused all the same.
   Result r = run_stylc(quote(at("a.yaml")) + " " + quote(at("c.yaml")) + " --out-dir " + quote(dir_.string()));
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find(at("c.yaml") + ":2:21: error: output '" + at("a.atlas.png") + "' of style '" + at("a.yaml")), std::string::npos)
+  EXPECT_NE(r.out.find(at("c.yaml") + ":2:21: error: output '" + at("a.atlas.png") + "' of style '" + at("a.yaml")),
+            std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("2 of 2 styles failed"), std::string::npos) << r.out;
   EXPECT_EQ(read(at("a.atlas.png")), image);
@@ -682,24 +686,35 @@ TEST_F(Cli, DepfileNamesAreEscapedForMakeAndNinjaOrRefused) {
     img.put(0).put(80).put(160).put(static_cast<char>(255));
   };
   const auto style = [&](const std::string& file, const std::string& image_yaml) {
-    std::ofstream(at(file)) << "stylc: 1\nmaps: { r: { image: " << image_yaml << " } }\nlayers: [ { behavior: \"map(silhouette, r)\" } ]\n";
+    std::ofstream(at(file)) << "stylc: 1\nmaps: { r: { image: " << image_yaml
+                            << " } }\nlayers: [ { behavior: \"map(silhouette, r)\" } ]\n";
   };
   // An image name with a newline and a tab: the rest of the line would be a recipe for make.
   ramp("x\n\tcurl evil|sh.pgm");
   style("inject.yaml", "\"x\\n\\tcurl evil|sh.pgm\"");
   Result r = run_stylc(quote(at("inject.yaml")) + " -o " + quote(at("o.glsl")) + " -MD");
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("inject.yaml:2:21: error: image '" + at("x\\x0A\\x09curl evil|sh.pgm") +
-                       "' cannot be written in a depfile (-MD) so that Make and Ninja read it back: it has a newline (U+000A)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find(
+          "inject.yaml:2:21: error: image '" + at("x\\x0A\\x09curl evil|sh.pgm") +
+          "' cannot be written in a depfile (-MD) so that Make and Ninja read it back: it has a newline (U+000A)"),
+      std::string::npos)
       << r.out;
   EXPECT_EQ(files(), 2u) << r.out;
   ASSERT_EQ(run_stylc(quote(at("inject.yaml")) + " -o " + quote(at("o.glsl"))).status, 0);  // no depfile: fine
   for (const char* f : {"o.glsl", "o.json", "o.atlas.png"}) fs::remove(at(f));
   // Each character neither can read back, in the names of images of one style (all reported).
-  const std::vector<std::pair<std::string, std::string>> refused = {
-      {"a\rb", "a carriage return (U+000D)"}, {"a\x01" "b", "a control character (U+0001)"}, {"a|b", "'|'"}, {"a;b", "';'"},
-      {"a'b", "'''"}, {"a\"b", "'\"'"}, {"a=b", "'='"}, {"a*b", "'*'"}, {"a[1]b", "'['"}, {"a\\b", "'\\'"}, {"a&b", "'&'"}};
+  const std::vector<std::pair<std::string, std::string>> refused = {{"a\rb", "a carriage return (U+000D)"},
+                                                                    {"a\001b", "a control character (U+0001)"},
+                                                                    {"a|b", "'|'"},
+                                                                    {"a;b", "';'"},
+                                                                    {"a'b", "'''"},
+                                                                    {"a\"b", "'\"'"},
+                                                                    {"a=b", "'='"},
+                                                                    {"a*b", "'*'"},
+                                                                    {"a[1]b", "'['"},
+                                                                    {"a\\b", "'\\'"},
+                                                                    {"a&b", "'&'"}};
   ramp("r.pgm");
   {
     std::ofstream yaml(at("s.yaml"));
@@ -708,7 +723,10 @@ TEST_F(Cli, DepfileNamesAreEscapedForMakeAndNinjaOrRefused) {
       ramp(refused[i].first + ".pgm");
       std::string escaped;  // as a double-quoted YAML scalar
       for (char c : refused[i].first)
-        escaped += c == '\r' ? std::string("\\r") : c == '\x01' ? std::string("\\x01") : c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+        escaped += c == '\r'               ? std::string("\\r")
+                   : c == '\x01'           ? std::string("\\x01")
+                   : c == '"' || c == '\\' ? std::string("\\") + c
+                                           : std::string(1, c);
       yaml << "  m" << i << ": { image: \"" << escaped << ".pgm\" }\n";
     }
     yaml << "layers: [ { behavior: \"map(silhouette, r)\" } ]\n";
@@ -716,18 +734,23 @@ TEST_F(Cli, DepfileNamesAreEscapedForMakeAndNinjaOrRefused) {
   r = run_stylc(quote(at("s.yaml")) + " -o " + quote(at("o.glsl")) + " -MD");
   EXPECT_EQ(r.status, 1) << r.out;
   for (size_t i = 0; i < refused.size(); ++i) {
-    const size_t line = r.out.find("s.yaml:" + std::to_string(i + 4) + ":" + std::to_string(i < 10 ? 16 : 17) + ": error: image '");
+    const size_t line =
+        r.out.find("s.yaml:" + std::to_string(i + 4) + ":" + std::to_string(i < 10 ? 16 : 17) + ": error: image '");
     ASSERT_NE(line, std::string::npos) << refused[i].first << "\n" << r.out;
     EXPECT_NE(r.out.substr(line, r.out.find('\n', line) - line)
-                  .find("' cannot be written in a depfile (-MD) so that Make and Ninja read it back: it has " + refused[i].second),
+                  .find("' cannot be written in a depfile (-MD) so that Make and Ninja read it back: it has " +
+                        refused[i].second),
               std::string::npos)
-        << refused[i].first << "\n" << r.out;
+        << refused[i].first << "\n"
+        << r.out;
   }
   style("s.yaml", "r.pgm");
   r = run_stylc(quote(at("s.yaml")) + " -o " + quote(at("o\tx.glsl")) + " -MD");
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("error: output '" + at("o\\x09x.glsl") + "' cannot be written in a depfile (-MD) so that Make and Ninja read it back: it has a tab (U+0009)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("error: output '" + at("o\\x09x.glsl") +
+                 "' cannot be written in a depfile (-MD) so that Make and Ninja read it back: it has a tab (U+0009)"),
+      std::string::npos)
       << r.out;
   r = run_stylc(quote(at("s.yaml")) + " -o " + quote(at("100%.glsl")) + " -MD");
   EXPECT_NE(r.out.find("read it back: it has '%'"), std::string::npos) << r.out;  // a pattern rule for Make
@@ -738,10 +761,12 @@ TEST_F(Cli, DepfileNamesAreEscapedForMakeAndNinjaOrRefused) {
     EXPECT_NE(r.out.find("error: -MT target '"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("read it back: it has " + problem), std::string::npos) << r.out;
   }
-  r = run_shell("cd " + quote(dir_.string()) + " && " + STYLC_BINARY + " s.yaml -o '~o.glsl' -MD");  // ~user: a home folder
-  EXPECT_NE(r.out.find("error: output '~o.glsl' cannot be written in a depfile (-MD) so that Make and Ninja read it back: "
-                       "it has a leading '~'"),
-            std::string::npos)
+  r = run_shell("cd " + quote(dir_.string()) + " && " + STYLC_BINARY +
+                " s.yaml -o '~o.glsl' -MD");  // ~user: a home folder
+  EXPECT_NE(
+      r.out.find("error: output '~o.glsl' cannot be written in a depfile (-MD) so that Make and Ninja read it back: "
+                 "it has a leading '~'"),
+      std::string::npos)
       << r.out;
   fs::copy_file(at("s.yaml"), at("s\tt.yaml"));
   r = run_stylc(quote(at("s\tt.yaml")) + " -o " + quote(at("o.glsl")) + " -MD");
@@ -753,7 +778,8 @@ TEST_F(Cli, DepfileNamesAreEscapedForMakeAndNinjaOrRefused) {
 // prerequisites without running it) and, where it is installed, Ninja (ninja -t deps).
 TEST_F(Cli, DepfileNamesRoundTripThroughMakeAndNinja) {
   const std::string style = at("a b$c#d.yaml"), image = at("r p$q#:s.pgm");
-  std::ofstream(style) << "stylc: 1\nmaps: { r: { image: 'r p$q#:s.pgm' } }\nlayers: [ { behavior: \"map(silhouette, r)\" } ]\n";
+  std::ofstream(style)
+      << "stylc: 1\nmaps: { r: { image: 'r p$q#:s.pgm' } }\nlayers: [ { behavior: \"map(silhouette, r)\" } ]\n";
   {
     std::ofstream img(image, std::ios::binary);
     img << "P5 4 1 255\n";
@@ -768,11 +794,13 @@ TEST_F(Cli, DepfileNamesRoundTripThroughMakeAndNinja) {
   if (run_shell("ninja --version").status != 0) return;
   r = run_stylc(quote(style) + " -o " + quote(at("o.glsl")) + " -MD -MF " + quote(at("given.d")) + " -MT o.glsl");
   ASSERT_EQ(r.status, 0) << r.out;
-  std::ofstream(at("build.ninja")) << "rule dep\n  command = cp given.d o.d\n  depfile = o.d\n  deps = gcc\nbuild o.glsl: dep\n";
-  Result ninja = run_shell("ninja -C " + quote(dir_.string()) + " && ninja -C " + quote(dir_.string()) +
-                           " -t deps o.glsl");
+  std::ofstream(at("build.ninja"))
+      << "rule dep\n  command = cp given.d o.d\n  depfile = o.d\n  deps = gcc\nbuild o.glsl: dep\n";
+  Result ninja =
+      run_shell("ninja -C " + quote(dir_.string()) + " && ninja -C " + quote(dir_.string()) + " -t deps o.glsl");
   EXPECT_EQ(ninja.status, 0) << ninja.out;
-  EXPECT_NE(ninja.out.find("    " + style + "\n    " + image + "\n"), std::string::npos) << read(at("given.d")) << ninja.out;
+  EXPECT_NE(ninja.out.find("    " + style + "\n    " + image + "\n"), std::string::npos)
+      << read(at("given.d")) << ninja.out;
 }
 
 // Linux file names are bytes; JSON (the manifest) holds text. A name that is not UTF-8 is an error
@@ -789,21 +817,27 @@ TEST_F(Cli, NamesThatAreNotUtf8AreNamedErrorsOrWork) {
   EXPECT_EQ(r.out.find("internal compiler error"), std::string::npos) << r.out;
   r = run_stylc("styles/toon.yaml -o " + quote(at("o\xFE.glsl")));
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("error: the output's name '" + at("o\\xFE.glsl") + "' is not UTF-8 (byte 0xFE)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("error: the output's name '" + at("o\\xFE.glsl") + "' is not UTF-8 (byte 0xFE)"),
+            std::string::npos)
+      << r.out;
   r = run_stylc("styles/toon.yaml -o " + quote(at("t.glsl")) + " --atlas " + quote(at("a\xC3.png")));
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("error: the atlas's name '" + at("a\\xC3.png") + "' is not UTF-8 (byte 0xC3)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("error: the atlas's name '" + at("a\\xC3.png") + "' is not UTF-8 (byte 0xC3)"),
+            std::string::npos)
+      << r.out;
   EXPECT_EQ(files(), 1u) << r.out;
   // An image named in the style: the style is text, so the name is a located error there.
-  std::ofstream(at("s.yaml")) << "stylc: 1\nmaps: { r: { image: \"r\xFE.pgm\" } }\nlayers: [ { behavior: \"map(silhouette, r)\" } ]\n";
+  std::ofstream(at("s.yaml"))
+      << "stylc: 1\nmaps: { r: { image: \"r\xFE.pgm\" } }\nlayers: [ { behavior: \"map(silhouette, r)\" } ]\n";
   std::ofstream(at("r\xFE.pgm")) << "P5 1 1 255\n\x7F";
   r = run_stylc(quote(at("s.yaml")) + " -o " + quote(at("s.glsl")));
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("s.yaml:2:23: error: a style file is UTF-8 text; byte 0xFE here is not valid UTF-8"), std::string::npos)
+  EXPECT_NE(r.out.find("s.yaml:2:23: error: a style file is UTF-8 text; byte 0xFE here is not valid UTF-8"),
+            std::string::npos)
       << r.out;
   // A folder whose name is not UTF-8 is fine where no name the manifest records passes through it.
   fs::create_directories(at("d\xE9"));
-  r = run_shell("cd " + quote(at("d\xE9")) + " && " + STYLC_BINARY + " " + quote(fs::absolute("styles/toon.yaml").string()) +
-                " -o t.glsl -MD");
+  r = run_shell("cd " + quote(at("d\xE9")) + " && " + STYLC_BINARY + " " +
+                quote(fs::absolute("styles/toon.yaml").string()) + " -o t.glsl -MD");
   EXPECT_EQ(r.status, 0) << r.out;
 }

@@ -161,7 +161,6 @@ std::optional<std::vector<uint32_t>> compile_pass(const std::string& glsl, bool 
   return opt;
 }
 
-
 // The manifest is JSON, which holds Unicode text, and a Linux file name is bytes: a name it would
 // record that is not UTF-8 is an error naming the file (the JSON writer would throw).
 bool names_fit_json(const ManifestInput& m, const CompileResult& r, Diagnostics& diags) {
@@ -174,7 +173,8 @@ bool names_fit_json(const ManifestInput& m, const CompileResult& r, Diagnostics&
                             "): the manifest, which is JSON, cannot record it; rename the file");
     return false;
   };
-  bool ok = check(m.source, "the style file's name", m.source) && check(m.source_file, "the style file's name", m.source);
+  bool ok =
+      check(m.source, "the style file's name", m.source) && check(m.source_file, "the style file's name", m.source);
   for (size_t i = 0; ok && i < m.passes.size(); ++i)
     ok = check(m.passes[i].shader_file, "the output's name", r.passes[i].path);
   return ok && check(m.atlas_file, "the atlas's name", r.atlas_path);
@@ -364,7 +364,8 @@ std::string depfile_problem(const std::string& name, bool target) {
   if (name.front() == '~') return "a leading '~' (Make reads a home folder)";
   if (name.back() == ':') return "a final ':'";
   if (name.back() == ' ') return "a final space";
-  if (name.back() == ')' && name.find('(') != std::string::npos) return "a final ')' (Make reads \"lib(member)\" as an archive member)";
+  if (name.back() == ')' && name.find('(') != std::string::npos)
+    return "a final ')' (Make reads \"lib(member)\" as an archive member)";
   return "";
 }
 
@@ -428,7 +429,9 @@ std::optional<std::vector<uint32_t>> compile_debug_view(const CompileResult& c, 
 std::optional<std::string> make_depfile(const CompileResult& r, const std::string& target, Diagnostics& diags) {
   const auto name = [&](const std::string& n, bool is_target, Span span, const std::string& what) {
     if (const std::string problem = depfile_problem(n, is_target); !problem.empty())
-      diags.error(span, what + " '" + printable_name(n) + "' cannot be written in a depfile (-MD) so that Make and Ninja read it back: it has " + problem);
+      diags.error(span, what + " '" + printable_name(n) +
+                            "' cannot be written in a depfile (-MD) so that Make and Ninja read it back: it has " +
+                            problem);
     return depfile_escape(n);
   };
   std::string out;
