@@ -312,21 +312,8 @@ int compile_many(const Args& args) {
   const size_t n = args.styles.size();
   std::vector<std::string> logs(n);
   std::vector<int> status(n, 0);
-  // Termination signals go to one thread, which waits for any set in the middle of its renames
-  // (commit_mutex) before removing the temporaries: every style's files are whole or absent.
-  sigset_t signals;
-  sigemptyset(&signals);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&signals, sig);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);  // inherited by every thread started below
-  std::thread([signals] {
-    int sig = 0;
-    if (sigwait(&signals, &sig) != 0) return;
-    std::lock_guard<std::mutex> lock(stylc::commit_mutex());
-    stylc::remove_all_temporaries_now();
-    std::signal(sig, SIG_DFL);
-    pthread_sigmask(SIG_UNBLOCK, &signals, nullptr);
-    std::raise(sig);
-  }).detach();
+  // Before the threads start: every style's files are whole or absent on a termination signal.
+  stylc::handle_termination_signals();
 
   std::vector<stylc::CompileResult> results(n);
   run_parallel(n, [&](size_t i) {

@@ -3,6 +3,7 @@
 // name, and only when all of them are complete are they renamed into place. On any failure the
 // temporaries are removed, so no output file is created and no existing one changes.
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -51,10 +52,12 @@ void remove_all_temporaries_now();
 // from several threads handles termination signals in one thread that takes this lock first, so
 // a set halfway through its renames is never cut (stylc --out-dir does).
 std::mutex& commit_mutex();
-// Blocks SIGINT, SIGTERM and SIGHUP in the calling thread (and so in every thread it starts later)
-// and waits for them in a thread of its own, which takes commit_mutex(), removes every temporary
-// and ends the process by the signal: for a program whose libraries start threads (stylfit's
-// Vulkan driver), where a handler could run in any of them in the middle of a set's renames.
-void handle_termination_signals();
+// Blocks SIGINT, SIGTERM and SIGHUP in the calling thread (and so in every thread it starts later:
+// call it before any other thread starts) and waits for them in a thread of its own, which runs
+// `before` (a program's own clean-up: children, folders), takes commit_mutex() so that no set is
+// cut halfway through its renames, removes every temporary and ends the process by the signal.
+// For programs with several threads (stylc --out-dir, stylfit's Vulkan driver, stylrun --serve),
+// where a handler could otherwise run in any of them.
+void handle_termination_signals(std::function<void()> before = {});
 
 }  // namespace stylc

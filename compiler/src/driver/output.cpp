@@ -70,19 +70,22 @@ std::mutex& commit_mutex() {
   return m;
 }
 
-void handle_termination_signals() {
+void handle_termination_signals(std::function<void()> before) {
   sigset_t signals;
   sigemptyset(&signals);
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&signals, sig);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-  std::thread([signals] {
+  std::thread([signals, before = std::move(before)] {
     int sig = 0;
-    if (sigwait(&signals, &sig) != 0) return;
-    std::lock_guard<std::mutex> lock(commit_mutex());
+    while (sigwait(&signals, &sig) != 0) {
+    }
+    if (before) before();
+    commit_mutex().lock();  // never released: the process ends holding it
     remove_all_temporaries_now();
     signal(sig, SIG_DFL);
     pthread_sigmask(SIG_UNBLOCK, &signals, nullptr);
     raise(sig);
+    _exit(128 + sig);
   }).detach();
 }
 
