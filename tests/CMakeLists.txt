@@ -26,6 +26,10 @@ if(STYLC_WITH_RUNTIME AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stylegen/CMakeLists
   add_subdirectory(stylegen)
 endif()
 
+# Every row of the op table against the writers, both references, the generator, stylfit's
+# candidates, the schema and the docs (after stylegen, whose library it links when built).
+add_subdirectory(ops)
+
 # The fuzz contract's replay test over tests/fuzz/regressions (every build); with -DSTYLC_FUZZ=ON
 # the top level adds tests/fuzz itself, with its libFuzzer target.
 if(NOT STYLC_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)

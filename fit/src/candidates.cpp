@@ -102,4 +102,16 @@ std::vector<std::vector<float>> evaluate_candidates(const CandidateSet& set, con
   return values;
 }
 
+const std::vector<NotACandidate>& ops_not_candidates() {
+  static const std::vector<NotACandidate> list = {
+      {"const", "a constant layer is what any candidate's fitted value map can be: it adds nothing to choose from"},
+      {"screen", "layers are merged by their blend modes (screen among them), which the fit chooses per layer"},
+      {"map", "not a candidate: each layer's value and colour maps are solved for (map_smooth.cpp, map_banded.cpp)"},
+      {"noise", "a painted example's texture is not a function of the G-buffer the fit could solve for"},
+      {"offset", "it jitters with a noise, which the fit does not infer (see noise)"},
+      {"lic", "it smears a noise, which the fit does not infer (see noise)"},
+  };
+  return list;
+}
+
 }  // namespace stylfit

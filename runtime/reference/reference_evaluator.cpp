@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "stylc/maps.h"
 #include "stylc/lic.h"
@@ -180,8 +182,18 @@ class PixelEvaluator {
         const double a = n.value * (arg(1).lo - 0.5), b = n.value * (arg(1).hi - 0.5);
         return {std::clamp(arg(0).lo + std::min(a, b), 0.0, 1.0), std::clamp(arg(0).hi + std::max(a, b), 0.0, 1.0)};
       }
-      default: return {value, value};
+      // Leaves: nominal. Listed one by one so that a new operation is a build error here
+      // (-Werror=switch), not silently nominal.
+      case Op::Const:
+      case Op::Diffuse:
+      case Op::Specular:
+      case Op::Silhouette:
+      case Op::Curvature:
+      case Op::Thickness:
+      case Op::Noise:
+      case Op::Lic: return {value, value};
     }
+    throw std::logic_error("the CPU reference has no bounds for operation " + std::to_string(static_cast<int>(n.op)));
   }
 
   Rgba lookup(int map, double x) {
@@ -323,7 +335,8 @@ class PixelEvaluator {
       case Op::Map: return lookup(n.ref, arg(0))[0];
       case Op::Offset: return std::clamp(arg(0) + n.value * (arg(1) - 0.5), 0.0, 1.0);
     }
-    return 0;
+    // Unreachable while every case is above (-Werror=switch): never a silent 0.
+    throw std::logic_error("the CPU reference has no formula for operation " + std::to_string(static_cast<int>(n.op)));
   }
 
   const stylc::CompileResult& c_;

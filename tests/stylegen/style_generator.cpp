@@ -340,4 +340,9 @@ Scene generate_scene(uint64_t seed) {
   return s;
 }
 
+const std::vector<NotGenerated>& ops_not_generated() {
+  static const std::vector<NotGenerated> none;  // it draws every operation of the table
+  return none;
+}
+
 }  // namespace stylegen

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "style_model.h"
 
@@ -28,6 +29,15 @@ struct Scene {
 
 StyleModel generate(uint64_t seed, const GeneratorOptions& options = {});
 Scene generate_scene(uint64_t seed);
+
+// The compiler's operations (by their names in compiler/src/ops/op_table.cpp) that generate()
+// never draws, each with the reason. The op checklist test (tests/ops) compiles generated styles
+// and fails for an operation that is in neither their modules nor this list.
+struct NotGenerated {
+  const char* op;
+  const char* reason;
+};
+const std::vector<NotGenerated>& ops_not_generated();
 
 // A small deterministic random source shared by the generator and the rewrites.
 class Rng {

@@ -28,6 +28,15 @@ struct CandidateSet {
 // `lights`: the samples' light names; `object_radius` sets the thickness ranges.
 CandidateSet make_candidates(const std::vector<std::string>& lights, double object_radius, bool products = true);
 
+// The compiler's operations (by their names in compiler/src/ops/op_table.cpp) that no candidate
+// uses, each with the reason. The op checklist test (tests/ops) compiles the candidates and fails
+// for an operation that is in neither their modules nor this list.
+struct NotACandidate {
+  const char* op;
+  const char* reason;
+};
+const std::vector<NotACandidate>& ops_not_candidates();
+
 // values[c][k]: candidate c at pixel pixels[k] (an index y * width + x) of the sample's G-buffer.
 std::vector<std::vector<float>> evaluate_candidates(const CandidateSet& set, const SampleView& view,
                                                     const stylrun::GBufferImages& g,
