@@ -296,6 +296,20 @@ TEST(OpChecklist, StylfitsCandidatesUseEveryOp) {
 }
 #endif
 
+// The spellings' styles, for schema.op_spellings (tests/schema/validate_styles.py) to validate
+// against docs/style-format.schema.json: the schema accepts each op where a style writes it.
+TEST(OpChecklist, WritesEverySpellingsStyleForTheSchema) {
+  const fs::path dir = STYLC_OP_SPELLINGS_DIR;
+  fs::create_directories(dir);
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().extension() == ".yaml") fs::remove(entry.path());
+  for (const OpSpelling& s : op_spellings()) {
+    std::ofstream out(dir / (std::string(s.op) + ".yaml"));
+    out << "# op '" << s.op << "' as tests/ops/op_spellings.cpp writes it\n" << style_of(s);
+    ASSERT_TRUE(out.good()) << dir;
+  }
+}
+
 TEST(OpChecklist, TheSchemaNamesEveryOp) {
   const nlohmann::json schema = nlohmann::json::parse(read_text(kSource / "docs/style-format.schema.json"));
   for (const stylc::ir::OpInfo* i : table()) {
