@@ -1,5 +1,7 @@
 // The operation table (stylc/ops.h). One row per operation, in enum order. It sits in a folder of
 // its own, below every stage that reads it: the resolver, lowering, the IR, analysis, the writer.
+// A new row also needs its entry in tests/ops/op_spellings.cpp; `ctest -R op_` then names every
+// other place that does not know it yet (docs/compiler.md, "Adding an op").
 #include "stylc/ops.h"
 
 namespace stylc::ir {
