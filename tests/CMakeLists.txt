@@ -24,6 +24,8 @@ endif()
 # The grammar-based random style generator and its fixed-seed sample (needs the runtime).
 if(STYLC_WITH_RUNTIME AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stylegen/CMakeLists.txt)
   add_subdirectory(stylegen)
+  # The param table against every stage that knows params (needs stylfit, the generator, the runtime).
+  add_subdirectory(params)
 endif()
 
 # The fuzz contract's replay test over tests/fuzz/regressions (every build); with -DSTYLC_FUZZ=ON

@@ -41,8 +41,8 @@ TEST(Resolver, DefaultsAndLightDirections) {
   EXPECT_NEAR(s->lights[1].direction[1], 1, 1e-12);
   EXPECT_EQ(s->lights[1].intensity, 2);
   EXPECT_NEAR(s->lights[2].direction[2], 1, 1e-12);
-  EXPECT_EQ(s->curvature_scale.value, 1);
-  EXPECT_EQ(s->thickness_range.value, 1);
+  EXPECT_EQ(s->params[param_index("curvature_scale")].value, 1);
+  EXPECT_EQ(s->params[param_index("thickness_range")].value, 1);
   ASSERT_EQ(s->layers.size(), 2u);
   EXPECT_EQ(s->layers[0].name, "layer1");
   EXPECT_EQ(s->layers[1].name, "rim");
@@ -117,7 +117,7 @@ TEST(Resolver, NumbersFollowYamlAndRejectNonFinite) {
   Diagnostics d3;
   auto s = resolve("stylc: 1\nparams: { curvature_scale: +1e3 }\nlayers: [ { behavior: curvature } ]\n", d3);
   ASSERT_TRUE(s);
-  EXPECT_EQ(s->curvature_scale.value, 1000);
+  EXPECT_EQ(s->params[param_index("curvature_scale")].value, 1000);
 }
 
 TEST(Resolver, QualityKnobsAndMapResolutionDefault) {

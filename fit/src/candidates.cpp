@@ -1,6 +1,7 @@
 #include "stylfit/candidates.h"
 
 #include <map>
+#include <stdexcept>
 #include <sstream>
 
 #include "reference_evaluator.h"
@@ -9,19 +10,36 @@
 namespace stylfit {
 namespace {
 
-// Curvature values that separate sharp features from the overall shape, to every convex form
-// near 1 (docs/style-format.md, "Scale of kappa").
-constexpr double kCurvatureScales[] = {0.05, 0.2, 1.0};
-// Thickness ranges as fractions of the bounding radius.
-constexpr double kThicknessRanges[] = {1.0, 2.0};
+// The values tried for each row of stylc::kParamTable, in its order, and the base
+// parametrization that reads it.
+struct ParamCandidates {
+  const char* param;
+  const char* behavior;
+  std::vector<double> values;
+  bool in_object_radii;  // scene units: the values are fractions of the bounding radius
+};
+const ParamCandidates kParamCandidates[] = {
+    // Curvature values that separate sharp features from the overall shape, to every convex form
+    // near 1 (docs/style-format.md, "Scale of kappa").
+    {"curvature_scale", "curvature", {0.05, 0.2, 1.0}, false},
+    {"thickness_range", "thickness", {1.0, 2.0}, true},
+};
 // A style has at most 64 layers.
 constexpr size_t kBatch = 60;
 
 struct Base {
   std::string expr;
   std::string type;  // candidates of one type (curvature at two scales) are not multiplied
-  int curvature = -1, thickness = -1;
+  ParamChoice params = kNoParams;
 };
+
+const ParamCandidates& candidates_for(size_t param) {
+  const char* name = stylc::kParamTable[param].name;
+  for (const ParamCandidates& c : kParamCandidates)
+    if (std::string_view(c.param) == name) return c;
+  throw std::invalid_argument("stylfit has no candidate values for param '" + std::string(name) +
+                              "' (fit/src/candidates.cpp, kParamCandidates)");
+}
 
 }  // namespace
 
@@ -33,25 +51,28 @@ CandidateSet make_candidates(const std::vector<std::string>& lights, double obje
     bases.push_back({"specular(" + l + ")", "specular " + l});
   }
   bases.push_back({"silhouette", "silhouette"});
-  for (size_t i = 0; i < std::size(kCurvatureScales); ++i) {
-    set.curvature_scales.push_back(kCurvatureScales[i]);
-    bases.push_back({"curvature", "curvature", static_cast<int>(i)});
+  for (size_t p = 0; p < stylc::kParamCount; ++p) {
+    const ParamCandidates& c = candidates_for(p);
+    for (size_t i = 0; i < c.values.size(); ++i) {
+      set.param_values[p].push_back(c.values[i] * (c.in_object_radii ? object_radius : 1.0));
+      Base b{c.behavior, c.behavior};
+      b.params[p] = static_cast<int>(i);
+      bases.push_back(b);
+    }
   }
-  for (size_t i = 0; i < std::size(kThicknessRanges); ++i) {
-    set.thickness_ranges.push_back(kThicknessRanges[i] * object_radius);
-    bases.push_back({"thickness", "thickness", -1, static_cast<int>(i)});
-  }
-  for (const Base& b : bases) set.list.push_back({b.expr, b.curvature, b.thickness, 1});
+  for (const Base& b : bases) set.list.push_back({b.expr, b.params, 1});
   if (!products) return set;
   for (size_t i = 0; i < bases.size(); ++i)
     for (size_t j = i + 1; j < bases.size(); ++j) {
       const Base &a = bases[i], &b = bases[j];
       if (a.type == b.type) continue;
-      const int c = a.curvature >= 0 ? a.curvature : b.curvature, t = a.thickness >= 0 ? a.thickness : b.thickness;
+      ParamChoice params = a.params;
+      for (size_t p = 0; p < params.size(); ++p)
+        if (params[p] < 0) params[p] = b.params[p];
       for (int inv = 0; inv < 4; ++inv) {
         const std::string x = inv & 1 ? "invert(" + a.expr + ")" : a.expr;
         const std::string y = inv & 2 ? "invert(" + b.expr + ")" : b.expr;
-        set.list.push_back({x + " * " + y, c, t, 2});
+        set.list.push_back({x + " * " + y, params, 2});
       }
     }
   return set;
@@ -61,9 +82,9 @@ std::vector<std::vector<float>> evaluate_candidates(const CandidateSet& set, con
                                                     const stylrun::GBufferImages& g,
                                                     const std::vector<uint32_t>& pixels) {
   std::vector<std::vector<float>> values(set.list.size());
-  // One uniform block per (curvature scale, thickness range): group the candidates by them.
-  std::map<std::pair<int, int>, std::vector<size_t>> groups;
-  for (size_t c = 0; c < set.list.size(); ++c) groups[{set.list[c].curvature, set.list[c].thickness}].push_back(c);
+  // One uniform block per choice of param values: group the candidates by them.
+  std::map<ParamChoice, std::vector<size_t>> groups;
+  for (size_t c = 0; c < set.list.size(); ++c) groups[set.list[c].params].push_back(c);
   for (const auto& [key, members] : groups) {
     for (size_t start = 0; start < members.size(); start += kBatch) {
       const size_t end = std::min(members.size(), start + kBatch);
@@ -88,8 +109,8 @@ std::vector<std::vector<float>> evaluate_candidates(const CandidateSet& set, con
       }
       u.view = {view.view_uniform.x, view.view_uniform.y, view.view_uniform.z, view.view_uniform.w};
       u.object = {view.object_center.x, view.object_center.y, view.object_center.z, 1.0f / view.object_radius};
-      if (key.first >= 0) u.curvature_scale = static_cast<float>(set.curvature_scales[key.first]);
-      if (key.second >= 0) u.thickness_range = static_cast<float>(set.thickness_ranges[key.second]);
+      for (size_t p = 0; p < key.size(); ++p)
+        if (key[p] >= 0) u.params[p] = static_cast<float>(set.param_values[p][key[p]]);
       const stylrun::ReferenceImage ref = stylrun::evaluate_reference(compiled, g, u);
       for (size_t k = start; k < end; ++k) {
         const std::vector<double>& b = ref.behaviors[k - start];

@@ -89,8 +89,7 @@ FitResult fit_style(const Scene& scene, const std::vector<Sample>& samples, cons
     throw InputError(samples[0].painting_file + ": error: no candidate behavior reproduces the paint (every one is undefined somewhere on it)");
   // The stack on every painted pixel (not only the strided ones), for the flags and the report.
   CandidateSet chosen;
-  chosen.curvature_scales = result.candidates.curvature_scales;
-  chosen.thickness_ranges = result.candidates.thickness_ranges;
+  chosen.param_values = result.candidates.param_values;
   std::vector<FittedLayer> layers = result.selection.layers;
   for (size_t j = 0; j < layers.size(); ++j) {
     chosen.list.push_back(result.candidates.list[layers[j].candidate]);

@@ -82,8 +82,9 @@ std::string report_text(const FitResult& fit, const std::vector<Sample>& samples
         << fmt("%.2f", fit.painted_range[j].second) << " of `" << fit.behavior(j) << "`: paint a view (or light) that shows more of it.";
   r << "\n";
   const Selection& s = fit.selection;
-  if (s.curvature >= 0) r << "\n`curvature_scale`: " << fit.candidates.curvature_scales[s.curvature] << ".";
-  if (s.thickness >= 0) r << "\n`thickness_range`: " << fit.candidates.thickness_ranges[s.thickness] << ".";
+  for (size_t p = 0; p < s.params.size(); ++p)
+    if (s.params[p] >= 0)
+      r << "\n`" << stylc::kParamTable[p].name << "`: " << fit.candidates.param_values[p][s.params[p]] << ".";
   r << "\n\n## Near-ties\n\n";
   bool any = false;
   for (size_t j = 0; j < s.ties.size(); ++j)

@@ -50,9 +50,15 @@ void above(const std::vector<FittedLayer>& layers, size_t from, const Observatio
   }
 }
 
-bool compatible(const Candidate& c, int curvature, int thickness) {
-  return (c.curvature < 0 || curvature < 0 || c.curvature == curvature) &&
-         (c.thickness < 0 || thickness < 0 || c.thickness == thickness);
+bool compatible(const Candidate& c, const ParamChoice& chosen) {
+  for (size_t p = 0; p < chosen.size(); ++p)
+    if (c.params[p] >= 0 && chosen[p] >= 0 && c.params[p] != chosen[p]) return false;
+  return true;
+}
+
+void take_params(const Candidate& c, ParamChoice& chosen) {
+  for (size_t p = 0; p < chosen.size(); ++p)
+    if (c.params[p] >= 0) chosen[p] = c.params[p];
 }
 
 // Each layer refitted with the others fixed, bottom to top, twice round; the top layer's
@@ -97,7 +103,7 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     // Screening: every candidate and blend by the training error of an 8-band map on few pixels.
     std::vector<Trial> trials;
     for (size_t c = 0; c < set.list.size(); ++c) {
-      if (!compatible(set.list[c], sel.curvature, sel.thickness)) continue;
+      if (!compatible(set.list[c], sel.params)) continue;
       if (!obs.usable.empty() && !obs.usable[c]) continue;
       // A behavior already in the stack would only refine its map: the map fit does that.
       bool used = false;
@@ -138,8 +144,7 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
         ties.push_back({trials[k].candidate, trials[k].blend, std::sqrt(trials[k].fit.cv_mse())});
     sel.layers.push_back(layer);
     sel.ties.push_back(ties);
-    if (set.list[best.candidate].curvature >= 0) sel.curvature = set.list[best.candidate].curvature;
-    if (set.list[best.candidate].thickness >= 0) sel.thickness = set.list[best.candidate].thickness;
+    take_params(set.list[best.candidate], sel.params);
     current_mse = mse;
     current_train = train;
     // Backfitting: each layer below refitted with the new ones fixed over it, twice round.
@@ -166,7 +171,7 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
       for (size_t c = 0; c < set.list.size(); ++c) {
         const Candidate& cand = set.list[c];
         if (cand.factors != 1 || (!obs.usable.empty() && !obs.usable[c])) continue;
-        if (!compatible(cand, sel.curvature, sel.thickness)) continue;
+        if (!compatible(cand, sel.params)) continue;
         bool used = false;
         for (const FittedLayer& l : sel.layers) used = used || l.candidate == c;
         if (used) continue;
@@ -177,8 +182,7 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
           best = cv;
           trial.back().cv_rmse = std::sqrt(cv);
           sel.layers = trial;
-          if (cand.curvature >= 0) sel.curvature = cand.curvature;
-          if (cand.thickness >= 0) sel.thickness = cand.thickness;
+          take_params(cand, sel.params);
         }
       }
     // The base and the layer over it in the other order, with each blend for the new upper

@@ -44,10 +44,11 @@ std::string style_text(const FitResult& fit, const std::vector<Sample>& samples,
     }
   }
   const Selection& s = fit.selection;
-  if (s.curvature >= 0 || s.thickness >= 0) {
+  if (s.params != kNoParams) {
     y << "params:\n";
-    if (s.curvature >= 0) y << "  curvature_scale: " << num(fit.candidates.curvature_scales[s.curvature]) << "\n";
-    if (s.thickness >= 0) y << "  thickness_range: " << num(fit.candidates.thickness_ranges[s.thickness]) << "\n";
+    for (size_t p = 0; p < s.params.size(); ++p)
+      if (s.params[p] >= 0)
+        y << "  " << stylc::kParamTable[p].name << ": " << num(fit.candidates.param_values[p][s.params[p]]) << "\n";
   }
   y << "maps:\n";
   for (size_t j = 0; j < s.layers.size(); ++j) {

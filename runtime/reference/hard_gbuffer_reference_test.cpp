@@ -79,8 +79,8 @@ TEST(ReferenceHardGBuffer, EveryNodeIsFiniteAndInRangeOnEveryPixel) {
     for (const float scale : {1e6f, 1e-6f, 0.0f, 1e30f}) {
       for (const float range : {0.25f, 1e-12f, 0.0f, 1e30f}) {
         u.view = view;
-        u.curvature_scale = scale;
-        u.thickness_range = range;
+        u.param("curvature_scale") = scale;
+        u.param("thickness_range") = range;
         expect_finite_everywhere(c, g, u, "view.z " + std::to_string(view[2]) + " scale " + std::to_string(scale) +
                                               " range " + std::to_string(range));
         if (HasFatalFailure()) return;
@@ -94,9 +94,9 @@ TEST(ReferenceHardGBuffer, CurvatureAtScale1e6SaturatesAndAtScale1eMinus6StaysNe
   const GBufferImages g = hard_gbuffer();
   UniformValues u;
   u.view = {1, 1, 1, 0};
-  u.curvature_scale = 1e6f;
+  u.param("curvature_scale") = 1e6f;
   const ReferenceImage big = evaluate_reference(c, g, u);
-  u.curvature_scale = 1e-6f;
+  u.param("curvature_scale") = 1e-6f;
   const ReferenceImage tiny = evaluate_reference(c, g, u);
   size_t saturated = 0;
   for (int y = 0; y < g.height; ++y)

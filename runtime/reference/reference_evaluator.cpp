@@ -280,13 +280,13 @@ class PixelEvaluator {
         break;
       }
     }
-    return 0.5 * (1 + std::tanh(u_.curvature_scale * kappa));
+    return 0.5 * (1 + std::tanh(u_.params[stylc::param_index("curvature_scale")] * kappa));
   }
 
   double thickness() const {
     const double back = g_.back_depth[g_.pixel(x_, y_)];
     if (!(back > 0)) return 0;
-    const double t = std::abs(depth_ - back) / std::max<double>(u_.thickness_range, 1e-6);
+    const double t = std::abs(depth_ - back) / std::max<double>(u_.params[stylc::param_index("thickness_range")], 1e-6);
     return t >= 0 ? std::min(t, 1.0) : 0.0;  // NaN depth: thin, as the GLSL says
   }
 

@@ -2,8 +2,15 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace stylrun {
+
+size_t UniformValues::param_slot(std::string_view name) {
+  if (auto i = stylc::find_param_index(name)) return *i;
+  throw std::invalid_argument("unknown param '" + std::string(name) + "': stylc/params.h has no such row");
+}
 
 UniformValues default_uniforms(const stylc::Style& style, const std::array<float, 9>& m, float tan_half_fov_y,
                                float aspect) {
@@ -17,8 +24,7 @@ UniformValues default_uniforms(const stylc::Style& style, const std::array<float
                         static_cast<float>(l.intensity)});
   }
   u.view = {tan_half_fov_y * aspect, tan_half_fov_y, 0, 0};
-  u.curvature_scale = static_cast<float>(style.curvature_scale.value);
-  u.thickness_range = static_cast<float>(style.thickness_range.value);
+  for (size_t i = 0; i < stylc::kParamCount; ++i) u.params[i] = static_cast<float>(style.params.at(i).value);
   return u;
 }
 
@@ -38,7 +44,7 @@ std::vector<uint8_t> pack_uniforms(const stylc::ResourcePlan& plan, const Unifor
       case stylc::UniformSemantic::Kind::Viewport: std::memcpy(v, values.viewport.data(), sizeof v); break;
       case stylc::UniformSemantic::Kind::Object: std::memcpy(v, values.object.data(), sizeof v); break;
       case stylc::UniformSemantic::Kind::Param:
-        v[0] = s.param == "curvature_scale" ? values.curvature_scale : values.thickness_range;
+        v[0] = values.param(s.param);
         break;
     }
     std::memcpy(bytes.data() + m.offset, v, static_cast<size_t>(m.size));

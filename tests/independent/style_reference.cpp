@@ -133,8 +133,12 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
   const auto knob = [&](const char* key, const std::string& fallback) {
     return quality && quality[key] ? quality[key].as<std::string>() : fallback;
   };
-  if (params && params["curvature_scale"]) r.curvature_scale_ = params["curvature_scale"].as<double>();
-  if (params && params["thickness_range"]) r.thickness_range_ = params["thickness_range"].as<double>();
+  for (const auto& p : params ? params : YAML::Node(YAML::NodeType::Map)) {
+    const std::string name = p.first.as<std::string>();
+    if (!r.params_.contains(name))
+      throw std::runtime_error(path.string() + ": params." + name + ": a param the independent reference does not know");
+    r.params_[name] = p.second.as<double>();
+  }
   r.curvature_width_ = std::stoi(knob("curvature_width", "1"));
   if (knob("noise_subpixel", "keep") != "keep" || knob("lic_field", "full") != "full" ||
       knob("lic_resolution", "full") != "full") {
@@ -269,6 +273,11 @@ double StyleReference::noise_value(const std::string& name, const Expr& guide, c
   return smeared[at];
 }
 
+double StyleReference::param(const std::string& name) const {
+  if (auto it = params_.find(name); it != params_.end()) return it->second;
+  throw std::out_of_range("params." + name + ": a param the independent reference does not know");
+}
+
 double StyleReference::eval(const Expr& e, const Pixel& px) const {
   if (e.name.empty()) return e.number;
   const Surface& s = px.s;
@@ -285,9 +294,9 @@ double StyleReference::eval(const Expr& e, const Pixel& px) const {
     return 1 - acos_clamped(dot(n, h)) / kPi;
   }
   if (e.name == "silhouette") return 1 - 2 * acos_clamped(std::max(dot(n, v), 0.0)) / kPi;
-  if (e.name == "curvature") return 0.5 * (1 + std::tanh(curvature_scale_ * s.kappa));
+  if (e.name == "curvature") return 0.5 * (1 + std::tanh(param("curvature_scale") * s.kappa));
   if (e.name == "thickness")  // no back face drawn (an open mesh): thin
-    return s.back_depth > 0 ? std::min(std::abs(s.depth - s.back_depth) / thickness_range_, 1.0) : 0.0;
+    return s.back_depth > 0 ? std::min(std::abs(s.depth - s.back_depth) / param("thickness_range"), 1.0) : 0.0;
   if (e.name == "multiply") {
     double p = 1;
     for (const Expr& a : e.args) p *= eval(a, px);

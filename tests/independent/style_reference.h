@@ -54,6 +54,9 @@ class StyleReference {
   void set_frame(const GBufferImages& g, const Vec3& centre, double radius, double map_bias = 0);
   // Straight RGBA at covered pixel (x, y) of the frame (perspective view).
   Value shade(int x, int y) const;
+  // The value of `params.<name>` as read (its documented default when unset); std::out_of_range
+  // naming it for a param docs/style-format.md does not list.
+  double param(const std::string& name) const;
 
  private:
   struct Map {
@@ -84,7 +87,8 @@ class StyleReference {
   std::map<std::string, Map> maps_;
   std::map<std::string, Noise> noises_;
   std::vector<Layer> layers_;
-  double curvature_scale_ = 1, thickness_range_ = 1;
+  // docs/style-format.md's params with their defaults: load() throws on any other key.
+  std::map<std::string, double> params_ = {{"curvature_scale", 1}, {"thickness_range", 1}};
   int curvature_width_ = 1;
   bool uses_curvature_ = false;  // kappa is computed only for a style that reads it
   const GBufferImages* frame_ = nullptr;

@@ -24,7 +24,7 @@ TEST(Generator, TheSampleUsesEveryFeature) {
   std::string all;
   for (int i = 0; i < kSampleSize; ++i) all += to_yaml(generate(kSampleFirstSeed + static_cast<uint64_t>(i)));
   const std::vector<std::string> features = {
-      "azimuth:", "elevation:", "direction:", "intensity:", "curvature_scale:", "thickness_range:",
+      "azimuth:", "elevation:", "direction:", "intensity:",
       "interpolation: linear", "interpolation: smooth", "interpolation: constant", "tool: flat", "tool: gradient",
       "tool: blur", "resolution:", "\"#", "type: gradient", "type: cellular", "frequency:", "octaves:", "lacunarity:",
       "gain:", "amplitude:", "regularity:", "seed:", "lic:", "field: gradient", "field: tangent", "rotate: 90",
@@ -37,6 +37,8 @@ TEST(Generator, TheSampleUsesEveryFeature) {
       "thickness", "multiply(", " * ", "screen(", "invert(", "map(", "offset(", "texture(", "name:",
       "description:", "  - {", "    behavior:"};
   for (const std::string& f : features) EXPECT_NE(all.find(f), std::string::npos) << "no generated style has " << f;
+  for (const ParamGrammar& p : param_grammar())
+    EXPECT_NE(all.find(std::string("  ") + p.name + ": "), std::string::npos) << "no generated style sets " << p.name;
 }
 
 TEST(Generator, LicStaysRare) {

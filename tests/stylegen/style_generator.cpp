@@ -41,6 +41,12 @@ const std::vector<std::string> kLightNames = {"key", "fill", "rim_light", "back"
 const std::vector<std::string> kMapNames = {"toon", "ramp", "rim", "bands", "key", "m_1", "soft-step", "_ink", "tone2", "gloss"};
 const std::vector<std::string> kNoiseNames = {"grain", "cells", "n-1", "_strokes", "key", "fbm3"};
 
+const ParamGrammar kParamGrammar[] = {
+    {"curvature_scale", 0.6,
+     [](Rng& r) { return r.chance(0.05) ? 1000.0 : std::round(r.log_uniform(0.02, 20) * 1000) / 1000; }},
+    {"thickness_range", 0.4, [](Rng& r) { return std::round(r.log_uniform(0.1, 5) * 1000) / 1000; }},
+};
+
 class Generator {
  public:
   Generator(uint64_t seed, const GeneratorOptions& o) : r_(seed), o_(o) {}
@@ -83,8 +89,8 @@ class Generator {
   }
 
   void params() {
-    if (r_.chance(0.6)) s_.curvature_scale = r_.chance(0.05) ? 1000.0 : std::round(r_.log_uniform(0.02, 20) * 1000) / 1000;
-    if (r_.chance(0.4)) s_.thickness_range = std::round(r_.log_uniform(0.1, 5) * 1000) / 1000;
+    for (const ParamGrammar& p : kParamGrammar)
+      if (r_.chance(p.chance)) s_.params.emplace_back(p.name, p.draw(r_));
   }
 
   Value value(bool color) {
@@ -327,6 +333,8 @@ class Generator {
 };
 
 }  // namespace
+
+std::span<const ParamGrammar> param_grammar() { return kParamGrammar; }
 
 StyleModel generate(uint64_t seed, const GeneratorOptions& options) { return Generator(seed, options).run(); }
 

@@ -8,6 +8,7 @@
 // output the standard leaves to the library).
 #include <cstdint>
 #include <random>
+#include <span>
 #include <string>
 
 #include "style_model.h"
@@ -28,6 +29,18 @@ struct Scene {
 
 StyleModel generate(uint64_t seed, const GeneratorOptions& options = {});
 Scene generate_scene(uint64_t seed);
+
+class Rng;
+
+// One param the grammar writes: how often, and its value. The list is the generator's own (it
+// shares no code with the compiler); stylegen.Generator.KnowsEveryParamOfTheTable compares it
+// with stylc/params.h.
+struct ParamGrammar {
+  const char* name;
+  double chance;
+  double (*draw)(Rng& r);
+};
+std::span<const ParamGrammar> param_grammar();
 
 // A small deterministic random source shared by the generator and the rewrites.
 class Rng {

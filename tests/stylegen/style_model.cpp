@@ -213,10 +213,9 @@ std::string to_yaml(const StyleModel& s) {
       y += " }\n";
     }
   }
-  if (s.curvature_scale || s.thickness_range) {
+  if (!s.params.empty()) {
     y += "params:\n";
-    if (s.curvature_scale) y += "  curvature_scale: " + num(*s.curvature_scale) + "\n";
-    if (s.thickness_range) y += "  thickness_range: " + num(*s.thickness_range) + "\n";
+    for (const auto& [name, value] : s.params) y += "  " + name + ": " + num(value) + "\n";
   }
   if (!s.maps.empty()) {
     y += "maps:\n";

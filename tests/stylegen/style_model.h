@@ -104,7 +104,7 @@ struct Layer {
 struct StyleModel {
   std::optional<std::string> name, description;
   std::vector<Light> lights;
-  std::optional<double> curvature_scale, thickness_range;
+  std::vector<std::pair<std::string, double>> params;  // `params:`, in the order written
   std::vector<MapDef> maps;
   std::vector<NoiseDef> noises;
   std::optional<Quality> quality;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "stylc/ops.h"
+#include "stylc/params.h"
 #include "stylc/span.h"
 
 namespace stylc {
@@ -139,17 +140,23 @@ struct Layer {
   bool enabled = true;
 };
 
+// One row of stylc/params.h as the style sets it (the table's default and no span when unset).
 struct Param {
   double value = 1;
   Span span;
 };
 
+inline std::vector<Param> default_params() {
+  std::vector<Param> p;
+  for (const ParamInfo& info : kParamTable) p.push_back(Param{info.default_value, {}});
+  return p;
+}
+
 struct Style {
   std::string name;
   std::string description;
   std::vector<Light> lights;
-  Param curvature_scale;
-  Param thickness_range;
+  std::vector<Param> params = default_params();  // by kParamTable index
   std::vector<Map> maps;
   std::vector<Noise> noises;
   Quality quality;

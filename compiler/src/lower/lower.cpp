@@ -59,8 +59,11 @@ ir::Module lower(const Style& style) {
   m.lights = style.lights;
   m.maps = style.maps;
   m.noises = style.noises;
-  m.params = {{"curvature_scale", (mutant("lower-flips-curvature") ? -1 : 1) * style.curvature_scale.value, style.curvature_scale.span},
-              {"thickness_range", style.thickness_range.value, style.thickness_range.span}};
+  for (size_t i = 0; i < kParamCount; ++i) {
+    const Param& p = style.params.at(i);
+    const bool flip = i == param_index("curvature_scale") && mutant("lower-flips-curvature");
+    m.params.push_back({kParamTable[i].name, (flip ? -1 : 1) * p.value, p.span});
+  }
   for (const Layer& l : style.layers) {
     ir::Layer out;
     out.name = l.name;

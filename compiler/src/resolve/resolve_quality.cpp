@@ -1,3 +1,6 @@
+#include <array>
+#include <utility>
+
 #include "reader/yaml_reader.h"
 #include "resolve/keys.h"
 #include "resolve/resolver.h"
@@ -90,21 +93,20 @@ const KeyRule<Quality> kQualityKeys[] = {
      }},
 };
 
-struct Params {
-  Param* curvature_scale;
-  Param* thickness_range;
-};
-
-void read_param(ResolveContext& ctx, const SNode& v, Param& p, const char* name) {
-  if (auto x = read_number(ctx, v, std::string("params.") + name, Range{0, 1e9, true})) p = Param{*x, v.span};
+// One key rule per row of the param table, each reading into its own slot.
+template <size_t I>
+void read_param(ResolveContext& ctx, const SNode& v, std::vector<Param>& params) {
+  const ParamInfo& info = kParamTable[I];
+  if (auto x = read_number(ctx, v, std::string("params.") + info.name, Range{info.lo, info.hi, info.lo_open}))
+    params[I] = Param{*x, v.span};
 }
 
-const KeyRule<Params> kParamKeys[] = {
-    {"curvature_scale", false,
-     [](ResolveContext& ctx, const SNode& v, Params& p) { read_param(ctx, v, *p.curvature_scale, "curvature_scale"); }},
-    {"thickness_range", false,
-     [](ResolveContext& ctx, const SNode& v, Params& p) { read_param(ctx, v, *p.thickness_range, "thickness_range"); }},
-};
+template <size_t... I>
+constexpr std::array<KeyRule<std::vector<Param>>, kParamCount> param_rules(std::index_sequence<I...>) {
+  return {KeyRule<std::vector<Param>>{kParamTable[I].name, false, &read_param<I>}...};
+}
+
+constexpr auto kParamKeys = param_rules(std::make_index_sequence<kParamCount>());
 
 }  // namespace
 
@@ -164,8 +166,7 @@ std::vector<std::string> quality_settings(const Quality& q) {
 }
 
 void resolve_params(ResolveContext& ctx, const SNode& node) {
-  Params p{&ctx.style.curvature_scale, &ctx.style.thickness_range};
-  process_keys<Params>(ctx, node, "'params'", kParamKeys, p);
+  process_keys<std::vector<Param>>(ctx, node, "'params'", kParamKeys, ctx.style.params);
 }
 
 }  // namespace stylc

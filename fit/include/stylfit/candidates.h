@@ -1,31 +1,40 @@
 #pragma once
-// Candidate behaviors: every base parametrization per light, curvature at a few scales,
-// thickness at a few ranges, and products of pairs with their inversions. They are evaluated by
+// Candidate behaviors: every base parametrization per light, each one that reads a param
+// (stylc/params.h) at a few values of it, and products of pairs with their inversions. They are evaluated by
 // compiling them as the layers of small styles and running the CPU reference on a sample's
 // G-buffer, so their formulas are the compiler's own.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "gbuffer_images.h"
+#include "stylc/params.h"
 #include "stylfit/sample.h"
 
 namespace stylfit {
 
+// Per row of stylc::kParamTable: an index into CandidateSet::param_values[row], -1 for none.
+using ParamChoice = std::array<int, stylc::kParamCount>;
+inline constexpr ParamChoice kNoParams = [] {
+  ParamChoice c{};
+  c.fill(-1);
+  return c;
+}();
+
 struct Candidate {
   std::string behavior;  // a behavior expression over the samples' light names
-  int curvature = -1;    // index into CandidateSet::curvature_scales; -1: reads no curvature
-  int thickness = -1;    // index into CandidateSet::thickness_ranges; -1: reads no thickness
+  ParamChoice params = kNoParams;  // the value of each param it reads; -1 for those it does not read
   int factors = 1;       // 1: a base parametrization, 2: a product (the simpler wins a tie)
 };
 
 struct CandidateSet {
   std::vector<Candidate> list;
-  std::vector<double> curvature_scales;  // the style's params.curvature_scale
-  std::vector<double> thickness_ranges;  // params.thickness_range, scene units
+  std::array<std::vector<double>, stylc::kParamCount> param_values;  // the values tried, per param
 };
 
-// `lights`: the samples' light names; `object_radius` sets the thickness ranges.
+// `lights`: the samples' light names; `object_radius` scales the params in scene units.
+// std::invalid_argument naming the param for a row of the param table stylfit has no values for.
 CandidateSet make_candidates(const std::vector<std::string>& lights, double object_radius, bool products = true);
 
 // values[c][k]: candidate c at pixel pixels[k] (an index y * width + x) of the sample's G-buffer.

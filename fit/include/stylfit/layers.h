@@ -74,7 +74,7 @@ struct SelectOptions {
 struct Selection {
   std::vector<FittedLayer> layers;
   std::vector<std::vector<NearTie>> ties;  // per layer
-  int curvature = -1, thickness = -1;      // the parameter values the stack's candidates share
+  ParamChoice params = kNoParams;          // the param values the stack's candidates share
 };
 
 // Greedy: the best base, then the best layer over it while it pays, refitting the layers below

@@ -5,6 +5,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
+#include "stylc/params.h"
 #include "stylc/spirv.h"
 #include "stylrun/error.h"
 #include "spirv_reflection.h"
@@ -300,6 +301,9 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
         member.intensity = get<float>(u, "intensity", w);
       } else if (member.semantic == "param") {
         member.param = get<std::string>(u, "param", w);
+        // The reference (--validate) evaluates params by name: one stylc does not know has no meaning here.
+        if (!stylc::find_param_index(member.param))
+          throw Error(w + " '" + member.name + "': unknown param \"" + member.param + "\" (not in stylc/params.h)");
         member.default_value = get<float>(u, "default", w);
       } else if (member.semantic != "view" && member.semantic != "viewport" && member.semantic != "object") {
         throw Error(w + " '" + member.name + "': unknown semantic \"" + member.semantic + "\"");

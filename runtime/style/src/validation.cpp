@@ -59,8 +59,7 @@ UniformValues reference_uniforms(const stylc::Style& style, const FrameUniforms&
   }
   u.view = {frame.view.x, frame.view.y, frame.view.z, frame.view.w};
   u.object = {frame.object.x, frame.object.y, frame.object.z, frame.object.w};
-  if (auto it = frame.params.find("curvature_scale"); it != frame.params.end()) u.curvature_scale = it->second;
-  if (auto it = frame.params.find("thickness_range"); it != frame.params.end()) u.thickness_range = it->second;
+  for (const auto& [name, value] : frame.params) u.param(name) = value;
   return u;
 }
 

@@ -70,7 +70,7 @@ GBufferImages gbuffer(Region keep, int variant) {
 UniformValues ortho(float scale) {
   UniformValues u;
   u.view = {1, 1, 1, 0};
-  u.curvature_scale = scale;
+  u.param("curvature_scale") = scale;
   return u;
 }
 

@@ -19,8 +19,8 @@ TEST_F(HardCasesEveryNode, EveryNodeOnTheHardGBufferIsFiniteAndMatchesTheReferen
   UniformValues u;
   u.lights = {{0, 0, -1, 1}, {1, 0, 0, 1}};
   u.view = {1, 1, 1, 0};  // orthographic: `behind` is exactly -v
-  u.curvature_scale = 1e6f;
-  u.thickness_range = 0.25f;
+  u.param("curvature_scale") = 1e6f;
+  u.param("thickness_range") = 0.25f;
   GBufferFixture f(c, hard_gbuffer(), u);
   EXPECT_TRUE(prepass_values_finite(f.output("pre0"), f.seen()));
   for (const char* pass : {"lic0", "lic1"}) EXPECT_TRUE(all_finite(f.output(pass))) << pass;

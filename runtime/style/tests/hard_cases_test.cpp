@@ -61,8 +61,8 @@ TEST_F(HardCases, EveryPixelIsFiniteAndMatchesTheReference) {
   UniformValues u;
   u.lights = {{0, 0, -1, 1}, {1, 0, 0, 1}};
   u.view = {1, 1, 1, 0};
-  u.curvature_scale = 1e6f;
-  u.thickness_range = 0.25f;
+  u.param("curvature_scale") = 1e6f;
+  u.param("thickness_range") = 0.25f;
 
   std::vector<GpuImage> images;
   images.reserve(4);
