@@ -8,6 +8,7 @@
 // output the standard leaves to the library).
 #include <cstdint>
 #include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,18 @@ struct NotGenerated {
   const char* reason;
 };
 const std::vector<NotGenerated>& ops_not_generated();
+
+class Rng;
+
+// One param the grammar writes: how often, and its value. The list is the generator's own (it
+// shares no code with the compiler); stylegen.Generator.KnowsEveryParamOfTheTable compares it
+// with stylc/params.h.
+struct ParamGrammar {
+  const char* name;
+  double chance;
+  double (*draw)(Rng& r);
+};
+std::span<const ParamGrammar> param_grammar();
 
 // A small deterministic random source shared by the generator and the rewrites.
 class Rng {
