@@ -56,7 +56,9 @@ std::string read(const fs::path& p) {
 class Cli : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("stylc_cli_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+    // The process id too: two builds' suites (a worktree's, the sanitized one) may run at once.
+    dir_ = fs::temp_directory_path() / ("stylc_cli_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                        "_" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
