@@ -10,7 +10,7 @@
 namespace stylc::test {
 namespace {
 
-std::vector<std::string> resources_of(const PassPlan& p) {
+std::vector<std::string> resources_of(const PassArtifact& p) {
   std::vector<std::string> out;
   for (const Binding& b : p.resources.bindings) out.push_back(b.resource);
   return out;
@@ -20,10 +20,10 @@ TEST(PassGraph, AStyleWithoutLicIsTheStylePassAlone) {
   CompileResult r = compile_text(style_with("diffuse(key)", "    color_map: warm\n"));
   ASSERT_TRUE(r.ok) << r.diagnostics_text;
   const PassRequirements req = pass_requirements(r.module);
-  const std::vector<PassPlan> plans = plan_passes(r.module, req, true);
+  const std::vector<PassArtifact> plans = plan_passes(r.module, req, true);
   ASSERT_EQ(plans.size(), 1u);
   EXPECT_EQ(plans[0].name, "style");
-  EXPECT_EQ(plans[0].kind, PassPlan::Kind::Style);
+  EXPECT_EQ(plans[0].kind, "style");
   ASSERT_EQ(plans[0].outputs.size(), 1u);
   EXPECT_EQ(plans[0].outputs[0].name, "color");
   EXPECT_EQ(plans[0].outputs[0].format, "rgba8_unorm");
@@ -42,9 +42,9 @@ TEST(PassGraph, LicPassesReadThePrepassAndTheFieldAndFeedTheStylePass) {
       "  - { behavior: \"offset(diffuse(key), hatch, 0.5)\", blend: multiply }\n");
   ASSERT_TRUE(r.ok) << r.diagnostics_text;
   const PassRequirements req = pass_requirements(r.module);
-  const std::vector<PassPlan> plans = plan_passes(r.module, req, false);
+  const std::vector<PassArtifact> plans = plan_passes(r.module, req, false);
   std::vector<std::string> names;
-  for (const PassPlan& p : plans) names.push_back(p.name);
+  for (const PassArtifact& p : plans) names.push_back(p.name);
   // One shared field: both LICs follow the gradient of diffuse(key), one turned by 90 degrees.
   EXPECT_EQ(names, (std::vector<std::string>{"pre", "field0", "lic0", "lic1", "style"}));
   EXPECT_TRUE(plans[1].half_resolution);

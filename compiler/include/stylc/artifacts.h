@@ -1,26 +1,53 @@
 #pragma once
-// What compile() produces for each pass (stylc/compiler.h returns them in CompileResult::passes);
-// a back end (src/backend/target.h) turns one into the file its target writes.
+// One pass of a compiled style, from planning to the manifest: passes/pass_graph.h plans it (its
+// kind, resources, outputs and how it is drawn), the writer for its kind fills its GLSL, a back
+// end (src/backend/target.h) its SPIR-V and the file its target writes, and the manifest writer
+// lists it as it is. stylc/compiler.h returns them in CompileResult::passes.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "stylc/requirements.h"
 #include "stylc/resources.h"
 
 namespace stylc {
 
-// One pass of a style, in execution order. A style without LIC has only the style pass.
+struct PassOutput {
+  std::string name;    // "pre0", "field0", "lic0", "color", a G-buffer channel's name
+  std::string format;  // "rgba32f", "rgba8_unorm", ...
+};
+
+// The forward variant's vertex-to-fragment values (passes/varyings.h holds their names and
+// locations).
+enum class VaryingId { Normal, Tangent, ModelPosition, ViewPosition, MeanCurvature };
+
+// One pass of a style, in execution order. A style without screen passes (LIC) has only the
+// style pass, or in forward mode its surface prepasses and the material.
 struct PassArtifact {
-  std::string name;                  // "pre", "field0", ..., "lic0", "lic1", ..., "style"
-  std::string kind;                  // "prepass", "field", "lic" or "style"
+  // Planned.
+  std::string name;  // "surface", "back", "pre", "field0", ..., "lic0", ..., "style" or "material"
+  // The manifest's "role": "surface", "prepass", "style", "material", or a screen pass kind's
+  // role ("field", "lic": passes/screen_pass_kinds.h).
+  std::string kind;
+  int index = -1;                    // a screen pass: its work item in the module's PassLayout
+  ResourcePlan resources;            // this pass's bindings (set 0)
+  std::vector<PassOutput> outputs;   // its output images, at locations 0, 1, ...
+  // Drawn over ((width + 1) / 2, (height + 1) / 2) with outputs that size (field passes).
+  bool half_resolution = false;
+  // Forward mesh passes ("surface" and "material"): drawn with the mesh instead of a full-screen
+  // triangle; a surface pass writes `channels` (its outputs, in order), with back_faces the
+  // farthest back face (front faces culled, depth cleared to 0, compare greater).
+  bool mesh = false;
+  std::vector<GBuffer> channels;
+  bool back_faces = false;
+  std::vector<VaryingId> varyings;   // mesh passes: what the shader reads from the vertex stage
+
+  // Written.
   std::string glsl;                  // GLSL 450 for Vulkan, as checked by glslang
   std::vector<uint32_t> spirv;
   std::string file;                  // what the target writes (text or binary)
-  ResourcePlan resources;            // this pass's bindings (set 0)
-  std::vector<std::string> outputs;  // names of its output images ("pre0", "lic0", "color")
   std::string path;                  // its shader file
-  // Drawn over ((width + 1) / 2, (height + 1) / 2) with outputs that size (field passes).
-  bool half_resolution = false;
+  std::string shader_file;           // `path` relative to the manifest's folder
 };
 
 }  // namespace stylc

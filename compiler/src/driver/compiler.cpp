@@ -175,8 +175,7 @@ bool names_fit_json(const ManifestInput& m, const CompileResult& r, Diagnostics&
   };
   bool ok =
       check(m.source, "the style file's name", m.source) && check(m.source_file, "the style file's name", m.source);
-  for (size_t i = 0; ok && i < m.passes.size(); ++i)
-    ok = check(m.passes[i].shader_file, "the output's name", r.passes[i].path);
+  for (const PassArtifact& p : r.passes) ok = ok && check(p.shader_file, "the output's name", p.path);
   return ok && check(m.atlas_file, "the atlas's name", r.atlas_path);
 }
 
@@ -293,15 +292,12 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   // turned into the target's file.
   TemplateLibrary templates;
   const std::string base = pass_base(r.output_path) + ".";
-  const std::vector<PassPlan> plans = plan_passes(m, needs, atlas != nullptr, o.mode);
-  for (const PassPlan& plan : plans) {
-    const bool style_pass = plan.kind == PassPlan::Kind::Style || plan.kind == PassPlan::Kind::Material;
-    PassArtifact pass{plan.name, pass_kind_name(plan.kind), write_pass_glsl(plan, m, atlas, o.style_path, templates, diags),
-                      {}, "", plan.resources, {}, style_pass ? r.output_path : base + plan.name + std::string(target.extension()),
-                      plan.half_resolution};
+  r.passes = plan_passes(m, needs, atlas != nullptr, o.mode);
+  for (PassArtifact& pass : r.passes) {
+    pass.glsl = write_pass_glsl(pass, m, needs, atlas, o.style_path, templates, diags);
     if (diags.has_errors()) return false;
-    for (const PassOutput& out : plan.outputs) pass.outputs.push_back(out.name);
-    r.passes.push_back(std::move(pass));
+    pass.path = is_style_pass(pass) ? r.output_path : base + pass.name + std::string(target.extension());
+    pass.shader_file = relative_to_manifest(pass.path, r.manifest_path);
   }
   r.resources = r.passes.back().resources;
   r.glsl = r.passes.back().glsl;
@@ -324,16 +320,8 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
 
   ManifestInput manifest{m, target, r.requirements, r.resources, atlas, o.style_path,
                          relative_to_manifest(o.style_path, r.manifest_path),
-                         r.atlas ? relative_to_manifest(r.atlas_path, r.manifest_path) : "", {},
+                         r.atlas ? relative_to_manifest(r.atlas_path, r.manifest_path) : "", r.passes,
                          override_settings(o.quality), target.profile(o.target_options), o.mode};
-  for (size_t i = 0; i < r.passes.size(); ++i) {
-    const PassArtifact& p = r.passes[i];
-    ManifestPass mp{p.name, p.kind, relative_to_manifest(p.path, r.manifest_path), &p.resources, {},
-                    spirv_instruction_count(p.spirv), p.half_resolution, plans[i].mesh(), plans[i].back_faces,
-                    plans[i].varyings};
-    for (const PassOutput& out : plans[i].outputs) mp.outputs.emplace_back(out.name, out.format);
-    manifest.passes.push_back(std::move(mp));
-  }
   if (!names_fit_json(manifest, r, diags)) return false;
   r.manifest = write_manifest(manifest);
   t.manifest = ms_since(start);

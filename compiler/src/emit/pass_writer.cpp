@@ -6,25 +6,19 @@
 
 namespace stylc {
 
-std::string write_pass_glsl(const PassPlan& pass, const ir::Module& m, const Atlas* atlas, const std::string& source_name,
-                            const TemplateLibrary& templates, Diagnostics& diags) {
-  switch (pass.kind) {
-    case PassPlan::Kind::Surface: return write_surface_glsl(pass, m, source_name, templates);
-    case PassPlan::Kind::Prepass:
-    case PassPlan::Kind::Style:
-    case PassPlan::Kind::Material: {
-      GlslInput in{m, *pass.evaluates, pass.resources, atlas, source_name, templates};
-      in.prepass = pass.kind == PassPlan::Kind::Prepass;
-      in.forward = pass.kind == PassPlan::Kind::Material;
-      in.varyings = pass.varyings;
-      return write_glsl(in, diags);
-    }
-    case PassPlan::Kind::Field:
-      return write_field_glsl(FieldInput{m, m.passes.fields[pass.index], pass.resources, source_name, templates});
-    case PassPlan::Kind::Lic:
-      return write_lic_glsl(LicInput{m, m.passes.lics[pass.index], pass.resources, source_name, templates});
-  }
-  return {};
+std::string write_pass_glsl(const PassArtifact& pass, const ir::Module& m, const PassRequirements& needs, const Atlas* atlas,
+                            const std::string& source_name, const TemplateLibrary& templates, Diagnostics& diags) {
+  if (pass.kind == "surface") return write_surface_glsl(pass, m, source_name, templates);
+  if (pass.kind == "field")
+    return write_field_glsl(FieldInput{m, m.passes.fields[pass.index], pass.resources, source_name, templates});
+  if (pass.kind == "lic") return write_lic_glsl(LicInput{m, m.passes.lics[pass.index], pass.resources, source_name, templates});
+  // The pre-pass and the style pass or material: the layers' expressions, evaluated.
+  const bool prepass = pass.kind == "prepass";
+  GlslInput in{m, prepass ? needs.prepass : needs.style, pass.resources, atlas, source_name, templates};
+  in.prepass = prepass;
+  in.forward = pass.kind == "material";
+  in.varyings = pass.varyings;
+  return write_glsl(in, diags);
 }
 
 }  // namespace stylc

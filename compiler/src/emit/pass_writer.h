@@ -10,7 +10,7 @@ namespace stylc {
 
 class Diagnostics;
 
-std::string write_pass_glsl(const PassPlan& pass, const ir::Module& m, const Atlas* atlas, const std::string& source_name,
-                            const TemplateLibrary& templates, Diagnostics& diags);
+std::string write_pass_glsl(const PassArtifact& pass, const ir::Module& m, const PassRequirements& needs, const Atlas* atlas,
+                            const std::string& source_name, const TemplateLibrary& templates, Diagnostics& diags);
 
 }  // namespace stylc

@@ -4,7 +4,7 @@
 
 namespace stylc {
 
-std::string write_surface_glsl(const PassPlan& pass, const ir::Module& m, const std::string& source_name,
+std::string write_surface_glsl(const PassArtifact& pass, const ir::Module& m, const std::string& source_name,
                                const TemplateLibrary& templates) {
   const std::string varyings = varying_declarations(pass.varyings);
   std::string outputs, body, channels;

@@ -8,7 +8,7 @@
 
 namespace stylc {
 
-std::string write_surface_glsl(const PassPlan& pass, const ir::Module& m, const std::string& source_name,
+std::string write_surface_glsl(const PassArtifact& pass, const ir::Module& m, const std::string& source_name,
                                const TemplateLibrary& templates);
 
 }  // namespace stylc

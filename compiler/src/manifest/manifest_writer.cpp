@@ -2,6 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "passes/pass_graph.h"
+#include "stylc/spirv.h"
+
 namespace stylc {
 namespace {
 
@@ -91,9 +94,9 @@ std::string write_manifest(const ManifestInput& in) {
   for (GBuffer g : in.requirements.gbuffer) gbuffer.push_back(gbuffer_name(g));
   json bindings = json::array();
   json passes = json::array();
-  for (const ManifestPass& p : in.passes) {
+  for (const PassArtifact& p : in.passes) {
     json inputs = json::array();
-    for (const Binding& b : p.resources->bindings) {
+    for (const Binding& b : p.resources.bindings) {
       json j = binding_json(b, in);
       j["pass"] = p.name;
       bindings.push_back(j);
@@ -101,13 +104,13 @@ std::string write_manifest(const ManifestInput& in) {
     }
     json outputs = json::array();
     for (size_t i = 0; i < p.outputs.size(); ++i) {
-      json o{{"name", p.outputs[i].first}, {"location", i}, {"format", p.outputs[i].second}};
-      if (p.role == "style" || p.role == "material") o["alpha"] = "straight";
+      json o{{"name", p.outputs[i].name}, {"location", i}, {"format", p.outputs[i].format}};
+      if (is_style_pass(p)) o["alpha"] = "straight";
       outputs.push_back(o);
     }
     json pass = {{"name", p.name},
                       {"kind", p.mesh ? "mesh" : "fullscreen"},
-                      {"role", p.role},
+                      {"role", p.kind},
                       {"resolution", p.half_resolution ? "half" : "full"},
                       {"shader", p.shader_file},
                       {"language", std::string(in.target.name())},
@@ -115,7 +118,7 @@ std::string write_manifest(const ManifestInput& in) {
                       {"entry_point", std::string(in.target.entry_point())},
                       {"inputs", inputs},
                       {"outputs", outputs},
-                      {"spirv_instructions", p.spirv_instructions}};
+                      {"spirv_instructions", spirv_instruction_count(p.spirv)}};
     if (!in.profile.empty()) pass["profile"] = in.profile;
     if (p.mesh) {
       // How the engine rasterizes it: the material and the front-face prepass keep the nearest

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "backend/target.h"
+#include "stylc/artifacts.h"
 #include "passes/varyings.h"
 #include "stylc/shading_mode.h"
 #include "stylc/ir.h"
@@ -11,20 +12,6 @@
 #include "stylc/resources.h"
 
 namespace stylc {
-
-struct ManifestPass {
-  std::string name;         // "pre", "field0", ..., "lic0", ..., "style"
-  std::string role;         // "prepass", "field", "lic" or "style"
-  std::string shader_file;  // relative to the manifest's folder
-  const ResourcePlan* resources = nullptr;
-  std::vector<std::pair<std::string, std::string>> outputs;  // name, format
-  size_t spirv_instructions = 0;
-  bool half_resolution = false;
-  // Forward mesh passes: drawn with the mesh instead of a full-screen triangle.
-  bool mesh = false;
-  bool back_faces = false;           // front faces culled, the farthest back face kept
-  std::vector<VaryingId> varyings;   // what the shader reads from the vertex stage
-};
 
 struct ManifestInput {
   const ir::Module& module;
@@ -35,7 +22,7 @@ struct ManifestInput {
   std::string source;           // the style file as given
   std::string source_file;      // the style file relative to the manifest's folder
   std::string atlas_file;
-  std::vector<ManifestPass> passes;  // in execution order, the style pass last
+  const std::vector<PassArtifact>& passes;  // in execution order, the style pass last, compiled
   // The command line's quality overrides as KEY=VALUE, in order: with the source, what it takes
   // to compile the same passes again (a runtime validating against the reference does).
   std::vector<std::string> quality_settings;

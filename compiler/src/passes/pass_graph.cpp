@@ -6,18 +6,6 @@
 
 namespace stylc {
 
-const char* pass_kind_name(PassPlan::Kind kind) {
-  switch (kind) {
-    case PassPlan::Kind::Surface: return "surface";
-    case PassPlan::Kind::Material: return "material";
-    case PassPlan::Kind::Prepass: return "prepass";
-    case PassPlan::Kind::Field: return "field";
-    case PassPlan::Kind::Lic: return "lic";
-    case PassPlan::Kind::Style: return "style";
-  }
-  return "?";
-}
-
 namespace {
 
 // What each pass needs when the style is deferred; forward mode starts from it.
@@ -75,14 +63,15 @@ PassRequirements pass_requirements(const ir::Module& m, ShadingMode mode) {
   return r;
 }
 
-std::vector<PassPlan> plan_passes(const ir::Module& m, const PassRequirements& req, bool has_atlas, ShadingMode mode) {
-  std::vector<PassPlan> out;
+std::vector<PassArtifact> plan_passes(const ir::Module& m, const PassRequirements& req, bool has_atlas, ShadingMode mode) {
+  std::vector<PassArtifact> out;
   const PassLayout& layout = m.passes;
   const bool forward = mode == ShadingMode::Forward;
   auto surface = [&](const char* name, std::vector<GBuffer> channels, bool back) {
-    PassPlan s;
-    s.kind = PassPlan::Kind::Surface;
+    PassArtifact s;
+    s.kind = "surface";
     s.name = name;
+    s.mesh = true;
     s.channels = std::move(channels);
     s.back_faces = back;
     for (GBuffer g : s.channels) s.outputs.push_back({gbuffer_name(g), gbuffer_format(g)});
@@ -92,17 +81,16 @@ std::vector<PassPlan> plan_passes(const ir::Module& m, const PassRequirements& r
   if (forward && !req.surface.empty()) surface("surface", {req.surface.begin(), req.surface.end()}, false);
   if (forward && req.back_surface) surface("back", {GBuffer::BackDepth}, true);
   if (layout.has_lic()) {
-    PassPlan pre;
-    pre.kind = PassPlan::Kind::Prepass;
+    PassArtifact pre;
+    pre.kind = "prepass";
     pre.name = "pre";
-    pre.evaluates = &req.prepass;
     pre.resources = plan_resources(m, req.all, req.prepass, has_atlas);
     for (int a = 0; a < layout.attachments(); ++a) pre.outputs.push_back({"pre" + std::to_string(a), "rgba32f"});
     out.push_back(std::move(pre));
     for (size_t i = 0; i < layout.fields.size(); ++i) {
       const FieldPass& f = layout.fields[i];
-      PassPlan field;
-      field.kind = PassPlan::Kind::Field;
+      PassArtifact field;
+      field.kind = "field";
       field.name = "field" + std::to_string(i);
       field.index = static_cast<int>(i);
       field.resources = plan_field_resources(f.guide_channel >= 0 ? f.guide_channel / 4 : -1);
@@ -112,8 +100,8 @@ std::vector<PassPlan> plan_passes(const ir::Module& m, const PassRequirements& r
     }
     for (size_t i = 0; i < layout.lics.size(); ++i) {
       const LicPass& l = layout.lics[i];
-      PassPlan lic;
-      lic.kind = PassPlan::Kind::Lic;
+      PassArtifact lic;
+      lic.kind = "lic";
       lic.name = "lic" + std::to_string(i);
       lic.index = static_cast<int>(i);
       lic.resources = plan_lic_resources(l.noise_channel / 4, l.guide_channel >= 0 ? l.guide_channel / 4 : -1,
@@ -123,10 +111,10 @@ std::vector<PassPlan> plan_passes(const ir::Module& m, const PassRequirements& r
       out.push_back(std::move(lic));
     }
   }
-  PassPlan style;
-  style.kind = forward ? PassPlan::Kind::Material : PassPlan::Kind::Style;
-  style.name = forward ? "material" : "style";
-  style.evaluates = &req.style;
+  PassArtifact style;
+  style.kind = forward ? "material" : "style";
+  style.name = style.kind;
+  style.mesh = forward;
   style.resources = plan_resources(m, req.all, forward ? req.material : req.style, has_atlas, static_cast<int>(layout.lics.size()));
   if (forward) style.varyings = material_varyings(req.style);
   style.outputs.push_back({"color", "rgba8_unorm"});

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "stylc/artifacts.h"
 #include "stylc/requirements.h"
 
 namespace stylc {
@@ -16,7 +17,6 @@ struct Varying {
   const char* meaning;
 };
 
-enum class VaryingId { Normal, Tangent, ModelPosition, ViewPosition, MeanCurvature };
 const Varying& varying(VaryingId id);
 
 // What a material evaluating `style` reads, and what a surface prepass writing `channels` reads.
