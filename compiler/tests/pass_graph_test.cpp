@@ -2,9 +2,13 @@
 // style and a LIC style with a half-resolution field.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <set>
+
 #include "analysis/requirements.h"
 #include "passes/partition.h"
 #include "passes/pass_graph.h"
+#include "passes/screen_pass_kind.h"
 #include "test_util.h"
 
 namespace stylc::test {
@@ -60,6 +64,39 @@ TEST(PassGraph, LicPassesReadThePrepassAndTheFieldAndFeedTheStylePass) {
   // The driver produced exactly these passes.
   ASSERT_EQ(r.passes.size(), plans.size());
   for (size_t i = 0; i < plans.size(); ++i) EXPECT_EQ(r.passes[i].name, plans[i].name);
+}
+
+// Every screen pass kind's row is complete, its roles are its own, and the twin and the
+// independent reference it names exist, so a new kind cannot leave one out.
+TEST(PassGraph, EveryScreenPassKindIsCompleteAndNamesFilesThatExist) {
+  std::set<std::string> roles{"surface", "prepass", "style", "material"}, names;
+  std::vector<std::string> in_order;
+  ASSERT_FALSE(screen_pass_kinds().empty());
+  for (const ScreenPassKind& k : screen_pass_kinds()) {
+    EXPECT_TRUE(names.insert(k.name).second) << k.name;
+    in_order.push_back(k.name);
+    EXPECT_FALSE(k.roles.empty()) << k.name;
+    for (const std::string& role : k.roles) {
+      EXPECT_TRUE(roles.insert(role).second) << k.name << ": role '" << role << "' is another pass's";
+      EXPECT_EQ(screen_pass_kind_of_role(role), &k) << role;
+    }
+    EXPECT_TRUE(k.partition && k.has_work && k.requirements && k.plan && k.style_images && k.write && k.used_by) << k.name;
+    EXPECT_TRUE(k.without_prepass && *k.without_prepass) << k.name;
+    EXPECT_TRUE(std::filesystem::is_regular_file(k.twin_file)) << k.name << ": " << k.twin_file;
+    EXPECT_TRUE(std::filesystem::is_regular_file(k.independent_reference_file)) << k.name << ": " << k.independent_reference_file;
+  }
+  EXPECT_EQ(screen_pass_kind_names(), in_order);
+  EXPECT_EQ(screen_pass_kind_of_role("style"), nullptr);
+}
+
+// A style without screen-pass work plans no pre-pass and no screen pass: each kind's has_work
+// gates its passes and the pre-pass exists only for the channels a kind asked for.
+TEST(PassGraph, NoKindHasWorkInAStyleWithoutScreenPasses) {
+  CompileResult r = compile_text(style_with("diffuse(key)", "    color_map: warm\n"));
+  ASSERT_TRUE(r.ok) << r.diagnostics_text;
+  EXPECT_FALSE(has_screen_passes(r.module.passes));
+  EXPECT_TRUE(r.module.passes.channels.empty());
+  for (const ScreenPassKind& k : screen_pass_kinds()) EXPECT_FALSE(k.has_work(r.module.passes)) << k.name;
 }
 
 }  // namespace

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <stdexcept>
 
 #include "stylc/maps.h"
 #include "stylc/lic.h"
 #include "stylc/noise.h"
+#include "stylc/pass_layout.h"
 
 namespace stylrun {
 namespace {
@@ -399,7 +401,7 @@ Rgba stack_layers(const stylc::CompileResult& c, PixelEvaluator& eval, Behavior 
 
 }  // namespace
 
-// The LIC passes, as the GPU runs them: the pre-pass's scalars (stored as float, as the
+// LIC's twin: the LIC passes, as the GPU runs them: the pre-pass's scalars (stored as float, as the
 // RGBA32F attachments hold them, 0 where uncovered), then each LIC over those images.
 void compute_lic(const stylc::CompileResult& c, const GBufferImages& g, PixelEvaluator& eval) {
   const stylc::PassLayout& layout = c.module.passes;
@@ -441,6 +443,34 @@ void compute_lic(const stylc::CompileResult& c, const GBufferImages& g, PixelEva
   }
 }
 
+namespace {
+
+// The CPU twin of each screen pass kind (stylc/pass_layout.h's screen_pass_kind_names()): its
+// images, as the GPU computes them, before the pixels that read them.
+struct ScreenPassTwin {
+  const char* kind;
+  void (*compute)(const stylc::CompileResult& c, const GBufferImages& g, PixelEvaluator& eval);
+};
+constexpr ScreenPassTwin kScreenPassTwins[] = {{"lic", compute_lic}};
+
+void compute_screen_passes(const stylc::CompileResult& c, const GBufferImages& g, PixelEvaluator& eval) {
+  for (const std::string& kind : stylc::screen_pass_kind_names()) {
+    const auto twin = std::find_if(std::begin(kScreenPassTwins), std::end(kScreenPassTwins),
+                                   [&](const ScreenPassTwin& t) { return kind == t.kind; });
+    // A kind the compiler has and the reference lacks is a stylrun bug, never a silent 0.
+    if (twin == std::end(kScreenPassTwins)) throw std::logic_error("the CPU reference has no twin of screen pass kind '" + kind + "'");
+    twin->compute(c, g, eval);
+  }
+}
+
+}  // namespace
+
+bool has_screen_pass_twin(const std::string& kind) {
+  for (const ScreenPassTwin& t : kScreenPassTwins)
+    if (kind == t.kind) return true;
+  return false;
+}
+
 ReferenceImage evaluate_reference(const stylc::CompileResult& c, const GBufferImages& g, const UniformValues& u,
                                   const ReferenceOptions& options, bool keep_nodes) {
   ReferenceImage out;
@@ -455,7 +485,7 @@ ReferenceImage evaluate_reference(const stylc::CompileResult& c, const GBufferIm
     out.color_low = out.color_high = out.color;
     out.behaviors_low = out.behaviors_high = out.behaviors;
   }
-  compute_lic(c, g, eval);
+  compute_screen_passes(c, g, eval);
   for (int y = 0; y < g.height; ++y) {
     for (int x = 0; x < g.width; ++x) {
       if (!eval.run(x, y)) continue;
@@ -488,7 +518,7 @@ ReferencePixel evaluate_reference_pixel(const stylc::CompileResult& c, const GBu
   out.behaviors.assign(c.module.layers.size(), 0);
   out.nodes.assign(c.module.nodes.size(), 0);
   PixelEvaluator eval(c, g, u, options);
-  compute_lic(c, g, eval);
+  compute_screen_passes(c, g, eval);
   if (!eval.run(x, y)) return out;
   out.covered = true;
   out.color = stack_layers(c, eval, [&](size_t i, double v) { out.behaviors[i] = v; });

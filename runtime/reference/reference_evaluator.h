@@ -4,6 +4,7 @@
 // from the GLSL snippets, so the GPU and the reference check each other. It reads the same
 // quantized atlas texels and the same uniform values the GPU gets.
 #include <array>
+#include <string>
 #include <vector>
 
 #include "gbuffer_images.h"
@@ -49,5 +50,9 @@ struct ReferencePixel {
 };
 ReferencePixel evaluate_reference_pixel(const stylc::CompileResult& compiled, const GBufferImages& g, const UniformValues& u,
                                         int x, int y, const ReferenceOptions& options = {});
+
+// Whether the reference computes the screen pass kind `kind` ("lic"): evaluate_reference throws
+// std::logic_error on a style compiled by a stylc with a kind it lacks.
+bool has_screen_pass_twin(const std::string& kind);
 
 }  // namespace stylrun

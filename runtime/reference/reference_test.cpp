@@ -45,6 +45,14 @@ std::string one_layer(const std::string& behavior, const std::string& extra = ""
 
 }  // namespace
 
+// Each screen pass kind the compiler has (passes/screen_pass_kind.h) has its CPU twin here, so
+// --validate and the runtime tests check its passes instead of reading 0.
+TEST(Reference, EveryScreenPassKindHasACpuTwin) {
+  ASSERT_FALSE(stylc::screen_pass_kind_names().empty());
+  for (const std::string& kind : stylc::screen_pass_kind_names()) EXPECT_TRUE(stylrun::has_screen_pass_twin(kind)) << kind;
+  EXPECT_FALSE(stylrun::has_screen_pass_twin("no-such-kind"));
+}
+
 TEST(Reference, DiffuseAndSpecularEqualTheirFormulas) {
   auto c = compile(one_layer("diffuse * specular"));
   Scene s = sphere_scene(c);

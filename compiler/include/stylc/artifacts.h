@@ -27,7 +27,7 @@ struct PassArtifact {
   // Planned.
   std::string name;  // "surface", "back", "pre", "field0", ..., "lic0", ..., "style" or "material"
   // The manifest's "role": "surface", "prepass", "style", "material", or a screen pass kind's
-  // role ("field", "lic": passes/screen_pass_kinds.h).
+  // role ("field", "lic": compiler/src/passes/screen_pass_kind.h).
   std::string kind;
   int index = -1;                    // a screen pass: its work item in the module's PassLayout
   ResourcePlan resources;            // this pass's bindings (set 0)

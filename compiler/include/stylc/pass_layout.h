@@ -1,7 +1,8 @@
 #pragma once
-// How a style's LIC work is split into passes (passes/partition.h builds it; passes/pass_graph.h
-// turns it into the passes a back end emits). Everything fuses into the one style pass, except
-// line integral convolution, which needs neighbouring pixels of a computed image:
+// How a style's screen-pass work is split into passes (passes/partition.h builds it, each screen
+// pass kind of passes/screen_pass_kind.h finding its own; passes/pass_graph.h turns it into the
+// passes a back end emits). Everything fuses into the one style pass, except what needs
+// neighbouring pixels of a computed image. LIC, the one kind so far:
 //   1. a pre-pass writes every scalar the LIC passes read (each smeared noise, and the guide of
 //      each gradient field), packed four to an RGBA32F attachment, whose channel 0 is always the
 //      surface key: the depth where covered, NaN elsewhere. A LIC sample then tests whether a
@@ -14,6 +15,7 @@
 // A style without LIC is the style pass alone.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace stylc {
@@ -39,7 +41,8 @@ struct FieldPass {
 };
 
 struct PassLayout {
-  std::vector<PrepassChannel> channels;
+  std::vector<PrepassChannel> channels;  // the pre-pass's, shared by every screen pass kind
+  // LIC's work.
   std::vector<FieldPass> fields;  // empty with lic_field: full
   std::vector<LicPass> lics;      // in the order of the style pass's Lic nodes
   bool has_lic() const { return !lics.empty(); }
@@ -51,5 +54,9 @@ struct PassLayout {
     return -1;
   }
 };
+
+// The screen pass kinds' names ("lic"), in the order their passes run: a runtime's CPU twin of
+// each is looked up by it.
+std::vector<std::string> screen_pass_kind_names();
 
 }  // namespace stylc

@@ -1,6 +1,7 @@
 #include "passes/forward_inputs.h"
 
 #include "analysis/requirements.h"
+#include "passes/screen_pass_kind.h"
 
 namespace stylc {
 
@@ -35,9 +36,8 @@ void check_without_prepasses(const ir::Module& m, const std::string& ruled_out_b
     if (r.needs & ir::kNeedBackDepth)
       diags.error(l.span, layer + " reads thickness, the depth of the farthest back face: as a forward material it needs a "
                                   "back-face prepass" + which);
-    if (!r.lics.empty())
-      diags.error(l.span, layer + " smears noise by line integral convolution, which runs in full-screen passes over a "
-                                  "G-buffer: as a forward material it needs a G-buffer prepass" + which);
+    for (const ScreenPassKind& kind : screen_pass_kinds())
+      if (kind.used_by(r)) diags.error(l.span, layer + " " + kind.without_prepass + which);
   }
 }
 

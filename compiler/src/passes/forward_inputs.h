@@ -2,7 +2,7 @@
 // Forward mode (docs/forward.md): the material reads its own fragment's values from varyings, so
 // only what lies at other pixels or behind the surface comes from images its prepasses draw:
 // curvature's neighbours (normal and depth, with quality.curvature_estimator: stencil), the
-// farthest back face's depth (thickness), and the G-buffer of the LIC passes.
+// farthest back face's depth (thickness), and the G-buffer of the screen passes (LIC).
 #include <set>
 #include <string>
 

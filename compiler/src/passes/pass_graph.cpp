@@ -3,6 +3,7 @@
 #include "analysis/requirements.h"
 #include "passes/forward_inputs.h"
 #include "passes/resources.h"
+#include "passes/screen_pass_kind.h"
 
 namespace stylc {
 
@@ -12,39 +13,35 @@ namespace {
 PassRequirements deferred_requirements(const ir::Module& m) {
   PassRequirements r;
   r.style = analyze(m);
-  if (!m.passes.has_lic()) {
+  if (!has_screen_passes(m.passes)) {
     r.all = r.style;
     return r;
   }
-  // The pre-pass evaluates the guides, and the smeared noises at the model-space position.
-  std::vector<ir::NodeId> guides;
-  for (const PrepassChannel& c : m.passes.channels)
-    if (c.kind == PrepassChannel::Kind::Node) guides.push_back(c.node);
-  r.prepass = analyze_nodes(m, guides);
-  // Depth for the surface key.
-  r.prepass.gbuffer.insert(GBuffer::Depth);
-  for (const LicPass& l : m.passes.lics) {
-    r.prepass.gbuffer.insert(GBuffer::Position);
-    r.prepass.noises.push_back(l.noise);
+  // The pre-pass evaluates the guides, and depth for the surface key; each kind adds its own.
+  if (!m.passes.channels.empty()) {
+    std::vector<ir::NodeId> guides;
+    for (const PrepassChannel& c : m.passes.channels)
+      if (c.kind == PrepassChannel::Kind::Node) guides.push_back(c.node);
+    r.prepass = analyze_nodes(m, guides);
+    r.prepass.gbuffer.insert(GBuffer::Depth);
   }
-  // The field and LIC passes read coverage, the tangents for tangent fields, and depth (streaks
-  // stop at jumps) from the pre-pass's surface key.
-  for (const LicPass& l : m.passes.lics)
-    if (m.noises[l.noise].lic->field == Lic::Field::Tangent) r.lic.gbuffer.insert(GBuffer::Tangent);
-  r.all = merge(merge(r.style, r.prepass), r.lic);
+  for (const ScreenPassKind& kind : screen_pass_kinds())
+    if (kind.has_work(m.passes)) kind.requirements(m, r);
+  r.all = merge(merge(r.style, r.prepass), r.screen);
   return r;
 }
 
 // Forward: the material samples only what lies at other pixels or behind the surface; the
-// prepasses draw that and everything the LIC passes read, which becomes the style's G-buffer.
+// prepasses draw that and everything the pre-pass and the screen passes read, which becomes the
+// style's G-buffer.
 void plan_forward(const ir::Module& m, PassRequirements& r) {
   r.material = r.style;
   r.material.gbuffer = material_images(m, r.style);
   r.surface = r.material.gbuffer;
-  if (m.passes.has_lic()) {
+  if (has_screen_passes(m.passes)) {
     r.surface.insert(GBuffer::Normal);  // coverage
     r.surface.insert(r.prepass.gbuffer.begin(), r.prepass.gbuffer.end());
-    r.surface.insert(r.lic.gbuffer.begin(), r.lic.gbuffer.end());
+    r.surface.insert(r.screen.gbuffer.begin(), r.screen.gbuffer.end());
   }
   r.back_surface = r.surface.erase(GBuffer::BackDepth) > 0;
   r.all.gbuffer = r.surface;
@@ -80,42 +77,25 @@ std::vector<PassArtifact> plan_passes(const ir::Module& m, const PassRequirement
   };
   if (forward && !req.surface.empty()) surface("surface", {req.surface.begin(), req.surface.end()}, false);
   if (forward && req.back_surface) surface("back", {GBuffer::BackDepth}, true);
-  if (layout.has_lic()) {
+  if (!layout.channels.empty()) {
     PassArtifact pre;
     pre.kind = "prepass";
     pre.name = "pre";
     pre.resources = plan_resources(m, req.all, req.prepass, has_atlas);
     for (int a = 0; a < layout.attachments(); ++a) pre.outputs.push_back({"pre" + std::to_string(a), "rgba32f"});
     out.push_back(std::move(pre));
-    for (size_t i = 0; i < layout.fields.size(); ++i) {
-      const FieldPass& f = layout.fields[i];
-      PassArtifact field;
-      field.kind = "field";
-      field.name = "field" + std::to_string(i);
-      field.index = static_cast<int>(i);
-      field.resources = plan_field_resources(f.guide_channel >= 0 ? f.guide_channel / 4 : -1);
-      field.outputs.push_back({field.name, "rgba32f"});
-      field.half_resolution = true;
-      out.push_back(std::move(field));
-    }
-    for (size_t i = 0; i < layout.lics.size(); ++i) {
-      const LicPass& l = layout.lics[i];
-      PassArtifact lic;
-      lic.kind = "lic";
-      lic.name = "lic" + std::to_string(i);
-      lic.index = static_cast<int>(i);
-      lic.resources = plan_lic_resources(l.noise_channel / 4, l.guide_channel >= 0 ? l.guide_channel / 4 : -1,
-                                         m.noises[l.noise].lic->field == Lic::Field::Tangent, l.field);
-      lic.outputs.push_back({lic.name, "rgba32f"});
-      lic.half_resolution = m.quality.lic_resolution == Quality::LicResolution::Half;
-      out.push_back(std::move(lic));
-    }
+  }
+  std::vector<ScreenImage> screen_images;
+  for (const ScreenPassKind& kind : screen_pass_kinds()) {
+    if (!kind.has_work(layout)) continue;
+    kind.plan(m, out);
+    for (ScreenImage& image : kind.style_images(m)) screen_images.push_back(std::move(image));
   }
   PassArtifact style;
   style.kind = forward ? "material" : "style";
   style.name = style.kind;
   style.mesh = forward;
-  style.resources = plan_resources(m, req.all, forward ? req.material : req.style, has_atlas, static_cast<int>(layout.lics.size()));
+  style.resources = plan_resources(m, req.all, forward ? req.material : req.style, has_atlas, screen_images);
   if (forward) style.varyings = material_varyings(req.style);
   style.outputs.push_back({"color", "rgba8_unorm"});
   out.push_back(std::move(style));

@@ -18,8 +18,8 @@ namespace stylc {
 // What each kind of pass needs, and the style as a whole.
 struct PassRequirements {
   Requirements style;    // the style pass
-  Requirements prepass;  // the LIC pre-pass: the guides, and the smeared noises
-  Requirements lic;      // what the field and LIC passes read besides the pre-pass
+  Requirements prepass;  // the pre-pass: the guides, and what the screen pass kinds add (LIC's noises)
+  Requirements screen;   // what the screen passes (field, LIC) read besides the pre-pass
   Requirements all;      // every pass together: the G-buffer and uniforms an engine provides
   // Forward: the style pass's needs with the images it samples as its G-buffer (the rest it
   // reads from varyings), and the channels the front- and back-face prepasses draw.

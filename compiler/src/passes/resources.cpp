@@ -39,7 +39,7 @@ std::string identifier(const std::string& prefix, const std::string& name, std::
 }  // namespace
 
 ResourcePlan plan_resources(const ir::Module& module, const Requirements& req, const Requirements& pass, bool has_atlas,
-                            int lic_images) {
+                            const std::vector<ScreenImage>& screen_images) {
   ResourcePlan plan;
   plan.light_uniform.resize(module.lights.size());
   std::vector<BlockMember> members;
@@ -106,37 +106,15 @@ ResourcePlan plan_resources(const ir::Module& module, const Requirements& req, c
   }
   if (has_atlas && !pass.maps.empty())
     plan.bindings.push_back(Binding{0, binding++, Binding::Type::CombinedImageSampler, "stylc_atlas", "atlas", ""});
-  for (int i = 0; i < lic_images; ++i)
-    plan.bindings.push_back(Binding{0, binding++, Binding::Type::CombinedImageSampler, "g_lic" + std::to_string(i),
-                                    "pass:lic" + std::to_string(i), "rgba32f"});
+  for (const ScreenImage& image : screen_images)
+    plan.bindings.push_back(
+        Binding{0, binding++, Binding::Type::CombinedImageSampler, image.glsl_name, image.resource, image.format});
   return plan;
 }
 
-namespace {
-
-void add_image(ResourcePlan& plan, const std::string& name, const std::string& resource, const char* format) {
+void add_image(ResourcePlan& plan, const std::string& name, const std::string& resource, const std::string& format) {
   plan.bindings.push_back(Binding{0, static_cast<int>(plan.bindings.size()), Binding::Type::CombinedImageSampler, name,
                                   resource, format});
-}
-
-}  // namespace
-
-ResourcePlan plan_lic_resources(int noise_attachment, int guide_attachment, bool tangent_field, int field) {
-  ResourcePlan plan;
-  add_image(plan, "stylc_lic_noise", "pass:pre" + std::to_string(noise_attachment), "rgba32f");
-  if (field >= 0) add_image(plan, "stylc_field", "pass:field" + std::to_string(field), "rgba32f");
-  else if (guide_attachment >= 0) add_image(plan, "stylc_lic_guide", "pass:pre" + std::to_string(guide_attachment), "rgba32f");
-  add_image(plan, "g_normal", "gbuffer:normal", gbuffer_format(GBuffer::Normal));
-  if (tangent_field && field < 0) add_image(plan, "g_tangent", "gbuffer:tangent", gbuffer_format(GBuffer::Tangent));
-  return plan;
-}
-
-ResourcePlan plan_field_resources(int guide_attachment) {
-  ResourcePlan plan;
-  if (guide_attachment >= 0) add_image(plan, "stylc_lic_guide", "pass:pre" + std::to_string(guide_attachment), "rgba32f");
-  add_image(plan, "g_normal", "gbuffer:normal", gbuffer_format(GBuffer::Normal));
-  if (guide_attachment < 0) add_image(plan, "g_tangent", "gbuffer:tangent", gbuffer_format(GBuffer::Tangent));
-  return plan;
 }
 
 }  // namespace stylc
