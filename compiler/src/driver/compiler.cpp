@@ -292,13 +292,14 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   // turned into the target's file.
   TemplateLibrary templates;
   const std::string base = pass_base(r.output_path) + ".";
-  r.passes = plan_passes(m, needs, atlas != nullptr, o.mode);
-  for (PassArtifact& pass : r.passes) {
+  std::vector<PassArtifact> passes = plan_passes(m, needs, atlas != nullptr, o.mode);
+  for (PassArtifact& pass : passes) {
     pass.glsl = write_pass_glsl(pass, m, needs, atlas, o.style_path, templates, diags);
     if (diags.has_errors()) return false;
     pass.path = is_style_pass(pass) ? r.output_path : base + pass.name + std::string(target.extension());
     pass.shader_file = relative_to_manifest(pass.path, r.manifest_path);
   }
+  r.passes = std::move(passes);  // written, each one
   r.resources = r.passes.back().resources;
   r.glsl = r.passes.back().glsl;
   t.emit = ms_since(start);
