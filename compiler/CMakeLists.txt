@@ -43,6 +43,7 @@ add_library(stylc_compiler STATIC
   src/analysis/requirements.cpp
   src/passes/partition.cpp
   src/passes/screen_pass_kinds.cpp
+  src/passes/lic_passes.cpp
   src/passes/std140.cpp
   src/passes/resources.cpp
   src/passes/pass_graph.cpp
@@ -72,7 +73,6 @@ add_library(stylc_compiler STATIC
   src/backend/targets.cpp
   src/noise/solid_noise.cpp
   src/lic/lic_kernel.cpp
-  src/lic/lic_passes.cpp
   src/manifest/manifest_writer.cpp
   src/driver/compiler.cpp
   src/driver/output.cpp

@@ -12,7 +12,7 @@ namespace stylc {
 struct LicInput {
   const ir::Module& module;
   const LicPass& pass;
-  const ResourcePlan& resources;  // planned by lic/lic_passes.cpp
+  const ResourcePlan& resources;  // planned by passes/lic_passes.cpp
   std::string source_name;
   const TemplateLibrary& templates;
 };
@@ -22,7 +22,7 @@ std::string write_lic_glsl(const LicInput& in);
 struct FieldInput {
   const ir::Module& module;
   const FieldPass& field;
-  const ResourcePlan& resources;  // planned by lic/lic_passes.cpp
+  const ResourcePlan& resources;  // planned by passes/lic_passes.cpp
   std::string source_name;
   const TemplateLibrary& templates;
 };

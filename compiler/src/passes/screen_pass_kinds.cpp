@@ -1,6 +1,6 @@
 #include <algorithm>
 
-#include "lic/lic_passes.h"
+#include "passes/lic_passes.h"
 #include "passes/screen_pass_kind.h"
 
 namespace stylc {

@@ -1,4 +1,4 @@
-#include "lic/lic_passes.h"
+#include "passes/lic_passes.h"
 
 #include "analysis/requirements.h"
 #include "emit/lic_writer.h"
