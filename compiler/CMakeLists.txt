@@ -42,6 +42,8 @@ add_library(stylc_compiler STATIC
   src/lower/lower.cpp
   src/analysis/requirements.cpp
   src/passes/partition.cpp
+  src/passes/screen_pass_kinds.cpp
+  src/passes/lic_passes.cpp
   src/passes/std140.cpp
   src/passes/resources.cpp
   src/passes/pass_graph.cpp
