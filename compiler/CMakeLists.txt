@@ -44,6 +44,7 @@ add_library(stylc_compiler STATIC
   src/passes/partition.cpp
   src/passes/screen_pass_kinds.cpp
   src/passes/lic_passes.cpp
+  src/passes/distance_passes.cpp
   src/passes/std140.cpp
   src/passes/resources.cpp
   src/passes/pass_graph.cpp
@@ -58,6 +59,7 @@ add_library(stylc_compiler STATIC
   src/emit/template_library.cpp
   src/emit/glsl_writer.cpp
   src/emit/lic_writer.cpp
+  src/emit/distance_writer.cpp
   src/emit/pass_writer.cpp
   src/emit/surface_writer.cpp
   src/backend/spirv.cpp
@@ -73,6 +75,7 @@ add_library(stylc_compiler STATIC
   src/backend/targets.cpp
   src/noise/solid_noise.cpp
   src/lic/lic_kernel.cpp
+  src/distance/jump_flood.cpp
   src/manifest/manifest_writer.cpp
   src/driver/compiler.cpp
   src/driver/output.cpp

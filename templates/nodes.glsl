@@ -7,6 +7,9 @@
 @silhouette: stylc_silhouette(n, v)
 @curvature: stylc_curvature(px, size, n, depth, u.curvature_scale)
 @thickness: stylc_thickness(depth, back_depth, u.thickness_range)
+@contour: stylc_contour(contour_d, u.contour_width)
+@outside: stylc_outside(outside_d, {{value}})
+@sculpt: stylc_sculpt(contour_d, centre_d, {{reach}})
 @noise_gradient: stylc_noise_gradient({{p}}, {{frequency}}, {{octaves}}, {{lacunarity}}, {{gain}}, {{amplitude}}, {{seed}}, {{footprint}})
 @noise_cellular: stylc_noise_cellular({{p}}, {{frequency}}, {{regularity}}, {{amplitude}}, {{seed}})
 @invert: 1.0 - {{a}}
@@ -32,6 +35,13 @@
 @input_size: ivec2 size = textureSize(g_normal, 0);
 @input_normal: vec4 normal_px = texelFetch(g_normal, px, 0);
 @input_coverage: if (!(normal_px.a > 0.5)) { {{clear}} return; }
+// The distance passes' floods (templates/lib/contour.glsl), read before the G-buffer: beyond the
+// silhouette, within the widest extend, the pixel takes its nearest contour pixel's G-buffer.
+@input_contour: vec4 contour_seed = texelFetch(g_contour, {{flood_px}}, 0); float contour_d = stylc_seed_distance(contour_seed, px, size);
+@input_centre: float centre_d = stylc_seed_distance(texelFetch(g_centre, {{flood_px}}, 0), px, size);
+@input_extend: float outside_d = 0.0; if (!(normal_px.a > 0.5) && contour_d <= {{extend}}) { outside_d = contour_d; contour_d = 0.0; px = ivec2(contour_seed.xy); normal_px = texelFetch(g_normal, px, 0); }
+// A forward material's image height (for distances in pixels at 1080 lines) is a uniform.
+@forward_size: ivec2 size = ivec2(u.viewport.xy);
 @input_n: vec3 n = stylc_safe_normalize(normal_px.xyz, vec3(0.0, 0.0, 1.0));
 @input_depth: float depth = texelFetch(g_depth, px, 0).r;
 @input_back_depth: float back_depth = texelFetch(g_back_depth, px, 0).r;

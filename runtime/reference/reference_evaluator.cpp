@@ -192,7 +192,10 @@ class PixelEvaluator {
       case Op::Curvature:
       case Op::Thickness:
       case Op::Noise:
-      case Op::Lic: return {value, value};
+      case Op::Lic:
+      case Op::Contour:
+      case Op::Outside:
+      case Op::Sculpt: return {value, value};
     }
     throw std::logic_error("the CPU reference has no bounds for operation " + std::to_string(static_cast<int>(n.op)));
   }
@@ -318,6 +321,10 @@ class PixelEvaluator {
       case Op::Thickness: return thickness();
       // The model-space position as the G-buffer holds it (float), the same input the GPU has.
       case Op::Noise: return noise_at(n.ref);
+      case Op::Contour:
+      case Op::Outside:
+      case Op::Sculpt:
+        throw std::logic_error(std::string("the CPU reference has no formula for '") + stylc::ir::op_name(n.op) + "' yet");
       case Op::Lic: {
         auto it = lic_.find(static_cast<stylc::ir::NodeId>(&n - c_.module.nodes.data()));
         return it == lic_.end() ? 0.0 : it->second[g_.pixel(x_, y_)];

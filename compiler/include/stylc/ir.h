@@ -15,7 +15,7 @@
 //     (stylc/ops.h); `ref` indexes the module's lights, maps or noises accordingly, and the
 //     param its row names is declared. A map node references a value map; a Lic node a noise
 //     with `lic`, with one operand (its guide) for field: gradient and none for field: tangent;
-//     an offset's second operand is a noise or a Lic node. Only constants and offsets carry a
+//     an offset's second operand is a noise or a Lic node. Only constants, offsets and outside (its width) carry a
 //     value. Maps have stops or an image and a resolution in [1, 16384].
 //  5. Layers are in compositing order, bottom first; each references one node and a colour map
 //     (or grey). A node that no layer reaches is dead (DCE removes it).
@@ -73,6 +73,7 @@ struct Layer {
   BlendMode blend = BlendMode::Normal;
   double opacity = 1;
   bool enabled = true;
+  double extend = 0;  // drawn this many pixels at 1080 lines beyond the silhouette (0: not)
 
   std::optional<MapId> color() const { return color_map >= 0 ? std::optional(MapId(color_map)) : std::nullopt; }
 };

@@ -30,8 +30,11 @@ enum class Op {
   Lic,         // ref = noise with `lic`: its image smeared along a field; args = {guide} for
                // field: gradient (the expression being perturbed), {} for field: tangent.
                // Computed by passes of its own (passes/partition.h); the style pass reads it.
+  Contour,     // distance to the nearest contour pixel / contour_width (the distance passes)
+  Outside,     // distance beyond the silhouette / value (the layer's extend)
+  Sculpt,      // sculptural light: d_c / (d_c + d_m), the distances to the contour and the centre line
 };
-inline constexpr int kOpCount = static_cast<int>(Op::Lic) + 1;
+inline constexpr int kOpCount = static_cast<int>(Op::Sculpt) + 1;
 
 // What a node's `ref` indexes in the module.
 enum class RefKind { None, Light, Map, Noise };
@@ -47,6 +50,7 @@ enum Need : uint32_t {
   kNeedPosition = 1u << 4,    // the model-space position
   kNeedTangent = 1u << 5,
   kNeedBackDepth = 1u << 6,   // the other surfaces: depth of the farthest back face
+  kNeedDistance = 1u << 7,    // the distance passes' nearest contour pixel (passes/distance_passes.h)
 };
 
 struct OpInfo {

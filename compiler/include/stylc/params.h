@@ -27,6 +27,7 @@ inline constexpr ParamInfo kParamTable[] = {
      "s in curvature = 0.5 (1 + tanh(s kappa)): larger values make small curvatures count more"},
     {"thickness_range", 1, 0, 1e9, true,
      "view-space distance that maps to thickness = 1, in scene units (about the depth of the object's thick parts)"},
+    {"contour_width", 8, 0, 256, true, "distance from a contour, in pixels at 1080 lines, that maps to contour = 1"},
 };
 inline constexpr size_t kParamCount = std::size(kParamTable);
 

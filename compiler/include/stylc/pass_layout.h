@@ -13,10 +13,16 @@
 //   3. one LIC pass per distinct Lic node (CSE already made equal noise-and-guide pairs one);
 //   4. the style pass reads each LIC pass's result.
 // A style without LIC is the style pass alone.
+//
+// The distance passes (passes/distance_passes.h), for contour, outside, sculpt and layers with
+// `extend`: a contour seed pass over the G-buffer, its jump passes, and for sculpt a centre-line
+// seed pass and its jump passes; the style pass reads the last image of each flood.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "stylc/distance.h"
 
 namespace stylc {
 
@@ -40,12 +46,21 @@ struct FieldPass {
   int guide_channel = -1;  // -1: the tangents
 };
 
+// The distance passes' work: one contour flood and at most one centre-line flood per style,
+// shared by every layer (their seeds depend on the G-buffer only).
+struct DistanceWork {
+  bool contour = false;  // contour, outside, sculpt or a layer with extend is live
+  bool centre = false;   // sculpt is live
+  DistanceSettings settings;
+};
+
 struct PassLayout {
   std::vector<PrepassChannel> channels;  // the pre-pass's, shared by every screen pass kind
   // LIC's work.
   std::vector<FieldPass> fields;  // empty with lic_field: full
   std::vector<LicPass> lics;      // in the order of the style pass's Lic nodes
   bool has_lic() const { return !lics.empty(); }
+  DistanceWork distance;
   int attachments() const { return static_cast<int>((channels.size() + 3) / 4); }
   // Index of the LIC pass computing `node`, or -1.
   int lic_index(uint32_t node) const {

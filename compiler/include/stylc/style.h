@@ -114,6 +114,12 @@ struct Quality {
   enum class CurvatureEstimator { Stencil, Derivatives, Mesh } curvature_estimator = CurvatureEstimator::Stencil;
   // Drop: skip the noise octaves finer than the pixel footprint.
   enum class NoiseSubpixel { Keep, Drop } noise_subpixel = NoiseSubpixel::Keep;
+  // The distance passes (passes/distance_passes.h): how far they look for a contour, in pixels at
+  // 1080 lines (0: the style's widest width, 540 with sculpt); one more step-1 pass after or
+  // before the jump flood; the floods at half resolution.
+  double distance_max = 0;
+  enum class DistancePasses { Jfa, JfaPlus1, OnePlusJfa } distance_passes = DistancePasses::Jfa;
+  enum class DistanceResolution { Full, Half } distance_resolution = DistanceResolution::Full;
 };
 
 // A resolved behavior expression (still a tree; lowering makes it a DAG).
@@ -138,6 +144,8 @@ struct Layer {
   BlendMode blend = BlendMode::Normal;
   double opacity = 1;
   bool enabled = true;
+  double extend = 0;  // pixels at 1080 lines drawn beyond the silhouette; 0: none
+  Span extend_span;
 };
 
 // One row of stylc/params.h as the style sets it (the table's default and no span when unset).

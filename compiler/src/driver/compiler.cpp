@@ -266,6 +266,10 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   ir::Module& m = r.module;
   m.passes = partition(m, analyze(m), diags);
   if (diags.has_errors()) return false;
+  if (o.mode == ShadingMode::Forward) {
+    check_forward(m, diags);
+    if (diags.has_errors()) return false;
+  }
   if (o.mode == ShadingMode::Forward && (!o.prepasses || target.material_only())) {
     check_without_prepasses(m, o.prepasses ? "--target " + std::string(target.name()) : "--no-prepass", diags);
     if (diags.has_errors()) return false;

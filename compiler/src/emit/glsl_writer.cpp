@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "diag/utf8.h"
+#include "passes/distance_passes.h"
 #include "stylc/diagnostics.h"
 #include "stylc/noise.h"
 #include "mutants/mutants.h"
@@ -49,6 +50,14 @@ std::string glsl_float(double v) {
   std::string s(buf, p);
   if (s.find_first_of(".e") == std::string::npos) s += ".0";
   return s;
+}
+
+std::string sampler_declarations(const ResourcePlan& resources) {
+  std::string out;
+  for (const Binding& b : resources.bindings)
+    out += "layout(set = " + std::to_string(b.set) + ", binding = " + std::to_string(b.binding) +
+           ") uniform sampler2D " + b.glsl_name + ";\n";
+  return out;
 }
 
 namespace {
@@ -186,7 +195,15 @@ class Writer {
     const uint32_t needs = in_.requirements.needs;
     std::vector<std::string> lines;
     footprint_ = needs_footprint();
-    if (binds("gbuffer:normal")) lines.push_back(tpl("input_size", {}));
+    const DistanceWork& distance = in_.module.passes.distance;
+    if (distance.contour) lines.push_back(tpl("forward_size", {}));
+    else if (binds("gbuffer:normal")) lines.push_back(tpl("input_size", {}));
+    if (distance.contour) {
+      const std::map<std::string, std::string> values{{"flood_px", flood_px()}};
+      lines.push_back(tpl("input_contour", values));
+      if (distance.centre) lines.push_back(tpl("input_centre", values));
+      functions_.insert("contour");
+    }
     if (needs & ir::kNeedNormal) {
       lines.push_back(tpl("forward_n", {}));
       functions_.insert("safe_normalize");
@@ -259,8 +276,12 @@ class Writer {
     const bool needs_n = needs & ir::kNeedNormal;
     std::vector<std::string> lines;
     footprint_ = needs_footprint();
-    if (in_.requirements.view_vector || (needs & ir::kNeedNeighbours) || footprint_) lines.push_back("input_size");
+    const bool distance = !in_.prepass && in_.module.passes.distance.contour;
+    if (in_.requirements.view_vector || (needs & ir::kNeedNeighbours) || footprint_ || distance) lines.push_back("input_size");
+    if (distance) lines.push_back("input_contour");
+    if (distance && in_.module.passes.distance.centre) lines.push_back("input_centre");
     lines.push_back("input_normal");
+    if (distance && extends()) lines.push_back("input_extend");
     if (derivative_curvature()) lines.push_back("input_curvature_dn");
     lines.push_back("input_coverage");
     if (needs_n) lines.push_back("input_n");
@@ -278,10 +299,14 @@ class Writer {
       functions_.insert("view_vector");
     }
     if (needs_n) functions_.insert("safe_normalize");
+    if (distance) functions_.insert("contour");
+    const std::map<std::string, std::string> values{{"clear", clear},
+                                                    {"flood_px", flood_px()},
+                                                    {"extend", glsl_float(widest_extend(in_.module))}};
     std::string out;
     for (const auto& l : lines)
       out += "  " + (l == "input_curvature_dn" ? curvature_dn("stylc_safe_normalize(normal_px.xyz, vec3(0.0, 0.0, 1.0))")
-                                                : tpl(l, {{"clear", clear}})) + "\n";
+                                                : tpl(l, values)) + "\n";
     return out;
   }
 
@@ -347,7 +372,8 @@ class Writer {
       return tpl("curvature_mesh", {});
     }
     functions_.insert(info.snippet);
-    std::map<std::string, std::string> values;
+    std::map<std::string, std::string> values{{"value", glsl_float(n.value)},
+                                              {"reach", glsl_float(in_.module.passes.distance.settings.reach)}};
     if (info.ref == ir::RefKind::Light) values["light"] = in_.resources.light_uniform[n.ref];
     return tpl(info.snippet, values);
   }
@@ -407,13 +433,27 @@ class Writer {
   // is opaque (after quantization), or grey. Dead-code elimination has dropped every layer under
   // an opaque one, so only the first can be.
   bool first_layer_is_opaque() const {
-    if (in_.module.layers.empty() || in_.debug_node) return false;
+    if (in_.module.layers.empty() || in_.debug_node || extends()) return false;
     const ir::Layer& l = in_.module.layers[0];
     if (l.opacity != 1) return false;
     if (l.color_map < 0) return true;
     for (const Color& c : in_.atlas->texels(atlas_row_.at(l.color_map)))
       if (c[3] != 1) return false;
     return true;
+  }
+
+  // The flood texel of pixel px (half resolution: px / 2).
+  std::string flood_px() const { return in_.module.passes.distance.settings.stride == 2 ? "px / 2" : "px"; }
+
+  // A layer drawn beyond the silhouette (deferred only: forward refuses extend).
+  bool extends() const { return !in_.forward && widest_extend(in_.module) > 0; }
+
+  // A layer's opacity; with an extending layer in the style, 0 where the layer is not drawn:
+  // beyond its own extend, or anywhere off the object for a layer without one.
+  std::string opacity(const ir::Layer& l) const {
+    const std::string o = glsl_float(l.opacity);
+    if (!extends()) return o;
+    return l.extend > 0 ? "(outside_d <= " + glsl_float(l.extend) + " ? " + o + " : 0.0)" : "(outside_d == 0.0 ? " + o + " : 0.0)";
   }
 
   // stylc_output() writes the stack even when no layer can show (all disabled or at opacity 0):
@@ -442,7 +482,7 @@ class Writer {
     out += std::string("  ") + (medium ? "mediump " : "") + "vec4 " + color + " = " +
            (l.color_map >= 0 ? map_lookup("color", l.color_map, v) : tpl("color_grey", {{"a", v}})) + ";\n";
     const bool opaque = opaque_base_;
-    std::map<std::string, std::string> values{{"color", color}, {"opacity", glsl_float(l.opacity)}};
+    std::map<std::string, std::string> values{{"color", color}, {"opacity", opacity(l)}};
     if (index == 0 && opaque) {
       out += "  " + tpl("layer_opaque_base", values) + "\n";
     } else if (mode == BlendMode::Normal) {

@@ -54,4 +54,7 @@ std::string comment_text(const std::string& text);
 // A float literal GLSL parses back to the same float.
 std::string glsl_float(double v);
 
+// The sampler2D declarations of a screen pass's bindings (its plan holds images only).
+std::string sampler_declarations(const ResourcePlan& resources);
+
 }  // namespace stylc

@@ -11,14 +11,6 @@ namespace stylc {
 
 namespace {
 
-std::string sampler_declarations(const ResourcePlan& resources) {
-  std::string out;
-  for (const Binding& b : resources.bindings)
-    out += "layout(set = " + std::to_string(b.set) + ", binding = " + std::to_string(b.binding) +
-           ") uniform sampler2D " + b.glsl_name + ";\n";
-  return out;
-}
-
 bool binds(const ResourcePlan& resources, const std::string& glsl_name) {
   for (const Binding& b : resources.bindings)
     if (b.glsl_name == glsl_name) return true;

@@ -132,6 +132,7 @@ std::string print(const Module& m, bool with_spans) {
     std::string ref = ref_name(m, n);
     if (!ref.empty()) line += sep + ref;
     if (n.op == Op::Offset) line += ", scale " + format_number(n.value);
+    if (n.op == Op::Outside) line += " width " + format_number(n.value);
     end_line(out, line, n.span, with_spans);
   }
   for (const Layer& l : m.layers) {
@@ -141,6 +142,7 @@ std::string print(const Module& m, bool with_spans) {
     out += " color_map " + (l.color_map >= 0 ? text::map_name(name_at(m.maps, l.color_map)) : std::string("grey"));
     out += std::string(" blend ") + blend_name(l.blend) + " opacity " + format_number(l.opacity);
     if (!l.enabled) out += " disabled";
+    if (l.extend > 0) out += " extend " + format_number(l.extend);
     out += '\n';
   }
   return out;
@@ -176,9 +178,11 @@ std::string verify(const Module& m) {
     for (NodeId a : n.args)
       if (a >= id) return bad(id, "operand %" + std::to_string(a) + " does not precede its user");
     if (n.op == Op::Const && !(n.value >= 0 && n.value <= 1)) return bad(id, "constant outside [0, 1]");
-    // Only constants and offsets have a payload: a stray one would keep CSE from merging nodes
-    // that print the same.
-    if (n.op != Op::Const && n.op != Op::Offset && n.value != 0) return bad(id, std::string(info.name) + " with a value");
+    // Only constants, offsets and `outside` (its width) have a payload: a stray one would keep CSE
+    // from merging nodes that print the same.
+    if (n.op != Op::Const && n.op != Op::Offset && n.op != Op::Outside && n.value != 0)
+      return bad(id, std::string(info.name) + " with a value");
+    if (n.op == Op::Outside && !(n.value > 0 && n.value <= 256)) return bad(id, "outside without a width in (0, 256]");
     if (info.param && !m.find_param(info.param))
       return bad(id, std::string(info.name) + " reads param '" + info.param + "', which the module does not declare");
     const size_t max_args = info.max_args < 0 ? SIZE_MAX : static_cast<size_t>(info.max_args);
@@ -210,6 +214,7 @@ std::string verify(const Module& m) {
     if (l.color_map >= 0 && m.maps[l.color_map].kind != MapKind::Color)
       return "layer '" + l.name + "': color map '" + m.maps[l.color_map].name + "' is a value map";
     if (!(l.opacity >= 0 && l.opacity <= 1)) return "layer '" + l.name + "': opacity outside [0, 1]";
+    if (!(l.extend >= 0 && l.extend <= 256)) return "layer '" + l.name + "': extend outside [0, 256]";
   }
   return {};
 }

@@ -351,7 +351,7 @@ class Parser {
     m_.noises.push_back(std::move(n));
   }
 
-  // %N = OP [constant] [%a, %b, ...] [, REF] [, scale S]
+  // %N = OP [constant] [%a, %b, ...] [, REF] [, scale S] [width W]
   void node(Line& line) {
     const size_t col = line.column();
     const std::string id = line.word();
@@ -382,12 +382,16 @@ class Parser {
       line.expect("scale");
       n.value = line.number();
     }
+    if (n.op == Op::Outside) {
+      line.expect("width");
+      n.value = line.number();
+    }
     line.end();
     n.span = line.span();
     m_.nodes.push_back(std::move(n));
   }
 
-  // layer 'NAME' [(L:C)]: %N color_map MAP|grey blend MODE opacity O [disabled]
+  // layer 'NAME' [(L:C)]: %N color_map MAP|grey blend MODE opacity O [disabled] [extend W]
   void layer(Line& line) {
     Layer l;
     l.name = line.string();
@@ -409,6 +413,7 @@ class Parser {
     line.expect("opacity");
     l.opacity = line.number();
     if (line.accept("disabled")) l.enabled = false;
+    if (line.accept("extend")) l.extend = line.number();
     line.end();
     m_.layers.push_back(std::move(l));
   }

@@ -7,9 +7,10 @@ namespace {
 using ir::NodeId;
 using ir::Op;
 
-NodeId lower_behavior(ir::Module& m, const Behavior& b) {
+// `extend`: the layer's, which `outside` is measured against.
+NodeId lower_behavior(ir::Module& m, const Behavior& b, double extend) {
   std::vector<NodeId> args;
-  for (const Behavior& a : b.args) args.push_back(lower_behavior(m, a));
+  for (const Behavior& a : b.args) args.push_back(lower_behavior(m, a, extend));
   ir::Node n;
   n.span = b.span;
   switch (b.op) {
@@ -17,6 +18,7 @@ NodeId lower_behavior(ir::Module& m, const Behavior& b) {
     case Behavior::Op::Parametrization:
       n.op = b.parametrization;
       if (ir::op_info(n.op).ref != ir::RefKind::None) n.ref = b.ref;
+      if (n.op == Op::Outside) n.value = extend;
       break;
     case Behavior::Op::Multiply: n.op = Op::Multiply; break;
     case Behavior::Op::Screen: n.op = Op::Screen; break;
@@ -68,11 +70,12 @@ ir::Module lower(const Style& style) {
     ir::Layer out;
     out.name = l.name;
     out.span = l.span;
-    out.behavior = lower_behavior(m, l.behavior);
+    out.behavior = lower_behavior(m, l.behavior, l.extend);
     out.color_map = l.color_map;
     out.blend = l.blend;
     out.opacity = mutant("lower-drops-opacity") ? 1.0 : l.opacity;
     out.enabled = l.enabled || mutant("lower-keeps-disabled");
+    out.extend = l.extend;
     m.layers.push_back(std::move(out));
   }
   return m;

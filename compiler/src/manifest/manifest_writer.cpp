@@ -1,3 +1,4 @@
+#include "passes/distance_passes.h"
 #include "manifest/manifest_writer.h"
 
 #include <nlohmann/json.hpp>
@@ -159,6 +160,8 @@ std::string write_manifest(const ManifestInput& in) {
            {"uniforms", uniforms(in)},
            {"atlas", atlas(in)},
            {"bindings", bindings}};
+  // A layer drawn beyond the silhouette: how far, so an engine grows its scissor or bounds by it.
+  if (const double w = widest_extend(in.module); w > 0) out["extend"] = w;
   return out.dump(2) + "\n";
 }
 

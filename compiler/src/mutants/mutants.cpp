@@ -31,6 +31,7 @@ const MutantInfo kMutants[] = {
     {"emit-multiply-blend-as-normal", "emit/glsl_writer.cpp", "a `blend: multiply` layer is written as normal"},
     {"emit-noise-seed", "emit/glsl_writer.cpp", "the noise seed written into the shader is one more than the style's"},
     {"emit-lic-step-off-by-one", "emit/lic_writer.cpp", "a LIC pass takes one sample fewer each way than the style asks"},
+    {"emit-jump-axes-only", "emit/distance_writer.cpp", "a jump pass of the distance floods skips its four diagonal candidates"},
 };
 const int kMutantCount = sizeof kMutants / sizeof kMutants[0];
 

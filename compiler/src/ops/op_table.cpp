@@ -30,6 +30,12 @@ constexpr OpInfo kOps[] = {
      "clamp(a + scale (d - 0.5), 0, 1)"},
     {Op::Lic, "lic", 0, 1, RefKind::Noise, kNeedNone, nullptr, nullptr, false, false,
      "d_N smeared along the guide's screen gradient (or the tangents), in passes of its own"},
+    {Op::Contour, "contour", 0, 0, RefKind::None, kNeedDistance, "contour_width", "contour", false, true,
+     "min(D(p, c(p)) / contour_width, 1), D in pixels at 1080 lines to the nearest contour pixel"},
+    {Op::Outside, "outside", 0, 0, RefKind::None, kNeedDistance, nullptr, "outside", false, true,
+     "min(D(p, c(p)) / extend, 1) beyond the object, 0 on it"},
+    {Op::Sculpt, "sculpt", 0, 0, RefKind::None, kNeedDistance, nullptr, "sculpt", false, true,
+     "d_c / (d_c + d_m), the distances to the nearest contour and centre-line pixels"},
 };
 
 constexpr bool in_enum_order() {

@@ -30,6 +30,12 @@ void partition_lic(const ir::Module& m, const Requirements& style_pass, PassLayo
         Diagnostics::note(d, n.span, "a lic field: gradient needs a guide without lic; use field: tangent or plain noise there");
         continue;
       }
+      if (analyze_nodes(m, {n.args[0]}).needs & ir::kNeedDistance) {
+        auto& d = diags.error(n.span, "the expression smeared noise '" + m.noises[n.ref].name +
+                                          "' follows reads a distance to the contours, which the pre-pass runs before");
+        Diagnostics::note(d, n.span, "perturb a behavior without contour, outside or sculpt, or use field: tangent");
+        continue;
+      }
       pass.guide_channel = add_prepass_channel(layout, {PrepassChannel::Kind::Node, -1, n.args[0]});
     }
     if (m.quality.lic_field == Quality::LicField::Half) pass.field = field(pass.guide_channel);

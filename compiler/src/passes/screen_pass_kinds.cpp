@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include "passes/distance_passes.h"
 #include "passes/lic_passes.h"
 #include "passes/screen_pass_kind.h"
 
@@ -7,7 +8,7 @@ namespace stylc {
 
 // The one list of screen pass kinds, in the order their passes run.
 const std::vector<ScreenPassKind>& screen_pass_kinds() {
-  static const std::vector<ScreenPassKind> kinds{lic_pass_kind()};
+  static const std::vector<ScreenPassKind> kinds{lic_pass_kind(), distance_pass_kind()};
   return kinds;
 }
 

@@ -36,7 +36,22 @@ const KeyRule<LayerDraft> kLayerKeys[] = {
      [](ResolveContext& ctx, const SNode& v, LayerDraft& d) {
        if (auto b = read_bool(ctx, v, "'enabled'")) d.layer.enabled = *b;
      }},
+    {"extend", false,
+     [](ResolveContext& ctx, const SNode& v, LayerDraft& d) {
+       if (auto x = read_number(ctx, v, "extend", Range{0, 256, true})) {
+         d.layer.extend = *x;
+         d.layer.extend_span = v.span;
+       }
+     }},
 };
+
+// The first `outside` in a behavior, or nullptr.
+const Behavior* find_outside(const Behavior& b) {
+  if (b.op == Behavior::Op::Parametrization && b.parametrization == ir::Op::Outside) return &b;
+  for (const Behavior& a : b.args)
+    if (const Behavior* o = find_outside(a)) return o;
+  return nullptr;
+}
 
 // A map reference given as a YAML value (value_map:, color_map:), checked for its kind.
 int map_ref(ResolveContext& ctx, const SNode& v, MapKind want, const char* key) {
@@ -180,6 +195,13 @@ void resolve_layer(ResolveContext& ctx, const SNode& item, size_t index, NameLis
     }
   }
   if (d.color_map) d.layer.color_map = map_ref(ctx, *d.color_map, MapKind::Color, "color_map");
+  if (behavior && d.layer.extend == 0)
+    if (const Behavior* o = find_outside(*behavior)) {
+      auto& diag = ctx.diags.error(o->span, "'outside' is the distance beyond the silhouette, and layer '" + d.layer.name +
+                                                "' is not drawn there");
+      Diagnostics::note(diag, item.span, "give the layer 'extend: WIDTH' (pixels at 1080 lines) to draw it beyond the silhouette");
+      behavior.reset();
+    }
   if (!behavior || ctx.diags.error_count() != errors) return;
   d.layer.behavior = std::move(*behavior);
   ctx.style.layers.push_back(std::move(d.layer));

@@ -23,6 +23,8 @@ const std::vector<std::string> kCurvatureMappings = {"exact", "rational"};
 const std::vector<std::string> kCurvatureStencils = {"cross", "box"};
 const std::vector<std::string> kNoiseSubpixel = {"keep", "drop"};
 const std::vector<std::string> kCurvatureEstimators = {"stencil", "derivatives", "mesh"};
+const std::vector<std::string> kDistancePasses = {"jfa", "jfa+1", "1+jfa"};
+const std::vector<std::string> kDistanceResolutions = {"full", "half"};
 
 const KeyRule<Quality> kQualityKeys[] = {
     {"map_resolution", false,
@@ -90,6 +92,19 @@ const KeyRule<Quality> kQualityKeys[] = {
      [](ResolveContext& ctx, const SNode& v, Q& q) {
        if (auto i = read_enum(ctx, v, "noise_subpixel mode", kNoiseSubpixel))
          q.noise_subpixel = static_cast<Q::NoiseSubpixel>(*i);
+     }},
+    {"distance_max", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto x = read_number(ctx, v, "quality.distance_max", Range{1, 1080})) q.distance_max = *x;
+     }},
+    {"distance_passes", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "distance passes", kDistancePasses)) q.distance_passes = static_cast<Q::DistancePasses>(*i);
+     }},
+    {"distance_resolution", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "distance resolution", kDistanceResolutions))
+         q.distance_resolution = static_cast<Q::DistanceResolution>(*i);
      }},
 };
 
@@ -162,6 +177,9 @@ std::vector<std::string> quality_settings(const Quality& q) {
   number("curvature_width", q.curvature_width, d.curvature_width);
   choice("curvature_estimator", q.curvature_estimator, d.curvature_estimator, kCurvatureEstimators);
   choice("noise_subpixel", q.noise_subpixel, d.noise_subpixel, kNoiseSubpixel);
+  number("distance_max", q.distance_max, d.distance_max);
+  choice("distance_passes", q.distance_passes, d.distance_passes, kDistancePasses);
+  choice("distance_resolution", q.distance_resolution, d.distance_resolution, kDistanceResolutions);
   return out;
 }
 

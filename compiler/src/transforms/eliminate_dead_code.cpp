@@ -1,5 +1,6 @@
 // Dead code: layers that cannot show (disabled, opacity 0, a color map transparent everywhere,
-// or under an opaque layer, which source-over makes independent of what lies below), then every
+// or under an opaque layer that reaches as far beyond the silhouette, which source-over makes
+// independent of what lies below), then every
 // node no remaining layer reaches. Lights, maps and G-buffer inputs of dead code disappear with it,
 // since writers declare only what analyze() finds in live nodes.
 #include "transforms/rebuilder.h"
@@ -35,9 +36,15 @@ ir::Module eliminate_dead_code(const ir::Module& m, TransformContext& ctx) {
   pruned.layers.clear();
   for (const auto& l : m.layers)
     if (!invisible(l, ctx)) pruned.layers.push_back(l);
+  // An opaque layer hides the layers below it where it is drawn: on the object, and beyond the
+  // silhouette up to its own extend. A lower layer that extends farther still shows there.
   for (size_t i = pruned.layers.size(); i-- > 1;) {
     if (opaque(pruned.layers[i], ctx)) {
-      pruned.layers.erase(pruned.layers.begin(), pruned.layers.begin() + static_cast<long>(i));
+      const double reach = pruned.layers[i].extend;
+      std::vector<ir::Layer> kept;
+      for (size_t j = 0; j < pruned.layers.size(); ++j)
+        if (j >= i || pruned.layers[j].extend > reach) kept.push_back(pruned.layers[j]);
+      pruned.layers = std::move(kept);
       break;
     }
   }

@@ -1,5 +1,6 @@
 #include "stylrun/style_plan.h"
 
+#include <set>
 #include <algorithm>
 #include <fstream>
 #include <functional>
@@ -186,6 +187,10 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
   const std::string mode = m.contains("mode") ? get<std::string>(m, "mode", where) : "deferred";
   if (mode != "deferred" && mode != "forward") throw Error(where + ": unknown mode \"" + mode + "\"");
   plan.forward = mode == "forward";
+  if (m.contains("extend")) {
+    plan.extend = get<double>(m, "extend", where);
+    if (!(plan.extend > 0 && plan.extend <= 256)) throw Error(where + ": \"extend\" must be in (0, 256]");
+  }
   for (const json& l : field(m, "lights", where)) plan.light_names.push_back(get<std::string>(l, "name", where + " lights"));
 
   const json& passes = field(m, "passes", where);
@@ -198,9 +203,10 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
     const std::string resolution = pass.contains("resolution") ? get<std::string>(pass, "resolution", w) : "full";
     if (resolution != "full" && resolution != "half") throw Error(w + " '" + p.name + "': unknown resolution \"" + resolution + "\"");
     p.half_resolution = resolution == "half";
-    // Only field and LIC passes' shaders address their texels as half-resolution ones.
-    if (p.half_resolution && p.role != "field" && p.role != "lic")
-      throw Error(w + " '" + p.name + "': only a field or LIC pass can have resolution \"half\"");
+    // Only the field, LIC and distance passes' shaders address their texels as half-resolution ones.
+    static const std::set<std::string> kHalfRoles{"field", "lic", "contour", "contour_jump", "centre", "centre_jump"};
+    if (p.half_resolution && !kHalfRoles.count(p.role))
+      throw Error(w + " '" + p.name + "': only a field, LIC or distance pass can have resolution \"half\"");
     const std::string kind = pass.contains("kind") ? get<std::string>(pass, "kind", w) : "fullscreen";
     if (kind != "fullscreen" && kind != "mesh") throw Error(w + " '" + p.name + "': unknown kind \"" + kind + "\"");
     p.mesh = kind == "mesh";

@@ -29,6 +29,14 @@ VkRect2D half_rect(VkRect2D r) {
   return {{x0, y0}, {static_cast<uint32_t>(std::max<int64_t>(x1 - x0, 0)), static_cast<uint32_t>(std::max<int64_t>(y1 - y0, 0))}};
 }
 
+VkRect2D grown(VkRect2D r, int32_t by, VkExtent2D e) {
+  const int64_t x0 = std::max<int64_t>(int64_t{r.offset.x} - by, 0), y0 = std::max<int64_t>(int64_t{r.offset.y} - by, 0);
+  const int64_t x1 = std::min<int64_t>(int64_t{r.offset.x} + r.extent.width + by, e.width);
+  const int64_t y1 = std::min<int64_t>(int64_t{r.offset.y} + r.extent.height + by, e.height);
+  return {{static_cast<int32_t>(x0), static_cast<int32_t>(y0)},
+          {static_cast<uint32_t>(std::max<int64_t>(x1 - x0, 0)), static_cast<uint32_t>(std::max<int64_t>(y1 - y0, 0))}};
+}
+
 }  // namespace
 
 std::map<std::string, glm::vec3> world_lights(const StylePlan& plan, const ViewSettings& view) {
@@ -152,6 +160,8 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
       if (resource == "uniforms") passes_[p]->set_uniform(binding, uniform_bytes_);
   // lavapipe shades masked-off pixels at full cost: draw only where the object can be.
   scissor_ = scissor_enabled_ ? std::optional<VkRect2D>(screen_bounds(u.camera, bounds, e.width, e.height)) : std::nullopt;
+  // A layer drawn beyond the silhouette reaches `extend` pixels at 1080 lines past the object.
+  if (scissor_ && plan_.extend > 0) scissor_ = grown(*scissor_, static_cast<int32_t>(std::ceil(plan_.extend * e.height / 1080.0)) + 1, e);
   if (plan_.forward) {
     const MeshTransforms transforms{u.camera.projection * u.camera.view, u.camera.view};
     gbuffer_ms_ = 0.0;

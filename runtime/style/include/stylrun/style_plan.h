@@ -55,6 +55,7 @@ struct StylePlan {
   FloatImage atlas;  // RGBA, as the texture holds it
   VkFormat atlas_format = VK_FORMAT_R8G8B8A8_UNORM;
   std::vector<std::string> light_names;  // every light of the manifest, in its order
+  double extend = 0;  // "extend": drawn this many pixels at 1080 lines beyond the silhouette
 };
 
 // Reads a manifest and the shader (SPIR-V, or GLSL compiled in-process) and atlas it names.

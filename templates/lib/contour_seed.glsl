@@ -1,0 +1,46 @@
+// The seeds of the distance passes (docs/style-format.md, "Distance to contours"; the CPU twin
+// is compiler/src/distance/jump_flood.cpp). Reads g_normal (coverage) and g_depth.
+const float STYLC_CONTOUR_DEPTH_JUMP = 0.05;
+
+bool stylc_contour_covered(ivec2 p) { return texelFetch(g_normal, p, 0).a > 0.5; }
+
+// The curvature stencil's relative depth jump; a depth that is not finite makes none.
+bool stylc_contour_jump(float dp, float dq) {
+  if (isnan(dp) || isinf(dp) || isnan(dq) || isinf(dq)) return false;
+  return abs(dq - dp) > STYLC_CONTOUR_DEPTH_JUMP * dp;
+}
+
+// A covered pixel beside an uncovered one or across a depth jump; the image border is not a contour.
+bool stylc_contour_pixel(ivec2 p, ivec2 size) {
+  if (!stylc_contour_covered(p)) return false;
+  float d = texelFetch(g_depth, p, 0).r;
+  const ivec2 offsets[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
+  for (int i = 0; i < 4; ++i) {
+    ivec2 q = p + offsets[i];
+    if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
+    if (!stylc_contour_covered(q) || stylc_contour_jump(d, texelFetch(g_depth, q, 0).r)) return true;
+  }
+  return false;
+}
+
+// A centre-line pixel: a neighbour on the same surface whose nearest contour pixel is more than
+// max(2, 1.5 d) from this one's, d this pixel's distance to its own.
+bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride) {
+  if (!stylc_contour_covered(p)) return false;
+  vec4 cp = texelFetch(contour_flood, p / stride, 0);
+  if (!(cp.z > 0.5)) return false;
+  ivec2 e = ivec2(cp.xy) - p;
+  float dp2 = float(e.x * e.x + e.y * e.y);
+  float d = texelFetch(g_depth, p, 0).r;
+  const ivec2 offsets[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
+  for (int i = 0; i < 4; ++i) {
+    ivec2 q = p + offsets[i];
+    if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
+    if (!stylc_contour_covered(q) || stylc_contour_jump(d, texelFetch(g_depth, q, 0).r)) continue;
+    vec4 cq = texelFetch(contour_flood, q / stride, 0);
+    if (!(cq.z > 0.5)) continue;
+    ivec2 a = ivec2(cq.xy) - ivec2(cp.xy);
+    if (float(a.x * a.x + a.y * a.y) > max(4.0, 2.25 * dp2)) return true;
+  }
+  return false;
+}
