@@ -1,9 +1,10 @@
 # Checks written from the docs alone, sharing no code with the compiler: the atlas against maps
 # computed from their definitions (exact_atlas_test.cpp), and stylrun's images against the style
-# evaluated from its file (style_reference_test.cpp). Both read the style with yaml-cpp and the
+# evaluated from its file (style_reference_test.cpp; the exact distances it reads are checked on
+# analytic G-buffers by distance_reference_test.cpp). Both read the style with yaml-cpp and the
 # images with OpenImageIO.
-add_library(stylc_independent STATIC exact_maps.cpp gbuffer_reference.cpp harness.cpp lic_reference.cpp noise_reference.cpp
-                                          style_reference.cpp)
+add_library(stylc_independent STATIC distance_reference.cpp exact_maps.cpp gbuffer_reference.cpp harness.cpp
+                                          lic_reference.cpp noise_reference.cpp style_reference.cpp)
 target_link_libraries(stylc_independent PUBLIC GTest::gtest yaml-cpp nlohmann_json::nlohmann_json PkgConfig::OIIO)
 target_compile_definitions(stylc_independent PUBLIC STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -14,7 +15,7 @@ add_dependencies(stylc_exact_atlas_tests stylc)
 gtest_discover_tests(stylc_exact_atlas_tests TEST_PREFIX "independent." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 if(STYLC_WITH_RUNTIME)
-  add_executable(stylc_style_reference_tests style_reference_test.cpp)
+  add_executable(stylc_style_reference_tests style_reference_test.cpp distance_reference_test.cpp)
   target_link_libraries(stylc_style_reference_tests PRIVATE stylc_independent GTest::gtest_main)
   target_compile_definitions(stylc_style_reference_tests PRIVATE STYLRUN_BINARY="$<TARGET_FILE:stylrun>")
   add_dependencies(stylc_style_reference_tests stylrun)

@@ -100,6 +100,17 @@ double blend(const std::string& mode, double cb, double cs) {
   return cs;  // normal
 }
 
+// Whether `e` reads the base parametrization `name`; the names of lights, maps and noises in
+// the arguments are not behaviors.
+bool reads(const Expr& e, const std::string& name) {
+  if (e.name == name) return true;
+  if (e.name == "diffuse" || e.name == "specular") return false;
+  const bool reference_args = e.name == "map" || e.name == "offset" || e.name == "texture";
+  for (size_t i = 0; i < (reference_args ? std::min<size_t>(1, e.args.size()) : e.args.size()); ++i)
+    if (reads(e.args[i], name)) return true;
+  return false;
+}
+
 }  // namespace
 
 std::optional<Expr> parse_behavior(const std::string& text, std::string& error) {
@@ -203,7 +214,23 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
     if (l["color_map"]) layer.color_map = l["color_map"].as<std::string>();
     if (l["blend"]) layer.blend = l["blend"].as<std::string>();
     if (l["opacity"]) layer.opacity = l["opacity"].as<double>();
+    if (l["extend"]) layer.extend = l["extend"].as<double>();
     r.layers_.push_back(layer);
+  }
+  // quality.distance_passes changes only how near the flood comes to these exact distances.
+  double widest = r.params_["contour_width"];
+  bool sculpt = false;
+  for (const Layer& l : r.layers_) {
+    r.draws_outside_ = r.draws_outside_ || l.extend > 0;
+    sculpt = sculpt || reads(l.behavior, "sculpt");
+    r.uses_distance_ =
+        r.uses_distance_ || l.extend > 0 || sculpt || reads(l.behavior, "contour") || reads(l.behavior, "outside");
+    widest = std::max(widest, l.extend);
+  }
+  r.reach_ = quality && quality["distance_max"] ? quality["distance_max"].as<double>() : sculpt ? 540 : widest;
+  if (r.uses_distance_ && knob("distance_resolution", "full") != "full") {
+    why = "quality.distance_resolution: half";
+    return std::nullopt;
   }
   return r;
 }
@@ -216,6 +243,7 @@ void StyleReference::set_frame(const GBufferImages& g, const Vec3& centre, doubl
   noise_images_.clear();
   expr_images_.clear();
   lic_images_.clear();
+  distance_ = uses_distance_ ? distance_frame(g) : DistanceFrame{};
 }
 
 StyleReference::Pixel StyleReference::pixel(int x, int y) const {
@@ -297,6 +325,9 @@ double StyleReference::eval(const Expr& e, const Pixel& px) const {
   if (e.name == "curvature") return 0.5 * (1 + std::tanh(param("curvature_scale") * s.kappa));
   if (e.name == "thickness")  // no back face drawn (an open mesh): thin
     return s.back_depth > 0 ? std::min(std::abs(s.depth - s.back_depth) / param("thickness_range"), 1.0) : 0.0;
+  if (e.name == "contour") return contour_at(distance_, px.x, px.y, param("contour_width"), reach_);
+  if (e.name == "outside") return px.outside;
+  if (e.name == "sculpt") return sculpt_at(distance_, px.x, px.y, reach_);
   if (e.name == "multiply") {
     double p = 1;
     for (const Expr& a : e.args) p *= eval(a, px);
@@ -319,29 +350,43 @@ double StyleReference::eval(const Expr& e, const Pixel& px) const {
 }
 
 Value StyleReference::shade(int x, int y) const {
-  const Pixel px = pixel(x, y);
   Value stack{0, 0, 0, 0};  // straight colour and alpha, from transparent black
-  for (const Layer& l : layers_) {
-    double value = eval(l.behavior, px);
-    if (!l.value_map.empty()) {
-      const Map& m = maps_.at(l.value_map);
-      value = lookup(m.texels, m.constant, value + map_bias_)[0];
+  if (draws_outside_ && !frame_->covered(x, y)) {
+    // Beyond the silhouette an extending layer reads everything at c(p), and outside there; a
+    // layer without extend, or farther than its extend, has alpha 0: it leaves the stack as is.
+    const NearestSite& c = distance_.c(x, y);
+    for (const Layer& l : layers_) {
+      if (!(l.extend > 0) || !within_extend(distance_, x, y, l.extend, reach_)) continue;
+      Pixel px = pixel(c.x, c.y);
+      px.outside = outside_at(distance_, x, y, l.extend, reach_);
+      composite(l, px, stack);
     }
-    Value src{value, value, value, 1};
-    if (!l.color_map.empty()) {
-      const Map& m = maps_.at(l.color_map);
-      src = lookup(m.texels, m.constant, value + map_bias_);
-    }
-    const double as = src[3] * l.opacity, ab = stack[3];
-    const double ao = as + ab * (1 - as);
-    Value out{0, 0, 0, ao};
-    for (int c = 0; c < 3; ++c) {
-      const double cm = (1 - ab) * src[c] + ab * blend(l.blend, stack[c], src[c]);
-      out[c] = ao > 0 ? (as * cm + (1 - as) * ab * stack[c]) / ao : 0;
-    }
-    stack = out;
+    return stack;
   }
+  const Pixel px = pixel(x, y);
+  for (const Layer& l : layers_) composite(l, px, stack);
   return stack;
+}
+
+void StyleReference::composite(const Layer& l, const Pixel& px, Value& stack) const {
+  double value = eval(l.behavior, px);
+  if (!l.value_map.empty()) {
+    const Map& m = maps_.at(l.value_map);
+    value = lookup(m.texels, m.constant, value + map_bias_)[0];
+  }
+  Value src{value, value, value, 1};
+  if (!l.color_map.empty()) {
+    const Map& m = maps_.at(l.color_map);
+    src = lookup(m.texels, m.constant, value + map_bias_);
+  }
+  const double as = src[3] * l.opacity, ab = stack[3];
+  const double ao = as + ab * (1 - as);
+  Value out{0, 0, 0, ao};
+  for (int c = 0; c < 3; ++c) {
+    const double cm = (1 - ab) * src[c] + ab * blend(l.blend, stack[c], src[c]);
+    out[c] = ao > 0 ? (as * cm + (1 - as) * ab * stack[c]) / ao : 0;
+  }
+  stack = out;
 }
 
 }  // namespace independent

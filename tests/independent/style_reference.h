@@ -8,10 +8,13 @@
 //
 // Covered: diffuse, specular, silhouette, curvature (its cross stencil, gbuffer_reference.h),
 // thickness, multiply (and *), screen, invert, map, solid noise (offset, texture, perturb;
-// noise_reference.h) and its line integral convolution (lic_reference.h), value and colour
-// maps, opacity, enabled, every blend mode. Not covered: curvature's other estimators and
-// stencils, quality.noise_subpixel: drop, quality.lic_field: half and quality.lic_resolution:
-// half: a style using one is reported as not covered.
+// noise_reference.h) and its line integral convolution (lic_reference.h), contour, outside and
+// sculpt with a layer's extend beyond the silhouette (exact distances, distance_reference.h: every
+// quality.distance_passes is measured against them), value and colour maps, opacity, enabled,
+// every blend mode. Not covered: curvature's other estimators and stencils,
+// quality.noise_subpixel: drop, quality.lic_field: half, quality.lic_resolution: half and, in a
+// style that reads the distances, quality.distance_resolution: half: a style using one is
+// reported as not covered.
 #include <array>
 #include <filesystem>
 #include <map>
@@ -19,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "distance_reference.h"
 #include "exact_maps.h"
 #include "gbuffer_reference.h"
 #include "lic_reference.h"
@@ -52,8 +56,11 @@ class StyleReference {
   // parameter: at a hard step of a map, a parameter that float32 and double compute an ulp
   // apart takes either side's colour, and both are right; evaluating at +-1e-4 brackets that.
   void set_frame(const GBufferImages& g, const Vec3& centre, double radius, double map_bias = 0);
-  // Straight RGBA at covered pixel (x, y) of the frame (perspective view).
+  // Straight RGBA at covered pixel (x, y) of the frame (perspective view); for a style that
+  // draws_outside(), at any pixel: outside the object what its extending layers leave there.
   Value shade(int x, int y) const;
+  // Whether a layer has `extend`: then the uncovered pixels are part of the image too.
+  bool draws_outside() const { return draws_outside_; }
   // The value of `params.<name>` as read (its documented default when unset); std::out_of_range
   // naming it for a param docs/style-format.md does not list.
   double param(const std::string& name) const;
@@ -67,6 +74,7 @@ class StyleReference {
     Expr behavior;  // with its perturbations folded in as offset() and texture()
     std::string value_map, color_map, blend = "normal";
     double opacity = 1;
+    double extend = 0;  // 0: on the object only
   };
   struct Noise {
     NoiseDef def;
@@ -76,9 +84,12 @@ class StyleReference {
     int x, y;
     Surface s;
     Vec3 n, v;  // unit normal and view vector
+    double outside = 0;  // D(p, c(p)) / extend where an extending layer is drawn beyond the object
   };
   Pixel pixel(int x, int y) const;
   double eval(const Expr& e, const Pixel& p) const;
+  // The documented source-over of layer `l`, read at `p`, onto `stack`.
+  void composite(const Layer& l, const Pixel& p, Value& stack) const;
   // d_N at the pixel: the noise, or its convolution along the gradient of `guide` (the
   // expression it perturbs). Images are computed once per frame, when first needed.
   double noise_value(const std::string& name, const Expr& guide, const Pixel& p) const;
@@ -88,9 +99,13 @@ class StyleReference {
   std::map<std::string, Noise> noises_;
   std::vector<Layer> layers_;
   // docs/style-format.md's params with their defaults: load() throws on any other key.
-  std::map<std::string, double> params_ = {{"curvature_scale", 1}, {"thickness_range", 1}};
+  std::map<std::string, double> params_ = {{"curvature_scale", 1}, {"thickness_range", 1}, {"contour_width", 8}};
   int curvature_width_ = 1;
   bool uses_curvature_ = false;  // kappa is computed only for a style that reads it
+  bool uses_distance_ = false, draws_outside_ = false;  // the distances only for a style that reads them
+  // quality.distance_max or its default, pixels at 1080 lines
+  double reach_ = 0;
+  DistanceFrame distance_;
   const GBufferImages* frame_ = nullptr;
   Vec3 centre_{0, 0, 0};
   double radius_ = 1, map_bias_ = 0;

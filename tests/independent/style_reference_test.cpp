@@ -46,6 +46,8 @@ Agreement compare(const fs::path& style, const std::string& mesh, const fs::path
   const Image out = read_image(dir / "out.exr");
   EXPECT_TRUE(g.normal.width == out.width && g.view_position.width == out.width && out.width == 160) << style;
   if (g.normal.width != out.width || g.view_position.width != out.width) return a;
+  // A style with an extending layer draws beyond the object: every pixel is compared then.
+  const bool everywhere = reference->draws_outside();
   // The reference plain and with its map lookups moved by -+1e-4: a pixel is within the
   // tolerance of the range the three span (style_reference.h, set_frame).
   const auto& object = view["object"];
@@ -56,7 +58,7 @@ Agreement compare(const fs::path& style, const std::string& mesh, const fs::path
     size_t i = 0;
     for (int y = 0; y < out.height; ++y)
       for (int x = 0; x < out.width; ++x, ++i) {
-        if (!g.covered(x, y)) continue;
+        if (!everywhere && !g.covered(x, y)) continue;
         const Value v = reference->shade(x, y);
         if (bias == 0) low[i] = high[i] = v;
         for (int c = 0; c < 4; ++c) low[i][c] = std::min(low[i][c], v[c]), high[i][c] = std::max(high[i][c], v[c]);
@@ -65,7 +67,7 @@ Agreement compare(const fs::path& style, const std::string& mesh, const fs::path
   size_t i = 0;
   for (int y = 0; y < out.height; ++y)
     for (int x = 0; x < out.width; ++x, ++i) {
-      if (!g.covered(x, y)) continue;
+      if (!everywhere && !g.covered(x, y)) continue;
       const float* got = out.at(x, y);
       double e = 0;
       for (int c = 0; c < 4; ++c) e = std::max({e, low[i][c] - got[c], got[c] - high[i][c]});
