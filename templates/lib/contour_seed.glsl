@@ -23,14 +23,16 @@ bool stylc_contour_pixel(ivec2 p, ivec2 size) {
   return false;
 }
 
-// A centre-line pixel: a neighbour on the same surface whose nearest contour pixel is more than
-// max(2, 1.5 d) from this one's, d this pixel's distance to its own.
+// A centre-line pixel: a neighbour on the same surface that sees its nearest contour pixel from a
+// direction more than 100 degrees away from this one's.
+const float STYLC_CENTRE_COS = -0.173648178;  // cos(100 degrees)
 bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride) {
   if (!stylc_contour_covered(p)) return false;
   vec4 cp = texelFetch(contour_flood, p / stride, 0);
   if (!(cp.z > 0.5)) return false;
-  ivec2 e = ivec2(cp.xy) - p;
-  float dp2 = float(e.x * e.x + e.y * e.y);
+  ivec2 a = ivec2(cp.xy) - p;
+  float a2 = float(a.x * a.x + a.y * a.y);
+  if (!(a2 > 0.0)) return false;
   float d = texelFetch(g_depth, p, 0).r;
   const ivec2 offsets[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
   for (int i = 0; i < 4; ++i) {
@@ -39,8 +41,9 @@ bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride
     if (!stylc_contour_covered(q) || stylc_contour_jump(d, texelFetch(g_depth, q, 0).r)) continue;
     vec4 cq = texelFetch(contour_flood, q / stride, 0);
     if (!(cq.z > 0.5)) continue;
-    ivec2 a = ivec2(cq.xy) - ivec2(cp.xy);
-    if (float(a.x * a.x + a.y * a.y) > max(4.0, 2.25 * dp2)) return true;
+    ivec2 b = ivec2(cq.xy) - q;
+    float b2 = float(b.x * b.x + b.y * b.y);
+    if (b2 > 0.0 && float(a.x * b.x + a.y * b.y) < STYLC_CENTRE_COS * sqrt(a2 * b2)) return true;
   }
   return false;
 }

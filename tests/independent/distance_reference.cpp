@@ -111,23 +111,23 @@ std::vector<uint8_t> contour_pixels(const GBufferImages& g) {
 std::vector<uint8_t> centre_line_pixels(const GBufferImages& g, const std::vector<NearestSite>& to_contour) {
   const int w = g.normal.width, h = g.normal.height;
   std::vector<uint8_t> centre(static_cast<size_t>(w) * h, 0);
-  const auto squared = [](int ax, int ay, int bx, int by) {
-    return static_cast<int64_t>(ax - bx) * (ax - bx) + static_cast<int64_t>(ay - by) * (ay - by);
-  };
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const NearestSite& cp = to_contour[at(w, x, y)];
       if (!g.covered(x, y) || !cp.found()) continue;
-      const int64_t dp2 = squared(x, y, cp.x, cp.y);
+      // a = c(p) - p and b = c(q) - q more than 100 degrees apart (docs/style-format.md).
+      const double ax = cp.x - x, ay = cp.y - y;
+      if (ax == 0 && ay == 0) continue;
       const double dp = depth_at(g, x, y);
       for (const auto& [sx, sy] : kNeighbours) {
         const int qx = x + sx, qy = y + sy;
         if (qx < 0 || qy < 0 || qx >= w || qy >= h || !g.covered(qx, qy) || jump(dp, depth_at(g, qx, qy))) continue;
         const NearestSite& cq = to_contour[at(w, qx, qy)];
         if (!cq.found()) continue;
-        // |c(p) - c(q)| > max(2, 1.5 d_p), squared in integers: exact.
-        const int64_t chord2 = squared(cp.x, cp.y, cq.x, cq.y);
-        if (chord2 > 4 && 4 * chord2 > 9 * dp2) centre[at(w, x, y)] = 1;
+        const double bx = cq.x - qx, by = cq.y - qy;
+        if (bx == 0 && by == 0) continue;
+        if (ax * bx + ay * by < std::cos(100 * std::acos(-1.0) / 180) * std::hypot(ax, ay) * std::hypot(bx, by))
+          centre[at(w, x, y)] = 1;
       }
     }
   return centre;

@@ -153,14 +153,17 @@ TEST(DistanceReference, ContourOfADiscIsTheDistanceToItsCircle) {
     }
   EXPECT_GT(inside, 3000);
   EXPECT_GT(saturated, 100);
-  // The disc's centre line is its centre and, by the rule as written, pixels hugging the contour
-  // where it is slanted (c(p) and c(q) are sqrt(5) apart on a staircase, more than max(2, 1.5)):
-  // nothing in between.
+  // The disc's centre line is its centre alone (no pixel hugging a slanted, staircase contour),
+  // so sculpt is about d / r across it.
+  int off = 0, covered = 0;
   for (int y = 0; y < disc.h; ++y)
-    for (int x = 0; x < disc.w; ++x)
-      if (f.centre_line[static_cast<size_t>(y) * disc.w + x] && disc.rho(x, y) > 2) {
-        EXPECT_LT(f.c(x, y).distance, 1.5) << x << "," << y;
-      }
+    for (int x = 0; x < disc.w; ++x) {
+      if (f.centre_line[static_cast<size_t>(y) * disc.w + x]) EXPECT_LE(disc.rho(x, y), 2) << x << "," << y;
+      if (disc.rho(x, y) > disc.r) continue;
+      ++covered;
+      off += std::abs(sculpt_at(f, x, y, 540) - (disc.r - disc.rho(x, y)) / disc.r) > 0.1;
+    }
+  EXPECT_LT(off, covered / 100) << off << " of " << covered << " pixels more than 0.1 off d / r";
   EXPECT_EQ(sculpt_at(f, 60, 54, 540), 1);
 }
 
@@ -199,26 +202,24 @@ TEST(DistanceReference, SculptIsLinearAcrossAStripOfConstantWidth) {
     }
 }
 
-// An L of arms 2w + 1 wide. docs/style-format.md says the centre-line rule drops the branch a
-// corner grows (the bisector of a convex 90-degree corner, where the two nearest contour points
-// are 90 degrees apart). As written it does not near the corner: beside the diagonal, q's nearest
-// contour pixel is a pixel farther along, and |c(p) - c(q)| = |(a + 1, a)| beats 1.5 a up to a =
-// 8, |(a + 1, a + 1)| beats 1.5 a up to a = 16. So the branch is kept up to 16 pixels from both
-// edges, whatever the part's width (docs/independent-checks.md). This pins the rule as written.
-TEST(DistanceReference, ACornersBranchIsKeptOnlyWithin16PixelsOfItsEdges) {
+// An L of arms 2w + 1 wide. The centre-line rule drops the branch a convex 90-degree corner grows
+// (its bisector, where the directions to the two nearest contour points are 90 degrees apart,
+// under the rule's 100), whatever the part's width, and keeps each arm's axis. (A rule on the
+// distance between the two contour pixels, |c(p) - c(q)| > max(2, 1.5 d), kept the branch up to 16
+// pixels from both edges: docs/independent-checks.md.)
+TEST(DistanceReference, ACornersBranchIsDropped) {
   for (int hw : {8, 20, 40}) {
     const int t = 2 * hw + 1, x0 = 2, y0 = 2, w = x0 + t + 3 * hw, h = w;
     const auto g = frame(w, h, [&](int x, int y) { return x >= x0 && y >= y0 && (x < x0 + t || y < y0 + t); });
     const DistanceFrame f = distance_frame(g);
-    double farthest = 0;
-    int arm = 0;
+    int near_corner = 0, arm = 0;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         if (!f.centre_line[static_cast<size_t>(y) * w + x]) continue;
-        if (x - x0 < hw - 1 && y - y0 < hw - 1) farthest = std::max(farthest, f.c(x, y).distance);  // toward the corner
+        near_corner += x - x0 < hw - 1 && y - y0 < hw - 1;  // toward the corner
         arm += y == y0 + hw && x > x0 + t + hw / 2;
       }
-    EXPECT_EQ(farthest, std::min(16, hw - 2)) << hw;
+    EXPECT_EQ(near_corner, 0) << hw;
     EXPECT_EQ(arm, w - 1 - (x0 + t + hw / 2)) << "the arm's centre line, to the image border: " << hw;
   }
 }

@@ -15,6 +15,7 @@ namespace stylc {
 constexpr float kContourDepthJump = 0.05f;  // relative depth jump that makes an occluding contour
 constexpr int kDistanceMaxLines = 4320;     // the floods reach quality.distance_max up to this height
 constexpr double kSculptReach = 540;        // quality.distance_max's default with sculpt
+constexpr float kCentreCos = -0.173648178f;  // cos(100 degrees): the centre-line test's angle
 
 // The G-buffer the seed passes read: width * height, row-major, row 0 at the top.
 struct DistanceGBuffer {
@@ -61,9 +62,9 @@ bool is_centre_pixel(const DistanceGBuffer& g, const FloodImage& contour, int x,
 FloodImage centre_seeds(const DistanceGBuffer& g, const FloodImage& contour, int stride);
 
 // Pixel (x, y)'s distance, in pixels at 1080 lines of an image `height` tall, to the seed the
-// flood holds for it (texel (x, y) / stride), or kFar when it holds none.
+// flood holds for it (texel (x, y) / stride), or kFar when it holds none or one beyond `reach`.
 constexpr float kFar = 1e30f;
-float seed_distance(const FloodImage& f, int x, int y, int height);
+float seed_distance(const FloodImage& f, int x, int y, int height, double reach);
 // The values the style pass computes from the distances (templates/lib/contour.glsl).
 float contour_value(float contour_distance, float width);
 float outside_value(float outside_distance, float extend);

@@ -125,15 +125,18 @@ bool is_centre_pixel(const DistanceGBuffer& g, const FloodImage& contour, int x,
   if (!covered(g, x, y)) return false;
   const size_t tp = at(x / contour.stride, y / contour.stride, contour.width);
   if (contour.x[tp] < 0) return false;
-  const float dp2 = static_cast<float>(squared(contour.x[tp] - x, contour.y[tp] - y));
+  const int ax = contour.x[tp] - x, ay = contour.y[tp] - y;
+  const float a2 = static_cast<float>(ax * ax + ay * ay);
+  if (!(a2 > 0.0f)) return false;
   const float d = g.depth[at(x, y, g.width)];
   for (const auto& o : kNeighbours) {
     const int qx = x + o[0], qy = y + o[1];
     if (!inside(qx, qy, g.width, g.height) || !covered(g, qx, qy) || depth_jump(d, g.depth[at(qx, qy, g.width)])) continue;
     const size_t tq = at(qx / contour.stride, qy / contour.stride, contour.width);
     if (contour.x[tq] < 0) continue;
-    const float apart2 = static_cast<float>(squared(contour.x[tq] - contour.x[tp], contour.y[tq] - contour.y[tp]));
-    if (apart2 > std::max(4.0f, 2.25f * dp2)) return true;
+    const int bx = contour.x[tq] - qx, by = contour.y[tq] - qy;
+    const float b2 = static_cast<float>(bx * bx + by * by);
+    if (b2 > 0.0f && static_cast<float>(ax * bx + ay * by) < kCentreCos * std::sqrt(a2 * b2)) return true;
   }
   return false;
 }
@@ -142,11 +145,12 @@ FloodImage centre_seeds(const DistanceGBuffer& g, const FloodImage& contour, int
   return seeds(g, stride, [&](int x, int y) { return is_centre_pixel(g, contour, x, y); });
 }
 
-float seed_distance(const FloodImage& f, int x, int y, int height) {
+float seed_distance(const FloodImage& f, int x, int y, int height, double reach) {
   const size_t t = at(x / f.stride, y / f.stride, f.width);
   if (f.x[t] < 0) return kFar;
   const float dx = static_cast<float>(f.x[t] - x), dy = static_cast<float>(f.y[t] - y);
-  return std::sqrt(dx * dx + dy * dy) * 1080.0f / static_cast<float>(height);
+  const float d = std::sqrt(dx * dx + dy * dy) * 1080.0f / static_cast<float>(height);
+  return d <= static_cast<float>(reach) ? d : kFar;
 }
 
 float contour_value(float contour_distance, float width) { return std::min(contour_distance / width, 1.0f); }

@@ -199,7 +199,8 @@ class Writer {
     if (distance.contour) lines.push_back(tpl("forward_size", {}));
     else if (binds("gbuffer:normal")) lines.push_back(tpl("input_size", {}));
     if (distance.contour) {
-      const std::map<std::string, std::string> values{{"flood_px", flood_px()}};
+      const std::map<std::string, std::string> values{{"flood_px", flood_px()},
+                                                      {"reach", glsl_float(distance.settings.reach)}};
       lines.push_back(tpl("input_contour", values));
       if (distance.centre) lines.push_back(tpl("input_centre", values));
       functions_.insert("contour");
@@ -302,6 +303,7 @@ class Writer {
     if (distance) functions_.insert("contour");
     const std::map<std::string, std::string> values{{"clear", clear},
                                                     {"flood_px", flood_px()},
+                                                    {"reach", glsl_float(in_.module.passes.distance.settings.reach)},
                                                     {"extend", glsl_float(widest_extend(in_.module))}};
     std::string out;
     for (const auto& l : lines)
