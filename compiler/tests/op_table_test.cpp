@@ -27,11 +27,12 @@ TEST(OpTable, EveryParametrizationHasItsSnippetAndIsAcceptedByTheResolver) {
     EXPECT_NO_THROW(templates.node(i->snippet)) << i->name;
     EXPECT_NO_THROW(templates.functions({i->snippet}, snippet_choices(Quality{}), snippet_values(Quality{}))) << i->name;
     // Named bare in a behavior, it resolves, lowers to its op and compiles.
-    CompileResult r = compile_text(style_with(i->name));
+    // `outside` is the distance beyond the silhouette: only in a layer drawn there.
+    CompileResult r = compile_text(style_with(i->name, i->op == ir::Op::Outside ? "    extend: 8\n" : ""));
     ASSERT_TRUE(r.ok) << i->name << "\n" << r.diagnostics_text;
     EXPECT_EQ(r.module.nodes[r.module.layers[0].behavior].op, i->op);
   }
-  EXPECT_EQ(count, 5);
+  EXPECT_EQ(count, 8);
 }
 
 TEST(OpTable, TheParamsOperationsReadAreTheModulesUniforms) {

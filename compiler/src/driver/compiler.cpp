@@ -267,7 +267,7 @@ bool run_pipeline(const CompileOptions& o, CompileResult& r) {
   m.passes = partition(m, analyze(m), diags);
   if (diags.has_errors()) return false;
   if (o.mode == ShadingMode::Forward) {
-    check_forward(m, diags);
+    check_forward(m, target.material_only() ? "--target " + std::string(target.name()) : "--mode forward", diags);
     if (diags.has_errors()) return false;
   }
   if (o.mode == ShadingMode::Forward && (!o.prepasses || target.material_only())) {

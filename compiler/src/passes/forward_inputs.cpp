@@ -20,11 +20,14 @@ std::set<GBuffer> material_images(const ir::Module& m, const Requirements& style
   return images;
 }
 
-void check_forward(const ir::Module& m, Diagnostics& diags) {
+void check_forward(const ir::Module& m, const std::string& ruled_out_by, Diagnostics& diags) {
   for (const ir::Layer& l : m.layers)
-    if (l.extend > 0)
-      diags.error(l.span, "layer '" + l.name + "' is drawn beyond the silhouette ('extend'), which a forward material, drawn "
-                                             "with the mesh, does not reach: compile it deferred (without --forward)");
+    if (l.extend > 0) {
+      auto& d = diags.error(l.span, "layer '" + l.name + "' is drawn beyond the silhouette ('extend'), where a forward "
+                                                         "material, drawn with the mesh, does not reach, which " +
+                                        ruled_out_by + " rules out");
+      Diagnostics::note(d, l.span, "compile the style deferred (--mode deferred, the default) to draw it there");
+    }
 }
 
 void check_without_prepasses(const ir::Module& m, const std::string& ruled_out_by, Diagnostics& diags) {

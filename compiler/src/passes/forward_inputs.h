@@ -19,7 +19,7 @@ std::set<GBuffer> material_images(const ir::Module& m, const Requirements& style
 // is a located error naming the layer and saying which input needs it, with the approximation
 // where one exists. `ruled_out_by` ends each message ("--no-prepass", "a Godot spatial shader").
 // Forward mode: a layer with `extend` is a located error (the material covers the mesh only).
-void check_forward(const ir::Module& m, Diagnostics& diags);
+void check_forward(const ir::Module& m, const std::string& ruled_out_by, Diagnostics& diags);
 void check_without_prepasses(const ir::Module& m, const std::string& ruled_out_by, Diagnostics& diags);
 
 }  // namespace stylc
