@@ -14,6 +14,6 @@ for style in styles/*.yaml tests/golden/good/spec_example.yaml; do
   images+=("docs/images/$name.png")
 done
 # Opaque RGB: an empty cell of the grid is then dark, not transparent.
-oiiotool "${images[@]}" --mosaic 10x2 --ch R,G,B -o docs/images/styles.png
+oiiotool "${images[@]}" --mosaic 11x2 --ch R,G,B -o docs/images/styles.png
 rm -f "${images[@]}"
 echo "docs/images/styles.png"
