@@ -17,3 +17,16 @@ done
 oiiotool "${images[@]}" --mosaic 11x2 --ch R,G,B -o docs/images/styles.png
 rm -f "${images[@]}"
 echo "docs/images/styles.png"
+# The distance parametrizations (RR-9225 sec. 10.1) on a shared mesh: ink outlines of constant
+# width, a glow beyond the silhouette, Hogarth's sculptural light.
+mesh=../shared/meshes/suzanne.gltf
+[ -f "$mesh" ] || mesh=builtin:knot
+distances=()
+for name in ink-outline glow sculptural-light; do
+  "$BUILD/bin/stylrun" "styles/$name.yaml" --mesh "$mesh" --size 320x320 --camera 30,15 --background '#26262e' \
+    -o "docs/images/distance-$name.png"
+  distances+=("docs/images/distance-$name.png")
+done
+oiiotool "${distances[@]}" --mosaic 3x1 --ch R,G,B -o docs/images/distances.png
+rm -f "${distances[@]}"
+echo "docs/images/distances.png"

@@ -7,8 +7,8 @@ lights:
   key: { azimuth: 35, elevation: 40 }
 
 params:
-  # contour = 1 at 6 pixels (at 1080 lines) from the nearest contour.
-  contour_width: 6
+  # contour = 1 at 12 pixels (at 1080 lines) from the nearest contour.
+  contour_width: 12
 
 maps:
   tones:
@@ -17,7 +17,7 @@ maps:
       - { tool: flat, range: [0.50, 0.78], value: "#c97f6a" }
       - { tool: flat, range: [0.78, 0.93], value: "#efb48c" }
       - { tool: flat, range: [0.93, 1.00], value: "#fde2c4" }
-  # Opaque ink within 3 pixels of a contour (contour < 0.5), a one-pixel ramp after it.
+  # Opaque ink within 5 pixels (at 1080 lines) of a contour, a 2-pixel ramp after it.
   ink:
     stops: [[0.0, "#1b1420ff"], [0.42, "#1b1420ff"], [0.58, "#1b142000"], [1.0, "#1b142000"]]
 

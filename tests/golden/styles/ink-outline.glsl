@@ -63,7 +63,7 @@ vec3 stylc_safe_normalize(vec3 v, vec3 fallback) {
 void main() {
   ivec2 px = ivec2(gl_FragCoord.xy);
   ivec2 size = textureSize(g_normal, 0);
-  vec4 contour_seed = texelFetch(g_contour, px, 0); float contour_d = stylc_seed_distance(contour_seed, px, size, 6.0);
+  vec4 contour_seed = texelFetch(g_contour, px, 0); float contour_d = stylc_seed_distance(contour_seed, px, size, 12.0);
   vec4 normal_px = texelFetch(g_normal, px, 0);
   if (!(normal_px.a > 0.5)) { out_color = vec4(0.0); return; }
   vec3 n = stylc_safe_normalize(normal_px.xyz, vec3(0.0, 0.0, 1.0));
