@@ -37,8 +37,8 @@
 @input_coverage: if (!(normal_px.a > 0.5)) { {{clear}} return; }
 // The distance passes' floods (templates/lib/contour.glsl), read before the G-buffer: beyond the
 // silhouette, within the widest extend, the pixel takes its nearest contour pixel's G-buffer.
-@input_contour: vec4 contour_seed = texelFetch(g_contour, {{flood_px}}, 0); float contour_d = stylc_seed_distance(contour_seed, px, size, {{reach}});
-@input_centre: float centre_d = stylc_seed_distance(texelFetch(g_centre, {{flood_px}}, 0), px, size, {{reach}});
+@input_contour: vec4 contour_seed = {{contour_read}}; float contour_d = stylc_seed_distance(contour_seed, px, size, {{reach}});
+@input_centre: float centre_d = stylc_seed_distance({{centre_read}}, px, size, {{reach}});
 @input_extend: float outside_d = 0.0; if (!(normal_px.a > 0.5) && contour_d <= {{extend}}) { outside_d = contour_d; contour_d = 0.0; px = ivec2(contour_seed.xy); normal_px = texelFetch(g_normal, px, 0); }
 // A forward material's image height (for distances in pixels at 1080 lines) is a uniform.
 @forward_size: ivec2 size = ivec2(u.viewport.xy);

@@ -1,3 +1,4 @@
+// requires: contour
 // The seeds of the distance passes (docs/style-format.md, "Distance to contours"; the CPU twin
 // is compiler/src/distance/jump_flood.cpp). Reads g_normal (coverage) and g_depth.
 const float STYLC_CONTOUR_DEPTH_JUMP = 0.05;
@@ -28,7 +29,7 @@ bool stylc_contour_pixel(ivec2 p, ivec2 size) {
 const float STYLC_CENTRE_COS = -0.173648178;  // cos(100 degrees)
 bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride) {
   if (!stylc_contour_covered(p)) return false;
-  vec4 cp = texelFetch(contour_flood, p / stride, 0);
+  vec4 cp = stylc_flood_seed(contour_flood, p, stride);
   if (!(cp.z > 0.5)) return false;
   ivec2 a = ivec2(cp.xy) - p;
   float a2 = float(a.x * a.x + a.y * a.y);
@@ -39,7 +40,7 @@ bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride
     ivec2 q = p + offsets[i];
     if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
     if (!stylc_contour_covered(q) || stylc_contour_jump(d, texelFetch(g_depth, q, 0).r)) continue;
-    vec4 cq = texelFetch(contour_flood, q / stride, 0);
+    vec4 cq = stylc_flood_seed(contour_flood, q, stride);
     if (!(cq.z > 0.5)) continue;
     ivec2 b = ivec2(cq.xy) - q;
     float b2 = float(b.x * b.x + b.y * b.y);

@@ -61,8 +61,12 @@ FloodImage jump_flood(FloodImage seeds, const DistanceSettings& s);
 bool is_centre_pixel(const DistanceGBuffer& g, const FloodImage& contour, int x, int y);
 FloodImage centre_seeds(const DistanceGBuffer& g, const FloodImage& contour, int stride);
 
-// Pixel (x, y)'s distance, in pixels at 1080 lines of an image `height` tall, to the seed the
-// flood holds for it (texel (x, y) / stride), or kFar when it holds none or one beyond `reach`.
+// The seed a flood gives pixel (x, y): its texel at full resolution; at half resolution the
+// nearest to it of the seeds of the 3x3 texels around (x, y) / 2 (the first strictly nearest,
+// rows going down). False where there is none.
+bool flood_seed(const FloodImage& f, int x, int y, int& sx, int& sy);
+// Pixel (x, y)'s distance, in pixels at 1080 lines of an image `height` tall, to its flood seed,
+// or kFar when there is none or it is beyond `reach`.
 constexpr float kFar = 1e30f;
 float seed_distance(const FloodImage& f, int x, int y, int height, double reach);
 // The values the style pass computes from the distances (templates/lib/contour.glsl).

@@ -121,20 +121,46 @@ FloodImage jump_flood(FloodImage seeds, const DistanceSettings& s) {
   return seeds;
 }
 
+bool flood_seed(const FloodImage& f, int x, int y, int& sx, int& sy) {
+  sx = sy = -1;
+  if (f.stride == 1) {
+    const size_t t = at(x, y, f.width);
+    sx = f.x[t];
+    sy = f.y[t];
+    return sx >= 0;
+  }
+  int64_t best = INT64_MAX;
+  const int tx = x / 2, ty = y / 2;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int qx = tx + dx, qy = ty + dy;
+      if (!inside(qx, qy, f.width, f.height)) continue;
+      const size_t q = at(qx, qy, f.width);
+      if (f.x[q] < 0) continue;
+      const int64_t d2 = squared(f.x[q] - x, f.y[q] - y);
+      if (d2 < best) {
+        best = d2;
+        sx = f.x[q];
+        sy = f.y[q];
+      }
+    }
+  return sx >= 0;
+}
+
 bool is_centre_pixel(const DistanceGBuffer& g, const FloodImage& contour, int x, int y) {
   if (!covered(g, x, y)) return false;
-  const size_t tp = at(x / contour.stride, y / contour.stride, contour.width);
-  if (contour.x[tp] < 0) return false;
-  const int ax = contour.x[tp] - x, ay = contour.y[tp] - y;
+  int cpx, cpy;
+  if (!flood_seed(contour, x, y, cpx, cpy)) return false;
+  const int ax = cpx - x, ay = cpy - y;
   const float a2 = static_cast<float>(ax * ax + ay * ay);
   if (!(a2 > 0.0f)) return false;
   const float d = g.depth[at(x, y, g.width)];
   for (const auto& o : kNeighbours) {
     const int qx = x + o[0], qy = y + o[1];
     if (!inside(qx, qy, g.width, g.height) || !covered(g, qx, qy) || depth_jump(d, g.depth[at(qx, qy, g.width)])) continue;
-    const size_t tq = at(qx / contour.stride, qy / contour.stride, contour.width);
-    if (contour.x[tq] < 0) continue;
-    const int bx = contour.x[tq] - qx, by = contour.y[tq] - qy;
+    int cqx, cqy;
+    if (!flood_seed(contour, qx, qy, cqx, cqy)) continue;
+    const int bx = cqx - qx, by = cqy - qy;
     const float b2 = static_cast<float>(bx * bx + by * by);
     if (b2 > 0.0f && static_cast<float>(ax * bx + ay * by) < kCentreCos * std::sqrt(a2 * b2)) return true;
   }
@@ -146,9 +172,9 @@ FloodImage centre_seeds(const DistanceGBuffer& g, const FloodImage& contour, int
 }
 
 float seed_distance(const FloodImage& f, int x, int y, int height, double reach) {
-  const size_t t = at(x / f.stride, y / f.stride, f.width);
-  if (f.x[t] < 0) return kFar;
-  const float dx = static_cast<float>(f.x[t] - x), dy = static_cast<float>(f.y[t] - y);
+  int sx, sy;
+  if (!flood_seed(f, x, y, sx, sy)) return kFar;
+  const float dx = static_cast<float>(sx - x), dy = static_cast<float>(sy - y);
   const float d = std::sqrt(dx * dx + dy * dy) * 1080.0f / static_cast<float>(height);
   return d <= static_cast<float>(reach) ? d : kFar;
 }

@@ -199,7 +199,8 @@ class Writer {
     if (distance.contour) lines.push_back(tpl("forward_size", {}));
     else if (binds("gbuffer:normal")) lines.push_back(tpl("input_size", {}));
     if (distance.contour) {
-      const std::map<std::string, std::string> values{{"flood_px", flood_px()},
+      const std::map<std::string, std::string> values{{"contour_read", flood_read("g_contour")},
+                                                      {"centre_read", flood_read("g_centre")},
                                                       {"reach", glsl_float(distance.settings.reach)}};
       lines.push_back(tpl("input_contour", values));
       if (distance.centre) lines.push_back(tpl("input_centre", values));
@@ -302,7 +303,8 @@ class Writer {
     if (needs_n) functions_.insert("safe_normalize");
     if (distance) functions_.insert("contour");
     const std::map<std::string, std::string> values{{"clear", clear},
-                                                    {"flood_px", flood_px()},
+                                                    {"contour_read", flood_read("g_contour")},
+                                                    {"centre_read", flood_read("g_centre")},
                                                     {"reach", glsl_float(in_.module.passes.distance.settings.reach)},
                                                     {"extend", glsl_float(widest_extend(in_.module))}};
     std::string out;
@@ -444,8 +446,11 @@ class Writer {
     return true;
   }
 
-  // The flood texel of pixel px (half resolution: px / 2).
-  std::string flood_px() const { return in_.module.passes.distance.settings.stride == 2 ? "px / 2" : "px"; }
+  // A flood's seed for pixel px: its texel, or at half resolution the nearest of the 3x3 around px / 2.
+  std::string flood_read(const std::string& image) const {
+    if (in_.module.passes.distance.settings.stride == 1) return "texelFetch(" + image + ", px, 0)";
+    return "stylc_flood_seed_half(" + image + ", px)";
+  }
 
   // A layer drawn beyond the silhouette (deferred only: forward refuses extend).
   bool extends() const { return !in_.forward && widest_extend(in_.module) > 0; }
