@@ -3,6 +3,7 @@
 #include <map>
 #include <stdexcept>
 #include <sstream>
+#include <string_view>
 
 #include "reference_evaluator.h"
 #include "stylfit/scene.h"
@@ -23,6 +24,8 @@ const ParamCandidates kParamCandidates[] = {
     // near 1 (docs/style-format.md, "Scale of kappa").
     {"curvature_scale", "curvature", {0.05, 0.2, 1.0}, false},
     {"thickness_range", "thickness", {1.0, 2.0}, true},
+    // Pixels at 1080 lines: a hairline, the paper's ink outline and a broad one.
+    {"contour_width", "contour", {2.0, 6.0, 16.0}, false},
 };
 // A style has at most 64 layers.
 constexpr size_t kBatch = 60;
@@ -41,6 +44,14 @@ const ParamCandidates& candidates_for(size_t param) {
                               "' (fit/src/candidates.cpp, kParamCandidates)");
 }
 
+// A param's reader that ops_not_candidates() lists (not yet evaluable: see there) still has its
+// values, so the set knows every row of the table, but no candidate reads it.
+bool not_a_candidate(const char* behavior) {
+  for (const NotACandidate& n : ops_not_candidates())
+    if (std::string_view(n.op) == behavior) return true;
+  return false;
+}
+
 }  // namespace
 
 CandidateSet make_candidates(const std::vector<std::string>& lights, double object_radius, bool products) {
@@ -55,6 +66,7 @@ CandidateSet make_candidates(const std::vector<std::string>& lights, double obje
     const ParamCandidates& c = candidates_for(p);
     for (size_t i = 0; i < c.values.size(); ++i) {
       set.param_values[p].push_back(c.values[i] * (c.in_object_radii ? object_radius : 1.0));
+      if (not_a_candidate(c.behavior)) continue;
       Base b{c.behavior, c.behavior};
       b.params[p] = static_cast<int>(i);
       bases.push_back(b);
@@ -131,6 +143,13 @@ const std::vector<NotACandidate>& ops_not_candidates() {
       {"noise", "a painted example's texture is not a function of the G-buffer the fit could solve for"},
       {"offset", "it jitters with a noise, which the fit does not infer (see noise)"},
       {"lic", "it smears a noise, which the fit does not infer (see noise)"},
+      {"outside", "0 on the object, the only pixels the fit reads (the painted, covered ones: fit.cpp), and allowed "
+                  "only in a layer with extend, which the fit does not write"},
+      // For now: the candidates are evaluated by the CPU reference (evaluate_candidates), which
+      // has no formula for these yet (runtime/reference/reference_evaluator.cpp throws). When it
+      // has, remove them here: contour then becomes a candidate at each contour_width value.
+      {"contour", "not yet: the CPU reference that evaluates the candidates has no formula for it"},
+      {"sculpt", "not yet: the CPU reference that evaluates the candidates has no formula for it"},
   };
   return list;
 }

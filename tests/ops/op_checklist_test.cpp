@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "analytic_gbuffer.h"
 #include "op_spellings.h"
@@ -47,8 +48,13 @@ const OpSpelling* spelling_of(const std::string& op) {
 }
 
 std::string style_of(const OpSpelling& s) {
-  return std::string("stylc: 1\n") + s.defs + "layers:\n  - behavior: \"" + s.behavior + "\"\n";
+  std::string yaml = std::string("stylc: 1\n") + s.defs + "layers:\n  - behavior: \"" + s.behavior + "\"\n";
+  if (*s.layer_keys) yaml += std::string("    ") + s.layer_keys + "\n";
+  return yaml;
 }
+
+// A layer drawn beyond the silhouette: the format allows it in deferred mode only.
+bool extends(const OpSpelling& s) { return std::string_view(s.layer_keys).find("extend:") != std::string_view::npos; }
 
 stylc::CompileResult compile(const std::string& yaml, const std::string& target = "glsl",
                              stylc::ShadingMode mode = stylc::ShadingMode::Deferred, bool stop_after_glsl = false) {
@@ -120,6 +126,15 @@ TEST(OpChecklist, EveryTargetAndModeEmitsEveryOp) {
                         << r.diagnostics_text;
     }
     const stylc::CompileResult forward = compile(style_of(*s), "glsl", stylc::ShadingMode::Forward);
+    if (extends(*s)) {
+      // docs/style-format.md, "Beyond the silhouette": a forward material does not reach there.
+      EXPECT_FALSE(forward.ok) << "op '" << s->op << "': a layer with 'extend' compiled in forward mode";
+      EXPECT_NE(forward.diagnostics_text.find("op-checklist.yaml:3:"), std::string::npos) << forward.diagnostics_text;
+      EXPECT_NE(forward.diagnostics_text.find("beyond the silhouette ('extend')"), std::string::npos)
+          << forward.diagnostics_text;
+      EXPECT_EQ(forward.diagnostics_text.find("internal error"), std::string::npos) << forward.diagnostics_text;
+      continue;
+    }
     EXPECT_TRUE(forward.ok) << "op '" << s->op << "' in forward mode (compiler/src/emit/glsl_writer.cpp, "
                             << "compiler/src/passes/forward_inputs.cpp):\n"
                             << forward.diagnostics_text;
@@ -151,15 +166,16 @@ TEST(OpChecklist, TheCpuReferenceEvaluatesEveryOp) {
       continue;
     }
     // A formula the reference lacks reads as 0 (or does not read at all): the op must be finite,
-    // in [0, 1], and not 0 everywhere on the sphere.
+    // in [0, 1], and not 0 everywhere on the sphere (and around it, for a layer drawn beyond the
+    // silhouette: `outside` is 0 on the object).
     for (size_t id = 0; id < c.module.nodes.size(); ++id) {
       if (stylc::ir::op_name(c.module.nodes[id].op) != std::string(s->op)) continue;
       int covered = 0, nonzero = 0, bad = 0;
       for (int y = 0; y < f.g.height; ++y)
         for (int x = 0; x < f.g.width; ++x) {
-          if (!f.g.covered(x, y)) continue;
+          if (!f.g.covered(x, y) && !extends(*s)) continue;
           const double v = ref.nodes[id][f.g.pixel(x, y)];
-          ++covered;
+          covered += f.g.covered(x, y);
           nonzero += v != 0;
           bad += !(v >= 0 && v <= 1);
         }
@@ -222,7 +238,14 @@ TEST(OpChecklist, TheIndependentReferenceEvaluatesEveryOp) {
     ref->set_frame(g, {0, 0, 0}, 1.0);
     const stylrun::UniformValues u =
         stylrun::default_uniforms(c.style, kIdentity, static_cast<float>(f.cam.tan_half_fov_y), 1.0f);
-    const stylrun::ReferenceImage cpu = stylrun::evaluate_reference(c, f.g, u);
+    stylrun::ReferenceImage cpu;
+    try {
+      cpu = stylrun::evaluate_reference(c, f.g, u);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "op '" << s->op << "': no CPU reference to compare the independent one with (see "
+                    << "TheCpuReferenceEvaluatesEveryOp): " << e.what();
+      continue;
+    }
     try {
       double worst = 0;
       for (int y = 0; y < f.g.height; ++y)

@@ -16,7 +16,7 @@ constexpr const char* kBehavior = "/definitions/layer/properties/behavior/descri
 
 const std::vector<OpSpelling>& op_spellings() {
   static const std::vector<OpSpelling> spellings = {
-      // op, defs, behavior, docs term, schema pointer, schema term, fuzz token
+      // op, defs, behavior, docs term, schema pointer, schema term, fuzz token[, layer keys]
       {"const", "", "0.25", "A number is a constant behavior", "/definitions/layer/properties/behavior/oneOf/1",
        nullptr, "-0"},
       {"diffuse", kLight, "diffuse(key)", "`diffuse(L)`", kBehavior, "diffuse(L)", "diffuse("},
@@ -33,6 +33,11 @@ const std::vector<OpSpelling>& op_spellings() {
       {"offset", kNoise, "offset(silhouette, n, 0.5)", "`offset(a, N, scale)`", kBehavior, "offset(a, N, scale",
        "offset("},
       {"lic", kLicNoise, "texture(silhouette, s)", "| `lic` |", "/definitions/noise/properties/lic", nullptr, "lic:"},
+      {"contour", "", "contour", "| `contour` |", kBehavior, "contour", "contour("},
+      // 128 pixels at 1080 lines reach about 5 pixels beyond the checks' 40-line sphere.
+      {"outside", "", "outside", "| `outside` |", kBehavior, "outside (only in a layer with extend)", "outside(",
+       "extend: 128"},
+      {"sculpt", "", "sculpt", "| `sculpt` |", kBehavior, "sculpt", "sculpt("},
   };
   return spellings;
 }

@@ -14,6 +14,9 @@ struct OpSpelling {
   const char* schema_pointer;  // a JSON pointer into docs/style-format.schema.json ...
   const char* schema_term;     // ... to a string naming it; nullptr: the pointer only must exist
   const char* fuzz_token;      // the token of tests/fuzz/style.dict that spells it
+  // More keys of the behavior's layer, one "key: value" ("extend: 128": `outside` is only
+  // allowed in a layer drawn beyond the silhouette); "" for none.
+  const char* layer_keys = "";
 };
 
 const std::vector<OpSpelling>& op_spellings();

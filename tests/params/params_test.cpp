@@ -144,7 +144,12 @@ TEST_P(EveryStage, GivesTheValueTheStyleSets) {
   EXPECT_FALSE(set.param_values[GetParam()].empty()) << "stylfit tries no value of " << name;
   bool tried = false;
   for (const stylfit::Candidate& cand : set.list) tried = tried || (cand.params[GetParam()] >= 0 && cand.behavior == behavior);
-  EXPECT_TRUE(tried) << "no stylfit candidate " << behavior << " reads " << name;
+  // Unless its reader is not a candidate, with the reason (compiler.op_checklist holds that list).
+  bool not_a_candidate = false;
+  for (const stylfit::NotACandidate& n : stylfit::ops_not_candidates())
+    not_a_candidate |= std::strcmp(n.op, behavior) == 0;
+  EXPECT_EQ(tried, !not_a_candidate) << "stylfit candidate " << behavior << " reading " << name
+                                     << (not_a_candidate ? ", which ops_not_candidates() lists" : ": none");
 
   // The style generator: it writes the param, inside the table's range.
   bool generated = false;

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
-"""Validates the manifest of every example style, compiled for every target in both modes, against
+"""Validates the manifest of every example style, compiled for every target in both modes (deferred
+only for a style with a layer drawn beyond the silhouette, which forward mode must refuse), against
 docs/manifest.schema.json; and checks that edited manifests the schema must refuse are refused
 (another target's binding keys, a missing field, an unknown language, a binding out of range),
 so a schema that accepts everything cannot pass.
 
 usage: validate_manifests.py SCHEMA STYLC STYLES_DIR
-Needs python3-jsonschema (Debian 12).
+Needs python3-jsonschema and python3-yaml (Debian 12).
 """
 import copy
 import json
@@ -16,8 +17,9 @@ import tempfile
 
 try:
     import jsonschema
+    import yaml
 except ImportError as e:
-    sys.exit(f"validate_manifests: missing Python module ({e.name}); install python3-jsonschema")
+    sys.exit(f"validate_manifests: missing Python module ({e.name}); install python3-jsonschema and python3-yaml")
 
 schema_path, stylc, styles_dir = sys.argv[1:4]
 schema = json.load(open(schema_path))
@@ -30,14 +32,28 @@ assert set(targets) == {"glsl", "spirv", "glsl330", "essl300", "hlsl", "msl", "g
 # a located error, compiler/tests), the others are checked here.
 material_only = {"godot"}
 
+
+def extends(path):
+    """A layer drawn beyond the silhouette: the format allows it in deferred mode only."""
+    return any("extend" in layer for layer in yaml.safe_load(open(path)).get("layers", []))
+
+
 failures = 0
 manifests = {}
+all_styles = sorted(str(p) for p in pathlib.Path(styles_dir).glob("*.yaml"))
+extending = [p for p in all_styles if extends(p)]
 with tempfile.TemporaryDirectory() as tmp:
+    # A forward material does not reach beyond the silhouette: each such style is refused, located.
+    for style in extending:
+        r = subprocess.run([stylc, style, "--mode", "forward", "--out-dir", tmp], capture_output=True, text=True)
+        if r.returncode != 1 or f"{style}:" not in r.stderr or "beyond the silhouette ('extend')" not in r.stderr:
+            failures += 1
+            print(f"{style} in forward mode: want exit 1 and a located 'extend' error, got {r.returncode}:\n{r.stderr}")
     for target in targets:
         for mode in ("forward",) if target in material_only else ("deferred", "forward"):
             out = pathlib.Path(tmp) / target / mode
             out.mkdir(parents=True)
-            styles = sorted(str(p) for p in pathlib.Path(styles_dir).glob("*.yaml"))
+            styles = [p for p in all_styles if mode == "deferred" or p not in extending]
             # A style the target refuses writes nothing; the others are written (exit status 1).
             subprocess.run([stylc, *styles, "--target", target, "--mode", mode, "--out-dir", str(out)],
                            check=target not in material_only, capture_output=target in material_only)

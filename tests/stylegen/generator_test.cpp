@@ -35,8 +35,13 @@ TEST(Generator, TheSampleUsesEveryFeature) {
       "blend: overlay", "blend: add", "opacity:", "enabled: false", "enabled: true", "value_map:", "perturb:",
       "offset: { noise", "texture: { noise", "color_map:", "diffuse(", "specular(", "silhouette", "curvature",
       "thickness", "multiply(", " * ", "screen(", "invert(", "map(", "offset(", "texture(", "name:",
-      "description:", "  - {", "    behavior:"};
+      "description:", "  - {", "    behavior:", "outside", "sculpt", "extend:", "distance_max:",
+      "distance_passes: jfa+1", "distance_passes: 1+jfa", "distance_resolution: half"};
   for (const std::string& f : features) EXPECT_NE(all.find(f), std::string::npos) << "no generated style has " << f;
+  size_t contour = 0, contour_width = 0;  // "contour" as a behavior, not only in contour_width
+  for (size_t at = all.find("contour"); at != std::string::npos; at = all.find("contour", at + 1))
+    all.compare(at, 14, "contour_width:") == 0 ? ++contour_width : ++contour;
+  EXPECT_GT(contour, 0u) << "no generated style has contour";
   for (const ParamGrammar& p : param_grammar())
     EXPECT_NE(all.find(std::string("  ") + p.name + ": "), std::string::npos) << "no generated style sets " << p.name;
 }
@@ -48,6 +53,16 @@ TEST(Generator, LicStaysRare) {
     with_lic += to_yaml(generate(kSampleFirstSeed + static_cast<uint64_t>(i))).find("lic:") != std::string::npos;
   EXPECT_GT(with_lic, 0);
   EXPECT_LT(with_lic, kSampleSize / 10);
+}
+
+TEST(Generator, DistanceStaysAMinority) {
+  // Until the CPU reference evaluates the distance passes (uses_distance), those styles are
+  // rendered but not compared with it: the sample keeps most styles compared.
+  int with_distance = 0;
+  for (int i = 0; i < kSampleSize; ++i)
+    with_distance += uses_distance(generate(kSampleFirstSeed + static_cast<uint64_t>(i)));
+  EXPECT_GT(with_distance, 0);
+  EXPECT_LT(with_distance, kSampleSize / 5);
 }
 
 TEST(Rewrites, EveryKindAppliesInThePairSample) {

@@ -45,11 +45,16 @@ const ParamGrammar kParamGrammar[] = {
     {"curvature_scale", 0.6,
      [](Rng& r) { return r.chance(0.05) ? 1000.0 : std::round(r.log_uniform(0.02, 20) * 1000) / 1000; }},
     {"thickness_range", 0.4, [](Rng& r) { return std::round(r.log_uniform(0.1, 5) * 1000) / 1000; }},
+    {"contour_width", 0.1,
+     [](Rng& r) { return r.chance(0.05) ? 256.0 : std::round(r.log_uniform(0.5, 64) * 1000) / 1000; }, true},
 };
+
+// Pixels at 1080 lines, in (0, 256]: under a pixel of the sample's 40-line images to beyond its objects.
+double extend_width(Rng& r) { return r.chance(0.1) ? 256.0 : std::round(r.log_uniform(0.5, 256) * 10) / 10; }
 
 class Generator {
  public:
-  Generator(uint64_t seed, const GeneratorOptions& o) : r_(seed), o_(o) {}
+  Generator(uint64_t seed, const GeneratorOptions& o) : r_(seed), later_(seed ^ 0x6a09e667f3bcc909ull), o_(o) {}
 
   StyleModel run() {
     if (r_.chance(0.3)) s_.name = "gen-style " + std::to_string(r_.integer(0, 99999));
@@ -61,6 +66,7 @@ class Generator {
     quality();
     const int layers = r_.integer(1, o_.max_layers);
     for (int i = 0; i < layers; ++i) s_.layers.push_back(layer(i));
+    distance_quality();
     return std::move(s_);
   }
 
@@ -89,8 +95,10 @@ class Generator {
   }
 
   void params() {
-    for (const ParamGrammar& p : kParamGrammar)
-      if (r_.chance(p.chance)) s_.params.emplace_back(p.name, p.draw(r_));
+    for (const ParamGrammar& p : kParamGrammar) {
+      Rng& r = p.later ? later_ : r_;
+      if (r.chance(p.chance)) s_.params.emplace_back(p.name, p.draw(r));
+    }
   }
 
   Value value(bool color) {
@@ -214,6 +222,15 @@ class Generator {
     s_.quality = q;
   }
 
+  // The distance passes' knobs, in styles that run them.
+  void distance_quality() {
+    if (!uses_distance(s_) || !later_.chance(0.6)) return;
+    Quality& q = s_.quality ? *s_.quality : s_.quality.emplace();
+    if (later_.chance(0.5)) q.distance_max = pick(later_, std::vector<double>{1, 6.5, 24, 100, 540, 1080});
+    if (later_.chance(0.5)) q.distance_passes = pick(later_, std::vector<std::string>{"jfa", "jfa+1", "1+jfa"});
+    if (later_.chance(0.5)) q.distance_resolution = later_.chance(0.5) ? "half" : "full";
+  }
+
   std::string constant_text(double v) {
     // The grammar's number forms: sign, leading/trailing dot, exponent.
     char buf[32];
@@ -243,6 +260,13 @@ class Generator {
       else e.ref = pick(r_, s_.lights).name;
     } else {
       e.bare = r_.chance(0.7);
+    }
+    // After the leaf's own draws: the rest of the style is the one it would be without this.
+    if (later_.chance(extend_ ? 0.4 : 0.02)) {
+      Expr d;
+      d.kind = extend_ && later_.chance(0.7) ? K::Outside : later_.chance(0.5) ? K::Contour : K::Sculpt;
+      d.bare = later_.chance(0.7);
+      return d;
     }
     return e;
   }
@@ -301,6 +325,8 @@ class Generator {
 
   Layer layer(int index) {
     Layer l;
+    if (later_.chance(0.04)) l.extend = extend_width(later_);
+    extend_ = l.extend.has_value();
     l.flow = r_.chance(0.5);
     if (r_.chance(0.5)) l.name = "layer " + std::to_string(index) + (r_.chance(0.3) ? ": top" : "");
     Built b = expr(r_.integer(0, o_.max_depth));
@@ -327,7 +353,12 @@ class Generator {
   }
 
   Rng r_;
+  // The features added after the fixed-seed sample was first checked (the distance
+  // parametrizations, extend, their param and knobs) draw from a stream of their own, as
+  // generate_scene does: a style that draws none of them is the one it was before.
+  Rng later_;
   GeneratorOptions o_;
+  bool extend_ = false;  // the layer being drawn has `extend`: `outside` may appear in it
   StyleModel s_;
   std::vector<std::string> value_maps_, color_maps_, lic_noises_, plain_noises_;
 };

@@ -49,6 +49,7 @@ struct ParamGrammar {
   const char* name;
   double chance;
   double (*draw)(Rng& r);
+  bool later = false;  // drawn from the later features' stream (style_generator.cpp, Generator)
 };
 std::span<const ParamGrammar> param_grammar();
 

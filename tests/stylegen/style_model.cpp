@@ -56,6 +56,9 @@ const char* kind_name(Expr::Kind k) {
     case Expr::Kind::Map: return "map";
     case Expr::Kind::Offset: return "offset";
     case Expr::Kind::Texture: return "texture";
+    case Expr::Kind::Contour: return "contour";
+    case Expr::Kind::Outside: return "outside";
+    case Expr::Kind::Sculpt: return "sculpt";
     case Expr::Kind::Constant: return "";
   }
   return "";
@@ -73,7 +76,10 @@ std::string expr_text(const Expr& e) {
       break;
     case K::Silhouette:
     case K::Curvature:
-    case K::Thickness: s = std::string(kind_name(e.kind)) + (e.bare ? "" : "()"); break;
+    case K::Thickness:
+    case K::Contour:
+    case K::Outside:
+    case K::Sculpt: s = std::string(kind_name(e.kind)) + (e.bare ? "" : "()"); break;
     case K::Multiply:
     case K::Screen:
     case K::Invert:
@@ -174,6 +180,7 @@ void write_layer(std::string& y, const Layer& l) {
   if (l.blend) kv.emplace_back("blend", *l.blend);
   if (l.opacity) kv.emplace_back("opacity", num(*l.opacity));
   if (l.enabled) kv.emplace_back("enabled", *l.enabled ? "true" : "false");
+  if (l.extend) kv.emplace_back("extend", num(*l.extend));
   if (l.flow) {
     y += "  - {";
     for (size_t i = 0; i < kv.size(); ++i) y += (i ? ", " : " ") + kv[i].first + ": " + kv[i].second;
@@ -181,6 +188,11 @@ void write_layer(std::string& y, const Layer& l) {
   } else {
     for (size_t i = 0; i < kv.size(); ++i) y += (i ? "    " : "  - ") + kv[i].first + ": " + kv[i].second + "\n";
   }
+}
+
+bool has_distance_op(const Expr& e) {
+  if (e.kind == Expr::Kind::Contour || e.kind == Expr::Kind::Outside || e.kind == Expr::Kind::Sculpt) return true;
+  return std::any_of(e.args.begin(), e.args.end(), has_distance_op);
 }
 
 }  // namespace
@@ -240,6 +252,9 @@ std::string to_yaml(const StyleModel& s) {
     if (q.map_filter) body += "  map_filter: " + *q.map_filter + "\n";
     if (q.curvature_stencil) body += "  curvature_stencil: " + *q.curvature_stencil + "\n";
     if (q.curvature_width) body += "  curvature_width: " + std::to_string(*q.curvature_width) + "\n";
+    if (q.distance_max) body += "  distance_max: " + num(*q.distance_max) + "\n";
+    if (q.distance_passes) body += "  distance_passes: " + *q.distance_passes + "\n";
+    if (q.distance_resolution) body += "  distance_resolution: " + *q.distance_resolution + "\n";
     y += body.empty() ? "quality: {}\n" : "quality:\n" + body;
   }
   y += "layers:\n";
@@ -247,7 +262,13 @@ std::string to_yaml(const StyleModel& s) {
   return y;
 }
 
+bool uses_distance(const StyleModel& s) {
+  return std::any_of(s.layers.begin(), s.layers.end(),
+                     [](const Layer& l) { return l.extend || has_distance_op(l.behavior); });
+}
+
 bool reference_exact(const StyleModel& s) {
+  if (uses_distance(s)) return false;
   if (!s.quality || s.quality->acos.value_or("exact") != "approx") return true;
   return s.quality->acos_degree.value_or(3) >= 3;
 }

@@ -12,12 +12,16 @@ namespace stylegen {
 
 // A behavior expression (the grammar of docs/style-format.md, "Behavior expressions").
 struct Expr {
-  enum class Kind { Constant, Diffuse, Specular, Silhouette, Curvature, Thickness, Multiply, Screen, Invert, Map, Offset, Texture };
+  // The distance parametrizations come last: the generator draws the first six by index.
+  enum class Kind {
+    Constant, Diffuse, Specular, Silhouette, Curvature, Thickness, Multiply, Screen, Invert, Map, Offset, Texture,
+    Contour, Outside, Sculpt
+  };
   Kind kind = Kind::Constant;
   double value = 0;          // Constant: the number; Offset: the scale
   std::string constant_text;  // Constant/Offset scale: how the number is spelled ("+.5", "5e-1")
   std::string ref;            // light (may be empty: one-light shorthand), map or noise name
-  bool bare = false;          // silhouette / diffuse without parentheses
+  bool bare = false;          // silhouette / diffuse / contour ... without parentheses
   bool infix = false;         // Multiply written a * b * c
   bool parenthesized = false; // wrapped in ( ... )
   std::vector<Expr> args;
@@ -83,6 +87,8 @@ struct Quality {
   std::optional<double> lic_steps_scale;
   std::optional<std::string> lic_field, noise_subpixel, map_filter, curvature_stencil;
   std::optional<int> curvature_width;
+  std::optional<double> distance_max;
+  std::optional<std::string> distance_passes, distance_resolution;
 };
 
 struct Perturb {
@@ -98,6 +104,7 @@ struct Layer {
   std::optional<std::string> value_map, color_map, blend;
   std::optional<double> opacity;
   std::optional<bool> enabled;
+  std::optional<double> extend;  // drawn beyond the silhouette: the only layers `outside` may be in
   bool flow = false;
 };
 
@@ -119,9 +126,16 @@ std::string to_yaml(const StyleModel& style);
 // One behavior expression as it appears after `behavior:`.
 std::string to_text(const Expr& e);
 
-// Whether the CPU reference is expected to match the GPU within the accuracy bar: false only
-// for quality knobs that trade accuracy by design (acos: approx below degree 3; docs/style-format.md
-// gives their error bounds, which value maps multiply by their slope).
+// Whether the CPU reference is expected to match the GPU within the accuracy bar: false for
+// quality knobs that trade accuracy by design (acos: approx below degree 3; docs/style-format.md
+// gives their error bounds, which value maps multiply by their slope), and for now where
+// uses_distance() (the reference cannot evaluate those styles yet).
 bool reference_exact(const StyleModel& style);
+
+// A distance parametrization (contour, outside, sculpt) or a layer drawn beyond the silhouette
+// (extend). The CPU reference has no formula for either yet (another change adds them): the
+// fixed-seed sample renders these styles without comparing them, and the metamorphic pairs,
+// which weigh pixels by the reference, skip them.
+bool uses_distance(const StyleModel& style);
 
 }  // namespace stylegen
