@@ -108,4 +108,6 @@ must_fail("back faces culled with depth test greater",
 must_fail("a full-screen material", edited("glsl", "toon:forward", lambda m: m["passes"][-1].update({"kind": "fullscreen"})))
 must_fail("an unknown varying", edited("glsl", "toon:forward", lambda m: m["passes"][-1]["varyings"][0].update({"name": "uv"})))
 must_fail("an unknown mode", edited("glsl", "toon", lambda m: m.update({"mode": "tiled"})))
+must_fail("an extend of 0", edited("glsl", "glow", lambda m: m.update({"extend": 0})))
+must_fail("an unknown distance pass", edited("glsl", "ink-outline", lambda m: m["passes"][0].update({"name": "contour_step1"})))
 sys.exit(1 if failures else 0)
