@@ -33,8 +33,9 @@ const std::vector<OpSpelling>& op_spellings() {
       {"offset", kNoise, "offset(silhouette, n, 0.5)", "`offset(a, N, scale)`", kBehavior, "offset(a, N, scale",
        "offset("},
       {"lic", kLicNoise, "texture(silhouette, s)", "| `lic` |", "/definitions/noise/properties/lic", nullptr, "lic:"},
-      {"contour", "", "contour", "| `contour` |", kBehavior, "contour", "contour("},
-      // 128 pixels at 1080 lines reach about 5 pixels beyond the checks' 40-line sphere.
+      // At 1080 lines, 100 pixels are about 4 of the checks' 40-line sphere (the default 8, a third
+      // of one, would make contour 1 everywhere but on the contour pixels); 128 about 5.
+      {"contour", "params: { contour_width: 100 }\n", "contour", "| `contour` |", kBehavior, "contour", "contour("},
       {"outside", "", "outside", "| `outside` |", kBehavior, "outside (only in a layer with extend)", "outside(",
        "extend: 128"},
       {"sculpt", "", "sculpt", "| `sculpt` |", kBehavior, "sculpt", "sculpt("},

@@ -171,6 +171,44 @@ noise:
   n: { type: gradient, frequency: 4, lic: { field: gradient, rotate: 45, length: 8, steps: 8 } }
 layers: [{ behavior: silhouette }]
 """),
+    ("contour_width 0", """
+stylc: 1
+params: { contour_width: 0 }
+layers: [{ behavior: contour }]
+"""),
+    ("contour_width above 256", """
+stylc: 1
+params: { contour_width: 300 }
+layers: [{ behavior: contour }]
+"""),
+    ("extend 0", """
+stylc: 1
+layers: [{ behavior: outside, extend: 0 }]
+"""),
+    ("extend above 256", """
+stylc: 1
+layers: [{ behavior: outside, extend: 257 }]
+"""),
+    ("distance_max below 1", """
+stylc: 1
+quality: { distance_max: 0.5 }
+layers: [{ behavior: contour }]
+"""),
+    ("distance_max above 1080", """
+stylc: 1
+quality: { distance_max: 2000 }
+layers: [{ behavior: contour }]
+"""),
+    ("unknown distance_passes", """
+stylc: 1
+quality: { distance_passes: jfa+2 }
+layers: [{ behavior: contour }]
+"""),
+    ("unknown distance_resolution", """
+stylc: 1
+quality: { distance_resolution: quarter }
+layers: [{ behavior: sculpt }]
+"""),
     ("perturb entry with two operations", """
 stylc: 1
 noise:
