@@ -252,7 +252,7 @@ StyleResult run_style(const Scene& scene, const std::string& path, const Options
                                cands[i].distance_ms.begin() + std::min<size_t>(opt.warmup, cands[i].distance_ms.size()));
   }
   const Timing base_ms = summarize(cands[0].distance_ms);
-  res.plot.title = res.name + ": distance passes, mean error after the style's map against time";
+  res.plot.title = res.name + ": distance passes";
   res.plot.x_label = "distance passes' time / the default's";
   res.plot.y_label = "mean error after the map (/255)";
   bool fast_found = false;
