@@ -250,7 +250,8 @@ TEST(OpChecklist, TheIndependentReferenceEvaluatesEveryOp) {
       double worst = 0;
       for (int y = 0; y < f.g.height; ++y)
         for (int x = 0; x < f.g.width; ++x) {
-          if (!f.g.covered(x, y)) continue;
+          // A layer drawn beyond the silhouette (extend) is compared there too.
+          if (!f.g.covered(x, y) && !ref->draws_outside()) continue;
           const independent::Value v = ref->shade(x, y);
           for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(v[k] - cpu.color[f.g.pixel(x, y) * 4 + k]));
         }
