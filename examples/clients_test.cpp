@@ -177,14 +177,15 @@ INSTANTIATE_TEST_SUITE_P(Styles, ClientTest,
 // The distance passes (contour seeds and jump floods) run as the manifest lists them, and the
 // glow's pixels beyond the silhouette are compared too (its alpha makes them covered). A layer
 // with `extend` is deferred only.
-// three.js (about 45 s a style under SwiftShader) is compared deferred only: its forward material
-// reads the same distance images.
+// three.js (about 45 s a style under SwiftShader) is compared deferred only, on the two styles
+// that read the floods far from the contour: its forward material reads the same images, and
+// ink-outline's distances are the ones glow reads near the contour.
 INSTANTIATE_TEST_SUITE_P(Distances, ClientTest,
                          testing::Combine(testing::Values(0), testing::Values("ink-outline", "sculptural-light"),
                                           testing::Values("deferred", "forward")),
                          kName);
 INSTANTIATE_TEST_SUITE_P(DistancesThree, ClientTest,
-                         testing::Combine(testing::Values(1), testing::Values("ink-outline", "sculptural-light", "glow"),
+                         testing::Combine(testing::Values(1), testing::Values("sculptural-light", "glow"),
                                           testing::Values("deferred")),
                          kName);
 INSTANTIATE_TEST_SUITE_P(Beyond, ClientTest,
