@@ -22,6 +22,7 @@ add_executable(stylc_unit_tests
   solid_noise_test.cpp
   output_test.cpp
   lic_kernel_test.cpp
+  distance_kernel_test.cpp
   partition_test.cpp
   acos_approx_test.cpp
   quality_knobs_test.cpp

@@ -242,13 +242,13 @@ void write_corpus_entry(const fs::path& dir, const stylc::CompileResult& compile
     images[channel_name(ch)] = name;
   }
   const UniformValues u = reference_uniforms(compiled.style, frame);
-  const ReferenceImage plain = evaluate_reference(compiled, g, u, bounded_reference());
+  const ReferenceImage plain = evaluate_reference(compiled, g, u, bounded_reference(&renderer));
   const std::vector<double>& low = plain.color_low;
   const std::vector<double>& high = plain.color_high;
   // An entry must pass on the device that wrote it: a frame the reference does not trust here
   // (a parameter at a hard map step that the GPU's rounding puts a texel away) is no test of
   // another driver.
-  const ErrorStats drawn = compare_images(renderer.color().pixels, {&plain.color, &low, &high}, 4, g, tolerance);
+  const ErrorStats drawn = compare_images(renderer.color().pixels, {&plain.color, &low, &high}, 4, g, tolerance, &plain.drawn);
   if (drawn.covered == 0)
     throw Error("--write-corpus " + dir.string() + ": not written: the mesh covers no pixel of this view, so the entry would compare nothing");
   if (!drawn.passes(tolerance))

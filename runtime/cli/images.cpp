@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "stylc/distance.h"
+
 namespace stylrun::cli {
 
 FloatImage over_background(const FloatImage& in, const std::optional<std::array<float, 3>>& bg) {
@@ -66,6 +68,30 @@ FloatImage signed_rgb(const FloatImage& in) {
       const float a = in.channels == 4 ? in.at(x, y, 3) : 1.0f;
       for (uint32_t c = 0; c < 3 && c < in.channels; ++c) out.at(x, y, c) = a > 0.5f ? 0.5f + 0.5f * in.at(x, y, c) : 0;
       out.at(x, y, 3) = a;
+    }
+  return out;
+}
+
+FloatImage flood_distances(const FloatImage& flood, uint32_t width, uint32_t height) {
+  stylc::FloodImage f;
+  f.width = static_cast<int>(flood.width);
+  f.height = static_cast<int>(flood.height);
+  f.stride = flood.width < width || flood.height < height ? 2 : 1;
+  f.x.assign(static_cast<size_t>(f.width) * f.height, -1);
+  f.y = f.x;
+  for (uint32_t y = 0; y < flood.height; ++y)
+    for (uint32_t x = 0; x < flood.width; ++x)
+      if (flood.at(x, y, 2) > 0.5f) {
+        f.x[static_cast<size_t>(y) * f.width + x] = static_cast<int32_t>(flood.at(x, y, 0));
+        f.y[static_cast<size_t>(y) * f.width + x] = static_cast<int32_t>(flood.at(x, y, 1));
+      }
+  FloatImage out(width, height, 4, 0.0f);
+  for (uint32_t y = 0; y < height; ++y)
+    for (uint32_t x = 0; x < width; ++x) {
+      const float d = stylc::seed_distance(f, static_cast<int>(x), static_cast<int>(y), static_cast<int>(height));
+      if (d == stylc::kFar) continue;
+      for (uint32_t c = 0; c < 3; ++c) out.at(x, y, c) = d;
+      out.at(x, y, 3) = 1;
     }
   return out;
 }

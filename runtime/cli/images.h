@@ -28,5 +28,9 @@ class ContactSheet {
 FloatImage normalized_grey(const FloatImage& image, uint32_t channel, const FloatImage* coverage);
 // Signed vectors in [-1, 1] as colours 0.5 + 0.5 v; alpha = coverage.
 FloatImage signed_rgb(const FloatImage& image);
+// A distance flood's image (each texel a seed pixel's (x, y, 1), or 0; half resolution when
+// smaller than width x height) as the distance each pixel of width x height reads from it, in
+// pixels at 1080 lines (stylc::seed_distance), as grey; alpha 0 where it holds no seed.
+FloatImage flood_distances(const FloatImage& flood, uint32_t width, uint32_t height);
 
 }  // namespace stylrun::cli

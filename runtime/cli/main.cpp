@@ -117,6 +117,15 @@ void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc
       if (stylc::ir::op_info(n.op).parametrization || n.noise().valid()) grey(id, node_name(*compiled, n));
     }
     for (const auto& layer : compiled->module.layers) grey(layer.behavior, "layer_" + layer.name);
+    // The distance passes' last images, as the distance the style pass reads at each pixel.
+    const stylc::DistanceWork& distance = compiled->module.passes.distance;
+    for (const char* flood : {"contour", "centre"}) {
+      if (!distance.contour || (!distance.centre && std::string(flood) == "centre")) continue;
+      const std::string last = std::string(flood) + "_jump" + std::to_string(distance.settings.steps.size() - 1);
+      const FloatImage d = cli::flood_distances(renderer.read_output(last), normal.width, normal.height);
+      write_exr(dir / ("distance_" + std::string(flood) + ".exr"), d);
+      write_png(dir / ("distance_" + std::string(flood) + ".png"), cli::normalized_grey(d, 0, &d));
+    }
   }
   write_view_json(dir / "view.json", frame, staged);
 }

@@ -34,7 +34,8 @@ options:
   --frames N --orbit light|camera
                            a turntable: N frames OUT_0000.png ... and OUT_sheet.png
   --debug-views DIR        every G-buffer channel, view_position, base parametrization and
-                           layer behavior as EXR and PNG, plus view.json
+                           layer behavior as EXR and PNG, the distances to the contours and
+                           centre lines (px at 1080 lines) where a style has them, plus view.json
   --export-mesh FILE.gltf  the mesh as stylrun draws it (normals, tangents, mean curvature), for
                            a client to draw the same
   --export-view FILE.json  the first frame's camera, projection, lights and object sphere

@@ -18,7 +18,8 @@ std::string ErrorStats::summary() const {
 }
 
 ErrorStats compare_images(const std::vector<float>& gpu, const std::vector<const std::vector<double>*>& refs,
-                          int channels, const GBufferImages& g, double tolerance) {
+                          int channels, const GBufferImages& g, double tolerance, const std::vector<uint8_t>* drawn) {
+  const bool masked = drawn && !drawn->empty();
   ErrorStats s;
   double sum = 0, sum_sq = 0;
   for (int y = 0; y < g.height; ++y) {
@@ -30,7 +31,7 @@ ErrorStats compare_images(const std::vector<float>& gpu, const std::vector<const
         ++s.non_finite;
         continue;
       }
-      if (!g.covered(x, y)) continue;
+      if (masked ? !(*drawn)[p] : !g.covered(x, y)) continue;
       ++s.covered;
       // The plain reference decides, unless the GPU value misses it but lies within the range
       // the references span: the colours a parameter within +-map_bias would give, which is

@@ -1,6 +1,7 @@
 #pragma once
 // GPU output against the CPU reference: max and mean absolute error, PSNR and non-finite pixels
 // over the covered pixels, the numbers `stylrun --validate` prints and tests assert on.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,11 @@ struct ErrorStats {
 // `gpu` has `channels` floats per pixel; each reference image has the same layout. A pixel's
 // error is against the plain reference (the first); when that misses the tolerance, against the
 // range all references span per channel (references evaluated with biased map lookups), and
-// step_pixels counts those pixels.
+// step_pixels counts those pixels. The pixels compared are the covered ones, or with `drawn`
+// (ReferenceImage::drawn, when not empty) those it marks: a layer drawn beyond the silhouette
+// counts there too.
 ErrorStats compare_images(const std::vector<float>& gpu, const std::vector<const std::vector<double>*>& references,
-                          int channels, const GBufferImages& coverage, double tolerance);
+                          int channels, const GBufferImages& coverage, double tolerance,
+                          const std::vector<uint8_t>* drawn = nullptr);
 
 }  // namespace stylrun

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -79,12 +80,19 @@ class PixelEvaluator {
     }
   }
 
-  // Returns false for a pixel the object does not cover.
+  // Returns false for a pixel the style pass does not draw: outside the region, or not covered
+  // and (in the style pass, after the screen passes) not within the widest extend.
   bool run(int x, int y) {
-    if (!g_.covered(x, y)) return false;
-    x_ = x;
-    y_ = y;
-    const size_t p = g_.pixel(x, y);
+    site_ = {};
+    site_.x = x;
+    site_.y = y;
+    if (distance_ && style_pass_) site_ = distance_site(*distance_, g_, x, y);
+    if (!in_region(o_.region, x, y) || !g_.covered(site_.x, site_.y)) return false;
+    fx_ = x;
+    fy_ = y;
+    x_ = site_.x;
+    y_ = site_.y;
+    const size_t p = g_.pixel(x_, y_);
     n_ = normalized({g_.normal[p * 4], g_.normal[p * 4 + 1], g_.normal[p * 4 + 2]}, {0, 0, 1});
     depth_ = g_.depth.empty() ? 0 : g_.depth[p];
     for (size_t i = 0; i < values_.size(); ++i) values_[i] = node(c_.module.nodes[i]);
@@ -102,10 +110,16 @@ class PixelEvaluator {
   ColorBounds layer_color_bounds(const stylc::ir::Layer& l) const {
     const Bounds v = bounds_[l.behavior];
     ColorBounds c = l.color_map >= 0 ? lookup_bounds(l.color_map, v) : ColorBounds{{v.lo, v.lo, v.lo, 1}, {v.hi, v.hi, v.hi, 1}};
-    c.lo[3] *= l.opacity;
-    c.hi[3] *= l.opacity;
+    c.lo[3] *= layer_opacity(l);
+    c.hi[3] *= layer_opacity(l);
     return c;
   }
+
+  // The distance passes' floods, computed before the pixels that read them; from then on run()
+  // is the style pass's (the LIC pre-pass does not extend beyond the silhouette).
+  void set_distance(DistanceFloods f) { distance_ = std::move(f); }
+  void begin_style_pass() { style_pass_ = true; }
+  const ReferenceOptions& options() const { return o_; }
 
   // LIC results by Lic node, computed before the pixels that read them.
   void set_lic(stylc::ir::NodeId node, std::vector<float> image) { lic_[node] = std::move(image); }
@@ -148,8 +162,16 @@ class PixelEvaluator {
   Rgba layer_color(const stylc::ir::Layer& l) {
     const double v = values_[l.behavior];
     Rgba c = l.color_map >= 0 ? lookup(l.color_map, v) : Rgba{v, v, v, 1};
-    c[3] *= l.opacity;
+    c[3] *= layer_opacity(l);
     return c;
+  }
+
+  // The GLSL writer's opacity(): with a layer extending in the style, a layer is drawn beyond
+  // the silhouette only within its own extend (in float, as there).
+  double layer_opacity(const stylc::ir::Layer& l) const {
+    if (!distance_ || !(distance_->widest_extend > 0)) return l.opacity;
+    const bool drawn = l.extend > 0 ? site_.outside_d <= static_cast<float>(l.extend) : site_.outside_d == 0.0f;
+    return drawn ? l.opacity : 0.0;
   }
 
  private:
@@ -242,13 +264,13 @@ class PixelEvaluator {
   std::array<double, 2> normal_derivatives() const {
     const stylc::Quality& q = c_.style.quality;
     const int w = q.curvature_width;
-    Vec3 e, west, north, south;
+    Vec3 e{}, west{}, north{}, south{};
     const bool ue = neighbour(w, 0, e), uw = neighbour(-w, 0, west);
     const bool un = neighbour(0, -w, north), us = neighbour(0, w, south);
     double dx = difference(e[0], ue, west[0], uw, n_[0]);
     double dy = difference(north[1], un, south[1], us, n_[1]);
     if (q.curvature_stencil == stylc::Quality::CurvatureStencil::Cross) return {dx, dy};
-    Vec3 ne, nw, se, sw;
+    Vec3 ne{}, nw{}, se{}, sw{};
     const bool une = neighbour(w, -w, ne), unw = neighbour(-w, -w, nw);
     const bool use = neighbour(w, w, se), usw = neighbour(-w, w, sw);
     double wx = 2, wy = 2;
@@ -261,9 +283,15 @@ class PixelEvaluator {
     return {dx / wx, dy / wy};
   }
 
-  // The unit normal the shader derives at pixel (x, y), (0, 0, 1) where nothing is drawn.
+  // The unit normal the shader derives at fragment (x, y), (0, 0, 1) where nothing is drawn;
+  // beyond the silhouette, its nearest contour pixel's.
   Vec3 normal_at(int x, int y) const {
     if (x < 0 || y < 0 || x >= g_.width || y >= g_.height) return {0, 0, 1};
+    if (distance_ && style_pass_) {
+      const DistanceSite s = distance_site(*distance_, g_, x, y);
+      x = s.x;
+      y = s.y;
+    }
     const size_t q = g_.pixel(x, y) * 4;
     return normalized({g_.normal[q], g_.normal[q + 1], g_.normal[q + 2]}, {0, 0, 1});
   }
@@ -281,10 +309,10 @@ class PixelEvaluator {
       }
       case Estimator::Derivatives: {
         // templates/lib/curvature_quad.glsl: dFdx and dFdy within the 2x2 quad (pixels 2i and
-        // 2i + 1), fine: each pixel's own row and column. +y is the row above.
-        const int x0 = x_ & ~1, y0 = y_ & ~1;
-        const double dx = normal_at(x0 + 1, y_)[0] - normal_at(x0, y_)[0];
-        const double dy = -(normal_at(x_, y0 + 1)[1] - normal_at(x_, y0)[1]);
+        // 2i + 1) of the fragment, fine: each pixel's own row and column. +y is the row above.
+        const int x0 = fx_ & ~1, y0 = fy_ & ~1;
+        const double dx = normal_at(x0 + 1, fy_)[0] - normal_at(x0, fy_)[0];
+        const double dy = -(normal_at(fx_, y0 + 1)[1] - normal_at(fx_, y0)[1]);
         kappa = 0.5 * (dx + dy) * g_.height;
         break;
       }
@@ -321,10 +349,11 @@ class PixelEvaluator {
       case Op::Thickness: return thickness();
       // The model-space position as the G-buffer holds it (float), the same input the GPU has.
       case Op::Noise: return noise_at(n.ref);
-      case Op::Contour:
-      case Op::Outside:
+      // templates/lib/contour.glsl's functions on the distances the flood gives, in float as there.
+      case Op::Contour: return stylc::contour_value(site_.contour_d, u_.params[stylc::param_index("contour_width")]);
+      case Op::Outside: return stylc::outside_value(site_.outside_d, static_cast<float>(n.value));
       case Op::Sculpt:
-        throw std::logic_error(std::string("the CPU reference has no formula for '") + stylc::ir::op_name(n.op) + "' yet");
+        return stylc::sculpt_value(site_.contour_d, site_.centre_d, static_cast<float>(c_.module.passes.distance.settings.reach));
       case Op::Lic: {
         auto it = lic_.find(static_cast<stylc::ir::NodeId>(&n - c_.module.nodes.data()));
         return it == lic_.end() ? 0.0 : it->second[g_.pixel(x_, y_)];
@@ -355,7 +384,11 @@ class PixelEvaluator {
   std::vector<Bounds> bounds_;  // with map_allowance
   std::vector<std::pair<std::vector<stylc::Color>, stylc::MapFilter>> rows_;  // by Style::maps index
   std::map<stylc::ir::NodeId, std::vector<float>> lic_;
-  int x_ = 0, y_ = 0;
+  std::optional<DistanceFloods> distance_;
+  bool style_pass_ = false;
+  DistanceSite site_;
+  int fx_ = 0, fy_ = 0;  // the fragment
+  int x_ = 0, y_ = 0;    // where its G-buffer is read: the fragment, or its nearest contour pixel
   Vec3 n_{0, 0, 1};
   double depth_ = 0;
 };
@@ -470,7 +503,10 @@ struct ScreenPassTwin {
   const char* kind;
   void (*compute)(const stylc::CompileResult& c, const GBufferImages& g, PixelEvaluator& eval);
 };
-constexpr ScreenPassTwin kScreenPassTwins[] = {{"lic", compute_lic}};
+void compute_distance(const stylc::CompileResult& c, const GBufferImages& g, PixelEvaluator& eval) {
+  if (c.module.passes.distance.contour) eval.set_distance(compute_distance_floods(c, g, eval.options().region));
+}
+constexpr ScreenPassTwin kScreenPassTwins[] = {{"lic", compute_lic}, {"distance", compute_distance}};
 
 void compute_screen_passes(const stylc::CompileResult& c, const GBufferImages& g, PixelEvaluator& eval) {
   for (const std::string& kind : stylc::screen_pass_kind_names()) {
@@ -480,6 +516,7 @@ void compute_screen_passes(const stylc::CompileResult& c, const GBufferImages& g
     if (twin == std::end(kScreenPassTwins)) throw std::logic_error("the CPU reference has no twin of screen pass kind '" + kind + "'");
     twin->compute(c, g, eval);
   }
+  eval.begin_style_pass();
 }
 
 }  // namespace
@@ -497,6 +534,7 @@ ReferenceImage evaluate_reference(const stylc::CompileResult& c, const GBufferIm
   out.height = g.height;
   const size_t pixels = static_cast<size_t>(g.width) * g.height;
   out.color.assign(pixels * 4, 0);
+  out.drawn.assign(pixels, 0);
   out.behaviors.assign(c.module.layers.size(), std::vector<double>(pixels, 0));
   if (keep_nodes) out.nodes.assign(c.module.nodes.size(), std::vector<double>(pixels, 0));
   PixelEvaluator eval(c, g, u, options);
@@ -509,6 +547,7 @@ ReferenceImage evaluate_reference(const stylc::CompileResult& c, const GBufferIm
     for (int x = 0; x < g.width; ++x) {
       if (!eval.run(x, y)) continue;
       const size_t p = g.pixel(x, y);
+      out.drawn[p] = 1;
       const Rgba stack = stack_layers(c, eval, [&](size_t i, double v) { out.behaviors[i][p] = v; });
       for (int ch = 0; ch < 4; ++ch) out.color[p * 4 + ch] = stack[ch];
       if (eval.bounded()) {

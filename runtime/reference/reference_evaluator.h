@@ -4,9 +4,11 @@
 // from the GLSL snippets, so the GPU and the reference check each other. It reads the same
 // quantized atlas texels and the same uniform values the GPU gets.
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "distance_twin.h"
 #include "gbuffer_images.h"
 #include "stylc/compiler.h"
 #include "uniform_values.h"
@@ -24,13 +26,18 @@ struct ReferenceOptions {
   // map's hard step or one-texel paint within them is in the range: a point evaluation at
   // +-a would step over both.
   double map_allowance = 0;
+  // Where the renderer draws its passes (its scissor): nothing is drawn outside, and the
+  // distance passes' floods see no seed there (distance_twin.h).
+  ScreenRect region{};
 };
 
 struct ReferenceImage {
   int width = 0;
   int height = 0;
-  std::vector<double> color;                  // straight RGBA; 0 where not covered
-  std::vector<std::vector<double>> behaviors;  // per layer of the optimized module
+  std::vector<double> color;                  // straight RGBA; 0 where not drawn
+  // 1 where the style pass draws: covered, or beyond the silhouette within the widest extend.
+  std::vector<uint8_t> drawn;
+  std::vector<std::vector<double>> behaviors;  // per layer of the optimized module, where drawn
   std::vector<std::vector<double>> nodes;      // per IR node, only when requested
   // With map_allowance: the bounds of color and behaviors, per pixel (nominal where uncovered).
   std::vector<double> color_low, color_high;
@@ -43,8 +50,8 @@ ReferenceImage evaluate_reference(const stylc::CompileResult& compiled, const GB
 // evaluate_reference's values at one pixel (the live page's probe), in the time and memory of one
 // pixel: only a style with LIC also computes its pre-pass and LIC images, a few floats a pixel.
 struct ReferencePixel {
-  bool covered = false;
-  std::array<double, 4> color{};  // straight RGBA; 0 where not covered
+  bool covered = false;           // drawn: covered, or within the widest extend beyond it
+  std::array<double, 4> color{};  // straight RGBA; 0 where not drawn
   std::vector<double> behaviors;  // per layer
   std::vector<double> nodes;      // per IR node
 };

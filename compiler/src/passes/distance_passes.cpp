@@ -105,7 +105,7 @@ ScreenPassKind distance_pass_kind() {
           reads_distance,
           "measures distances to the contours, which the distance passes compute over a G-buffer: as a forward "
           "material it needs a G-buffer prepass",
-          "compiler/src/distance/jump_flood.cpp",
+          "runtime/reference/distance_twin.cpp",
           "tests/independent/distance_reference.h"};
 }
 

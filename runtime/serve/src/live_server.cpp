@@ -590,8 +590,10 @@ class LiveServer {
       const GBufferImages g = read_gbuffer(renderer_->gbuffer());
       // One pixel's evaluation: every node's value over the whole image was 8 bytes a node and
       // pixel (2 GB for a style of 877 nodes at 512x512), with the GPU held.
-      const ReferencePixel ref =
-          evaluate_reference_pixel(c, g, reference_uniforms(c.style, frame_uniforms), static_cast<int>(x), static_cast<int>(y));
+      ReferenceOptions drawn;
+      drawn.region = drawn_region(*renderer_);  // the distance floods see no seed outside it
+      const ReferencePixel ref = evaluate_reference_pixel(c, g, reference_uniforms(c.style, frame_uniforms), static_cast<int>(x),
+                                                          static_cast<int>(y), drawn);
       nlohmann::json nodes = nlohmann::json::array(), layers = nlohmann::json::array();
       for (stylc::ir::NodeId id = 0; id < c.module.nodes.size(); ++id)
         nodes.push_back({{"node", id}, {"label", node_label(c.module, id)}, {"value", ref.nodes[id]}});

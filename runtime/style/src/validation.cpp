@@ -28,9 +28,16 @@ std::string ValidationReport::text() const {
   return out + buf;
 }
 
-ReferenceOptions bounded_reference() {
+ScreenRect drawn_region(const StyleRenderer& renderer) {
+  if (!renderer.scissor()) return {};
+  const VkRect2D r = *renderer.scissor();
+  return {r.offset.x, r.offset.y, static_cast<int>(r.extent.width), static_cast<int>(r.extent.height)};
+}
+
+ReferenceOptions bounded_reference(const StyleRenderer* renderer) {
   ReferenceOptions o;
   o.map_allowance = kStepBias;
+  if (renderer) o.region = drawn_region(*renderer);
   return o;
 }
 
@@ -69,7 +76,7 @@ ValidationReport validate(StyleRenderer& renderer, const stylc::CompileResult& c
   report.tolerance = tolerance;
   const GBufferImages g = read_gbuffer(renderer.gbuffer());
   const UniformValues u = reference_uniforms(c.style, frame);
-  const ReferenceImage ref = evaluate_reference(c, g, u, bounded_reference());
+  const ReferenceImage ref = evaluate_reference(c, g, u, bounded_reference(&renderer));
 
   for (size_t i = 0; i < c.module.layers.size(); ++i) {
     const stylc::ir::Layer& layer = c.module.layers[i];
@@ -80,10 +87,12 @@ ValidationReport validate(StyleRenderer& renderer, const stylc::CompileResult& c
     // Behaviors are grey: compare the red channel against the reference's scalar.
     std::vector<float> red(gpu.pixels.size() / 4);
     for (size_t p = 0; p < red.size(); ++p) red[p] = gpu.pixels[p * 4];
-    ErrorStats stats = compare_images(red, {&ref.behaviors[i], &ref.behaviors_low[i], &ref.behaviors_high[i]}, 1, g, tolerance);
+    ErrorStats stats =
+        compare_images(red, {&ref.behaviors[i], &ref.behaviors_low[i], &ref.behaviors_high[i]}, 1, g, tolerance, &ref.drawn);
     report.entries.push_back({"layer '" + layer.name + "' behavior", stats});
   }
-  ErrorStats final_stats = compare_images(as_vector(renderer.color()), {&ref.color, &ref.color_low, &ref.color_high}, 4, g, tolerance);
+  ErrorStats final_stats =
+      compare_images(as_vector(renderer.color()), {&ref.color, &ref.color_low, &ref.color_high}, 4, g, tolerance, &ref.drawn);
   report.entries.push_back({"final image", final_stats});
   return report;
 }

@@ -100,9 +100,10 @@ ValidationReport GBufferFixture::validate(double tolerance) {
     std::vector<float> red(gpu_view.pixels.size() / 4);
     for (size_t p = 0; p < red.size(); ++p) red[p] = gpu_view.pixels[p * 4];
     report.entries.push_back({"layer " + std::to_string(i) + " behavior",
-                              compare_images(red, {&ref.behaviors[i], &below.behaviors[i], &above.behaviors[i]}, 1, seen_, tolerance)});
+                              compare_images(red, {&ref.behaviors[i], &below.behaviors[i], &above.behaviors[i]}, 1, seen_, tolerance,
+                                             &ref.drawn)});
   }
-  report.entries.push_back({"final image", compare_images(color().pixels, {&ref.color, &below.color, &above.color}, 4, seen_, tolerance)});
+  report.entries.push_back({"final image", compare_images(color().pixels, {&ref.color, &below.color, &above.color}, 4, seen_, tolerance, &ref.drawn)});
   return report;
 }
 

@@ -29,6 +29,13 @@ stylc::CompileResult compile_file(const std::string& path, stylc::ShadingMode mo
   return compile_with(o);
 }
 
+stylc::CompileResult compile_file(const std::string& path, const std::vector<std::string>& quality) {
+  stylc::CompileOptions o;
+  o.style_path = path;
+  o.quality.settings = quality;
+  return compile_with(o);
+}
+
 stylc::CompileResult compile_text(const std::string& yaml) {
   stylc::CompileOptions o;
   o.style_path = "test.yaml";
@@ -38,10 +45,15 @@ stylc::CompileResult compile_text(const std::string& yaml) {
 
 Rendered render(stylc::CompileResult compiled, const std::string& mesh_name, uint32_t size, const ViewSettings& view,
                 RowOrder rows, GBufferPrecision precision) {
+  return render(std::move(compiled), mesh_name, VkExtent2D{size, size}, view, rows, precision);
+}
+
+Rendered render(stylc::CompileResult compiled, const std::string& mesh_name, VkExtent2D size, const ViewSettings& view,
+                RowOrder rows, GBufferPrecision precision) {
   Rendered r;
   r.compiled = std::move(compiled);
   r.plan = std::make_unique<StylePlan>(plan_from(r.compiled));
-  r.renderer = std::make_unique<StyleRenderer>(gpu(), *r.plan, VkExtent2D{size, size}, rows, precision);
+  r.renderer = std::make_unique<StyleRenderer>(gpu(), *r.plan, size, rows, precision);
   const Mesh mesh = load_mesh(mesh_name);
   GpuMesh gpu_mesh(gpu(), mesh);
   ViewSettings v = view;

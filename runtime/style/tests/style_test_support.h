@@ -19,9 +19,14 @@ struct Rendered {
 
 stylc::CompileResult compile_file(const std::string& path, stylc::ShadingMode mode = stylc::ShadingMode::Deferred);
 stylc::CompileResult compile_text(const std::string& yaml);
+// With quality overrides ("key=value", as stylc --quality).
+stylc::CompileResult compile_file(const std::string& path, const std::vector<std::string>& quality);
 
 // Renders `compiled` (moved in) on `mesh` at size x size.
 Rendered render(stylc::CompileResult compiled, const std::string& mesh, uint32_t size, const ViewSettings& view = {},
+                RowOrder rows = RowOrder::down, GBufferPrecision precision = GBufferPrecision::manifest);
+// At width x height.
+Rendered render(stylc::CompileResult compiled, const std::string& mesh, VkExtent2D size, const ViewSettings& view = {},
                 RowOrder rows = RowOrder::down, GBufferPrecision precision = GBufferPrecision::manifest);
 
 // stylrun run as a user runs it (STYLRUN_BINARY, `env` before it), stdout and stderr together.

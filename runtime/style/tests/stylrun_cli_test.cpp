@@ -160,7 +160,7 @@ TEST(Stylrun, PrecompiledQualitySettingsAndHalfResolutionPasses) {
   std::ofstream(dir / "w.json") << m.dump();
   r = run("--manifest " + (dir / "w.json").string() + " --size 16x16 -o " + (dir / "q.png").string());
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("only a field or LIC pass can have resolution \"half\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("only a field, LIC or distance pass can have resolution \"half\""), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "q.png"));
 }
 

@@ -103,6 +103,35 @@ TEST(StylrunHostile, HandEditedManifestsAreCheckedAgainstTheirShaderBeforeAnyPip
   EXPECT_EQ(stripped.status, 0) << stripped.out;
 }
 
+// A distance style's manifest: "extend" (how far the scissor grows, px at 1080 lines) must be a
+// number in (0, 256], as a layer's extend; half-resolution distance passes are accepted.
+TEST(StylrunHostile, HandEditedExtendIsCheckedAndHalfDistancePassesRun) {
+  TempDir dir;
+  ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/glow.yaml --target spirv -o " + (dir / "glow.spv").string()).c_str()), 0);
+  const json good = read_json(dir / "glow.json");
+  ASSERT_EQ(good["extend"], 24);
+  const std::string where = (dir / "edited.json").string() + ": ";
+  const std::string range = where + "\"extend\" must be in (0, 256]", type = where + "\"extend\" has the wrong type";
+  expect_refused(dir.path(), good,
+                 {{"extend 0", [](json& m) { m["extend"] = 0; }, range.c_str()},
+                  {"extend negative", [](json& m) { m["extend"] = -24; }, range.c_str()},
+                  {"extend beyond 256", [](json& m) { m["extend"] = 256.5; }, range.c_str()},
+                  {"extend a string", [](json& m) { m["extend"] = "wide"; }, type.c_str()},
+                  {"extend null", [](json& m) { m["extend"] = nullptr; }, type.c_str()},
+                  {"a half-resolution style pass", [](json& m) { m["passes"].back()["resolution"] = "half"; },
+                   "only a field, LIC or distance pass can have resolution \"half\""}});
+  EXPECT_EQ(run("--manifest " + (dir / "glow.json").string() + " --size 16x16 -o " + (dir / "out.png").string()).status, 0);
+  ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/glow.yaml --quality distance_resolution=half --target spirv -o " +
+                         (dir / "half.spv").string()).c_str()), 0);
+  const json half = read_json(dir / "half.json");
+  size_t halves = 0;
+  for (const json& p : half["passes"]) halves += p.value("resolution", "full") == "half";
+  EXPECT_GT(halves, 2u);
+  const Result r = run("--manifest " + (dir / "half.json").string() + " --mesh builtin:sphere --size 33x17 --validate");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("passed"), std::string::npos) << r.out;
+}
+
 // A forward manifest (docs/forward.md): its mesh passes' raster state, varyings and G-buffer
 // producers are checked as the full-screen passes' bindings are.
 TEST(StylrunHostile, HandEditedForwardManifestsAreChecked) {

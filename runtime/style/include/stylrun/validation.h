@@ -32,8 +32,13 @@ struct ValidationReport {
 // one-texel paint, which a point evaluation at +-kStepBias steps over.
 constexpr double kStepBias = 1e-4;
 
-// The reference options --validate and the corpus use: nominal values and their bounds.
-ReferenceOptions bounded_reference();
+// The rectangle the renderer's last frame drew its passes over (its scissor), for
+// ReferenceOptions::region.
+ScreenRect drawn_region(const StyleRenderer& renderer);
+
+// The reference options --validate and the corpus use: nominal values and their bounds, within
+// the region `renderer` (when given) draws its passes in.
+ReferenceOptions bounded_reference(const StyleRenderer* renderer = nullptr);
 
 GBufferImages read_gbuffer(const GBuffer& gbuffer);
 UniformValues reference_uniforms(const stylc::Style& style, const FrameUniforms& frame);
