@@ -62,6 +62,7 @@ CandidateSet make_candidates(const std::vector<std::string>& lights, double obje
     bases.push_back({"specular(" + l + ")", "specular " + l});
   }
   bases.push_back({"silhouette", "silhouette"});
+  bases.push_back({"sculpt", "sculpt"});
   for (size_t p = 0; p < stylc::kParamCount; ++p) {
     const ParamCandidates& c = candidates_for(p);
     for (size_t i = 0; i < c.values.size(); ++i) {
@@ -145,11 +146,6 @@ const std::vector<NotACandidate>& ops_not_candidates() {
       {"lic", "it smears a noise, which the fit does not infer (see noise)"},
       {"outside", "0 on the object, the only pixels the fit reads (the painted, covered ones: fit.cpp), and allowed "
                   "only in a layer with extend, which the fit does not write"},
-      // For now: the candidates are evaluated by the CPU reference (evaluate_candidates), which
-      // has no formula for these yet (runtime/reference/reference_evaluator.cpp throws). When it
-      // has, remove them here: contour then becomes a candidate at each contour_width value.
-      {"contour", "not yet: the CPU reference that evaluates the candidates has no formula for it"},
-      {"sculpt", "not yet: the CPU reference that evaluates the candidates has no formula for it"},
   };
   return list;
 }

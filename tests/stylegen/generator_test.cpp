@@ -56,8 +56,8 @@ TEST(Generator, LicStaysRare) {
 }
 
 TEST(Generator, DistanceStaysAMinority) {
-  // Until the CPU reference evaluates the distance passes (uses_distance), those styles are
-  // rendered but not compared with it: the sample keeps most styles compared.
+  // The distance passes cost a style up to 28 passes: they stay a minority of the sample, which
+  // still draws them often enough to exercise them.
   int with_distance = 0;
   for (int i = 0; i < kSampleSize; ++i)
     with_distance += uses_distance(generate(kSampleFirstSeed + static_cast<uint64_t>(i)));

@@ -26,7 +26,7 @@ class MetamorphicPairs : public testing::TestWithParam<int> {};
 
 TEST_P(MetamorphicPairs, RewrittenStylesRenderTheSameImage) {
   StyleChecker checker(stylrun::test::gpu(), {kImageSize});
-  int pairs = 0, identical_spirv = 0, known_bugs = 0, distance = 0;
+  int pairs = 0, identical_spirv = 0, known_bugs = 0;
   size_t compared = 0, skipped = 0;
   const uint64_t messages_before = stylrun::test::gpu().validation_message_count();
   for (int i = GetParam(); i < kPairCount; i += kPairShards) {
@@ -36,10 +36,6 @@ TEST_P(MetamorphicPairs, RewrittenStylesRenderTheSameImage) {
     ASSERT_FALSE(b.applied.empty()) << "seed " << seed;
     if (known_bug(a) || known_bug(b.style)) {
       ++known_bugs;
-      continue;
-    }
-    if (uses_distance(a)) {  // unstable_pixels() needs the CPU reference, which cannot evaluate it yet
-      ++distance;
       continue;
     }
     const std::string ya = to_yaml(a), yb = to_yaml(b.style);
@@ -80,8 +76,8 @@ TEST_P(MetamorphicPairs, RewrittenStylesRenderTheSameImage) {
   EXPECT_GT(compared, 4 * skipped) << "most shown pixels should be comparable";
   std::printf(
       "shard %d: %d pairs (%d with identical SPIR-V), %zu pixels compared, %zu on steps skipped, %d pairs skipped (known "
-      "stylc bugs), %d (distance passes: no reference yet)\n",
-      GetParam(), pairs, identical_spirv, compared, skipped, known_bugs, distance);
+      "stylc bugs)\n",
+      GetParam(), pairs, identical_spirv, compared, skipped, known_bugs);
 }
 
 INSTANTIATE_TEST_SUITE_P(Pairs, MetamorphicPairs, testing::Range(0, kPairShards));

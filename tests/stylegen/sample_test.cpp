@@ -17,7 +17,7 @@ class GeneratedStyles : public testing::TestWithParam<int> {};
 
 TEST_P(GeneratedStyles, CompileRenderWithoutValidationMessagesAndMatchTheReference) {
   StyleChecker checker(stylrun::test::gpu(), {kImageSize});
-  int checked = 0, against_reference = 0, known_bugs = 0, distance = 0;
+  int checked = 0, against_reference = 0, known_bugs = 0, distance = 0;  // distance: with distance passes
   for (int i = GetParam(); i < kSampleSize; i += kSampleShards) {
     const uint64_t seed = kSampleFirstSeed + static_cast<uint64_t>(i);
     const StyleModel style = generate(seed);
@@ -34,11 +34,10 @@ TEST_P(GeneratedStyles, CompileRenderWithoutValidationMessagesAndMatchTheReferen
     against_reference += r.reference_checked;
   }
   EXPECT_GT(checked, 0);
-  // Only acos: approx below degree 3 skips the reference (and, for now, the styles it cannot
-  // evaluate yet: uses_distance); most styles must not.
-  EXPECT_GT(against_reference, (checked - distance) * 3 / 4);
+  // Only acos: approx below degree 3 skips the reference; most styles must not.
+  EXPECT_GT(against_reference, checked * 3 / 4);
   std::printf(
-      "shard %d: %d styles, %d against the reference (%d not: distance passes), %d skipped (known stylc bugs, "
+      "shard %d: %d styles, %d against the reference (%d with distance passes), %d skipped (known stylc bugs, "
       "known_bugs.cpp)\n",
       GetParam(), checked, against_reference, distance, known_bugs);
 }

@@ -268,7 +268,6 @@ bool uses_distance(const StyleModel& s) {
 }
 
 bool reference_exact(const StyleModel& s) {
-  if (uses_distance(s)) return false;
   if (!s.quality || s.quality->acos.value_or("exact") != "approx") return true;
   return s.quality->acos_degree.value_or(3) >= 3;
 }

@@ -128,14 +128,11 @@ std::string to_text(const Expr& e);
 
 // Whether the CPU reference is expected to match the GPU within the accuracy bar: false for
 // quality knobs that trade accuracy by design (acos: approx below degree 3; docs/style-format.md
-// gives their error bounds, which value maps multiply by their slope), and for now where
-// uses_distance() (the reference cannot evaluate those styles yet).
+// gives their error bounds, which value maps multiply by their slope).
 bool reference_exact(const StyleModel& style);
 
 // A distance parametrization (contour, outside, sculpt) or a layer drawn beyond the silhouette
-// (extend). The CPU reference has no formula for either yet (another change adds them): the
-// fixed-seed sample renders these styles without comparing them, and the metamorphic pairs,
-// which weigh pixels by the reference, skip them.
+// (extend): the styles with distance passes.
 bool uses_distance(const StyleModel& style);
 
 }  // namespace stylegen

@@ -246,8 +246,6 @@ int main(int argc, char** argv) {
       const RewrittenStyle rewritten = rewrite(style, seed);
       if (auto bug = known_bug(style) ? known_bug(style) : known_bug(rewritten.style)) {
         ++known_bugs[*bug];
-      } else if (uses_distance(style)) {  // check_pair weighs pixels by the CPU reference
-        ++known_bugs["pair with the distance passes, which the CPU reference cannot evaluate yet"];
       } else if (auto msg = check_pair(checker, seed)) {
         failures.push_back({seed, "pair", "images differ"});
         std::fprintf(stderr, "FAIL pair seed %llu: %s\n", static_cast<unsigned long long>(seed), msg->c_str());
