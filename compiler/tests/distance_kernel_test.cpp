@@ -217,8 +217,9 @@ TEST(DistanceKernel, HalfResolutionSeedsHoldTheFirstContourPixelOfTheirFour) {
 TEST(DistanceKernel, SeedDistanceIsInPixelsAt1080Lines) {
   FloodImage f = no_seeds(10, 540);
   f.x[0] = 3, f.y[0] = 4;  // pixel (0, 0) holds the seed (3, 4): 5 pixels at 540 lines
-  EXPECT_FLOAT_EQ(seed_distance(f, 0, 0, 540), 10.0f);
-  EXPECT_EQ(seed_distance(no_seeds(2, 2), 0, 0, 2), kFar);
+  EXPECT_FLOAT_EQ(seed_distance(f, 0, 0, 540, 10), 10.0f);
+  EXPECT_EQ(seed_distance(f, 0, 0, 540, 9.9), kFar);  // beyond the reach: none
+  EXPECT_EQ(seed_distance(no_seeds(2, 2), 0, 0, 2, 1080), kFar);
   EXPECT_EQ(contour_value(kFar, 6), 1.0f);
   EXPECT_FLOAT_EQ(contour_value(3, 6), 0.5f);
   EXPECT_EQ(sculpt_value(0, 5, 540), 0.0f);

@@ -122,7 +122,7 @@ void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc
     for (const char* flood : {"contour", "centre"}) {
       if (!distance.contour || (!distance.centre && std::string(flood) == "centre")) continue;
       const std::string last = std::string(flood) + "_jump" + std::to_string(distance.settings.steps.size() - 1);
-      const FloatImage d = cli::flood_distances(renderer.read_output(last), normal.width, normal.height);
+      const FloatImage d = cli::flood_distances(renderer.read_output(last), normal.width, normal.height, distance.settings.reach);
       write_exr(dir / ("distance_" + std::string(flood) + ".exr"), d);
       write_png(dir / ("distance_" + std::string(flood) + ".png"), cli::normalized_grey(d, 0, &d));
     }

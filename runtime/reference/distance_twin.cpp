@@ -81,6 +81,7 @@ DistanceFloods compute_distance_floods(const stylc::CompileResult& c, const GBuf
   out.contour = work.contour;
   out.centre = work.centre;
   for (const stylc::ir::Layer& l : c.module.layers) out.widest_extend = std::max(out.widest_extend, l.extend);
+  out.reach = work.settings.reach;
   if (!work.contour) return out;
   const size_t pixels = static_cast<size_t>(g.width) * g.height;
   std::vector<float> coverage(pixels, 0.0f), depth = g.depth;
@@ -99,16 +100,16 @@ DistanceSite distance_site(const DistanceFloods& f, const GBufferImages& g, int 
   s.x = x;
   s.y = y;
   if (!f.contour) return s;
-  s.contour_d = stylc::seed_distance(f.contour_flood, x, y, g.height);
-  if (f.centre) s.centre_d = stylc::seed_distance(f.centre_flood, x, y, g.height);
+  s.contour_d = stylc::seed_distance(f.contour_flood, x, y, g.height, f.reach);
+  if (f.centre) s.centre_d = stylc::seed_distance(f.centre_flood, x, y, g.height, f.reach);
   // templates/nodes.glsl's input_extend, in float as there.
   if (f.widest_extend > 0 && !g.covered(x, y) && s.contour_d <= static_cast<float>(f.widest_extend)) {
-    const stylc::FloodImage& c = f.contour_flood;
-    const size_t t = static_cast<size_t>(y / c.stride) * c.width + x / c.stride;
+    int sx = x, sy = y;
+    stylc::flood_seed(f.contour_flood, x, y, sx, sy);
     s.outside_d = s.contour_d;
     s.contour_d = 0;
-    s.x = c.x[t];
-    s.y = c.y[t];
+    s.x = sx;
+    s.y = sy;
   }
   return s;
 }

@@ -16,7 +16,7 @@ constexpr const char* kBehavior = "/definitions/layer/properties/behavior/descri
 
 const std::vector<OpSpelling>& op_spellings() {
   static const std::vector<OpSpelling> spellings = {
-      // op, defs, behavior, docs term, schema pointer, schema term, fuzz token
+      // op, defs, behavior, docs term, schema pointer, schema term, fuzz token[, layer keys]
       {"const", "", "0.25", "A number is a constant behavior", "/definitions/layer/properties/behavior/oneOf/1",
        nullptr, "-0"},
       {"diffuse", kLight, "diffuse(key)", "`diffuse(L)`", kBehavior, "diffuse(L)", "diffuse("},
@@ -33,6 +33,12 @@ const std::vector<OpSpelling>& op_spellings() {
       {"offset", kNoise, "offset(silhouette, n, 0.5)", "`offset(a, N, scale)`", kBehavior, "offset(a, N, scale",
        "offset("},
       {"lic", kLicNoise, "texture(silhouette, s)", "| `lic` |", "/definitions/noise/properties/lic", nullptr, "lic:"},
+      // At 1080 lines, 100 pixels are about 4 of the checks' 40-line sphere (the default 8, a third
+      // of one, would make contour 1 everywhere but on the contour pixels); 128 about 5.
+      {"contour", "params: { contour_width: 100 }\n", "contour", "| `contour` |", kBehavior, "contour", "contour("},
+      {"outside", "", "outside", "| `outside` |", kBehavior, "outside (only in a layer with extend)", "outside(",
+       "extend: 128"},
+      {"sculpt", "", "sculpt", "| `sculpt` |", kBehavior, "sculpt", "sculpt("},
   };
   return spellings;
 }

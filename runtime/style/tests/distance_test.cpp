@@ -1,14 +1,15 @@
 // The distance passes (docs/style-format.md, "Distance to contours" and "Beyond the
 // silhouette") on the GPU against the CPU twin (runtime/reference/distance_twin.h): the example
-// styles on a built-in and two shared meshes, at an odd size, with the quality knobs, and the
-// glow beyond the object's rectangle.
+// styles on a built-in and two shared meshes, at an odd size, with the quality knobs, a glow
+// beyond the object's rectangle, and the debug views of the distances.
+#include <algorithm>
 #include <filesystem>
 
-#include "stylrun/image_io.h"
-
-#include "stylrun/camera.h"
-#include "stylrun/mesh.h"
+#include "stylc/distance.h"
 #include "style_test_support.h"
+#include "stylrun/camera.h"
+#include "stylrun/image_io.h"
+#include "stylrun/mesh.h"
 
 namespace stylrun::test {
 namespace {
@@ -34,9 +35,11 @@ void expect_valid(const Rendered& r, const std::string& what) {
   EXPECT_TRUE(report.passed()) << what << "\n" << report.text();
   const ErrorStats& final_stats = report.entries.back().stats;
   EXPECT_GT(final_stats.covered, 200u) << what;
-  // A style drawn beyond the silhouette is compared there too.
-  const bool extends = r.plan->extend > 0;
-  if (extends) EXPECT_GT(final_stats.covered, covered_pixels(*r.renderer) + 50) << what;
+  // A style drawn beyond the silhouette is compared there too (unless its reach, distance_max,
+  // is under a pixel here: farther seeds read as none).
+  const double reach_px = r.compiled.module.passes.distance.settings.reach * r.renderer->gbuffer().extent().height / 1080;
+  if (r.plan->extend > 0 && reach_px > 2) EXPECT_GT(final_stats.covered, covered_pixels(*r.renderer) + 50) << what;
+  else if (r.plan->extend > 0) EXPECT_GE(final_stats.covered, covered_pixels(*r.renderer)) << what;
   else EXPECT_EQ(final_stats.covered, covered_pixels(*r.renderer)) << what;
 }
 
@@ -187,11 +190,15 @@ TEST_F(DistanceViews, ANodesViewIsWhatTheStylePassComputes) {
 }
 
 // stylrun --debug-views writes the distances the floods hold beside the parametrizations made
-// of them: contour = min(distance / contour_width, 1), 0 on the silhouette.
+// of them: contour = min(distance / contour_width, 1), the distance 0 on the silhouette.
 TEST_F(DistanceViews, StylrunWritesTheDistancesAsViews) {
   TempDir dir;
   const Result r = run("styles/ink-outline.yaml --mesh builtin:sphere --size 64x64 --debug-views " + (dir / "ink").string());
   ASSERT_EQ(r.status, 0) << r.out;
+  const stylc::CompileResult ink = compile_file(style_path("ink-outline"));
+  const auto width_param = ink.module.find_param("contour_width");
+  ASSERT_TRUE(width_param);
+  const auto width = static_cast<float>(ink.module.param(*width_param).value);
   const FloatImage normal = read_image(dir / "ink" / "gbuffer_normal.exr");
   const FloatImage distance = read_image(dir / "ink" / "distance_contour.exr");
   const FloatImage contour = read_image(dir / "ink" / "param_contour.exr");
@@ -205,7 +212,7 @@ TEST_F(DistanceViews, StylrunWritesTheDistancesAsViews) {
       for (const auto [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}})
         edge = edge || !(normal.at(x + dx, y + dy, 3) > 0.5f);  // the sphere does not reach the border
       const float d = distance.at(x, y, 3) > 0.5f ? distance.at(x, y, 0) : stylc::kFar;
-      EXPECT_FLOAT_EQ(contour.at(x, y, 0), std::min(d / 6.0f, 1.0f)) << x << "," << y;
+      EXPECT_FLOAT_EQ(contour.at(x, y, 0), stylc::contour_value(d, width)) << x << "," << y;
       if (edge) EXPECT_EQ(d, 0.0f) << x << "," << y;
       silhouette += edge;
       inside += !edge;
