@@ -76,4 +76,10 @@ layers:
   - { name: ink, behavior: contour, color_map: ink }
 )yaml";
 
+std::string distance_style_half() {
+  std::string s = kDistanceStyle;
+  const std::string full = "quality: { distance_max: 1080 }";
+  return s.replace(s.find(full), full.size(), "quality: { distance_max: 1080, distance_resolution: half }");
+}
+
 }  // namespace stylrun

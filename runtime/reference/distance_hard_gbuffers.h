@@ -18,5 +18,7 @@ std::vector<NamedGBuffer> distance_hard_gbuffers();
 // A style reading every distance parametrization: contour, sculpt, and outside in two layers
 // extending by different widths, with a reach that covers these small images.
 extern const char* const kDistanceStyle;
+// The same with quality.distance_resolution: half.
+std::string distance_style_half();
 
 }  // namespace stylrun

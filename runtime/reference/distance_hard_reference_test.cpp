@@ -39,62 +39,65 @@ size_t drawn_count(const ReferenceImage& ref) {
 }  // namespace
 
 TEST(ReferenceDistanceHardCases, EveryNodeIsFiniteAndInRangeWhereDrawn) {
-  const stylc::CompileResult c = compile(kDistanceStyle);
-  ASSERT_TRUE(c.ok);
-  ASSERT_TRUE(c.module.passes.distance.centre);
-  UniformValues u;
-  u.lights = {{0.3f, 0.4f, 0.866f, 1}};
-  for (const std::array<float, 4> view : {std::array<float, 4>{1, 1, 1, 0}, std::array<float, 4>{0.27f, 0.27f, 0, 0}}) {
-    u.view = view;
-    for (const NamedGBuffer& h : distance_hard_gbuffers()) {
-      const GBufferImages& g = h.g;
-      const ReferenceImage ref = evaluate_reference(c, g, u, {}, true);
-      for (int y = 0; y < g.height; ++y)
-        for (int x = 0; x < g.width; ++x) {
-          const size_t p = g.pixel(x, y);
-          // Drawn: covered, or not covered and within the widest extend.
-          if (g.covered(x, y)) EXPECT_TRUE(ref.drawn[p]) << h.name << " " << x << "," << y;
-          for (int ch = 0; ch < 4; ++ch) {
-            const double v = ref.color[p * 4 + ch];
-            ASSERT_TRUE(std::isfinite(v)) << h.name << ": colour at " << x << "," << y;
-            EXPECT_TRUE(v >= 0 && v <= 1) << h.name << ": colour " << v << " at " << x << "," << y;
-            if (!ref.drawn[p]) EXPECT_EQ(v, 0.0) << h.name << " " << x << "," << y;
-          }
-          if (!ref.drawn[p]) continue;
-          for (size_t i = 0; i < ref.nodes.size(); ++i) {
-            const double v = ref.nodes[i][p];
-            ASSERT_TRUE(std::isfinite(v)) << h.name << ": node " << i << " (" << stylc::ir::op_name(c.module.nodes[i].op)
-                                          << ") at " << x << "," << y;
-            EXPECT_TRUE(v >= 0 && v <= 1) << h.name << ": node " << i << " = " << v << " at " << x << "," << y;
-          }
-        }
-      using stylc::ir::Op;
-      if (h.name == "no object") EXPECT_EQ(drawn_count(ref), 0u);
-      if (h.name == "object filling the frame") {
-        // No contour anywhere (the border is none): contour reads the distance as infinite,
-        // sculpt is the reach over twice the reach.
+  for (const std::string& style : {std::string(kDistanceStyle), distance_style_half()}) {
+    const stylc::CompileResult c = compile(style);
+    ASSERT_TRUE(c.ok);
+    ASSERT_TRUE(c.module.passes.distance.centre);
+    UniformValues u;
+    u.lights = {{0.3f, 0.4f, 0.866f, 1}};
+    for (const std::array<float, 4> view : {std::array<float, 4>{1, 1, 1, 0}, std::array<float, 4>{0.27f, 0.27f, 0, 0}}) {
+      u.view = view;
+      for (const NamedGBuffer& h : distance_hard_gbuffers()) {
+        const GBufferImages& g = h.g;
+        const ReferenceImage ref = evaluate_reference(c, g, u, {}, true);
         for (int y = 0; y < g.height; ++y)
           for (int x = 0; x < g.width; ++x) {
-            EXPECT_EQ(node_of(c, ref, Op::Contour, g, x, y), 1.0) << x << "," << y;
-            EXPECT_EQ(node_of(c, ref, Op::Sculpt, g, x, y), 0.5) << x << "," << y;
+            const size_t p = g.pixel(x, y);
+            // Drawn: covered, or not covered and within the widest extend.
+            if (g.covered(x, y)) EXPECT_TRUE(ref.drawn[p]) << h.name << " " << x << "," << y;
+            for (int ch = 0; ch < 4; ++ch) {
+              const double v = ref.color[p * 4 + ch];
+              ASSERT_TRUE(std::isfinite(v)) << h.name << ": colour at " << x << "," << y;
+              EXPECT_TRUE(v >= 0 && v <= 1) << h.name << ": colour " << v << " at " << x << "," << y;
+              if (!ref.drawn[p]) EXPECT_EQ(v, 0.0) << h.name << " " << x << "," << y;
+            }
+            if (!ref.drawn[p]) continue;
+            for (size_t i = 0; i < ref.nodes.size(); ++i) {
+              const double v = ref.nodes[i][p];
+              ASSERT_TRUE(std::isfinite(v)) << h.name << ": node " << i << " (" << stylc::ir::op_name(c.module.nodes[i].op)
+                                            << ") at " << x << "," << y;
+              EXPECT_TRUE(v >= 0 && v <= 1) << h.name << ": node " << i << " = " << v << " at " << x << "," << y;
+            }
           }
-      }
-      if (h.name == "one-pixel object") {
-        EXPECT_EQ(node_of(c, ref, Op::Contour, g, 11, 8), 0.0);
-        EXPECT_EQ(node_of(c, ref, Op::Sculpt, g, 11, 8), 0.0);
-        // 256 at 1080 lines is 4.03 pixels at 17: the 49 pixels within 4 of it.
-        EXPECT_EQ(drawn_count(ref), 49u);
-      }
-      if (h.name == "contours on the border") {
-        // A pixel on the border beside the image's edge is no contour pixel.
-        EXPECT_GT(node_of(c, ref, Op::Contour, g, 0, 7), 0.0);
-        EXPECT_GT(node_of(c, ref, Op::Contour, g, 11, 16), 0.0);
-      }
-      if (h.name == "two objects touching") {
-        // Both sides of the occluding contour between them.
-        EXPECT_EQ(node_of(c, ref, Op::Contour, g, 12, 6), 0.0);
-        EXPECT_EQ(node_of(c, ref, Op::Contour, g, 13, 6), 0.0);
-        EXPECT_GT(node_of(c, ref, Op::Contour, g, 10, 6), 0.0);
+        using stylc::ir::Op;
+        if (h.name == "no object") EXPECT_EQ(drawn_count(ref), 0u);
+        if (h.name == "object filling the frame") {
+          // No contour anywhere (the border is none): contour reads the distance as infinite,
+          // sculpt is the reach over twice the reach.
+          for (int y = 0; y < g.height; ++y)
+            for (int x = 0; x < g.width; ++x) {
+              EXPECT_EQ(node_of(c, ref, Op::Contour, g, x, y), 1.0) << x << "," << y;
+              EXPECT_EQ(node_of(c, ref, Op::Sculpt, g, x, y), 0.5) << x << "," << y;
+            }
+        }
+        if (h.name == "one-pixel object") {
+          EXPECT_EQ(node_of(c, ref, Op::Contour, g, 11, 8), 0.0);
+          EXPECT_EQ(node_of(c, ref, Op::Sculpt, g, 11, 8), 0.0);
+          // 256 at 1080 lines is 4.03 pixels at 17: the 49 pixels within 4 of it.
+          EXPECT_EQ(drawn_count(ref), 49u);
+        }
+        if (h.name == "contours on the border") {
+          // A pixel on the border beside the image's edge is no contour pixel.
+          EXPECT_GT(node_of(c, ref, Op::Contour, g, 0, 7), 0.0);
+          EXPECT_GT(node_of(c, ref, Op::Contour, g, 11, 16), 0.0);
+        }
+        if (h.name == "two objects touching" && c.module.passes.distance.settings.stride == 1) {
+          // Both sides of the occluding contour between them (at half resolution a texel holds
+          // one of its four pixels: the first).
+          EXPECT_EQ(node_of(c, ref, Op::Contour, g, 12, 6), 0.0);
+          EXPECT_EQ(node_of(c, ref, Op::Contour, g, 13, 6), 0.0);
+          EXPECT_GT(node_of(c, ref, Op::Contour, g, 10, 6), 0.0);
+        }
       }
     }
   }
