@@ -57,6 +57,10 @@ Difference compare(const FloatImage& a, const FloatImage& b, double bound) {
 class ForwardTest : public testing::TestWithParam<std::string> {};
 
 TEST_P(ForwardTest, MatchesDeferredOnCoveredPixels) {
+  // A layer drawn beyond the silhouette is a located error in forward mode
+  // (docs/style-format.md, "Beyond the silhouette"): stylc's own tests check that one.
+  for (const stylc::ir::Layer& l : compile_file(GetParam()).module.layers)
+    if (l.extend > 0) GTEST_SKIP() << "layer '" << l.name << "' extends beyond the silhouette: deferred only";
   std::vector<std::string> meshes = {"builtin:knot"};
   if (std::filesystem::exists(mesh_dir()))
     meshes.push_back((mesh_dir() / "suzanne.gltf").string());
