@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <string>
 
 #include "distance_hard_gbuffers.h"
@@ -54,12 +55,12 @@ TEST(ReferenceDistanceHardCases, EveryNodeIsFiniteAndInRangeWhereDrawn) {
           for (int x = 0; x < g.width; ++x) {
             const size_t p = g.pixel(x, y);
             // Drawn: covered, or not covered and within the widest extend.
-            if (g.covered(x, y)) EXPECT_TRUE(ref.drawn[p]) << h.name << " " << x << "," << y;
+            EXPECT_TRUE(!g.covered(x, y) || ref.drawn[p]) << h.name << " " << x << "," << y;
             for (int ch = 0; ch < 4; ++ch) {
               const double v = ref.color[p * 4 + ch];
               ASSERT_TRUE(std::isfinite(v)) << h.name << ": colour at " << x << "," << y;
               EXPECT_TRUE(v >= 0 && v <= 1) << h.name << ": colour " << v << " at " << x << "," << y;
-              if (!ref.drawn[p]) EXPECT_EQ(v, 0.0) << h.name << " " << x << "," << y;
+              EXPECT_TRUE(ref.drawn[p] || v == 0.0) << h.name << " " << x << "," << y;
             }
             if (!ref.drawn[p]) continue;
             for (size_t i = 0; i < ref.nodes.size(); ++i) {
@@ -70,7 +71,9 @@ TEST(ReferenceDistanceHardCases, EveryNodeIsFiniteAndInRangeWhereDrawn) {
             }
           }
         using stylc::ir::Op;
-        if (h.name == "no object") EXPECT_EQ(drawn_count(ref), 0u);
+        if (h.name == "no object") {
+          EXPECT_EQ(drawn_count(ref), 0u);
+        }
         if (h.name == "object filling the frame") {
           // No contour anywhere (the border is none): contour reads the distance as infinite,
           // sculpt is the reach over twice the reach.
@@ -101,6 +104,32 @@ TEST(ReferenceDistanceHardCases, EveryNodeIsFiniteAndInRangeWhereDrawn) {
       }
     }
   }
+}
+
+// The probe's one-pixel evaluation (the live page) agrees with the image's, beyond the
+// silhouette too, and inside the region the renderer drew only.
+TEST(ReferenceDistanceHardCases, OnePixelEvaluationMatchesTheImageBeyondTheSilhouette) {
+  const stylc::CompileResult c = compile(kDistanceStyle);
+  UniformValues u;
+  u.lights = {{0.3f, 0.4f, 0.866f, 1}};
+  u.view = {0.27f, 0.27f, 0, 0};
+  const GBufferImages g = distance_hard_gbuffers()[2].g;  // the one-pixel object at (11, 8)
+  ASSERT_TRUE(g.covered(11, 8));
+  const ReferenceImage image = evaluate_reference(c, g, u, {}, true);
+  for (const auto& [x, y] : {std::pair{11, 8}, std::pair{13, 8}, std::pair{11, 4}, std::pair{14, 11}, std::pair{16, 8}}) {
+    const ReferencePixel one = evaluate_reference_pixel(c, g, u, x, y);
+    const size_t p = g.pixel(x, y);
+    EXPECT_EQ(one.covered, image.drawn[p] != 0) << x << "," << y;
+    for (int ch = 0; ch < 4; ++ch) EXPECT_EQ(one.color[ch], image.color[p * 4 + ch]) << x << "," << y;
+    for (size_t i = 0; i < one.nodes.size(); ++i) EXPECT_EQ(one.nodes[i], image.nodes[i][p]) << x << "," << y;
+  }
+  EXPECT_TRUE(evaluate_reference_pixel(c, g, u, 13, 8).covered);   // 2 pixels away: within 4.03
+  EXPECT_FALSE(evaluate_reference_pixel(c, g, u, 16, 8).covered);  // 5 away: beyond
+  // Outside the region the renderer drew in, nothing is.
+  ReferenceOptions region;
+  region.region = {0, 0, 12, 17};
+  EXPECT_FALSE(evaluate_reference_pixel(c, g, u, 13, 8, region).covered);
+  EXPECT_TRUE(evaluate_reference_pixel(c, g, u, 10, 8, region).covered);
 }
 
 }  // namespace stylrun

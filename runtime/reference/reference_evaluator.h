@@ -48,7 +48,8 @@ ReferenceImage evaluate_reference(const stylc::CompileResult& compiled, const GB
                                   const ReferenceOptions& options = {}, bool keep_nodes = false);
 
 // evaluate_reference's values at one pixel (the live page's probe), in the time and memory of one
-// pixel: only a style with LIC also computes its pre-pass and LIC images, a few floats a pixel.
+// pixel: only a style with screen passes also computes their images (LIC's pre-pass and LIC
+// images, the distance floods), a few floats a pixel.
 struct ReferencePixel {
   bool covered = false;           // drawn: covered, or within the widest extend beyond it
   std::array<double, 4> color{};  // straight RGBA; 0 where not drawn

@@ -36,11 +36,17 @@ void expect_valid(const Rendered& r, const std::string& what) {
   const ErrorStats& final_stats = report.entries.back().stats;
   EXPECT_GT(final_stats.covered, 200u) << what;
   // A style drawn beyond the silhouette is compared there too (unless its reach, distance_max,
-  // is under a pixel here: farther seeds read as none).
-  const double reach_px = r.compiled.module.passes.distance.settings.reach * r.renderer->gbuffer().extent().height / 1080;
-  if (r.plan->extend > 0 && reach_px > 2) EXPECT_GT(final_stats.covered, covered_pixels(*r.renderer) + 50) << what;
-  else if (r.plan->extend > 0) EXPECT_GE(final_stats.covered, covered_pixels(*r.renderer)) << what;
-  else EXPECT_EQ(final_stats.covered, covered_pixels(*r.renderer)) << what;
+  // is about a pixel here: farther seeds read as none).
+  const size_t covered = covered_pixels(*r.renderer);
+  const double height = r.renderer->gbuffer().extent().height;
+  const bool beyond = r.plan->extend > 0 && r.compiled.module.passes.distance.settings.reach * height / 1080 > 2;
+  if (beyond) {
+    EXPECT_GT(final_stats.covered, covered + 50) << what;
+  } else if (r.plan->extend > 0) {
+    EXPECT_GE(final_stats.covered, covered) << what;
+  } else {
+    EXPECT_EQ(final_stats.covered, covered) << what;
+  }
 }
 
 class DistanceStyle : public GpuTest, public testing::WithParamInterface<std::string> {};
@@ -149,7 +155,7 @@ lights:
 
 bool on_silhouette(const GBufferImages& g, int x, int y) {
   if (!g.covered(x, y)) return false;
-  for (const auto [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}})
+  for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}})
     if (x + dx >= 0 && y + dy >= 0 && x + dx < g.width && y + dy < g.height && !g.covered(x + dx, y + dy)) return true;
   return false;
 }
@@ -185,7 +191,7 @@ TEST_F(DistanceViews, ANodesViewIsWhatTheStylePassComputes) {
         }
     }
     EXPECT_GT(compared, 1000u) << style;
-    if (std::string(style) == "ink-outline") EXPECT_GT(silhouette, 100u);
+    EXPECT_TRUE(std::string(style) != "ink-outline" || silhouette > 100u) << silhouette;
   }
 }
 
@@ -209,11 +215,11 @@ TEST_F(DistanceViews, StylrunWritesTheDistancesAsViews) {
     for (uint32_t x = 0; x < 64; ++x) {
       if (!(normal.at(x, y, 3) > 0.5f)) continue;
       bool edge = false;
-      for (const auto [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}})
+      for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}})
         edge = edge || !(normal.at(x + dx, y + dy, 3) > 0.5f);  // the sphere does not reach the border
       const float d = distance.at(x, y, 3) > 0.5f ? distance.at(x, y, 0) : stylc::kFar;
       EXPECT_FLOAT_EQ(contour.at(x, y, 0), stylc::contour_value(d, width)) << x << "," << y;
-      if (edge) EXPECT_EQ(d, 0.0f) << x << "," << y;
+      EXPECT_TRUE(!edge || d == 0.0f) << x << "," << y << ": " << d;
       silhouette += edge;
       inside += !edge;
     }

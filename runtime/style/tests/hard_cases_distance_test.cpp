@@ -26,8 +26,9 @@ TEST_F(HardCasesDistance, EveryCaseIsFiniteAndMatchesTheTwin) {
       ValidationReport report = f.validate();
       EXPECT_TRUE(report.passed()) << h.name << "\n" << report.text();
       // With no object nothing is drawn: the image is transparent.
-      if (h.name == "no object")
+      if (h.name == "no object") {
         for (float v : f.color().pixels) EXPECT_EQ(v, 0.0f);
+      }
     }
   }
 }
