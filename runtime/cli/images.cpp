@@ -72,7 +72,7 @@ FloatImage signed_rgb(const FloatImage& in) {
   return out;
 }
 
-FloatImage flood_distances(const FloatImage& flood, uint32_t width, uint32_t height) {
+FloatImage flood_distances(const FloatImage& flood, uint32_t width, uint32_t height, double reach) {
   stylc::FloodImage f;
   f.width = static_cast<int>(flood.width);
   f.height = static_cast<int>(flood.height);
@@ -88,7 +88,8 @@ FloatImage flood_distances(const FloatImage& flood, uint32_t width, uint32_t hei
   FloatImage out(width, height, 4, 0.0f);
   for (uint32_t y = 0; y < height; ++y)
     for (uint32_t x = 0; x < width; ++x) {
-      const float d = stylc::seed_distance(f, static_cast<int>(x), static_cast<int>(y), static_cast<int>(height));
+      const int px = static_cast<int>(x), py = static_cast<int>(y);
+      const float d = stylc::seed_distance(f, px, py, static_cast<int>(height), reach);
       if (d == stylc::kFar) continue;
       for (uint32_t c = 0; c < 3; ++c) out.at(x, y, c) = d;
       out.at(x, y, 3) = 1;

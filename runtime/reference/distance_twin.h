@@ -19,6 +19,7 @@ struct ScreenRect {
 struct DistanceFloods {
   bool contour = false, centre = false;  // which floods the module has
   stylc::FloodImage contour_flood, centre_flood;
+  double reach = 0;          // quality.distance_max, resolved: farther seeds read as none
   double widest_extend = 0;  // the widest extend of the module's layers, 0: none extends
 };
 

@@ -1,14 +1,15 @@
 // The distance passes (docs/style-format.md, "Distance to contours" and "Beyond the
 // silhouette") on the GPU against the CPU twin (runtime/reference/distance_twin.h): the example
-// styles on a built-in and two shared meshes, at an odd size, with the quality knobs, and the
-// glow beyond the object's rectangle.
+// styles on a built-in and two shared meshes, at an odd size, with the quality knobs, a glow
+// beyond the object's rectangle, and the debug views of the distances.
+#include <algorithm>
 #include <filesystem>
 
-#include "stylrun/image_io.h"
-
-#include "stylrun/camera.h"
-#include "stylrun/mesh.h"
+#include "stylc/distance.h"
 #include "style_test_support.h"
+#include "stylrun/camera.h"
+#include "stylrun/image_io.h"
+#include "stylrun/mesh.h"
 
 namespace stylrun::test {
 namespace {
@@ -34,10 +35,18 @@ void expect_valid(const Rendered& r, const std::string& what) {
   EXPECT_TRUE(report.passed()) << what << "\n" << report.text();
   const ErrorStats& final_stats = report.entries.back().stats;
   EXPECT_GT(final_stats.covered, 200u) << what;
-  // A style drawn beyond the silhouette is compared there too.
-  const bool extends = r.plan->extend > 0;
-  if (extends) EXPECT_GT(final_stats.covered, covered_pixels(*r.renderer) + 50) << what;
-  else EXPECT_EQ(final_stats.covered, covered_pixels(*r.renderer)) << what;
+  // A style drawn beyond the silhouette is compared there too (unless its reach, distance_max,
+  // is about a pixel here: farther seeds read as none).
+  const size_t covered = covered_pixels(*r.renderer);
+  const double height = r.renderer->gbuffer().extent().height;
+  const bool beyond = r.plan->extend > 0 && r.compiled.module.passes.distance.settings.reach * height / 1080 > 2;
+  if (beyond) {
+    EXPECT_GT(final_stats.covered, covered + 50) << what;
+  } else if (r.plan->extend > 0) {
+    EXPECT_GE(final_stats.covered, covered) << what;
+  } else {
+    EXPECT_EQ(final_stats.covered, covered) << what;
+  }
 }
 
 class DistanceStyle : public GpuTest, public testing::WithParamInterface<std::string> {};
@@ -146,7 +155,7 @@ lights:
 
 bool on_silhouette(const GBufferImages& g, int x, int y) {
   if (!g.covered(x, y)) return false;
-  for (const auto [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}})
+  for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}})
     if (x + dx >= 0 && y + dy >= 0 && x + dx < g.width && y + dy < g.height && !g.covered(x + dx, y + dy)) return true;
   return false;
 }
@@ -182,16 +191,20 @@ TEST_F(DistanceViews, ANodesViewIsWhatTheStylePassComputes) {
         }
     }
     EXPECT_GT(compared, 1000u) << style;
-    if (std::string(style) == "ink-outline") EXPECT_GT(silhouette, 100u);
+    EXPECT_TRUE(std::string(style) != "ink-outline" || silhouette > 100u) << silhouette;
   }
 }
 
 // stylrun --debug-views writes the distances the floods hold beside the parametrizations made
-// of them: contour = min(distance / contour_width, 1), 0 on the silhouette.
+// of them: contour = min(distance / contour_width, 1), the distance 0 on the silhouette.
 TEST_F(DistanceViews, StylrunWritesTheDistancesAsViews) {
   TempDir dir;
   const Result r = run("styles/ink-outline.yaml --mesh builtin:sphere --size 64x64 --debug-views " + (dir / "ink").string());
   ASSERT_EQ(r.status, 0) << r.out;
+  const stylc::CompileResult ink = compile_file(style_path("ink-outline"));
+  const auto width_param = ink.module.find_param("contour_width");
+  ASSERT_TRUE(width_param);
+  const auto width = static_cast<float>(ink.module.param(*width_param).value);
   const FloatImage normal = read_image(dir / "ink" / "gbuffer_normal.exr");
   const FloatImage distance = read_image(dir / "ink" / "distance_contour.exr");
   const FloatImage contour = read_image(dir / "ink" / "param_contour.exr");
@@ -202,11 +215,11 @@ TEST_F(DistanceViews, StylrunWritesTheDistancesAsViews) {
     for (uint32_t x = 0; x < 64; ++x) {
       if (!(normal.at(x, y, 3) > 0.5f)) continue;
       bool edge = false;
-      for (const auto [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}})
+      for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}})
         edge = edge || !(normal.at(x + dx, y + dy, 3) > 0.5f);  // the sphere does not reach the border
       const float d = distance.at(x, y, 3) > 0.5f ? distance.at(x, y, 0) : stylc::kFar;
-      EXPECT_FLOAT_EQ(contour.at(x, y, 0), std::min(d / 6.0f, 1.0f)) << x << "," << y;
-      if (edge) EXPECT_EQ(d, 0.0f) << x << "," << y;
+      EXPECT_FLOAT_EQ(contour.at(x, y, 0), stylc::contour_value(d, width)) << x << "," << y;
+      EXPECT_TRUE(!edge || d == 0.0f) << x << "," << y << ": " << d;
       silhouette += edge;
       inside += !edge;
     }
