@@ -187,10 +187,10 @@ TEST(DistanceKernel, ContourSeedsAreCoveredPixelsBesideTheUncoveredOrADepthJump)
   // The border is not a contour; a covered pixel beside an uncovered one is.
   EXPECT_EQ(Tiny({"####", "####", "####"}).contours(), (std::vector<std::string>{"----", "----", "----"}));
   EXPECT_EQ(Tiny({"###.", "####", "...."}).contours(), (std::vector<std::string>{"--C-", "CCCC", "----"}));
-  // A jump of 6 %: both sides; of 4 %: none; 5.26 % is more than 5 % of 1 but not of 1.0526.
+  // A jump of 6 %: both sides; of 4 %: none; 5.26 % of the nearer depth: both sides too.
   EXPECT_EQ(Tiny({"##jj", "####"}).contours(), (std::vector<std::string>{"-CCC", "--CC"}));
   EXPECT_EQ(Tiny({"##kk", "####"}).contours(), (std::vector<std::string>{"----", "----"}));
-  EXPECT_EQ(Tiny({"#a"}).contours(), (std::vector<std::string>{"C-"}));
+  EXPECT_EQ(Tiny({"#a"}).contours(), (std::vector<std::string>{"CC"}));
   // A depth that is not finite makes no jump, from either side.
   EXPECT_EQ(Tiny({"#n#", "#i#", "###"}).contours(), (std::vector<std::string>{"---", "---", "---"}));
   EXPECT_EQ(Tiny({"#n.", "i##"}).contours(), (std::vector<std::string>{"-C-", "--C"}));

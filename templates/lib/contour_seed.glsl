@@ -1,14 +1,14 @@
-// requires: contour
 // The seeds of the distance passes (docs/style-format.md, "Distance to contours"; the CPU twin
 // is compiler/src/distance/jump_flood.cpp). Reads g_normal (coverage) and g_depth.
 const float STYLC_CONTOUR_DEPTH_JUMP = 0.05;
 
 bool stylc_contour_covered(ivec2 p) { return texelFetch(g_normal, p, 0).a > 0.5; }
 
-// The curvature stencil's relative depth jump; a depth that is not finite makes none.
+// The curvature stencil's relative depth jump, from the nearer side (so both sides agree); a
+// depth that is not finite makes none.
 bool stylc_contour_jump(float dp, float dq) {
   if (isnan(dp) || isinf(dp) || isnan(dq) || isinf(dq)) return false;
-  return abs(dq - dp) > STYLC_CONTOUR_DEPTH_JUMP * dp;
+  return abs(dq - dp) > STYLC_CONTOUR_DEPTH_JUMP * min(dp, dq);
 }
 
 // A covered pixel beside an uncovered one or across a depth jump; the image border is not a contour.
@@ -20,31 +20,6 @@ bool stylc_contour_pixel(ivec2 p, ivec2 size) {
     ivec2 q = p + offsets[i];
     if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
     if (!stylc_contour_covered(q) || stylc_contour_jump(d, texelFetch(g_depth, q, 0).r)) return true;
-  }
-  return false;
-}
-
-// A centre-line pixel: a neighbour on the same surface that sees its nearest contour pixel from a
-// direction more than 100 degrees away from this one's.
-const float STYLC_CENTRE_COS = -0.173648178;  // cos(100 degrees)
-bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride) {
-  if (!stylc_contour_covered(p)) return false;
-  vec4 cp = stylc_flood_seed(contour_flood, p, stride);
-  if (!(cp.z > 0.5)) return false;
-  ivec2 a = ivec2(cp.xy) - p;
-  float a2 = float(a.x * a.x + a.y * a.y);
-  if (!(a2 > 0.0)) return false;
-  float d = texelFetch(g_depth, p, 0).r;
-  const ivec2 offsets[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
-  for (int i = 0; i < 4; ++i) {
-    ivec2 q = p + offsets[i];
-    if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
-    if (!stylc_contour_covered(q) || stylc_contour_jump(d, texelFetch(g_depth, q, 0).r)) continue;
-    vec4 cq = stylc_flood_seed(contour_flood, q, stride);
-    if (!(cq.z > 0.5)) continue;
-    ivec2 b = ivec2(cq.xy) - q;
-    float b2 = float(b.x * b.x + b.y * b.y);
-    if (b2 > 0.0 && float(a.x * b.x + a.y * b.y) < STYLC_CENTRE_COS * sqrt(a2 * b2)) return true;
   }
   return false;
 }

@@ -10,8 +10,10 @@ size_t at(int width, int x, int y) { return static_cast<size_t>(y) * width + x; 
 
 double depth_at(const GBufferImages& g, int x, int y) { return g.depth.width ? g.depth.at(x, y)[0] : std::nan(""); }
 
-// The depth jump of the contour rule, relative to p's depth; a non-finite depth makes none.
-bool jump(double dp, double dq) { return std::isfinite(dp) && std::isfinite(dq) && std::abs(dq - dp) > 0.05 * dp; }
+// The depth jump of the contour rule, relative to the nearer depth; a non-finite depth makes none.
+bool jump(double dp, double dq) {
+  return std::isfinite(dp) && std::isfinite(dq) && std::abs(dq - dp) > 0.05 * std::min(dp, dq);
+}
 
 constexpr int kNeighbours[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
 

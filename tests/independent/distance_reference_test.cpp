@@ -118,11 +118,14 @@ TEST(DistanceReference, ContourPixelsFollowTheDocumentedRule) {
   const auto ramp = contour_pixels(frame(
       8, 3, [](int, int) { return true; }, [](int x, int) { return 1 + 0.01 * x; }));
   EXPECT_EQ(std::count(ramp.begin(), ramp.end(), 1), 0);
-  // The jump is relative to p's depth: 1 -> 1.0526 is one (> 0.05), 1.0526 -> 1 is not (< 0.05263).
+  // The jump is relative to the nearer depth, so both sides agree: 1 and 1.0526 differ by more
+  // than 5 % of 1 (though less than 5 % of 1.0526), 1 and 1.049 by less.
   const auto relative = contour_pixels(frame(
       2, 1, [](int, int) { return true; }, [](int x, int) { return x == 0 ? 1.0 : 1.0526; }));
-  EXPECT_TRUE(relative[0]);
-  EXPECT_FALSE(relative[1]);
+  EXPECT_TRUE(relative[0] && relative[1]);
+  const auto under = contour_pixels(frame(
+      2, 1, [](int, int) { return true; }, [](int x, int) { return x == 0 ? 1.0 : 1.049; }));
+  EXPECT_FALSE(under[0] || under[1]);
   // A depth that is not finite makes no jump, on either side.
   for (double bad : {std::nan(""), kInf, -kInf}) {
     const auto hole = contour_pixels(frame(

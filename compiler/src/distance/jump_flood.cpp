@@ -33,11 +33,11 @@ bool inside(int x, int y, int w, int h) { return x >= 0 && y >= 0 && x < w && y 
 size_t at(int x, int y, int w) { return static_cast<size_t>(y) * w + x; }
 bool covered(const DistanceGBuffer& g, int x, int y) { return g.coverage[at(x, y, g.width)] > 0.5f; }
 
-// A depth jump between two covered pixels, the curvature stencil's rule; a depth that is not
-// finite makes none.
+// A depth jump between two covered pixels, the curvature stencil's 5 % from the nearer side (so
+// both sides agree); a depth that is not finite makes none.
 bool depth_jump(float dp, float dq) {
   if (!std::isfinite(dp) || !std::isfinite(dq)) return false;
-  return std::fabs(dq - dp) > kContourDepthJump * dp;
+  return std::fabs(dq - dp) > kContourDepthJump * std::min(dp, dq);
 }
 
 constexpr int kNeighbours[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};

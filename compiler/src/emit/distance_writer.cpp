@@ -22,7 +22,7 @@ std::string write_distance_glsl(const DistanceInput& in) {
     values["what"] = centre ? "the centre-line pixels (sculpt) as the seeds of their jump flood"
                             : "the contour pixels as the seeds of their jump flood";
     values["test"] = centre ? "stylc_centre_pixel(p, size, stylc_contour_flood, " + stride + ")" : "stylc_contour_pixel(p, size)";
-    values["functions"] = in.templates.functions({"contour_seed"});
+    values["functions"] = in.templates.functions({centre ? "centre_seed" : "contour_seed"});
     return render(in.templates.file("distance_seed.glsl"), values);
   }
   const int step = s.steps.at(static_cast<size_t>(in.pass.index));

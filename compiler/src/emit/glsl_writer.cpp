@@ -205,6 +205,7 @@ class Writer {
       lines.push_back(tpl("input_contour", values));
       if (distance.centre) lines.push_back(tpl("input_centre", values));
       functions_.insert("contour");
+      if (distance.settings.stride == 2) functions_.insert("flood_seed");
     }
     if (needs & ir::kNeedNormal) {
       lines.push_back(tpl("forward_n", {}));
@@ -302,6 +303,7 @@ class Writer {
     }
     if (needs_n) functions_.insert("safe_normalize");
     if (distance) functions_.insert("contour");
+    if (distance && in_.module.passes.distance.settings.stride == 2) functions_.insert("flood_seed");
     const std::map<std::string, std::string> values{{"clear", clear},
                                                     {"contour_read", flood_read("g_contour")},
                                                     {"centre_read", flood_read("g_centre")},

@@ -14,10 +14,11 @@ const float STYLC_CONTOUR_DEPTH_JUMP = 0.05;
 
 bool stylc_contour_covered(ivec2 p) { return texelFetch(g_normal, p, 0).a > 0.5; }
 
-// The curvature stencil's relative depth jump; a depth that is not finite makes none.
+// The curvature stencil's relative depth jump, from the nearer side (so both sides agree); a
+// depth that is not finite makes none.
 bool stylc_contour_jump(float dp, float dq) {
   if (isnan(dp) || isinf(dp) || isnan(dq) || isinf(dq)) return false;
-  return abs(dq - dp) > STYLC_CONTOUR_DEPTH_JUMP * dp;
+  return abs(dq - dp) > STYLC_CONTOUR_DEPTH_JUMP * min(dp, dq);
 }
 
 // A covered pixel beside an uncovered one or across a depth jump; the image border is not a contour.
@@ -33,12 +34,52 @@ bool stylc_contour_pixel(ivec2 p, ivec2 size) {
   return false;
 }
 
+// Which way image rows go on the target (docs/targets.md): 1 where row 0 is the top of the image
+// and gl_FragCoord's origin the top-left corner (Vulkan, Direct3D, Metal), -1 where row 0 is the
+// bottom (OpenGL, OpenGL ES, WebGL). A specialization constant, so that each back end sets its
+// own default over the one SPIR-V (an engine may override it, constant_id 0). Every stencil and
+// screen direction is written for rows that go down and turned by it where it meets pixels:
+// curvature's neighbours, LIC's tangent field and the view vector's reconstruction. View-space
+// +y is up on every target.
+layout(constant_id = 0) const int STYLC_ROWS_DOWN = 1;
+
+// Reading a flood of the distance passes (docs/style-format.md, "Distance to contours"; the CPU
+// twin is stylc::flood_seed in compiler/src/distance/jump_flood.cpp).
+
+// A half-resolution flood's seed for full-resolution pixel px: the nearest to px of the seeds
+// the 3x3 texels around px / 2 hold (rows as they go down the image, the first strictly nearest).
+vec4 stylc_flood_seed_half(sampler2D flood, ivec2 px) {
+  ivec2 t = px / 2;
+  ivec2 size = textureSize(flood, 0);
+  vec4 best = vec4(0.0);
+  int best_d2 = 0x7fffffff;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      ivec2 q = t + ivec2(dx, dy * STYLC_ROWS_DOWN);
+      if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
+      vec4 c = texelFetch(flood, q, 0);
+      if (!(c.z > 0.5)) continue;
+      ivec2 e = ivec2(c.xy) - px;
+      int d2 = e.x * e.x + e.y * e.y;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = c;
+      }
+    }
+  }
+  return best;
+}
+
+vec4 stylc_flood_seed(sampler2D flood, ivec2 px, int stride) {
+  return stride == 1 ? texelFetch(flood, px, 0) : stylc_flood_seed_half(flood, px);
+}
+
 // A centre-line pixel: a neighbour on the same surface that sees its nearest contour pixel from a
 // direction more than 100 degrees away from this one's.
 const float STYLC_CENTRE_COS = -0.173648178;  // cos(100 degrees)
 bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride) {
   if (!stylc_contour_covered(p)) return false;
-  vec4 cp = texelFetch(contour_flood, p / stride, 0);
+  vec4 cp = stylc_flood_seed(contour_flood, p, stride);
   if (!(cp.z > 0.5)) return false;
   ivec2 a = ivec2(cp.xy) - p;
   float a2 = float(a.x * a.x + a.y * a.y);
@@ -49,7 +90,7 @@ bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride
     ivec2 q = p + offsets[i];
     if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
     if (!stylc_contour_covered(q) || stylc_contour_jump(d, texelFetch(g_depth, q, 0).r)) continue;
-    vec4 cq = texelFetch(contour_flood, q / stride, 0);
+    vec4 cq = stylc_flood_seed(contour_flood, q, stride);
     if (!(cq.z > 0.5)) continue;
     ivec2 b = ivec2(cq.xy) - q;
     float b2 = float(b.x * b.x + b.y * b.y);

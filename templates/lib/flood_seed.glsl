@@ -1,0 +1,31 @@
+// requires: screen_rows
+// Reading a flood of the distance passes (docs/style-format.md, "Distance to contours"; the CPU
+// twin is stylc::flood_seed in compiler/src/distance/jump_flood.cpp).
+
+// A half-resolution flood's seed for full-resolution pixel px: the nearest to px of the seeds
+// the 3x3 texels around px / 2 hold (rows as they go down the image, the first strictly nearest).
+vec4 stylc_flood_seed_half(sampler2D flood, ivec2 px) {
+  ivec2 t = px / 2;
+  ivec2 size = textureSize(flood, 0);
+  vec4 best = vec4(0.0);
+  int best_d2 = 0x7fffffff;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      ivec2 q = t + ivec2(dx, dy * STYLC_ROWS_DOWN);
+      if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
+      vec4 c = texelFetch(flood, q, 0);
+      if (!(c.z > 0.5)) continue;
+      ivec2 e = ivec2(c.xy) - px;
+      int d2 = e.x * e.x + e.y * e.y;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = c;
+      }
+    }
+  }
+  return best;
+}
+
+vec4 stylc_flood_seed(sampler2D flood, ivec2 px, int stride) {
+  return stride == 1 ? texelFetch(flood, px, 0) : stylc_flood_seed_half(flood, px);
+}
