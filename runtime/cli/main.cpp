@@ -1,5 +1,6 @@
 // stylrun: renders a mesh with a style on headless Vulkan and checks it against the CPU
 // reference. Exit status: 0 success, 1 errors (input, device, validation), 2 usage errors.
+#include <charconv>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -64,6 +65,11 @@ std::string node_name(const stylc::CompileResult& c, const stylc::ir::Node& n) {
   std::string s = std::string("param_") + stylc::ir::op_name(n.op);
   if (n.light().valid()) s += "_" + c.module.light(n.light()).name;
   if (n.noise().valid()) s += "_" + c.module.noise(n.noise()).name;
+  // `outside` of layers with different extends: one view each, named by the width.
+  if (n.op == stylc::ir::Op::Outside) {
+    char w[32];
+    s += "_" + std::string(w, std::to_chars(w, w + sizeof w, n.value).ptr);
+  }
   return s;
 }
 
