@@ -261,7 +261,7 @@ TEST(OpChecklist, TheIndependentReferenceEvaluatesEveryOp) {
           ++pixels;
           apart += e >= 1e-4;
         }
-      if (s->op == "sculpt") {
+      if (std::string_view(s->op) == "sculpt") {
         // The CPU reference follows the jump flood, the independent one the exact transform: where
         // contour pixels are equally near, each may take another c(p), and near the centre of the
         // check's small sphere (20 pixels across its radius) every contour pixel nearly is, so the
