@@ -25,13 +25,7 @@
 
 namespace bench {
 
-// The widest `extend` of the module's layers (compiler/src/passes/distance_passes.h has the same;
-// the bench sees only the public API).
-double widest_extend(const stylc::ir::Module& m) {
-  double w = 0;
-  for (const auto& l : m.layers) w = std::max(w, l.extend);
-  return w;
-}
+
 namespace {
 
 const char* kUsage =
@@ -232,7 +226,7 @@ StyleResult run_style(const Scene& scene, const std::string& path, const Options
   const double reach_px = reach * h / 1080.0;
   // The pixels the style pass reads a distance at: the object's, and beyond the silhouette those
   // within the widest extend.
-  const double extend_px = widest_extend(base.compiled().module) * h / 1080.0;
+  const double extend_px = base.compiled().module.widest_extend() * h / 1080.0;
   std::vector<uint8_t> read = exact.covered;
   for (size_t i = 0; i < read.size(); ++i)
     read[i] = read[i] || (exact.to_contour[i].found() && exact.to_contour[i].distance <= extend_px);

@@ -80,7 +80,7 @@ DistanceFloods compute_distance_floods(const stylc::CompileResult& c, const GBuf
   const stylc::DistanceWork& work = c.module.passes.distance;
   out.contour = work.contour;
   out.centre = work.centre;
-  for (const stylc::ir::Layer& l : c.module.layers) out.widest_extend = std::max(out.widest_extend, l.extend);
+  out.widest_extend = c.module.widest_extend();
   out.reach = work.settings.reach;
   if (!work.contour) return out;
   const size_t pixels = static_cast<size_t>(g.width) * g.height;

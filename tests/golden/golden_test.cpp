@@ -9,6 +9,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <map>
 
 #include "stylc/spirv.h"
 #include "stylc/compiler.h"
@@ -60,6 +62,20 @@ std::vector<Case> cases_in(const fs::path& inputs, const fs::path& goldens) {
   return out;
 }
 
+// A jump pass's text with its step and its place in the flood masked: "jump pass 2 of 7",
+// "step 32", "32 away", "step = 32".
+std::string without_step(std::string glsl) {
+  for (const char* pattern : {R"((jump pass )\d+)", R"((, step )\d+)", R"((texels )\d+( away))", R"((const int step = )\d+)"})
+    glsl = std::regex_replace(glsl, std::regex(pattern), "$1N$2");
+  return glsl;
+}
+
+int step_of(const std::string& glsl) {
+  std::smatch m;
+  static const std::regex step(R"(const int step = (\d+);)");
+  return std::regex_search(glsl, m, step) ? std::stoi(m[1]) : -1;
+}
+
 class GoodStyle : public testing::Test {
  public:
   explicit GoodStyle(Case c) : c_(std::move(c)) {}
@@ -69,7 +85,22 @@ class GoodStyle : public testing::Test {
     const fs::path base = c_.golden_dir / c_.style.stem();
     check_golden(base.string() + ".ir", r.ir_text);
     // Every pass: the style pass is NAME.glsl, a LIC style's others NAME.pre.glsl, NAME.lic0.glsl...
+    // A flood's jump passes after its first differ from it only in their step, which halves: they
+    // are checked against it rather than held as near-copies (NAME.contour_jump0.glsl is the golden).
+    std::map<std::string, const stylc::PassArtifact*> first_jump;
     for (const stylc::PassArtifact& pass : r.passes) {
+      const bool jump = pass.kind.size() > 5 && pass.kind.ends_with("_jump");
+      if (jump && pass.index > 0) {
+        const stylc::PassArtifact& first = *first_jump.at(pass.kind);
+        EXPECT_EQ(without_step(pass.glsl), without_step(first.glsl)) << pass.name;
+        EXPECT_EQ(step_of(pass.glsl), step_of(first.glsl) >> pass.index) << pass.name;
+        std::string log;
+        auto words = stylc::compile_glsl_fragment(pass.glsl, log);
+        ASSERT_TRUE(words) << pass.name << " does not compile:\n" << log;
+        EXPECT_EQ(stylc::validate_spirv(*words), "") << pass.name;
+        continue;
+      }
+      if (jump) first_jump[pass.kind] = &pass;
       const std::string file = base.string() + (pass.kind == "style" ? "" : "." + pass.name) + ".glsl";
       check_golden(file, pass.glsl);
       std::string log;

@@ -108,6 +108,9 @@ struct Module {
   const Map& map(MapId h) const { return maps[h.index]; }
   const Noise& noise(NoiseId h) const { return noises[h.index]; }
   std::optional<ParamId> find_param(std::string_view name) const;
+  // The widest `extend` of the layers, in pixels at 1080 lines (0: none is drawn beyond the
+  // silhouette): the distance passes' reach, the style pass's and the manifest's margin.
+  double widest_extend() const;
   // The same declarations (name, quality, lights, params, maps, noises) with no nodes, layers
   // or passes: what a transform starts its new module from.
   Module declarations() const;

@@ -3,7 +3,6 @@
 #include <charconv>
 
 #include "diag/utf8.h"
-#include "passes/distance_passes.h"
 #include "stylc/diagnostics.h"
 #include "stylc/noise.h"
 #include "mutants/mutants.h"
@@ -308,7 +307,7 @@ class Writer {
                                                     {"contour_read", flood_read("g_contour")},
                                                     {"centre_read", flood_read("g_centre")},
                                                     {"reach", glsl_float(in_.module.passes.distance.settings.reach)},
-                                                    {"extend", glsl_float(widest_extend(in_.module))}};
+                                                    {"extend", glsl_float(in_.module.widest_extend())}};
     std::string out;
     for (const auto& l : lines)
       out += "  " + (l == "input_curvature_dn" ? curvature_dn("stylc_safe_normalize(normal_px.xyz, vec3(0.0, 0.0, 1.0))")
@@ -455,7 +454,7 @@ class Writer {
   }
 
   // A layer drawn beyond the silhouette (deferred only: forward refuses extend).
-  bool extends() const { return !in_.forward && widest_extend(in_.module) > 0; }
+  bool extends() const { return !in_.forward && in_.module.widest_extend() > 0; }
 
   // A layer's opacity; with an extending layer in the style, 0 where the layer is not drawn:
   // beyond its own extend, or anywhere off the object for a layer without one.

@@ -1,4 +1,5 @@
 // Printing and verifying the IR (stylc/ir.h). The text form is what ir_parse.cpp reads back.
+#include <algorithm>
 #include "stylc/ir.h"
 
 #include "ir/ir_text.h"
@@ -10,6 +11,12 @@ std::optional<ParamId> Module::find_param(std::string_view name) const {
   for (size_t i = 0; i < params.size(); ++i)
     if (params[i].name == name) return ParamId(static_cast<uint32_t>(i));
   return std::nullopt;
+}
+
+double Module::widest_extend() const {
+  double w = 0;
+  for (const Layer& l : layers) w = std::max(w, l.extend);
+  return w;
 }
 
 Module Module::declarations() const {

@@ -1,4 +1,3 @@
-#include "passes/distance_passes.h"
 #include "manifest/manifest_writer.h"
 
 #include <nlohmann/json.hpp>
@@ -161,7 +160,7 @@ std::string write_manifest(const ManifestInput& in) {
            {"atlas", atlas(in)},
            {"bindings", bindings}};
   // A layer drawn beyond the silhouette: how far, so an engine grows its scissor or bounds by it.
-  if (const double w = widest_extend(in.module); w > 0) out["extend"] = w;
+  if (const double w = in.module.widest_extend(); w > 0) out["extend"] = w;
   return out.dump(2) + "\n";
 }
 

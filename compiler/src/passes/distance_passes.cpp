@@ -9,12 +9,6 @@
 
 namespace stylc {
 
-double widest_extend(const ir::Module& m) {
-  double w = 0;
-  for (const ir::Layer& l : m.layers) w = std::max(w, l.extend);
-  return w;
-}
-
 namespace {
 
 // Contour, outside, sculpt and an extending layer read the contour flood; sculpt also the
@@ -23,7 +17,7 @@ void partition_distance(const ir::Module& m, const Requirements& style_pass, Pas
   DistanceWork& d = layout.distance;
   const bool contour = style_pass.ops.count(ir::Op::Contour) > 0;
   d.centre = style_pass.ops.count(ir::Op::Sculpt) > 0;
-  double widest = widest_extend(m);
+  double widest = m.widest_extend();
   d.contour = contour || d.centre || widest > 0 || style_pass.ops.count(ir::Op::Outside) > 0;
   if (!d.contour) return;
   if (contour)

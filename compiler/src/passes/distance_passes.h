@@ -8,7 +8,4 @@ namespace stylc {
 
 ScreenPassKind distance_pass_kind();
 
-// The widest extend of the module's layers (0: none extends).
-double widest_extend(const ir::Module& m);
-
 }  // namespace stylc
