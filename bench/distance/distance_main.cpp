@@ -232,8 +232,8 @@ StyleResult run_style(const Scene& scene, const std::string& path, const Options
     read[i] = read[i] || (exact.to_contour[i].found() && exact.to_contour[i].distance <= extend_px);
   for (Candidate& c : cands) {
     const Floods f = read_floods(*c.run);
-    c.contour = flood_error(f.contour, exact.to_contour, read, reach_px);
-    if (f.has_centre) c.centre = flood_error(f.centre, independent::exact_nearest_sites(w, h, f.centre_seeds), exact.covered, reach_px);
+    c.contour = flood_error(f.contour, w, exact.to_contour, read, reach_px);
+    if (f.has_centre) c.centre = flood_error(f.centre, w, independent::exact_nearest_sites(w, h, f.centre_seeds), exact.covered, reach_px);
     const double flood_reach = c.brute ? reach : c.run->compiled().module.passes.distance.settings.reach;
     c.map = map_error(base.compiled(), flood_reach, w, h, f, exact, mapped, exact.covered);
   }

@@ -10,8 +10,8 @@
 
 namespace bench {
 
-// A flood image as the GPU wrote it ((x, y, 1, 0) per texel, RGBA32F), for the CPU kernel's
-// functions; `stride` 2 for a half-resolution flood.
+// A flood image as the GPU wrote it (stylc::flood_from_texels), for the CPU kernel's functions;
+// `stride` 2 for a half-resolution flood.
 stylc::FloodImage flood_from(const stylrun::FloatImage& image, int stride);
 // The seed pixels of a seed pass's image (full resolution, the seeds' own coordinates).
 std::vector<uint8_t> seed_mask(const stylrun::FloatImage& seeds, int width, int height);
@@ -22,8 +22,9 @@ struct FloodError {
   double share_off = 0;   // of the counted pixels, more than 0.5 pixels off
 };
 
-// The flood's distance at each counted pixel against the exact one; `reach_px` in pixels.
-FloodError flood_error(const stylc::FloodImage& flood, const std::vector<independent::NearestSite>& exact,
+// The distance to the seed the style pass reads from the flood (stylc::flood_seed) at each
+// counted pixel of an image `width` wide against the exact one; `reach_px` in pixels.
+FloodError flood_error(const stylc::FloodImage& flood, int width, const std::vector<independent::NearestSite>& exact,
                        const std::vector<uint8_t>& counted, double reach_px);
 
 }  // namespace bench

@@ -196,22 +196,122 @@ TEST(DistanceKernel, ContourSeedsAreCoveredPixelsBesideTheUncoveredOrADepthJump)
   EXPECT_EQ(Tiny({"#n.", "i##"}).contours(), (std::vector<std::string>{"-C-", "--C"}));
 }
 
-TEST(DistanceKernel, HalfResolutionSeedsHoldTheFirstContourPixelOfTheirFour) {
+TEST(DistanceKernel, HalfResolutionSeedsHoldTheFirstAndLastContourPixelsOfTheirFour) {
   const Tiny t({"#####", "##.##", "#####"});
   const FloodImage f = contour_seeds(t.g(), 2);
   ASSERT_EQ(f.width, 3);
   ASSERT_EQ(f.height, 2);
-  // Texel (0, 0): pixels (0,0) (1,0) (0,1) (1,1): (1,1) is the contour pixel beside (2,1).
+  // Texel (0, 0): pixels (0,0) (1,0) (0,1) (1,1): (1,1) alone is a contour pixel (beside (2,1)).
   EXPECT_EQ(f.x[0], 1);
   EXPECT_EQ(f.y[0], 1);
-  // Texel (1, 0): (2,0) comes first.
+  EXPECT_EQ(f.x2[0], -1);
+  // Texel (1, 0): (2,0) first, (3,1) last: both kept.
   EXPECT_EQ(f.x[1], 2);
   EXPECT_EQ(f.y[1], 0);
+  EXPECT_EQ(f.x2[1], 3);
+  EXPECT_EQ(f.y2[1], 1);
   // Texel (2, 1): pixel (4, 2) alone, no contour.
   EXPECT_FALSE(f.has(2, 1));
   // Texel (1, 1): (2, 2), then (3, 2), beyond the image's last row nothing.
   EXPECT_EQ(f.x[4], 2);
   EXPECT_EQ(f.y[4], 2);
+  EXPECT_EQ(f.x2[4], -1);
+}
+
+FloodImage no_seeds_half(int w, int h) {
+  FloodImage f = no_seeds((w + 1) / 2, (h + 1) / 2);
+  f.stride = 2;
+  f.x2 = f.y2 = f.x;
+  return f;
+}
+
+// A half-resolution texel keeps the two nearest distinct seeds to its centre (2t + 0.5), and the
+// style pass's read takes the nearer of every slot around a pixel.
+TEST(DistanceKernel, HalfResolutionJumpPassKeepsTheTwoNearestToTheTexelCentre) {
+  FloodImage f = no_seeds_half(10, 10);
+  // Texel (2, 2) (centre (4.5, 4.5)) holds (4, 4) and (5, 5); texel (3, 2) holds (6, 4).
+  const size_t t = 2 * 5 + 2, u = 2 * 5 + 3;
+  f.x[t] = 4, f.y[t] = 4, f.x2[t] = 5, f.y2[t] = 5;
+  f.x[u] = 6, f.y[u] = 4;
+  const FloodImage out = jump_pass(f, 1, 1080);
+  // Texel (3, 2), centre (6.5, 4.5): its own (6, 4) at 0.71, then (5, 5) at 1.58 (before (4, 4)).
+  EXPECT_EQ(out.x[u], 6);
+  EXPECT_EQ(out.x2[u], 5);
+  EXPECT_EQ(out.y2[u], 5);
+  // Texel (2, 2) keeps its own two: (6, 4) at 1.58 ties (5, 5) and comes later.
+  EXPECT_EQ(out.x[t], 4);
+  EXPECT_EQ(out.x2[t], 5);
+  // A seed already held is not taken twice: texel (1, 2), centre (2.5, 4.5), gets (4, 4) then (5, 5).
+  const size_t v = 2 * 5 + 1;
+  EXPECT_EQ(out.x[v], 4);
+  EXPECT_EQ(out.x2[v], 5);
+  // The read, on the seeds before the pass: pixel (5, 4) has (4, 4), (5, 5) and (6, 4) all at 1:
+  // texel (2, 2)'s first slot, the first strictly nearest.
+  int sx, sy;
+  ASSERT_TRUE(flood_seed(f, 5, 4, sx, sy));
+  EXPECT_EQ(sx, 4);
+  EXPECT_EQ(sy, 4);
+  // Pixel (6, 5) has (5, 5) and (6, 4) at 1: texel (2, 2)'s second slot comes before texel
+  // (3, 2)'s first.
+  ASSERT_TRUE(flood_seed(f, 6, 5, sx, sy));
+  EXPECT_EQ(sx, 5);
+  EXPECT_EQ(sy, 5);
+}
+
+// The second slot is what makes half resolution close: a contour drawn as a staircase, where
+// most 2x2 blocks hold two contour pixels, against the brute-force nearest.
+TEST(DistanceKernel, HalfResolutionFloodFindsNearlyTheExactDistanceNearAContour) {
+  std::vector<std::string> rows;
+  const int w = 64, h = 64;
+  for (int y = 0; y < h; ++y) {
+    std::string r(w, '.');
+    for (int x = 0; x < w; ++x)
+      if ((x - 31.5) * (x - 31.5) + (y - 31.5) * (y - 31.5) < 22.0 * 22.0) r[x] = '#';
+    rows.push_back(r);
+  }
+  std::vector<float> coverage, depth;
+  for (const auto& r : rows)
+    for (char c : r) {
+      coverage.push_back(c == '#' ? 1.0f : 0.0f);
+      depth.push_back(1.0f);
+    }
+  const DistanceGBuffer g{w, h, coverage.data(), depth.data()};
+  std::vector<std::pair<int, int>> all;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (is_contour_pixel(g, x, y)) all.push_back({x, y});
+  const DistanceSettings s = settings_for(1080);
+  const FloodImage half = jump_flood(contour_seeds(g, 2), s);
+  double worst = 0, sum = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      int64_t best = std::numeric_limits<int64_t>::max();
+      for (const auto& [sx, sy] : all) best = std::min(best, d2(x, y, sx, sy));
+      int sx, sy;
+      ASSERT_TRUE(flood_seed(half, x, y, sx, sy));
+      const double err = std::sqrt(static_cast<double>(d2(x, y, sx, sy))) - std::sqrt(static_cast<double>(best));
+      ASSERT_GE(err, 0);
+      worst = std::max(worst, err);
+      sum += err;
+    }
+  // Measured on this circle: keeping only a texel's first seed, 0.13 px off on average and 1.41 at
+  // worst; with the second, 0.00002 and 0.04.
+  EXPECT_LT(sum / (w * h), 0.02);
+  EXPECT_LT(worst, 1.0);
+}
+
+TEST(DistanceKernel, FloodTexelsAreReadInEachResolutionsEncoding) {
+  // Full resolution: (x, y, 1, 0) or 0; half: (x + 1, y + 1, x2 + 1, y2 + 1), 0 for none.
+  const std::vector<float> full{3, 4, 1, 0, 0, 0, 0, 0};
+  FloodImage f = flood_from_texels(full.data(), 2, 1, 4, 1);
+  EXPECT_EQ(f.x, (std::vector<int32_t>{3, -1}));
+  EXPECT_EQ(f.y, (std::vector<int32_t>{4, -1}));
+  const std::vector<float> half{1, 1, 0, 0, 4, 5, 2, 1, 0, 0, 0, 0};
+  f = flood_from_texels(half.data(), 3, 1, 4, 2);
+  EXPECT_EQ(f.x, (std::vector<int32_t>{0, 3, -1}));
+  EXPECT_EQ(f.y, (std::vector<int32_t>{0, 4, -1}));
+  EXPECT_EQ(f.x2, (std::vector<int32_t>{-1, 1, -1}));
+  EXPECT_EQ(f.y2, (std::vector<int32_t>{-1, 0, -1}));
 }
 
 TEST(DistanceKernel, SeedDistanceIsInPixelsAt1080Lines) {

@@ -73,18 +73,9 @@ FloatImage signed_rgb(const FloatImage& in) {
 }
 
 FloatImage flood_distances(const FloatImage& flood, uint32_t width, uint32_t height, double reach) {
-  stylc::FloodImage f;
-  f.width = static_cast<int>(flood.width);
-  f.height = static_cast<int>(flood.height);
-  f.stride = flood.width < width || flood.height < height ? 2 : 1;
-  f.x.assign(static_cast<size_t>(f.width) * f.height, -1);
-  f.y = f.x;
-  for (uint32_t y = 0; y < flood.height; ++y)
-    for (uint32_t x = 0; x < flood.width; ++x)
-      if (flood.at(x, y, 2) > 0.5f) {
-        f.x[static_cast<size_t>(y) * f.width + x] = static_cast<int32_t>(flood.at(x, y, 0));
-        f.y[static_cast<size_t>(y) * f.width + x] = static_cast<int32_t>(flood.at(x, y, 1));
-      }
+  const int stride = flood.width < width || flood.height < height ? 2 : 1;
+  const stylc::FloodImage f = stylc::flood_from_texels(flood.pixels.data(), static_cast<int>(flood.width),
+                                                       static_cast<int>(flood.height), static_cast<int>(flood.channels), stride);
   FloatImage out(width, height, 4, 0.0f);
   for (uint32_t y = 0; y < height; ++y)
     for (uint32_t x = 0; x < width; ++x) {

@@ -34,7 +34,11 @@ bool inside(const TexelRect& r, int tx, int ty) { return tx >= r.x0 && ty >= r.y
 void clear_outside(stylc::FloodImage& f, const TexelRect& r) {
   for (int ty = 0; ty < f.height; ++ty)
     for (int tx = 0; tx < f.width; ++tx)
-      if (!inside(r, tx, ty)) f.x[static_cast<size_t>(ty) * f.width + tx] = f.y[static_cast<size_t>(ty) * f.width + tx] = -1;
+      if (!inside(r, tx, ty)) {
+        const size_t t = static_cast<size_t>(ty) * f.width + tx;
+        f.x[t] = f.y[t] = -1;
+        if (f.stride == 2) f.x2[t] = f.y2[t] = -1;
+      }
 }
 
 // Every jump pass of `s` over the region of `seeds`. Whether a pass runs depends on the whole
@@ -48,14 +52,21 @@ stylc::FloodImage flood_in(stylc::FloodImage seeds, const stylc::DistanceSetting
   crop.height = r.y1 - r.y0;
   crop.x.assign(static_cast<size_t>(crop.width) * crop.height, -1);
   crop.y = crop.x;
+  const bool two = seeds.stride == 2;
+  if (two) crop.x2 = crop.y2 = crop.x;
+  // The region's origin is a whole texel, so the crop's texel centres stay where they were.
   const int ox = r.x0 * seeds.stride, oy = r.y0 * seeds.stride;
   auto full = [&](int tx, int ty) { return static_cast<size_t>(ty + r.y0) * seeds.width + tx + r.x0; };
+  auto move = [](const std::vector<int32_t>& fx, const std::vector<int32_t>& fy, size_t from, std::vector<int32_t>& tx,
+                 std::vector<int32_t>& ty, size_t to, int dx, int dy) {
+    tx[to] = fx[from] < 0 ? -1 : fx[from] + dx;
+    ty[to] = fx[from] < 0 ? -1 : fy[from] + dy;
+  };
   for (int ty = 0; ty < crop.height; ++ty)
     for (int tx = 0; tx < crop.width; ++tx) {
       const size_t t = full(tx, ty), c = static_cast<size_t>(ty) * crop.width + tx;
-      if (seeds.x[t] < 0) continue;
-      crop.x[c] = seeds.x[t] - ox;
-      crop.y[c] = seeds.y[t] - oy;
+      move(seeds.x, seeds.y, t, crop.x, crop.y, c, -ox, -oy);
+      if (two) move(seeds.x2, seeds.y2, t, crop.x2, crop.y2, c, -ox, -oy);
     }
   constexpr double kAlwaysRuns = std::numeric_limits<double>::infinity();
   for (int step : s.steps)
@@ -63,8 +74,8 @@ stylc::FloodImage flood_in(stylc::FloodImage seeds, const stylc::DistanceSetting
   for (int ty = 0; ty < crop.height; ++ty)
     for (int tx = 0; tx < crop.width; ++tx) {
       const size_t t = full(tx, ty), c = static_cast<size_t>(ty) * crop.width + tx;
-      seeds.x[t] = crop.x[c] < 0 ? -1 : crop.x[c] + ox;
-      seeds.y[t] = crop.x[c] < 0 ? -1 : crop.y[c] + oy;
+      move(crop.x, crop.y, c, seeds.x, seeds.y, t, ox, oy);
+      if (two) move(crop.x2, crop.y2, c, seeds.x2, seeds.y2, t, ox, oy);
     }
   return seeds;
 }

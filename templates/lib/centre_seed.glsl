@@ -1,9 +1,11 @@
 // requires: contour_seed flood_seed
 // A centre-line pixel: a neighbour on the same surface that sees its nearest contour pixel from a
-// direction more than 100 degrees away from this one's.
+// direction more than 100 degrees away from this one's. A contour pixel's nearest is itself: a
+// full-resolution flood holds it, a half-resolution one may have kept two others of its block,
+// so there the rule asks the G-buffer.
 const float STYLC_CENTRE_COS = -0.173648178;  // cos(100 degrees)
 bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride) {
-  if (!stylc_contour_covered(p)) return false;
+  if (!stylc_contour_covered(p) || (stride == 2 && stylc_contour_pixel(p, size))) return false;
   vec4 cp = stylc_flood_seed(contour_flood, p, stride);
   if (!(cp.z > 0.5)) return false;
   ivec2 a = ivec2(cp.xy) - p;
@@ -15,6 +17,7 @@ bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride
     ivec2 q = p + offsets[i];
     if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
     if (!stylc_contour_covered(q) || stylc_contour_jump(d, texelFetch(g_depth, q, 0).r)) continue;
+    if (stride == 2 && stylc_contour_pixel(q, size)) continue;
     vec4 cq = stylc_flood_seed(contour_flood, q, stride);
     if (!(cq.z > 0.5)) continue;
     ivec2 b = ivec2(cq.xy) - q;

@@ -25,13 +25,22 @@ struct DistanceGBuffer {
 };
 
 // A flood image: per texel the full-resolution coordinates of a seed pixel, or none. At half
-// resolution (quality.distance_resolution: half) it is ((width + 1) / 2) x ((height + 1) / 2).
+// resolution (quality.distance_resolution: half) it is ((width + 1) / 2) x ((height + 1) / 2) and
+// a texel keeps two seeds, the nearest and the second nearest to its centre: a 2x2 block often
+// holds two contour pixels, and a texel that kept one lost the other for every pixel around it.
 struct FloodImage {
   int width = 0, height = 0;
   int stride = 1;                 // 1 full resolution, 2 half
   std::vector<int32_t> x, y;      // -1: no seed
+  std::vector<int32_t> x2, y2;    // half resolution only: the second seed, -1: none
   bool has(int tx, int ty) const { return x[static_cast<size_t>(ty) * width + tx] >= 0; }
 };
+
+// A flood image as the passes write it (RGBA32F, `channels` floats a texel, rows as `rgba`
+// holds them): at full resolution (x, y, 1, 0) per seed texel and 0 elsewhere; at half
+// resolution (x + 1, y + 1, x2 + 1, y2 + 1), 0 for a slot without a seed, so that a texel the
+// pass did not draw (cleared to 0) holds none either way.
+FloodImage flood_from_texels(const float* rgba, int width, int height, int channels, int stride);
 
 // What the module's distance passes do, from the module (passes/distance_passes.h fills it).
 struct DistanceSettings {
@@ -54,7 +63,8 @@ bool distance_step_runs(int step, double reach, int flood_height);
 // The contour pixels of `g` as seeds (templates/distance_seed.glsl).
 bool is_contour_pixel(const DistanceGBuffer& g, int x, int y);
 FloodImage contour_seeds(const DistanceGBuffer& g, int stride);
-// One jump pass (templates/distance_jump.glsl), and every pass of `s`.
+// One jump pass (templates/distance_jump.glsl; at half resolution distance_jump_half.glsl, which
+// keeps the two nearest distinct seeds to each texel's centre), and every pass of `s`.
 FloodImage jump_pass(const FloodImage& in, int step, double reach);
 FloodImage jump_flood(FloodImage seeds, const DistanceSettings& s);
 // The centre-line pixels as seeds, from the contour flood (templates/distance_centre.glsl).
@@ -62,8 +72,8 @@ bool is_centre_pixel(const DistanceGBuffer& g, const FloodImage& contour, int x,
 FloodImage centre_seeds(const DistanceGBuffer& g, const FloodImage& contour, int stride);
 
 // The seed a flood gives pixel (x, y): its texel at full resolution; at half resolution the
-// nearest to it of the seeds of the 3x3 texels around (x, y) / 2 (the first strictly nearest,
-// rows going down). False where there is none.
+// nearest to it of the two seeds of each of the 3x3 texels around (x, y) / 2 (the first strictly
+// nearest, rows going down, a texel's nearest before its second). False where there is none.
 bool flood_seed(const FloodImage& f, int x, int y, int& sx, int& sy);
 // Pixel (x, y)'s distance, in pixels at 1080 lines of an image `height` tall, to its flood seed,
 // or kFar when there is none or it is beyond `reach`.

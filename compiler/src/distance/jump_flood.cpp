@@ -49,23 +49,35 @@ FloodImage empty_flood(int width, int height, int stride) {
   f.height = (height + stride - 1) / stride;
   f.x.assign(static_cast<size_t>(f.width) * f.height, -1);
   f.y = f.x;
+  if (stride == 2) f.x2 = f.y2 = f.x;
   return f;
 }
 
-// Texel t of a half-resolution seed image holds the first of its pixels that passes `test`, in
-// the order (0, 0), (1, 0), (0, 1), (1, 1).
+// Texel t of a half-resolution seed image holds the first and the last of its pixels that pass
+// `test`, in the order (0, 0), (1, 0), (0, 1), (1, 1) (the last only when it is another pixel).
 template <class Test>
 FloodImage seeds(const DistanceGBuffer& g, int stride, Test test) {
   FloodImage f = empty_flood(g.width, g.height, stride);
+  const int n = stride * stride;
   for (int ty = 0; ty < f.height; ++ty)
-    for (int tx = 0; tx < f.width; ++tx)
-      for (int k = 0; k < stride * stride; ++k) {
+    for (int tx = 0; tx < f.width; ++tx) {
+      const size_t t = at(tx, ty, f.width);
+      auto passes = [&](int k) {
         const int x = tx * stride + k % stride, y = ty * stride + k / stride;
-        if (!inside(x, y, g.width, g.height) || !test(x, y)) continue;
-        f.x[at(tx, ty, f.width)] = x;
-        f.y[at(tx, ty, f.width)] = y;
-        break;
-      }
+        return inside(x, y, g.width, g.height) && test(x, y);
+      };
+      int first = 0;
+      while (first < n && !passes(first)) ++first;
+      if (first == n) continue;
+      f.x[t] = tx * stride + first % stride;
+      f.y[t] = ty * stride + first / stride;
+      if (stride == 1) continue;
+      int last = n - 1;
+      while (last > first && !passes(last)) --last;
+      if (last == first) continue;
+      f.x2[t] = tx * stride + last % stride;
+      f.y2[t] = ty * stride + last / stride;
+    }
   return f;
 }
 
@@ -88,15 +100,58 @@ FloodImage contour_seeds(const DistanceGBuffer& g, int stride) {
   return seeds(g, stride, [&](int x, int y) { return is_contour_pixel(g, x, y); });
 }
 
-FloodImage jump_pass(const FloodImage& in, int step, double reach) {
-  if (!distance_step_runs(step, reach, in.height)) return in;
+namespace {
+
+// The two nearest distinct seeds to a point, offered one at a time (first strictly nearer wins).
+struct TwoNearest {
+  int32_t x = -1, y = -1, x2 = -1, y2 = -1;
+  int64_t d = INT64_MAX, d2 = INT64_MAX;
+  void offer(int32_t sx, int32_t sy, int64_t dist) {
+    if (sx < 0 || (sx == x && sy == y) || (sx == x2 && sy == y2)) return;
+    if (dist < d) {
+      x2 = x, y2 = y, d2 = d;
+      x = sx, y = sy, d = dist;
+    } else if (dist < d2) {
+      x2 = sx, y2 = sy, d2 = dist;
+    }
+  }
+};
+
+// A half-resolution pass: distances from texel t's centre, 2t + 0.5 in full-resolution pixels,
+// doubled to stay in integers.
+FloodImage jump_pass_half(const FloodImage& in, int step) {
   FloodImage out = in;
   for (int ty = 0; ty < in.height; ++ty)
     for (int tx = 0; tx < in.width; ++tx) {
-      // Distances from the texel's first pixel, in full-resolution pixels.
-      const int px = tx * in.stride, py = ty * in.stride;
+      const int cx = 4 * tx + 1, cy = 4 * ty + 1;
+      TwoNearest best;
+      auto offer_texel = [&](size_t q) {
+        if (in.x[q] >= 0) best.offer(in.x[q], in.y[q], squared(2 * in.x[q] - cx, 2 * in.y[q] - cy));
+        if (in.x2[q] >= 0) best.offer(in.x2[q], in.y2[q], squared(2 * in.x2[q] - cx, 2 * in.y2[q] - cy));
+      };
+      offer_texel(at(tx, ty, in.width));
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0) continue;
+          const int qx = tx + dx * step, qy = ty + dy * step;
+          if (inside(qx, qy, in.width, in.height)) offer_texel(at(qx, qy, in.width));
+        }
+      const size_t t = at(tx, ty, in.width);
+      out.x[t] = best.x, out.y[t] = best.y, out.x2[t] = best.x2, out.y2[t] = best.y2;
+    }
+  return out;
+}
+
+}  // namespace
+
+FloodImage jump_pass(const FloodImage& in, int step, double reach) {
+  if (!distance_step_runs(step, reach, in.height)) return in;
+  if (in.stride == 2) return jump_pass_half(in, step);
+  FloodImage out = in;
+  for (int ty = 0; ty < in.height; ++ty)
+    for (int tx = 0; tx < in.width; ++tx) {
       size_t best = at(tx, ty, in.width);
-      int64_t best_d2 = in.x[best] >= 0 ? squared(in.x[best] - px, in.y[best] - py) : INT64_MAX;
+      int64_t best_d2 = in.x[best] >= 0 ? squared(in.x[best] - tx, in.y[best] - ty) : INT64_MAX;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           if (dx == 0 && dy == 0) continue;
@@ -104,7 +159,7 @@ FloodImage jump_pass(const FloodImage& in, int step, double reach) {
           if (!inside(qx, qy, in.width, in.height)) continue;
           const size_t q = at(qx, qy, in.width);
           if (in.x[q] < 0) continue;
-          const int64_t d2 = squared(in.x[q] - px, in.y[q] - py);
+          const int64_t d2 = squared(in.x[q] - tx, in.y[q] - ty);
           if (d2 < best_d2) {
             best_d2 = d2;
             best = q;
@@ -131,24 +186,52 @@ bool flood_seed(const FloodImage& f, int x, int y, int& sx, int& sy) {
   }
   int64_t best = INT64_MAX;
   const int tx = x / 2, ty = y / 2;
+  auto offer = [&](int32_t cx, int32_t cy) {
+    if (cx < 0) return;
+    const int64_t d2 = squared(cx - x, cy - y);
+    if (d2 < best) {
+      best = d2;
+      sx = cx;
+      sy = cy;
+    }
+  };
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       const int qx = tx + dx, qy = ty + dy;
       if (!inside(qx, qy, f.width, f.height)) continue;
       const size_t q = at(qx, qy, f.width);
-      if (f.x[q] < 0) continue;
-      const int64_t d2 = squared(f.x[q] - x, f.y[q] - y);
-      if (d2 < best) {
-        best = d2;
-        sx = f.x[q];
-        sy = f.y[q];
-      }
+      offer(f.x[q], f.y[q]);
+      offer(f.x2[q], f.y2[q]);
     }
   return sx >= 0;
 }
 
+FloodImage flood_from_texels(const float* rgba, int width, int height, int channels, int stride) {
+  FloodImage f;
+  f.width = width;
+  f.height = height;
+  f.stride = stride;
+  f.x.assign(static_cast<size_t>(width) * height, -1);
+  f.y = f.x;
+  if (stride == 2) f.x2 = f.y2 = f.x;
+  for (size_t i = 0; i < f.x.size(); ++i) {
+    const float* t = rgba + i * static_cast<size_t>(channels);
+    if (stride == 1) {
+      if (!(t[2] > 0.5f)) continue;
+      f.x[i] = static_cast<int32_t>(t[0]);
+      f.y[i] = static_cast<int32_t>(t[1]);
+      continue;
+    }
+    if (t[0] >= 1.0f) f.x[i] = static_cast<int32_t>(t[0]) - 1, f.y[i] = static_cast<int32_t>(t[1]) - 1;
+    if (t[2] >= 1.0f) f.x2[i] = static_cast<int32_t>(t[2]) - 1, f.y2[i] = static_cast<int32_t>(t[3]) - 1;
+  }
+  return f;
+}
+
 bool is_centre_pixel(const DistanceGBuffer& g, const FloodImage& contour, int x, int y) {
-  if (!covered(g, x, y)) return false;
+  // A contour pixel's nearest is itself, which a half-resolution flood may not hold.
+  const bool half = contour.stride == 2;
+  if (!covered(g, x, y) || (half && is_contour_pixel(g, x, y))) return false;
   int cpx, cpy;
   if (!flood_seed(contour, x, y, cpx, cpy)) return false;
   const int ax = cpx - x, ay = cpy - y;
@@ -158,6 +241,7 @@ bool is_centre_pixel(const DistanceGBuffer& g, const FloodImage& contour, int x,
   for (const auto& o : kNeighbours) {
     const int qx = x + o[0], qy = y + o[1];
     if (!inside(qx, qy, g.width, g.height) || !covered(g, qx, qy) || depth_jump(d, g.depth[at(qx, qy, g.width)])) continue;
+    if (half && is_contour_pixel(g, qx, qy)) continue;
     int cqx, cqy;
     if (!flood_seed(contour, qx, qy, cqx, cqy)) continue;
     const int bx = cqx - qx, by = cqy - qy;

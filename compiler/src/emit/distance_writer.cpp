@@ -9,13 +9,11 @@ std::string write_distance_glsl(const DistanceInput& in) {
   const DistanceSettings& s = in.module.passes.distance.settings;
   const std::string stride = std::to_string(s.stride);
   const bool half = s.stride == 2;
-  const std::string resolution = half ? " at half resolution: texel h holds the first of pixels 2h + (0..1, 0..1)" : "";
   std::map<std::string, std::string> values{{"version", STYLC_VERSION},
                                             {"source", comment_text(in.source_name)},
                                             {"style", comment_text(in.module.name)},
                                             {"declarations", sampler_declarations(in.pass.resources)},
-                                            {"stride", stride},
-                                            {"resolution_text", resolution}};
+                                            {"stride", stride}};
   const std::string& kind = in.pass.kind;
   if (kind == "contour" || kind == "centre") {
     const bool centre = kind == "centre";
@@ -23,7 +21,7 @@ std::string write_distance_glsl(const DistanceInput& in) {
                             : "the contour pixels as the seeds of their jump flood";
     values["test"] = centre ? "stylc_centre_pixel(p, size, stylc_contour_flood, " + stride + ")" : "stylc_contour_pixel(p, size)";
     values["functions"] = in.templates.functions({centre ? "centre_seed" : "contour_seed"});
-    return render(in.templates.file("distance_seed.glsl"), values);
+    return render(in.templates.file(half ? "distance_seed_half.glsl" : "distance_seed.glsl"), values);
   }
   const int step = s.steps.at(static_cast<size_t>(in.pass.index));
   values["what"] = "jump pass " + std::to_string(in.pass.index + 1) + " of " + std::to_string(s.steps.size()) + " of the " +
@@ -33,7 +31,7 @@ std::string write_distance_glsl(const DistanceInput& in) {
   values["functions"] = in.templates.functions({"screen_rows"});
   // A mutant that drops the diagonal candidates (tests/mutants): the flood then misses seeds.
   values["diagonals"] = mutant("emit-jump-axes-only") ? "dx != 0 && dy != 0" : "false";
-  return render(in.templates.file("distance_jump.glsl"), values);
+  return render(in.templates.file(half ? "distance_jump_half.glsl" : "distance_jump.glsl"), values);
 }
 
 }  // namespace stylc

@@ -1,6 +1,7 @@
 #pragma once
 // The shaders of the distance passes (passes/distance_passes.h): the seed passes over the
-// G-buffer (templates/distance_seed.glsl) and the jump passes (templates/distance_jump.glsl).
+// G-buffer (templates/distance_seed.glsl) and the jump passes (templates/distance_jump.glsl), each
+// with a twin at half resolution (distance_seed_half.glsl, distance_jump_half.glsl).
 #include <string>
 
 #include "emit/template_library.h"

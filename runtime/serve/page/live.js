@@ -171,7 +171,7 @@ async function probe(x, y) {
   const p = live.probe = await res.json();
   const table = document.createElement("table");
   const line = (a, b) => { const tr = table.insertRow(); tr.insertCell().textContent = a; tr.insertCell().textContent = b; };
-  line("pixel", `${p.x}, ${p.y}${p.covered ? "" : " (background)"}`);
+  line("pixel", `${p.x}, ${p.y}${!p.covered ? " (background)" : p.object ? "" : " (beyond the silhouette)"}`);
   line("colour", p.color.map((v) => v.toFixed(3)).join(" "));
   for (const l of p.layers) line("layer " + l.name, l.behavior.toFixed(4));
   for (const n of p.nodes) line("%" + n.node + " " + n.label, n.value.toFixed(4));

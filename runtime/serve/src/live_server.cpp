@@ -604,6 +604,8 @@ class LiveServer {
                                  {"x", x},
                                  {"y", y},
                                  {"covered", ref.covered},
+                                 // Drawn beyond the silhouette (a layer's extend) is covered, not on the object.
+                                 {"object", g.covered(static_cast<int>(x), static_cast<int>(y))},
                                  {"color", ref.color},
                                  {"layers", layers},
                                  {"nodes", nodes}}),

@@ -221,6 +221,55 @@ TEST(LiveServer, PanelsViewsAtlasAndProbeDescribeTheStyle) {
   EXPECT_EQ(status_of(s, "/probe?x=48&y=0"), 400);
 }
 
+// A style drawn beyond the silhouette (styles/glow.yaml): its `outside` parametrizations are
+// panels whose views hold the distance beyond the object, and a probe there is drawn but not on
+// the object, with the frame's colour and alpha.
+TEST(LiveServer, ADistanceStylesViewsAndProbeReachBeyondTheSilhouette) {
+  TempDir dir;
+  const fs::path style = dir.path / "glow.yaml";
+  fs::copy_file(fs::path(STYLC_SOURCE_DIR) / "styles" / "glow.yaml", style);
+  Server s({"--serve", style.string(), "--mesh", "builtin:sphere", "--size", "96x96"});
+  auto c = s.client();
+  auto r = c.Get("/panels");
+  ASSERT_TRUE(r && r->status == 200) << s.url();
+  const nlohmann::json p = nlohmann::json::parse(r->body);
+  int outside = -1;
+  for (const auto& par : p["parametrizations"])
+    if (par["label"] == "outside") outside = par["node"].get<int>();
+  ASSERT_GE(outside, 0) << p.dump();
+  const std::string frame_bytes = frame(s);
+  auto v = c.Get("/view?node=" + std::to_string(outside) + "&az=30&el=20");
+  ASSERT_TRUE(v && v->status == 200);
+  ASSERT_EQ(v->body.size(), frame_bytes.size());
+  // A glow pixel: drawn (alpha above 0, below 1) with the outside view strictly between 0 and 1.
+  size_t at = 0;
+  auto alpha = [&](size_t i) { return static_cast<unsigned char>(frame_bytes[i * 4 + 3]); };
+  auto grey = [&](size_t i) { return static_cast<unsigned char>(v->body[i * 4]); };
+  while (at < 96 * 96 && !(alpha(at) > 0 && alpha(at) < 255 && grey(at) > 20 && grey(at) < 235)) ++at;
+  ASSERT_LT(at, 96u * 96u) << "no pixel of the glow";
+  const int x = static_cast<int>(at % 96), y = static_cast<int>(at / 96);
+  auto q = c.Get("/probe?x=" + std::to_string(x) + "&y=" + std::to_string(y) + "&az=30&el=20");
+  ASSERT_TRUE(q && q->status == 200);
+  const nlohmann::json probe = nlohmann::json::parse(q->body);
+  EXPECT_TRUE(probe["covered"].get<bool>()) << probe.dump();
+  EXPECT_FALSE(probe["object"].get<bool>()) << probe.dump();
+  for (int ch = 0; ch < 4; ++ch)
+    EXPECT_NEAR(probe["color"][ch].get<double>() * 255, static_cast<unsigned char>(frame_bytes[at * 4 + ch]), 1.0) << ch;
+  const double value = probe["nodes"][outside]["value"].get<double>();
+  EXPECT_GT(value, 0.0);
+  EXPECT_LT(value, 1.0);
+  EXPECT_NEAR(value, grey(at) / 255.0, 1.0 / 255) << "the probe and the outside view agree";
+  // On the object the same node is 0 and the probe says so.
+  size_t in = 0;
+  while (in < 96 * 96 && alpha(in) != 255) ++in;
+  ASSERT_LT(in, 96u * 96u);
+  auto o = c.Get("/probe?x=" + std::to_string(in % 96) + "&y=" + std::to_string(in / 96) + "&az=30&el=20");
+  ASSERT_TRUE(o && o->status == 200);
+  const nlohmann::json on = nlohmann::json::parse(o->body);
+  EXPECT_TRUE(on["object"].get<bool>());
+  EXPECT_EQ(on["nodes"][outside]["value"].get<double>(), 0.0);
+}
+
 TEST(LiveServer, BadArgumentsAreUsageErrors) {
   TempDir dir;
   const fs::path style = dir.path / "toon.yaml";

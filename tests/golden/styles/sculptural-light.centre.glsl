@@ -46,8 +46,21 @@ layout(constant_id = 0) const int STYLC_ROWS_DOWN = 1;
 // Reading a flood of the distance passes (docs/style-format.md, "Distance to contours"; the CPU
 // twin is stylc::flood_seed in compiler/src/distance/jump_flood.cpp).
 
-// A half-resolution flood's seed for full-resolution pixel px: the nearest to px of the seeds
-// the 3x3 texels around px / 2 hold (rows as they go down the image, the first strictly nearest).
+// A half-resolution flood's seed for full-resolution pixel px, as a full-resolution texel holds
+// one ((x, y, 1, 0), or 0): the nearest to px of the two seeds each of the 3x3 texels around
+// px / 2 holds ((x + 1, y + 1) pairs, 0 for none; rows as they go down the image, a texel's first
+// before its second, the first strictly nearest).
+void stylc_flood_offer(vec2 slot, ivec2 px, inout vec4 best, inout int best_d2) {
+  if (!(slot.x >= 1.0)) return;
+  ivec2 s = ivec2(slot) - 1;
+  ivec2 e = s - px;
+  int d2 = e.x * e.x + e.y * e.y;
+  if (d2 < best_d2) {
+    best_d2 = d2;
+    best = vec4(vec2(s), 1.0, 0.0);
+  }
+}
+
 vec4 stylc_flood_seed_half(sampler2D flood, ivec2 px) {
   ivec2 t = px / 2;
   ivec2 size = textureSize(flood, 0);
@@ -58,13 +71,8 @@ vec4 stylc_flood_seed_half(sampler2D flood, ivec2 px) {
       ivec2 q = t + ivec2(dx, dy * STYLC_ROWS_DOWN);
       if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
       vec4 c = texelFetch(flood, q, 0);
-      if (!(c.z > 0.5)) continue;
-      ivec2 e = ivec2(c.xy) - px;
-      int d2 = e.x * e.x + e.y * e.y;
-      if (d2 < best_d2) {
-        best_d2 = d2;
-        best = c;
-      }
+      stylc_flood_offer(c.xy, px, best, best_d2);
+      stylc_flood_offer(c.zw, px, best, best_d2);
     }
   }
   return best;
@@ -75,10 +83,12 @@ vec4 stylc_flood_seed(sampler2D flood, ivec2 px, int stride) {
 }
 
 // A centre-line pixel: a neighbour on the same surface that sees its nearest contour pixel from a
-// direction more than 100 degrees away from this one's.
+// direction more than 100 degrees away from this one's. A contour pixel's nearest is itself: a
+// full-resolution flood holds it, a half-resolution one may have kept two others of its block,
+// so there the rule asks the G-buffer.
 const float STYLC_CENTRE_COS = -0.173648178;  // cos(100 degrees)
 bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride) {
-  if (!stylc_contour_covered(p)) return false;
+  if (!stylc_contour_covered(p) || (stride == 2 && stylc_contour_pixel(p, size))) return false;
   vec4 cp = stylc_flood_seed(contour_flood, p, stride);
   if (!(cp.z > 0.5)) return false;
   ivec2 a = ivec2(cp.xy) - p;
@@ -90,6 +100,7 @@ bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride
     ivec2 q = p + offsets[i];
     if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
     if (!stylc_contour_covered(q) || stylc_contour_jump(d, texelFetch(g_depth, q, 0).r)) continue;
+    if (stride == 2 && stylc_contour_pixel(q, size)) continue;
     vec4 cq = stylc_flood_seed(contour_flood, q, stride);
     if (!(cq.z > 0.5)) continue;
     ivec2 b = ivec2(cq.xy) - q;
@@ -103,12 +114,6 @@ void main() {
   ivec2 t = ivec2(gl_FragCoord.xy);
   ivec2 size = textureSize(g_normal, 0);
   out_seed = vec4(0.0);
-  for (int k = 0; k < 1 * 1; ++k) {
-    ivec2 p = t * 1 + ivec2(k % 1, k / 1);
-    if (any(greaterThanEqual(p, size))) continue;
-    if (stylc_centre_pixel(p, size, stylc_contour_flood, 1)) {
-      out_seed = vec4(vec2(p), 1.0, 0.0);
-      return;
-    }
-  }
+  ivec2 p = t;
+  if (stylc_centre_pixel(p, size, stylc_contour_flood, 1)) out_seed = vec4(vec2(p), 1.0, 0.0);
 }

@@ -37,12 +37,6 @@ void main() {
   ivec2 t = ivec2(gl_FragCoord.xy);
   ivec2 size = textureSize(g_normal, 0);
   out_seed = vec4(0.0);
-  for (int k = 0; k < 1 * 1; ++k) {
-    ivec2 p = t * 1 + ivec2(k % 1, k / 1);
-    if (any(greaterThanEqual(p, size))) continue;
-    if (stylc_contour_pixel(p, size)) {
-      out_seed = vec4(vec2(p), 1.0, 0.0);
-      return;
-    }
-  }
+  ivec2 p = t;
+  if (stylc_contour_pixel(p, size)) out_seed = vec4(vec2(p), 1.0, 0.0);
 }
