@@ -120,16 +120,16 @@ double within(const Client& client, const std::string& style) {
   return 0.99;
 }
 
-class ClientTest : public testing::TestWithParam<std::tuple<int, std::string, std::string>> {};
-
-TEST_P(ClientTest, MatchesStylrun) {
-  const auto& [client_index, style, mode] = GetParam();
-  const Client& client = kClients[client_index];
+// Compiles `style` for the client, renders it with stylrun and with the client on the knot (and
+// suzanne where the shared meshes are), and compares: `flags` are stylc's and stylrun's knobs.
+void compare_with_stylrun(const Client& client, const std::string& style, const std::string& mode, const std::string& flags,
+                          int width, int height) {
   const fs::path dir = fs::temp_directory_path() /
                        (std::string(client.name) + "-" + style + "-" + mode + "-" + std::to_string(getpid()));
   fs::create_directories(dir);
   const std::string source = std::string(STYLC_SOURCE_DIR) + "/styles/" + style + ".yaml";
-  const std::string mode_flag = " --mode " + mode + quality_flags(client, style);
+  const std::string mode_flag = " --mode " + mode + flags;
+  const std::string size = " --size " + std::to_string(width) + "x" + std::to_string(height);
   std::vector<std::string> meshes = {"builtin:knot"};
   const fs::path shared = fs::path(STYLC_SOURCE_DIR) / ".." / "shared" / "meshes" / "suzanne.gltf";
   if (fs::exists(shared))
@@ -141,24 +141,41 @@ TEST_P(ClientTest, MatchesStylrun) {
                                " -o " + (dir / ("style" + std::string(client.extension))).string());
   ASSERT_EQ(compiled.status, 0) << compiled.out;
   for (const std::string& mesh : meshes) {
-    const Process ref = run(std::string(STYLRUN_BINARY) + " " + source + mode_flag + " --mesh " + mesh +
-                        " --size " + std::to_string(kSize) + "x" + std::to_string(kSize) + " --export-mesh " + (dir / "mesh.gltf").string() + " --export-view " +
-                        (dir / "view.json").string() + " -o " + (dir / "stylrun.png").string());
+    const Process ref = run(std::string(STYLRUN_BINARY) + " " + source + mode_flag + " --mesh " + mesh + size +
+                            " --export-mesh " + (dir / "mesh.gltf").string() + " --export-view " +
+                            (dir / "view.json").string() + " -o " + (dir / "stylrun.png").string());
     ASSERT_EQ(ref.status, 0) << ref.out;
     const Process rendered = run(client.command + " --manifest " + (dir / "style.json").string() + " --mesh " +
-                                 (dir / "mesh.gltf").string() + " --view " + (dir / "view.json").string() +
-                                 " --size " + std::to_string(kSize) + "x" + std::to_string(kSize) + " -o " + (dir / "client.png").string());
+                                 (dir / "mesh.gltf").string() + " --view " + (dir / "view.json").string() + size +
+                                 " -o " + (dir / "client.png").string());
     ASSERT_EQ(rendered.status, 0) << rendered.out;
     const Comparison c = compare(read_png(dir / "stylrun.png"), read_png(dir / "client.png"), 2.0 / 255.0 + 1e-9);
     const double fraction = c.both ? static_cast<double>(c.within) / static_cast<double>(c.both) : 0.0;
-    std::cout << client.name << ": " << style << " " << mode << " on " << fs::path(mesh).filename().string() << ": " << c.both
-              << " pixels covered in both, " << 100.0 * fraction << " % within 2/255, " << c.one
+    std::cout << client.name << ": " << style << " " << mode << flags << " on " << fs::path(mesh).filename().string() << ": "
+              << c.both << " pixels covered in both, " << 100.0 * fraction << " % within 2/255, " << c.one
               << " covered in one only; worst " << c.worst_pixels << "\n";
-    EXPECT_GT(c.both, static_cast<size_t>(kSize * kSize / 20)) << mesh;
+    EXPECT_GT(c.both, static_cast<size_t>(width * height / 20)) << mesh;
     EXPECT_GE(fraction, within(client, style)) << mesh << ": worst " << c.worst_pixels;
     EXPECT_LE(c.one, c.both / 50) << mesh << ": coverage differs beyond silhouettes";
   }
   fs::remove_all(dir);
+}
+
+class ClientTest : public testing::TestWithParam<std::tuple<int, std::string, std::string>> {};
+
+TEST_P(ClientTest, MatchesStylrun) {
+  const auto& [client_index, style, mode] = GetParam();
+  const Client& client = kClients[client_index];
+  compare_with_stylrun(client, style, mode, quality_flags(client, style), kSize, kSize);
+}
+
+// Half-resolution floods where rows go up, at an odd height: 2x2 blocks pair rows from the top
+// and order their pixels by rows going down on every target (templates/lib/half_rows.glsl), so
+// OpenGL's floods are Vulkan's. Without that, sculpt at half matched on 77 % of the pixels at
+// 512x384 and 82 % at 509x383 (measured on the knot).
+TEST(ClientHalfResolution, OpenGLGlowAndSculptAtAnOddSizeMatchStylrun) {
+  for (const char* style : {"glow", "sculptural-light"})
+    compare_with_stylrun(kClients[0], style, "deferred", " --quality distance_resolution=half", 509, 383);
 }
 
 const auto kName = [](const auto& info) {

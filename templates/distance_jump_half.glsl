@@ -38,8 +38,9 @@ void main() {
     out_seed = own;
     return;
   }
-  // The texel's centre, 2t + 0.5 in full-resolution pixels, doubled to stay in integers.
-  ivec2 centre = 4 * t + 1;
+  // The texel's centre, 2t + 0.5 in full-resolution pixels (rows paired from the top, lib/half_rows.glsl: g_normal
+  // gives the full height), doubled to stay in integers.
+  ivec2 centre = ivec2(4 * t.x + 1, 4 * t.y - 2 * stylc_half_row_shift(textureSize(g_normal, 0).y) + 1);
   stylc_offer(own.xy, centre);
   stylc_offer(own.zw, centre);
   // Rows from -step to +step as they go down the image, columns left to right within each.

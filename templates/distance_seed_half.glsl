@@ -6,9 +6,11 @@
 {{declarations}}
 layout(location = 0) out vec4 out_seed;
 {{functions}}
+// Block pixel k, rows as they go down the image (so the first and the last are the same pixels
+// whichever way the rows are stored).
 bool stylc_seed_at(ivec2 t, int k, ivec2 size, out ivec2 p) {
-  p = t * 2 + ivec2(k % 2, k / 2);
-  if (any(greaterThanEqual(p, size))) return false;
+  p = ivec2(2 * t.x + k % 2, 2 * t.y - stylc_half_row_shift(size.y) + (STYLC_ROWS_DOWN > 0 ? k / 2 : 1 - k / 2));
+  if (any(lessThan(p, ivec2(0))) || any(greaterThanEqual(p, size))) return false;
   return {{test}};
 }
 

@@ -6,7 +6,7 @@
 const float STYLC_CENTRE_COS = -0.173648178;  // cos(100 degrees)
 bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride) {
   if (!stylc_contour_covered(p) || (stride == 2 && stylc_contour_pixel(p, size))) return false;
-  vec4 cp = stylc_flood_seed(contour_flood, p, stride);
+  vec4 cp = stylc_flood_seed(contour_flood, p, size.y, stride);
   if (!(cp.z > 0.5)) return false;
   ivec2 a = ivec2(cp.xy) - p;
   float a2 = float(a.x * a.x + a.y * a.y);
@@ -18,7 +18,7 @@ bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride
     if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
     if (!stylc_contour_covered(q) || stylc_contour_jump(d, texelFetch(g_depth, q, 0).r)) continue;
     if (stride == 2 && stylc_contour_pixel(q, size)) continue;
-    vec4 cq = stylc_flood_seed(contour_flood, q, stride);
+    vec4 cq = stylc_flood_seed(contour_flood, q, size.y, stride);
     if (!(cq.z > 0.5)) continue;
     ivec2 b = ivec2(cq.xy) - q;
     float b2 = float(b.x * b.x + b.y * b.y);

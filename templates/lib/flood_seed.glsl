@@ -1,4 +1,4 @@
-// requires: screen_rows
+// requires: screen_rows half_rows
 // Reading a flood of the distance passes (docs/style-format.md, "Distance to contours"; the CPU
 // twin is stylc::flood_seed in compiler/src/distance/jump_flood.cpp).
 
@@ -17,8 +17,8 @@ void stylc_flood_offer(vec2 slot, ivec2 px, inout vec4 best, inout int best_d2) 
   }
 }
 
-vec4 stylc_flood_seed_half(sampler2D flood, ivec2 px) {
-  ivec2 t = px / 2;
+vec4 stylc_flood_seed_half(sampler2D flood, ivec2 px, int height) {
+  ivec2 t = ivec2(px.x, px.y + stylc_half_row_shift(height)) / 2;
   ivec2 size = textureSize(flood, 0);
   vec4 best = vec4(0.0);
   int best_d2 = 0x7fffffff;
@@ -34,6 +34,6 @@ vec4 stylc_flood_seed_half(sampler2D flood, ivec2 px) {
   return best;
 }
 
-vec4 stylc_flood_seed(sampler2D flood, ivec2 px, int stride) {
-  return stride == 1 ? texelFetch(flood, px, 0) : stylc_flood_seed_half(flood, px);
+vec4 stylc_flood_seed(sampler2D flood, ivec2 px, int height, int stride) {
+  return stride == 1 ? texelFetch(flood, px, 0) : stylc_flood_seed_half(flood, px, height);
 }

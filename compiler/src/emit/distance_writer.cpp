@@ -1,5 +1,7 @@
 #include "emit/distance_writer.h"
 
+#include <set>
+
 #include "emit/glsl_writer.h"
 #include "mutants/mutants.h"
 
@@ -20,7 +22,10 @@ std::string write_distance_glsl(const DistanceInput& in) {
     values["what"] = centre ? "the centre-line pixels (sculpt) as the seeds of their jump flood"
                             : "the contour pixels as the seeds of their jump flood";
     values["test"] = centre ? "stylc_centre_pixel(p, size, stylc_contour_flood, " + stride + ")" : "stylc_contour_pixel(p, size)";
-    values["functions"] = in.templates.functions({centre ? "centre_seed" : "contour_seed"});
+    // Half resolution pairs and orders a block's rows as they go down (lib/half_rows.glsl).
+    std::set<std::string> functions{centre ? "centre_seed" : "contour_seed"};
+    if (half) functions.insert("half_rows");
+    values["functions"] = in.templates.functions(functions);
     return render(in.templates.file(half ? "distance_seed_half.glsl" : "distance_seed.glsl"), values);
   }
   const int step = s.steps.at(static_cast<size_t>(in.pass.index));
@@ -28,7 +33,7 @@ std::string write_distance_glsl(const DistanceInput& in) {
                    (kind == "centre_jump" ? "centre-line" : "contour") + " flood";
   values["step"] = std::to_string(step);
   values["reach"] = glsl_float(s.reach);
-  values["functions"] = in.templates.functions({"screen_rows"});
+  values["functions"] = in.templates.functions(half ? std::set<std::string>{"half_rows"} : std::set<std::string>{"screen_rows"});
   // A mutant that drops the diagonal candidates (tests/mutants): the flood then misses seeds.
   values["diagonals"] = mutant("emit-jump-axes-only") ? "dx != 0 && dy != 0" : "false";
   return render(in.templates.file(half ? "distance_jump_half.glsl" : "distance_jump.glsl"), values);

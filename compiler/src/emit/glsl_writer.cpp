@@ -450,7 +450,7 @@ class Writer {
   // A flood's seed for pixel px: its texel, or at half resolution the nearest of the 3x3 around px / 2.
   std::string flood_read(const std::string& image) const {
     if (in_.module.passes.distance.settings.stride == 1) return "texelFetch(" + image + ", px, 0)";
-    return "stylc_flood_seed_half(" + image + ", px)";
+    return "stylc_flood_seed_half(" + image + ", px, size.y)";
   }
 
   // A layer drawn beyond the silhouette (deferred only: forward refuses extend).

@@ -58,6 +58,8 @@ void plan_flood(const ir::Module& m, const char* flood, std::vector<PassArtifact
     jump.name = jump_name(flood, k);
     jump.index = static_cast<int>(k);
     add_image(jump.resources, "stylc_flood", "pass:" + (k ? jump_name(flood, k - 1) : std::string(flood)), "rgba32f");
+    // At half resolution the full height says how rows pair (lib/screen_rows.glsl).
+    if (half) add_image(jump.resources, "g_normal", "gbuffer:normal", gbuffer_format(GBuffer::Normal));
     jump.outputs.push_back({jump.name, "rgba32f"});
     jump.half_resolution = half;
     out.push_back(std::move(jump));

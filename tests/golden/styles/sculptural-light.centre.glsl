@@ -43,6 +43,11 @@ bool stylc_contour_pixel(ivec2 p, ivec2 size) {
 // +y is up on every target.
 layout(constant_id = 0) const int STYLC_ROWS_DOWN = 1;
 
+// A half-resolution flood pairs the rows of an image `height` tall from its top row down, on
+// every target (so every target's floods are Vulkan's): where rows go up and the height is odd,
+// texel row t holds rows 2t - 1 and 2t.
+int stylc_half_row_shift(int height) { return STYLC_ROWS_DOWN < 0 && height % 2 == 1 ? 1 : 0; }
+
 // Reading a flood of the distance passes (docs/style-format.md, "Distance to contours"; the CPU
 // twin is stylc::flood_seed in compiler/src/distance/jump_flood.cpp).
 
@@ -61,8 +66,8 @@ void stylc_flood_offer(vec2 slot, ivec2 px, inout vec4 best, inout int best_d2) 
   }
 }
 
-vec4 stylc_flood_seed_half(sampler2D flood, ivec2 px) {
-  ivec2 t = px / 2;
+vec4 stylc_flood_seed_half(sampler2D flood, ivec2 px, int height) {
+  ivec2 t = ivec2(px.x, px.y + stylc_half_row_shift(height)) / 2;
   ivec2 size = textureSize(flood, 0);
   vec4 best = vec4(0.0);
   int best_d2 = 0x7fffffff;
@@ -78,8 +83,8 @@ vec4 stylc_flood_seed_half(sampler2D flood, ivec2 px) {
   return best;
 }
 
-vec4 stylc_flood_seed(sampler2D flood, ivec2 px, int stride) {
-  return stride == 1 ? texelFetch(flood, px, 0) : stylc_flood_seed_half(flood, px);
+vec4 stylc_flood_seed(sampler2D flood, ivec2 px, int height, int stride) {
+  return stride == 1 ? texelFetch(flood, px, 0) : stylc_flood_seed_half(flood, px, height);
 }
 
 // A centre-line pixel: a neighbour on the same surface that sees its nearest contour pixel from a
@@ -89,7 +94,7 @@ vec4 stylc_flood_seed(sampler2D flood, ivec2 px, int stride) {
 const float STYLC_CENTRE_COS = -0.173648178;  // cos(100 degrees)
 bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride) {
   if (!stylc_contour_covered(p) || (stride == 2 && stylc_contour_pixel(p, size))) return false;
-  vec4 cp = stylc_flood_seed(contour_flood, p, stride);
+  vec4 cp = stylc_flood_seed(contour_flood, p, size.y, stride);
   if (!(cp.z > 0.5)) return false;
   ivec2 a = ivec2(cp.xy) - p;
   float a2 = float(a.x * a.x + a.y * a.y);
@@ -101,7 +106,7 @@ bool stylc_centre_pixel(ivec2 p, ivec2 size, sampler2D contour_flood, int stride
     if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
     if (!stylc_contour_covered(q) || stylc_contour_jump(d, texelFetch(g_depth, q, 0).r)) continue;
     if (stride == 2 && stylc_contour_pixel(q, size)) continue;
-    vec4 cq = stylc_flood_seed(contour_flood, q, stride);
+    vec4 cq = stylc_flood_seed(contour_flood, q, size.y, stride);
     if (!(cq.z > 0.5)) continue;
     ivec2 b = ivec2(cq.xy) - q;
     float b2 = float(b.x * b.x + b.y * b.y);
