@@ -1,0 +1,94 @@
+"""The render engine "stylc": F12 and animation renders (render) and the viewport's Rendered mode
+(view_update, view_draw), both drawing frame.Frame with Blender's GPU context."""
+import array
+
+import bpy
+import gpu
+from gpu_extras.presets import draw_texture_2d
+
+from . import compile as compile_mod
+from .frame import OBJECT_STATUS, Frame
+
+# The view transform that leaves the style's colours as stylrun writes them (docs/blender.md).
+VIEW_TRANSFORM = "Raw"
+
+
+def colour_warning(scene):
+    """A warning when the scene's colour management changes the style's colours, or None."""
+    v = scene.view_settings
+    if v.view_transform != VIEW_TRANSFORM or v.look != "None" or v.exposure != 0 or v.gamma != 1 or v.use_curve_mapping:
+        return ("the view transform is '%s' (look '%s'): Blender changes the style's colours; use '%s', no look, exposure "
+                "0 and gamma 1 to see what stylrun draws" % (v.view_transform, v.look, VIEW_TRANSFORM))
+    return None
+
+
+def diagnostics():
+    """Every style's last diagnostic, one message per style file."""
+    return [(s.path, s.diagnostic) for s in compile_mod.STATES.values() if s.diagnostic]
+
+
+class StylcRenderEngine(bpy.types.RenderEngine):
+    bl_idname = "STYLC"
+    bl_label = "stylc"
+    bl_use_gpu_context = True
+    bl_use_preview = False
+    bl_use_shading_nodes_custom = False
+
+    def __init__(self):
+        self.frame = None
+
+    def _frame(self):
+        if self.frame is None:
+            self.frame = Frame()
+        return self.frame
+
+    def render(self, depsgraph):
+        scene = depsgraph.scene
+        r = scene.render
+        width = max(1, int(r.resolution_x * r.resolution_percentage / 100))
+        height = max(1, int(r.resolution_y * r.resolution_percentage / 100))
+        camera = scene.camera
+        if camera is None:
+            self.report({"ERROR"}, "stylc: the scene has no camera")
+            return
+        view = camera.matrix_world.inverted()
+        projection = camera.calc_matrix_camera(depsgraph, x=width, y=height, scale_x=r.pixel_aspect_x,
+                                               scale_y=r.pixel_aspect_y)
+        frame = self._frame()
+        frame.forget_meshes()  # a render reads every mesh as the frame has it
+        _, framebuffer = frame.draw(depsgraph, view, projection, width, height)
+        with framebuffer.bind():
+            pixels = framebuffer.read_color(0, 0, width, height, 4, 0, "FLOAT")
+        pixels.dimensions = width * height * 4
+        flat = array.array("f", pixels)
+        result = self.begin_result(0, 0, width, height)
+        result.layers[0].passes["Combined"].rect = [flat[i:i + 4] for i in range(0, len(flat), 4)]
+        self.end_result(result)
+        self._report(scene)
+
+    def _report(self, scene):
+        for path, text in diagnostics():
+            self.report({"WARNING"}, "stylc: %s" % text.splitlines()[0])
+        for name, status in sorted(OBJECT_STATUS.items()):
+            if status and not status.startswith("no style"):
+                self.report({"WARNING"}, "stylc: object '%s' %s" % (name, status))
+        warning = colour_warning(scene)
+        if warning:
+            self.report({"WARNING"}, "stylc: " + warning)
+
+    def view_update(self, context, depsgraph):
+        frame = self._frame()
+        for update in depsgraph.updates:
+            if isinstance(update.id, bpy.types.Object) and update.is_updated_geometry:
+                frame.forget_meshes([update.id.original.name])
+            elif isinstance(update.id, bpy.types.Mesh):
+                frame.forget_meshes()
+
+    def view_draw(self, context, depsgraph):
+        region, rv3d = context.region, context.region_data
+        width, height = region.width, region.height
+        texture, _ = self._frame().draw(depsgraph, rv3d.view_matrix, rv3d.window_matrix, width, height)
+        # The style's values go to the display as they are (no view transform), as stylrun's PNG.
+        gpu.state.blend_set("ALPHA_PREMULT")
+        draw_texture_2d(texture, (0, 0), width, height)
+        gpu.state.blend_set("NONE")
