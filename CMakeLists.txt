@@ -56,6 +56,8 @@ option(STYLC_WITH_CLIENTS "Build the example clients (OpenGL 3.3 on EGL, three.j
 if(STYLC_WITH_RUNTIME AND STYLC_WITH_CLIENTS)
   add_subdirectory(examples)
 endif()
+# The Blender add-on and its tests (blender/, docs/blender.md); after examples/ for stylgl.
+add_subdirectory(blender)
 # Benchmarks (bench/) need the runtime; the libFuzzer target needs clang (-DSTYLC_FUZZ=ON).
 option(STYLC_WITH_BENCH "Build the benchmarks of bench/" ON)
 if(STYLC_WITH_RUNTIME AND STYLC_WITH_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)

@@ -1,0 +1,39 @@
+# The Blender add-on (blender/stylc_render, docs/blender.md): headless F12 renders in Blender
+# (EGL, Mesa llvmpipe) compared with stylrun on a shared mesh, and the live-editing behaviour.
+# One Blender process per test, 256x256 images; HOME and TMPDIR in a scratch folder of the build.
+# Skipped, with a message, where blender is missing (scripts/install-deps.sh installs it).
+if(NOT STYLC_WITH_RUNTIME)
+  message(STATUS "blender: no runtime (stylrun): the Blender add-on tests are not run")
+  return()
+endif()
+find_program(BLENDER blender)
+if(NOT BLENDER)
+  message(STATUS "blender: no blender: the Blender add-on tests are not run")
+  return()
+endif()
+set(meshes ${CMAKE_SOURCE_DIR}/../shared/meshes)
+if(NOT EXISTS ${meshes}/suzanne.gltf)
+  message(STATUS "blender: no ${meshes}/suzanne.gltf (the shared meshes): the Blender add-on tests are not run")
+  return()
+endif()
+set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+set(stylgl_file "")
+if(TARGET stylgl)
+  set(stylgl_file $<TARGET_FILE:stylgl>)
+endif()
+function(blender_test name script)
+  add_test(NAME blender.${name}
+           COMMAND ${CMAKE_COMMAND} -E env HOME=${scratch}/${name} TMPDIR=${scratch}/${name}
+                   ${BLENDER} -b --factory-startup --python-exit-code 1 --python ${CMAKE_CURRENT_SOURCE_DIR}/tests/${script}
+                   -- ${CMAKE_SOURCE_DIR} $<TARGET_FILE:stylc> $<TARGET_FILE:stylrun> ${meshes}/suzanne.gltf
+                   ${scratch}/${name}/out ${ARGN})
+  set_tests_properties(blender.${name} PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED blender_scratch)
+endfunction()
+# The scratch folders are made fresh for each run (HOME and TMPDIR must exist).
+add_test(NAME blender.scratch COMMAND ${CMAKE_COMMAND} -E
+         make_directory ${scratch}/styles/out ${scratch}/live/out)
+set_tests_properties(blender.scratch PROPERTIES FIXTURES_SETUP blender_scratch)
+# Toon, edge-light (stencil curvature), gooch, translucent (back faces), woven (LIC), glow,
+# ink-outline and sculptural-light (distance passes, glow beyond the silhouette).
+blender_test(styles compare_styles.py toon edge-light gooch translucent woven glow ink-outline sculptural-light)
+blender_test(live live_styles.py ${stylgl_file})

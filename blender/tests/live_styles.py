@@ -1,0 +1,151 @@
+"""In one Blender process: a style edited on disk and rendered again shows the change; a broken
+style shows its located diagnostic and the last good image stays; a style the mesh cannot feed is
+refused with a message; half-resolution passes and a sun lamp bound by name match stylrun; the
+colour-management warning and its fix.
+
+blender -b --factory-startup --python live_styles.py -- SOURCE_DIR STYLC STYLRUN MESH OUT_DIR [STYLGL]
+"""
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+import bpy
+from mathutils import Vector
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import scene  # noqa: E402
+
+source, stylc, stylrun, mesh, out, *rest = sys.argv[sys.argv.index("--") + 1:]
+stylgl = rest[0] if rest else None
+os.environ["STYLC"] = stylc
+addon = scene.load_addon(source)
+checks = scene.Checks()
+os.makedirs(out, exist_ok=True)
+
+
+def setup(style_path, folder, curvature=True):
+    scene.setup_scene()
+    bpy.context.scene.view_settings.view_transform = "Raw"
+    obj = scene.import_mesh(os.path.join(folder, "mesh.gltf"), curvature=curvature)
+    scene.style_material(obj, style_path)
+    scene.set_camera(os.path.join(folder, "view.json"))
+    return obj
+
+
+def matches(what, reference, image):
+    both, within, one, worst = scene.compare(reference, image)
+    share = within / both if both else 0.0
+    print("%s: %d covered in both, %.3f %% within 2/255, %d in one only, worst %.1f/255"
+          % (what, both, 100 * share, one, worst * 255), flush=True)
+    return both > scene.SIZE * scene.SIZE // 20 and share >= 0.99 and one <= both // 50
+
+
+def variant(name, base, extra):
+    path = os.path.join(out, name + ".yaml")
+    with open(os.path.join(source, "styles", base + ".yaml"), encoding="utf-8") as f:
+        text = f.read()
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text + extra)
+    return path
+
+
+# Edited on disk, then broken: one style file, one object, three renders.
+live = os.path.join(out, "live.yaml")
+shutil.copy(os.path.join(source, "styles", "toon.yaml"), live)
+folder = os.path.join(out, "live")
+os.makedirs(folder, exist_ok=True)
+first_ref = scene.read_png(scene.stylrun(stylrun, live, mesh, folder))
+obj = setup(live, folder)
+first = scene.render(os.path.join(folder, "first.png"))
+checks.expect(matches("live.yaml", first_ref, first), "the style as copied matches stylrun")
+with open(live, encoding="utf-8") as f:
+    text = f.read()
+checks.expect("#4a3658" in text, "toon.yaml has the shadow tone the test edits")
+with open(live, "w", encoding="utf-8") as f:
+    f.write(text.replace("#4a3658", "#1f7a3a"))
+edited_ref = scene.read_png(scene.stylrun(stylrun, live, mesh, folder))
+edited = scene.render(os.path.join(folder, "edited.png"))
+checks.expect(edited[1] != first[1], "the render after the edit differs from the first")
+checks.expect(matches("live.yaml edited", edited_ref, edited), "the edited style matches stylrun's edited image")
+state = addon.compile.STATES[os.path.abspath(live)]
+checks.expect(state.compiles == 2, "two compiles, one per version of the file (%d)" % state.compiles)
+broken_text = text.replace("#4a3658", "#1f7a3a").replace("behavior: diffuse(key)", "behavior: diffuse(kye)")
+checks.expect(broken_text != text.replace("#4a3658", "#1f7a3a"), "the test breaks the style's behavior")
+with open(live, "w", encoding="utf-8") as f:
+    f.write(broken_text)
+broken_line = next(i + 1 for i, line in enumerate(broken_text.splitlines()) if "diffuse(kye)" in line)
+broken = scene.render(os.path.join(folder, "broken.png"))
+checks.expect(broken[1] == edited[1], "a broken style keeps the last good image")
+print("diagnostic:", state.diagnostic, flush=True)
+checks.expect(state.location is not None and state.location[0].endswith("live.yaml") and state.location[1] == broken_line,
+              "the diagnostic is located at live.yaml:%d (%s)" % (broken_line, state.location))
+checks.expect(state.diagnostic is not None and "live.yaml:%d:" % broken_line in state.diagnostic and "kye" in state.diagnostic,
+              "the diagnostic names the file, the line and the unknown light")
+checks.expect(state.good is not None, "the last good compile is kept")
+checks.expect(addon.engine.diagnostics() == [(os.path.abspath(live), state.diagnostic)], "the engine reports it")
+
+# A style that reads the mesh's mean curvature, on a mesh without it: refused, nothing drawn.
+needs_curvature = variant("mesh-curvature", "edge-light", "\nquality:\n  curvature_estimator: mesh\n")
+folder = os.path.join(out, "mesh-curvature")
+os.makedirs(folder, exist_ok=True)
+reference = scene.read_png(scene.stylrun(stylrun, needs_curvature, mesh, folder))
+obj = setup(needs_curvature, folder, curvature=False)
+refused = scene.render(os.path.join(folder, "refused.png"))
+status = addon.frame.OBJECT_STATUS.get(obj.name) or ""
+checks.expect(status.startswith("refused:") and "_MEAN_CURVATURE" in status and "curvature_estimator" in status,
+              "a mesh without _MEAN_CURVATURE is refused for a mesh-curvature style (%s)" % status)
+checks.expect(not any(refused[1][3::4]), "the refused object is not drawn")
+# The same style on the mesh with the attribute (stylrun's own) is drawn as stylrun draws it.
+obj = setup(needs_curvature, folder, curvature=True)
+checks.expect(matches("mesh curvature", reference, scene.render(os.path.join(folder, "drawn.png"))),
+              "with the attribute the mesh-curvature style matches stylrun")
+
+# Half-resolution LIC and distance passes, against the OpenGL client (stylgl): on glsl330 both
+# differ from stylrun there (docs/blender.md, "Known differences"), and agree with each other.
+for name, base, extra in (("woven-half", "woven", "\nquality:\n  lic_resolution: half\n  lic_field: half\n"),
+                          ("glow-half", "glow", "\nquality:\n  distance_resolution: half\n")):
+    if not stylgl:
+        print("skipped: %s (no stylgl, the OpenGL client, to compare with)" % name)
+        continue
+    path = variant(name, base, extra)
+    folder = os.path.join(out, name)
+    os.makedirs(folder, exist_ok=True)
+    scene.stylrun(stylrun, path, mesh, folder)
+    compiled = subprocess.run([stylc, path, "--target", "glsl330", "-o", os.path.join(folder, "gl.frag")],
+                              capture_output=True, text=True, timeout=60)
+    checks.expect(compiled.returncode == 0, "%s compiles for the OpenGL client: %s" % (name, compiled.stderr))
+    gl_png = os.path.join(folder, "opengl.png")
+    drawn = subprocess.run([stylgl, "--manifest", os.path.join(folder, "gl.json"), "--mesh", os.path.join(folder, "mesh.gltf"),
+                            "--view", os.path.join(folder, "view.json"), "--size", "%dx%d" % (scene.SIZE, scene.SIZE),
+                            "-o", gl_png], capture_output=True, text=True, timeout=60,
+                           env=dict(os.environ, LIBGL_ALWAYS_SOFTWARE="1", EGL_PLATFORM="surfaceless"))
+    checks.expect(drawn.returncode == 0, "stylgl draws %s: %s" % (name, drawn.stderr))
+    obj = setup(path, folder)
+    image = scene.render(os.path.join(folder, "blender.png"))
+    checks.expect(drawn.returncode == 0 and matches(name, scene.read_png(gl_png), image),
+                  "%s (half-resolution passes) matches the OpenGL client" % name)
+
+# A sun lamp named after the style's light replaces it: stylrun with --light key=AZ,EL.
+folder = os.path.join(out, "sun")
+os.makedirs(folder, exist_ok=True)
+toon = os.path.join(source, "styles", "toon.yaml")
+reference = scene.read_png(scene.stylrun(stylrun, toon, mesh, folder, ["--light", "key=-60,10"]))
+obj = setup(toon, folder)
+az, el = math.radians(-60), math.radians(10)
+toward_style = Vector((math.cos(el) * math.sin(az), math.sin(el), math.cos(el) * math.cos(az)))
+toward = addon.lights.BLENDER_FROM_STYLE @ toward_style
+sun = bpy.data.objects.new("key", bpy.data.lights.new("key", "SUN"))
+sun.rotation_euler = toward.to_track_quat("Z", "Y").to_euler()
+bpy.context.scene.collection.objects.link(sun)
+checks.expect(matches("sun lamp 'key'", reference, scene.render(os.path.join(folder, "blender.png"))),
+              "a sun lamp named 'key' lights the style as stylrun's --light key=-60,10")
+
+# Colour management: Filmic changes the colours; the panel's operator sets what stylrun shows.
+bpy.context.scene.view_settings.view_transform = "Filmic"
+warning = addon.engine.colour_warning(bpy.context.scene)
+checks.expect(warning is not None and "Filmic" in warning and "Raw" in warning, "Filmic is warned about (%s)" % warning)
+bpy.ops.stylc.use_raw_view()
+checks.expect(addon.engine.colour_warning(bpy.context.scene) is None, "the operator sets the Raw view transform")
+checks.exit()
