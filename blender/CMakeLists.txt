@@ -31,9 +31,15 @@ function(blender_test name script)
 endfunction()
 # The scratch folders are made fresh for each run (HOME and TMPDIR must exist).
 add_test(NAME blender.scratch COMMAND ${CMAKE_COMMAND} -E
-         make_directory ${scratch}/styles/out ${scratch}/live/out)
+         make_directory ${scratch}/styles/out ${scratch}/live/out ${scratch}/package)
 set_tests_properties(blender.scratch PROPERTIES FIXTURES_SETUP blender_scratch)
 # Toon, edge-light (stencil curvature), gooch, translucent (back faces), woven (LIC), glow,
 # ink-outline and sculptural-light (distance passes, glow beyond the silhouette).
 blender_test(styles compare_styles.py toon edge-light gooch translucent woven glow ink-outline sculptural-light)
 blender_test(live live_styles.py ${stylgl_file})
+# The installable zip (scripts/package-blender-addon.sh) installs, enables and disables.
+add_test(NAME blender.package
+         COMMAND sh -c "\"$0\" \"$1\" && HOME=\"$2\" TMPDIR=\"$2\" \"$3\" -b --factory-startup --python-exit-code 1 --python \"$4\" -- \"$1\" \"$5\""
+                 ${CMAKE_SOURCE_DIR}/scripts/package-blender-addon.sh ${scratch}/package/stylc_render.zip ${scratch}/package
+                 ${BLENDER} ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_zip.py $<TARGET_FILE:stylc>)
+set_tests_properties(blender.package PROPERTIES TIMEOUT 60 FIXTURES_REQUIRED blender_scratch)

@@ -27,6 +27,8 @@ packages=(
   # The Godot 3 client (examples/godot): Godot 3.2.3 has no headless renderer, so it draws with
   # GLES3 on llvmpipe inside a virtual X server.
   godot3 xvfb xauth
+  # The Blender add-on (blender/stylc_render): Blender 3.4 draws styles headlessly on EGL, llvmpipe.
+  blender
   # libFuzzer and its sanitizer runtimes (scripts/fuzz.sh, make fuzz): clang 14 of Debian 12.
   clang libclang-rt-14-dev
 )
