@@ -27,8 +27,9 @@ packages=(
   # The Godot 3 client (examples/godot): Godot 3.2.3 has no headless renderer, so it draws with
   # GLES3 on llvmpipe inside a virtual X server.
   godot3 xvfb xauth
-  # The Blender add-on (blender/stylc_render): Blender 3.4 draws styles headlessly on EGL, llvmpipe.
-  blender
+  # The Blender add-on (blender/stylc_render): Blender 3.4 draws styles headlessly on EGL, llvmpipe;
+  # pypng reads the atlas (Blender refuses to load images while its viewport draws).
+  blender python3-png
   # libFuzzer and its sanitizer runtimes (scripts/fuzz.sh, make fuzz): clang 14 of Debian 12.
   clang libclang-rt-14-dev
 )

@@ -6,6 +6,7 @@ composite keeps the nearest surface per pixel and lays a glow beyond a silhouett
 behind every surface.
 """
 import array
+import os
 
 import bpy
 import gpu
@@ -50,25 +51,29 @@ def _stylc_path():
 
 
 def _atlas_pixels(compiled):
-    """The atlas's texels, row 0 of the file first, as floats (None when the style has no atlas)."""
-    if not compiled.manifest.get("atlas"):
+    """The atlas's texels, row 0 of the file first, as floats (None when the style has no atlas).
+
+    Read with pypng (Debian's python3-png): Blender refuses to load images into bpy.data while
+    the viewport draws."""
+    a = compiled.manifest.get("atlas")
+    if not a:
         return None
     if getattr(compiled, "atlas_pixels", None) is None:
-        import os
-        a = compiled.manifest["atlas"]
-        image = bpy.data.images.load(os.path.join(compiled.folder, a["file"]), check_existing=False)
+        if not a["file"].endswith(".png"):
+            raise Refusal("the atlas is '%s': the add-on reads PNG atlases (atlas_format unorm8 or unorm16)" % a["file"])
         try:
-            image.colorspace_settings.name = "Non-Color"
-            w, h = image.size
-            if (w, h) != (a["width"], a["height"]):
-                raise Refusal("the atlas is %dx%d, the manifest says %dx%d" % (w, h, a["width"], a["height"]))
-            pixels = array.array("f", bytes(4 * w * h * 4))
-            image.pixels.foreach_get(pixels)
-        finally:
-            bpy.data.images.remove(image)
-        # Blender's images are bottom row first; the shaders texelFetch row r for the map of row r.
-        rows = [pixels[y * w * 4:(y + 1) * w * 4] for y in range(h)]
-        compiled.atlas_pixels = array.array("f", b"".join(r.tobytes() for r in reversed(rows)))
+            import png
+        except ImportError:
+            raise Refusal("reading the atlas needs pypng in Blender's Python (Debian: apt-get install python3-png)")
+        try:
+            w, h, rows, info = png.Reader(filename=os.path.join(compiled.folder, a["file"])).asRGBA()
+            scale = 1.0 / ((1 << info["bitdepth"]) - 1)
+            pixels = array.array("f", (v * scale for row in rows for v in row))
+        except (png.Error, OSError) as e:
+            raise Refusal("the atlas cannot be read: %s" % e)
+        if (w, h) != (a["width"], a["height"]) or len(pixels) != w * h * 4:
+            raise Refusal("the atlas is %dx%d, the manifest says %dx%d" % (w, h, a["width"], a["height"]))
+        compiled.atlas_pixels = pixels
     return compiled.atlas_pixels
 
 
