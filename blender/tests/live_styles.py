@@ -142,6 +142,55 @@ bpy.context.scene.collection.objects.link(sun)
 checks.expect(matches("sun lamp 'key'", reference, scene.render(os.path.join(folder, "blender.png"))),
               "a sun lamp named 'key' lights the style as stylrun's --light key=-60,10")
 
+# An image the style reads (a colour map's ramp) changed on disk: compiled again, drawn anew.
+folder = os.path.join(out, "image")
+os.makedirs(os.path.join(folder, "styles"), exist_ok=True)
+os.makedirs(os.path.join(folder, "ramps"), exist_ok=True)
+skin = os.path.join(folder, "styles", "skin.yaml")
+shutil.copy(os.path.join(source, "examples", "cmake", "styles", "skin.yaml"), skin)
+ramp = os.path.join(folder, "ramps", "skin.png")
+shutil.copy(os.path.join(source, "examples", "cmake", "ramps", "skin.png"), ramp)
+scene.stylrun(stylrun, skin, mesh, folder)
+obj = setup(skin, folder)
+before = scene.render(os.path.join(folder, "before.png"))
+import png  # noqa: E402  (pypng, which the add-on reads atlases with)
+w, h, rows, info = png.Reader(filename=ramp).asRGBA8()
+rows = [list(r) for r in rows]
+with open(ramp, "wb") as f:  # the ramp reversed, left to right
+    png.Writer(w, h, greyscale=False, alpha=True).write(f, [sum((r[4 * (w - 1 - x):4 * (w - x)] for x in range(w)), []) for r in rows])
+reference = scene.read_png(scene.stylrun(stylrun, skin, mesh, folder))
+after = scene.render(os.path.join(folder, "after.png"))
+checks.expect(addon.compile.STATES[os.path.abspath(skin)].compiles == 2, "the changed ramp compiled the style again")
+checks.expect(after[1] != before[1] and matches("skin.yaml, ramp reversed", reference, after),
+              "the render after the ramp changed matches stylrun's")
+
+# Two styled objects and one without a style: the nearer object's style wins where they overlap.
+folder = os.path.join(out, "live")
+toon, gooch = (os.path.join(source, "styles", n + ".yaml") for n in ("toon", "gooch"))
+images = {}
+for case in ("far", "near", "both"):
+    setup(toon, folder)
+    far = bpy.data.objects["styled"]
+    near = scene.import_mesh(os.path.join(folder, "mesh.gltf"), name="near")
+    scene.style_material(near, gooch)
+    cam = bpy.context.scene.camera
+    towards = (cam.matrix_world.translation - far.matrix_world.translation).normalized()
+    near.location = towards * 3.5 + cam.matrix_world.to_3x3() @ Vector((0.6, 0, 0))
+    plain = scene.import_mesh(os.path.join(folder, "mesh.gltf"), name="plain")
+    plain.location = cam.matrix_world.to_3x3() @ Vector((-0.8, 0.3, 0))
+    if case == "far":
+        bpy.data.objects.remove(near)
+    if case == "near":
+        bpy.data.objects.remove(far)
+    images[case] = scene.render(os.path.join(folder, case + ".png"))[1]
+checks.expect(addon.frame.OBJECT_STATUS.get("plain", "").startswith("no style"), "an object without a style is listed")
+both, near_px, far_px = images["both"], images["near"], images["far"]
+overlap = sum(1 for i in range(3, len(both), 4) if near_px[i] > 0 and far_px[i] > 0)
+checks.expect(overlap > 500, "the two objects overlap on screen (%d pixels)" % overlap)
+wrong = sum(1 for i in range(0, len(both), 4)
+            if both[i:i + 4] != (near_px[i:i + 4] if near_px[i + 3] > 0 else far_px[i:i + 4]))
+checks.expect(wrong == 0, "each pixel is the nearer object's, and nothing of the unstyled one (%d differ)" % wrong)
+
 # Colour management: Filmic changes the colours; the panel's operator sets what stylrun shows.
 bpy.context.scene.view_settings.view_transform = "Filmic"
 warning = addon.engine.colour_warning(bpy.context.scene)
