@@ -22,15 +22,27 @@ MAX_DIAGNOSTIC_CHARS = 8000
 _LOCATED = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<col>\d+): (?:fatal )?error: (?P<message>.*)$")
 
 
-def find_stylc(preference=""):
-    """The stylc to run: the add-on preference, $STYLC, PATH, then the build tree's bin folder."""
-    candidates = [preference, os.environ.get("STYLC", ""), shutil.which("stylc") or ""]
+def find_tool(name, stylc_preference=""):
+    """stylc (name "stylc") or a program of its build (stylrun): the add-on's stylc preference or
+    the program beside it, $STYLC (or $STYLRUN) or the program beside it, PATH, then the build
+    tree's bin folder beside the add-on's source."""
+    candidates = []
+    for stylc, own in ((stylc_preference, ""), (os.environ.get("STYLC", ""), os.environ.get(name.upper(), ""))):
+        if own:
+            candidates.append(own)
+        if stylc:
+            candidates.append(stylc if name == "stylc" else os.path.join(os.path.dirname(stylc), name))
+    candidates.append(shutil.which(name) or "")
     here = os.path.dirname(os.path.abspath(__file__))
-    candidates.append(os.path.join(here, "..", "..", "build", "bin", "stylc"))
+    candidates.append(os.path.join(here, "..", "..", "build", "bin", name))
     for c in candidates:
         if c and os.path.isfile(c) and os.access(c, os.X_OK):
             return os.path.abspath(c)
     return None
+
+
+def find_stylc(preference=""):
+    return find_tool("stylc", preference)
 
 
 class Compiled:

@@ -7,6 +7,7 @@ import bpy
 from . import compile as compile_mod
 from .engine import VIEW_TRANSFORM, colour_warning
 from .frame import OBJECT_STATUS
+from .views import LAST_VIEWS, STYLC_OT_debug_views
 
 ENGINE = "STYLC"
 # Blender's own panels that also serve this engine: material slots, light settings.
@@ -74,6 +75,14 @@ class STYLC_PT_material(bpy.types.Panel):
             passes = state.good.manifest["passes"]
             self.layout.label(text="%d pass%s: %s" % (len(passes), "" if len(passes) == 1 else "es",
                                                        ", ".join(p["name"] for p in passes[:8])), icon="CHECKMARK")
+        self.layout.operator(STYLC_OT_debug_views.bl_idname, icon="IMAGE_DATA")
+        obj = context.object
+        views = LAST_VIEWS.get(obj.name, []) if obj else []
+        if views:
+            box = self.layout.box()
+            box.label(text="Views of '%s' (open them in an Image Editor):" % obj.name)
+            for name in views[:24]:
+                box.label(text=name, icon="IMAGE")
 
 
 class STYLC_PT_render(bpy.types.Panel):
@@ -99,7 +108,7 @@ class STYLC_PT_render(bpy.types.Panel):
                 _draw_diagnostic(layout, state)
 
 
-classes = (StylcMaterialSettings, STYLC_OT_use_raw_view, STYLC_PT_material, STYLC_PT_render)
+classes = (StylcMaterialSettings, STYLC_OT_use_raw_view, STYLC_OT_debug_views, STYLC_PT_material, STYLC_PT_render)
 
 
 def register():

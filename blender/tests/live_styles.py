@@ -191,6 +191,21 @@ wrong = sum(1 for i in range(0, len(both), 4)
             if both[i:i + 4] != (near_px[i:i + 4] if near_px[i + 3] > 0 else far_px[i:i + 4]))
 checks.expect(wrong == 0, "each pixel is the nearer object's, and nothing of the unstyled one (%d differ)" % wrong)
 
+# Parametrization and behavior views: stylrun --debug-views on the active object, as images.
+bpy.context.view_layer.objects.active = bpy.data.objects["styled"]  # toon, from the case above
+checks.expect(bpy.ops.stylc.debug_views() == {"FINISHED"}, "the views operator runs")
+views = addon.views.LAST_VIEWS.get("styled", [])
+for view in ("layer_base", "param_diffuse_key", "gbuffer_normal"):
+    image = bpy.data.images.get(addon.views.IMAGE_PREFIX + view)
+    checks.expect(image is not None and image.name in views and tuple(image.size) == (scene.SIZE, scene.SIZE)
+                  and image.packed_file is not None, "the view '%s' is a packed image of the render's size" % view)
+bpy.context.view_layer.objects.active = bpy.data.objects["plain"]
+try:
+    refused = bpy.ops.stylc.debug_views()
+except RuntimeError as e:  # an operator's ERROR report raises in a script
+    refused = str(e)
+checks.expect("names no style" in str(refused), "no views of an object without a style (%s)" % refused)
+
 # Colour management: Filmic changes the colours; the panel's operator sets what stylrun shows.
 bpy.context.scene.view_settings.view_transform = "Filmic"
 warning = addon.engine.colour_warning(bpy.context.scene)
