@@ -157,8 +157,8 @@ def refresh(path, stylc, cache_root=None):
             depends = [os.path.abspath(os.path.join(os.getcwd(), d)) for d in _read_depfile(os.path.join(folder, "style.d"))]
         except manifest_mod.Refusal as e:
             ok, messages = False, "%s: %s" % (path, e)
-        except (OSError, ValueError) as e:
-            ok, messages = False, "%s: stylc's output is unreadable: %s" % (path, e)
+        except (OSError, ValueError, KeyError, TypeError) as e:
+            ok, messages = False, "%s: stylc's output is unreadable: %r" % (path, e)
     if not ok:
         shutil.rmtree(folder, ignore_errors=True)
         _fail(state, messages)

@@ -32,7 +32,6 @@ class StylcRenderEngine(bpy.types.RenderEngine):
     bl_label = "stylc"
     bl_use_gpu_context = True
     bl_use_preview = False
-    bl_use_shading_nodes_custom = False
 
     def __init__(self):
         self.frame = None

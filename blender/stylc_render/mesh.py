@@ -14,8 +14,9 @@ from .lights import STYLE_FROM_BLENDER
 from .manifest import Refusal
 
 CURVATURE_ATTRIBUTE = "_MEAN_CURVATURE"
-# A mesh with more triangle corners than this is refused rather than copied for the GPU.
-MAX_CORNERS = 30_000_000
+# A mesh with more triangle corners (3 per triangle) than this is refused rather than copied for
+# the GPU: about 200 MB of vertex data, and seconds of Python per copy.
+MAX_CORNERS = 6_000_000
 
 
 class MeshData:

@@ -206,6 +206,23 @@ except RuntimeError as e:  # an operator's ERROR report raises in a script
     refused = str(e)
 checks.expect("names no style" in str(refused), "no views of an object without a style (%s)" % refused)
 
+# A missing style file, and a mesh over the corner limit (lowered here): each a message, not drawn.
+folder = os.path.join(out, "live")
+missing = os.path.join(out, "no-such-style.yaml")
+obj = setup(missing, folder)
+image = scene.render(os.path.join(folder, "missing.png"))
+status = addon.frame.OBJECT_STATUS.get(obj.name) or ""
+checks.expect("no such style file" in status and "no-such-style.yaml" in status and not any(image[1][3::4]),
+              "a missing style file is named and nothing is drawn (%s)" % status)
+limit = addon.mesh.MAX_CORNERS
+addon.mesh.MAX_CORNERS = 100
+obj = setup(toon, folder)
+image = scene.render(os.path.join(folder, "too-big.png"))
+addon.mesh.MAX_CORNERS = limit
+status = addon.frame.OBJECT_STATUS.get(obj.name) or ""
+checks.expect(status.startswith("refused:") and "triangle corners, over the add-on's 100" in status and not any(image[1][3::4]),
+              "a mesh over the corner limit is refused (%s)" % status)
+
 # Colour management: Filmic changes the colours; the panel's operator sets what stylrun shows.
 bpy.context.scene.view_settings.view_transform = "Filmic"
 warning = addon.engine.colour_warning(bpy.context.scene)
