@@ -1,7 +1,5 @@
 """The render engine "stylc": F12 and animation renders (render) and the viewport's Rendered mode
 (view_update, view_draw), both drawing frame.Frame with Blender's GPU context."""
-import array
-
 import bpy
 import gpu
 from gpu_extras.presets import draw_texture_2d
@@ -58,10 +56,9 @@ class StylcRenderEngine(bpy.types.RenderEngine):
         _, framebuffer = frame.draw(depsgraph, view, projection, width, height)
         with framebuffer.bind():
             pixels = framebuffer.read_color(0, 0, width, height, 4, 0, "FLOAT")
-        pixels.dimensions = width * height * 4
-        flat = array.array("f", pixels)
+        pixels.dimensions = (width * height, 4)  # the pass's shape: assigned in C, not per pixel
         result = self.begin_result(0, 0, width, height)
-        result.layers[0].passes["Combined"].rect = [flat[i:i + 4] for i in range(0, len(flat), 4)]
+        result.layers[0].passes["Combined"].rect = pixels
         self.end_result(result)
         self._report(scene)
 
