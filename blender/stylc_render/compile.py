@@ -20,6 +20,8 @@ MAX_DIAGNOSTIC_LINES = 40
 MAX_DIAGNOSTIC_CHARS = 8000
 
 _LOCATED = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<col>\d+): (?:fatal )?error: (?P<message>.*)$")
+# Any located line of stylc's (error or note), for the UI.
+LOCATED_LINE = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<col>\d+): (?P<rest>.*)$")
 
 
 def find_tool(name, stylc_preference=""):

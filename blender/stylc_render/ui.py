@@ -1,6 +1,7 @@
 """The material's style file (with a file picker), its diagnostics with line:col, the objects
 drawn without a style, and the colour-management check."""
 import os
+import textwrap
 
 import bpy
 
@@ -40,15 +41,27 @@ class STYLC_OT_use_raw_view(bpy.types.Operator):
         return {"FINISHED"}
 
 
-def _draw_diagnostic(layout, state):
+def _draw_diagnostic(layout, state, width):
+    """stylc's messages, each as "line:col: error: ...", wrapped to the panel's width in pixels
+    (no folder, no caret lines: the panel is narrow and its font proportional)."""
     box = layout.box()
     if state.location:
         file, line, col = state.location
         box.label(text="%s:%d:%d" % (os.path.basename(file), line, col), icon="ERROR")
     else:
         box.label(text="not drawn", icon="ERROR")
-    for text in state.diagnostic.splitlines()[:12]:
-        box.label(text=text)
+    shown = 0
+    for text in state.diagnostic.splitlines():
+        m = compile_mod.LOCATED_LINE.match(text)
+        if m:
+            text = "%s:%s: %s" % (m["line"], m["col"], m["rest"])
+        elif text.strip().startswith("|"):
+            continue  # the caret line under the source line
+        for piece in textwrap.wrap(text.strip(), max(16, width // 7)) or [""]:
+            box.label(text=piece)
+            shown += 1
+        if shown >= 16:
+            break
     if state.good:
         box.label(text="drawing the last good version", icon="INFO")
 
@@ -70,7 +83,7 @@ class STYLC_PT_material(bpy.types.Panel):
         if state is None:
             self.layout.label(text="Not compiled yet (render or use Rendered shading)")
         elif state.diagnostic:
-            _draw_diagnostic(self.layout, state)
+            _draw_diagnostic(self.layout, state, context.region.width)
         else:
             passes = state.good.manifest["passes"]
             self.layout.label(text="%d pass%s: %s" % (len(passes), "" if len(passes) == 1 else "es",
@@ -105,7 +118,7 @@ class STYLC_PT_render(bpy.types.Panel):
                 layout.label(text="%s: %s" % (name, OBJECT_STATUS[name]), icon="OBJECT_DATA")
         for state in compile_mod.STATES.values():
             if state.diagnostic:
-                _draw_diagnostic(layout, state)
+                _draw_diagnostic(layout, state, context.region.width)
 
 
 classes = (StylcMaterialSettings, STYLC_OT_use_raw_view, STYLC_OT_debug_views, STYLC_PT_material, STYLC_PT_render)
