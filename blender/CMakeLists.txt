@@ -43,14 +43,11 @@ add_test(NAME blender.package
                  ${CMAKE_SOURCE_DIR}/scripts/package-blender-addon.sh ${scratch}/package/stylc_render.zip ${scratch}/package
                  ${BLENDER} ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_zip.py $<TARGET_FILE:stylc>)
 set_tests_properties(blender.package PROPERTIES TIMEOUT 60 FIXTURES_REQUIRED blender_scratch)
-# The viewport in Rendered mode needs a window: Blender under xvfb-run, opening an empty .blend
-# (a file on the command line keeps the splash screen away from the viewport).
+# The viewport in Rendered mode needs a window: Blender under xvfb-run (tests/run_viewport.sh).
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
-  set(empty ${scratch}/viewport/empty.blend)
   add_test(NAME blender.viewport
-           COMMAND sh -c "HOME=\"$1\" TMPDIR=\"$1\" \"$0\" -b --factory-startup --python-expr \"import bpy; bpy.ops.wm.save_as_mainfile(filepath='$2')\" >/dev/null && HOME=\"$1\" TMPDIR=\"$1\" \"$3\" -a -s '-screen 0 800x600x24' \"$0\" --factory-startup \"$2\" --python \"$4\" -- \"$5\" \"$6\" \"$7\" \"$8\" \"$1/out\""
-                   ${BLENDER} ${scratch}/viewport ${empty} ${XVFB_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/tests/viewport.py
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_viewport.sh ${BLENDER} ${XVFB_RUN} ${scratch}/viewport
                    ${CMAKE_SOURCE_DIR} $<TARGET_FILE:stylc> $<TARGET_FILE:stylrun> ${meshes}/suzanne.gltf)
   set_tests_properties(blender.viewport PROPERTIES TIMEOUT 90 FIXTURES_REQUIRED blender_scratch)
 else()

@@ -6,7 +6,7 @@ import sys
 
 import bpy
 
-source, stylc, mesh_gltf, view_json, out = sys.argv[sys.argv.index("--") + 1:]
+source, stylc, mesh_gltf, view_json, out = sys.argv[sys.argv.index("--") + 1 :]
 sys.path.insert(0, os.path.join(source, "blender", "tests"))
 import scene  # noqa: E402
 

@@ -9,6 +9,8 @@ bl_info = {
     "category": "Render",
 }
 
+import atexit
+
 import bpy
 
 from . import compile as compile_mod
@@ -21,13 +23,17 @@ POLL_S = 0.25
 class StylcPreferences(bpy.types.AddonPreferences):
     bl_idname = __package__
     stylc_path: bpy.props.StringProperty(
-        name="stylc", subtype="FILE_PATH",
-        description="The stylc program; empty: $STYLC, then PATH, then the build's bin/ beside the add-on's source")
+        name="stylc",
+        subtype="FILE_PATH",
+        description="The stylc program; empty: $STYLC, then PATH, then the build's bin/ beside the add-on's source",
+    )
 
     def draw(self, context):
         self.layout.prop(self, "stylc_path")
         found = compile_mod.find_stylc(self.stylc_path)
-        self.layout.label(text="Using %s" % found if found else "stylc not found", icon="CHECKMARK" if found else "ERROR")
+        self.layout.label(
+            text="Using %s" % found if found else "stylc not found", icon="CHECKMARK" if found else "ERROR"
+        )
 
 
 def _poll():
@@ -45,6 +51,7 @@ def register():
     bpy.utils.register_class(engine.StylcRenderEngine)
     ui.register()
     bpy.app.timers.register(_poll, first_interval=POLL_S, persistent=True)
+    atexit.register(compile_mod.forget_all)  # the compiled styles' temporary folders
 
 
 def unregister():
@@ -53,4 +60,5 @@ def unregister():
     ui.unregister()
     bpy.utils.unregister_class(engine.StylcRenderEngine)
     bpy.utils.unregister_class(StylcPreferences)
+    atexit.unregister(compile_mod.forget_all)
     compile_mod.forget_all()

@@ -29,7 +29,10 @@ def find_tool(name, stylc_preference=""):
     the program beside it, $STYLC (or $STYLRUN) or the program beside it, PATH, then the build
     tree's bin folder beside the add-on's source."""
     candidates = []
-    for stylc, own in ((stylc_preference, ""), (os.environ.get("STYLC", ""), os.environ.get(name.upper(), ""))):
+    for stylc, own in (
+        (stylc_preference, ""),
+        (os.environ.get("STYLC", ""), os.environ.get(name.upper(), "")),
+    ):
         if own:
             candidates.append(own)
         if stylc:
@@ -135,15 +138,28 @@ def refresh(path, stylc, cache_root=None):
     state.stamp = stamp
     state.compiles += 1
     if not stylc:
-        _fail(state, "stylc not found: set its path in the add-on's preferences, put it on PATH or set $STYLC")
+        _fail(
+            state, "stylc not found: set its path in the add-on's preferences, put it on PATH or set $STYLC"
+        )
         return state
     if not os.path.isfile(path):
         _fail(state, "%s: no such style file" % path)
         return state
     folder = tempfile.mkdtemp(prefix="stylc-blender-", dir=cache_root)
     out = os.path.join(folder, "style.frag")
-    command = [stylc, path, "--target", TARGET, "--mode", "deferred", "-o", out, "-MD", "-MF",
-               os.path.join(folder, "style.d")]
+    command = [
+        stylc,
+        path,
+        "--target",
+        TARGET,
+        "--mode",
+        "deferred",
+        "-o",
+        out,
+        "-MD",
+        "-MF",
+        os.path.join(folder, "style.d"),
+    ]
     try:
         run = subprocess.run(command, capture_output=True, text=True, timeout=TIMEOUT_S)
         ok, messages = run.returncode == 0, run.stderr + run.stdout
@@ -156,7 +172,10 @@ def refresh(path, stylc, cache_root=None):
     if ok:
         try:
             manifest, shaders = manifest_mod.load(os.path.join(folder, "style.json"))
-            depends = [os.path.abspath(os.path.join(os.getcwd(), d)) for d in _read_depfile(os.path.join(folder, "style.d"))]
+            depends = [
+                os.path.abspath(os.path.join(os.getcwd(), d))
+                for d in _read_depfile(os.path.join(folder, "style.d"))
+            ]
         except manifest_mod.Refusal as e:
             ok, messages = False, "%s: %s" % (path, e)
         except (OSError, ValueError, KeyError, TypeError) as e:

@@ -1,5 +1,7 @@
 """The render engine "stylc": F12 and animation renders (render) and the viewport's Rendered mode
 (view_update, view_draw), both drawing frame.Frame with Blender's GPU context."""
+import traceback
+
 import bpy
 import gpu
 from gpu_extras.presets import draw_texture_2d
@@ -14,9 +16,17 @@ VIEW_TRANSFORM = "Raw"
 def colour_warning(scene):
     """A warning when the scene's colour management changes the style's colours, or None."""
     v = scene.view_settings
-    if v.view_transform != VIEW_TRANSFORM or v.look != "None" or v.exposure != 0 or v.gamma != 1 or v.use_curve_mapping:
-        return ("the view transform is '%s' (look '%s'): Blender changes the style's colours; use '%s', no look, exposure "
-                "0 and gamma 1 to see what stylrun draws" % (v.view_transform, v.look, VIEW_TRANSFORM))
+    if (
+        v.view_transform != VIEW_TRANSFORM
+        or v.look != "None"
+        or v.exposure != 0
+        or v.gamma != 1
+        or v.use_curve_mapping
+    ):
+        return (
+            "the view transform is '%s' (look '%s'): Blender changes the style's colours; use '%s', no look, exposure "
+            "0 and gamma 1 to see what stylrun draws" % (v.view_transform, v.look, VIEW_TRANSFORM)
+        )
     return None
 
 
@@ -49,11 +59,17 @@ class StylcRenderEngine(bpy.types.RenderEngine):
             self.report({"ERROR"}, "stylc: the scene has no camera")
             return
         view = camera.matrix_world.inverted()
-        projection = camera.calc_matrix_camera(depsgraph, x=width, y=height, scale_x=r.pixel_aspect_x,
-                                               scale_y=r.pixel_aspect_y)
+        projection = camera.calc_matrix_camera(
+            depsgraph, x=width, y=height, scale_x=r.pixel_aspect_x, scale_y=r.pixel_aspect_y
+        )
         frame = self._frame()
         frame.forget_meshes()  # a render reads every mesh as the frame has it
-        _, framebuffer = frame.draw(depsgraph, view, projection, width, height)
+        try:
+            _, framebuffer = frame.draw(depsgraph, view, projection, width, height)
+        except Exception as e:  # a bug of the add-on: said in the render's report, not a bare traceback
+            traceback.print_exc()
+            self.report({"ERROR"}, "stylc: internal error (the traceback is on the console): %r" % e)
+            return
         with framebuffer.bind():
             pixels = framebuffer.read_color(0, 0, width, height, 4, 0, "FLOAT")
         pixels.dimensions = (width * height, 4)  # the pass's shape: assigned in C, not per pixel

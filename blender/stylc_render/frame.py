@@ -60,11 +60,15 @@ def _atlas_pixels(compiled):
         return None
     if getattr(compiled, "atlas_pixels", None) is None:
         if not a["file"].endswith(".png"):
-            raise Refusal("the atlas is '%s': the add-on reads PNG atlases (atlas_format unorm8 or unorm16)" % a["file"])
+            raise Refusal(
+                "the atlas is '%s': the add-on reads PNG atlases (atlas_format unorm8 or unorm16)" % a["file"]
+            )
         try:
             import png
         except ImportError:
-            raise Refusal("reading the atlas needs pypng in Blender's Python (Debian: apt-get install python3-png)")
+            raise Refusal(
+                "reading the atlas needs pypng in Blender's Python (Debian: apt-get install python3-png)"
+            )
         try:
             w, h, rows, info = png.Reader(filename=os.path.join(compiled.folder, a["file"])).asRGBA()
             scale = 1.0 / ((1 << info["bitdepth"]) - 1)
@@ -100,7 +104,6 @@ class Frame:
         self.runners[path] = (compiled.generation, width, height, runner)
         return runner
 
-
     def _composite_objects(self, width, height):
         _composite = self.composite
         if _composite.get("size") != (width, height):
@@ -109,10 +112,14 @@ class Frame:
             vbo.attr_fill("in_corner", ((-1, -1), (3, -1), (-1, 3)))
             color = gpu.types.GPUTexture((width, height), format="RGBA32F")
             depth = gpu.types.GPUTexture((width, height), format="DEPTH_COMPONENT32F")
-            _composite.update(size=(width, height), shader=shader, batch=gpu.types.GPUBatch(type="TRIS", buf=vbo),
-                              color=color, framebuffer=gpu.types.GPUFrameBuffer(depth_slot=depth, color_slots=(color,)))
+            _composite.update(
+                size=(width, height),
+                shader=shader,
+                batch=gpu.types.GPUBatch(type="TRIS", buf=vbo),
+                color=color,
+                framebuffer=gpu.types.GPUFrameBuffer(depth_slot=depth, color_slots=(color,)),
+            )
         return _composite
-
 
     def draw(self, depsgraph, view, projection, width, height):
         """Draws the frame; returns (the composite's colour texture, its framebuffer)."""
@@ -132,7 +139,9 @@ class Frame:
                 continue
             state = compile_mod.refresh(path, stylc)
             if state.good is None:
-                OBJECT_STATUS[name] = "not drawn: %s" % (state.diagnostic or "no style compiled").splitlines()[0]
+                OBJECT_STATUS[name] = (
+                    "not drawn: %s" % (state.diagnostic or "no style compiled").splitlines()[0]
+                )
                 continue
             try:
                 runner = self._runner(path, state.good, width, height)

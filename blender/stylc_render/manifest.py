@@ -36,18 +36,29 @@ def load(path):
     shaders = {}
     for p in m["passes"]:
         if p.get("kind") != "fullscreen":
-            raise Refusal("pass '%s' is of kind '%s': a deferred style's passes are full-screen" % (p["name"], p.get("kind")))
+            raise Refusal(
+                "pass '%s' is of kind '%s': a deferred style's passes are full-screen"
+                % (p["name"], p.get("kind"))
+            )
         if p.get("resolution", "full") not in KNOWN_RESOLUTIONS:
-            raise Refusal("pass '%s' has resolution '%s', which the add-on does not know" % (p["name"], p.get("resolution")))
+            raise Refusal(
+                "pass '%s' has resolution '%s', which the add-on does not know"
+                % (p["name"], p.get("resolution"))
+            )
         if p.get("language") != "glsl330":
             raise Refusal("pass '%s' is in '%s', not glsl330" % (p["name"], p.get("language")))
         text = _read(os.path.join(folder, p["shader"]))
         # Blender writes its own #version line and declarations before a shader's text.
-        shaders[p["name"]] = "\n".join("" if line.startswith("#version") else line for line in text.splitlines())
+        shaders[p["name"]] = "\n".join(
+            "" if line.startswith("#version") else line for line in text.splitlines()
+        )
     if m.get("uniforms"):
         for member in m["uniforms"]["members"]:
             if member["semantic"] not in KNOWN_SEMANTICS:
-                raise Refusal("uniform '%s' has semantic '%s', which the add-on does not know" % (member["name"], member["semantic"]))
+                raise Refusal(
+                    "uniform '%s' has semantic '%s', which the add-on does not know"
+                    % (member["name"], member["semantic"])
+                )
     for b in m["bindings"]:
         if b["type"] not in ("uniform_buffer", "combined_image_sampler"):
             raise Refusal("binding '%s' is a '%s'" % (b["name"], b["type"]))

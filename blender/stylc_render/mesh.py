@@ -38,7 +38,7 @@ def _get(collection, attribute, count, width, kind="f"):
 def _gather(values, index, width):
     out = array.array("f")
     for i in index:
-        out.extend(values[i * width:(i + 1) * width])
+        out.extend(values[i * width : (i + 1) * width])
     return out
 
 
@@ -47,7 +47,7 @@ def _bounding_sphere(position):
     if not position:
         return (0.0, 0.0, 0.0, 1.0)
     m = STYLE_FROM_BLENDER
-    pts = [m @ Vector(position[i:i + 3]) for i in range(0, len(position), 3)]
+    pts = [m @ Vector(position[i : i + 3]) for i in range(0, len(position), 3)]
     lo = [min(p[k] for p in pts) for k in range(3)]
     hi = [max(p[k] for p in pts) for k in range(3)]
     c = [(lo[k] + hi[k]) * 0.5 for k in range(3)]
@@ -77,20 +77,24 @@ def read(obj_eval, needs):
         d.sphere = _bounding_sphere(co)
         if "tangent" in needs:
             if not me.uv_layers:
-                raise Refusal("the style reads tangents (a G-buffer 'tangent'), which need a UV map; the mesh has none")
+                raise Refusal(
+                    "the style reads tangents (a G-buffer 'tangent'), which need a UV map; the mesh has none"
+                )
             me.calc_tangents()
             t = _get(me.loops, "tangent", loop_count, 3)
             sign = _get(me.loops, "bitangent_sign", loop_count, 1)
             d.tangent = array.array("f")
             for i in tri_loops:
-                d.tangent.extend(t[i * 3:i * 3 + 3])
+                d.tangent.extend(t[i * 3 : i * 3 + 3])
                 d.tangent.append(sign[i])
         if "mean_curvature" in needs:
             attr = me.attributes.get(CURVATURE_ATTRIBUTE)
             if attr is None or attr.data_type != "FLOAT" or attr.domain not in ("POINT", "CORNER"):
-                raise Refusal("the style reads the mesh's mean curvature (quality.curvature_estimator: mesh), which "
-                              "needs a float point attribute '%s'; the mesh has none (use the stencil estimator)"
-                              % CURVATURE_ATTRIBUTE)
+                raise Refusal(
+                    "the style reads the mesh's mean curvature (quality.curvature_estimator: mesh), which "
+                    "needs a float point attribute '%s'; the mesh has none (use the stencil estimator)"
+                    % CURVATURE_ATTRIBUTE
+                )
             values = _get(attr.data, "value", len(attr.data), 1)
             d.mean_curvature = _gather(values, corner_vertex if attr.domain == "POINT" else tri_loops, 1)
         return d

@@ -40,8 +40,10 @@ _GBUFFER_FORMAT = {"normal": "RGBA16F", "tangent": "RGBA16F", "position": "RGBA3
 
 
 def _gbuffer_fragment(channels):
-    s = "in vec3 stylc_normal;\nin vec4 stylc_tangent;\nin vec3 stylc_model_position;\nin vec3 stylc_view_position;\n" \
+    s = (
+        "in vec3 stylc_normal;\nin vec4 stylc_tangent;\nin vec3 stylc_model_position;\nin vec3 stylc_view_position;\n"
         "in float stylc_mean_curvature;\n"
+    )
     body = ""
     for i, c in enumerate(channels):
         scalar = c in ("depth", "back_depth", "mean_curvature")
@@ -56,8 +58,10 @@ def _gbuffer_fragment(channels):
             body += "  out_mean_curvature = stylc_mean_curvature;\n"
         else:
             body += "  out_%s = -stylc_view_position.z;\n" % c
-    return s + "vec3 unit_or(vec3 v, vec3 f) { float l = length(v); return l > 1e-20 ? v / l : f; }\n" \
-               "void main() {\n" + body + "}\n"
+    return (
+        s + "vec3 unit_or(vec3 v, vec3 f) { float l = length(v); return l > 1e-20 ? v / l : f; }\n"
+        "void main() {\n" + body + "}\n"
+    )
 
 
 def _shader(vertex, fragment, what):
@@ -107,8 +111,11 @@ class StyleRunner:
         self.atlas = None
         if m.get("atlas"):
             a = m["atlas"]
-            self.atlas = gpu.types.GPUTexture((a["width"], a["height"]), format="RGBA32F",
-                                              data=gpu.types.Buffer("FLOAT", a["width"] * a["height"] * 4, atlas_pixels))
+            self.atlas = gpu.types.GPUTexture(
+                (a["width"], a["height"]),
+                format="RGBA32F",
+                data=gpu.types.Buffer("FLOAT", a["width"] * a["height"] * 4, atlas_pixels),
+            )
         corners = array.array("f", [-1, -1, 3, -1, -1, 3])
         front = [c for c in m["gbuffer"] if c != "back_depth"]
         back = [c for c in m["gbuffer"] if c == "back_depth"]
@@ -137,8 +144,13 @@ class StyleRunner:
                     p.uses_block = True
                 else:
                     p.samplers.append((b["name"], b["resource"]))
-            outs = [("pass:" + o["name"], _output_format(o["format"]) if o["format"] != "rgba8_unorm" else "RGBA32F")
-                    for o in mp["outputs"]]
+            outs = [
+                (
+                    "pass:" + o["name"],
+                    _output_format(o["format"]) if o["format"] != "rgba8_unorm" else "RGBA32F",
+                )
+                for o in mp["outputs"]
+            ]
             self._make_outputs(p, outs, None)
             self.passes.append(p)
         self.color = self.passes[-1].outputs[0][1]
@@ -149,7 +161,9 @@ class StyleRunner:
         return _MESH_VERTEX % {
             "tangent_in": "in vec4 in_tangent;" if tangent else "",
             "curvature_in": "in float in_mean_curvature;" if curvature else "",
-            "tangent": "vec4(mat3(stylgl_model_view) * in_tangent.xyz, in_tangent.w)" if tangent else "vec4(0.0)",
+            "tangent": "vec4(mat3(stylgl_model_view) * in_tangent.xyz, in_tangent.w)"
+            if tangent
+            else "vec4(0.0)",
             "curvature": "in_mean_curvature" if curvature else "0.0",
         }
 
@@ -166,7 +180,9 @@ class StyleRunner:
         names = {n for n, _ in shader.attrs_info_get()}
         for name, (values, width) in attributes.items():
             if name in names:  # the GLSL compiler drops an attribute the shader does not read
-                vbo.attr_fill(name, memoryview(values).cast("B").cast("f", (count, width)) if width > 1 else values)
+                vbo.attr_fill(
+                    name, memoryview(values).cast("B").cast("f", (count, width)) if width > 1 else values
+                )
         return gpu.types.GPUBatch(type="TRIS", buf=vbo)
 
     def mesh_batches(self, data):

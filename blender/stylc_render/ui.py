@@ -17,8 +17,10 @@ _SHARED_PANELS = ("EEVEE_MATERIAL_PT_context_material", "DATA_PT_context_light",
 
 class StylcMaterialSettings(bpy.types.PropertyGroup):
     style_path: bpy.props.StringProperty(
-        name="Style", subtype="FILE_PATH",
-        description="The stylc style file (.yaml) this material is drawn with; relative paths start at the .blend file")
+        name="Style",
+        subtype="FILE_PATH",
+        description="The stylc style file (.yaml) this material is drawn with; relative paths start at the .blend file",
+    )
 
 
 def _compat(cls, context):
@@ -27,6 +29,7 @@ def _compat(cls, context):
 
 class STYLC_OT_use_raw_view(bpy.types.Operator):
     """Set the scene's colour management so that Blender shows the style's colours as stylrun does"""
+
     bl_idname = "stylc.use_raw_view"
     bl_label = "Show the Style's Colours"
     bl_options = {"REGISTER", "UNDO"}
@@ -79,15 +82,20 @@ class STYLC_PT_material(bpy.types.Panel):
         if not mat.stylc.style_path:
             self.layout.label(text="No style: objects with this material are not drawn", icon="INFO")
             return
-        state = compile_mod.STATES.get(os.path.abspath(bpy.path.abspath(mat.stylc.style_path, library=mat.library)))
+        state = compile_mod.STATES.get(
+            os.path.abspath(bpy.path.abspath(mat.stylc.style_path, library=mat.library))
+        )
         if state is None:
             self.layout.label(text="Not compiled yet (render or use Rendered shading)")
         elif state.diagnostic:
             _draw_diagnostic(self.layout, state, context.region.width)
         else:
             passes = state.good.manifest["passes"]
-            self.layout.label(text="%d pass%s: %s" % (len(passes), "" if len(passes) == 1 else "es",
-                                                       ", ".join(p["name"] for p in passes[:8])), icon="CHECKMARK")
+            self.layout.label(
+                text="%d pass%s: %s"
+                % (len(passes), "" if len(passes) == 1 else "es", ", ".join(p["name"] for p in passes[:8])),
+                icon="CHECKMARK",
+            )
         self.layout.operator(STYLC_OT_debug_views.bl_idname, icon="IMAGE_DATA")
         obj = context.object
         views = LAST_VIEWS.get(obj.name, []) if obj else []
@@ -121,7 +129,13 @@ class STYLC_PT_render(bpy.types.Panel):
                 _draw_diagnostic(layout, state, context.region.width)
 
 
-classes = (StylcMaterialSettings, STYLC_OT_use_raw_view, STYLC_OT_debug_views, STYLC_PT_material, STYLC_PT_render)
+classes = (
+    StylcMaterialSettings,
+    STYLC_OT_use_raw_view,
+    STYLC_OT_debug_views,
+    STYLC_PT_material,
+    STYLC_PT_render,
+)
 
 
 def register():

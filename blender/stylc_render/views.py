@@ -42,8 +42,15 @@ def _export(context, obj, path):
             o.select_set(False)
         obj.select_set(True)
         view_layer.objects.active = obj
-        bpy.ops.wm.obj_export(filepath=path, export_selected_objects=True, export_materials=False, export_uv=False,
-                              forward_axis="NEGATIVE_Z", up_axis="Y", apply_modifiers=True)
+        bpy.ops.wm.obj_export(
+            filepath=path,
+            export_selected_objects=True,
+            export_materials=False,
+            export_uv=False,
+            forward_axis="NEGATIVE_Z",
+            up_axis="Y",
+            apply_modifiers=True,
+        )
     finally:
         obj.select_set(False)
         for o in selected:
@@ -53,6 +60,7 @@ def _export(context, obj, path):
 
 class STYLC_OT_debug_views(bpy.types.Operator):
     """Draw the active object's parametrizations and layer behaviors with stylrun, as images"""
+
     bl_idname = "stylc.debug_views"
     bl_label = "Parametrization and Behavior Views"
 
@@ -75,26 +83,43 @@ class STYLC_OT_debug_views(bpy.types.Operator):
         try:
             mesh_path = os.path.join(folder, "object.obj")
             _export(context, obj, mesh_path)
-            command = [stylrun, path, "--mesh", mesh_path, "--size", "%dx%d" % (w, h), "--debug-views",
-                       os.path.join(folder, "views"), "-o", os.path.join(folder, "style.png")]
+            command = [
+                stylrun,
+                path,
+                "--mesh",
+                mesh_path,
+                "--size",
+                "%dx%d" % (w, h),
+                "--debug-views",
+                os.path.join(folder, "views"),
+                "-o",
+                os.path.join(folder, "style.png"),
+            ]
             if scene.camera:
                 centre = sum((obj.matrix_world @ Vector(c) for c in obj.bound_box), Vector()) / 8
                 toward = lights_mod.STYLE_FROM_BLENDER @ (scene.camera.matrix_world.translation - centre)
                 command += ["--camera", "%.4f,%.4f" % _az_el(toward)]
-            state = compile_mod.refresh(path, compile_mod.find_stylc(addon.preferences.stylc_path if addon else ""))
+            state = compile_mod.refresh(
+                path, compile_mod.find_stylc(addon.preferences.stylc_path if addon else "")
+            )
             uniforms = (state.good.manifest.get("uniforms") or {}) if state.good else {}
             style_lights = {m["light"] for m in uniforms.get("members", []) if m["semantic"] == "light"}
             for name, (toward, _) in lights_mod.sun_lamps(context.evaluated_depsgraph_get()).items():
                 if name not in style_lights:
                     continue
-                command += ["--light", "%s=%.4f,%.4f" % ((name,) + _az_el(lights_mod.STYLE_FROM_BLENDER @ toward))]
+                command += [
+                    "--light",
+                    "%s=%.4f,%.4f" % ((name,) + _az_el(lights_mod.STYLE_FROM_BLENDER @ toward)),
+                ]
             try:
                 run = subprocess.run(command, capture_output=True, text=True, timeout=TIMEOUT_S)
             except subprocess.TimeoutExpired:
                 self.report({"ERROR"}, "stylc: stylrun took over %d s; stopped" % TIMEOUT_S)
                 return {"CANCELLED"}
             if run.returncode != 0:
-                message = (run.stderr or run.stdout or "stylrun exited with status %d" % run.returncode).strip()
+                message = (
+                    run.stderr or run.stdout or "stylrun exited with status %d" % run.returncode
+                ).strip()
                 self.report({"ERROR"}, "stylc: stylrun: %s" % message.splitlines()[0])
                 return {"CANCELLED"}
             names = []
@@ -111,7 +136,9 @@ class STYLC_OT_debug_views(bpy.types.Operator):
                 image.pack()  # the temporary folder goes away
                 names.append(image.name)
             LAST_VIEWS[obj.name] = names
-            self.report({"INFO"}, "stylc: %d views of '%s' (images '%s...')" % (len(names), obj.name, IMAGE_PREFIX))
+            self.report(
+                {"INFO"}, "stylc: %d views of '%s' (images '%s...')" % (len(names), obj.name, IMAGE_PREFIX)
+            )
             return {"FINISHED"}
         finally:
             shutil.rmtree(folder, ignore_errors=True)

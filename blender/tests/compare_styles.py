@@ -9,7 +9,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import scene  # noqa: E402
 
-source, stylc, stylrun, mesh, out, *styles = sys.argv[sys.argv.index("--") + 1:]
+source, stylc, stylrun, mesh, out, *styles = sys.argv[sys.argv.index("--") + 1 :]
 os.environ["STYLC"] = stylc
 addon = scene.load_addon(source)
 checks = scene.Checks()
@@ -29,8 +29,11 @@ for style in styles:
     checks.expect(status is None, "%s: the object is drawn (%s)" % (style, status))
     both, within, one, worst = scene.compare(reference, image)
     share = within / both if both else 0.0
-    print("%s: %d pixels covered in both, %.3f %% within 2/255, %d covered in one only; worst %.1f/255"
-          % (style, both, 100 * share, one, worst * 255), flush=True)
+    print(
+        "%s: %d pixels covered in both, %.3f %% within 2/255, %d covered in one only; worst %.1f/255"
+        % (style, both, 100 * share, one, worst * 255),
+        flush=True,
+    )
     checks.expect(both > scene.SIZE * scene.SIZE // 20, "%s: the object covers the image" % style)
     checks.expect(share >= 0.99, "%s: 99 %% of the covered pixels within 2/255" % style)
     checks.expect(one <= both // 50, "%s: the coverage is stylrun's but at silhouettes" % style)

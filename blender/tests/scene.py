@@ -17,6 +17,7 @@ SIZE = 256
 def load_addon(source_dir):
     sys.path.insert(0, os.path.join(source_dir, "blender"))
     import stylc_render
+
     stylc_render.register()
     return stylc_render
 
@@ -28,7 +29,7 @@ def _accessor(gltf, blob, index):
     kind = {5126: "f", 5125: "I"}[a["componentType"]]
     start = view.get("byteOffset", 0) + a.get("byteOffset", 0)
     values = array.array(kind)
-    values.frombytes(blob[start:start + a["count"] * width * 4])
+    values.frombytes(blob[start : start + a["count"] * width * 4])
     return values, width
 
 
@@ -40,6 +41,7 @@ def import_mesh(path, name="styled", curvature=True):
     uri = gltf["buffers"][0]["uri"]
     if uri.startswith("data:"):
         import base64
+
         blob = base64.b64decode(uri.split(",", 1)[1])
     else:
         with open(os.path.join(os.path.dirname(path), uri), "rb") as f:
@@ -50,7 +52,7 @@ def import_mesh(path, name="styled", curvature=True):
     idx, _ = _accessor(gltf, blob, prim["indices"])
     z_up = lambda v, i: (v[i], -v[i + 2], v[i + 1])
     verts = [z_up(pos, i) for i in range(0, len(pos), 3)]
-    faces = [tuple(idx[i:i + 3]) for i in range(0, len(idx), 3)]
+    faces = [tuple(idx[i : i + 3]) for i in range(0, len(idx), 3)]
     me = bpy.data.meshes.new(name)
     me.from_pydata(verts, [], faces)
     me.polygons.foreach_set("use_smooth", [True] * len(faces))
@@ -85,7 +87,13 @@ def set_camera(view_json):
 
 
 def setup_scene():
-    for collection in (bpy.data.objects, bpy.data.meshes, bpy.data.cameras, bpy.data.lights, bpy.data.materials):
+    for collection in (
+        bpy.data.objects,
+        bpy.data.meshes,
+        bpy.data.cameras,
+        bpy.data.lights,
+        bpy.data.materials,
+    ):
         for item in list(collection):
             collection.remove(item)
     scene = bpy.context.scene
@@ -126,8 +134,21 @@ def read_png(path):
 def stylrun(binary, style, mesh, out_dir, extra=()):
     """stylrun's image of the style, and its mesh and view for Blender to draw the same."""
     png = os.path.join(out_dir, "stylrun.png")
-    command = [binary, style, "--mesh", mesh, "--size", "%dx%d" % (SIZE, SIZE), "--export-mesh",
-               os.path.join(out_dir, "mesh.gltf"), "--export-view", os.path.join(out_dir, "view.json"), "-o", png, *extra]
+    command = [
+        binary,
+        style,
+        "--mesh",
+        mesh,
+        "--size",
+        "%dx%d" % (SIZE, SIZE),
+        "--export-mesh",
+        os.path.join(out_dir, "mesh.gltf"),
+        "--export-view",
+        os.path.join(out_dir, "view.json"),
+        "-o",
+        png,
+        *extra,
+    ]
     run = subprocess.run(command, capture_output=True, text=True, timeout=120)
     if run.returncode != 0:
         raise RuntimeError("stylrun failed: %s\n%s" % (" ".join(command), run.stderr))

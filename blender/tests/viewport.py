@@ -13,7 +13,7 @@ import bpy
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import scene  # noqa: E402
 
-source, stylc, stylrun, mesh, out = sys.argv[sys.argv.index("--") + 1:]
+source, stylc, stylrun, mesh, out = sys.argv[sys.argv.index("--") + 1 :]
 os.environ["STYLC"] = stylc
 addon = scene.load_addon(source)
 checks = scene.Checks()
@@ -50,7 +50,9 @@ def tick():
     steps["n"] += 1
     state = addon.compile.STATES.get(state_path)
     if steps["n"] > 60:
-        checks.expect(False, "the viewport did %s within 60 ticks (%s)" % (steps["phase"], state and state.compiles))
+        checks.expect(
+            False, "the viewport did %s within 60 ticks (%s)" % (steps["phase"], state and state.compiles)
+        )
         finish()
     if steps["phase"] == "first":
         if state is None or addon.frame.OBJECT_STATUS.get(obj.name, "") is not None:
