@@ -43,6 +43,10 @@ class StylcRenderEngine(bpy.types.RenderEngine):
 
     def __init__(self):
         self.frame = None
+        # The viewport's last image and what it was drawn for: Blender redraws the viewport for
+        # every hover and overlay change, which need no new image.
+        self.drawn_key = None
+        self.drawn_texture = None
 
     def _frame(self):
         if self.frame is None:
@@ -89,6 +93,7 @@ class StylcRenderEngine(bpy.types.RenderEngine):
             self.report({"WARNING"}, "stylc: " + warning)
 
     def view_update(self, context, depsgraph):
+        self.drawn_key = None
         frame = self._frame()
         for update in depsgraph.updates:
             if isinstance(update.id, bpy.types.Object) and update.is_updated_geometry:
@@ -99,7 +104,13 @@ class StylcRenderEngine(bpy.types.RenderEngine):
     def view_draw(self, context, depsgraph):
         region, rv3d = context.region, context.region_data
         width, height = region.width, region.height
-        texture, _ = self._frame().draw(depsgraph, rv3d.view_matrix, rv3d.window_matrix, width, height)
+        key = (tuple(map(tuple, rv3d.view_matrix)), tuple(map(tuple, rv3d.window_matrix)), width, height)
+        if key != self.drawn_key or compile_mod.changed():
+            self.drawn_texture, _ = self._frame().draw(
+                depsgraph, rv3d.view_matrix, rv3d.window_matrix, width, height
+            )
+            self.drawn_key = key
+        texture = self.drawn_texture
         # The style's values go to the display as they are (no view transform), as stylrun's PNG.
         gpu.state.blend_set("ALPHA_PREMULT")
         draw_texture_2d(texture, (0, 0), width, height)

@@ -5,6 +5,7 @@ colour-management warning and its fix.
 
 blender -b --factory-startup --python live_styles.py -- SOURCE_DIR STYLC STYLRUN MESH OUT_DIR [STYLGL]
 """
+import json
 import math
 import os
 import shutil
@@ -310,6 +311,28 @@ if all(os.path.isfile(f) for f in frames):
         "each frame draws the object as it is then",
     )
 s.frame_set(1)
+
+# What the manifest contract says a reader must refuse (docs/manifest.md), on toon's manifest.
+good = addon.compile.STATES[os.path.abspath(toon)].good
+for what, edit, expected in (
+    ("an unknown resolution", lambda m: m["passes"][0].update(resolution="quarter"), "resolution 'quarter'"),
+    ("a mesh pass", lambda m: m["passes"][0].update(kind="mesh"), "of kind 'mesh'"),
+    ("forward mode", lambda m: m.update(mode="forward"), "mode 'forward'"),
+    ("an unknown G-buffer channel", lambda m: m["gbuffer"].append("albedo"), "channel 'albedo'"),
+):
+    folder = os.path.join(out, "manifest")
+    shutil.rmtree(folder, ignore_errors=True)
+    shutil.copytree(good.folder, folder)
+    manifest = json.loads(json.dumps(good.manifest))
+    edit(manifest)
+    with open(os.path.join(folder, "style.json"), "w", encoding="utf-8") as f:
+        json.dump(manifest, f)
+    try:
+        addon.manifest.load(os.path.join(folder, "style.json"))
+        message = "accepted"
+    except addon.manifest.Refusal as e:
+        message = str(e)
+    checks.expect(expected in message, "%s is refused (%s)" % (what, message))
 
 # Colour management: Filmic changes the colours; the panel's operator sets what stylrun shows.
 bpy.context.scene.view_settings.view_transform = "Filmic"
