@@ -312,6 +312,23 @@ if all(os.path.isfile(f) for f in frames):
     )
 s.frame_set(1)
 
+# Tangents (brushed-metal's LIC along the tangent field) need a UV map: refused without one,
+# drawn with one (Blender's MikkTSpace tangents are not stylrun's, so no comparison here).
+brushed = os.path.join(source, "styles", "brushed-metal.yaml")
+obj = setup(brushed, os.path.join(out, "live"))
+image = scene.render(os.path.join(out, "live", "no-uv.png"))
+status = addon.frame.OBJECT_STATUS.get(obj.name) or ""
+checks.expect(
+    status.startswith("refused:") and "UV map" in status and not any(image[1][3::4]),
+    "a tangent style on a mesh without UVs is refused (%s)" % status,
+)
+obj.data.uv_layers.new(name="UVMap")
+image = scene.render(os.path.join(out, "live", "uv.png"))
+checks.expect(
+    addon.frame.OBJECT_STATUS.get(obj.name, "absent") is None and any(image[1][3::4]),
+    "with a UV map it is drawn",
+)
+
 # What the manifest contract says a reader must refuse (docs/manifest.md), on toon's manifest.
 good = addon.compile.STATES[os.path.abspath(toon)].good
 for what, edit, expected in (
