@@ -106,11 +106,17 @@ class StylcRenderEngine(bpy.types.RenderEngine):
         width, height = region.width, region.height
         key = (tuple(map(tuple, rv3d.view_matrix)), tuple(map(tuple, rv3d.window_matrix)), width, height)
         if key != self.drawn_key or compile_mod.changed():
-            self.drawn_texture, _ = self._frame().draw(
-                depsgraph, rv3d.view_matrix, rv3d.window_matrix, width, height
-            )
             self.drawn_key = key
+            try:
+                self.drawn_texture, _ = self._frame().draw(
+                    depsgraph, rv3d.view_matrix, rv3d.window_matrix, width, height
+                )
+            except Exception:  # a bug of the add-on: printed once per change, not at every redraw
+                traceback.print_exc()
+                self.drawn_texture = None
         texture = self.drawn_texture
+        if texture is None:
+            return
         # The style's values go to the display as they are (no view transform), as stylrun's PNG.
         gpu.state.blend_set("ALPHA_PREMULT")
         draw_texture_2d(texture, (0, 0), width, height)
