@@ -191,7 +191,11 @@ def refresh(path, stylc, cache_root=None):
     state.good.generation = _generation
     state.diagnostic = None
     state.location = None
-    state.stamp = _stamp(sorted(set([path] + depends)))
+    after = _stamp(sorted(set([path] + depends)))
+    before = {p: (mtime, size) for p, mtime, size in stamp}
+    # A file saved while stylc ran was compiled in its older version: compile again at the next draw.
+    saved_meanwhile = any(p in before and before[p] != (mtime, size) for p, mtime, size in after)
+    state.stamp = None if saved_meanwhile else after
     return state
 
 

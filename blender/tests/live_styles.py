@@ -351,6 +351,30 @@ for what, edit, expected in (
         message = str(e)
     checks.expect(expected in message, "%s is refused (%s)" % (what, message))
 
+# A save while stylc runs (a stylc that appends to the style after compiling it): the next draw
+# compiles again, as the file on disk is not the one compiled.
+racy = os.path.join(out, "racy.yaml")
+shutil.copy(toon, racy)
+wrapper = os.path.join(out, "stylc-then-save")
+with open(wrapper, "w", encoding="utf-8") as f:
+    f.write('#!/bin/sh\n"%s" "$@"\nrc=$?\nprintf "\\n# saved while compiling\\n" >> "$1"\nexit $rc\n' % stylc)
+os.chmod(wrapper, 0o755)
+obj = setup(racy, os.path.join(out, "live"))
+os.environ["STYLC"] = wrapper
+scene.render(os.path.join(out, "live", "racy-1.png"))
+os.environ["STYLC"] = stylc
+state = addon.compile.STATES[os.path.abspath(racy)]
+with open(racy, encoding="utf-8") as f:
+    checks.expect(
+        f.read().endswith("# saved while compiling\n"), "the wrapper saved the style after compiling it"
+    )
+scene.render(os.path.join(out, "live", "racy-2.png"))
+checks.expect(
+    state.compiles == 2, "the style saved during its compile is compiled again (%d)" % state.compiles
+)
+scene.render(os.path.join(out, "live", "racy-3.png"))
+checks.expect(state.compiles == 2, "and then not again (%d)" % state.compiles)
+
 # Colour management: Filmic changes the colours; the panel's operator sets what stylrun shows.
 bpy.context.scene.view_settings.view_transform = "Filmic"
 warning = addon.engine.colour_warning(bpy.context.scene)
