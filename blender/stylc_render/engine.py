@@ -14,7 +14,7 @@ VIEW_TRANSFORM = "Raw"
 
 
 def colour_warning(scene):
-    """A warning when the scene's colour management changes the style's colours, or None."""
+    """A warning when the scene's colour management (or dithering) changes the style's colours, or None."""
     v = scene.view_settings
     if (
         v.view_transform != VIEW_TRANSFORM
@@ -24,8 +24,13 @@ def colour_warning(scene):
         or v.use_curve_mapping
     ):
         return (
-            "the view transform is '%s' (look '%s'): Blender changes the style's colours; use '%s', no look, exposure "
-            "0 and gamma 1 to see what stylrun draws" % (v.view_transform, v.look, VIEW_TRANSFORM)
+            "the view transform is '%s' (look '%s'): Blender changes the style's colours; use '%s', no look, "
+            "exposure 0 and gamma 1 to see what stylrun draws" % (v.view_transform, v.look, VIEW_TRANSFORM)
+        )
+    if scene.render.dither_intensity != 0:
+        return (
+            "dither %.2f: Blender adds noise of up to 2/255 to 8-bit images; set Post Processing > Dither to 0 "
+            "to save what stylrun draws" % scene.render.dither_intensity
         )
     return None
 

@@ -41,6 +41,7 @@ class STYLC_OT_use_raw_view(bpy.types.Operator):
         v.exposure = 0.0
         v.gamma = 1.0
         v.use_curve_mapping = False
+        context.scene.render.dither_intensity = 0.0
         return {"FINISHED"}
 
 

@@ -381,8 +381,14 @@ warning = addon.engine.colour_warning(bpy.context.scene)
 checks.expect(
     warning is not None and "Filmic" in warning and "Raw" in warning, "Filmic is warned about (%s)" % warning
 )
+bpy.context.scene.view_settings.view_transform = "Raw"
+bpy.context.scene.render.dither_intensity = 1.0  # Blender's default
+warning = addon.engine.colour_warning(bpy.context.scene)
+checks.expect(warning is not None and "dither 1.00" in warning, "dithering is warned about (%s)" % warning)
+bpy.context.scene.view_settings.view_transform = "Filmic"
 bpy.ops.stylc.use_raw_view()
 checks.expect(
-    addon.engine.colour_warning(bpy.context.scene) is None, "the operator sets the Raw view transform"
+    addon.engine.colour_warning(bpy.context.scene) is None,
+    "the operator sets the Raw view transform, no dither",
 )
 checks.exit()

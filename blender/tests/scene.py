@@ -101,6 +101,7 @@ def setup_scene():
     scene.render.resolution_x = scene.render.resolution_y = SIZE
     scene.render.resolution_percentage = 100
     scene.render.film_transparent = True
+    scene.render.dither_intensity = 0.0  # Blender dithers 8-bit outputs by default
     scene.render.image_settings.file_format = "PNG"
     scene.render.image_settings.color_mode = "RGBA"
     scene.render.image_settings.color_depth = "8"
