@@ -71,16 +71,21 @@ class StylcRenderEngine(bpy.types.RenderEngine):
         projection = camera.calc_matrix_camera(
             depsgraph, x=width, y=height, scale_x=r.pixel_aspect_x, scale_y=r.pixel_aspect_y
         )
-        frame = self._frame()
-        frame.forget_meshes()  # a render reads every mesh as the frame has it
+        # A render's GPU objects are freed here, in its GPU context: freed later, with the engine,
+        # they would be freed on a thread without one (Blender aborts: "Couldn't find current GLX
+        # or EGL context"), as F12 in Blender's window showed.
+        frame = Frame()
         try:
             _, framebuffer = frame.draw(depsgraph, view, projection, width, height)
+            with framebuffer.bind():
+                pixels = framebuffer.read_color(0, 0, width, height, 4, 0, "FLOAT")
+            del framebuffer, _
         except Exception as e:  # a bug of the add-on: said in the render's report, not a bare traceback
             traceback.print_exc()
             self.report({"ERROR"}, "stylc: internal error (the traceback is on the console): %r" % e)
             return
-        with framebuffer.bind():
-            pixels = framebuffer.read_color(0, 0, width, height, 4, 0, "FLOAT")
+        finally:
+            del frame
         pixels.dimensions = (width * height, 4)  # the pass's shape: assigned in C, not per pixel
         result = self.begin_result(0, 0, width, height)
         result.layers[0].passes["Combined"].rect = pixels
