@@ -188,7 +188,7 @@ checks.expect(
 )
 
 # An image the style reads (a colour map's ramp) changed on disk: compiled again, drawn anew.
-folder = os.path.join(out, "image")
+folder = os.path.join(out, "image dir")  # a space: the depfile escapes it
 os.makedirs(os.path.join(folder, "styles"), exist_ok=True)
 os.makedirs(os.path.join(folder, "ramps"), exist_ok=True)
 skin = os.path.join(folder, "styles", "skin.yaml")
