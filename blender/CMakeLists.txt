@@ -29,7 +29,7 @@ function(blender_test name script)
                    ${scratch}/${name}/out ${ARGN})
   set_tests_properties(blender.${name} PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED blender_scratch)
 endfunction()
-# The scratch folders are made fresh for each run (HOME and TMPDIR must exist).
+# The scratch folders, made before the tests (HOME and TMPDIR must exist).
 add_test(NAME blender.scratch COMMAND ${CMAKE_COMMAND} -E
          make_directory ${scratch}/styles/out ${scratch}/live/out ${scratch}/package ${scratch}/viewport)
 set_tests_properties(blender.scratch PROPERTIES FIXTURES_SETUP blender_scratch)

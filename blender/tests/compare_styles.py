@@ -27,13 +27,7 @@ for style in styles:
     image = scene.render(os.path.join(folder, "blender.png"))
     status = addon.frame.OBJECT_STATUS.get(obj.name, "absent from the frame")
     checks.expect(status is None, "%s: the object is drawn (%s)" % (style, status))
-    both, within, one, worst = scene.compare(reference, image)
-    share = within / both if both else 0.0
-    print(
-        "%s: %d pixels covered in both, %.3f %% within 2/255, %d covered in one only; worst %.1f/255"
-        % (style, both, 100 * share, one, worst * 255),
-        flush=True,
-    )
+    both, share, one = scene.measure(style, reference, image)
     checks.expect(both > scene.SIZE * scene.SIZE // 20, "%s: the object covers the image" % style)
     checks.expect(share >= 0.99, "%s: 99 %% of the covered pixels within 2/255" % style)
     checks.expect(one <= both // 50, "%s: the coverage is stylrun's but at silhouettes" % style)

@@ -35,17 +35,6 @@ def setup(style_path, folder, curvature=True):
     return obj
 
 
-def matches(what, reference, image):
-    both, within, one, worst = scene.compare(reference, image)
-    share = within / both if both else 0.0
-    print(
-        "%s: %d covered in both, %.3f %% within 2/255, %d in one only, worst %.1f/255"
-        % (what, both, 100 * share, one, worst * 255),
-        flush=True,
-    )
-    return both > scene.SIZE * scene.SIZE // 20 and share >= 0.99 and one <= both // 50
-
-
 def variant(name, base, extra):
     path = os.path.join(out, name + ".yaml")
     with open(os.path.join(source, "styles", base + ".yaml"), encoding="utf-8") as f:
@@ -63,7 +52,7 @@ os.makedirs(folder, exist_ok=True)
 first_ref = scene.read_png(scene.stylrun(stylrun, live, mesh, folder))
 obj = setup(live, folder)
 first = scene.render(os.path.join(folder, "first.png"))
-checks.expect(matches("live.yaml", first_ref, first), "the style as copied matches stylrun")
+checks.expect(scene.matches("live.yaml", first_ref, first), "the style as copied matches stylrun")
 with open(live, encoding="utf-8") as f:
     text = f.read()
 checks.expect("#4a3658" in text, "toon.yaml has the shadow tone the test edits")
@@ -73,7 +62,7 @@ edited_ref = scene.read_png(scene.stylrun(stylrun, live, mesh, folder))
 edited = scene.render(os.path.join(folder, "edited.png"))
 checks.expect(edited[1] != first[1], "the render after the edit differs from the first")
 checks.expect(
-    matches("live.yaml edited", edited_ref, edited), "the edited style matches stylrun's edited image"
+    scene.matches("live.yaml edited", edited_ref, edited), "the edited style matches stylrun's edited image"
 )
 state = addon.compile.STATES[os.path.abspath(live)]
 checks.expect(state.compiles == 2, "two compiles, one per version of the file (%d)" % state.compiles)
@@ -118,7 +107,7 @@ checks.expect(not any(refused[1][3::4]), "the refused object is not drawn")
 # The same style on the mesh with the attribute (stylrun's own) is drawn as stylrun draws it.
 obj = setup(needs_curvature, folder, curvature=True)
 checks.expect(
-    matches("mesh curvature", reference, scene.render(os.path.join(folder, "drawn.png"))),
+    scene.matches("mesh curvature", reference, scene.render(os.path.join(folder, "drawn.png"))),
     "with the attribute the mesh-curvature style matches stylrun",
 )
 
@@ -166,7 +155,7 @@ for name, base, extra in (
     obj = setup(path, folder)
     image = scene.render(os.path.join(folder, "blender.png"))
     checks.expect(
-        drawn.returncode == 0 and matches(name, scene.read_png(gl_png), image),
+        drawn.returncode == 0 and scene.matches(name, scene.read_png(gl_png), image),
         "%s (half-resolution passes) matches the OpenGL client" % name,
     )
 
@@ -183,7 +172,7 @@ sun = bpy.data.objects.new("key", bpy.data.lights.new("key", "SUN"))
 sun.rotation_euler = toward.to_track_quat("Z", "Y").to_euler()
 bpy.context.scene.collection.objects.link(sun)
 checks.expect(
-    matches("sun lamp 'key'", reference, scene.render(os.path.join(folder, "blender.png"))),
+    scene.matches("sun lamp 'key'", reference, scene.render(os.path.join(folder, "blender.png"))),
     "a sun lamp named 'key' lights the style as stylrun's --light key=-60,10",
 )
 
@@ -212,7 +201,7 @@ checks.expect(
     addon.compile.STATES[os.path.abspath(skin)].compiles == 2, "the changed ramp compiled the style again"
 )
 checks.expect(
-    after[1] != before[1] and matches("skin.yaml, ramp reversed", reference, after),
+    after[1] != before[1] and scene.matches("skin.yaml, ramp reversed", reference, after),
     "the render after the ramp changed matches stylrun's",
 )
 

@@ -176,6 +176,25 @@ def compare(a, b, bound=2.0 / 255.0 + 1e-6):
     return both, within, one, worst
 
 
+def measure(what, reference, image):
+    """compare(), printed; (covered in both, share within 2/255, covered in one only)."""
+    both, within, one, worst = compare(reference, image)
+    share = within / both if both else 0.0
+    print(
+        "%s: %d pixels covered in both, %.3f %% within 2/255, %d covered in one only; worst %.1f/255"
+        % (what, both, 100 * share, one, worst * 255),
+        flush=True,
+    )
+    return both, share, one
+
+
+def matches(what, reference, image):
+    """The clients' bound: 2/255 on 99 % of the pixels covered in both, coverage equal but at
+    silhouettes, and the object covering a twentieth of the image."""
+    both, share, one = measure(what, reference, image)
+    return both > SIZE * SIZE // 20 and share >= 0.99 and one <= both // 50
+
+
 class Checks:
     """Counts failed expectations; the script exits 1 if there is one."""
 
