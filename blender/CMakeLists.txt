@@ -34,8 +34,10 @@ add_test(NAME blender.scratch COMMAND ${CMAKE_COMMAND} -E
          make_directory ${scratch}/styles/out ${scratch}/live/out ${scratch}/package ${scratch}/viewport)
 set_tests_properties(blender.scratch PROPERTIES FIXTURES_SETUP blender_scratch)
 # Toon, edge-light (stencil curvature), gooch, translucent (back faces), woven (LIC), glow,
-# ink-outline and sculptural-light (distance passes, glow beyond the silhouette).
-blender_test(styles compare_styles.py toon edge-light gooch translucent woven glow ink-outline sculptural-light)
+# ink-outline and sculptural-light (distance passes, glow beyond the silhouette); edge-light
+# again at 320x192 (the aspect ratio in the projection and the view uniform).
+blender_test(styles compare_styles.py toon edge-light gooch translucent woven glow ink-outline sculptural-light
+             edge-light@320x192)
 blender_test(live live_styles.py ${stylgl_file})
 # The installable zip (scripts/package-blender-addon.sh) installs, enables and disables.
 add_test(NAME blender.package

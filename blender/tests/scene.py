@@ -86,7 +86,7 @@ def set_camera(view_json):
     return cam
 
 
-def setup_scene():
+def setup_scene(size=(SIZE, SIZE)):
     for collection in (
         bpy.data.objects,
         bpy.data.meshes,
@@ -98,7 +98,7 @@ def setup_scene():
             collection.remove(item)
     scene = bpy.context.scene
     scene.render.engine = "STYLC"
-    scene.render.resolution_x = scene.render.resolution_y = SIZE
+    scene.render.resolution_x, scene.render.resolution_y = size
     scene.render.resolution_percentage = 100
     scene.render.film_transparent = True
     scene.render.dither_intensity = 0.0  # Blender dithers 8-bit outputs by default
@@ -132,7 +132,7 @@ def read_png(path):
     return size, pixels
 
 
-def stylrun(binary, style, mesh, out_dir, extra=()):
+def stylrun(binary, style, mesh, out_dir, extra=(), size=(SIZE, SIZE)):
     """stylrun's image of the style, and its mesh and view for Blender to draw the same."""
     png = os.path.join(out_dir, "stylrun.png")
     command = [
@@ -141,7 +141,7 @@ def stylrun(binary, style, mesh, out_dir, extra=()):
         "--mesh",
         mesh,
         "--size",
-        "%dx%d" % (SIZE, SIZE),
+        "%dx%d" % size,
         "--export-mesh",
         os.path.join(out_dir, "mesh.gltf"),
         "--export-view",
@@ -192,7 +192,8 @@ def matches(what, reference, image):
     """The clients' bound: 2/255 on 99 % of the pixels covered in both, coverage equal but at
     silhouettes, and the object covering a twentieth of the image."""
     both, share, one = measure(what, reference, image)
-    return both > SIZE * SIZE // 20 and share >= 0.99 and one <= both // 50
+    (w, h), _ = image
+    return both > w * h // 20 and share >= 0.99 and one <= both // 50
 
 
 class Checks:
