@@ -201,7 +201,7 @@ def refresh(path, stylc, cache_root=None):
 
 def changed():
     """Whether a style file or an image one reads changed since its last compile (a poll's check)."""
-    for state in STATES.values():
+    for state in list(STATES.values()):  # a render thread may add a style meanwhile
         watched = [state.path] + (state.good.depends if state.good else [])
         if _stamp(sorted(set(watched))) != state.stamp:
             return True

@@ -37,7 +37,7 @@ def colour_warning(scene):
 
 def diagnostics():
     """Every style's last diagnostic, one message per style file."""
-    return [(s.path, s.diagnostic) for s in compile_mod.STATES.values() if s.diagnostic]
+    return [(s.path, s.diagnostic) for s in list(compile_mod.STATES.values()) if s.diagnostic]
 
 
 class StylcRenderEngine(bpy.types.RenderEngine):
@@ -95,7 +95,7 @@ class StylcRenderEngine(bpy.types.RenderEngine):
     def _report(self, scene):
         for path, text in diagnostics():
             self.report({"WARNING"}, "stylc: %s" % text.splitlines()[0])
-        for name, status in sorted(OBJECT_STATUS.items()):
+        for name, status in sorted(dict(OBJECT_STATUS).items()):
             if status and not status.startswith("no style"):
                 self.report({"WARNING"}, "stylc: object '%s' %s" % (name, status))
         warning = colour_warning(scene)

@@ -118,6 +118,8 @@ class StyleRunner:
             )
         corners = array.array("f", [-1, -1, 3, -1, -1, 3])
         front = [c for c in m["gbuffer"] if c != "back_depth"]
+        if not front:  # the composite needs the nearest surface's depth
+            raise Refusal("the G-buffer has no front-face channel")
         back = [c for c in m["gbuffer"] if c == "back_depth"]
         for channels, is_back in ((front, False), (back, True)):
             if not channels:

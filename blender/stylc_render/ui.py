@@ -120,12 +120,13 @@ class STYLC_PT_render(bpy.types.Panel):
         if warning:
             layout.label(text="Colour management changes the style's colours", icon="ERROR")
             layout.operator(STYLC_OT_use_raw_view.bl_idname)
-        skipped = sorted(n for n, s in OBJECT_STATUS.items() if s)
+        status = dict(OBJECT_STATUS)  # a copy: a render thread rewrites it
+        skipped = sorted(n for n, s in status.items() if s)
         if skipped:
             layout.label(text="Not drawn in the last frame:")
             for name in skipped[:20]:
-                layout.label(text="%s: %s" % (name, OBJECT_STATUS[name]), icon="OBJECT_DATA")
-        for state in compile_mod.STATES.values():
+                layout.label(text="%s: %s" % (name, status[name]), icon="OBJECT_DATA")
+        for state in list(compile_mod.STATES.values()):
             if state.diagnostic:
                 _draw_diagnostic(layout, state, context.region.width)
 
