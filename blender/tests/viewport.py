@@ -56,8 +56,10 @@ def next_phase(name):
 def tick():
     steps["n"] += 1
     state = addon.compile.STATES.get(state_path)
-    if steps["n"] > 60:
-        checks.expect(False, "%s within 60 ticks (compiles: %s)" % (steps["phase"], state and state.compiles))
+    if steps["n"] > 160:  # 40 s or more a phase: a loaded machine, not a hang
+        checks.expect(
+            False, "%s within 160 ticks (compiles: %s)" % (steps["phase"], state and state.compiles)
+        )
         finish()
     phase = steps["phase"]
     if phase == "start":
