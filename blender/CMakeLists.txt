@@ -31,14 +31,20 @@ function(blender_test name script)
 endfunction()
 # The scratch folders, made before the tests (HOME and TMPDIR must exist).
 add_test(NAME blender.scratch COMMAND ${CMAKE_COMMAND} -E
-         make_directory ${scratch}/styles/out ${scratch}/live/out ${scratch}/package ${scratch}/viewport)
+         make_directory ${scratch}/styles/out ${scratch}/live/out ${scratch}/refusals/out ${scratch}/scene/out
+         ${scratch}/package ${scratch}/viewport)
 set_tests_properties(blender.scratch PROPERTIES FIXTURES_SETUP blender_scratch)
 # Toon, edge-light (stencil curvature), gooch, translucent (back faces), woven (LIC), glow,
 # ink-outline and sculptural-light (distance passes, glow beyond the silhouette); edge-light
 # again at 320x192 (the aspect ratio in the projection and the view uniform).
 blender_test(styles compare_styles.py toon edge-light gooch translucent woven glow ink-outline sculptural-light
              edge-light@320x192)
-blender_test(live live_styles.py ${stylgl_file})
+# Edits on disk (the style, an image it reads, a save during a compile), a broken style, animation.
+blender_test(live live_styles.py)
+# What is refused, each with its message (docs/blender.md, "What is refused").
+blender_test(refusals refusals.py)
+# Sun lamps, several objects, the views, half-resolution passes (against stylgl), colour management.
+blender_test(scene scene_features.py ${stylgl_file})
 # The installable zip (scripts/package-blender-addon.sh) installs, enables and disables.
 add_test(NAME blender.package
          COMMAND sh -c "\"$0\" \"$1\" && HOME=\"$2\" TMPDIR=\"$2\" \"$3\" -b --factory-startup --python-exit-code 1 --python \"$4\" -- \"$1\" \"$5\""

@@ -108,6 +108,27 @@ def setup_scene(size=(SIZE, SIZE)):
     return scene
 
 
+def setup_styled(style_path, folder, curvature=True):
+    """An empty scene with stylrun's exported mesh in `folder`, its material naming the style, and
+    stylrun's camera; the view transform Raw (docs/blender.md, "Colour management")."""
+    setup_scene()
+    bpy.context.scene.view_settings.view_transform = "Raw"
+    obj = import_mesh(os.path.join(folder, "mesh.gltf"), curvature=curvature)
+    style_material(obj, style_path)
+    set_camera(os.path.join(folder, "view.json"))
+    return obj
+
+
+def variant(source, out, name, base, extra):
+    """out/NAME.yaml: styles/BASE.yaml with `extra` appended (a quality section)."""
+    path = os.path.join(out, name + ".yaml")
+    with open(os.path.join(source, "styles", base + ".yaml"), encoding="utf-8") as f:
+        text = f.read()
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text + extra)
+    return path
+
+
 def style_material(obj, style_path):
     mat = bpy.data.materials.new(os.path.basename(style_path))
     mat.stylc.style_path = style_path

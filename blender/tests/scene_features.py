@@ -1,0 +1,165 @@
+"""Scene features against a reference: a sun lamp named like the style's light (stylrun
+--light), two styled objects composited by depth and an unstyled one listed, the views operator,
+half-resolution passes against the OpenGL client (stylgl), and the colour-management warning.
+
+blender -b --factory-startup --python scene_features.py -- SOURCE_DIR STYLC STYLRUN MESH OUT_DIR [STYLGL]
+"""
+import math
+import os
+import subprocess
+import sys
+
+import bpy
+from mathutils import Vector
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import scene  # noqa: E402
+
+source, stylc, stylrun, mesh, out, *rest = sys.argv[sys.argv.index("--") + 1 :]
+stylgl = rest[0] if rest else None
+os.environ["STYLC"] = stylc
+addon = scene.load_addon(source)
+checks = scene.Checks()
+os.makedirs(out, exist_ok=True)
+toon = os.path.join(source, "styles", "toon.yaml")
+setup = scene.setup_styled
+
+
+def variant(name, base, extra):
+    return scene.variant(source, out, name, base, extra)
+
+
+# A sun lamp named after the style's light replaces it: stylrun with --light key=AZ,EL.
+folder = os.path.join(out, "sun")
+os.makedirs(folder, exist_ok=True)
+reference = scene.read_png(scene.stylrun(stylrun, toon, mesh, folder, ["--light", "key=-60,10"]))
+obj = setup(toon, folder)
+az, el = math.radians(-60), math.radians(10)
+toward_style = Vector((math.cos(el) * math.sin(az), math.sin(el), math.cos(el) * math.cos(az)))
+toward = addon.lights.BLENDER_FROM_STYLE @ toward_style
+sun = bpy.data.objects.new("key", bpy.data.lights.new("key", "SUN"))
+sun.rotation_euler = toward.to_track_quat("Z", "Y").to_euler()
+bpy.context.scene.collection.objects.link(sun)
+checks.expect(
+    scene.matches("sun lamp 'key'", reference, scene.render(os.path.join(folder, "blender.png"))),
+    "a sun lamp named 'key' lights the style as stylrun's --light key=-60,10",
+)
+
+# Two styled objects and one without a style: the nearer object's style wins where they overlap.
+gooch = os.path.join(source, "styles", "gooch.yaml")
+images = {}
+for case in ("far", "near", "both"):
+    setup(toon, folder)
+    far = bpy.data.objects["styled"]
+    near = scene.import_mesh(os.path.join(folder, "mesh.gltf"), name="near")
+    scene.style_material(near, gooch)
+    cam = bpy.context.scene.camera
+    towards = (cam.matrix_world.translation - far.matrix_world.translation).normalized()
+    near.location = towards * 3.5 + cam.matrix_world.to_3x3() @ Vector((0.6, 0, 0))
+    plain = scene.import_mesh(os.path.join(folder, "mesh.gltf"), name="plain")
+    plain.location = cam.matrix_world.to_3x3() @ Vector((-0.8, 0.3, 0))
+    if case == "far":
+        bpy.data.objects.remove(near)
+    if case == "near":
+        bpy.data.objects.remove(far)
+    images[case] = scene.render(os.path.join(folder, case + ".png"))[1]
+checks.expect(
+    addon.frame.OBJECT_STATUS.get("plain", "").startswith("no style"), "an object without a style is listed"
+)
+both, near_px, far_px = images["both"], images["near"], images["far"]
+overlap = sum(1 for i in range(3, len(both), 4) if near_px[i] > 0 and far_px[i] > 0)
+checks.expect(overlap > 500, "the two objects overlap on screen (%d pixels)" % overlap)
+wrong = sum(
+    1
+    for i in range(0, len(both), 4)
+    if both[i : i + 4] != (near_px[i : i + 4] if near_px[i + 3] > 0 else far_px[i : i + 4])
+)
+checks.expect(
+    wrong == 0, "each pixel is the nearer object's, and nothing of the unstyled one (%d differ)" % wrong
+)
+
+# Parametrization and behavior views: stylrun --debug-views on the active object, as images.
+bpy.context.view_layer.objects.active = bpy.data.objects["styled"]  # toon, from the case above
+checks.expect(bpy.ops.stylc.debug_views() == {"FINISHED"}, "the views operator runs")
+views = addon.views.LAST_VIEWS.get("styled", [])
+for view in ("layer_base", "param_diffuse_key", "gbuffer_normal"):
+    image = bpy.data.images.get(addon.views.IMAGE_PREFIX + view)
+    checks.expect(
+        image is not None
+        and image.name in views
+        and tuple(image.size) == (scene.SIZE, scene.SIZE)
+        and image.packed_file is not None,
+        "the view '%s' is a packed image of the render's size" % view,
+    )
+bpy.context.view_layer.objects.active = bpy.data.objects["plain"]
+try:
+    refused = bpy.ops.stylc.debug_views()
+except RuntimeError as e:  # an operator's ERROR report raises in a script
+    refused = str(e)
+checks.expect("names no style" in str(refused), "no views of an object without a style (%s)" % refused)
+
+# Half-resolution LIC and distance passes, against the OpenGL client (stylgl): on glsl330 both
+# differ from stylrun there (docs/blender.md, "Known differences"), and agree with each other.
+for name, base, extra in (
+    ("woven-half", "woven", "\nquality:\n  lic_resolution: half\n  lic_field: half\n"),
+    ("glow-half", "glow", "\nquality:\n  distance_resolution: half\n"),
+):
+    if not stylgl:
+        print("skipped: %s (no stylgl, the OpenGL client, to compare with)" % name)
+        continue
+    path = variant(name, base, extra)
+    folder = os.path.join(out, name)
+    os.makedirs(folder, exist_ok=True)
+    scene.stylrun(stylrun, path, mesh, folder)
+    compiled = subprocess.run(
+        [stylc, path, "--target", "glsl330", "-o", os.path.join(folder, "gl.frag")],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    checks.expect(compiled.returncode == 0, "%s compiles for the OpenGL client: %s" % (name, compiled.stderr))
+    gl_png = os.path.join(folder, "opengl.png")
+    drawn = subprocess.run(
+        [
+            stylgl,
+            "--manifest",
+            os.path.join(folder, "gl.json"),
+            "--mesh",
+            os.path.join(folder, "mesh.gltf"),
+            "--view",
+            os.path.join(folder, "view.json"),
+            "--size",
+            "%dx%d" % (scene.SIZE, scene.SIZE),
+            "-o",
+            gl_png,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        env=dict(os.environ, LIBGL_ALWAYS_SOFTWARE="1", EGL_PLATFORM="surfaceless"),
+    )
+    checks.expect(drawn.returncode == 0, "stylgl draws %s: %s" % (name, drawn.stderr))
+    obj = setup(path, folder)
+    image = scene.render(os.path.join(folder, "blender.png"))
+    checks.expect(
+        drawn.returncode == 0 and scene.matches(name, scene.read_png(gl_png), image),
+        "%s (half-resolution passes) matches the OpenGL client" % name,
+    )
+
+# Colour management: Filmic changes the colours; the panel's operator sets what stylrun shows.
+bpy.context.scene.view_settings.view_transform = "Filmic"
+warning = addon.engine.colour_warning(bpy.context.scene)
+checks.expect(
+    warning is not None and "Filmic" in warning and "Raw" in warning, "Filmic is warned about (%s)" % warning
+)
+bpy.context.scene.view_settings.view_transform = "Raw"
+bpy.context.scene.render.dither_intensity = 1.0  # Blender's default
+warning = addon.engine.colour_warning(bpy.context.scene)
+checks.expect(warning is not None and "dither 1.00" in warning, "dithering is warned about (%s)" % warning)
+bpy.context.scene.view_settings.view_transform = "Filmic"
+bpy.ops.stylc.use_raw_view()
+checks.expect(
+    addon.engine.colour_warning(bpy.context.scene) is None,
+    "the operator sets the Raw view transform, no dither",
+)
+checks.exit()
