@@ -79,6 +79,8 @@ def _set(shader, name, matrix):
 
 
 def _output_format(fmt):
+    """A pass output's texture: its own float format, and RGBA32F for the rest (the colour's
+    rgba8_unorm included, as the OpenGL client reads it back in floats)."""
     return {"rgba16f": "RGBA16F", "r32f": "R32F"}.get(fmt, "RGBA32F")
 
 
@@ -146,13 +148,7 @@ class StyleRunner:
                     p.uses_block = True
                 else:
                     p.samplers.append((b["name"], b["resource"]))
-            outs = [
-                (
-                    "pass:" + o["name"],
-                    _output_format(o["format"]) if o["format"] != "rgba8_unorm" else "RGBA32F",
-                )
-                for o in mp["outputs"]
-            ]
+            outs = [("pass:" + o["name"], _output_format(o["format"])) for o in mp["outputs"]]
             self._make_outputs(p, outs, None)
             self.passes.append(p)
         self.color = self.passes[-1].outputs[0][1]

@@ -10,10 +10,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import scene  # noqa: E402
 
-source, stylc, stylrun, mesh, out, *styles = sys.argv[sys.argv.index("--") + 1 :]
-os.environ["STYLC"] = stylc
-addon = scene.load_addon(source)
-checks = scene.Checks()
+source, stylc, stylrun, mesh, out, styles, addon, checks = scene.start()
 for name in styles:
     style, _, size = name.partition("@")
     size = tuple(int(v) for v in size.split("x")) if size else (scene.SIZE, scene.SIZE)

@@ -14,17 +14,9 @@ import bpy
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import scene  # noqa: E402
 
-source, stylc, stylrun, mesh, out, *rest = sys.argv[sys.argv.index("--") + 1 :]
-os.environ["STYLC"] = stylc
-addon = scene.load_addon(source)
-checks = scene.Checks()
-os.makedirs(out, exist_ok=True)
+source, stylc, stylrun, mesh, out, rest, addon, checks = scene.start()
 toon = os.path.join(source, "styles", "toon.yaml")
 setup = scene.setup_styled
-
-
-def variant(name, base, extra):
-    return scene.variant(source, out, name, base, extra)
 
 
 # Edited on disk, then broken: one style file, one object, three renders.

@@ -15,11 +15,7 @@ import bpy  # noqa: F401
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import scene  # noqa: E402
 
-source, stylc, stylrun, mesh, out, *rest = sys.argv[sys.argv.index("--") + 1 :]
-os.environ["STYLC"] = stylc
-addon = scene.load_addon(source)
-checks = scene.Checks()
-os.makedirs(out, exist_ok=True)
+source, stylc, stylrun, mesh, out, rest, addon, checks = scene.start()
 toon = os.path.join(source, "styles", "toon.yaml")
 setup = scene.setup_styled
 

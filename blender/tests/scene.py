@@ -217,6 +217,15 @@ def matches(what, reference, image):
     return both > w * h // 20 and share >= 0.99 and one <= both // 50
 
 
+def start():
+    """A test script's arguments (after --: SOURCE_DIR STYLC STYLRUN MESH OUT_DIR [MORE...]), the
+    add-on loaded from the source tree with $STYLC set, and its Checks."""
+    source, stylc, stylrun, mesh, out, *more = sys.argv[sys.argv.index("--") + 1 :]
+    os.environ["STYLC"] = stylc
+    os.makedirs(out, exist_ok=True)
+    return source, stylc, stylrun, mesh, out, more, load_addon(source), Checks()
+
+
 class Checks:
     """Counts failed expectations; the script exits 1 if there is one."""
 

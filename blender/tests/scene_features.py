@@ -15,14 +15,10 @@ from mathutils import Vector
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import scene  # noqa: E402
 
-source, stylc, stylrun, mesh, out, *rest = sys.argv[sys.argv.index("--") + 1 :]
-stylgl = rest[0] if rest else None
-os.environ["STYLC"] = stylc
-addon = scene.load_addon(source)
-checks = scene.Checks()
-os.makedirs(out, exist_ok=True)
+source, stylc, stylrun, mesh, out, rest, addon, checks = scene.start()
 toon = os.path.join(source, "styles", "toon.yaml")
 setup = scene.setup_styled
+stylgl = rest[0] if rest else None
 
 
 def variant(name, base, extra):
