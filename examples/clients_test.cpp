@@ -178,6 +178,14 @@ TEST(ClientHalfResolution, OpenGLGlowAndSculptAtAnOddSizeMatchStylrun) {
     compare_with_stylrun(kClients[0], style, "deferred", " --quality distance_resolution=half", 509, 383);
 }
 
+// The same for LIC's half-resolution field and filter: a texel samples its block's top pixel
+// (before, 32 % of the pixels matched at 512x384, all at 509x383: measured).
+TEST(ClientHalfResolution, OpenGLLicAtHalfResolutionMatchesStylrunAtEvenAndOddSizes) {
+  const std::string half = " --quality lic_field=half --quality lic_resolution=half";
+  for (const auto& [w, h] : {std::pair{512, 384}, std::pair{509, 383}}) compare_with_stylrun(kClients[0], "woven", "deferred", half, w, h);
+  compare_with_stylrun(kClients[0], "woven", "forward", half, 512, 384);
+}
+
 const auto kName = [](const auto& info) {
   std::string n = std::string(kClients[std::get<0>(info.param)].name) + "_" + std::get<1>(info.param) + "_" +
                   std::get<2>(info.param);

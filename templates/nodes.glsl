@@ -17,7 +17,7 @@
 @map_nearest: stylc_map_nearest({{row}}, {{res}}, {{a}}).r
 @offset: stylc_offset({{a}}, {{b}}, {{value}})
 @lic_read: texelFetch({{image}}, px, 0).r
-@lic_read_half: stylc_lic_upsample({{image}}, px, depth)
+@lic_read_half: stylc_lic_upsample({{image}}, px, depth, {{height}})
 @color_linear: stylc_map_linear({{row}}, {{res}}, {{a}})
 @color_nearest: stylc_map_nearest({{row}}, {{res}}, {{a}})
 @color_grey: vec4(vec3({{a}}), 1.0)

@@ -18,7 +18,7 @@ void stylc_flood_offer(vec2 slot, ivec2 px, inout vec4 best, inout int best_d2) 
 }
 
 vec4 stylc_flood_seed_half(sampler2D flood, ivec2 px, int height) {
-  ivec2 t = ivec2(px.x, px.y + stylc_half_row_shift(height)) / 2;
+  ivec2 t = stylc_half_texel(px, height);
   ivec2 size = textureSize(flood, 0);
   vec4 best = vec4(0.0);
   int best_d2 = 0x7fffffff;

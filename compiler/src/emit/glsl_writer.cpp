@@ -406,7 +406,8 @@ class Writer {
         const std::string image = "g_lic" + std::to_string(in_.module.passes.lic_index(id));
         if (in_.module.quality.lic_resolution == Quality::LicResolution::Full) return tpl("lic_read", {{"image", image}});
         functions_.insert("lic_upsample");
-        return tpl("lic_read_half", {{"image", image}});
+        // The full image's height (rows pair from the top: lib/half_rows.glsl).
+        return tpl("lic_read_half", {{"image", image}, {"height", in_.forward ? "int(u.viewport.y)" : "textureSize(g_normal, 0).y"}});
       }
       case Op::Offset:
         functions_.insert(ir::op_info(n.op).snippet);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "emit/glsl_writer.h"
 #include "stylc/lic.h"
@@ -39,7 +40,7 @@ std::string write_lic_glsl(const LicInput& in) {
   std::string filter;
   if (in.pass.field >= 0) {
     field_text += ", read from field pass field" + std::to_string(in.pass.field) + " at half resolution";
-    filter = "stylc_lic_along(px, size, " + noise_channel + ", texelFetch(stylc_field, px / 2, 0), " + rotate +
+    filter = "stylc_lic_along(px, size, " + noise_channel + ", texelFetch(stylc_field, stylc_half_texel(px, size.y), 0), " + rotate +
              ", half_length, " + steps + ")";
   } else {
     filter = "stylc_lic(px, size, " + noise_channel + ", " +
@@ -54,11 +55,12 @@ std::string write_lic_glsl(const LicInput& in) {
                  {"noise", comment_text(noise.name)},
                  {"field_text", field_text},
                  {"declarations", declarations},
-                 {"functions", in.templates.functions({"lic"})},
+                 {"functions", in.templates.functions(half || in.pass.field >= 0 ? std::set<std::string>{"lic", "half_rows"}
+                                                                                  : std::set<std::string>{"lic"})},
                  {"noise_channel", noise_channel},
                  {"length", glsl_float(lic.length)},
                  {"filter", filter},
-                 {"px", half ? "2 * ivec2(gl_FragCoord.xy)" : "ivec2(gl_FragCoord.xy)"},
+                 {"px", half ? "stylc_half_sample(ivec2(gl_FragCoord.xy), textureSize(g_normal, 0).y)" : "ivec2(gl_FragCoord.xy)"},
                  {"key", half ? "texelFetch(stylc_lic_noise, px, 0).r" : "0.0"},
                  {"resolution_text", half ? ";\n// at half resolution: texel h holds the filter at pixel 2h in .r and its surface key in .g"
                                           : ""}});
@@ -77,7 +79,7 @@ std::string write_field_glsl(const FieldInput& in) {
                  {"style", comment_text(in.module.name)},
                  {"field_text", tangent ? std::string("the projected tangents") : guide_text(in.field.guide_channel)},
                  {"declarations", declarations},
-                 {"functions", in.templates.functions({"lic"})},
+                 {"functions", in.templates.functions({"lic", "half_rows"})},
                  {"guide_channel", std::to_string(tangent ? 0 : in.field.guide_channel % 4)},
                  {"field", tangent ? "STYLC_LIC_FIELD_TANGENT" : "STYLC_LIC_FIELD_GRADIENT"},
                  {"tangent", tangent ? "texelFetch(g_tangent, px, 0).xyz" : "vec3(0.0)"}});

@@ -50,6 +50,9 @@ void plan_forward(const ir::Module& m, PassRequirements& r) {
   // height comes as a uniform.
   if (r.style.ops.count(ir::Op::Curvature) && m.quality.curvature_estimator == Quality::CurvatureEstimator::Derivatives)
     r.all.viewport = r.style.viewport = r.material.viewport = true;
+  // A half-resolution LIC image pairs rows from the top: the material reads the height too.
+  if (!m.passes.lics.empty() && m.quality.lic_resolution == Quality::LicResolution::Half)
+    r.all.viewport = r.style.viewport = r.material.viewport = true;
   // Distances are in pixels at 1080 lines: the material reads the image height from a uniform.
   if (m.passes.distance.contour) r.all.viewport = r.style.viewport = r.material.viewport = true;
 }

@@ -33,6 +33,28 @@ float stylc_diffuse(vec3 n, vec3 l) {
   return 1.0 - stylc_acos(dot(n, l)) * STYLC_INV_PI;
 }
 
+// Which way image rows go on the target (docs/targets.md): 1 where row 0 is the top of the image
+// and gl_FragCoord's origin the top-left corner (Vulkan, Direct3D, Metal), -1 where row 0 is the
+// bottom (OpenGL, OpenGL ES, WebGL). A specialization constant, so that each back end sets its
+// own default over the one SPIR-V (an engine may override it, constant_id 0). Every stencil and
+// screen direction is written for rows that go down and turned by it where it meets pixels:
+// curvature's neighbours, LIC's tangent field and the view vector's reconstruction. View-space
+// +y is up on every target.
+layout(constant_id = 0) const int STYLC_ROWS_DOWN = 1;
+
+// Half-resolution images (the distance floods, LIC's field and filter) pair the rows of an image
+// `height` tall from its top row down on every target, so that every target computes Vulkan's
+// images: where rows go up and the height is odd, texel row t holds rows 2t - 1 and 2t.
+int stylc_half_row_shift(int height) { return STYLC_ROWS_DOWN < 0 && height % 2 == 1 ? 1 : 0; }
+
+// The pixel a half-resolution texel samples: its block's top-left one (pixel 2t where rows go down).
+ivec2 stylc_half_sample(ivec2 t, int height) {
+  return STYLC_ROWS_DOWN > 0 ? 2 * t : ivec2(2 * t.x, 2 * t.y + 1 - stylc_half_row_shift(height));
+}
+
+// The half-resolution texel whose block holds pixel px.
+ivec2 stylc_half_texel(ivec2 px, int height) { return ivec2(px.x, px.y + stylc_half_row_shift(height)) / 2; }
+
 // quality.lic_resolution: half. The LIC passes filter at the even pixels only: texel h of a LIC
 // image holds the smeared noise at pixel 2h in .r and the surface key there (depth where
 // covered, NaN elsewhere) in .g. A pixel takes the bilinear mean of the one, two or four texels
@@ -43,12 +65,15 @@ float stylc_diffuse(vec3 n, vec3 l) {
 // the streaks lowered the mean error by 10 to 30 %; its 16 taps cost more than the quarter of
 // the LIC saves, docs/noise.md.)
 //
-//   float stylc_lic_upsample(sampler2D lic, ivec2 px, float zp)
-//       px: the full-resolution pixel (covered); zp: its depth.
-float stylc_lic_upsample(sampler2D lic, ivec2 px, float zp) {
-  ivec2 h0 = px / 2;                          // px >= 0
-  ivec2 odd = px - 2 * h0;                    // 1 where px lies between two even pixels
+//   float stylc_lic_upsample(sampler2D lic, ivec2 px, float zp, int height)
+//       px: the full-resolution pixel (covered); zp: its depth; height: the image's. Computed
+//       with rows going down on every target (lib/half_rows.glsl), so the same texels in the
+//       same order.
+float stylc_lic_upsample(sampler2D lic, ivec2 px, float zp, int height) {
   ivec2 last = textureSize(lic, 0) - 1;       // an odd last pixel of an even size has one side
+  ivec2 p = STYLC_ROWS_DOWN > 0 ? px : ivec2(px.x, height - 1 - px.y);
+  ivec2 h0 = p / 2;                           // p >= 0
+  ivec2 odd = p - 2 * h0;                     // 1 where p lies between two even pixels
   float jump = 0.05 * zp;
   float w = (odd.x == 1 ? 0.5 : 1.0) * (odd.y == 1 ? 0.5 : 1.0);
   float sum_w = 0.0;
@@ -56,7 +81,8 @@ float stylc_lic_upsample(sampler2D lic, ivec2 px, float zp) {
   float plain = 0.0;
   for (int j = 0; j <= odd.y; ++j) {
     for (int i = 0; i <= odd.x; ++i) {
-      vec4 t = texelFetch(lic, min(h0 + ivec2(i, j), last), 0);
+      ivec2 q = min(h0 + ivec2(i, j), last);
+      vec4 t = texelFetch(lic, STYLC_ROWS_DOWN > 0 ? q : ivec2(q.x, last.y - q.y), 0);
       plain += w * t.r;
       if (abs(t.g - zp) <= jump) {  // a NaN key fails
         sum_w += w;
@@ -84,15 +110,6 @@ float stylc_silhouette(vec3 n, vec3 v) {
   return 1.0 - 2.0 * stylc_acos(max(dot(n, v), 0.0)) * STYLC_INV_PI;
 }
 
-// Which way image rows go on the target (docs/targets.md): 1 where row 0 is the top of the image
-// and gl_FragCoord's origin the top-left corner (Vulkan, Direct3D, Metal), -1 where row 0 is the
-// bottom (OpenGL, OpenGL ES, WebGL). A specialization constant, so that each back end sets its
-// own default over the one SPIR-V (an engine may override it, constant_id 0). Every stencil and
-// screen direction is written for rows that go down and turned by it where it meets pixels:
-// curvature's neighbours, LIC's tangent field and the view vector's reconstruction. View-space
-// +y is up on every target.
-layout(constant_id = 0) const int STYLC_ROWS_DOWN = 1;
-
 // The unit vector from the surface toward the eye, from the pixel's depth (docs/manifest.md):
 // view = (tan(fov_y/2) * aspect, tan(fov_y/2), orthographic, 0).
 vec3 stylc_view_vector(ivec2 px, ivec2 size, float depth, vec4 view) {
@@ -115,14 +132,14 @@ void main() {
 
   // layer 'layer1' (tests/golden/good/lic_half_resolution.yaml:10): normal blend, opacity 1.0, color map grey
   float p0 = stylc_diffuse(n, u.light_key.xyz);
-  float p1 = stylc_lic_upsample(g_lic0, px, depth);
+  float p1 = stylc_lic_upsample(g_lic0, px, depth, textureSize(g_normal, 0).y);
   float p2 = p0 * p1;
   vec4 c0 = vec4(vec3(p2), 1.0);
   stack = vec4(c0.rgb, 1.0);
 
   // layer 'layer2' (tests/golden/good/lic_half_resolution.yaml:11): multiply blend, opacity 1.0, color map grey
   float p3 = stylc_silhouette(n, v);
-  float p4 = stylc_lic_upsample(g_lic1, px, depth);
+  float p4 = stylc_lic_upsample(g_lic1, px, depth, textureSize(g_normal, 0).y);
   float p5 = stylc_offset(p3, p4, 0.3);
   vec4 c1 = vec4(vec3(p5), 1.0);
   stack.rgb = mix(stack.rgb, stylc_blend_multiply(clamp(stack.rgb, 0.0, 1.0), c1.rgb), clamp(c1.a * 1.0, 0.0, 1.0));

@@ -18,6 +18,19 @@ layout(location = 0) out vec4 out_lic;
 // +y is up on every target.
 layout(constant_id = 0) const int STYLC_ROWS_DOWN = 1;
 
+// Half-resolution images (the distance floods, LIC's field and filter) pair the rows of an image
+// `height` tall from its top row down on every target, so that every target computes Vulkan's
+// images: where rows go up and the height is odd, texel row t holds rows 2t - 1 and 2t.
+int stylc_half_row_shift(int height) { return STYLC_ROWS_DOWN < 0 && height % 2 == 1 ? 1 : 0; }
+
+// The pixel a half-resolution texel samples: its block's top-left one (pixel 2t where rows go down).
+ivec2 stylc_half_sample(ivec2 t, int height) {
+  return STYLC_ROWS_DOWN > 0 ? 2 * t : ivec2(2 * t.x, 2 * t.y + 1 - stylc_half_row_shift(height));
+}
+
+// The half-resolution texel whose block holds pixel px.
+ivec2 stylc_half_texel(ivec2 px, int height) { return ivec2(px.x, px.y + stylc_half_row_shift(height)) / 2; }
+
 // Line integral convolution of the noise image (RR-9225 sec. 6.1; spec "Noise", key `lic`), the
 // GPU twin of stylc::lic_at (compiler/src/lic/lic_kernel.cpp): same float32 operations in the
 // same order, so the two agree to a few ulps. Algorithm and measurements: docs/noise.md, "Line
@@ -216,7 +229,7 @@ float stylc_lic_along(ivec2 px, ivec2 size, int noise_channel, vec4 field, bool 
 }
 
 void main() {
-  ivec2 px = 2 * ivec2(gl_FragCoord.xy);
+  ivec2 px = stylc_half_sample(ivec2(gl_FragCoord.xy), textureSize(g_normal, 0).y);
   ivec2 size = textureSize(g_normal, 0);
   // `length` is given in pixels at 1080 lines: the streak covers the same part of the object at
   // any resolution.

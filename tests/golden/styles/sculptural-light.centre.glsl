@@ -43,10 +43,18 @@ bool stylc_contour_pixel(ivec2 p, ivec2 size) {
 // +y is up on every target.
 layout(constant_id = 0) const int STYLC_ROWS_DOWN = 1;
 
-// A half-resolution flood pairs the rows of an image `height` tall from its top row down, on
-// every target (so every target's floods are Vulkan's): where rows go up and the height is odd,
-// texel row t holds rows 2t - 1 and 2t.
+// Half-resolution images (the distance floods, LIC's field and filter) pair the rows of an image
+// `height` tall from its top row down on every target, so that every target computes Vulkan's
+// images: where rows go up and the height is odd, texel row t holds rows 2t - 1 and 2t.
 int stylc_half_row_shift(int height) { return STYLC_ROWS_DOWN < 0 && height % 2 == 1 ? 1 : 0; }
+
+// The pixel a half-resolution texel samples: its block's top-left one (pixel 2t where rows go down).
+ivec2 stylc_half_sample(ivec2 t, int height) {
+  return STYLC_ROWS_DOWN > 0 ? 2 * t : ivec2(2 * t.x, 2 * t.y + 1 - stylc_half_row_shift(height));
+}
+
+// The half-resolution texel whose block holds pixel px.
+ivec2 stylc_half_texel(ivec2 px, int height) { return ivec2(px.x, px.y + stylc_half_row_shift(height)) / 2; }
 
 // Reading a flood of the distance passes (docs/style-format.md, "Distance to contours"; the CPU
 // twin is stylc::flood_seed in compiler/src/distance/jump_flood.cpp).
@@ -67,7 +75,7 @@ void stylc_flood_offer(vec2 slot, ivec2 px, inout vec4 best, inout int best_d2) 
 }
 
 vec4 stylc_flood_seed_half(sampler2D flood, ivec2 px, int height) {
-  ivec2 t = ivec2(px.x, px.y + stylc_half_row_shift(height)) / 2;
+  ivec2 t = stylc_half_texel(px, height);
   ivec2 size = textureSize(flood, 0);
   vec4 best = vec4(0.0);
   int best_d2 = 0x7fffffff;
