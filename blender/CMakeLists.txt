@@ -17,10 +17,6 @@ if(NOT EXISTS ${meshes}/suzanne.gltf)
   return()
 endif()
 set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
-set(stylgl_file "")
-if(TARGET stylgl)
-  set(stylgl_file $<TARGET_FILE:stylgl>)
-endif()
 function(blender_test name script)
   add_test(NAME blender.${name}
            COMMAND ${CMAKE_COMMAND} -E env HOME=${scratch}/${name} TMPDIR=${scratch}/${name}
@@ -43,8 +39,8 @@ blender_test(styles compare_styles.py toon edge-light gooch translucent woven gl
 blender_test(live live_styles.py)
 # What is refused, each with its message (docs/blender.md, "What is refused").
 blender_test(refusals refusals.py)
-# Sun lamps, several objects, the views, half-resolution passes (against stylgl), colour management.
-blender_test(scene scene_features.py ${stylgl_file})
+# Sun lamps, several objects, the views, half-resolution passes, colour management.
+blender_test(scene scene_features.py)
 # The installable zip (scripts/package-blender-addon.sh) installs, enables and disables.
 add_test(NAME blender.package
          COMMAND sh -c "\"$0\" \"$1\" && HOME=\"$2\" TMPDIR=\"$2\" \"$3\" -b --factory-startup --python-exit-code 1 --python \"$4\" -- \"$1\" \"$5\""

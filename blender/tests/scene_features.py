@@ -1,12 +1,11 @@
 """Scene features against a reference: a sun lamp named like the style's light (stylrun
 --light), two styled objects composited by depth and an unstyled one listed, the views operator,
-half-resolution passes against the OpenGL client (stylgl), and the colour-management warning.
+half-resolution passes against stylrun, and the colour-management warning.
 
-blender -b --factory-startup --python scene_features.py -- SOURCE_DIR STYLC STYLRUN MESH OUT_DIR [STYLGL]
+blender -b --factory-startup --python scene_features.py -- SOURCE_DIR STYLC STYLRUN MESH OUT_DIR
 """
 import math
 import os
-import subprocess
 import sys
 
 import bpy
@@ -18,7 +17,6 @@ import scene  # noqa: E402
 source, stylc, stylrun, mesh, out, rest, addon, checks = scene.start()
 toon = os.path.join(source, "styles", "toon.yaml")
 setup = scene.setup_styled
-stylgl = rest[0] if rest else None
 
 
 def variant(name, base, extra):
@@ -94,53 +92,19 @@ except RuntimeError as e:  # an operator's ERROR report raises in a script
     refused = str(e)
 checks.expect("names no style" in str(refused), "no views of an object without a style (%s)" % refused)
 
-# Half-resolution LIC and distance passes, against the OpenGL client (stylgl): on glsl330 both
-# differ from stylrun there (docs/blender.md, "Known differences"), and agree with each other.
+# Half-resolution LIC and distance passes: their blocks pair rows from the top on every target
+# (templates/lib/half_rows.glsl), so Blender's OpenGL draws stylrun's image there too.
 for name, base, extra in (
     ("woven-half", "woven", "\nquality:\n  lic_resolution: half\n  lic_field: half\n"),
     ("glow-half", "glow", "\nquality:\n  distance_resolution: half\n"),
 ):
-    if not stylgl:
-        print("skipped: %s (no stylgl, the OpenGL client, to compare with)" % name)
-        continue
     path = variant(name, base, extra)
     folder = os.path.join(out, name)
     os.makedirs(folder, exist_ok=True)
-    scene.stylrun(stylrun, path, mesh, folder)
-    compiled = subprocess.run(
-        [stylc, path, "--target", "glsl330", "-o", os.path.join(folder, "gl.frag")],
-        capture_output=True,
-        text=True,
-        timeout=60,
-    )
-    checks.expect(compiled.returncode == 0, "%s compiles for the OpenGL client: %s" % (name, compiled.stderr))
-    gl_png = os.path.join(folder, "opengl.png")
-    drawn = subprocess.run(
-        [
-            stylgl,
-            "--manifest",
-            os.path.join(folder, "gl.json"),
-            "--mesh",
-            os.path.join(folder, "mesh.gltf"),
-            "--view",
-            os.path.join(folder, "view.json"),
-            "--size",
-            "%dx%d" % (scene.SIZE, scene.SIZE),
-            "-o",
-            gl_png,
-        ],
-        capture_output=True,
-        text=True,
-        timeout=60,
-        env=dict(os.environ, LIBGL_ALWAYS_SOFTWARE="1", EGL_PLATFORM="surfaceless"),
-    )
-    checks.expect(drawn.returncode == 0, "stylgl draws %s: %s" % (name, drawn.stderr))
+    png = scene.stylrun(stylrun, path, mesh, folder)
     obj = setup(path, folder)
     image = scene.render(os.path.join(folder, "blender.png"))
-    checks.expect(
-        drawn.returncode == 0 and scene.matches(name, scene.read_png(gl_png), image),
-        "%s (half-resolution passes) matches the OpenGL client" % name,
-    )
+    checks.expect(scene.matches(name, scene.read_png(png), image), "%s (half-resolution passes) matches stylrun" % name)
 
 # Colour management: Filmic changes the colours; the panel's operator sets what stylrun shows.
 bpy.context.scene.view_settings.view_transform = "Filmic"
