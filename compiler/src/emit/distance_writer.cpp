@@ -22,9 +22,14 @@ std::string write_distance_glsl(const DistanceInput& in) {
     values["what"] = centre ? "the centre-line pixels (sculpt) as the seeds of their jump flood"
                             : "the contour pixels as the seeds of their jump flood";
     values["test"] = centre ? "stylc_centre_pixel(p, size, stylc_contour_flood, " + stride + ")" : "stylc_contour_pixel(p, size)";
-    // Half resolution pairs and orders a block's rows as they go down (lib/half_rows.glsl).
+    // Half resolution: the block's four pixels as rows go down (lib/half_rows.glsl); the contour
+    // test reads their window once (lib/contour_block.glsl).
+    values["block_test"] =
+        centre ? "for (int k = 0; k < 4; ++k) {\n    ivec2 p = base + ivec2(k % 2, (k / 2) * STYLC_ROWS_DOWN);\n"
+                 "    seed[k] = all(greaterThanEqual(p, ivec2(0))) && all(lessThan(p, size)) && " + values["test"] + ";\n  }"
+               : "stylc_contour_block(base, size, seed);";
     std::set<std::string> functions{centre ? "centre_seed" : "contour_seed"};
-    if (half) functions.insert("half_rows");
+    if (half) functions.insert(centre ? "half_rows" : "contour_block");
     values["functions"] = in.templates.functions(functions);
     return render(in.templates.file(half ? "distance_seed_half.glsl" : "distance_seed.glsl"), values);
   }
