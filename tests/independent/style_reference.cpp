@@ -349,12 +349,41 @@ double StyleReference::eval(const Expr& e, const Pixel& px) const {
   throw std::runtime_error("unknown behavior " + e.name);
 }
 
-Value StyleReference::shade(int x, int y) const {
+namespace {
+
+// The contour pixels at exactly the squared distance of (x, y)'s nearest, the nearest first.
+std::vector<std::pair<int, int>> tied_contours(const DistanceFrame& f, int x, int y) {
+  const NearestSite& c = f.c(x, y);
+  std::vector<std::pair<int, int>> out;
+  if (!c.found()) return out;
+  out.push_back({c.x, c.y});
+  const long d2 = long{c.x - x} * (c.x - x) + long{c.y - y} * (c.y - y);
+  const int r = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(d2))));
+  for (int qy = std::max(0, y - r); qy <= std::min(f.height - 1, y + r); ++qy)
+    for (int qx = std::max(0, x - r); qx <= std::min(f.width - 1, x + r); ++qx)
+      if ((qx != c.x || qy != c.y) && f.contour[static_cast<size_t>(qy) * f.width + qx] &&
+          long{qx - x} * (qx - x) + long{qy - y} * (qy - y) == d2)
+        out.push_back({qx, qy});
+  return out;
+}
+
+}  // namespace
+
+size_t StyleReference::nearest_contours(int x, int y) const {
+  if (!draws_outside_ || frame_->covered(x, y)) return 1;
+  return std::max<size_t>(1, tied_contours(distance_, x, y).size());
+}
+
+Value StyleReference::shade(int x, int y) const { return shade(x, y, 0); }
+
+Value StyleReference::shade(int x, int y, size_t k) const {
   Value stack{0, 0, 0, 0};  // straight colour and alpha, from transparent black
   if (draws_outside_ && !frame_->covered(x, y)) {
     // Beyond the silhouette an extending layer reads everything at c(p), and outside there; a
     // layer without extend, or farther than its extend, has alpha 0: it leaves the stack as is.
-    const NearestSite& c = distance_.c(x, y);
+    const auto tied = tied_contours(distance_, x, y);
+    NearestSite c = distance_.c(x, y);
+    if (k < tied.size()) c.x = tied[k].first, c.y = tied[k].second;
     for (const Layer& l : layers_) {
       if (!(l.extend > 0) || !within_extend(distance_, x, y, l.extend, reach_)) continue;
       Pixel px = pixel(c.x, c.y);

@@ -59,6 +59,11 @@ class StyleReference {
   // Straight RGBA at covered pixel (x, y) of the frame (perspective view); for a style that
   // draws_outside(), at any pixel: outside the object what its extending layers leave there.
   Value shade(int x, int y) const;
+  // Beyond the silhouette, the contour pixels as near to (x, y) as its nearest (the exact
+  // transform's first), each of which a flood may keep: shade(x, y, k) reads everything at the
+  // k-th, so a check brackets what every such choice gives. One (the nearest) elsewhere.
+  size_t nearest_contours(int x, int y) const;
+  Value shade(int x, int y, size_t k) const;
   // Whether a layer has `extend`: then the uncovered pixels are part of the image too.
   bool draws_outside() const { return draws_outside_; }
   // The value of `params.<name>` as read (its documented default when unset); std::out_of_range

@@ -59,9 +59,12 @@ Agreement compare(const fs::path& style, const std::string& mesh, const fs::path
     for (int y = 0; y < out.height; ++y)
       for (int x = 0; x < out.width; ++x, ++i) {
         if (!everywhere && !g.covered(x, y)) continue;
-        const Value v = reference->shade(x, y);
-        if (bias == 0) low[i] = high[i] = v;
-        for (int c = 0; c < 4; ++c) low[i][c] = std::min(low[i][c], v[c]), high[i][c] = std::max(high[i][c], v[c]);
+        // Beyond the silhouette, every contour pixel as near as the nearest (a flood keeps one).
+        for (size_t k = 0; k < reference->nearest_contours(x, y); ++k) {
+          const Value v = reference->shade(x, y, k);
+          if (bias == 0 && k == 0) low[i] = high[i] = v;
+          for (int c = 0; c < 4; ++c) low[i][c] = std::min(low[i][c], v[c]), high[i][c] = std::max(high[i][c], v[c]);
+        }
       }
   }
   size_t i = 0;
@@ -92,15 +95,15 @@ TEST(StyleReference, ParsesTheGrammarOfTheDocs) {
   EXPECT_FALSE(parse_behavior("a b", error));
 }
 
-// The share of pixels within 2/255 a style must reach: 99.9 %, but where the GPU's jump flood
-// and the exact transform may pick different nearest contour pixels among equally near ones
-// (docs/independent-checks.md). A glow pixel then takes another contour point's colour, across its
-// map's lit/unlit step (measured at 160x160: 99.77 % on the knot, 99.86 % on suzanne); and the
-// centre line, the medial axis, which every such choice moves, lies a pixel elsewhere, which at
-// this size, parts 10 to 20 pixels wide, moves sculpt by a tenth around it (89.6 %, 93.8 %; at
-// 1920x1080 the mean difference after the style's map is 0.08/255, docs/accuracy-vs-time.md).
+// The share of pixels within 2/255 a style must reach: 99.9 %, but for sculpt. Beyond the
+// silhouette the comparison brackets every contour pixel as near as the nearest (a flood keeps
+// one of them; a glow pixel takes its colour): glow is within on every pixel (measured at
+// 160x160 on the knot and suzanne; 99.77 % and 99.86 % when only the exact transform's choice
+// was read). The centre line, the medial axis, moves with every such choice inside the object,
+// which no bracket of one pixel's reads captures: a pixel elsewhere, at this size parts 10 to 20
+// pixels wide, moves sculpt by a tenth around it (89.6 %, 93.8 %; at 1920x1080 the mean
+// difference after the style's map is 0.08/255, docs/accuracy-vs-time.md).
 double bar(const fs::path& style) {
-  if (style.filename() == "glow.yaml") return 0.995;
   if (style.filename() == "sculptural-light.yaml") return 0.85;
   return 0.999;
 }
