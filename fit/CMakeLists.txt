@@ -9,6 +9,7 @@ add_library(stylc_fit STATIC
   src/fit.cpp
   src/layers.cpp
   src/map_banded.cpp
+  src/map_held_out.cpp
   src/map_smooth.cpp
   src/report.cpp
   src/residuals.cpp

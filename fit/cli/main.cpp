@@ -2,7 +2,11 @@
 // Exit status: 0 success, 1 input errors, 2 usage errors. Outputs are written atomically, and
 // only once everything has succeeded.
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <chrono>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -17,7 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kHelp = R"(usage: stylfit --mesh M --sample VIEW.json=PAINTING.png [--sample ...] -o STYLE.yaml
-               [--report REPORT.md] [--max-layers N]
+               [--report REPORT.md] [--max-layers N] [--progress]
 
 Infers a style whose render reproduces the paintings: each sample is a view (the view.json that
 `stylrun --debug-views DIR` writes into DIR, or `--export-view FILE`) and a painting of that view,
@@ -28,7 +32,9 @@ work. The style's lights are named as in the samples.
   --sample V=P        a view and its painting; at most 8
   -o STYLE.yaml       the style written
   --report FILE.md    what was fitted, held-out errors, near-ties, regions no style expresses
-  --max-layers N      at most N layers (1..4, default 3)
+  --max-layers N      at most N layers (1..4, default 4)
+  --progress          the stage and the candidates tried, on standard error (the default when
+                      it is a terminal)
   --help, --version
 )";
 
@@ -39,8 +45,8 @@ struct UsageError : std::runtime_error {
 struct Options {
   std::string mesh, output, report;
   std::vector<std::pair<std::string, std::string>> samples;
-  int max_layers = 3;
-  bool help = false, version = false;
+  int max_layers = 4;
+  bool help = false, version = false, progress = false;
 };
 
 // VIEW.json=PAINTING, split after ".json" when there is one, so that a '=' in a folder name works;
@@ -58,6 +64,7 @@ Options parse(int argc, char** argv) {
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last one given wins
   app.add_flag("-h,--help", o.help);
   app.add_flag("--version", o.version);
+  app.add_flag("--progress", o.progress);
   app.add_option("--mesh", o.mesh);
   app.add_option("-o,--output", o.output);
   app.add_option("--report", o.report);
@@ -104,6 +111,39 @@ bool check_outputs(const Options& o, std::string& error) {
   return set.check(error);
 }
 
+// What the fit is doing, on standard error: one line rewritten in place on a terminal, else a
+// line per stage (and its end), so that a log stays short.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool on) : on_(on), tty_(isatty(STDERR_FILENO)) {}
+  bool on() const { return on_; }
+  void show(const std::string& stage, size_t done, size_t total) {
+    const auto now = std::chrono::steady_clock::now();
+    const bool changed = stage != stage_;
+    if (tty_) {
+      if (!changed && done != total && now - last_ < std::chrono::milliseconds(100)) return;
+      std::cerr << "\r\033[Kstylfit: " << stage << " " << done << "/" << total << std::flush;
+      open_ = true;
+    } else if (changed) {
+      const double s = std::chrono::duration<double>(now - start_).count();
+      std::cerr << "stylfit: " << stage << " (" << total << "), at " << std::fixed << std::setprecision(1) << s << " s\n"
+                << std::defaultfloat;
+    }
+    stage_ = stage;
+    last_ = now;
+  }
+  void done() {
+    if (open_) std::cerr << "\r\033[K" << std::flush;
+    open_ = false;
+  }
+  ~ProgressLine() { done(); }
+
+ private:
+  bool on_, tty_, open_ = false;
+  std::string stage_;
+  std::chrono::steady_clock::time_point last_, start_ = std::chrono::steady_clock::now();
+};
+
 int run(const Options& o) {
   // Counted before any is read: each costs a G-buffer and every candidate's values.
   if (o.samples.size() > stylfit::kMaxSamples)
@@ -115,7 +155,10 @@ int run(const Options& o) {
   const stylfit::Scene scene(o.mesh);
   stylfit::FitOptions fo;
   fo.select.max_layers = o.max_layers;
+  ProgressLine progress(o.progress || isatty(STDERR_FILENO));
+  if (progress.on()) fo.select.progress = [&](const std::string& stage, size_t done, size_t total) { progress.show(stage, done, total); };
   const stylfit::FitResult fit = stylfit::fit_style(scene, samples, fo);
+  progress.done();
   const std::string style = stylfit::style_text(fit, samples, fs::path(o.output).stem().string());
   // The style must compile as written, or it is stylfit's bug, never the user's file.
   stylfit::compile_text(style, stylfit::printable_path(o.output));

@@ -39,12 +39,15 @@ FitResult fit_style(const Scene& scene, const std::vector<Sample>& samples, cons
   for (size_t i = 0; i < samples.size(); ++i) {
     std::vector<uint32_t> used;
     for (size_t k = 0; k < painted[i].size(); k += stride) used.push_back(painted[i][k]);
+    if (o.select.progress) o.select.progress("candidates evaluated on the samples", i + 1, samples.size());
     const auto values = evaluate_candidates(result.candidates, samples[i].view, gbuffers[i], used);
     const uint32_t w = samples[i].painting.width;
     for (uint32_t p : used) {
       const uint32_t x = p % w, y = p / w;
       const int bx = static_cast<int>(x) / o.block, by = static_cast<int>(y) / o.block;
-      obs.fold.push_back(static_cast<uint8_t>(spatial ? (bx % 2) + 2 * (by % 2) : static_cast<int>(i)));
+      const int block = (bx % 2) + 2 * (by % 2);
+      obs.block.push_back(static_cast<uint8_t>(block));
+      obs.fold.push_back(static_cast<uint8_t>(spatial ? block : static_cast<int>(i)));
       obs.sample.push_back(static_cast<uint32_t>(i));
       obs.pixel.push_back(p);
       for (int c = 0; c < 3; ++c) obs.paint.push_back(samples[i].painting.at(x, y, c));
@@ -82,7 +85,12 @@ FitResult fit_style(const Scene& scene, const std::vector<Sample>& samples, cons
     if (obs.size() - keep.size() < std::max<size_t>(20, obs.size() / 200)) break;
     result.trimmed = obs.size() - keep.size();
     const Observations kept = subset(obs, keep);
-    result.selection = select_layers(result.candidates, kept, o.select);
+    SelectOptions again = o.select;
+    if (o.select.progress)
+      again.progress = [&](const std::string& stage, size_t done, size_t total) {
+        o.select.progress("without " + std::to_string(result.trimmed) + " outliers, " + stage, done, total);
+      };
+    result.selection = select_layers(result.candidates, kept, again);
   }
 
   if (result.selection.layers.empty())

@@ -10,6 +10,8 @@ const char* blend_name(Blend b) {
     case Blend::normal: return "normal";
     case Blend::screen: return "screen";
     case Blend::multiply: return "multiply";
+    case Blend::add: return "add";
+    case Blend::overlay: return "overlay";
   }
   return "normal";
 }
@@ -19,7 +21,9 @@ std::array<double, 4> layer_color(const FittedLayer& layer, double t) {
   const auto clamp = [](double v) { return std::clamp(v, 0.0, 1.0); };
   switch (layer.blend) {
     case Blend::base:
-    case Blend::screen: return {clamp(u[0]), clamp(u[1]), clamp(u[2]), 1};
+    case Blend::screen:
+    case Blend::add:
+    case Blend::overlay: return {clamp(u[0]), clamp(u[1]), clamp(u[2]), 1};
     case Blend::multiply: return {clamp(1 - u[0]), clamp(1 - u[1]), clamp(1 - u[2]), 1};
     case Blend::normal: {
       const double a = clamp(u[0]);
@@ -31,19 +35,22 @@ std::array<double, 4> layer_color(const FittedLayer& layer, double t) {
   return {0, 0, 0, 1};
 }
 
-namespace {
-
-// out = A Cb + B for a fixed layer with colour k at one pixel, channel c.
-void affine(Blend blend, const std::array<double, 4>& k, int c, double& A, double& B) {
+void blend_affine(Blend blend, const std::array<double, 4>& k, int c, double cb, double& A, double& B) {
   switch (blend) {
     case Blend::base: A = 0, B = k[c]; return;
     case Blend::normal: A = 1 - k[3], B = k[3] * k[c]; return;
     case Blend::screen: A = 1 - k[c], B = k[c]; return;
     case Blend::multiply: A = k[c], B = 0; return;
+    case Blend::add:
+      if (cb + k[c] < 1) A = 1, B = k[c];
+      else A = 0, B = 1;
+      return;
+    case Blend::overlay:
+      if (cb <= 0.5) A = 2 * k[c], B = 0;
+      else A = 2 * (1 - k[c]), B = 2 * k[c] - 1;
+      return;
   }
 }
-
-}  // namespace
 
 std::vector<float> composite(const std::vector<FittedLayer>& layers, const Observations& obs) {
   std::vector<float> out(obs.size() * 3, 0.0f);
@@ -53,7 +60,7 @@ std::vector<float> composite(const std::vector<FittedLayer>& layers, const Obser
       const auto col = layer_color(l, t[k]);
       for (int c = 0; c < 3; ++c) {
         double A = 1, B = 0;
-        affine(l.blend, col, c, A, B);
+        blend_affine(l.blend, col, c, out[k * 3 + c], A, B);
         out[k * 3 + c] = static_cast<float>(A * out[k * 3 + c] + B);
       }
     }
@@ -65,7 +72,7 @@ MapData layer_data(const Observations& obs, size_t candidate, Blend blend, const
                    const std::vector<float>& above_a, const std::vector<float>& above_b) {
   MapData d;
   d.m = blend == Blend::normal ? 4 : 3;
-  d.diagonal = blend != Blend::normal;
+  d.diagonal = blend != Blend::normal;  // (overlay's row is diagonal too: one unknown per channel)
   d.folds = obs.folds;
   d.t = obs.values[candidate];
   d.fold = obs.fold;
@@ -87,6 +94,12 @@ MapData layer_data(const Observations& obs, size_t candidate, Blend blend, const
           break;
         case Blend::screen: r[c] = static_cast<float>(A * (1 - cb)); break;
         case Blend::multiply: r[c] = static_cast<float>(-A * cb); break;
+        case Blend::add: r[c] = static_cast<float>(A); break;
+        case Blend::overlay:
+          // out = 2 Cb c, or (2 Cb - 1) + 2 (1 - Cb) c: its constant part, not Cb, is in the target.
+          d.y[i] = static_cast<float>(obs.paint[i] - B - A * (cb <= 0.5 ? 0.0 : 2 * cb - 1));
+          r[c] = static_cast<float>(A * 2 * (cb <= 0.5 ? cb : 1 - cb));
+          break;
       }
     }
   return d;
@@ -97,6 +110,7 @@ Observations subset(const Observations& obs, const std::vector<size_t>& idx) {
   s.folds = obs.folds;
   for (size_t k : idx) {
     s.fold.push_back(obs.fold[k]);
+    if (!obs.block.empty()) s.block.push_back(obs.block[k]);
     s.sample.push_back(obs.sample[k]);
     s.pixel.push_back(obs.pixel[k]);
     for (int c = 0; c < 3; ++c) s.paint.push_back(obs.paint[k * 3 + c]);

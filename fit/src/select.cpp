@@ -25,24 +25,23 @@ std::vector<float> pick(const std::vector<float>& v, const std::vector<size_t>& 
   return out;
 }
 
-// The affine effect (A, B per pixel and channel) of layers[from..] on their backdrop.
+// The affine effect (A, B per pixel and channel) of layers[from..] on their backdrop, each
+// linearized at the backdrop it has now (add and overlay are affine piecewise).
 void above(const std::vector<FittedLayer>& layers, size_t from, const Observations& obs, std::vector<float>& A,
            std::vector<float>& B) {
   A.assign(obs.size() * 3, 1.0f);
   B.assign(obs.size() * 3, 0.0f);
+  if (from >= layers.size()) return;
+  std::vector<float> cb = composite(std::vector<FittedLayer>(layers.begin(), layers.begin() + static_cast<long>(from)), obs);
   for (size_t j = from; j < layers.size(); ++j) {
     const std::vector<float>& t = obs.values[layers[j].candidate];
     for (size_t k = 0; k < obs.size(); ++k) {
       const auto col = layer_color(layers[j], t[k]);
       for (int c = 0; c < 3; ++c) {
-        double a = 1, b = 0;
-        switch (layers[j].blend) {
-          case Blend::base: a = 0, b = col[c]; break;
-          case Blend::normal: a = 1 - col[3], b = col[3] * col[c]; break;
-          case Blend::screen: a = 1 - col[c], b = col[c]; break;
-          case Blend::multiply: a = col[c], b = 0; break;
-        }
         const size_t i = k * 3 + c;
+        double a = 1, b = 0;
+        blend_affine(layers[j].blend, col, c, cb[i], a, b);
+        cb[i] = static_cast<float>(a * cb[i] + b);
         A[i] = static_cast<float>(a * A[i]);
         B[i] = static_cast<float>(a * B[i] + b);
       }
@@ -88,6 +87,58 @@ struct Trial {
   MapFit fit;
 };
 
+FittedLayer layer_of(const Trial& t) {
+  FittedLayer layer;
+  layer.candidate = t.candidate;
+  layer.blend = t.blend;
+  layer.map = t.fit.model;
+  return layer;
+}
+
+// A pixel is in the region a layer explains where the layer moves its backdrop by more than
+// this (a tenth of the range, the flags' floor too: residuals.cpp).
+constexpr double kRegionChange = 0.1;
+// ... and the region is more than stray pixels at band edges: at least this many pixels,
+constexpr size_t kMinRegionPixels = 30;
+// ... where the backdrop was visibly wrong (RMSE over the region).
+constexpr double kRegionVisible = 0.05;
+
+// Whether the layer of `t` explains a concentrated residual (a highlight, a rim, an accent):
+// over the region it changes, its held-out error (each fold predicted by the map fitted on the
+// other folds) is at most `gain` times the backdrop's there. A highlight or rim covers few
+// pixels, so halving the whole object's error is too much to ask of it; a cast shadow or a
+// painted detail is not predicted where it was not fitted, and fails here.
+bool explains_region(const Trial& t, const std::vector<float>& below, const Observations& obs, double gain) {
+  if (obs.block.size() != obs.size()) return false;
+  const FittedLayer layer = layer_of(t);
+  const std::vector<float>& v = obs.values[t.candidate];
+  std::vector<size_t> region;
+  for (size_t k = 0; k < obs.size(); ++k) {
+    const auto col = layer_color(layer, v[k]);
+    double change = 0;
+    for (int c = 0; c < 3; ++c) {
+      double A = 1, B = 0;
+      blend_affine(layer.blend, col, c, below[k * 3 + c], A, B);
+      change = std::max(change, std::abs(A * below[k * 3 + c] + B - below[k * 3 + c]));
+    }
+    if (change > kRegionChange) region.push_back(k);
+  }
+  if (region.size() < kMinRegionPixels) return false;
+  double before = 0;
+  for (size_t k : region)
+    for (int c = 0; c < 3; ++c) before += (below[k * 3 + c] - obs.paint[k * 3 + c]) * double(below[k * 3 + c] - obs.paint[k * 3 + c]);
+  if (std::sqrt(before / (3.0 * region.size())) < kRegionVisible) return false;
+  const std::vector<float> res =
+      held_out_residuals(layer_data(obs, t.candidate, t.blend, below, {}, {}), obs.block, kBlockFolds);
+  double after = 0;
+  for (size_t k : region)
+    for (int c = 0; c < 3; ++c) after += res[k * 3 + c] * double(res[k * 3 + c]);
+  return after < gain * before;
+}
+
+// The number of trials after the best one checked for a region they explain.
+constexpr size_t kRegionTrials = 3;
+
 }  // namespace
 
 Selection select_layers(const CandidateSet& set, const Observations& obs, const SelectOptions& o) {
@@ -99,10 +150,12 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     const std::vector<float> below = step == 0 ? std::vector<float>{} : composite(sel.layers, obs);
     const std::vector<float> below_small = pick(below, screen_idx);
     const std::vector<Blend> blends =
-        step == 0 ? std::vector<Blend>{Blend::base} : std::vector<Blend>{Blend::normal, Blend::screen, Blend::multiply};
+        step == 0 ? std::vector<Blend>{Blend::base} : std::vector<Blend>(std::begin(kOverBlends), std::end(kOverBlends));
     // Screening: every candidate and blend by the training error of an 8-band map on few pixels.
     std::vector<Trial> trials;
+    const std::string stage = "layer " + std::to_string(step + 1) + ": ";
     for (size_t c = 0; c < set.list.size(); ++c) {
+      if (o.progress) o.progress(stage + "screening candidates and blends", c + 1, set.list.size());
       if (!compatible(set.list[c], sel.params)) continue;
       if (!obs.usable.empty() && !obs.usable[c]) continue;
       // A behavior already in the stack would only refine its map: the map fit does that.
@@ -118,6 +171,7 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     if (trials.size() > static_cast<size_t>(o.shortlist)) trials.resize(o.shortlist);
     // The shortlist by cross-validation on every pixel.
     for (Trial& t : trials) {
+      if (o.progress) o.progress(stage + "the shortlist cross-validated", size_t(&t - trials.data()) + 1, trials.size());
       const MapData d = layer_data(obs, t.candidate, t.blend, below, {}, {});
       t.fit = fit_map(d);
       // A product must beat a single parametrization by 10 %: over the few views of a fit a
@@ -126,22 +180,37 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     }
     std::sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.score < b.score; });
     if (trials.empty()) break;
-    const Trial& best = trials[0];
-    const double mse = best.fit.cv_mse();
     // A layer must pay on held-out paint and on the paint itself: its held-out error is measured
     // with the layers below fixed (fitted on every pixel), so where they already reproduce the
-    // paint exactly any new layer would look perfect there.
-    const double train = best.fit.samples ? best.fit.train_sse / best.fit.samples : 0;
-    if (step > 0 && !(mse < o.min_gain * current_mse && train < o.min_gain * current_train)) break;
-    FittedLayer layer;
-    layer.candidate = best.candidate;
-    layer.blend = best.blend;
-    layer.map = best.fit.model;
+    // paint exactly any new layer would look perfect there. It pays by halving the whole
+    // object's error, or by explaining a region (explains_region) while lowering the whole's.
+    const auto train_of = [](const Trial& t) { return t.fit.samples ? t.fit.train_sse / t.fit.samples : 0; };
+    size_t chosen = trials.size();
+    if (step == 0 || (trials[0].fit.cv_mse() < o.min_gain * current_mse && train_of(trials[0]) < o.min_gain * current_train))
+      chosen = 0;
+    for (size_t k = 0; chosen == trials.size() && k < std::min(trials.size(), 1 + kRegionTrials); ++k) {
+      if (o.progress) o.progress(stage + "held out over the region each explains", k + 1, 1 + kRegionTrials);
+      const Trial& t = trials[k];
+      if (t.fit.cv_mse() < o.region_gain * current_mse && train_of(t) < o.region_gain * current_train &&
+          explains_region(t, below, obs, o.min_gain))
+        chosen = k;
+    }
+    if (chosen == trials.size()) break;
+    const Trial best = trials[chosen];
+    const double mse = best.fit.cv_mse();
+    const double train = train_of(best);
+    FittedLayer layer = layer_of(best);
     layer.cv_rmse = std::sqrt(mse);
     std::vector<NearTie> ties;
-    for (size_t k = 1; k < trials.size(); ++k)
-      if (std::sqrt(trials[k].fit.cv_mse()) <= o.tie_ratio * layer.cv_rmse && trials[k].candidate != best.candidate)
+    for (size_t k = 0; k < trials.size(); ++k) {
+      // One tie per behavior, its best blend (the trials are in order): the blends of one
+      // behavior are the same question to the artist.
+      bool listed = false;
+      for (const NearTie& t : ties) listed = listed || t.candidate == trials[k].candidate;
+      if (!listed && k != chosen && std::sqrt(trials[k].fit.cv_mse()) <= o.tie_ratio * layer.cv_rmse &&
+          trials[k].candidate != best.candidate)
         ties.push_back({trials[k].candidate, trials[k].blend, std::sqrt(trials[k].fit.cv_mse())});
+    }
     sel.layers.push_back(layer);
     sel.ties.push_back(ties);
     take_params(set.list[best.candidate], sel.params);
@@ -169,6 +238,7 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     double best = sel.layers.back().cv_rmse * sel.layers.back().cv_rmse;
     for (size_t j = 0; j < sel.layers.size(); ++j)
       for (size_t c = 0; c < set.list.size(); ++c) {
+        if (o.progress) o.progress("layer " + std::to_string(j + 1) + ": other behaviors in the stack", c + 1, set.list.size());
         const Candidate& cand = set.list[c];
         if (cand.factors != 1 || (!obs.usable.empty() && !obs.usable[c])) continue;
         if (!compatible(cand, sel.params)) continue;
@@ -187,16 +257,16 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
       }
     // The base and the layer over it in the other order, with each blend for the new upper
     // one: a rim screened over a ramp and a ramp over a rim can agree on the painted views.
-    for (Blend blend : {Blend::normal, Blend::screen, Blend::multiply}) {
+    for (Blend blend : kOverBlends) {
       std::vector<FittedLayer> trial = sel.layers;
       std::swap(trial[0].candidate, trial[1].candidate);
       trial[1].blend = blend;
       // The upper layer starts from nothing (all unknowns 0 is transparent, black screened or
-      // white multiplied: no change), with as many unknowns as its blend has.
+      // added, white multiplied; overlay's nothing is grey), with as many unknowns as its blend has.
       trial[1].map = MapModel{};
       trial[1].map.m = blend == Blend::normal ? 4 : 3;
       trial[1].map.positions = {0.0};
-      trial[1].map.values.assign(trial[1].map.m, 0.0);
+      trial[1].map.values.assign(trial[1].map.m, blend == Blend::overlay ? 0.5 : 0.0);
       const double cv = backfit(trial, obs);
       if (cv < 0.95 * best) {
         best = cv;

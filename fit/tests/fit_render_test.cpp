@@ -132,6 +132,68 @@ TEST_F(FitRender, CastShadowIsFlagged) {
   EXPECT_NE(read(report).find("**flagged**"), std::string::npos) << read(report);
 }
 
+// A soft diffuse base, a white highlight added and a warm one screened at 0.75 (issue #30): the
+// highlights are few pixels of the object, and a layer that halved the whole object's error was
+// all the selection kept; the rest was flagged as inexpressible.
+constexpr const char* kHighlights = R"yaml(stylc: 1
+lights:
+  key: { azimuth: 35, elevation: 40 }
+  kicker: { azimuth: -115, elevation: 20 }
+maps:
+  soft: { stops: [[0, "#2a3350"], [0.5, "#6d7fa6"], [1, "#c9d4ea"]], interpolation: smooth }
+  hot: { stops: [[0, 0], [0.88, 0], [0.96, 1], [1, 1]], interpolation: smooth }
+  white: { stops: [[0, "#ffffff00"], [1, "#ffffffff"]] }
+  lobe: { stops: [[0, 0], [0.8, 0], [0.93, 1], [1, 1]], interpolation: smooth }
+  warm: { stops: [[0, "#ffb04000"], [1, "#ffb040ff"]] }
+layers:
+  - { behavior: diffuse(key), color_map: soft }
+  - { behavior: "map(specular(key), hot)", color_map: white, blend: add }
+  - { behavior: "map(specular(kicker), lobe)", color_map: warm, blend: screen, opacity: 0.75 }
+)yaml";
+
+// A narrow warm rim normal-blended over a soft diffuse base.
+constexpr const char* kRim = R"(stylc: 1
+lights:
+  key: { azimuth: 35, elevation: 40 }
+maps:
+  soft: { stops: [[0, "#2a3350"], [1, "#a8b8dc"]], interpolation: smooth }
+  rim: { stops: [[0, "#ffd080ff"], [0.15, "#ffd080ff"], [0.2, "#ffd08000"]] }
+layers:
+  - { behavior: diffuse(key), color_map: soft }
+  - { behavior: silhouette, color_map: rim }
+)";
+
+TEST_F(FitRender, HighlightsAreLayersNotFlags) {
+  {
+    std::ofstream(dir / "truth.yaml") << kHighlights;
+  }
+  paint((dir / "truth.yaml").string(), "30,20", "a");
+  paint((dir / "truth.yaml").string(), "-50,10", "b");
+  const fs::path style = dir / "fit.yaml", report = dir / "fit.md";
+  const Result r = fit(sample("a") + sample("b") + " -o " + style.string() + " --report " + report.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out.find("no style reproduces"), std::string::npos) << r.out;
+  EXPECT_NE(read(report).find("No region"), std::string::npos) << read(report);
+  const std::string text = read(style);
+  EXPECT_NE(text.find("behavior: \"specular(key)\""), std::string::npos) << r.out;
+  EXPECT_NE(text.find("behavior: \"specular(kicker)\""), std::string::npos) << r.out;
+}
+
+TEST_F(FitRender, RimIsALayerNotAFlag) {
+  {
+    std::ofstream(dir / "truth.yaml") << kRim;
+  }
+  paint((dir / "truth.yaml").string(), "30,20", "a");
+  paint((dir / "truth.yaml").string(), "-50,10", "b");
+  const fs::path style = dir / "fit.yaml", report = dir / "fit.md";
+  const Result r = fit(sample("a") + sample("b") + " -o " + style.string() + " --report " + report.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out.find("no style reproduces"), std::string::npos) << r.out;
+  EXPECT_NE(read(report).find("No region"), std::string::npos) << read(report);
+  EXPECT_NE(r.out.find("layer 1: diffuse(key) (base"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("layer 2: silhouette (normal"), std::string::npos) << r.out;
+}
+
 TEST_F(FitRender, BadInputsAreLocatedAndWriteNothing) {
   paint(kToon, "30,20", "a");
   const fs::path out = dir / "out.yaml";

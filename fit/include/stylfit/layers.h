@@ -7,11 +7,17 @@
 //   normal    out = (1 - a) Cb + a c        u = (a, a c)    (4 unknowns)
 //   screen    out = Cb + c (1 - Cb)         u = c           (alpha 1; black shows nothing)
 //   multiply  out = Cb c = Cb - Cb (1 - c)  u = 1 - c       (alpha 1; white shows nothing)
+//   add       out = min(1, Cb + c)          u = c           (alpha 1; black shows nothing)
+//   overlay   out = 2 Cb c (Cb <= 0.5),     u = c           (alpha 1; grey 0.5 shows nothing)
+//                   1 - 2 (1 - Cb)(1 - c)
 //
-// and, fixed, every layer is affine in its backdrop, out = A Cb + B per channel, so the layers
-// above one being refitted fold into its targets and rows.
+// (add is fitted without its clamp, which only meets paint at white). Fixed, every layer is
+// affine in its backdrop near the backdrop it has, out = A Cb + B per channel (add and overlay
+// piecewise: linearized where the backdrop is), so the layers above one being refitted fold into
+// its targets and rows.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,7 +26,9 @@
 
 namespace stylfit {
 
-enum class Blend { base, normal, screen, multiply };
+enum class Blend { base, normal, screen, multiply, add, overlay };
+// The blends a layer over the base is tried with.
+inline constexpr Blend kOverBlends[] = {Blend::normal, Blend::screen, Blend::multiply, Blend::add, Blend::overlay};
 const char* blend_name(Blend b);
 
 struct FittedLayer {
@@ -38,6 +46,9 @@ struct Observations {
   int folds = 2;
   std::vector<float> paint;   // n * 3, straight RGB
   std::vector<uint8_t> fold;  // n: the held-out sample, or spatial block, of each pixel
+  // n: the spatial block (kBlockFolds folds of 16-pixel blocks in a checkerboard) of each pixel:
+  // the folds within a sample, for a model fitted on the samples but one.
+  std::vector<uint8_t> block;
   std::vector<uint32_t> sample, pixel;       // n: where it came from (y * width + x)
   std::vector<std::vector<float>> values;    // [candidate][n]
   // A candidate with a NaN or infinite value anywhere (the reference gives them where a formula
@@ -46,11 +57,16 @@ struct Observations {
   size_t size() const { return fold.size(); }
 };
 
+inline constexpr int kBlockFolds = 4;
+
 // The observations at the indices `idx` (in order).
 Observations subset(const Observations& obs, const std::vector<size_t>& idx);
 
 // The stack's colour at every observed pixel (layers[0] must be the base).
 std::vector<float> composite(const std::vector<FittedLayer>& layers, const Observations& obs);
+
+// out = A Cb + B, per channel, of a layer of colour `k` (layer_color) over the backdrop `cb` near it.
+void blend_affine(Blend blend, const std::array<double, 4>& k, int c, double cb, double& A, double& B);
 
 // The map data for a layer of `blend` over `below` (n * 3; unused for the base) under the
 // affine effect A, B (n * 3 each; empty: identity) of the layers above it.
@@ -64,11 +80,16 @@ struct NearTie {
 };
 
 struct SelectOptions {
-  int max_layers = 3;
+  int max_layers = 4;
   int shortlist = 12;         // candidates fitted with cross-validation after screening
   double tie_ratio = 1.10;    // a near-tie: held-out RMSE within 10 % of the best
-  double min_gain = 0.5;      // a layer is added only when it halves the held-out and the training MSE
+  double min_gain = 0.5;      // a layer is added when it halves the held-out and the training MSE,
+  // or when it explains a region (select.cpp, explains_region): there it halves the held-out MSE
+  // and the whole object's held-out and training MSE fall by region_gain.
+  double region_gain = 0.9;
   double good_enough = 0.004; // RMSE below which no layer is added (about 48 dB)
+  // Called as the work goes: the stage ("layer 2: screening") and how far it is (done of total).
+  std::function<void(const std::string& stage, size_t done, size_t total)> progress;
 };
 
 struct Selection {

@@ -72,6 +72,10 @@ MapFit fit_banded(const MapData& data, int bins, int max_segments);
 // Both families; the one with the lower held-out error (a banded map wins only when clearly
 // better: it has the sharper edges a smooth map blurs, and misplaced ones when it is wrong).
 MapFit fit_map(const MapData& data, const MapFitOptions& options = {});
+// Held-out residuals y - r . u(t), n * 3: each fold's from the map fitted (fit_map) on the other
+// folds, whose own cross-validation runs over `inner` (a fold label per pixel, inner_folds folds).
+std::vector<float> held_out_residuals(const MapData& data, const std::vector<uint8_t>& inner, int inner_folds,
+                                      const MapFitOptions& options = {});
 // For screening many candidates: the training error of the best `segments`-band map on `bins`
 // bins, without cross-validation.
 double screen_error(const MapData& data, int bins, int segments);
