@@ -50,8 +50,18 @@ Stats diff(const Stats& a, const Stats& b) {
 
 // The best constant and its squared error for the pixels of `s`.
 Vec value(const Stats& s) {
+  const double scale = std::max(s.G.diagonal().mean(), 1e-12);
+  // Every blend but normal has one unknown per channel: G is diagonal, and the segmentation's
+  // many solves are divisions (the same numbers the LDLT gives).
+  bool diagonal = true;
+  for (int e = 0; e < s.G.rows() && diagonal; ++e)
+    for (int g = 0; g < s.G.cols() && diagonal; ++g) diagonal = e == g || s.G(e, g) == 0;
+  if (diagonal) {
+    Vec u(s.b.size());
+    for (int e = 0; e < u.size(); ++e) u[e] = s.b[e] / (s.G(e, e) + 1e-9 * scale);
+    return u;
+  }
   Mat G = s.G;
-  const double scale = std::max(G.diagonal().mean(), 1e-12);
   G.diagonal().array() += 1e-9 * scale;
   return G.ldlt().solve(s.b);
 }
@@ -83,12 +93,15 @@ std::vector<Prefix> binned(const MapData& d, int bins, bool pooled = false) {
     const double t = std::clamp(static_cast<double>(d.t[k]), 0.0, 1.0);
     const int bin = std::min(static_cast<int>(t * bins), bins - 1);
     Stats& s = per[pooled ? 0 : d.fold[k]][bin];
+    // By element: Eigen's outer product of these tiny rows was a third of a fit's time.
     for (int c = 0; c < 3; ++c) {
       const float* r = &d.r[(k * 3 + c) * d.m];
-      Eigen::Map<const Eigen::VectorXf> row(r, d.m);
       const double y = d.y[k * 3 + c];
-      s.G += (row.cast<double>() * row.cast<double>().transpose());
-      s.b += row.cast<double>() * y;
+      for (int e = 0; e < d.m; ++e) {
+        if (r[e] == 0) continue;
+        s.b[e] += r[e] * y;
+        for (int g = 0; g < d.m; ++g) s.G(e, g) += double(r[e]) * r[g];
+      }
       s.yy += y * y;
     }
     s.count += 1;
@@ -285,16 +298,19 @@ void soften(const MapData& d, MapFit& fit) {
       double s;
       ramp_weights(edges, w, d.t[k], lo, s);
       const int f = d.fold[k];
+      // The row's nonzeros only (two map positions): a dense rank update per pixel was most
+      // of a fit's time.
+      const int idx0 = static_cast<int>(lo) * d.m, spread = s > 0 ? 2 * d.m : d.m;
       for (int c = 0; c < 3; ++c) {
         const float* r = &d.r[(k * 3 + c) * d.m];
         const double y = d.y[k * 3 + c];
-        Eigen::VectorXd row = Eigen::VectorXd::Zero(n);
-        for (int e = 0; e < d.m; ++e) {
-          row[lo * d.m + e] += (1 - s) * r[e];
-          if (s > 0) row[(lo + 1) * d.m + e] += s * r[e];
+        double row[2 * kMaxM];
+        for (int e = 0; e < d.m; ++e) row[e] = (1 - s) * r[e], row[d.m + e] = s * r[e];
+        for (int a = 0; a < spread; ++a) {
+          if (row[a] == 0) continue;
+          b[f][idx0 + a] += row[a] * y;
+          for (int q = 0; q <= a; ++q) G[f](idx0 + a, idx0 + q) += row[a] * row[q];
         }
-        G[f].selfadjointView<Eigen::Lower>().rankUpdate(row);
-        b[f] += row * y;
         yy[f] += y * y;
       }
     }

@@ -100,8 +100,10 @@ FittedLayer layer_of(const Trial& t) {
 constexpr double kRegionChange = 0.1;
 // ... and the region is more than stray pixels at band edges: at least this many pixels,
 constexpr size_t kMinRegionPixels = 30;
-// ... where the backdrop was visibly wrong (RMSE over the region).
+// ... where the backdrop was visibly wrong (RMSE over the region),
 constexpr double kRegionVisible = 0.05;
+// ... and the layer, held out, makes at most this fraction of the region visibly wrong.
+constexpr double kRegionWorse = 0.1;
 
 // Whether the layer of `t` explains a concentrated residual (a highlight, a rim, an accent):
 // over the region it changes, its held-out error (each fold predicted by the map fitted on the
@@ -131,17 +133,31 @@ bool explains_region(const Trial& t, const std::vector<float>& below, const Obse
   const std::vector<float> res =
       held_out_residuals(layer_data(obs, t.candidate, t.blend, below, {}, {}), obs.block, kBlockFolds);
   double after = 0;
-  for (size_t k : region)
-    for (int c = 0; c < 3; ++c) after += res[k * 3 + c] * double(res[k * 3 + c]);
-  return after < gain * before;
+  size_t worse = 0;
+  for (size_t k : region) {
+    double e_before = 0, e_after = 0;
+    for (int c = 0; c < 3; ++c) {
+      after += res[k * 3 + c] * double(res[k * 3 + c]);
+      e_before = std::max(e_before, std::abs(double(below[k * 3 + c]) - obs.paint[k * 3 + c]));
+      e_after = std::max(e_after, std::abs(double(res[k * 3 + c])));
+    }
+    worse += e_after > kRegionChange && e_after > e_before;
+  }
+  // A behavior that draws the region explains it everywhere its values go: one that only
+  // overlaps it (a cast shadow taken for a product of parametrizations, predicted from the
+  // neighbouring blocks of one view) also changes pixels that were right, and makes them wrong.
+  return after < gain * before && static_cast<double>(worse) <= kRegionWorse * static_cast<double>(region.size());
 }
 
 // The number of trials after the best one checked for a region they explain.
 constexpr size_t kRegionTrials = 3;
 
-}  // namespace
+constexpr size_t kNone = std::numeric_limits<size_t>::max();
 
-Selection select_layers(const CandidateSet& set, const Observations& obs, const SelectOptions& o) {
+// The greedy stack: the best base (or `forced_base`), then the best layer over it while it pays.
+// `single_base`: the best base parametrization that is not a product, of the base's shortlist.
+Selection grow(const CandidateSet& set, const Observations& obs, const SelectOptions& o, size_t forced_base,
+               size_t* single_base) {
   Selection sel;
   const std::vector<size_t> screen_idx = stride_indices(obs.size(), kScreenPixels);
   const Observations small = subset(obs, screen_idx);
@@ -155,6 +171,7 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     std::vector<Trial> trials;
     const std::string stage = "layer " + std::to_string(step + 1) + ": ";
     for (size_t c = 0; c < set.list.size(); ++c) {
+      if (step == 0 && forced_base != kNone && c != forced_base) continue;
       if (o.progress) o.progress(stage + "screening candidates and blends", c + 1, set.list.size());
       if (!compatible(set.list[c], sel.params)) continue;
       if (!obs.usable.empty() && !obs.usable[c]) continue;
@@ -180,6 +197,12 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     }
     std::sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.score < b.score; });
     if (trials.empty()) break;
+    if (step == 0 && single_base)
+      for (const Trial& t : trials)
+        if (set.list[t.candidate].factors == 1) {
+          *single_base = t.candidate;
+          break;
+        }
     // A layer must pay on held-out paint and on the paint itself: its held-out error is measured
     // with the layers below fixed (fitted on every pixel), so where they already reproduce the
     // paint exactly any new layer would look perfect there. It pays by halving the whole
@@ -188,7 +211,11 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     size_t chosen = trials.size();
     if (step == 0 || (trials[0].fit.cv_mse() < o.min_gain * current_mse && train_of(trials[0]) < o.min_gain * current_train))
       chosen = 0;
+    // A layer whose map came out one colour draws it everywhere: its behavior explains nothing
+    // (it only offsets the stack, which the layers below can do), so it is not a layer.
+    if (chosen == 0 && step > 0 && trials[0].fit.model.stops() < 2) chosen = trials.size();
     for (size_t k = 0; chosen == trials.size() && k < std::min(trials.size(), 1 + kRegionTrials); ++k) {
+      if (trials[k].fit.model.stops() < 2) continue;
       if (o.progress) o.progress(stage + "held out over the region each explains", k + 1, 1 + kRegionTrials);
       const Trial& t = trials[k];
       if (t.fit.cv_mse() < o.region_gain * current_mse && train_of(t) < o.region_gain * current_train &&
@@ -206,9 +233,9 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
       // One tie per behavior, its best blend (the trials are in order): the blends of one
       // behavior are the same question to the artist.
       bool listed = false;
-      for (const NearTie& t : ties) listed = listed || t.candidate == trials[k].candidate;
+      for (const NearTie& t : ties) listed = listed || set.list[t.candidate].behavior == set.list[trials[k].candidate].behavior;
       if (!listed && k != chosen && std::sqrt(trials[k].fit.cv_mse()) <= o.tie_ratio * layer.cv_rmse &&
-          trials[k].candidate != best.candidate)
+          set.list[trials[k].candidate].behavior != set.list[best.candidate].behavior)
         ties.push_back({trials[k].candidate, trials[k].blend, std::sqrt(trials[k].fit.cv_mse())});
     }
     sel.layers.push_back(layer);
@@ -230,6 +257,16 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
     }
     if (std::sqrt(std::min(current_mse, current_train)) < o.good_enough) break;
   }
+  return sel;
+}
+
+// The stack's held-out MSE (of its top layer, as it was added and backfitted).
+double held_out_mse(const Selection& s) {
+  return s.layers.empty() ? std::numeric_limits<double>::infinity() : s.layers.back().cv_rmse * s.layers.back().cv_rmse;
+}
+
+// Swaps once the stack is there: other behaviors per layer, the base and the next in the other order.
+void refine(const CandidateSet& set, const Observations& obs, const SelectOptions& o, Selection& sel) {
   // Greedy choice fits the base before the layers over it exist, so the base may have taken a
   // product that imitates them (diffuse times silhouette for a diffuse ramp under a rim). Each
   // layer's behavior is tried against every base parametrization once the stack is there, the
@@ -274,6 +311,28 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
         sel.layers = trial;
       }
     }
+  }
+}
+
+}  // namespace
+
+Selection select_layers(const CandidateSet& set, const Observations& obs, const SelectOptions& o) {
+  size_t single = kNone;
+  Selection sel = grow(set, obs, o, kNone, &single);
+  refine(set, obs, o, sel);
+  // A product base can imitate a base and the layer over it together (diffuse times specular for
+  // a diffuse ramp under a rim), and then no layer over it pays. The stack grown from the best
+  // base that is not a product is the other answer; the product's stack must win by the 10 % a
+  // product must win by anywhere.
+  if (!sel.layers.empty() && set.list[sel.layers[0].candidate].factors > 1 && single != kNone) {
+    SelectOptions again = o;
+    if (o.progress)
+      again.progress = [&](const std::string& stage, size_t done, size_t total) {
+        o.progress("from the base " + set.list[single].behavior + ", " + stage, done, total);
+      };
+    Selection other = grow(set, obs, again, single, nullptr);
+    refine(set, obs, again, other);
+    if (held_out_mse(other) <= 1.1 * held_out_mse(sel)) sel = std::move(other);
   }
   return sel;
 }
