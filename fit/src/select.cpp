@@ -154,6 +154,24 @@ constexpr size_t kRegionTrials = 3;
 
 constexpr size_t kNone = std::numeric_limits<size_t>::max();
 
+// A layer over the base that backfitting left one colour draws nothing of its behavior: the
+// layer added over it let the others settle. It is dropped, and the rest backfitted again
+// (`mse`: their held-out MSE then).
+void drop_collapsed(const CandidateSet& set, const Observations& obs, Selection& sel, double& mse) {
+  bool dropped = false;
+  for (size_t j = sel.layers.size(); j-- > 1;)
+    if (sel.layers[j].map.stops() < 2) {
+      sel.layers.erase(sel.layers.begin() + static_cast<long>(j));
+      sel.ties.erase(sel.ties.begin() + static_cast<long>(j));
+      dropped = true;
+    }
+  if (!dropped) return;
+  sel.params = kNoParams;
+  for (const FittedLayer& l : sel.layers) take_params(set.list[l.candidate], sel.params);
+  if (sel.layers.size() > 1) mse = backfit(sel.layers, obs);
+  sel.layers.back().cv_rmse = std::sqrt(mse);
+}
+
 // The greedy stack: the best base (or `forced_base`), then the best layer over it while it pays.
 // `single_base`: the best base parametrization that is not a product, of the base's shortlist.
 Selection grow(const CandidateSet& set, const Observations& obs, const SelectOptions& o, size_t forced_base,
@@ -246,6 +264,7 @@ Selection grow(const CandidateSet& set, const Observations& obs, const SelectOpt
     // Backfitting: each layer below refitted with the new ones fixed over it, twice round.
     if (sel.layers.size() > 1) {
       current_mse = std::min(current_mse, backfit(sel.layers, obs));
+      drop_collapsed(set, obs, sel, current_mse);
       sel.layers.back().cv_rmse = std::sqrt(current_mse);
     }
     if (sel.layers.size() > 1) {
@@ -312,6 +331,8 @@ void refine(const CandidateSet& set, const Observations& obs, const SelectOption
       }
     }
   }
+  double mse = held_out_mse(sel);
+  drop_collapsed(set, obs, sel, mse);
 }
 
 }  // namespace

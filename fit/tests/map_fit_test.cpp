@@ -137,5 +137,80 @@ TEST(MapFit, ScreeningRanksTheTrueParameterFirst) {
   EXPECT_LT(right * 20, wrong);
 }
 
+// add and overlay over a varying backdrop: the paint made by the format's own formulas
+// (docs/style-format.md, Compositing, alpha 1) is reproduced by the fitted layer, through
+// layer_data (the fit) and composite (what the style draws), which must agree.
+TEST(MapFit, AddAndOverlayLayersOverABackdropAreRecovered) {
+  for (Blend blend : {Blend::add, Blend::overlay}) {
+    Observations obs;
+    obs.folds = 2;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    obs.values.resize(2);  // 0: the backdrop's behavior, 1: the layer's
+    for (int k = 0; k < 6000; ++k) {
+      const double b = u(rng), t = u(rng);
+      obs.values[0].push_back(static_cast<float>(b));
+      obs.values[1].push_back(static_cast<float>(t));
+      obs.fold.push_back(static_cast<uint8_t>((k / 100) % 2));
+      // The layer's colour, two bands; add never reaches its clamp here (it is fitted without it).
+      const double cs = t < 0.5 ? 0.1 : blend == Blend::add ? 0.3 : 0.7;
+      for (int c = 0; c < 3; ++c) {
+        const double cb = 0.2 + 0.5 * b;
+        obs.paint.push_back(static_cast<float>(blend == Blend::add ? std::min(1.0, cb + cs)
+                                               : cb <= 0.5         ? 2 * cb * cs
+                                                                   : 1 - 2 * (1 - cb) * (1 - cs)));
+      }
+    }
+    FittedLayer base;
+    base.candidate = 0;
+    base.blend = Blend::base;
+    base.map.m = 3;
+    base.map.positions = {0, 1};
+    base.map.values = {0.2, 0.2, 0.2, 0.8, 0.8, 0.8};
+    const std::vector<float> below = composite({base}, obs);
+    FittedLayer layer;
+    layer.candidate = 1;
+    layer.blend = blend;
+    layer.map = fit_map(layer_data(obs, 1, blend, below, {}, {})).model;
+    EXPECT_NEAR(layer_color(layer, 0.25)[0], 0.1, 0.01) << blend_name(blend);
+    EXPECT_NEAR(layer_color(layer, 0.75)[0], blend == Blend::add ? 0.3 : 0.7, 0.01) << blend_name(blend);
+    const std::vector<float> got = composite({base, layer}, obs);
+    double worst = 0;
+    for (size_t i = 0; i < got.size(); ++i) worst = std::max(worst, std::abs(double(got[i]) - obs.paint[i]));
+    EXPECT_LT(worst, 0.02) << blend_name(blend);
+  }
+}
+
+// Held-out residuals come from maps fitted without the pixel's fold: a band only one fold shows
+// is not predicted for it, while the bands both show are.
+TEST(MapFit, HeldOutResidualsPredictEachFoldFromTheOthers) {
+  MapData d;
+  d.m = 3;
+  d.folds = 2;
+  std::vector<uint8_t> inner;
+  for (int k = 0; k < 4000; ++k) {
+    const int fold = k % 2;
+    // Fold 1 alone reaches t above 0.8, where the paint is white.
+    const double t = fold == 0 ? 0.8 * k / 4000.0 : 1.0 * k / 4000.0;
+    d.t.push_back(static_cast<float>(t));
+    d.fold.push_back(static_cast<uint8_t>(fold));
+    inner.push_back(static_cast<uint8_t>((k / 50) % 4));
+    for (int c = 0; c < 3; ++c) {
+      d.y.push_back(t > 0.8 ? 1.0f : t > 0.4 ? 0.5f : 0.2f);
+      for (int e = 0; e < 3; ++e) d.r.push_back(e == c ? 1.0f : 0.0f);
+    }
+  }
+  const std::vector<float> res = held_out_residuals(d, inner, 4);
+  ASSERT_EQ(res.size(), d.size() * 3);
+  double shared = 0, alone = 0;
+  for (size_t k = 0; k < d.size(); ++k) {
+    const double e = std::abs(res[k * 3]);
+    if (d.t[k] > 0.85) alone = std::max(alone, e);
+    else if (d.t[k] < 0.35 || (d.t[k] > 0.45 && d.t[k] < 0.75)) shared = std::max(shared, e);
+  }
+  EXPECT_LT(shared, 0.05);
+  EXPECT_GT(alone, 0.4);  // predicted as the last band fold 0 shows (0.5), not the white
+}
+
 }  // namespace
 }  // namespace stylfit
