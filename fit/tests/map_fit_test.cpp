@@ -166,7 +166,7 @@ TEST(MapFit, AddAndOverlayLayersOverABackdropAreRecovered) {
     base.blend = Blend::base;
     base.map.m = 3;
     base.map.positions = {0, 1};
-    base.map.values = {0.2, 0.2, 0.2, 0.8, 0.8, 0.8};
+    base.map.values = {0.2, 0.2, 0.2, 0.7, 0.7, 0.7};
     const std::vector<float> below = composite({base}, obs);
     FittedLayer layer;
     layer.candidate = 1;
