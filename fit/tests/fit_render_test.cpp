@@ -90,8 +90,11 @@ double psnr(const fs::path& a, const fs::path& b) {
 TEST_F(FitRender, ToonFromOneViewPredictsAHeldOutView) {
   paint(kToon, "30,20", "a");
   const fs::path style = dir / "fit.yaml", report = dir / "fit.md";
-  const Result r = fit(sample("a") + " -o " + style.string() + " --report " + report.string());
+  const Result r = fit(sample("a") + " -o " + style.string() + " --report " + report.string() + " --progress");
   ASSERT_EQ(r.status, 0) << r.out;
+  // --progress on a pipe: a line per stage, with the candidates it tries.
+  EXPECT_NE(r.out.find("stylfit: layer 1: screening candidates and blends ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("stylfit: layer 1: the shortlist cross-validated (12), at "), std::string::npos) << r.out;
   const std::string text = read(style);
   EXPECT_NE(text.find("behavior: \"diffuse(key)\""), std::string::npos) << text;
   // Toon bands: a few stops (constant, or linear ones around each edge), not a smooth ramp.
