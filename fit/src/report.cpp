@@ -109,8 +109,10 @@ std::string report_text(const FitResult& fit, const std::vector<Sample>& samples
       r << "- **flagged**: sample " << f.sample + 1 << " (" << code(samples[f.sample].painting_file) << "), " << f.pixels
         << " pixels in x " << f.x0 << ".." << f.x1 << ", y " << f.y0 << ".." << f.y1 << ", mean error "
         << fmt("%.3f", f.mean_error)
-        << ": no behavior of the style format reproduces it. It depends on more than the surface at the pixel and "
-           "the lights (a cast shadow, an occluder, a painted detail), so the style leaves it out.\n";
+        << ": no layer stylfit fits reproduces it. It depends on more than the surface at the pixel and "
+           "the lights (a cast shadow, an occluder, a painted detail), or on a product of remapped behaviors (a rim "
+           "only where the surface is unlit, `map(silhouette, m) * map(diffuse(L), n)`), which stylfit does not fit; "
+           "the style leaves it out.\n";
   }
   return r.str();
 }
