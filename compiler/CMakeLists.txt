@@ -45,6 +45,7 @@ add_library(stylc_compiler STATIC
   src/passes/screen_pass_kinds.cpp
   src/passes/lic_passes.cpp
   src/passes/distance_passes.cpp
+  src/passes/shadow_passes.cpp
   src/passes/std140.cpp
   src/passes/resources.cpp
   src/passes/pass_graph.cpp
@@ -61,6 +62,7 @@ add_library(stylc_compiler STATIC
   src/emit/lic_writer.cpp
   src/emit/distance_writer.cpp
   src/emit/pass_writer.cpp
+  src/emit/shadow_writer.cpp
   src/emit/surface_writer.cpp
   src/backend/spirv.cpp
   src/backend/cross_compile.cpp
@@ -76,6 +78,7 @@ add_library(stylc_compiler STATIC
   src/noise/solid_noise.cpp
   src/lic/lic_kernel.cpp
   src/distance/jump_flood.cpp
+  src/shadow/shadow_matrix.cpp
   src/manifest/manifest_writer.cpp
   src/driver/compiler.cpp
   src/driver/output.cpp

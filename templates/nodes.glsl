@@ -1,5 +1,5 @@
 // Expression templates, one per IR operation and per compositing step: `@name: template`.
-// {{a}}, {{b}} ... are operands, {{light}} the light's uniform, {{row}}/{{res}} the atlas row and
+// {{a}}, {{b}} ... are operands, {{light}} the light's uniform ({{matrix}}, {{map}} its shadow's), {{row}}/{{res}} the atlas row and
 // width of a map, {{value}} the constant or scale, {{noise}} the noise's function.
 @const: {{value}}
 @diffuse: stylc_diffuse(n, {{light}}.xyz)
@@ -10,6 +10,7 @@
 @contour: stylc_contour(contour_d, u.contour_width)
 @outside: stylc_outside(outside_d, {{value}})
 @sculpt: stylc_sculpt(contour_d, centre_d, {{reach}})
+@shadow: stylc_shadow({{map}}, {{matrix}}, position, n, {{light}}.xyz, {{radius}}, {{bias}})
 @noise_gradient: stylc_noise_gradient({{p}}, {{frequency}}, {{octaves}}, {{lacunarity}}, {{gain}}, {{amplitude}}, {{seed}}, {{footprint}})
 @noise_cellular: stylc_noise_cellular({{p}}, {{frequency}}, {{regularity}}, {{amplitude}}, {{seed}})
 @invert: 1.0 - {{a}}

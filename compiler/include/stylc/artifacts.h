@@ -26,7 +26,7 @@ enum class VaryingId { Normal, Tangent, ModelPosition, ViewPosition, MeanCurvatu
 struct PassArtifact {
   // Planned.
   std::string name;  // "surface", "back", "pre", "field0", ..., "lic0", ..., "style" or "material"
-  // The manifest's "role": "surface", "prepass", "style", "material", or a screen pass kind's
+  // The manifest's "role": "shadow", "surface", "prepass", "style", "material", or a screen pass kind's
   // role ("field", "lic": compiler/src/passes/screen_pass_kind.h).
   std::string kind;
   int index = -1;                    // a screen pass: its work item in the module's PassLayout
@@ -41,6 +41,10 @@ struct PassArtifact {
   std::vector<GBuffer> channels;
   bool back_faces = false;
   std::vector<VaryingId> varyings;   // mesh passes: what the shader reads from the vertex stage
+  // A shadow pass ("shadow"): drawn from light `light` (a Module::lights index) into a square map
+  // of `size` texels a side, whatever the image's size (stylc/shadow.h).
+  int size = 0;
+  int light = -1;
 
   // Written.
   std::string glsl;                  // GLSL 450 for Vulkan, as checked by glslang

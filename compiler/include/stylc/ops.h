@@ -33,8 +33,9 @@ enum class Op {
   Contour,     // distance to the nearest contour pixel / contour_width (the distance passes)
   Outside,     // distance beyond the silhouette / value (the layer's extend)
   Sculpt,      // sculptural light: d_c / (d_c + d_m), the distances to the contour and the centre line
+  Shadow,      // ref = light: 1 where the light reaches the surface, 0 in a cast shadow (its shadow pass)
 };
-inline constexpr int kOpCount = static_cast<int>(Op::Sculpt) + 1;
+inline constexpr int kOpCount = static_cast<int>(Op::Shadow) + 1;
 
 // What a node's `ref` indexes in the module.
 enum class RefKind { None, Light, Map, Noise };
@@ -51,6 +52,7 @@ enum Need : uint32_t {
   kNeedTangent = 1u << 5,
   kNeedBackDepth = 1u << 6,   // the other surfaces: depth of the farthest back face
   kNeedDistance = 1u << 7,    // the distance passes' nearest contour pixel (passes/distance_passes.h)
+  kNeedShadow = 1u << 8,      // the light's shadow map, drawn by a mesh pass from the light (passes/shadow_passes.h)
 };
 
 struct OpInfo {

@@ -15,6 +15,7 @@ const char* gbuffer_name(GBuffer g);
 struct Requirements {
   std::set<GBuffer> gbuffer;     // normal always: it carries coverage
   std::vector<int> lights;       // Module::lights indices, ascending
+  std::vector<int> shadows;      // lights whose shadow(L) is read: each has a shadow pass, ascending
   std::vector<int> maps;         // value maps of Map nodes and layers' color maps, ascending
   std::vector<int> noises;
   std::vector<int> params;       // Module::params indices the live operations read, ascending

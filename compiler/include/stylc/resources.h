@@ -14,8 +14,8 @@
 namespace stylc {
 
 struct UniformSemantic {
-  enum class Kind { Light, View, Viewport, Object, Param } kind = Kind::Param;
-  int light = -1;          // Module::lights index
+  enum class Kind { Light, View, Viewport, Object, Param, ShadowMatrix } kind = Kind::Param;
+  int light = -1;          // Module::lights index (Light, ShadowMatrix)
   std::string param;       // Param: its name
   std::array<double, 4> default_value{0, 0, 0, 0};
 };
@@ -41,6 +41,7 @@ struct ResourcePlan {
   std::optional<UniformBlock> uniforms;
   std::vector<Binding> bindings;  // ascending binding numbers
   std::vector<std::string> light_uniform;  // per Module::lights index: GLSL expression, or empty
+  std::vector<std::string> shadow_uniform; // per Module::lights index: its shadow matrix's, or empty
 };
 
 const char* gbuffer_format(GBuffer g);

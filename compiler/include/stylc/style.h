@@ -120,6 +120,11 @@ struct Quality {
   double distance_max = 0;
   enum class DistancePasses { Jfa, JfaPlus1, OnePlusJfa } distance_passes = DistancePasses::Jfa;
   enum class DistanceResolution { Full, Half } distance_resolution = DistanceResolution::Full;
+  // shadow(L) (passes/shadow_passes.h): the shadow map's texels per side; the depth bias in
+  // texels (plus the filter's slope term); the percentage-closer filter's taps.
+  int shadow_resolution = 2048;
+  double shadow_bias = 1.0;
+  enum class ShadowFilter { None, Pcf3, Pcf5 } shadow_filter = ShadowFilter::Pcf3;
 };
 
 // A resolved behavior expression (still a tree; lowering makes it a DAG).

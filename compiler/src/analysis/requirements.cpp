@@ -25,7 +25,7 @@ Requirements analyze_live(const ir::Module& m, std::vector<bool> live) {
   for (size_t i = m.nodes.size(); i-- > 0;)
     if (live[i] && m.nodes[i].op != Op::Lic)
       for (auto a : m.nodes[i].args) live[a] = true;
-  std::set<int> lights, maps, noises, params;
+  std::set<int> lights, shadows, maps, noises, params;
   for (size_t i = 0; i < m.nodes.size(); ++i) {
     if (!live[i]) continue;
     const ir::Node& n = m.nodes[i];
@@ -46,6 +46,7 @@ Requirements analyze_live(const ir::Module& m, std::vector<bool> live) {
       case ir::RefKind::Noise: noises.insert(n.ref); break;
       case ir::RefKind::None: break;
     }
+    if (n.op == Op::Shadow) shadows.insert(n.ref);
     if (info.param)
       if (auto p = m.find_param(info.param)) params.insert(static_cast<int>(p->index));
   }
@@ -62,6 +63,7 @@ Requirements analyze_live(const ir::Module& m, std::vector<bool> live) {
     r.view_uniform = true;
   }
   r.lights.assign(lights.begin(), lights.end());
+  r.shadows.assign(shadows.begin(), shadows.end());
   r.maps.assign(maps.begin(), maps.end());
   r.noises.assign(noises.begin(), noises.end());
   r.params.assign(params.begin(), params.end());
@@ -98,6 +100,7 @@ Requirements merge(const Requirements& a, const Requirements& b) {
     into.assign(s.begin(), s.end());
   };
   join(r.lights, b.lights);
+  join(r.shadows, b.shadows);
   join(r.maps, b.maps);
   join(r.noises, b.noises);
   join(r.params, b.params);

@@ -6,6 +6,8 @@
 #include "stylc/diagnostics.h"
 #include "stylc/noise.h"
 #include "mutants/mutants.h"
+#include "passes/shadow_passes.h"
+#include "stylc/shadow.h"
 
 namespace stylc {
 
@@ -56,6 +58,36 @@ std::string sampler_declarations(const ResourcePlan& resources) {
   for (const Binding& b : resources.bindings)
     out += "layout(set = " + std::to_string(b.set) + ", binding = " + std::to_string(b.binding) +
            ") uniform sampler2D " + b.glsl_name + ";\n";
+  return out;
+}
+
+std::string uniform_block_declaration(const ResourcePlan& resources, const ir::Module& module) {
+  std::string out;
+  if (const auto& u = resources.uniforms) {
+    out += "layout(std140, set = " + std::to_string(u->set) + ", binding = " + std::to_string(u->binding) + ") uniform " +
+           u->name + " {\n";
+    for (size_t i = 0; i < u->layout.members.size(); ++i) {
+      const BlockMember& m = u->layout.members[i];
+      const UniformSemantic& s = u->semantics[i];
+      std::string line = std::string("  ") + glsl_type_name(m.type) + " " + m.name + ";";
+      line.append(line.size() < 28 ? 28 - line.size() : 1, ' ');
+      line += "// offset " + std::to_string(m.offset) + ": ";
+      switch (s.kind) {
+        case UniformSemantic::Kind::Light:
+          line += "toward light '" + comment_text(module.lights[s.light].name) + "', view space (xyz); intensity (w)";
+          break;
+        case UniformSemantic::Kind::View: line += "tan(fov/2) * (aspect, 1); orthographic flag"; break;
+        case UniformSemantic::Kind::Viewport: line += "the image's width and height in pixels (xy)"; break;
+        case UniformSemantic::Kind::Object: line += "bounding sphere: model-space centre (xyz), 1 / radius (w)"; break;
+        case UniformSemantic::Kind::Param: line += "params." + s.param; break;
+        case UniformSemantic::Kind::ShadowMatrix:
+          line += "model space to the clip space of light '" + comment_text(module.lights[s.light].name) + "' (its shadow map)";
+          break;
+      }
+      out += line + "\n";
+    }
+    out += "} u;\n";
+  }
   return out;
 }
 
@@ -110,29 +142,7 @@ class Writer {
   }
 
   std::string declarations() const {
-    std::string out;
-    if (const auto& u = in_.resources.uniforms) {
-      out += "layout(std140, set = " + std::to_string(u->set) + ", binding = " + std::to_string(u->binding) + ") uniform " +
-             u->name + " {\n";
-      for (size_t i = 0; i < u->layout.members.size(); ++i) {
-        const BlockMember& m = u->layout.members[i];
-        const UniformSemantic& s = u->semantics[i];
-        std::string line = std::string("  ") + glsl_type_name(m.type) + " " + m.name + ";";
-        line.append(line.size() < 28 ? 28 - line.size() : 1, ' ');
-        line += "// offset " + std::to_string(m.offset) + ": ";
-        switch (s.kind) {
-          case UniformSemantic::Kind::Light:
-            line += "toward light '" + comment_text(in_.module.lights[s.light].name) + "', view space (xyz); intensity (w)";
-            break;
-          case UniformSemantic::Kind::View: line += "tan(fov/2) * (aspect, 1); orthographic flag"; break;
-          case UniformSemantic::Kind::Viewport: line += "the image's width and height in pixels (xy)"; break;
-          case UniformSemantic::Kind::Object: line += "bounding sphere: model-space centre (xyz), 1 / radius (w)"; break;
-          case UniformSemantic::Kind::Param: line += "params." + s.param; break;
-        }
-        out += line + "\n";
-      }
-      out += "} u;\n";
-    }
+    std::string out = uniform_block_declaration(in_.resources, in_.module);
     for (const Binding& b : in_.resources.bindings) {
       if (b.type != Binding::Type::CombinedImageSampler) continue;
       out += "layout(set = " + std::to_string(b.set) + ", binding = " + std::to_string(b.binding) + ") uniform sampler2D " +
@@ -380,6 +390,12 @@ class Writer {
     std::map<std::string, std::string> values{{"value", glsl_float(n.value)},
                                               {"reach", glsl_float(in_.module.passes.distance.settings.reach)}};
     if (info.ref == ir::RefKind::Light) values["light"] = in_.resources.light_uniform[n.ref];
+    if (n.op == Op::Shadow) {
+      values["matrix"] = in_.resources.shadow_uniform[n.ref];
+      values["map"] = "g_" + shadow_pass_name(n.ref);
+      values["radius"] = std::to_string(shadow_filter_radius(in_.module.quality.shadow_filter));
+      values["bias"] = glsl_float(in_.module.quality.shadow_bias);
+    }
     return tpl(info.snippet, values);
   }
 

@@ -54,6 +54,9 @@ std::string comment_text(const std::string& text);
 // A float literal GLSL parses back to the same float.
 std::string glsl_float(double v);
 
+// The uniform block's declaration (empty when the plan has none), each member's meaning commented.
+std::string uniform_block_declaration(const ResourcePlan& resources, const ir::Module& module);
+
 // The sampler2D declarations of a screen pass's bindings (its plan holds images only).
 std::string sampler_declarations(const ResourcePlan& resources);
 

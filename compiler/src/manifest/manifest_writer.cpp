@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "passes/pass_graph.h"
+#include "stylc/shadow.h"
 #include "stylc/spirv.h"
 
 namespace stylc {
@@ -42,6 +43,14 @@ json uniforms(const ManifestInput& in) {
       case UniformSemantic::Kind::View: j["semantic"] = "view"; j["default"] = vec4_default; break;
       case UniformSemantic::Kind::Viewport: j["semantic"] = "viewport"; j["default"] = vec4_default; break;
       case UniformSemantic::Kind::Object: j["semantic"] = "object"; j["default"] = vec4_default; break;
+      case UniformSemantic::Kind::ShadowMatrix: {
+        // Its value for the unit bounding sphere at the origin; an engine fills it per frame.
+        const Light& l = in.module.lights[s.light];
+        j["semantic"] = "shadow_matrix";
+        j["light"] = l.name;
+        j["default"] = shadow_matrix(l.direction, {0, 0, 0}, 1);
+        break;
+      }
       case UniformSemantic::Kind::Param:
         j["semantic"] = "param";
         j["param"] = s.param;
@@ -111,7 +120,7 @@ std::string write_manifest(const ManifestInput& in) {
     json pass = {{"name", p.name},
                       {"kind", p.mesh ? "mesh" : "fullscreen"},
                       {"role", p.kind},
-                      {"resolution", p.half_resolution ? "half" : "full"},
+                      {"resolution", p.size > 0 ? "fixed" : p.half_resolution ? "half" : "full"},
                       {"shader", p.shader_file},
                       {"language", std::string(in.target.name())},
                       {"stage", "fragment"},
@@ -120,6 +129,10 @@ std::string write_manifest(const ManifestInput& in) {
                       {"outputs", outputs},
                       {"spirv_instructions", spirv_instruction_count(p.spirv)}};
     if (!in.profile.empty()) pass["profile"] = in.profile;
+    if (p.size > 0) {
+      pass["size"] = {p.size, p.size};
+      pass["light"] = in.module.lights[p.light].name;
+    }
     if (p.mesh) {
       // How the engine rasterizes it: the material and the front-face prepass keep the nearest
       // front face; the back-face prepass the farthest back face.

@@ -36,6 +36,8 @@ constexpr OpInfo kOps[] = {
      "min(D(p, c(p)) / extend, 1) beyond the object, 0 on it"},
     {Op::Sculpt, "sculpt", 0, 0, RefKind::None, kNeedDistance, nullptr, "sculpt", false, true,
      "d_c / (d_c + d_m), the distances to the nearest contour and centre-line pixels"},
+    {Op::Shadow, "shadow", 0, 0, RefKind::Light, kNeedNormal | kNeedPosition | kNeedShadow, nullptr, "shadow", false, true,
+     "the fraction of the filter's shadow-map taps that light L reaches, 0 facing away from L"},
 };
 
 constexpr bool in_enum_order() {

@@ -4,6 +4,7 @@
 #include "passes/forward_inputs.h"
 #include "passes/resources.h"
 #include "passes/screen_pass_kind.h"
+#include "passes/shadow_passes.h"
 
 namespace stylc {
 
@@ -66,6 +67,7 @@ std::vector<PassArtifact> plan_passes(const ir::Module& m, const PassRequirement
   std::vector<PassArtifact> out;
   const PassLayout& layout = m.passes;
   const bool forward = mode == ShadingMode::Forward;
+  plan_shadow_passes(m, req.all, out);
   auto surface = [&](const char* name, std::vector<GBuffer> channels, bool back) {
     PassArtifact s;
     s.kind = "surface";
@@ -83,7 +85,7 @@ std::vector<PassArtifact> plan_passes(const ir::Module& m, const PassRequirement
     PassArtifact pre;
     pre.kind = "prepass";
     pre.name = "pre";
-    pre.resources = plan_resources(m, req.all, req.prepass, has_atlas);
+    pre.resources = plan_resources(m, req.all, req.prepass, has_atlas, shadow_images(req.prepass));
     for (int a = 0; a < layout.attachments(); ++a) pre.outputs.push_back({"pre" + std::to_string(a), "rgba32f"});
     out.push_back(std::move(pre));
   }
@@ -93,6 +95,7 @@ std::vector<PassArtifact> plan_passes(const ir::Module& m, const PassRequirement
     kind.plan(m, out);
     for (ScreenImage& image : kind.style_images(m)) screen_images.push_back(std::move(image));
   }
+  for (ScreenImage& image : shadow_images(req.style)) screen_images.push_back(std::move(image));
   PassArtifact style;
   style.kind = forward ? "material" : "style";
   style.name = style.kind;

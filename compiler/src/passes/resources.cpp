@@ -42,6 +42,7 @@ ResourcePlan plan_resources(const ir::Module& module, const Requirements& req, c
                             const std::vector<ScreenImage>& screen_images) {
   ResourcePlan plan;
   plan.light_uniform.resize(module.lights.size());
+  plan.shadow_uniform.resize(module.lights.size());
   std::vector<BlockMember> members;
   std::vector<UniformSemantic> semantics;
   std::set<std::string> taken;
@@ -56,6 +57,15 @@ ResourcePlan plan_resources(const ir::Module& module, const Requirements& req, c
     s.default_value = {l.direction[0], l.direction[1], l.direction[2], l.intensity};
     semantics.push_back(s);
     plan.light_uniform[li] = "u." + name;
+  }
+  for (int li : req.shadows) {
+    std::string name = identifier("shadow_", module.lights[li].name, taken);
+    members.push_back(BlockMember{name, GlslType::Mat4});
+    UniformSemantic s;
+    s.kind = UniformSemantic::Kind::ShadowMatrix;
+    s.light = li;
+    semantics.push_back(s);
+    plan.shadow_uniform[li] = "u." + name;
   }
   if (req.view_vector || req.view_uniform) {
     members.push_back(BlockMember{"view", GlslType::Vec4});

@@ -25,6 +25,7 @@ const std::vector<std::string> kNoiseSubpixel = {"keep", "drop"};
 const std::vector<std::string> kCurvatureEstimators = {"stencil", "derivatives", "mesh"};
 const std::vector<std::string> kDistancePasses = {"jfa", "jfa+1", "1+jfa"};
 const std::vector<std::string> kDistanceResolutions = {"full", "half"};
+const std::vector<std::string> kShadowFilters = {"none", "pcf3", "pcf5"};
 
 const KeyRule<Quality> kQualityKeys[] = {
     {"map_resolution", false,
@@ -106,6 +107,18 @@ const KeyRule<Quality> kQualityKeys[] = {
        if (auto i = read_enum(ctx, v, "distance resolution", kDistanceResolutions))
          q.distance_resolution = static_cast<Q::DistanceResolution>(*i);
      }},
+    {"shadow_resolution", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto x = read_integer(ctx, v, "quality.shadow_resolution", 64, 8192)) q.shadow_resolution = static_cast<int>(*x);
+     }},
+    {"shadow_bias", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto x = read_number(ctx, v, "quality.shadow_bias", Range{0, 16})) q.shadow_bias = *x;
+     }},
+    {"shadow_filter", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto i = read_enum(ctx, v, "shadow filter", kShadowFilters)) q.shadow_filter = static_cast<Q::ShadowFilter>(*i);
+     }},
 };
 
 // One key rule per row of the param table, each reading into its own slot.
@@ -180,6 +193,9 @@ std::vector<std::string> quality_settings(const Quality& q) {
   number("distance_max", q.distance_max, d.distance_max);
   choice("distance_passes", q.distance_passes, d.distance_passes, kDistancePasses);
   choice("distance_resolution", q.distance_resolution, d.distance_resolution, kDistanceResolutions);
+  number("shadow_resolution", q.shadow_resolution, d.shadow_resolution);
+  number("shadow_bias", q.shadow_bias, d.shadow_bias);
+  choice("shadow_filter", q.shadow_filter, d.shadow_filter, kShadowFilters);
   return out;
 }
 
