@@ -4,6 +4,7 @@ add_library(stylc_reference STATIC
   uniform_values.cpp
   reference_evaluator.cpp
   distance_twin.cpp
+  shadow_twin.cpp
   image_compare.cpp
   analytic_gbuffer.cpp
   hard_gbuffer.cpp

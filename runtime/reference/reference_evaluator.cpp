@@ -12,6 +12,7 @@
 #include "stylc/lic.h"
 #include "stylc/noise.h"
 #include "stylc/pass_layout.h"
+#include "shadow_twin.h"
 
 namespace stylrun {
 namespace {
@@ -218,6 +219,10 @@ class PixelEvaluator {
       case Op::Contour:
       case Op::Outside:
       case Op::Sculpt: return {value, value};
+      case Op::Shadow: {
+        const ShadowValue v = shadow_at(n.ref);
+        return {v.lo, v.hi};
+      }
     }
     throw std::logic_error("the CPU reference has no bounds for operation " + std::to_string(static_cast<int>(n.op)));
   }
@@ -225,6 +230,14 @@ class PixelEvaluator {
   Rgba lookup(int map, double x) {
     const auto& [texels, filter] = rows_.at(map);
     return stylc::lookup(texels, filter, x + o_.map_bias);
+  }
+
+  ShadowValue shadow_at(int light_index) const {
+    for (const ShadowMapImage& map : g_.shadows)
+      if (map.light == light_index)
+        return shadow_value(map, u_.shadow_matrices.at(light_index), &g_.position[g_.pixel(x_, y_) * 4], n_, light(light_index),
+                            c_.style.quality);
+    throw std::logic_error("the CPU reference has no shadow map for light " + std::to_string(light_index));
   }
 
   Vec3 light(int index) const {
@@ -354,6 +367,7 @@ class PixelEvaluator {
       case Op::Outside: return stylc::outside_value(site_.outside_d, static_cast<float>(n.value));
       case Op::Sculpt:
         return stylc::sculpt_value(site_.contour_d, site_.centre_d, static_cast<float>(c_.module.passes.distance.settings.reach));
+      case Op::Shadow: return shadow_at(n.ref).value;
       case Op::Lic: {
         auto it = lic_.find(static_cast<stylc::ir::NodeId>(&n - c_.module.nodes.data()));
         return it == lic_.end() ? 0.0 : it->second[g_.pixel(x_, y_)];

@@ -46,6 +46,9 @@ std::vector<uint8_t> pack_uniforms(const stylc::ResourcePlan& plan, const Unifor
       case stylc::UniformSemantic::Kind::Param:
         v[0] = values.param(s.param);
         break;
+      case stylc::UniformSemantic::Kind::ShadowMatrix:
+        std::memcpy(bytes.data() + m.offset, values.shadow_matrices.at(s.light).data(), 64);
+        continue;
     }
     std::memcpy(bytes.data() + m.offset, v, static_cast<size_t>(m.size));
   }

@@ -16,6 +16,8 @@ struct UniformValues {
   std::array<float, 4> view{0, 0, 0, 0};     // docs/manifest.md: (tan(fov/2) * aspect, tan(fov/2), ortho, 0)
   std::array<float, 4> viewport{0, 0, 0, 0};  // forward styles only: the image's width, height
   std::array<float, 4> object{0, 0, 0, 1};    // the bounding sphere: centre, 1 / radius
+  // Per Style::lights index: its shadow_matrix, column-major (stylc/shadow.h); zero where unused.
+  std::vector<std::array<float, 16>> shadow_matrices;
   std::array<float, stylc::kParamCount> params = table_defaults();  // by stylc::kParamTable index
 
   // The value of the param of that name; std::invalid_argument naming it for a name the table

@@ -587,7 +587,8 @@ class LiveServer {
     }
     with_view(req, res, [&](uint64_t version, const FrameUniforms& frame_uniforms) {
       const stylc::CompileResult& c = *compiled_;
-      const GBufferImages g = read_gbuffer(renderer_->gbuffer());
+      GBufferImages g = read_gbuffer(renderer_->gbuffer());
+      read_shadow_maps(*renderer_, c.style, g);
       // One pixel's evaluation: every node's value over the whole image was 8 bytes a node and
       // pixel (2 GB for a style of 877 nodes at 512x512), with the GPU held.
       ReferenceOptions drawn;

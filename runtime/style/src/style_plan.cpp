@@ -201,7 +201,20 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
     p.name = get<std::string>(pass, "name", w);
     p.role = pass.contains("role") ? get<std::string>(pass, "role", w) : "style";
     const std::string resolution = pass.contains("resolution") ? get<std::string>(pass, "resolution", w) : "full";
-    if (resolution != "full" && resolution != "half") throw Error(w + " '" + p.name + "': unknown resolution \"" + resolution + "\"");
+    if (resolution != "full" && resolution != "half" && resolution != "fixed")
+      throw Error(w + " '" + p.name + "': unknown resolution \"" + resolution + "\"");
+    if ((resolution == "fixed") != (p.role == "shadow"))
+      throw Error(w + " '" + p.name + "': only a shadow pass, and every one, has resolution \"fixed\"");
+    if (p.role == "shadow") {
+      const auto size = get<std::vector<uint32_t>>(pass, "size", w + " '" + p.name + "'");
+      // quality.shadow_resolution's range: a larger map would be an unbounded allocation.
+      if (size.size() != 2 || size[0] != size[1] || size[0] < 64 || size[0] > 8192)
+        throw Error(w + " '" + p.name + "': \"size\" must be [N, N] with N in 64..8192");
+      p.size = size[0];
+      p.light = get<std::string>(pass, "light", w + " '" + p.name + "'");
+      if (std::find(plan.light_names.begin(), plan.light_names.end(), p.light) == plan.light_names.end())
+        throw Error(w + " '" + p.name + "': light \"" + p.light + "\" is not in the manifest's lights");
+    }
     p.half_resolution = resolution == "half";
     // Only the field, LIC and distance passes' shaders address their texels as half-resolution ones.
     static const std::set<std::string> kHalfRoles{"field", "lic", "contour", "contour_jump", "centre", "centre_jump"};
@@ -210,8 +223,9 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
     const std::string kind = pass.contains("kind") ? get<std::string>(pass, "kind", w) : "fullscreen";
     if (kind != "fullscreen" && kind != "mesh") throw Error(w + " '" + p.name + "': unknown kind \"" + kind + "\"");
     p.mesh = kind == "mesh";
-    // Only a forward style draws the mesh, and only in its surface and material passes.
-    if (p.mesh != (plan.forward && (p.role == "surface" || p.role == "material")))
+    // Only a forward style draws the mesh, in its surface and material passes, and a deferred
+    // one in its shadow passes.
+    if (p.mesh != (p.role == "shadow" || (plan.forward && (p.role == "surface" || p.role == "material"))))
       throw Error(w + " '" + p.name + "': a " + p.role + " pass of a " + mode + " style is not drawn as \"" + kind + "\"");
     if (p.mesh) {
       const json& raster = field(pass, "raster", w);
@@ -279,6 +293,11 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
         p.outputs.emplace_back(name, channel_format(channel));
         continue;
       }
+      if (p.role == "shadow") {
+        if (format != "r32f") throw Error(w + " '" + p.name + "': a shadow map's format is \"r32f\", not \"" + format + "\"");
+        p.outputs.emplace_back(name, VK_FORMAT_R32_SFLOAT);
+        continue;
+      }
       // Every output is read back or sampled as float; 8-bit would only lose precision here.
       if (format != "rgba32f" && format != "rgba8_unorm") throw Error(w + ": unknown output format \"" + format + "\"");
       p.outputs.emplace_back(name, VK_FORMAT_R32G32B32A32_SFLOAT);
@@ -301,7 +320,9 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
       member.offset = get_uint(u, "offset", w + " '" + member.name + "'", kMaxU32);
       member.size = get_uint(u, "size", w + " '" + member.name + "'", kMaxU32);
       if (uint64_t{member.offset} + member.size > plan.uniform_size) throw Error(w + " '" + member.name + "' lies outside the block");
-      if (member.semantic == "light") {
+      if (member.semantic == "shadow_matrix") {
+        member.light = get<std::string>(u, "light", w);
+      } else if (member.semantic == "light") {
         member.light = get<std::string>(u, "light", w);
         member.world_direction = vec3_of(field(u, "world_direction", w), w);
         member.intensity = get<float>(u, "intensity", w);
@@ -315,7 +336,7 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
         throw Error(w + " '" + member.name + "': unknown semantic \"" + member.semantic + "\"");
       }
       // The renderer writes a vec4 or a float from its own values: no other size is read from it.
-      const uint32_t expected = member.semantic == "param" ? 4 : 16;
+      const uint32_t expected = member.semantic == "param" ? 4 : member.semantic == "shadow_matrix" ? 64 : 16;
       if (member.size != expected)
         throw Error(w + " '" + member.name + "': a " + member.semantic + " member is " + std::to_string(expected) +
                     " bytes, not " + std::to_string(member.size));

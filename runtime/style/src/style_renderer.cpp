@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstring>
 
+#include <glm/gtc/type_ptr.hpp>
+
+#include "stylc/shadow.h"
 #include "stylrun/error.h"
 #include "stylrun/pixel_format.h"
 
@@ -38,6 +41,14 @@ VkRect2D grown(VkRect2D r, int32_t by, VkExtent2D e) {
 }
 
 }  // namespace
+
+glm::mat4 shadow_transform(const glm::vec3& toward_light, const BoundingSphere& bounds) {
+  const stylc::ShadowMatrix m = stylc::shadow_matrix({toward_light.x, toward_light.y, toward_light.z},
+                                                     {bounds.center.x, bounds.center.y, bounds.center.z}, bounds.radius);
+  glm::mat4 out;
+  for (int i = 0; i < 16; ++i) glm::value_ptr(out)[i] = static_cast<float>(m[i]);
+  return out;
+}
 
 std::map<std::string, glm::vec3> world_lights(const StylePlan& plan, const ViewSettings& view) {
   std::map<std::string, glm::vec3> out;
@@ -84,7 +95,7 @@ StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent
     desc.bindings = bindings(p);
     desc.outputs.clear();
     for (const auto& [name, format] : p.outputs) desc.outputs.push_back(format);
-    desc.extent = p.half_resolution ? half_extent(extent) : extent;
+    desc.extent = p.size > 0 ? VkExtent2D{p.size, p.size} : p.half_resolution ? half_extent(extent) : extent;
     if (rows_ == RowOrder::up) desc.constants = {{0u, -1}};  // STYLC_ROWS_DOWN
     if (p.mesh) desc.mesh = FullscreenPassDesc::Mesh{p.back_faces, p.varyings};
     passes_.push_back(std::make_unique<FullscreenPass>(ctx, desc));
@@ -146,6 +157,10 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
       std::memcpy(v, &u.view, sizeof v);
     } else if (m.semantic == "object") {
       std::memcpy(v, &u.object, sizeof v);
+    } else if (m.semantic == "shadow_matrix") {
+      const glm::mat4& s = u.shadow_matrices[m.light] = shadow_transform(lights.at(m.light), bounds);
+      std::memcpy(uniform_bytes_.data() + m.offset, glm::value_ptr(s), 64);
+      continue;
     } else if (m.semantic == "viewport") {
       v[0] = static_cast<float>(e.width);
       v[1] = static_cast<float>(e.height);
@@ -162,6 +177,9 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
   scissor_ = scissor_enabled_ ? std::optional<VkRect2D>(screen_bounds(u.camera, bounds, e.width, e.height)) : std::nullopt;
   // A layer drawn beyond the silhouette reaches `extend` pixels at 1080 lines past the object.
   if (scissor_ && plan_.extend > 0) scissor_ = grown(*scissor_, static_cast<int32_t>(std::ceil(plan_.extend * e.height / 1080.0)) + 1, e);
+  // A shadow pass draws the mesh from its light, its matrix as the vertex stage's transform.
+  for (size_t p = 0; p < passes_.size(); ++p)
+    if (plan_.passes[p].role == "shadow") passes_[p]->set_mesh(mesh, {shadow_transform(lights.at(plan_.passes[p].light), bounds), glm::mat4(1.0f)});
   if (plan_.forward) {
     const MeshTransforms transforms{u.camera.projection * u.camera.view, u.camera.view};
     gbuffer_ms_ = 0.0;
@@ -193,7 +211,8 @@ std::optional<double> StyleRenderer::rerun_style() {
   for (size_t p = 0; p < passes_.size(); ++p) {
     if (plan_.passes[p].role == "surface") continue;  // render() drew the G-buffer
     const bool half = plan_.passes[p].half_resolution;
-    const auto ms = passes_[p]->run(half && scissor_ ? std::optional<VkRect2D>(half_rect(*scissor_)) : scissor_);
+    // A shadow map covers the object's bounding sphere as the light sees it, not the image.
+    const auto ms = plan_.passes[p].role == "shadow" ? passes_[p]->run(std::nullopt) : passes_[p]->run(half && scissor_ ? std::optional<VkRect2D>(half_rect(*scissor_)) : scissor_);
     pass_ms_[p] = ms;
     total = ms && total ? std::optional<double>(*total + *ms) : std::nullopt;
   }

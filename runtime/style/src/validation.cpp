@@ -1,6 +1,9 @@
 #include "stylrun/validation.h"
 
 #include <cstdio>
+#include <cstring>
+
+#include <glm/gtc/type_ptr.hpp>
 
 #include "stylrun/error.h"
 
@@ -67,14 +70,32 @@ UniformValues reference_uniforms(const stylc::Style& style, const FrameUniforms&
   u.view = {frame.view.x, frame.view.y, frame.view.z, frame.view.w};
   u.object = {frame.object.x, frame.object.y, frame.object.z, frame.object.w};
   for (const auto& [name, value] : frame.params) u.param(name) = value;
+  u.shadow_matrices.resize(style.lights.size(), {});
+  for (size_t i = 0; i < style.lights.size(); ++i)
+    if (auto it = frame.shadow_matrices.find(style.lights[i].name); it != frame.shadow_matrices.end())
+      std::memcpy(u.shadow_matrices[i].data(), glm::value_ptr(it->second), 64);
   return u;
+}
+
+void read_shadow_maps(const StyleRenderer& renderer, const stylc::Style& style, GBufferImages& g) {
+  for (const PassPlan& p : renderer.plan().passes) {
+    if (p.role != "shadow") continue;
+    ShadowMapImage map;
+    for (size_t i = 0; i < style.lights.size(); ++i)
+      if (style.lights[i].name == p.light) map.light = static_cast<int>(i);
+    if (map.light < 0) throw Error("shadow pass '" + p.name + "': the style has no light '" + p.light + "'");
+    map.size = static_cast<int>(p.size);
+    map.height = renderer.read_output(p.name).pixels;
+    g.shadows.push_back(std::move(map));
+  }
 }
 
 ValidationReport validate(StyleRenderer& renderer, const stylc::CompileResult& c, const FrameUniforms& frame,
                           double tolerance) {
   ValidationReport report;
   report.tolerance = tolerance;
-  const GBufferImages g = read_gbuffer(renderer.gbuffer());
+  GBufferImages g = read_gbuffer(renderer.gbuffer());
+  read_shadow_maps(renderer, c.style, g);
   const UniformValues u = reference_uniforms(c.style, frame);
   const ReferenceImage ref = evaluate_reference(c, g, u, bounded_reference(&renderer));
 

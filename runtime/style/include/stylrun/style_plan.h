@@ -18,10 +18,10 @@ namespace stylrun {
 
 struct UniformMember {
   std::string name;
-  std::string semantic;  // "light", "view" or "param"
+  std::string semantic;  // "light", "view", "viewport", "object", "param" or "shadow_matrix"
   uint32_t offset = 0;
   uint32_t size = 0;
-  std::string light;     // light: its name
+  std::string light;     // light, shadow_matrix: its name
   glm::vec3 world_direction{0, 0, 1};
   float intensity = 1;
   std::string param;     // param: its name
@@ -32,7 +32,7 @@ struct UniformMember {
 // "gbuffer:NAME" or "pass:OUTPUT", an earlier pass's output) and its outputs' names and formats.
 struct PassPlan {
   std::string name;
-  std::string role;  // "surface", "prepass", "field", "lic", "style" or "material"
+  std::string role;  // "shadow", "surface", "prepass", "field", "lic", ..., "style" or "material"
   // "kind": "mesh" (forward styles' surface and material passes): drawn with the mesh, keeping
   // the nearest front face, or with back_faces the farthest back face.
   bool mesh = false;
@@ -40,6 +40,10 @@ struct PassPlan {
   uint32_t varyings = 0;  // mesh passes: bit i for the manifest's varying at location i
   // Drawn over ((width + 1) / 2, (height + 1) / 2), its outputs that size ("resolution": "half").
   bool half_resolution = false;
+  // A shadow pass ("resolution": "fixed"): drawn with the mesh from light `light` into a square
+  // map of `size` texels a side (stylc/shadow.h).
+  uint32_t size = 0;
+  std::string light;
   std::vector<uint32_t> fragment_spirv;
   std::vector<std::pair<uint32_t, std::string>> inputs;
   std::vector<std::pair<std::string, VkFormat>> outputs;

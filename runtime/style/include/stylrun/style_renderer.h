@@ -30,6 +30,7 @@ struct FrameUniforms {
   std::map<std::string, float> params;
   glm::vec4 view{0.0f};
   glm::vec4 object{0.0f, 0.0f, 0.0f, 1.0f};  // the mesh's bounding sphere: centre, 1 / radius
+  std::map<std::string, glm::mat4> shadow_matrices;  // light name -> its shadow_matrix
 };
 
 // The row order the style passes see (docs/targets.md). `down` is Vulkan's: row 0 at the top.
@@ -37,6 +38,10 @@ struct FrameUniforms {
 // first, with STYLC_ROWS_DOWN = -1; color() turns the result back. For the test that the
 // row-order constant keeps curvature, LIC and the view vector right on the GL targets.
 enum class RowOrder { down, up };
+
+// A shadow pass's matrix (the manifest's shadow_matrix, stylc/shadow.h) for the world-space
+// direction toward the light and the mesh's bounding sphere.
+glm::mat4 shadow_transform(const glm::vec3& toward_light, const BoundingSphere& bounds);
 
 class StyleRenderer {
  public:
@@ -58,6 +63,7 @@ class StyleRenderer {
   // Straight RGBA floats of the last render, row 0 at the top.
   FloatImage color() const;
   // The G-buffer stylrun rendered (deferred styles; a forward style's is its surface passes').
+  const StylePlan& plan() const { return plan_; }
   const GBuffer& gbuffer() const;
   std::optional<double> gbuffer_ms() const { return gbuffer_ms_; }
   std::optional<double> style_ms() const { return style_ms_; }

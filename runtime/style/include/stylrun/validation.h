@@ -42,6 +42,8 @@ ReferenceOptions bounded_reference(const StyleRenderer* renderer = nullptr);
 
 GBufferImages read_gbuffer(const GBuffer& gbuffer);
 UniformValues reference_uniforms(const stylc::Style& style, const FrameUniforms& frame);
+// The shadow maps the renderer's shadow passes drew, into `g` (the reference's shadow(L) reads them).
+void read_shadow_maps(const StyleRenderer& renderer, const stylc::Style& style, GBufferImages& g);
 
 // Runs after renderer.render(); `compiled` is the style the renderer's plan came from.
 ValidationReport validate(StyleRenderer& renderer, const stylc::CompileResult& compiled, const FrameUniforms& frame,
