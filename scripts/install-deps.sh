@@ -16,6 +16,8 @@ packages=(
   libcpp-httplib-dev zlib1g-dev
   # stylfit's least-squares solves (fit/).
   libeigen3-dev
+  # shadow(L)'s independent reference: rays against the mesh's triangles (tests/independent).
+  libembree-dev
   # Command-line parsing (CLI11): stylrun, stylfit, the bench programs.
   libcli11-dev
   python3 python3-jsonschema python3-yaml

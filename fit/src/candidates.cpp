@@ -146,6 +146,8 @@ const std::vector<NotACandidate>& ops_not_candidates() {
       {"lic", "it smears a noise, which the fit does not infer (see noise)"},
       {"outside", "0 on the object, the only pixels the fit reads (the painted, covered ones: fit.cpp), and allowed "
                   "only in a layer with extend, which the fit does not write"},
+      {"shadow", "the fit evaluates candidates on the painted frame's G-buffer alone (fit.cpp), with no shadow map to "
+                 "read: issue #28 item 4 makes shadow(L) a candidate"},
   };
   return list;
 }

@@ -45,6 +45,17 @@ GBufferImages sphere_gbuffer(const AnalyticCamera& cam, double radius, double di
       g.tangent[p * 4 + 3] = 1;
     }
   }
+  // The sphere seen from any light through its shadow_matrix (fitted to this sphere, which the
+  // default `object` uniform is at radius 1): a disc, 1 - z = (1 + sqrt(1 - x^2 - y^2)) / 2.
+  for (int light = 0; light < kAnalyticShadowLights; ++light) {
+    ShadowMapImage map{light, kAnalyticShadowSize, std::vector<float>(size_t{kAnalyticShadowSize} * kAnalyticShadowSize, 0)};
+    for (int j = 0; j < map.size; ++j)
+      for (int i = 0; i < map.size; ++i) {
+        const double x = (i + 0.5) / map.size * 2 - 1, y = (j + 0.5) / map.size * 2 - 1, r2 = x * x + y * y;
+        if (r2 < 1) map.height[static_cast<size_t>(j) * map.size + i] = static_cast<float>((1 + std::sqrt(1 - r2)) / 2);
+      }
+    g.shadows.push_back(std::move(map));
+  }
   return g;
 }
 

@@ -12,7 +12,9 @@ struct AnalyticCamera {
 };
 
 // A sphere of `radius` centred on the view axis at `distance` (model space = view space shifted
-// so the centre is the origin). Every image is filled, so any style can be evaluated on it.
+// so the centre is the origin). Every image is filled, so any style can be evaluated on it, and
+// the shadow maps of lights 0 to kAnalyticShadowLights - 1 (the sphere casts no shadow on itself).
+inline constexpr int kAnalyticShadowLights = 4, kAnalyticShadowSize = 256;
 GBufferImages sphere_gbuffer(const AnalyticCamera& cam, double radius, double distance);
 
 }  // namespace stylrun

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "stylc/shadow.h"
+
 namespace stylrun {
 
 size_t UniformValues::param_slot(std::string_view name) {
@@ -22,6 +24,13 @@ UniformValues default_uniforms(const stylc::Style& style, const std::array<float
     const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     u.lights.push_back({static_cast<float>(v[0] / len), static_cast<float>(v[1] / len), static_cast<float>(v[2] / len),
                         static_cast<float>(l.intensity)});
+  }
+  // Shadow maps fitted to the `object` sphere's default, the unit sphere at the origin.
+  for (const stylc::Light& l : style.lights) {
+    const stylc::ShadowMatrix s = stylc::shadow_matrix(l.direction, {0, 0, 0}, 1);
+    std::array<float, 16> f{};
+    for (int i = 0; i < 16; ++i) f[i] = static_cast<float>(s[i]);
+    u.shadow_matrices.push_back(f);
   }
   u.view = {tan_half_fov_y * aspect, tan_half_fov_y, 0, 0};
   for (size_t i = 0; i < stylc::kParamCount; ++i) u.params[i] = static_cast<float>(style.params.at(i).value);

@@ -3,9 +3,14 @@
 # evaluated from its file (style_reference_test.cpp; the exact distances it reads are checked on
 # analytic G-buffers by distance_reference_test.cpp). Both read the style with yaml-cpp and the
 # images with OpenImageIO.
+find_package(embree 3 REQUIRED CONFIG)
 add_library(stylc_independent STATIC distance_reference.cpp exact_maps.cpp gbuffer_reference.cpp harness.cpp
-                                          lic_reference.cpp noise_reference.cpp style_reference.cpp)
-target_link_libraries(stylc_independent PUBLIC GTest::gtest yaml-cpp nlohmann_json::nlohmann_json PkgConfig::OIIO)
+                                          lic_reference.cpp noise_reference.cpp shadow_reference.cpp style_reference.cpp)
+target_link_libraries(stylc_independent PUBLIC GTest::gtest yaml-cpp nlohmann_json::nlohmann_json PkgConfig::OIIO embree)
+# The exported mesh's triangles for shadow(L)'s rays, apart: stylrun's library holds tinygltf's
+# implementation too.
+add_library(stylc_independent_mesh STATIC mesh_file.cpp)
+target_link_libraries(stylc_independent_mesh PUBLIC stylc_independent nlohmann_json::nlohmann_json)
 target_compile_definitions(stylc_independent PUBLIC STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(stylc_exact_atlas_tests exact_atlas_test.cpp)
@@ -16,7 +21,7 @@ gtest_discover_tests(stylc_exact_atlas_tests TEST_PREFIX "independent." WORKING_
 
 if(STYLC_WITH_RUNTIME)
   add_executable(stylc_style_reference_tests style_reference_test.cpp distance_reference_test.cpp)
-  target_link_libraries(stylc_style_reference_tests PRIVATE stylc_independent GTest::gtest_main)
+  target_link_libraries(stylc_style_reference_tests PRIVATE stylc_independent stylc_independent_mesh GTest::gtest_main)
   target_compile_definitions(stylc_style_reference_tests PRIVATE STYLRUN_BINARY="$<TARGET_FILE:stylrun>")
   add_dependencies(stylc_style_reference_tests stylrun)
   gtest_discover_tests(stylc_style_reference_tests TEST_PREFIX "independent." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

@@ -104,7 +104,7 @@ double blend(const std::string& mode, double cb, double cs) {
 // the arguments are not behaviors.
 bool reads(const Expr& e, const std::string& name) {
   if (e.name == name) return true;
-  if (e.name == "diffuse" || e.name == "specular") return false;
+  if (e.name == "diffuse" || e.name == "specular" || e.name == "shadow") return false;
   const bool reference_args = e.name == "map" || e.name == "offset" || e.name == "texture";
   for (size_t i = 0; i < (reference_args ? std::min<size_t>(1, e.args.size()) : e.args.size()); ++i)
     if (reads(e.args[i], name)) return true;
@@ -123,9 +123,10 @@ std::optional<Expr> parse_behavior(const std::string& text, std::string& error) 
 }
 
 std::optional<StyleReference> StyleReference::load(const fs::path& path, const std::array<double, 9>& view,
-                                                   std::string& why) {
+                                                   std::string& why, bool with_scene) {
   const YAML::Node doc = YAML::LoadFile(path.string());
   StyleReference r;
+  r.view_ = view;
   for (const auto& l : doc["lights"]) {
     const YAML::Node light = l.second;
     Vec3 d;
@@ -139,6 +140,7 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
     const Vec3 dv{view[0] * d[0] + view[1] * d[1] + view[2] * d[2], view[3] * d[0] + view[4] * d[1] + view[5] * d[2],
                   view[6] * d[0] + view[7] * d[1] + view[8] * d[2]};
     r.lights_[l.first.as<std::string>()] = unit(dv, {0, 0, 1});
+    r.world_lights_[l.first.as<std::string>()] = d;
   }
   const YAML::Node quality = doc["quality"], params = doc["params"];
   const auto knob = [&](const char* key, const std::string& fallback) {
@@ -226,6 +228,12 @@ std::optional<StyleReference> StyleReference::load(const fs::path& path, const s
     r.uses_distance_ =
         r.uses_distance_ || l.extend > 0 || sculpt || reads(l.behavior, "contour") || reads(l.behavior, "outside");
     widest = std::max(widest, l.extend);
+  }
+  bool shadow = false;
+  for (const Layer& l : r.layers_) shadow = shadow || reads(l.behavior, "shadow");
+  if (shadow && !with_scene) {
+    why = "shadow(L) casts rays against the mesh's triangles, which this check does not hand it (independent.Shadow* do)";
+    return std::nullopt;
   }
   r.reach_ = quality && quality["distance_max"] ? quality["distance_max"].as<double>() : sculpt ? 540 : widest;
   if (r.uses_distance_ && knob("distance_resolution", "full") != "full") {
@@ -328,6 +336,15 @@ double StyleReference::eval(const Expr& e, const Pixel& px) const {
   if (e.name == "contour") return contour_at(distance_, px.x, px.y, param("contour_width"), reach_);
   if (e.name == "outside") return px.outside;
   if (e.name == "sculpt") return sculpt_at(distance_, px.x, px.y, reach_);
+  if (e.name == "shadow") {
+    if (!scene_) throw std::logic_error("shadow(L) without a mesh to cast rays against (set_scene)");
+    // The view-space normal back in model (= world) space: the view rotation's transpose.
+    const auto& m = view_;
+    const Vec3 nm{m[0] * n[0] + m[3] * n[1] + m[6] * n[2], m[1] * n[0] + m[4] * n[1] + m[7] * n[2],
+                  m[2] * n[0] + m[5] * n[1] + m[8] * n[2]};
+    const Vec3& l = e.args.empty() ? world_lights_.begin()->second : world_lights_.at(e.args[0].name);
+    return scene_->visibility(s.model, nm, l, kShadowRayStart * radius_);
+  }
   if (e.name == "multiply") {
     double p = 1;
     for (const Expr& a : e.args) p *= eval(a, px);

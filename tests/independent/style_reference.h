@@ -10,7 +10,8 @@
 // thickness, multiply (and *), screen, invert, map, solid noise (offset, texture, perturb;
 // noise_reference.h) and its line integral convolution (lic_reference.h), contour, outside and
 // sculpt with a layer's extend beyond the silhouette (exact distances, distance_reference.h: every
-// quality.distance_passes is measured against them), value and colour maps, opacity, enabled,
+// quality.distance_passes is measured against them), shadow(L) by rays against the mesh's
+// triangles (shadow_reference.h, given by set_scene), value and colour maps, opacity, enabled,
 // every blend mode. Not covered: curvature's other estimators and stencils,
 // quality.noise_subpixel: drop, quality.lic_field: half, quality.lic_resolution: half and, in a
 // style that reads the distances, quality.distance_resolution: half: a style using one is
@@ -27,8 +28,13 @@
 #include "gbuffer_reference.h"
 #include "lic_reference.h"
 #include "noise_reference.h"
+#include "shadow_reference.h"
 
 namespace independent {
+
+// Where shadow(L)'s ray starts, in bounding-sphere radii from the surface: past the float
+// rounding of the G-buffer's position on its own triangle.
+inline constexpr double kShadowRayStart = 1e-4;
 
 using Vec3 = std::array<double, 3>;
 
@@ -49,8 +55,11 @@ class StyleReference {
  public:
   // The style at `path`, with world-to-view rotation `view` (row-major 3x3 of the view matrix).
   // nullopt with `why` set when the style uses what the reference does not cover yet.
+  // shadow(L) needs the mesh (set_scene): without `with_scene` a style reading it is not covered.
   static std::optional<StyleReference> load(const std::filesystem::path& path, const std::array<double, 9>& view,
-                                            std::string& why);
+                                            std::string& why, bool with_scene = false);
+  // The triangles shadow(L)'s rays meet (kept by pointer).
+  void set_scene(const RayScene* scene) { scene_ = scene; }
   // The frame to shade: the G-buffer stylrun drew (kept by pointer) and the object's bounding
   // sphere, which places object-space noise. `map_bias` is added to every map lookup's
   // parameter: at a hard step of a map, a parameter that float32 and double compute an ulp
@@ -95,6 +104,9 @@ class StyleReference {
   double noise_value(const std::string& name, const Expr& guide, const Pixel& p) const;
   const std::vector<double>& image_of(const Expr& e) const;
   std::map<std::string, Vec3> lights_;  // view space, unit
+  std::map<std::string, Vec3> world_lights_;  // world (= model) space, unit: shadow(L)'s rays
+  std::array<double, 9> view_{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const RayScene* scene_ = nullptr;
   std::map<std::string, Map> maps_;
   std::map<std::string, Noise> noises_;
   std::vector<Layer> layers_;

@@ -135,6 +135,14 @@ TEST(OpChecklist, EveryTargetAndModeEmitsEveryOp) {
       EXPECT_EQ(forward.diagnostics_text.find("internal error"), std::string::npos) << forward.diagnostics_text;
       continue;
     }
+    if (std::string_view(s->op) == "shadow") {
+      // docs/style-format.md, "Cast shadows": forward mode does not draw the shadow pass yet.
+      EXPECT_FALSE(forward.ok) << "op 'shadow' compiled in forward mode";
+      EXPECT_NE(forward.diagnostics_text.find("op-checklist.yaml:4:5: error: layer 'layer1' reads shadow(L)"), std::string::npos)
+          << forward.diagnostics_text;
+      EXPECT_EQ(forward.diagnostics_text.find("internal error"), std::string::npos) << forward.diagnostics_text;
+      continue;
+    }
     EXPECT_TRUE(forward.ok) << "op '" << s->op << "' in forward mode (compiler/src/emit/glsl_writer.cpp, "
                             << "compiler/src/passes/forward_inputs.cpp):\n"
                             << forward.diagnostics_text;
@@ -219,6 +227,8 @@ TEST(OpChecklist, TheIndependentReferenceEvaluatesEveryOp) {
   const independent::GBufferImages g = independent_frame(f);
   const fs::path dir = fs::path(testing::TempDir()) / "op-checklist";
   fs::create_directories(dir);
+  // shadow(L)'s rays: the frame's unit sphere, inscribed (convex: it shadows nothing of itself).
+  const independent::RayScene sphere(independent::uv_sphere(1.0, 48, 96));
   for (const auto& [s, c] : compiled_spellings()) {
     if (!c.ok) continue;
     const fs::path path = dir / (std::string(s->op) + ".yaml");
@@ -226,7 +236,7 @@ TEST(OpChecklist, TheIndependentReferenceEvaluatesEveryOp) {
     std::string why;
     std::optional<independent::StyleReference> ref;
     try {
-      ref = independent::StyleReference::load(path, {1, 0, 0, 0, 1, 0, 0, 0, 1}, why);
+      ref = independent::StyleReference::load(path, {1, 0, 0, 0, 1, 0, 0, 0, 1}, why, true);
     } catch (const std::exception& e) {
       why = e.what();
     }
@@ -236,6 +246,7 @@ TEST(OpChecklist, TheIndependentReferenceEvaluatesEveryOp) {
       continue;
     }
     ref->set_frame(g, {0, 0, 0}, 1.0);
+    ref->set_scene(&sphere);
     const stylrun::UniformValues u =
         stylrun::default_uniforms(c.style, kIdentity, static_cast<float>(f.cam.tan_half_fov_y), 1.0f);
     stylrun::ReferenceImage cpu;

@@ -39,6 +39,7 @@ const std::vector<OpSpelling>& op_spellings() {
       {"outside", "", "outside", "| `outside` |", kBehavior, "outside (only in a layer with extend)", "outside(",
        "extend: 128"},
       {"sculpt", "", "sculpt", "| `sculpt` |", kBehavior, "sculpt", "sculpt("},
+      {"shadow", kLight, "shadow(key)", "`shadow(L)`", kBehavior, "shadow(L)", "shadow("},
   };
   return spellings;
 }

@@ -380,8 +380,12 @@ Scene generate_scene(uint64_t seed) {
 }
 
 const std::vector<NotGenerated>& ops_not_generated() {
-  static const std::vector<NotGenerated> none;  // it draws every operation of the table
-  return none;
+  static const std::vector<NotGenerated> list = {
+      {"shadow", "the generated styles' runs compare stylrun with the independent reference on the G-buffer alone, and "
+                 "shadow(L)'s reference casts rays against the mesh's triangles (tests/independent/shadow_reference.h), "
+                 "which those runs do not hand it yet; its own checks are independent.Shadow*"},
+  };
+  return list;
 }
 
 }  // namespace stylegen
