@@ -1,7 +1,7 @@
 # Checks written from the docs alone, sharing no code with the compiler: the atlas against maps
 # computed from their definitions (exact_atlas_test.cpp), and stylrun's images against the style
 # evaluated from its file (style_reference_test.cpp; the exact distances it reads are checked on
-# analytic G-buffers by distance_reference_test.cpp). Both read the style with yaml-cpp and the
+# analytic G-buffers by distance_reference_test.cpp shadow_reference_test.cpp). Both read the style with yaml-cpp and the
 # images with OpenImageIO.
 find_package(embree 3 REQUIRED CONFIG)
 add_library(stylc_independent STATIC distance_reference.cpp exact_maps.cpp gbuffer_reference.cpp harness.cpp
@@ -20,7 +20,7 @@ add_dependencies(stylc_exact_atlas_tests stylc)
 gtest_discover_tests(stylc_exact_atlas_tests TEST_PREFIX "independent." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 if(STYLC_WITH_RUNTIME)
-  add_executable(stylc_style_reference_tests style_reference_test.cpp distance_reference_test.cpp)
+  add_executable(stylc_style_reference_tests style_reference_test.cpp distance_reference_test.cpp shadow_reference_test.cpp)
   target_link_libraries(stylc_style_reference_tests PRIVATE stylc_independent stylc_independent_mesh GTest::gtest_main)
   target_compile_definitions(stylc_style_reference_tests PRIVATE STYLRUN_BINARY="$<TARGET_FILE:stylrun>")
   add_dependencies(stylc_style_reference_tests stylrun)

@@ -26,7 +26,31 @@ Triangles uv_sphere(double radius, int rings, int segments) {
   return t;
 }
 
-RayScene::RayScene(const Triangles& mesh) {
+namespace {
+
+// Occluded rays: a hit counts only on a triangle turned toward the light, counter-clockwise seen
+// from it (a glTF front face): a ray meets the mesh's back faces only after it has entered the
+// mesh through a front face, or when it starts on the far side of a terminator, where the
+// shading normal faces the light and the flat triangle does not (docs/style-format.md).
+void front_faces_only(const RTCFilterFunctionNArguments* args) {
+  const auto* mesh = static_cast<const Triangles*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+    const auto& a = mesh->vertices[mesh->indices[prim * 3]];
+    const auto& b = mesh->vertices[mesh->indices[prim * 3 + 1]];
+    const auto& c = mesh->vertices[mesh->indices[prim * 3 + 2]];
+    const double e[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, f[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0]};
+    const double d = n[0] * RTCRayN_dir_x(args->ray, args->N, i) + n[1] * RTCRayN_dir_y(args->ray, args->N, i) +
+                     n[2] * RTCRayN_dir_z(args->ray, args->N, i);
+    if (!(d > 0)) args->valid[i] = 0;
+  }
+}
+
+}  // namespace
+
+RayScene::RayScene(const Triangles& mesh) : mesh_(mesh) {
   RTCDevice device = rtcNewDevice(nullptr);
   if (!device) throw std::runtime_error("Embree: rtcNewDevice failed");
   RTCScene scene = rtcNewScene(device);
@@ -38,6 +62,8 @@ RayScene::RayScene(const Triangles& mesh) {
   auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                              3 * sizeof(unsigned), mesh.indices.size() / 3));
   for (size_t i = 0; i < mesh.indices.size(); ++i) idx[i] = mesh.indices[i];
+  rtcSetGeometryUserData(geom, &mesh_);
+  rtcSetGeometryOccludedFilterFunction(geom, front_faces_only);
   rtcCommitGeometry(geom);
   rtcAttachGeometry(scene, geom);
   rtcReleaseGeometry(geom);
@@ -75,3 +101,4 @@ double RayScene::visibility(const std::array<double, 3>& p, const std::array<dou
 }
 
 }  // namespace independent
+

@@ -28,7 +28,8 @@ class RayScene {
   ~RayScene();
   RayScene(const RayScene&) = delete;
   RayScene& operator=(const RayScene&) = delete;
-  // Whether the ray origin + t dir, t in (tnear, infinity), meets a triangle (either side).
+  // Whether the ray origin + t dir, t in (tnear, infinity), meets a triangle turned toward where
+  // the ray goes (a front face seen from there: the faces a shadow map from there draws).
   bool occluded(const std::array<double, 3>& origin, const std::array<double, 3>& dir, double tnear) const;
   // The lit value of shadow(L) at model-space point p with model-space unit normal n, `l` the unit
   // world direction toward the light: 0 where n . l <= 0 or the ray meets the mesh farther than
@@ -37,6 +38,7 @@ class RayScene {
                     double tnear) const;
 
  private:
+  Triangles mesh_;  // the filter's copy: which way each triangle turns
   void* device_;
   void* scene_;
 };

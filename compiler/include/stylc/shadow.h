@@ -19,7 +19,9 @@ using ShadowMatrix = std::array<double, 16>;
 
 // Model (= world) space to the light's clip space, for the unit light direction `toward_light`
 // and the bounding sphere. The light's x axis is normalize(up x l) with up = +Y, or +Z when l is
-// within 0.1 degree of +-Y; its y axis is l x x.
+// within 0.1 degree of +-Y; its y axis is x x l, down the map as Vulkan's rows go down (so a face
+// counter-clockwise seen from the light is counter-clockwise in the map, as the camera's
+// projection flips Y for the same reason). An OpenGL engine, whose rows go up, negates row 1.
 ShadowMatrix shadow_matrix(const std::array<double, 3>& toward_light, const std::array<double, 3>& center, double radius);
 
 // The percentage-closer filter's radius in texels: 0 (none), 1 (pcf3) or 2 (pcf5).

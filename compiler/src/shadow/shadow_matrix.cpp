@@ -16,7 +16,9 @@ ShadowMatrix shadow_matrix(const std::array<double, 3>& l, const std::array<doub
   std::array<double, 3> x = cross(up, l);
   const double len = std::sqrt(dot(x, x));
   for (double& v : x) v /= len;
-  const std::array<double, 3> y = cross(l, x);
+  // Down the map, as Vulkan's rows go down: seen from the light, a counter-clockwise (front) face
+  // stays counter-clockwise in the map, and the pass culls its back faces.
+  const std::array<double, 3> y = cross(x, l);
   ShadowMatrix m{};
   for (int k = 0; k < 3; ++k) {
     m[k * 4 + 0] = x[k] / r;
