@@ -36,7 +36,8 @@ add_executable(stylc_style_tests
   tests/hard_cases_every_node_test.cpp
   tests/corpus_test.cpp
   tests/distance_test.cpp
-  tests/hard_cases_distance_test.cpp)
+  tests/hard_cases_distance_test.cpp
+  tests/shadow_test.cpp)
 target_link_libraries(stylc_style_tests PRIVATE stylc_style_runtime stylc_runtime_test_support GTest::gtest_main
                       nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_include_directories(stylc_style_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../tests)

@@ -96,7 +96,7 @@ bool RayScene::occluded(const std::array<double, 3>& o, const std::array<double,
 
 double RayScene::visibility(const std::array<double, 3>& p, const std::array<double, 3>& n, const std::array<double, 3>& l,
                             double tnear) const {
-  if (!(n[0] * l[0] + n[1] * l[1] + n[2] * l[2] > 0)) return 0;
+  if (!(n[0] * l[0] + n[1] * l[1] + n[2] * l[2] > 1e-4)) return 0;  // docs: n . l <= 1e-4 faces away
   return occluded(p, l, tnear) ? 0 : 1;
 }
 

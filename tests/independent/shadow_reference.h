@@ -32,7 +32,7 @@ class RayScene {
   // the ray goes (a front face seen from there: the faces a shadow map from there draws).
   bool occluded(const std::array<double, 3>& origin, const std::array<double, 3>& dir, double tnear) const;
   // The lit value of shadow(L) at model-space point p with model-space unit normal n, `l` the unit
-  // world direction toward the light: 0 where n . l <= 0 or the ray meets the mesh farther than
+  // world direction toward the light: 0 where n . l <= 1e-4 or the ray meets the mesh farther than
   // tnear, 1 elsewhere.
   double visibility(const std::array<double, 3>& p, const std::array<double, 3>& n, const std::array<double, 3>& l,
                     double tnear) const;

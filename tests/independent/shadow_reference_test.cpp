@@ -81,10 +81,10 @@ ShadowAgreement compare_shadow(const std::string& mesh, double azimuth, double e
       const double got = shadow.at(px, py)[0];
       EXPECT_TRUE(got >= 0 && got <= 1) << mesh << " at " << px << "," << py << ": " << got;
       // The documented bias (docs/style-format.md, "Cast shadows"): occluders nearer than b along
-      // the ray are not seen, b = (shadow_bias + (R + 1) min(tan theta, 16)) texels, R = 1.
+      // the ray are not seen, b = (shadow_bias + sqrt(2) (R + 1) min(tan theta, 64)) texels, R = 1.
       const double nl = dot(n, l);
-      const double tan_theta = nl > 0 ? std::min(std::sqrt(std::max(1 - nl * nl, 0.0)) / nl, 16.0) : 16.0;
-      const double tnear = std::max(1e-4 * radius, (1 + 2 * tan_theta) * texel);
+      const double tan_theta = nl > 0 ? std::min(std::sqrt(std::max(1 - nl * nl, 0.0)) / nl, 64.0) : 64.0;
+      const double tnear = std::max(1e-4 * radius, (1 + 2 * std::sqrt(2.0) * tan_theta) * texel);
       const double want = scene.visibility(p, n, l, tnear);
       bool boundary = false;
       for (int k = 0; k < 8 && !boundary && nl > 0; ++k) {
@@ -117,17 +117,16 @@ void expect_agreement(const ShadowAgreement& a, const std::string& what, double 
 }
 
 // Measured at 256x256 with the default knobs (a 2048 map, pcf3, shadow_bias 1) on lavapipe:
-// suzanne 98.71 % of 13405 compared pixels, the bunny 99.53 % of 17542; the rest are a tap or two
+// suzanne 99.21 % of 14157 compared pixels, the bunny 99.91 % of 17675; the rest are a tap or two
 // of nine (the GPU's 0.78 or 0.89 where the ray is lit) along the concave creases of these
 // low-poly meshes, where a tap across the crease sees the other facet nearer the light than the
-// receiver's own slope, which the bias follows, predicts (docs/independent-checks.md, "Cast
-// shadows"; shadow_bias 4 makes it 99.37 % and 99.67 %).
+// receiver's own slope, which the bias follows, predicts (docs/independent-checks.md, "Cast shadows").
 TEST(Shadow, AgreesWithRaysOnSuzanneAwayFromBoundaries) {
-  expect_agreement(compare_shadow("../shared/meshes/suzanne.gltf", 100, 20), "suzanne, light 100,20", 0.985);
+  expect_agreement(compare_shadow("../shared/meshes/suzanne.gltf", 100, 20), "suzanne, light 100,20", 0.99);
 }
 
 TEST(Shadow, AgreesWithRaysOnTheBunnyAwayFromBoundaries) {
-  expect_agreement(compare_shadow("../shared/meshes/stanford-bunny.gltf", -60, 50), "bunny, light -60,50", 0.994);
+  expect_agreement(compare_shadow("../shared/meshes/stanford-bunny.gltf", -60, 50), "bunny, light -60,50", 0.999);
 }
 
 }  // namespace
