@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
   for (const Case& c : cases_in("styles", "tests/golden/styles"))
     testing::RegisterTest("Example", test_name(c.style).c_str(), nullptr, nullptr, __FILE__, __LINE__,
                           [c]() -> testing::Test* { return new GoodStyle(c); });
-  for (const char* style : {"toon", "edge-light", "woven", "brushed-metal", "translucent"})
+  for (const char* style : {"toon", "edge-light", "woven", "brushed-metal", "translucent", "toon-shadow"})
     testing::RegisterTest("Metal", test_name(style).c_str(), nullptr, nullptr, __FILE__, __LINE__,
                           [style]() -> testing::Test* { return new MetalStyle(fs::path("styles") / (std::string(style) + ".yaml")); });
   for (const Case& c : cases_in("tests/golden/bad", "tests/golden/bad"))
