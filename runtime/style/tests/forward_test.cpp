@@ -59,8 +59,11 @@ class ForwardTest : public testing::TestWithParam<std::string> {};
 TEST_P(ForwardTest, MatchesDeferredOnCoveredPixels) {
   // A layer drawn beyond the silhouette is a located error in forward mode
   // (docs/style-format.md, "Beyond the silhouette"): stylc's own tests check that one.
-  for (const stylc::ir::Layer& l : compile_file(GetParam()).module.layers)
+  const stylc::CompileResult c = compile_file(GetParam());
+  for (const stylc::ir::Layer& l : c.module.layers)
     if (l.extend > 0) GTEST_SKIP() << "layer '" << l.name << "' extends beyond the silhouette: deferred only";
+  // shadow(L) is deferred only for now (docs/style-format.md, "Cast shadows"): style.ShadowRefusals checks the error.
+  if (!c.requirements.shadows.empty()) GTEST_SKIP() << "reads shadow(L): deferred only";
   std::vector<std::string> meshes = {"builtin:knot"};
   if (std::filesystem::exists(mesh_dir()))
     meshes.push_back((mesh_dir() / "suzanne.gltf").string());
