@@ -38,10 +38,16 @@ def extends(path):
     return any("extend" in layer for layer in yaml.safe_load(open(path)).get("layers", []))
 
 
+def shadows(path):
+    """A layer reading shadow(L): deferred only for now (docs/style-format.md, "Cast shadows")."""
+    return any("shadow(" in str(layer.get("behavior", "")) for layer in yaml.safe_load(open(path)).get("layers", []))
+
+
 failures = 0
 manifests = {}
 all_styles = sorted(str(p) for p in pathlib.Path(styles_dir).glob("*.yaml"))
 extending = [p for p in all_styles if extends(p)]
+shadowing = [p for p in all_styles if shadows(p)]
 with tempfile.TemporaryDirectory() as tmp:
     # A forward material does not reach beyond the silhouette: each such style is refused, located.
     for style in extending:
@@ -49,11 +55,16 @@ with tempfile.TemporaryDirectory() as tmp:
         if r.returncode != 1 or f"{style}:" not in r.stderr or "beyond the silhouette ('extend')" not in r.stderr:
             failures += 1
             print(f"{style} in forward mode: want exit 1 and a located 'extend' error, got {r.returncode}:\n{r.stderr}")
+    for style in shadowing:
+        r = subprocess.run([stylc, style, "--mode", "forward", "--out-dir", tmp], capture_output=True, text=True)
+        if r.returncode != 1 or f"{style}:" not in r.stderr or "reads shadow(L)" not in r.stderr:
+            failures += 1
+            print(f"{style} in forward mode: want exit 1 and a located shadow(L) error, got {r.returncode}:\n{r.stderr}")
     for target in targets:
         for mode in ("forward",) if target in material_only else ("deferred", "forward"):
             out = pathlib.Path(tmp) / target / mode
             out.mkdir(parents=True)
-            styles = [p for p in all_styles if mode == "deferred" or p not in extending]
+            styles = [p for p in all_styles if mode == "deferred" or (p not in extending and p not in shadowing)]
             # A style the target refuses writes nothing; the others are written (exit status 1).
             subprocess.run([stylc, *styles, "--target", target, "--mode", mode, "--out-dir", str(out)],
                            check=target not in material_only, capture_output=target in material_only)
@@ -110,4 +121,8 @@ must_fail("an unknown varying", edited("glsl", "toon:forward", lambda m: m["pass
 must_fail("an unknown mode", edited("glsl", "toon", lambda m: m.update({"mode": "tiled"})))
 must_fail("an extend of 0", edited("glsl", "glow", lambda m: m.update({"extend": 0})))
 must_fail("an unknown distance pass", edited("glsl", "ink-outline", lambda m: m["passes"][0].update({"name": "contour_step1"})))
+must_fail("a shadow pass without its size", edited("glsl", "toon-shadow", lambda m: m["passes"][0].pop("size")))
+must_fail("a shadow pass at full resolution", edited("glsl", "toon-shadow", lambda m: m["passes"][0].update({"resolution": "full"})))
+must_fail("a shadow map of 16384 texels", edited("glsl", "toon-shadow", lambda m: m["passes"][0].update({"size": [16384, 16384]})))
+must_fail("a shadow matrix as a vec4", edited("glsl", "toon-shadow", lambda m: m["uniforms"]["members"][1].update({"type": "vec4"})))
 sys.exit(1 if failures else 0)
