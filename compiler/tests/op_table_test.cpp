@@ -32,7 +32,7 @@ TEST(OpTable, EveryParametrizationHasItsSnippetAndIsAcceptedByTheResolver) {
     ASSERT_TRUE(r.ok) << i->name << "\n" << r.diagnostics_text;
     EXPECT_EQ(r.module.nodes[r.module.layers[0].behavior].op, i->op);
   }
-  EXPECT_EQ(count, 8);
+  EXPECT_EQ(count, 9);
 }
 
 TEST(OpTable, TheParamsOperationsReadAreTheModulesUniforms) {
