@@ -222,6 +222,10 @@ void check_entry(const fs::path& entry, const Context& ctx, Row& row) {
 
 void write_corpus_entry(const fs::path& dir, const stylc::CompileResult& compiled, const StyleRenderer& renderer,
                         const FrameUniforms& frame, const std::string& rendered_on, double tolerance) {
+  // An entry replays the style pass on the G-buffer it stores; it has no place for a shadow map yet.
+  if (!compiled.requirements.shadows.empty())
+    throw Error("--write-corpus: style '" + compiled.module.name +
+                "' reads shadow(L), whose shadow map a corpus entry does not hold yet (docs/conformance.md)");
   EntryFolder folder(dir);
   // The compiled passes under their own names: the manifest names its shaders and atlas by them.
   stylc::OutputSet artifacts;

@@ -88,6 +88,16 @@ TEST(Corpus, EntriesWrittenOnLavapipeReplayThereAndATamperedOneFails) {
   EXPECT_EQ(run("--check-corpus " + (dir / "woven").string()).status, 0);
 }
 
+// A style reading shadow(L) is refused before anything is written: an entry holds no shadow map.
+TEST(Corpus, AShadowStyleIsRefusedAndWritesNothing) {
+  TempDir dir;
+  const Result r = run("styles/toon-shadow.yaml --mesh builtin:knot --size 32x32 --write-corpus " + (dir / "s").string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("style 'toon-shadow' reads shadow(L), whose shadow map a corpus entry does not hold yet"),
+            std::string::npos) << r.out;
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 0);
+}
+
 TEST(Corpus, AnEntryReadsOnlyItsOwnFolderAndIsWrittenOnce) {
   TempDir dir;
   ASSERT_EQ(run("styles/toon.yaml --mesh builtin:knot --size 32x32 --write-corpus " + (dir / "toon").string()).status, 0);
