@@ -14,7 +14,7 @@ for style in styles/*.yaml tests/golden/good/spec_example.yaml; do
   images+=("docs/images/$name.png")
 done
 # Opaque RGB: an empty cell of the grid is then dark, not transparent.
-oiiotool "${images[@]}" --mosaic 11x2 --ch R,G,B -o docs/images/styles.png
+oiiotool "${images[@]}" --mosaic 12x2 --ch R,G,B -o docs/images/styles.png
 rm -f "${images[@]}"
 echo "docs/images/styles.png"
 # The distance parametrizations (RR-9225 sec. 10.1) on a shared mesh: ink outlines of constant
@@ -30,3 +30,13 @@ done
 oiiotool "${distances[@]}" --mosaic 3x1 --ch R,G,B -o docs/images/distances.png
 rm -f "${distances[@]}"
 echo "docs/images/distances.png"
+# Cast shadows (shadow(L)): the paper's toon without and with them, the light from the right.
+shadows=()
+for name in toon toon-shadow; do
+  "$BUILD/bin/stylrun" "styles/$name.yaml" --mesh "$mesh" --size 320x320 --camera 30,15 --light key=100,20 \
+    --background '#26262e' -o "docs/images/shadow-$name.png"
+  shadows+=("docs/images/shadow-$name.png")
+done
+oiiotool "${shadows[@]}" --mosaic 2x1 --ch R,G,B -o docs/images/shadows.png
+rm -f "${shadows[@]}"
+echo "docs/images/shadows.png"
