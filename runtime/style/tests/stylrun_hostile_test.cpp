@@ -132,6 +132,36 @@ TEST(StylrunHostile, HandEditedExtendIsCheckedAndHalfDistancePassesRun) {
   EXPECT_NE(r.out.find("passed"), std::string::npos) << r.out;
 }
 
+// A shadow style's manifest: its shadow pass's size (a map of 64..8192 texels a side, checked
+// before anything is allocated), light, resolution, format and matrix member are checked; the
+// good one runs and validates.
+TEST(StylrunHostile, HandEditedShadowPassesAreChecked) {
+  TempDir dir;
+  ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/toon-shadow.yaml --target spirv -o " + (dir / "t.spv").string()).c_str()), 0);
+  const json good = read_json(dir / "t.json");
+  ASSERT_EQ(good["passes"][0]["role"], "shadow");
+  const char* size = "\"size\" must be [N, N] with N in 64..8192";
+  expect_refused(dir.path(), good,
+                 {{"a map of 2^20 texels a side", [](json& m) { m["passes"][0]["size"] = {1 << 20, 1 << 20}; }, size},
+                  {"a map of 32", [](json& m) { m["passes"][0]["size"] = {32, 32}; }, size},
+                  {"a map not square", [](json& m) { m["passes"][0]["size"] = {2048, 1024}; }, size},
+                  {"a light the manifest lacks", [](json& m) { m["passes"][0]["light"] = "rim"; },
+                   "light \"rim\" is not in the manifest's lights"},
+                  {"a shadow pass at full resolution", [](json& m) { m["passes"][0]["resolution"] = "full"; },
+                   "only a shadow pass, and every one, has resolution \"fixed\""},
+                  {"a fixed style pass", [](json& m) { m["passes"].back()["resolution"] = "fixed"; },
+                   "only a shadow pass, and every one, has resolution \"fixed\""},
+                  {"an RGBA shadow map", [](json& m) { m["passes"][0]["outputs"][0]["format"] = "rgba32f"; },
+                   "a shadow map's format is \"r32f\", not \"rgba32f\""},
+                  {"a full-screen shadow pass", [](json& m) { m["passes"][0]["kind"] = "fullscreen"; },
+                   "is not drawn as \"fullscreen\""},
+                  {"a shadow matrix of 16 bytes", [](json& m) { m["uniforms"]["members"][1]["size"] = 16; },
+                   "a shadow_matrix member is 64 bytes, not 16"}});
+  const Result r = run("--manifest " + (dir / "t.json").string() + " --mesh builtin:torus --size 48x48 --validate");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("passed"), std::string::npos) << r.out;
+}
+
 // A forward manifest (docs/forward.md): its mesh passes' raster state, varyings and G-buffer
 // producers are checked as the full-screen passes' bindings are.
 TEST(StylrunHostile, HandEditedForwardManifestsAreChecked) {
