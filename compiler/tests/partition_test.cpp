@@ -120,11 +120,14 @@ TEST(Partition, AHalfResolutionLicIsUpsampledByTheStylePass) {
   for (const auto& pass : m["passes"]) EXPECT_EQ(pass["resolution"], pass["role"] == "lic" ? "half" : "full") << pass["name"];
   const PassArtifact& style = r.passes.back();
   ASSERT_EQ(style.name, "style");
-  EXPECT_NE(style.glsl.find("stylc_lic_upsample(g_lic0, px, depth)"), std::string::npos);
-  EXPECT_NE(style.glsl.find("stylc_lic_upsample(g_lic1, px, depth)"), std::string::npos);
+  // The full height: rows pair from the top on every target (lib/half_rows.glsl).
+  EXPECT_NE(style.glsl.find("stylc_lic_upsample(g_lic0, px, depth, textureSize(g_normal, 0).y)"), std::string::npos);
+  EXPECT_NE(style.glsl.find("stylc_lic_upsample(g_lic1, px, depth, textureSize(g_normal, 0).y)"), std::string::npos);
   EXPECT_NE(style.glsl.find("uniform sampler2D g_depth;"), std::string::npos) << "the upsample compares depths";
   for (int i = 1; i <= 2; ++i) {
-    EXPECT_NE(r.passes[i].glsl.find("ivec2 px = 2 * ivec2(gl_FragCoord.xy);"), std::string::npos) << r.passes[i].name;
+    EXPECT_NE(r.passes[i].glsl.find("ivec2 px = stylc_half_sample(ivec2(gl_FragCoord.xy), textureSize(g_normal, 0).y);"),
+              std::string::npos)
+        << r.passes[i].name;
     EXPECT_NE(r.passes[i].glsl.find("texelFetch(stylc_lic_noise, px, 0).r, 0.0, 1.0);"), std::string::npos)
         << r.passes[i].name << ": the key in .g";
   }

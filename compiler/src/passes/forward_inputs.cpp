@@ -23,9 +23,9 @@ std::set<GBuffer> material_images(const ir::Module& m, const Requirements& style
 void check_forward(const ir::Module& m, const std::string& ruled_out_by, Diagnostics& diags) {
   for (const ir::Layer& l : m.layers) {
     if (analyze_nodes(m, {l.behavior}).needs & ir::kNeedShadow) {
-      auto& d = diags.error(l.span, "layer '" + l.name + "' reads shadow(L), a cast shadow from a shadow-map pass, which a "
-                                                         "forward material does not draw yet, so " + ruled_out_by +
-                                        " rules it out");
+      auto& d = diags.error(l.span, "layer '" + l.name + "' reads shadow(L), a cast shadow from a shadow-map pass that a "
+                                                         "forward material does not draw yet, which " + ruled_out_by +
+                                        " rules out");
       Diagnostics::note(d, l.span, "compile the style deferred (--mode deferred, the default) to draw it");
     }
     if (l.extend > 0) {
