@@ -11,18 +11,20 @@ layout(location = 0) out vec4 out_seed;
 ivec2 stylc_best = ivec2(-1), stylc_second = ivec2(-1);
 int stylc_best_d2 = 0x7fffffff, stylc_second_d2 = 0x7fffffff;
 
+// A seed already held is as far as the one it equals, so only the one nearer than the second and
+// not nearer than the first can be the first again.
 void stylc_offer(vec2 slot, ivec2 centre) {
   if (!(slot.x >= 1.0)) return;
   ivec2 s = ivec2(slot) - 1;
-  if (s == stylc_best || s == stylc_second) return;
   ivec2 e = 2 * s - centre;
   int d2 = e.x * e.x + e.y * e.y;
+  if (d2 >= stylc_second_d2) return;
   if (d2 < stylc_best_d2) {
     stylc_second = stylc_best;
     stylc_second_d2 = stylc_best_d2;
     stylc_best = s;
     stylc_best_d2 = d2;
-  } else if (d2 < stylc_second_d2) {
+  } else if (s != stylc_best) {
     stylc_second = s;
     stylc_second_d2 = d2;
   }

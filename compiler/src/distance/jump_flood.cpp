@@ -103,15 +103,17 @@ FloodImage contour_seeds(const DistanceGBuffer& g, int stride) {
 namespace {
 
 // The two nearest distinct seeds to a point, offered one at a time (first strictly nearer wins).
+// A seed already held is as far as the one it equals, so only one nearer than the second and not
+// nearer than the first can be the first again.
 struct TwoNearest {
   int32_t x = -1, y = -1, x2 = -1, y2 = -1;
   int64_t d = INT64_MAX, d2 = INT64_MAX;
   void offer(int32_t sx, int32_t sy, int64_t dist) {
-    if (sx < 0 || (sx == x && sy == y) || (sx == x2 && sy == y2)) return;
+    if (sx < 0 || dist >= d2) return;
     if (dist < d) {
       x2 = x, y2 = y, d2 = d;
       x = sx, y = sy, d = dist;
-    } else if (dist < d2) {
+    } else if (sx != x || sy != y) {
       x2 = sx, y2 = sy, d2 = dist;
     }
   }
