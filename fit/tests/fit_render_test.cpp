@@ -43,6 +43,12 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
+// `truth` painted from (30, 20) and (-50, 10) and fitted: stylfit's run, the style and the report.
+struct TwoViewFit {
+  Result run;
+  std::string style, report;
+};
+
 class FitRender : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -67,6 +73,15 @@ class FitRender : public ::testing::Test {
     return " --sample " + (dir / name / "view.json").string() + "=" + (dir / (name + ".png")).string();
   }
   Result fit(const std::string& args) const { return run(std::string(STYLFIT_BIN) + " --mesh " + kMesh.string() + args); }
+  TwoViewFit fit_two_views(const std::string& truth) {
+    std::ofstream(dir / "truth.yaml") << truth;
+    paint((dir / "truth.yaml").string(), "30,20", "a");
+    paint((dir / "truth.yaml").string(), "-50,10", "b");
+    const fs::path style = dir / "fit.yaml", report = dir / "fit.md";
+    TwoViewFit f{fit(sample("a") + sample("b") + " -o " + style.string() + " --report " + report.string()), "", ""};
+    if (f.run.status == 0) f.style = read(style), f.report = read(report);
+    return f;
+  }
   fs::path dir;
 };
 
@@ -167,34 +182,21 @@ layers:
 )";
 
 TEST_F(FitRender, HighlightsAreLayersNotFlags) {
-  {
-    std::ofstream(dir / "truth.yaml") << kHighlights;
-  }
-  paint((dir / "truth.yaml").string(), "30,20", "a");
-  paint((dir / "truth.yaml").string(), "-50,10", "b");
-  const fs::path style = dir / "fit.yaml", report = dir / "fit.md";
-  const Result r = fit(sample("a") + sample("b") + " -o " + style.string() + " --report " + report.string());
-  ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_EQ(r.out.find("no style reproduces"), std::string::npos) << r.out;
-  EXPECT_NE(read(report).find("No region"), std::string::npos) << read(report);
-  const std::string text = read(style);
-  EXPECT_NE(text.find("behavior: \"specular(key)\""), std::string::npos) << r.out;
-  EXPECT_NE(text.find("behavior: \"specular(kicker)\""), std::string::npos) << r.out;
+  const TwoViewFit f = fit_two_views(kHighlights);
+  ASSERT_EQ(f.run.status, 0) << f.run.out;
+  EXPECT_EQ(f.run.out.find("no style reproduces"), std::string::npos) << f.run.out;
+  EXPECT_NE(f.report.find("No region"), std::string::npos) << f.report;
+  EXPECT_NE(f.style.find("behavior: \"specular(key)\""), std::string::npos) << f.run.out;
+  EXPECT_NE(f.style.find("behavior: \"specular(kicker)\""), std::string::npos) << f.run.out;
 }
 
 TEST_F(FitRender, RimIsALayerNotAFlag) {
-  {
-    std::ofstream(dir / "truth.yaml") << kRim;
-  }
-  paint((dir / "truth.yaml").string(), "30,20", "a");
-  paint((dir / "truth.yaml").string(), "-50,10", "b");
-  const fs::path style = dir / "fit.yaml", report = dir / "fit.md";
-  const Result r = fit(sample("a") + sample("b") + " -o " + style.string() + " --report " + report.string());
-  ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_EQ(r.out.find("no style reproduces"), std::string::npos) << r.out;
-  EXPECT_NE(read(report).find("No region"), std::string::npos) << read(report);
-  EXPECT_NE(r.out.find("layer 1: diffuse(key) (base"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("layer 2: silhouette (normal"), std::string::npos) << r.out;
+  const TwoViewFit f = fit_two_views(kRim);
+  ASSERT_EQ(f.run.status, 0) << f.run.out;
+  EXPECT_EQ(f.run.out.find("no style reproduces"), std::string::npos) << f.run.out;
+  EXPECT_NE(f.report.find("No region"), std::string::npos) << f.report;
+  EXPECT_NE(f.run.out.find("layer 1: diffuse(key) (base"), std::string::npos) << f.run.out;
+  EXPECT_NE(f.run.out.find("layer 2: silhouette (normal"), std::string::npos) << f.run.out;
 }
 
 TEST_F(FitRender, BadInputsAreLocatedAndWriteNothing) {

@@ -14,8 +14,7 @@ std::string write_distance_glsl(const DistanceInput& in) {
   std::map<std::string, std::string> values{{"version", STYLC_VERSION},
                                             {"source", comment_text(in.source_name)},
                                             {"style", comment_text(in.module.name)},
-                                            {"declarations", sampler_declarations(in.pass.resources)},
-                                            {"stride", stride}};
+                                            {"declarations", sampler_declarations(in.pass.resources)}};
   const std::string& kind = in.pass.kind;
   if (kind == "contour" || kind == "centre") {
     const bool centre = kind == "centre";
