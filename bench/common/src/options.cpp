@@ -54,4 +54,13 @@ Options parse_options(int argc, char** argv, const std::string& usage) {
   }
 }
 
+int run_program(const char* program, int (*run)(int, char**), int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", program, e.what());
+    return 1;
+  }
+}
+
 }  // namespace bench

@@ -32,4 +32,7 @@ Options parse_command_line(int argc, char** argv);
 // Exits with status 2 and `usage` on a bad option; --help prints `usage` and exits 0.
 Options parse_options(int argc, char** argv, const std::string& usage);
 
+// A bench program's main: `run` with every exception reported as "PROGRAM: error: what", exit 1.
+int run_program(const char* program, int (*run)(int, char**), int argc, char** argv);
+
 }  // namespace bench
