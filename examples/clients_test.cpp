@@ -121,9 +121,10 @@ double within(const Client& client, const std::string& style) {
 }
 
 // Compiles `style` for the client, renders it with stylrun and with the client on the knot (and
-// suzanne where the shared meshes are), and compares: `flags` are stylc's and stylrun's knobs.
+// suzanne where the shared meshes are), and compares: `flags` are stylc's and stylrun's knobs,
+// `run_flags` stylrun's alone (its --light: the clients read the lights from its view).
 void compare_with_stylrun(const Client& client, const std::string& style, const std::string& mode, const std::string& flags,
-                          int width, int height) {
+                          int width, int height, const std::string& run_flags = "") {
   const fs::path dir = fs::temp_directory_path() /
                        (std::string(client.name) + "-" + style + "-" + mode + "-" + std::to_string(getpid()));
   fs::create_directories(dir);
@@ -141,7 +142,7 @@ void compare_with_stylrun(const Client& client, const std::string& style, const 
                                " -o " + (dir / ("style" + std::string(client.extension))).string());
   ASSERT_EQ(compiled.status, 0) << compiled.out;
   for (const std::string& mesh : meshes) {
-    const Process ref = run(std::string(STYLRUN_BINARY) + " " + source + mode_flag + " --mesh " + mesh + size +
+    const Process ref = run(std::string(STYLRUN_BINARY) + " " + source + mode_flag + run_flags + " --mesh " + mesh + size +
                             " --export-mesh " + (dir / "mesh.gltf").string() + " --export-view " +
                             (dir / "view.json").string() + " -o " + (dir / "stylrun.png").string());
     ASSERT_EQ(ref.status, 0) << ref.out;
@@ -213,6 +214,16 @@ INSTANTIATE_TEST_SUITE_P(DistancesThree, ClientTest,
                          testing::Combine(testing::Values(1), testing::Values("sculptural-light", "glow"),
                                           testing::Values("deferred")),
                          kName);
+// A shadow pass (a mesh pass from the light, into a map of its own size) and its matrix, which
+// each client computes from the manifest's rule with row 1 negated for rows that go up; the light
+// from the side (docs/images/shadows.png), where the knot and Suzanne cast large shadows. Measured
+// on the OpenGL client: with no map drawn, 94.6 % (knot) and 83.9 % (Suzanne) of the pixels match;
+// with the map's winding reversed (row 1 not negated) the knot's back faces cast the same shadows
+// (99.95 %) but Suzanne's open mesh does not (92.0 %). toon-shadow's own light, near the camera,
+// shows too few shadowed pixels for either to fail. Deferred only: forward mode refuses shadow(L).
+TEST(ClientShadows, ToonShadowLitFromTheSideMatchesStylrun) {
+  for (int client : {0, 1}) compare_with_stylrun(kClients[client], "toon-shadow", "deferred", "", kSize, kSize, " --light key=100,20");
+}
 INSTANTIATE_TEST_SUITE_P(Beyond, ClientTest,
                          testing::Combine(testing::Values(0), testing::Values("glow"), testing::Values("deferred")),
                          kName);

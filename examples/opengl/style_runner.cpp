@@ -1,6 +1,7 @@
 #include "style_runner.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -131,6 +132,23 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
+// The manifest's shadow_matrix (docs/manifest.md) for a light's unit world direction `l` and the
+// object's bounding sphere, as an OpenGL engine fills it: row 1 negated, since OpenGL's rows go up
+// (so the map keeps the faces' winding; the style pass reads the same matrix, so it finds the same
+// texels).
+glm::mat4 shadow_matrix(const glm::vec3& l, const glm::vec4& object) {
+  const glm::vec3 c(object), up = std::abs(l.y) > std::cos(glm::radians(0.1f)) ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  const glm::vec3 x = glm::normalize(glm::cross(up, l)), y = glm::cross(x, l);
+  const float r = 1.0f / object.w;
+  glm::mat4 m(0.0f);  // m[column][row]
+  const glm::vec4 rows[3] = {{x / r, -glm::dot(x, c) / r}, {-y / r, glm::dot(y, c) / r},
+                             {-l / (2 * r), glm::dot(l, c) / (2 * r) + 0.5f}};
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 4; ++col) m[col][row] = rows[row][col];
+  m[3][3] = 1.0f;
+  return m;
+}
+
 glm::mat4 row_major(const json& rows) {
   glm::mat4 m(1.0f);
   for (int r = 0; r < 4; ++r)
@@ -143,6 +161,8 @@ glm::mat4 row_major(const json& rows) {
 struct StyleRunner::Pass {
   std::string name;
   bool mesh = false, back_faces = false, half = false;
+  std::string light;      // a shadow pass's light: drawn from there into a map of its own size
+  int fixed_size[2] = {0, 0};
   GLuint program = 0, fbo = 0, depth = 0;
   int width = 0, height = 0;
   std::vector<std::pair<std::string, GLuint>> outputs;  // name, texture
@@ -169,6 +189,8 @@ View read_view(const fs::path& path) {
     for (const auto& [name, l] : j.at("lights").items()) {
       const json& d = l.at("view_direction");
       v.lights[name] = {d[0].get<float>(), d[1].get<float>(), d[2].get<float>(), l.at("intensity").get<float>()};
+      // Back to world space (the view matrix is a rotation and a translation) for shadow maps.
+      v.world_lights[name] = glm::normalize(glm::transpose(glm::mat3(v.view)) * glm::vec3(v.lights[name]));
     }
   return v;
 }
@@ -193,8 +215,8 @@ StyleRunner::StyleRunner(const fs::path& manifest_path, int width, int height) :
     atlas_ = texture(pixels->info.width, pixels->info.height, gl_format(a["texel_format"]), pixels->data.data());
   }
   auto make_outputs = [&](Pass& p, const std::vector<std::pair<std::string, std::string>>& outs) {
-    p.width = p.half ? (width_ + 1) / 2 : width_;
-    p.height = p.half ? (height_ + 1) / 2 : height_;
+    p.width = p.fixed_size[0] ? p.fixed_size[0] : p.half ? (width_ + 1) / 2 : width_;
+    p.height = p.fixed_size[1] ? p.fixed_size[1] : p.half ? (height_ + 1) / 2 : height_;
     glGenFramebuffers(1, &p.fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, p.fbo);
     std::vector<GLenum> draw;
@@ -243,6 +265,11 @@ StyleRunner::StyleRunner(const fs::path& manifest_path, int width, int height) :
     p.mesh = mp["kind"] == "mesh";
     p.half = mp.value("resolution", "full") == "half";
     p.back_faces = p.mesh && mp["raster"]["cull"] == "front";
+    if (mp["role"] == "shadow") {
+      p.light = mp["light"];
+      p.fixed_size[0] = mp["size"][0];
+      p.fixed_size[1] = mp["size"][1];
+    }
     const std::string source = read_text(dir / mp["shader"].get<std::string>());
     p.program = link(p.mesh ? kMeshVertex : kFullscreenVertex, source, "pass '" + p.name + "'");
     if (p.mesh) mesh_uniforms(p);
@@ -294,15 +321,18 @@ GLuint StyleRunner::texture_for(const std::string& resource) const {
 void StyleRunner::pack_uniforms(const View& view) {
   if (!ubo_) return;
   for (const json& m : manifest_["uniforms"]["members"]) {
-    float v[4] = {0, 0, 0, 0};
+    float v[16] = {0};
     const std::string semantic = m["semantic"];
     glm::vec4 value(0.0f);
-    if (semantic == "light") value = view.lights.at(m["light"].get<std::string>());
+    if (semantic == "shadow_matrix") {
+      const glm::mat4 s = shadow_matrix(view.world_lights.at(m["light"].get<std::string>()), view.object);
+      std::memcpy(v, &s[0][0], sizeof v);  // column-major, std140's mat4
+    } else if (semantic == "light") value = view.lights.at(m["light"].get<std::string>());
     else if (semantic == "view") value = view.view_uniform;
     else if (semantic == "object") value = view.object;
     else if (semantic == "viewport") value = {static_cast<float>(width_), static_cast<float>(height_), 0.0f, 0.0f};
     else value.x = m["default"].get<float>();
-    std::memcpy(v, &value, sizeof v);
+    if (semantic != "shadow_matrix") std::memcpy(v, &value, sizeof value);
     const size_t offset = m["offset"], size = m["size"];
     if (offset + size > uniform_bytes_.size() || size > sizeof v) throw std::runtime_error("a uniform member outside the block");
     std::memcpy(uniform_bytes_.data() + offset, v, size);
@@ -325,8 +355,11 @@ void StyleRunner::draw(const Pass& p, const GlMesh& mesh, const View& view) {
     glBindTexture(GL_TEXTURE_2D, texture_for(resource));
   }
   if (p.mesh) {
-    glUniformMatrix4fv(p.view_projection, 1, GL_FALSE, &(view.projection * view.view)[0][0]);
-    glUniformMatrix4fv(p.view, 1, GL_FALSE, &view.view[0][0]);
+    // A shadow pass draws the mesh from its light: the matrix of its uniform as the transform.
+    const glm::mat4 transform = p.light.empty() ? view.projection * view.view : shadow_matrix(view.world_lights.at(p.light), view.object);
+    const glm::mat4 eye = p.light.empty() ? view.view : glm::mat4(1.0f);
+    glUniformMatrix4fv(p.view_projection, 1, GL_FALSE, &transform[0][0]);
+    glUniformMatrix4fv(p.view, 1, GL_FALSE, &eye[0][0]);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(p.back_faces ? GL_GREATER : GL_LESS);
     glEnable(GL_CULL_FACE);

@@ -24,6 +24,7 @@ struct View {
   glm::vec4 view_uniform{0.0f};
   glm::vec4 object{0.0f, 0.0f, 0.0f, 1.0f};  // centre, 1 / radius
   std::map<std::string, glm::vec4> lights;  // view-space direction toward the light, intensity
+  std::map<std::string, glm::vec3> world_lights;  // the same directions in world (= model) space
 };
 
 View read_view(const std::filesystem::path& path);

@@ -8,7 +8,7 @@
 import * as THREE from "three";
 import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
 import { createLights, createUniforms, fullscreenMaterial, fullscreenTriangle, loadStyle, meshMaterial, meshVertexShader, setObject,
-         updateUniforms } from "./stylc.js";
+         shadowCamera, updateUniforms } from "./stylc.js";
 
 THREE.ColorManagement.enabled = false;  // the style's values are data: no colour conversion
 
@@ -83,12 +83,17 @@ async function run() {
   const camera = cameraFrom(view, width, height);
   const group = createUniforms(manifest);
   setObject(group, manifest, geometry);
-  updateUniforms(group, manifest, camera, createLights(manifest), width, height);
+  const lights = createLights(manifest);
+  // stylrun's lights (its --light overrides): view.json holds their view-space directions.
+  const toWorld = new THREE.Matrix3().setFromMatrix4(rowMajor(view.view_matrix)).transpose();
+  for (const [name, l] of Object.entries(view.lights || {}))
+    if (lights[name]) lights[name].position.copy(new THREE.Vector3(...l.view_direction).applyMatrix3(toWorld));
+  updateUniforms(group, manifest, camera, lights, width, height);
 
   const textures = { atlas: style.atlas };
   const triangle = fullscreenTriangle();
   // One draw of the mesh or the full-screen triangle into `into`, depth cleared to `depthClear`.
-  function draw(material, isMesh, into, depthClear = 1) {
+  function draw(material, isMesh, into, depthClear = 1, from = camera) {
     const scene = new THREE.Scene();
     const object = new THREE.Mesh(isMesh ? geometry : triangle, material);
     object.frustumCulled = false;
@@ -96,7 +101,7 @@ async function run() {
     renderer.setRenderTarget(into);
     renderer.state.buffers.depth.setClear(depthClear);
     renderer.clear();
-    renderer.render(scene, camera);
+    renderer.render(scene, from);
     renderer.state.buffers.depth.setClear(1);
   }
   function gbuffer(channels, back) {
@@ -118,9 +123,11 @@ async function run() {
   for (const p of manifest.passes) {
     const isMesh = p.kind === "mesh";
     const half = p.resolution === "half";
-    const t = target(half ? (width + 1) >> 1 : width, half ? (height + 1) >> 1 : height, p.outputs.map((o) => o.format));
+    // A shadow pass: the mesh from its light into a map of the manifest's size.
+    const [w, h] = p.role === "shadow" ? p.size : half ? [(width + 1) >> 1, (height + 1) >> 1] : [width, height];
+    const t = target(w, h, p.outputs.map((o) => o.format));
     const material = isMesh ? meshMaterial(style, p, textures, group) : fullscreenMaterial(style, p, textures, group);
-    draw(material, isMesh, t, isMesh ? p.raster.depth_clear : 1);
+    draw(material, isMesh, t, isMesh ? p.raster.depth_clear : 1, p.role === "shadow" ? shadowCamera(group, manifest, p, lights) : camera);
     p.outputs.forEach((o, i) => { textures[(p.role === "surface" ? "gbuffer:" : "pass:") + o.name] = t.textures[i]; });
     last = t;
   }

@@ -69,7 +69,8 @@ export function createUniforms(manifest) {
   const group = new THREE.UniformsGroup();
   group.setName(manifest.uniforms.block);
   for (const m of manifest.uniforms.members)
-    group.add(new THREE.Uniform(m.type === "float" ? m.default : new THREE.Vector4(...m.default)));
+    group.add(new THREE.Uniform(m.type === "float" ? m.default
+      : m.type === "mat4" ? new THREE.Matrix4().fromArray(m.default) : new THREE.Vector4(...m.default)));
   return group;
 }
 
@@ -87,7 +88,9 @@ export function setObject(group, manifest, geometry) {
   let radius = 0;
   for (let i = 0; i < p.count; ++i) radius = Math.max(radius, v.fromBufferAttribute(p, i).distanceTo(center));
   for (const [, u] of members(group, manifest, "object")) u.value.set(center.x, center.y, center.z, 1 / radius);
+  spheres.set(group, [center, radius]);  // shadow maps are fitted to it, with or without the uniform
 }
+const spheres = new WeakMap();
 
 // The style's lights as three.js DirectionalLights, by name: each at its world direction from its
 // target (three's lights shine from their position toward their target), with its intensity. An
@@ -110,13 +113,8 @@ export function createLights(manifest) {
 export function updateUniforms(group, manifest, camera, lights, width, height) {
   const toView = new THREE.Matrix3().setFromMatrix4(camera.matrixWorldInverse);
   for (const [m, u] of members(group, manifest, "light")) {
-    const light = lights[m.light];
-    if (!light) throw new Error(`no light named ${m.light}`);
-    light.updateMatrixWorld();
-    light.target.updateMatrixWorld();
-    const d = new THREE.Vector3().setFromMatrixPosition(light.matrixWorld)
-      .sub(new THREE.Vector3().setFromMatrixPosition(light.target.matrixWorld)).applyMatrix3(toView).normalize();
-    u.value.set(d.x, d.y, d.z, light.intensity);
+    const d = lightDirection(lights, m.light).applyMatrix3(toView).normalize();
+    u.value.set(d.x, d.y, d.z, lights[m.light].intensity);
   }
   for (const [, u] of members(group, manifest, "view")) {
     if (camera.isPerspectiveCamera) {
@@ -127,6 +125,43 @@ export function updateUniforms(group, manifest, camera, lights, width, height) {
     }
   }
   for (const [, u] of members(group, manifest, "viewport")) u.value.set(width, height, 0, 0);
+  for (const [m, u] of members(group, manifest, "shadow_matrix")) u.value.copy(shadowMatrix(lightDirection(lights, m.light), object(group)));
+}
+
+// A light's unit world direction toward it (three's lights shine from position to target).
+function lightDirection(lights, name) {
+  const light = lights[name];
+  if (!light) throw new Error(`no light named ${name}`);
+  light.updateMatrixWorld();
+  light.target.updateMatrixWorld();
+  return new THREE.Vector3().setFromMatrixPosition(light.matrixWorld)
+    .sub(new THREE.Vector3().setFromMatrixPosition(light.target.matrixWorld)).normalize();
+}
+
+// The object's bounding sphere as setObject() found it: [centre, radius].
+function object(group) {
+  if (!spheres.has(group)) throw new Error("a shadow map is fitted to the object: call setObject() first");
+  return spheres.get(group);
+}
+
+// The manifest's shadow_matrix (docs/manifest.md) for WebGL, whose rows go up: row 1 negated, so
+// the map keeps the faces' winding (the style pass reads the same matrix, so the same texels).
+export function shadowMatrix(l, [c, r]) {
+  const up = Math.abs(l.y) > Math.cos(THREE.MathUtils.degToRad(0.1)) ? new THREE.Vector3(0, 0, 1) : new THREE.Vector3(0, 1, 0);
+  const x = new THREE.Vector3().crossVectors(up, l).normalize(), y = new THREE.Vector3().crossVectors(x, l);
+  return new THREE.Matrix4().set(x.x / r, x.y / r, x.z / r, -x.dot(c) / r,
+                                 -y.x / r, -y.y / r, -y.z / r, y.dot(c) / r,
+                                 -l.x / (2 * r), -l.y / (2 * r), -l.z / (2 * r), l.dot(c) / (2 * r) + 0.5,
+                                 0, 0, 0, 1);
+}
+
+// The camera a shadow pass draws the mesh with (docs/manifest.md, "shadow passes"): the light's
+// shadow_matrix as its projection, no view transform. Call after updateUniforms().
+export function shadowCamera(group, manifest, pass, lights) {
+  const camera = new THREE.Camera();
+  camera.projectionMatrix.copy(shadowMatrix(lightDirection(lights, pass.light), object(group)));
+  camera.projectionMatrixInverse.copy(camera.projectionMatrix).invert();
+  return camera;
 }
 
 // The sampler uniforms of `pass`, by name (WebGL2 binds by name), from `textures` (resource ->
