@@ -11,6 +11,37 @@
 
 using namespace live_test;
 
+namespace {
+
+// "light.key=x,y,z" for the world direction at (azimuth, elevation) in degrees.
+std::string light_query(const std::string& name, float azimuth, float elevation) {
+  const float a = azimuth * 3.14159265f / 180, e = elevation * 3.14159265f / 180;
+  std::ostringstream q;
+  q << "light." << name << "=" << std::cos(e) * std::sin(a) << "," << std::sin(e) << "," << std::cos(e) * std::cos(a);
+  return q.str();
+}
+
+struct FrameDiff {
+  int differ = 0, covered = 0;
+};
+
+// A frame's RGBA8 bytes against a PNG stylrun wrote: bytes more than 1 apart, covered pixels.
+FrameDiff compare_frame(const std::string& bytes, const fs::path& png) {
+  std::string error;
+  auto img = stylc::image::read(png.string(), size_t{1} << 26, error);
+  EXPECT_TRUE(img) << error;
+  FrameDiff d;
+  if (!img || img->data.size() != bytes.size()) return {-1, 0};
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    const int a = static_cast<unsigned char>(bytes[i]), b = static_cast<int>(std::lround(img->data[i] * 255));
+    d.differ += std::abs(a - b) > 1;
+    if (i % 4 == 3) d.covered += a > 0;
+  }
+  return d;
+}
+
+}  // namespace
+
 TEST(LiveServer, AFrameIsStylrunsImageOfTheSameView) {
   TempDir dir;
   const fs::path style = dir.path / "toon.yaml";
@@ -33,27 +64,15 @@ TEST(LiveServer, AFrameIsStylrunsImageOfTheSameView) {
   EXPECT_NEAR(st["lights"][0]["azimuth"].get<double>(), 40, 1e-3);
   EXPECT_NEAR(st["lights"][0]["elevation"].get<double>(), 35, 1e-3);
   // Another view, and the light moved, against stylrun's image of the same.
-  const float az = 75, el = -10;
-  const float laz = 120 * 3.14159265f / 180, lel = 50 * 3.14159265f / 180;
   std::ostringstream q;
-  q << "az=" << az << "&el=" << el << "&light.key=" << std::cos(lel) * std::sin(laz) << "," << std::sin(lel) << ","
-    << std::cos(lel) * std::cos(laz);
+  q << "az=75&el=-10&" << light_query("key", 120, 50);
   const std::string bytes = frame(s, q.str());
   ASSERT_EQ(bytes.size(), 96u * 80u * 4u);
   const fs::path ref = dir.path / "ref.png";
   const std::string out = run(std::string(STYLRUN_BIN) + " " + style.string() + " --mesh builtin:knot --size 96x80 --camera 75,-10 --light key=120,50 -o " + ref.string());
-  std::string error;
-  auto img = stylc::image::read(ref.string(), size_t{1} << 26, error);
-  ASSERT_TRUE(img) << error << "\n" << out;
-  ASSERT_EQ(img->data.size(), bytes.size());
-  int differ = 0, covered = 0;
-  for (size_t i = 0; i < bytes.size(); ++i) {
-    const int a = static_cast<unsigned char>(bytes[i]), b = static_cast<int>(std::lround(img->data[i] * 255));
-    differ += std::abs(a - b) > 1;
-    if (i % 4 == 3) covered += a > 0;
-  }
-  EXPECT_EQ(differ, 0);
-  EXPECT_GT(covered, 96 * 80 / 10);
+  const FrameDiff d = compare_frame(bytes, ref);
+  EXPECT_EQ(d.differ, 0) << out;
+  EXPECT_GT(d.covered, 96 * 80 / 10);
   EXPECT_NE(frame(s), bytes) << "the camera and light the request names are used";
   // Deflated on request (the page's frames): the same bytes once inflated.
   auto z = c.Get("/frame?deflate=1&" + q.str());
@@ -65,6 +84,27 @@ TEST(LiveServer, AFrameIsStylrunsImageOfTheSameView) {
   ASSERT_EQ(uncompress(reinterpret_cast<Bytef*>(inflated.data()), &size, reinterpret_cast<const Bytef*>(z->body.data()), z->body.size()), Z_OK);
   EXPECT_EQ(size, bytes.size());
   EXPECT_EQ(inflated, bytes);
+}
+
+// Moving a light moves the cast shadows: the shadow pass is drawn again from the light the frame
+// names (the G-buffer is not, the camera has not moved), and each frame is stylrun's image with
+// that light.
+TEST(LiveServer, MovingALightMovesTheShadow) {
+  TempDir dir;
+  const fs::path style = dir.path / "toon-shadow.yaml";
+  fs::copy_file(fs::path(STYLC_SOURCE_DIR) / "styles" / "toon-shadow.yaml", style);
+  Server s({"--serve", style.string(), "--mesh", "builtin:knot", "--size", "128x96"});
+  ASSERT_EQ(s.url().rfind("http://127.0.0.1:", 0), 0u) << "first line: " << s.url();
+  std::vector<std::string> frames;
+  for (const float azimuth : {100.0f, -80.0f}) {
+    frames.push_back(frame(s, "az=30&el=20&" + light_query("key", azimuth, 20)));
+    const fs::path ref = dir.path / ("ref" + std::to_string(frames.size()) + ".png");
+    const std::string out = run(std::string(STYLRUN_BIN) + " " + style.string() + " --mesh builtin:knot --size 128x96 --light key=" +
+                                std::to_string(azimuth) + ",20 -o " + ref.string());
+    const FrameDiff d = compare_frame(frames.back(), ref);
+    EXPECT_EQ(d.differ, 0) << "light at azimuth " << azimuth << "\n" << out;
+    EXPECT_GT(d.covered, 128 * 96 / 10);
+  }
 }
 
 TEST(LiveServer, AnEditShowsAndABrokenFileShowsItsDiagnosticsOverTheLastGoodImage) {
