@@ -220,9 +220,11 @@ INSTANTIATE_TEST_SUITE_P(DistancesThree, ClientTest,
 // on the OpenGL client: with no map drawn, 94.6 % (knot) and 83.9 % (Suzanne) of the pixels match;
 // with the map's winding reversed (row 1 not negated) the knot's back faces cast the same shadows
 // (99.95 %) but Suzanne's open mesh does not (92.0 %). toon-shadow's own light, near the camera,
-// shows too few shadowed pixels for either to fail. Deferred only: forward mode refuses shadow(L).
+// shows too few shadowed pixels for either to fail. Forward, the material reads the map its shadow
+// prepass drew (three.js, 45 s a style, draws the same passes deferred).
 TEST(ClientShadows, ToonShadowLitFromTheSideMatchesStylrun) {
-  for (int client : {0, 1}) compare_with_stylrun(kClients[client], "toon-shadow", "deferred", "", kSize, kSize, " --light key=100,20");
+  for (const auto& [client, mode] : {std::pair{0, "deferred"}, std::pair{0, "forward"}, std::pair{1, "deferred"}})
+    compare_with_stylrun(kClients[client], "toon-shadow", mode, "", kSize, kSize, " --light key=100,20");
 }
 INSTANTIATE_TEST_SUITE_P(Beyond, ClientTest,
                          testing::Combine(testing::Values(0), testing::Values("glow"), testing::Values("deferred")),

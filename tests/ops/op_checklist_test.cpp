@@ -135,14 +135,6 @@ TEST(OpChecklist, EveryTargetAndModeEmitsEveryOp) {
       EXPECT_EQ(forward.diagnostics_text.find("internal error"), std::string::npos) << forward.diagnostics_text;
       continue;
     }
-    if (std::string_view(s->op) == "shadow") {
-      // docs/style-format.md, "Cast shadows": forward mode does not draw the shadow pass yet.
-      EXPECT_FALSE(forward.ok) << "op 'shadow' compiled in forward mode";
-      EXPECT_NE(forward.diagnostics_text.find("op-checklist.yaml:4:5: error: layer 'layer1' reads shadow(L)"), std::string::npos)
-          << forward.diagnostics_text;
-      EXPECT_EQ(forward.diagnostics_text.find("internal error"), std::string::npos) << forward.diagnostics_text;
-      continue;
-    }
     EXPECT_TRUE(forward.ok) << "op '" << s->op << "' in forward mode (compiler/src/emit/glsl_writer.cpp, "
                             << "compiler/src/passes/forward_inputs.cpp):\n"
                             << forward.diagnostics_text;

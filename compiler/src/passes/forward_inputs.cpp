@@ -22,12 +22,6 @@ std::set<GBuffer> material_images(const ir::Module& m, const Requirements& style
 
 void check_forward(const ir::Module& m, const std::string& ruled_out_by, Diagnostics& diags) {
   for (const ir::Layer& l : m.layers) {
-    if (analyze_nodes(m, {l.behavior}).needs & ir::kNeedShadow) {
-      auto& d = diags.error(l.span, "layer '" + l.name + "' reads shadow(L), a cast shadow from a shadow-map pass that a "
-                                                         "forward material does not draw yet, which " + ruled_out_by +
-                                        " rules out");
-      Diagnostics::note(d, l.span, "compile the style deferred (--mode deferred, the default) to draw it");
-    }
     if (l.extend > 0) {
       auto& d = diags.error(l.span, "layer '" + l.name + "' is drawn beyond the silhouette ('extend'), where a forward "
                                                          "material, drawn with the mesh, does not reach, which " +
@@ -49,6 +43,11 @@ void check_without_prepasses(const ir::Module& m, const std::string& ruled_out_b
                         "quality.curvature_estimator: derivatives approximates it from the normal's screen-space "
                         "derivatives, and mesh reads it from a per-vertex attribute, both without a prepass "
                         "(their error: docs/accuracy-vs-time.md)");
+    }
+    if (r.needs & ir::kNeedShadow) {
+      auto& d = diags.error(l.span, layer + " reads shadow(L), a cast shadow: as a forward material it needs a shadow-map "
+                                            "prepass drawn from the light" + which);
+      Diagnostics::note(d, l.span, "compile the style deferred (--mode deferred, the default), or forward with its prepasses, to draw it");
     }
     if (r.needs & ir::kNeedBackDepth)
       diags.error(l.span, layer + " reads thickness, the depth of the farthest back face: as a forward material it needs a "

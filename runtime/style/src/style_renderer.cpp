@@ -184,7 +184,7 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
     const MeshTransforms transforms{u.camera.projection * u.camera.view, u.camera.view};
     gbuffer_ms_ = 0.0;
     for (size_t p = 0; p < passes_.size(); ++p) {
-      if (!plan_.passes[p].mesh) continue;
+      if (!plan_.passes[p].mesh || plan_.passes[p].role == "shadow") continue;  // drawn from its light (above)
       passes_[p]->set_mesh(mesh, transforms);
       if (plan_.passes[p].role != "surface") continue;
       const auto ms = passes_[p]->run(scissor_);

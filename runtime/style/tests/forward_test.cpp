@@ -7,7 +7,11 @@
 // into a few 255ths on a few pixels: at most 25 of 4104 covered pixels and 4.8/255, measured.
 // Every style is held to 2/255 on 99.5 % of the covered pixels and 6/255 on all of them; and a
 // style that needs no prepass, against deferred passes over a float32 G-buffer, to 2/255 on
-// every covered pixel, which shows the float16 normal is the whole difference.
+// every covered pixel, which shows the float16 normal is the whole difference. A style reading
+// shadow(L) may have a pixel or two on a shadow's edge off by more: there the float16 normal moves
+// the slope-scaled bias enough to flip one tap of the filter, a ninth of the way through a toon
+// map's steps (toon-shadow: 1 pixel of 4227 on the knot, 65/255; none on Suzanne; measured), so
+// those are held to 0.1 % of the covered pixels beyond 6/255 instead.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -62,8 +66,6 @@ TEST_P(ForwardTest, MatchesDeferredOnCoveredPixels) {
   const stylc::CompileResult c = compile_file(GetParam());
   for (const stylc::ir::Layer& l : c.module.layers)
     if (l.extend > 0) GTEST_SKIP() << "layer '" << l.name << "' extends beyond the silhouette: deferred only";
-  // shadow(L) is deferred only for now (docs/style-format.md, "Cast shadows"): style.ShadowRefusals checks the error.
-  if (!c.requirements.shadows.empty()) GTEST_SKIP() << "reads shadow(L): deferred only";
   std::vector<std::string> meshes = {"builtin:knot"};
   if (std::filesystem::exists(mesh_dir()))
     meshes.push_back((mesh_dir() / "suzanne.gltf").string());
@@ -89,7 +91,10 @@ TEST_P(ForwardTest, MatchesDeferredOnCoveredPixels) {
     EXPECT_GT(d.covered, 128u * 128u / 20) << mesh;
     EXPECT_EQ(d.coverage_differs, 0u) << "both modes rasterize the same triangles";
     EXPECT_LE(d.above, d.covered / 200) << mesh << ": more than 0.5 % of the covered pixels off by more than 2/255";
-    EXPECT_LE(d.worst, 6.0 / 255.0) << mesh << ": worst at (" << d.worst_x << ", " << d.worst_y << ")";
+    if (c.requirements.shadows.empty())
+      EXPECT_LE(d.worst, 6.0 / 255.0) << mesh << ": worst at (" << d.worst_x << ", " << d.worst_y << ")";
+    else
+      EXPECT_LE(compare(deferred.color, forward.color, 6.0 / 255.0).above, d.covered / 1000) << mesh << ": beyond 6/255";
   }
 }
 

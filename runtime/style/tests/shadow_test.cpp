@@ -158,22 +158,34 @@ TEST_F(ShadowHardCases, AThinWallCastsItsShadowWithoutLeaking) {
 }
 
 // Forward mode and --target godot refuse a layer reading shadow(L), located and naming it.
-TEST(ShadowRefusals, ForwardAndGodotNameTheLayer) {
+// A forward material reads the map its shadow prepass draws; a material with no prepasses
+// (--target godot, --no-prepass) cannot, and says which layer and which flag.
+TEST(ShadowRefusals, MaterialsWithoutPrepassesNameTheLayer) {
   TempDir dir;
   const std::filesystem::path style = dir / "s.yaml";
   std::ofstream(style) << "stylc: 1\nlights: { key: { direction: [0, 0, 1] } }\nlayers:\n  - name: cast\n    behavior: shadow(key)\n";
-  for (const std::string& flags : {std::string("--mode forward"), std::string("--target godot")}) {
+  for (const std::string& flags : {std::string("--mode forward"), std::string("--no-prepass"), std::string("--target godot")}) {
     const stylc::CompileResult c = [&] {
       stylc::CompileOptions o;
       o.style_path = style.string();
       o.output_path = (dir / "out.glsl").string();
-      if (flags == "--mode forward") o.mode = stylc::ShadingMode::Forward;
-      else o.target = "godot", o.mode = stylc::ShadingMode::Forward;
+      o.mode = stylc::ShadingMode::Forward;
+      if (flags == "--no-prepass") o.prepasses = false;
+      if (flags == "--target godot") o.target = "godot";
       return stylc::compile(o);
     }();
+    if (flags == "--mode forward") {
+      EXPECT_TRUE(c.ok) << c.diagnostics_text;
+      ASSERT_EQ(c.passes.size(), 2u);
+      EXPECT_EQ(c.passes[0].kind, "shadow");
+      EXPECT_EQ(c.passes[1].kind, "material");
+      continue;
+    }
     EXPECT_FALSE(c.ok) << flags;
-    EXPECT_NE(c.diagnostics_text.find(":4:5: error: layer 'cast' reads shadow(L)"), std::string::npos) << flags << "\n"
-                                                                                                         << c.diagnostics_text;
+    EXPECT_NE(c.diagnostics_text.find(":4:5: error: layer 'cast' reads shadow(L), a cast shadow: as a forward material it "
+                                      "needs a shadow-map prepass drawn from the light, which " + flags + " rules out"),
+              std::string::npos)
+        << flags << "\n" << c.diagnostics_text;
   }
 }
 
