@@ -7,8 +7,8 @@ import json
 import os
 
 KNOWN_GBUFFER = {"normal", "depth", "position", "tangent", "back_depth", "mean_curvature"}
-KNOWN_SEMANTICS = {"light", "view", "object", "viewport", "param"}
-KNOWN_RESOLUTIONS = {"full", "half"}
+KNOWN_SEMANTICS = {"light", "view", "object", "viewport", "param", "shadow_matrix"}
+KNOWN_RESOLUTIONS = {"full", "half", "fixed"}  # fixed: a shadow map's own `size`
 # A manifest or shader larger than this is not one stylc wrote for a style.
 MAX_FILE_BYTES = 16 << 20
 
@@ -35,9 +35,10 @@ def load(path):
             raise Refusal("G-buffer channel '%s' is not one the add-on draws" % channel)
     shaders = {}
     for p in m["passes"]:
-        if p.get("kind") != "fullscreen":
+        # A deferred style's passes are full-screen but its shadow maps, drawn from a light.
+        if p.get("kind") != ("mesh" if p.get("role") == "shadow" else "fullscreen"):
             raise Refusal(
-                "pass '%s' is of kind '%s': a deferred style's passes are full-screen"
+                "pass '%s' is of kind '%s': a deferred style's passes are full-screen (a shadow map, a mesh)"
                 % (p["name"], p.get("kind"))
             )
         if p.get("resolution", "full") not in KNOWN_RESOLUTIONS:

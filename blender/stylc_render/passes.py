@@ -1,11 +1,15 @@
 """A compiled style's passes drawn with Blender's `gpu` module, as examples/opengl/style_runner.cpp
 draws them: the G-buffer the manifest asks for (front faces, then the farthest back faces), the
 atlas, the uniform block packed at the manifest's offsets, then every pass in order into
-offscreen textures, each sampler bound by name to the image its binding's `resource` names.
+offscreen textures (a shadow pass: the object drawn from its light), each sampler bound by name
+to the image its binding's `resource` names.
 """
 import array
+import math
 
 import gpu
+from mathutils import Matrix, Vector
+
 from .lights import STYLE_FROM_BLENDER
 from .manifest import Refusal
 
@@ -84,9 +88,30 @@ def _output_format(fmt):
     return {"rgba16f": "RGBA16F", "r32f": "R32F"}.get(fmt, "RGBA32F")
 
 
+def shadow_matrix(toward, sphere):
+    """The manifest's `shadow_matrix` (docs/manifest.md) for the unit style-space direction toward
+    the light and the object's sphere (centre, 1 / radius), row 1 negated as OpenGL's rows go up
+    (the map keeps the faces' winding; the style pass reads the same matrix, so the same texels)."""
+    l = Vector(toward).normalized()
+    c, r = Vector(sphere[:3]), 1.0 / sphere[3]
+    up = Vector((0, 0, 1)) if abs(l.y) > math.cos(math.radians(0.1)) else Vector((0, 1, 0))
+    x = up.cross(l).normalized()
+    y = x.cross(l)
+    return Matrix(
+        (
+            (*(x / r), -x.dot(c) / r),
+            (*(-y / r), y.dot(c) / r),
+            (*(-l / (2 * r)), l.dot(c) / (2 * r) + 0.5),
+            (0, 0, 0, 1),
+        )
+    )
+
+
 class _Pass:
     def __init__(self, name):
         self.name = name
+        self.light = None  # a shadow pass's light, drawn from there into a map of its own size
+        self.depth = None  # its depth texture
         self.mesh = False
         self.back_faces = False
         self.half = False
@@ -138,8 +163,13 @@ class StyleRunner:
         for mp in m["passes"]:
             p = _Pass(mp["name"])
             p.half = mp.get("resolution", "full") == "half"
-            p.shader = _shader(_FULLSCREEN_VERTEX, compiled.shaders[mp["name"]], "pass '%s'" % p.name)
-            if self.fullscreen is None:
+            if mp.get("role") == "shadow":
+                p.mesh, p.light = True, mp["light"]
+                p.size = tuple(mp["size"])
+                p.shader = _shader(self._mesh_vertex([]), compiled.shaders[mp["name"]], "pass '%s'" % p.name)
+            else:
+                p.shader = _shader(_FULLSCREEN_VERTEX, compiled.shaders[mp["name"]], "pass '%s'" % p.name)
+            if self.fullscreen is None and not p.mesh:
                 self.fullscreen = self._batch(p.shader, 3, {"in_corner": (corners, 2)})
             for b in m["bindings"]:
                 if b["pass"] != mp["name"]:
@@ -149,7 +179,10 @@ class StyleRunner:
                 else:
                     p.samplers.append((b["name"], b["resource"]))
             outs = [("pass:" + o["name"], _output_format(o["format"])) for o in mp["outputs"]]
-            self._make_outputs(p, outs, None)
+            # Kept on the pass: a framebuffer does not keep its attachments alive, and a freed
+            # depth texture leaves the map with whichever face was drawn last.
+            p.depth = gpu.types.GPUTexture(p.size, format="DEPTH_COMPONENT32F") if p.light else None
+            self._make_outputs(p, outs, p.depth)
             self.passes.append(p)
         self.color = self.passes[-1].outputs[0][1]
 
@@ -166,7 +199,10 @@ class StyleRunner:
         }
 
     def _make_outputs(self, p, outs, depth):
-        w, h = ((self.width + 1) // 2, (self.height + 1) // 2) if p.half else (self.width, self.height)
+        if p.light:
+            w, h = p.size
+        else:
+            w, h = ((self.width + 1) // 2, (self.height + 1) // 2) if p.half else (self.width, self.height)
         p.size = (w, h)
         for name, fmt in outs:
             p.outputs.append((name, gpu.types.GPUTexture((w, h), format=fmt)))
@@ -200,13 +236,16 @@ class StyleRunner:
                     return t
         raise Refusal("no pass writes '%s'" % resource)
 
-    def _pack(self, lights, view_uniform, sphere):
+    def _pack(self, lights, view_uniform, sphere, shadows):
         if not self.block:
             return None
         f = self.uniform_floats
         for member in self.manifest["uniforms"]["members"]:
             semantic = member["semantic"]
-            if semantic == "light":
+            if semantic == "shadow_matrix":  # column-major, as std140 holds a mat4
+                s = shadows[member["light"]]
+                value = [s[row][col] for col in range(4) for row in range(4)]
+            elif semantic == "light":
                 d, intensity = lights[member["light"]]
                 value = (d[0], d[1], d[2], intensity)
             elif semantic == "view":
@@ -218,7 +257,7 @@ class StyleRunner:
             else:
                 value = (float(member["default"]),)
             offset, size = member["offset"], member["size"]
-            if offset % 4 or size % 4 or offset + size > len(f) * 4 or size > 16:
+            if offset % 4 or size % 4 or offset + size > len(f) * 4 or size > 4 * len(value):
                 raise Refusal("uniform '%s' lies outside the block" % member["name"])
             for k in range(size // 4):
                 f[offset // 4 + k] = value[k]
@@ -226,10 +265,18 @@ class StyleRunner:
 
     def render(self, batches, model, view, projection, lights, view_uniform, sphere):
         """Draws one object's style; its colour is self.color, its depth self.depth."""
-        ubo = self._pack(lights, view_uniform, sphere)
         model_view = view @ model
         normal_matrix = model_view.to_3x3().inverted_safe().transposed().to_4x4()
         style_from_local = STYLE_FROM_BLENDER.to_4x4()
+        # Each light's shadow map is fitted to this object alone, in its style space: the
+        # view-space direction back through the model-view's linear part.
+        local_from_view = model_view.to_3x3().inverted_safe()
+        shadows = {
+            p.light: shadow_matrix(STYLE_FROM_BLENDER @ (local_from_view @ lights[p.light][0]), sphere)
+            for p in self.passes
+            if p.light
+        }
+        ubo = self._pack(lights, view_uniform, sphere, shadows)
         for p in self.passes:
             with p.framebuffer.bind():
                 if p.mesh:
@@ -247,7 +294,11 @@ class StyleRunner:
                     p.shader.uniform_block(self.block, ubo)
                 for name, resource in p.samplers:
                     p.shader.uniform_sampler(name, self._texture(resource))
-                if p.mesh:
+                if p.light:  # from the light: its matrix over the style-space position
+                    _set(p.shader, "stylgl_view_projection", shadows[p.light] @ style_from_local)
+                    _set(p.shader, "stylgl_style_from_local", style_from_local)
+                    batches[id(p)].draw(p.shader)
+                elif p.mesh:
                     _set(p.shader, "stylgl_view_projection", projection @ model_view)
                     _set(p.shader, "stylgl_model_view", model_view)
                     _set(p.shader, "stylgl_normal_matrix", normal_matrix)

@@ -1,5 +1,5 @@
 """Scene features against a reference: a sun lamp named like the style's light (stylrun
---light), two styled objects composited by depth and an unstyled one listed, the views operator,
+--light), the shadow it casts (toon-shadow's shadow map drawn from the lamp), two styled objects composited by depth and an unstyled one listed, the views operator,
 half-resolution passes against stylrun, and the colour-management warning.
 
 blender -b --factory-startup --python scene_features.py -- SOURCE_DIR STYLC STYLRUN MESH OUT_DIR
@@ -23,21 +23,48 @@ def variant(name, base, extra):
     return scene.variant(source, out, name, base, extra)
 
 
+
+def sun_lamp(name, azimuth, elevation):
+    """A sun lamp toward style-space (azimuth, elevation) in degrees, as stylrun's --light."""
+    az, el = math.radians(azimuth), math.radians(elevation)
+    toward_style = Vector((math.cos(el) * math.sin(az), math.sin(el), math.cos(el) * math.cos(az)))
+    toward = addon.lights.BLENDER_FROM_STYLE @ toward_style
+    sun = bpy.data.objects.new(name, bpy.data.lights.new(name, "SUN"))
+    sun.rotation_euler = toward.to_track_quat("Z", "Y").to_euler()
+    bpy.context.scene.collection.objects.link(sun)
+
+
 # A sun lamp named after the style's light replaces it: stylrun with --light key=AZ,EL.
 folder = os.path.join(out, "sun")
 os.makedirs(folder, exist_ok=True)
 reference = scene.read_png(scene.stylrun(stylrun, toon, mesh, folder, ["--light", "key=-60,10"]))
 obj = setup(toon, folder)
-az, el = math.radians(-60), math.radians(10)
-toward_style = Vector((math.cos(el) * math.sin(az), math.sin(el), math.cos(el) * math.cos(az)))
-toward = addon.lights.BLENDER_FROM_STYLE @ toward_style
-sun = bpy.data.objects.new("key", bpy.data.lights.new("key", "SUN"))
-sun.rotation_euler = toward.to_track_quat("Z", "Y").to_euler()
-bpy.context.scene.collection.objects.link(sun)
+sun_lamp("key", -60, 10)
 checks.expect(
     scene.matches("sun lamp 'key'", reference, scene.render(os.path.join(folder, "blender.png"))),
     "a sun lamp named 'key' lights the style as stylrun's --light key=-60,10",
 )
+
+# Its cast shadows: toon-shadow's shadow map drawn from the lamp, from the side, where Suzanne's
+# brows and ears shadow her face (as docs/images/shadows.png).
+folder = os.path.join(out, "shadow")
+os.makedirs(folder, exist_ok=True)
+toon_shadow = os.path.join(source, "styles", "toon-shadow.yaml")
+reference = scene.read_png(scene.stylrun(stylrun, toon_shadow, mesh, folder, ["--light", "key=100,20"]))
+unshadowed = scene.read_png(scene.stylrun(stylrun, toon, mesh, os.path.join(out, "sun"), ["--light", "key=100,20"]))
+obj = setup(toon_shadow, folder)
+sun_lamp("key", 100, 20)
+image = scene.render(os.path.join(folder, "blender.png"))
+status = addon.frame.OBJECT_STATUS.get(obj.name, "absent from the frame")
+checks.expect(status is None, "toon-shadow is drawn (%s)" % status)
+checks.expect(
+    scene.matches("toon-shadow, sun lamp 'key'", reference, image),
+    "the lamp's cast shadows are stylrun's (--light key=100,20)",
+)
+checks.expect(
+    not scene.matches("toon without shadows", unshadowed, image), "and there are shadows to see"
+)
+folder = os.path.join(out, "sun")
 
 # Two styled objects and one without a style: the nearer object's style wins where they overlap.
 gooch = os.path.join(source, "styles", "gooch.yaml")
