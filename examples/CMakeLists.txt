@@ -13,7 +13,7 @@ endif()
 add_subdirectory(opengl)
 
 add_executable(stylc_client_tests clients_test.cpp)
-target_link_libraries(stylc_client_tests PRIVATE stylc_compiler GTest::gtest_main)
+target_link_libraries(stylc_client_tests PRIVATE stylc_compiler GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(stylc_client_tests PRIVATE
   STYLGL_BINARY="$<TARGET_FILE:stylgl>" STYLRUN_BINARY="$<TARGET_FILE:stylrun>"
   STYLC_BINARY="$<TARGET_FILE:stylc>" STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

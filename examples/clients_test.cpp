@@ -16,6 +16,10 @@
 #include <tuple>
 #include <unistd.h>
 
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
 #include "stylc/image_io.h"
 
 namespace {
@@ -185,6 +189,43 @@ TEST(ClientHalfResolution, OpenGLLicAtHalfResolutionMatchesStylrunAtEvenAndOddSi
   const std::string half = " --quality lic_field=half --quality lic_resolution=half";
   for (const auto& [w, h] : {std::pair{512, 384}, std::pair{509, 383}}) compare_with_stylrun(kClients[0], "woven", "deferred", half, w, h);
   compare_with_stylrun(kClients[0], "woven", "forward", half, 512, 384);
+}
+
+// A scene (docs/scenes.md): stylrun draws examples/scenes/three-objects.yaml (a toon-shadow
+// Suzanne and a steel box casting shadows on a clay floor), the OpenGL client draws the same
+// exported mesh with each style's own manifest and view, the scene's shadow sphere, and takes each
+// pixel from the style of the nearest object (examples/opengl/scene_runner.h).
+TEST(ClientScenes, OpenGLDrawsTheExampleSceneAsStylrun) {
+  const fs::path suzanne = fs::path(STYLC_SOURCE_DIR) / ".." / "shared" / "meshes" / "suzanne.gltf";
+  if (!fs::exists(suzanne)) GTEST_SKIP() << "the example scene places " << suzanne << ", which is not beside the checkout";
+  const fs::path dir = fs::temp_directory_path() / ("opengl-scene-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string size = " --size " + std::to_string(kSize) + "x" + std::to_string(kSize * 3 / 4);
+  const Process ref = run(std::string(STYLRUN_BINARY) + " --scene " + STYLC_SOURCE_DIR + "/examples/scenes/three-objects.yaml" +
+                          size + " --debug-views " + (dir / "views").string() + " --export-mesh " + (dir / "mesh.gltf").string() +
+                          " -o " + (dir / "stylrun.png").string());
+  ASSERT_EQ(ref.status, 0) << ref.out;
+  std::ifstream scene_file(dir / "views" / "scene.json");
+  const nlohmann::json scene = nlohmann::json::parse(scene_file);
+  ASSERT_EQ(scene.at("styles").size(), 3u);
+  std::string manifests;
+  for (const nlohmann::json& style : scene.at("styles")) {
+    const std::string out = (dir / ("style" + std::to_string(style.at("index").get<int>()) + ".frag")).string();
+    const Process compiled = run(std::string(STYLC_BINARY) + " " + style.at("file").get<std::string>() + " --target glsl330 -o " + out);
+    ASSERT_EQ(compiled.status, 0) << compiled.out;
+    manifests += " --manifest " + (dir / ("style" + std::to_string(style.at("index").get<int>()) + ".json")).string();
+  }
+  const Process rendered = run(std::string(STYLGL_BINARY) + " --scene " + (dir / "views" / "scene.json").string() + manifests +
+                               " --mesh " + (dir / "mesh.gltf").string() + size + " -o " + (dir / "client.png").string());
+  ASSERT_EQ(rendered.status, 0) << rendered.out;
+  const Comparison c = compare(read_png(dir / "stylrun.png"), read_png(dir / "client.png"), 2.0 / 255.0 + 1e-9);
+  const double fraction = c.both ? static_cast<double>(c.within) / static_cast<double>(c.both) : 0.0;
+  std::cout << "opengl: three-objects scene: " << c.both << " pixels covered in both, " << 100.0 * fraction << " % within 2/255, "
+            << c.one << " covered in one only; worst " << c.worst_pixels << "\n";
+  EXPECT_GT(c.both, static_cast<size_t>(kSize * kSize / 20));
+  EXPECT_GE(fraction, 0.99) << "worst " << c.worst_pixels;
+  EXPECT_LE(c.one, c.both / 50);
+  fs::remove_all(dir);
 }
 
 const auto kName = [](const auto& info) {

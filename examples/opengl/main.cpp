@@ -4,9 +4,12 @@
 // be compared pixel for pixel (examples/opengl/opengl_client_test.cpp).
 //
 //   stylgl --manifest STYLE.json --mesh MESH.gltf --view VIEW.json --size WxH -o OUT.png
+//   stylgl --scene DIR/scene.json --manifest STYLE0.json --manifest STYLE1.json ... --mesh MESH.gltf ...
 //
 // MESH.gltf and VIEW.json: `stylrun STYLE.yaml --mesh M --export-mesh MESH.gltf --export-view
-// VIEW.json`. Exit status 0, 1 on any error (printed), 2 on a usage error.
+// VIEW.json`; a scene's DIR: `stylrun --scene S --debug-views DIR --export-mesh MESH.gltf`, one
+// manifest per style of its scene.json, in order (scene_runner.h). Exit status 0, 1 on any
+// error (printed), 2 on a usage error.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -16,20 +19,23 @@
 
 #include "egl_context.h"
 #include "gltf_mesh.h"
+#include "scene_runner.h"
 #include "stylc/image_io.h"
 #include "style_runner.h"
 
 namespace {
 
 struct Args {
-  std::string manifest, mesh, view, output;
+  std::vector<std::string> manifests;
+  std::string scene, mesh, view, output;
   int width = 512, height = 512;
 };
 
 bool parse(int argc, char** argv, Args& a) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--manifest") a.manifest = v;
+    if (k == "--manifest") a.manifests.push_back(v);
+    else if (k == "--scene") a.scene = v;
     else if (k == "--mesh") a.mesh = v;
     else if (k == "--view") a.view = v;
     else if (k == "-o") a.output = v;
@@ -41,7 +47,9 @@ bool parse(int argc, char** argv, Args& a) {
       return false;
     }
   }
-  return argc % 2 == 1 && !a.manifest.empty() && !a.mesh.empty() && !a.view.empty() && !a.output.empty();
+  const bool one = a.scene.empty() && a.manifests.size() == 1 && !a.view.empty();
+  const bool scene = !a.scene.empty() && !a.manifests.empty() && a.view.empty();
+  return argc % 2 == 1 && (one || scene) && !a.mesh.empty() && !a.output.empty();
 }
 
 }  // namespace
@@ -49,15 +57,19 @@ bool parse(int argc, char** argv, Args& a) {
 int main(int argc, char** argv) {
   Args a;
   if (!parse(argc, argv, a)) {
-    std::cerr << "usage: stylgl --manifest STYLE.json --mesh MESH.gltf --view VIEW.json [--size WxH] -o OUT.png\n";
+    std::cerr << "usage: stylgl --manifest STYLE.json --mesh MESH.gltf --view VIEW.json [--size WxH] -o OUT.png\n"
+                 "       stylgl --scene SCENE.json --manifest STYLE0.json [--manifest STYLE1.json ...] --mesh MESH.gltf "
+                 "[--size WxH] -o OUT.png\n";
     return 2;
   }
   try {
     stylgl::EglContext context;
     stylgl::GlMesh mesh = stylgl::load_mesh(a.mesh);
     std::vector<float> rgba;
-    {
-      stylgl::StyleRunner runner(a.manifest, a.width, a.height);
+    if (!a.scene.empty()) {
+      rgba = stylgl::render_scene(a.scene, a.manifests, mesh, a.width, a.height);
+    } else {
+      stylgl::StyleRunner runner(a.manifests[0], a.width, a.height);
       rgba = runner.render(mesh, stylgl::read_view(a.view));
     }
     stylgl::destroy(mesh);

@@ -185,6 +185,7 @@ View read_view(const fs::path& path) {
   v.view_uniform = {u[0].get<float>(), u[1].get<float>(), u[2].get<float>(), u[3].get<float>()};
   const json& c = j.at("object").at("center");
   v.object = {c[0].get<float>(), c[1].get<float>(), c[2].get<float>(), 1.0f / j.at("object").at("radius").get<float>()};
+  v.shadow_sphere = v.object;
   if (j.contains("lights"))
     for (const auto& [name, l] : j.at("lights").items()) {
       const json& d = l.at("view_direction");
@@ -325,7 +326,7 @@ void StyleRunner::pack_uniforms(const View& view) {
     const std::string semantic = m["semantic"];
     glm::vec4 value(0.0f);
     if (semantic == "shadow_matrix") {
-      const glm::mat4 s = shadow_matrix(view.world_lights.at(m["light"].get<std::string>()), view.object);
+      const glm::mat4 s = shadow_matrix(view.world_lights.at(m["light"].get<std::string>()), view.shadow_sphere);
       std::memcpy(v, &s[0][0], sizeof v);  // column-major, std140's mat4
     } else if (semantic == "light") value = view.lights.at(m["light"].get<std::string>());
     else if (semantic == "view") value = view.view_uniform;
@@ -356,7 +357,7 @@ void StyleRunner::draw(const Pass& p, const GlMesh& mesh, const View& view) {
   }
   if (p.mesh) {
     // A shadow pass draws the mesh from its light: the matrix of its uniform as the transform.
-    const glm::mat4 transform = p.light.empty() ? view.projection * view.view : shadow_matrix(view.world_lights.at(p.light), view.object);
+    const glm::mat4 transform = p.light.empty() ? view.projection * view.view : shadow_matrix(view.world_lights.at(p.light), view.shadow_sphere);
     const glm::mat4 eye = p.light.empty() ? view.view : glm::mat4(1.0f);
     glUniformMatrix4fv(p.view_projection, 1, GL_FALSE, &transform[0][0]);
     glUniformMatrix4fv(p.view, 1, GL_FALSE, &eye[0][0]);

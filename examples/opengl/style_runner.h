@@ -23,6 +23,7 @@ struct View {
   glm::mat4 projection{1.0f};  // already turned into OpenGL's conventions (see read_view)
   glm::vec4 view_uniform{0.0f};
   glm::vec4 object{0.0f, 0.0f, 0.0f, 1.0f};  // centre, 1 / radius
+  glm::vec4 shadow_sphere{0.0f, 0.0f, 0.0f, 1.0f};  // what shadow maps cover: `object`, a scene's sphere in a scene
   std::map<std::string, glm::vec4> lights;  // view-space direction toward the light, intensity
   std::map<std::string, glm::vec3> world_lights;  // the same directions in world (= model) space
 };
