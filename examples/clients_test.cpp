@@ -192,13 +192,13 @@ TEST(ClientHalfResolution, OpenGLLicAtHalfResolutionMatchesStylrunAtEvenAndOddSi
 }
 
 // A scene (docs/scenes.md): stylrun draws examples/scenes/three-objects.yaml (a toon-shadow
-// Suzanne and a steel box casting shadows on a clay floor), the OpenGL client draws the same
-// exported mesh with each style's own manifest and view, the scene's shadow sphere, and takes each
-// pixel from the style of the nearest object (examples/opengl/scene_runner.h).
-TEST(ClientScenes, OpenGLDrawsTheExampleSceneAsStylrun) {
+// Suzanne and a steel box casting shadows on a clay floor); each client draws the same exported
+// mesh with each style's own manifest and view and the scene's shadow sphere, and takes each pixel
+// from the style of the nearest object (examples/opengl/scene_runner.h, three/page/main.js).
+TEST(ClientScenes, TheExampleSceneMatchesStylrun) {
   const fs::path suzanne = fs::path(STYLC_SOURCE_DIR) / ".." / "shared" / "meshes" / "suzanne.gltf";
   if (!fs::exists(suzanne)) GTEST_SKIP() << "the example scene places " << suzanne << ", which is not beside the checkout";
-  const fs::path dir = fs::temp_directory_path() / ("opengl-scene-" + std::to_string(getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("client-scene-" + std::to_string(getpid()));
   fs::create_directories(dir);
   const std::string size = " --size " + std::to_string(kSize) + "x" + std::to_string(kSize * 3 / 4);
   const Process ref = run(std::string(STYLRUN_BINARY) + " --scene " + STYLC_SOURCE_DIR + "/examples/scenes/three-objects.yaml" +
@@ -208,23 +208,26 @@ TEST(ClientScenes, OpenGLDrawsTheExampleSceneAsStylrun) {
   std::ifstream scene_file(dir / "views" / "scene.json");
   const nlohmann::json scene = nlohmann::json::parse(scene_file);
   ASSERT_EQ(scene.at("styles").size(), 3u);
-  std::string manifests;
-  for (const nlohmann::json& style : scene.at("styles")) {
-    const std::string out = (dir / ("style" + std::to_string(style.at("index").get<int>()) + ".frag")).string();
-    const Process compiled = run(std::string(STYLC_BINARY) + " " + style.at("file").get<std::string>() + " --target glsl330 -o " + out);
-    ASSERT_EQ(compiled.status, 0) << compiled.out;
-    manifests += " --manifest " + (dir / ("style" + std::to_string(style.at("index").get<int>()) + ".json")).string();
+  for (const Client* client : {&kClients[0], &kClients[1]}) {
+    std::string manifests;
+    for (const nlohmann::json& style : scene.at("styles")) {
+      const std::string stem = (dir / (std::string(client->name) + std::to_string(style.at("index").get<int>()))).string();
+      const Process compiled = run(std::string(STYLC_BINARY) + " " + style.at("file").get<std::string>() + " --target " +
+                                   client->target + " -o " + stem + client->extension);
+      ASSERT_EQ(compiled.status, 0) << compiled.out;
+      manifests += " --manifest " + stem + ".json";
+    }
+    const Process rendered = run(client->command + " --scene " + (dir / "views" / "scene.json").string() + manifests + " --mesh " +
+                                 (dir / "mesh.gltf").string() + size + " -o " + (dir / "client.png").string());
+    ASSERT_EQ(rendered.status, 0) << rendered.out;
+    const Comparison c = compare(read_png(dir / "stylrun.png"), read_png(dir / "client.png"), 2.0 / 255.0 + 1e-9);
+    const double fraction = c.both ? static_cast<double>(c.within) / static_cast<double>(c.both) : 0.0;
+    std::cout << client->name << ": three-objects scene: " << c.both << " pixels covered in both, " << 100.0 * fraction
+              << " % within 2/255, " << c.one << " covered in one only; worst " << c.worst_pixels << "\n";
+    EXPECT_GT(c.both, static_cast<size_t>(kSize * kSize / 20)) << client->name;
+    EXPECT_GE(fraction, 0.99) << client->name << ": worst " << c.worst_pixels;
+    EXPECT_LE(c.one, c.both / 50) << client->name;
   }
-  const Process rendered = run(std::string(STYLGL_BINARY) + " --scene " + (dir / "views" / "scene.json").string() + manifests +
-                               " --mesh " + (dir / "mesh.gltf").string() + size + " -o " + (dir / "client.png").string());
-  ASSERT_EQ(rendered.status, 0) << rendered.out;
-  const Comparison c = compare(read_png(dir / "stylrun.png"), read_png(dir / "client.png"), 2.0 / 255.0 + 1e-9);
-  const double fraction = c.both ? static_cast<double>(c.within) / static_cast<double>(c.both) : 0.0;
-  std::cout << "opengl: three-objects scene: " << c.both << " pixels covered in both, " << 100.0 * fraction << " % within 2/255, "
-            << c.one << " covered in one only; worst " << c.worst_pixels << "\n";
-  EXPECT_GT(c.both, static_cast<size_t>(kSize * kSize / 20));
-  EXPECT_GE(fraction, 0.99) << "worst " << c.worst_pixels;
-  EXPECT_LE(c.one, c.both / 50);
   fs::remove_all(dir);
 }
 

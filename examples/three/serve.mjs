@@ -1,6 +1,7 @@
 // The page's file server (render.mjs): 127.0.0.1 only, a port the system picks, and exactly these
 // files: the page's own, three's module folder (library code), the manifest with the shaders and
-// atlas it names, the mesh and the view. Paths are compared after realpath, so a symlink cannot
+// atlas it names (a scene's: each style's under /style/N/), the mesh and the view (a scene's: its
+// scene.json and each style's view as /views/N.json). Paths are compared after realpath, so a symlink cannot
 // lead out; a request naming another Host is refused (DNS rebinding); anything else is 404, and a
 // malformed request never ends the process. serve_test.mjs checks each refusal.
 import { createServer } from "node:http";
@@ -10,12 +11,24 @@ import path from "node:path";
 const types = { ".html": "text/html", ".js": "text/javascript", ".json": "application/json", ".png": "image/png",
                 ".gltf": "model/gltf+json" };
 
-export async function serve({ manifest, mesh, view, page, three }) {
+// A manifest and the shaders and atlas it names, under `prefix`.
+async function nameStyle(named, prefix, manifest) {
   const manifestDir = path.dirname(manifest);
   const m = JSON.parse(await readFile(manifest, "utf8"));
-  const named = new Map([["/mesh.gltf", mesh], ["/view.json", view], [`/style/${path.basename(manifest)}`, manifest]]);
-  for (const p of m.passes) named.set(`/style/${p.shader}`, path.resolve(manifestDir, p.shader));
-  if (m.atlas) named.set(`/style/${m.atlas.file}`, path.resolve(manifestDir, m.atlas.file));
+  named.set(`${prefix}${path.basename(manifest)}`, manifest);
+  for (const p of m.passes) named.set(`${prefix}${p.shader}`, path.resolve(manifestDir, p.shader));
+  if (m.atlas) named.set(`${prefix}${m.atlas.file}`, path.resolve(manifestDir, m.atlas.file));
+}
+
+// `manifest` for one style; `scene` ({ json, manifests, views }) for a scene's.
+export async function serve({ manifest, mesh, view, page, three, scene }) {
+  const named = new Map([["/mesh.gltf", mesh], ["/view.json", view]]);
+  if (manifest) await nameStyle(named, "/style/", manifest);
+  if (scene) {
+    named.set("/scene.json", scene.json);
+    for (const [i, m] of scene.manifests.entries()) await nameStyle(named, `/style/${i}/`, m);
+    for (const [i, v] of scene.views.entries()) named.set(`/views/${i}.json`, v);
+  }
   const roots = { "/page/": await realpath(page), "/three/": await realpath(three) };
 
   async function resolve(url) {

@@ -55,3 +55,33 @@ test("serves what the manifest names and refuses the rest", async () => {
     await rm(dir, { recursive: true, force: true });
   }
 });
+
+test("a scene's files: its scene.json, each style under /style/N/ and each view as /views/N.json, nothing else", async () => {
+  const dir = await mkdtemp(path.join(os.tmpdir(), "stylc-serve-scene-"));
+  try {
+    for (const i of [0, 1]) {
+      await mkdir(path.join(dir, `s${i}`));
+      await writeFile(path.join(dir, `s${i}`, "s.json"), JSON.stringify({ passes: [{ shader: "s.es.frag" }], atlas: null }));
+      await writeFile(path.join(dir, `s${i}`, "s.es.frag"), "void main() {}");
+      await writeFile(path.join(dir, `s${i}`, "view.json"), "{}");
+    }
+    await writeFile(path.join(dir, "s0", "secret.txt"), "not for the page");
+    for (const f of ["scene.json", "mesh.gltf", "view.json"]) await writeFile(path.join(dir, f), "{}");
+    const { server, origin } = await serve({
+      mesh: path.join(dir, "mesh.gltf"), view: path.join(dir, "view.json"),
+      page: path.join(here, "page"), three: path.join(here, "node_modules", "three"),
+      scene: { json: path.join(dir, "scene.json"), manifests: [0, 1].map((i) => path.join(dir, `s${i}`, "s.json")),
+               views: [0, 1].map((i) => path.join(dir, `s${i}`, "view.json")) },
+    });
+    try {
+      for (const ok of ["/scene.json", "/view.json", "/style/0/s.json", "/style/1/s.es.frag", "/views/0.json", "/views/1.json"])
+        assert.equal(await get(origin, ok), 200, ok);
+      for (const refused of ["/style/0/secret.txt", "/views/2.json", "/style/2/s.json", "/style/s.json", "/views/0.json.bak"])
+        assert.equal(await get(origin, refused), 404, refused);
+    } finally {
+      server.close();
+    }
+  } finally {
+    await rm(dir, { recursive: true, force: true });
+  }
+});

@@ -8,7 +8,7 @@
 import * as THREE from "three";
 import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
 import { createLights, createUniforms, fullscreenMaterial, fullscreenTriangle, loadStyle, meshMaterial, meshVertexShader, setObject,
-         shadowCamera, updateUniforms } from "./stylc.js";
+         setSpheres, shadowCamera, updateUniforms } from "./stylc.js";
 
 THREE.ColorManagement.enabled = false;  // the style's values are data: no colour conversion
 
@@ -63,11 +63,13 @@ function target(width, height, formats) {
   return t;
 }
 
+function sphereOf(view) {
+  return [new THREE.Vector3(...view.object.center), view.object.radius];
+}
+
 async function run() {
   const q = new URLSearchParams(location.search);
   const width = Number(q.get("width")), height = Number(q.get("height"));
-  const style = await loadStyle(q.get("manifest"));
-  const manifest = style.manifest;
   const view = await (await fetch(q.get("view"))).json();
   const gltf = await new GLTFLoader().loadAsync(q.get("mesh"));
   let geometry = null;
@@ -79,10 +81,63 @@ async function run() {
   renderer.setSize(width, height, false);
   renderer.setClearColor(0x000000, 0);
   renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
+  if (!q.get("scene")) return drawStyle(renderer, await loadStyle(q.get("manifest")), view, geometry, width, height);
+  return drawScene(renderer, q, view, geometry, width, height);
+}
 
+// A scene (docs/scenes.md) as an application draws a frame of several materials: each style's
+// passes over the whole mesh in its own view (its objects' sphere as `object`, the scene's for
+// its shadow maps), then each pixel from the style of the object nearest there: an object pass
+// draws each object's triangle range (scene.json) with its number.
+async function drawScene(renderer, q, frame, geometry, width, height) {
+  const scene = await (await fetch(q.get("scene"))).json();
+  const urls = q.get("manifests").split(",");
+  const images = [];
+  for (const [i, s] of scene.styles.entries()) {
+    if (!s.drawn) { images.push(null); continue; }
+    const view = await (await fetch(`/views/${i}.json`)).json();
+    images.push(await drawStyle(renderer, await loadStyle(urls[i]), view, geometry, width, height, sphereOf(frame)));
+  }
+  const camera = cameraFrom(frame, width, height);
+  const ids = target(width, height, ["r32f"]);
+  const objects = new THREE.Scene();
+  for (const o of scene.objects) {
+    const part = new THREE.BufferGeometry();
+    part.setIndex(geometry.index);
+    part.setAttribute("position", geometry.attributes.position);
+    part.setDrawRange(o.first_triangle * 3, o.triangles * 3);
+    const material = new THREE.ShaderMaterial({
+      glslVersion: THREE.GLSL3, uniforms: { number: { value: o.number } },
+      vertexShader: "void main() { gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }",
+      fragmentShader: "uniform float number;\nlayout(location = 0) out vec4 out_number;\nvoid main() { out_number = vec4(number); }",
+    });
+    const mesh = new THREE.Mesh(part, material);
+    mesh.frustumCulled = false;
+    objects.add(mesh);
+  }
+  renderer.setRenderTarget(ids);
+  renderer.clear();
+  renderer.render(objects, camera);
+  const numbers = new Float32Array(width * height * 4);
+  renderer.readRenderTargetPixels(ids, 0, 0, width, height, numbers);
+  const styleOf = new Map(scene.objects.map((o) => [o.number, o.style]));
+  const out = new Array(width * height * 4).fill(0);
+  for (let i = 0; i < width * height; ++i) {
+    let s = styleOf.get(Math.round(numbers[i * 4]));
+    // The background: the first style drawing beyond its silhouette there (`extend`).
+    if (s === undefined) s = images.findIndex((image) => image && image[i * 4 + 3] > 0);
+    if (s >= 0 && images[s]) for (let c = 0; c < 4; ++c) out[i * 4 + c] = images[s][i * 4 + c];
+  }
+  return out;  // row 0 at the bottom, as WebGL stores it
+}
+
+// One style drawn over `geometry` from `view`: its pixels, row 0 at the bottom.
+async function drawStyle(renderer, style, view, geometry, width, height, shadowSphere = null) {
+  const manifest = style.manifest;
   const camera = cameraFrom(view, width, height);
   const group = createUniforms(manifest);
-  setObject(group, manifest, geometry);
+  if (shadowSphere) setSpheres(group, manifest, sphereOf(view), shadowSphere);
+  else setObject(group, manifest, geometry);
   const lights = createLights(manifest);
   // stylrun's lights (its --light overrides): view.json holds their view-space directions.
   const toWorld = new THREE.Matrix3().setFromMatrix4(rowMajor(view.view_matrix)).transpose();

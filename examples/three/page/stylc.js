@@ -87,8 +87,15 @@ export function setObject(group, manifest, geometry) {
   const p = geometry.attributes.position, v = new THREE.Vector3();
   let radius = 0;
   for (let i = 0; i < p.count; ++i) radius = Math.max(radius, v.fromBufferAttribute(p, i).distanceTo(center));
-  for (const [, u] of members(group, manifest, "object")) u.value.set(center.x, center.y, center.z, 1 / radius);
-  spheres.set(group, [center, radius]);  // shadow maps are fitted to it, with or without the uniform
+  setSpheres(group, manifest, [center, radius]);
+}
+
+// The spheres as [centre, radius]: `object`'s (noise in object space), and the one shadow maps
+// cover (the object's own, or a scene's when one frame holds several objects: docs/scenes.md).
+export function setSpheres(group, manifest, object, shadow = object) {
+  const [c, r] = object;
+  for (const [, u] of members(group, manifest, "object")) u.value.set(c.x, c.y, c.z, 1 / r);
+  spheres.set(group, shadow);  // with or without the uniform
 }
 const spheres = new WeakMap();
 
