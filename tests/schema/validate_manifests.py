@@ -39,7 +39,7 @@ def extends(path):
 
 
 def shadows(path):
-    """A layer reading shadow(L): deferred only for now (docs/style-format.md, "Cast shadows")."""
+    """A layer reading shadow(L): a prepass draws its map (docs/style-format.md, "Cast shadows")."""
     return any("shadow(" in str(layer.get("behavior", "")) for layer in yaml.safe_load(open(path)).get("layers", []))
 
 
@@ -55,16 +55,17 @@ with tempfile.TemporaryDirectory() as tmp:
         if r.returncode != 1 or f"{style}:" not in r.stderr or "beyond the silhouette ('extend')" not in r.stderr:
             failures += 1
             print(f"{style} in forward mode: want exit 1 and a located 'extend' error, got {r.returncode}:\n{r.stderr}")
+    # A forward material without prepasses cannot read a shadow map: refused, located, naming the flag.
     for style in shadowing:
-        r = subprocess.run([stylc, style, "--mode", "forward", "--out-dir", tmp], capture_output=True, text=True)
-        if r.returncode != 1 or f"{style}:" not in r.stderr or "reads shadow(L)" not in r.stderr:
+        r = subprocess.run([stylc, style, "--mode", "forward", "--no-prepass", "--out-dir", tmp], capture_output=True, text=True)
+        if r.returncode != 1 or f"{style}:" not in r.stderr or "reads shadow(L)" not in r.stderr or "--no-prepass" not in r.stderr:
             failures += 1
-            print(f"{style} in forward mode: want exit 1 and a located shadow(L) error, got {r.returncode}:\n{r.stderr}")
+            print(f"{style} forward with --no-prepass: want exit 1 and a located shadow(L) error, got {r.returncode}:\n{r.stderr}")
     for target in targets:
         for mode in ("forward",) if target in material_only else ("deferred", "forward"):
             out = pathlib.Path(tmp) / target / mode
             out.mkdir(parents=True)
-            styles = [p for p in all_styles if mode == "deferred" or (p not in extending and p not in shadowing)]
+            styles = [p for p in all_styles if mode == "deferred" or p not in extending]
             # A style the target refuses writes nothing; the others are written (exit status 1).
             subprocess.run([stylc, *styles, "--target", target, "--mode", mode, "--out-dir", str(out)],
                            check=target not in material_only, capture_output=target in material_only)
@@ -79,6 +80,9 @@ assert len(manifests) >= 6 * 2 * 10, "too few manifests: the loop checked nothin
 assert manifests[("hlsl", "edge-light:forward")]["passes"][0]["varyings"][0]["semantic"] == "TEXCOORD0"
 assert sum(1 for (t, _) in manifests if t == "godot") >= 10, "too few Godot manifests"
 assert manifests[("godot", "toon:forward")]["passes"][0]["varyings"][0]["godot"] == "NORMAL"
+# A forward material that reads shadow(L) draws its map first, a mesh pass from the light.
+assert [(p["role"], p["kind"]) for p in manifests[("glsl330", "toon-shadow:forward")]["passes"]] == [
+    ("shadow", "mesh"), ("material", "mesh")], manifests[("glsl330", "toon-shadow:forward")]["passes"]
 
 
 def edited(target, style, edit):
