@@ -102,6 +102,7 @@ add_library(stylc_runtime
   src/graphics_pipeline.cpp
   src/image_io.cpp
   src/mesh.cpp
+  src/scene.cpp
   src/mesh_builtin.cpp
   src/mesh_gltf.cpp
   src/gltf/gltf_accessors.cpp

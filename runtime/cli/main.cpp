@@ -13,6 +13,8 @@
 #include "images.h"
 #include "options.h"
 #include "stylrun/live_server.h"
+#include "run_helpers.h"
+#include "scene_run.h"
 #include "staged_files.h"
 #include "stylc/compiler.h"
 #include "stylrun/error.h"
@@ -25,16 +27,9 @@
 namespace fs = std::filesystem;
 using namespace stylrun;
 
-namespace {
+namespace stylrun::cli {
 
-using cli::StagedFiles;
-
-struct Failure : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-stylc::CompileResult compile_style(const std::string& path, const std::vector<std::string>& quality = {},
-                                   bool forward = false) {
+stylc::CompileResult compile_style(const std::string& path, const std::vector<std::string>& quality, bool forward) {
   stylc::CompileOptions o;
   o.style_path = path;
   o.quality.settings = quality;
@@ -55,7 +50,7 @@ void write_image(const fs::path& path, const FloatImage& img) {
 }
 
 // OUT.png -> OUT_0003.png
-fs::path numbered(const fs::path& out, int i, const char* suffix = nullptr) {
+fs::path numbered(const fs::path& out, int i, const char* suffix) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "_%04d", i);
   return out.parent_path() / (out.stem().string() + (suffix ? suffix : buf) + out.extension().string());
@@ -73,10 +68,8 @@ std::string node_name(const stylc::CompileResult& c, const stylc::ir::Node& n) {
   return s;
 }
 
-void write_view_json(const fs::path& path, const FrameUniforms& frame, StagedFiles& staged);
-
 void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc::CompileResult* compiled,
-                       const FrameUniforms& frame, StagedFiles& staged) {
+                       const FrameUniforms& frame, StagedFiles& staged, bool with_gbuffer) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw Failure("cannot make the folder " + dir.string() + ": " + ec.message());
@@ -84,7 +77,7 @@ void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc
   const auto write_png = [&](const fs::path& path, const FloatImage& img) { stylrun::write_png(staged.stage(path), img); };
   const GBuffer& g = renderer.gbuffer();
   const FloatImage normal = g.read_back(GBufferChannel::normal);
-  for (GBufferChannel ch : g.channels().list()) {
+  for (GBufferChannel ch : with_gbuffer ? g.channels().list() : std::vector<GBufferChannel>{}) {
     const FloatImage img = g.read_back(ch);
     const std::string name = std::string("gbuffer_") + channel_name(ch);
     write_exr(dir / (name + ".exr"), img);
@@ -93,7 +86,7 @@ void write_debug_views(const fs::path& dir, StyleRenderer& renderer, const stylc
                                             : ch == GBufferChannel::position ? cli::signed_rgb(img)
                                                                              : cli::normalized_grey(img, 0, &normal));
   }
-  if (g.channels().contains(GBufferChannel::depth)) {
+  if (with_gbuffer && g.channels().contains(GBufferChannel::depth)) {
     const FloatImage depth = g.read_back(GBufferChannel::depth);
     FloatImage p(depth.width, depth.height, 4, 0.0f);
     for (uint32_t y = 0; y < depth.height; ++y)
@@ -143,6 +136,29 @@ void write_view_json(const fs::path& path, const FrameUniforms& frame, StagedFil
   out << view_json_text(frame);
   if (!out.flush()) throw Failure("cannot write " + path.string());
 }
+
+ViewSettings turntable_view(const Options& o, int i) {
+  ViewSettings view = o.view;
+  const float turn = 360.0f * static_cast<float>(i) / static_cast<float>(o.frames);
+  if (o.orbit == cli::Options::Orbit::Camera) view.orbit.azimuth_deg += turn;
+  else view.light_orbit_deg += turn;
+  return view;
+}
+
+std::optional<ContactSheet> turntable_sheet(const Options& o) {
+  // Cells of at most 256 pixels, the sheet at most 2048 a side (1024 frames: 64-pixel cells).
+  const auto columns = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(o.frames))));
+  const uint32_t cell = std::clamp<uint32_t>(2048 / columns, 16, 256);
+  std::optional<ContactSheet> sheet;
+  if (o.frames > 1 && !o.output.empty()) sheet.emplace(static_cast<size_t>(o.frames), o.width, o.height, 4, cell);
+  return sheet;
+}
+
+}  // namespace stylrun::cli
+
+namespace {
+
+using namespace cli;
 
 // The style a manifest was compiled from: "file" is relative to the manifest's folder, like its
 // shaders; "source" (the path as stylc was given it) is only a fallback for manifests written
@@ -263,16 +279,9 @@ int run(const cli::Options& o) {
 
   bool all_valid = true;
   // Frames are written as they are rendered and drawn into the sheet; none is kept.
-  // Cells of at most 256 pixels, the sheet at most 2048 a side (1024 frames: 64-pixel cells).
-  const auto columns = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(o.frames))));
-  const uint32_t kSheetCell = std::clamp<uint32_t>(2048 / columns, 16, 256);
-  std::optional<cli::ContactSheet> sheet;
-  if (o.frames > 1 && !o.output.empty()) sheet.emplace(static_cast<size_t>(o.frames), o.width, o.height, 4, kSheetCell);
+  std::optional<cli::ContactSheet> sheet = turntable_sheet(o);
   for (int i = 0; i < o.frames; ++i) {
-    ViewSettings view = o.view;
-    const float turn = 360.0f * static_cast<float>(i) / static_cast<float>(o.frames);
-    if (o.orbit == cli::Options::Orbit::Camera) view.orbit.azimuth_deg += turn;
-    else view.light_orbit_deg += turn;
+    const ViewSettings view = turntable_view(o, i);
     const FrameUniforms frame = renderer.render(gpu_mesh, bounds, view);
     if (o.validate) {
       ValidationReport report = validate(renderer, *compiled, frame, o.tolerance);
@@ -280,7 +289,7 @@ int run(const cli::Options& o) {
       all_valid = all_valid && report.passed();
     }
     if (!o.debug_views.empty() && i == 0)
-      write_debug_views(o.debug_views, renderer, compiled ? &*compiled : nullptr, frame, staged);
+      write_debug_views(o.debug_views, renderer, compiled ? &*compiled : nullptr, frame, staged, true);
     if (!o.export_view.empty() && i == 0) write_view_json(o.export_view, frame, staged);
     if (!o.write_corpus.empty() && i == 0)
       cli::write_corpus_entry(o.write_corpus, *compiled, renderer, frame, ctx.driver_description(), o.tolerance);
@@ -343,7 +352,7 @@ int main(int argc, char** argv) {
       Context ctx(copts);
       return cli::check_corpus(options.check_corpus, ctx, std::cout) ? 0 : 1;
     }
-    return run(options);
+    return options.scene.empty() ? run(options) : cli::run_scene(options);
   } catch (const std::exception& e) {
     std::cerr << "stylrun: error: " << e.what() << "\n";
     return 1;

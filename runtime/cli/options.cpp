@@ -13,6 +13,8 @@ namespace stylrun::cli {
 
 const char* const kHelp = R"(usage: stylrun STYLE.yaml [options] -o OUT.png
        stylrun --manifest OUT.json [options] -o OUT.png
+       stylrun --scene SCENE.yaml [options] -o OUT.png
+       stylrun --scene FILE.gltf --bind MATERIAL=STYLE... [--default-style STYLE] [options]
        stylrun --check-corpus DIR [--device NAME]
        stylrun --serve STYLE.yaml [--mesh M] [--port P] [--size WxH]
 
@@ -20,6 +22,12 @@ Renders a mesh with a compiled style on Vulkan (Mesa lavapipe by default), headl
 
 options:
   --mesh M                 builtin:sphere|torus|knot|plane, or a .gltf/.glb/.obj file
+  --scene SCENE.yaml|FILE.gltf
+                           several objects, each drawn with the style its material is bound
+                           to, in one deferred frame with shadows between objects
+                           (docs/scenes.md)
+  --bind MATERIAL=STYLE    with a glTF --scene: the style of a glTF material (repeatable)
+  --default-style STYLE    with a glTF --scene: the style of every material not bound
   --normals flat|smooth    for a mesh file without normals (default: glTF flat, as the
                            spec asks; OBJ smooth)
   --quality KEY=VALUE      override one quality knob of STYLE.yaml, as stylc --quality does
@@ -90,6 +98,32 @@ glm::vec3 direction(float az_deg, float el_deg) {
   return {std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)};
 }
 
+bool given(int argc, char** argv, const std::string& name) {
+  for (int i = 1; i < argc; ++i)
+    if (argv[i] == name || std::string(argv[i]).rfind(name + "=", 0) == 0) return true;
+  return false;
+}
+
+// A scene names its styles itself, draws deferred, and writes no corpus entry yet (docs/scenes.md).
+void check_scene_options(const Options& o, int argc, char** argv) {
+  if (!o.style.empty() || !o.manifest.empty() || given(argc, argv, "--mesh"))
+    throw UsageError("--scene names its own meshes and styles: not with a STYLE.yaml, --manifest or --mesh");
+  if (o.forward || !o.write_corpus.empty())
+    throw UsageError("--scene draws deferred, one frame of several styles: not with --mode forward or --write-corpus");
+  std::string ext = std::filesystem::path(o.scene).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool gltf = ext == ".gltf" || ext == ".glb";
+  if (!gltf && ext != ".yaml" && ext != ".yml") throw UsageError("--scene takes a scene file (.yaml) or a glTF file (.gltf, .glb), got '" + o.scene + "'");
+  if (!gltf && (!o.bindings.empty() || !o.default_style.empty()))
+    throw UsageError("--bind and --default-style go with a glTF --scene: a scene file binds its materials under materials: and default:");
+  if (gltf && o.bindings.empty() && o.default_style.empty())
+    throw UsageError("--scene " + o.scene + ": give --bind MATERIAL=STYLE or --default-style STYLE");
+  for (const std::string& b : o.bindings) {
+    const size_t eq = b.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == b.size()) throw UsageError("--bind takes MATERIAL=STYLE, got '" + b + "'");
+  }
+}
+
 // The value of each option given, in the order given (repeatable options keep every one).
 struct Given {
   std::optional<std::string> normals, output, size, camera, background, frames, orbit, mode, tolerance, repeat, port;
@@ -113,6 +147,9 @@ Given parse_shape(int argc, char** argv, Options& o) {
   };
   app.add_option("--manifest", o.manifest);
   app.add_option("--mesh", o.mesh);
+  app.add_option("--scene", o.scene);
+  app.add_option("--bind", o.bindings)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->allow_extra_args(false);
+  app.add_option("--default-style", o.default_style);
   optional("--normals", g.normals);
   optional("-o", g.output);
   optional("--size", g.size);
@@ -272,8 +309,10 @@ Options parse_options(int argc, char** argv) {
     if (o.width > 1024 || o.height > 1024) throw UsageError("--serve draws at most 1024x1024 (use -o for larger images)");
     return o;
   }
-  if (o.style.empty() == o.manifest.empty()) throw UsageError("give a STYLE.yaml or --manifest OUT.json (one of them)");
-  if (!o.quality.empty() && o.style.empty())
+  if (!o.scene.empty()) check_scene_options(o, argc, argv);
+  else if (!o.bindings.empty() || !o.default_style.empty()) throw UsageError("--bind and --default-style go with a glTF --scene");
+  else if (o.style.empty() == o.manifest.empty()) throw UsageError("give a STYLE.yaml or --manifest OUT.json (one of them)");
+  if (!o.quality.empty() && o.style.empty() && o.scene.empty())
     throw UsageError("--quality needs a STYLE.yaml: a manifest's shaders are already compiled");
   if (o.forward && o.style.empty())
     throw UsageError("--mode needs a STYLE.yaml: a manifest says its own mode");

@@ -18,6 +18,9 @@ struct Options {
   std::string style;     // STYLE.yaml (compiled in-process)
   std::string manifest;  // or a compiled manifest
   std::string mesh = "builtin:sphere";
+  std::string scene;                  // --scene SCENE.yaml or FILE.gltf (docs/scenes.md)
+  std::vector<std::string> bindings;  // --bind MATERIAL=STYLE, with a glTF --scene
+  std::string default_style;          // --default-style STYLE, with a glTF --scene
   MeshOptions mesh_options;  // --normals
   std::vector<std::string> quality;  // --quality KEY=VALUE, for the in-process compile
   bool forward = false;              // --mode forward, for the in-process compile

@@ -36,4 +36,14 @@ GpuMesh::GpuMesh(const Context& ctx, const Mesh& mesh)
       indices_(upload(ctx, mesh.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, VK_ACCESS_INDEX_READ_BIT)),
       index_count_(static_cast<uint32_t>(mesh.indices.size())) {}
 
+GpuMesh::GpuMesh(const Context& ctx, const Mesh& mesh, const std::vector<float>& vertex_values)
+    : positions_(upload(ctx, checked(mesh).positions, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT)),
+      normals_(upload(ctx, mesh.normals, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT)),
+      tangents_(upload(ctx, mesh.tangents, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT)),
+      mean_curvatures_(upload(ctx, vertex_values.size() == mesh.vertex_count() ? vertex_values
+                                   : throw Error("one value per vertex is needed, got " + std::to_string(vertex_values.size())),
+                              VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT)),
+      indices_(upload(ctx, mesh.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, VK_ACCESS_INDEX_READ_BIT)),
+      index_count_(static_cast<uint32_t>(mesh.indices.size())) {}
+
 }  // namespace stylrun

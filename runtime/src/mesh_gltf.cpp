@@ -3,6 +3,7 @@
 // flat when the file has none, double-sided materials facing both ways), then merged. The
 // file itself is read by gltf/gltf_model.cpp and its accessors by gltf/gltf_accessors.cpp.
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <vector>
 
@@ -41,6 +42,7 @@ glm::mat4 local_transform(const tinygltf::Node& node) {
 struct Part {
   Mesh mesh;
   bool has_tangents = false, has_uvs = false;
+  int node = -1, material = -1;
 };
 
 const char* mode_name(int mode) {
@@ -110,6 +112,53 @@ class SceneReader {
       : model_(model), reader_(model, what), options_(options) {}
 
   Mesh read() {
+    read_parts();
+    Mesh mesh = merge();
+    if (skipped_.size() > kMaxWarnings)
+      warnings_.push_back("and " + std::to_string(skipped_.size() - kMaxWarnings) + " more primitives of lines or points are skipped");
+    mesh.warnings = std::move(warnings_);
+    return mesh;
+  }
+
+  // Each triangle primitive of each node apart, with its node and material (docs/scenes.md).
+  std::vector<GltfObject> read_objects() {
+    read_parts();
+    std::vector<GltfObject> out;
+    for (Part& part : parts_) {
+      GltfObject o;
+      const tinygltf::Node& node = model_.nodes[part.node];
+      o.node = node.name.empty() ? "node " + std::to_string(part.node) : node.name;
+      o.material_index = part.material;
+      if (part.material >= 0) o.material = model_.materials[part.material].name;
+      o.mesh = std::move(part.mesh);
+      out.push_back(std::move(o));
+    }
+    if (skipped_.size() > kMaxWarnings)
+      warnings_.push_back("and " + std::to_string(skipped_.size() - kMaxWarnings) + " more primitives of lines or points are skipped");
+    if (!out.empty()) out.front().mesh.warnings = std::move(warnings_);
+    return out;
+  }
+
+  // The directional lights of KHR_lights_punctual placed by the walk of read_objects(): each
+  // shines down its node's -Z. Point and spot lights have no direction a style's light can take.
+  std::vector<GltfLight> lights(std::vector<std::string>& warnings) const {
+    std::vector<GltfLight> out;
+    for (const auto& [index, world] : light_nodes_) {
+      const tinygltf::Light& l = model_.lights[index];
+      const std::string name = l.name.empty() ? "light " + std::to_string(index) : l.name;
+      if (l.type != "directional") {
+        warnings.push_back("light '" + name + "' is a " + l.type + " light and is not used: a style's lights are directional");
+        continue;
+      }
+      const glm::vec3 toward = glm::vec3(world * glm::vec4(0.0f, 0.0f, 1.0f, 0.0f));
+      if (!(glm::length(toward) > 0.0f) || !std::isfinite(glm::length(toward))) reader_.fail("light '" + name + "' has no direction");
+      out.push_back({name, glm::normalize(toward)});
+    }
+    return out;
+  }
+
+ private:
+  void read_parts() {
     check_hierarchy();
     const std::vector<std::pair<int, glm::mat4>> instances = mesh_instances();
     // The whole scene's size from its counts alone, before any primitive is read: a small file
@@ -123,17 +172,13 @@ class SceneReader {
       const std::vector<double>& weights = node.weights.empty() ? model_.meshes[node.mesh].weights : node.weights;
       for_each_triangle_primitive(instance.first, [&](const tinygltf::Primitive& prim, const std::string& name) {
         parts_.push_back(read_primitive(prim, name, weights, world));
+        parts_.back().node = instance.first;
+        parts_.back().material = prim.material;
       });
     }
     if (parts_.empty()) reader_.fail("the mesh has no triangles (no triangle primitive in the scene)");
-    Mesh mesh = merge();
-    if (skipped_.size() > kMaxWarnings)
-      warnings_.push_back("and " + std::to_string(skipped_.size() - kMaxWarnings) + " more primitives of lines or points are skipped");
-    mesh.warnings = std::move(warnings_);
-    return mesh;
   }
 
- private:
   // glTF: a node has at most one parent, and the hierarchy is a forest. Checked up front, so that
   // shared children (a diamond 30 deep is 2^30 paths) are an error, not an exponential walk.
   void check_hierarchy() const {
@@ -175,7 +220,7 @@ class SceneReader {
 
   // Every node with a mesh in the scene, with its world matrix, in depth-first order. The walk is
   // iterative: a chain of 10,000 nodes must not be 10,000 stack frames.
-  std::vector<std::pair<int, glm::mat4>> mesh_instances() const {
+  std::vector<std::pair<int, glm::mat4>> mesh_instances() {
     std::vector<std::pair<int, glm::mat4>> stack, instances;
     const std::vector<int> roots = root_nodes();
     for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.emplace_back(*it, glm::mat4(1.0f));
@@ -188,6 +233,13 @@ class SceneReader {
       visited[index] = true;
       const tinygltf::Node& node = model_.nodes[index];
       const glm::mat4 world = parent * local_transform(node);
+      if (auto light = node.extensions.find("KHR_lights_punctual"); light != node.extensions.end() && light->second.Has("light")) {
+        const tinygltf::Value& i = light->second.Get("light");
+        if (!i.IsInt() || i.GetNumberAsInt() < 0 || static_cast<size_t>(i.GetNumberAsInt()) >= model_.lights.size())
+          reader_.fail("nodes[" + std::to_string(index) + "].extensions.KHR_lights_punctual.light is not one of the file's " +
+                       std::to_string(model_.lights.size()) + " light(s)");
+        light_nodes_.emplace_back(i.GetNumberAsInt(), world);
+      }
       if (node.mesh >= 0) {
         if (static_cast<size_t>(node.mesh) >= model_.meshes.size()) reader_.fail("node " + std::to_string(index) + " refers to a missing mesh");
         instances.emplace_back(index, world);
@@ -373,6 +425,7 @@ class SceneReader {
   MeshOptions options_;
   Budget budget_;
   std::vector<Part> parts_;
+  std::vector<std::pair<int, glm::mat4>> light_nodes_;
   std::vector<std::string> warnings_;
   // Primitives of lines or points (mesh << 32 | primitive), each warned about once, the first
   // kMaxWarnings by name.
@@ -381,6 +434,18 @@ class SceneReader {
 };
 
 }  // namespace
+
+GltfScene load_gltf_scene(const std::filesystem::path& path, const MeshOptions& options) {
+  const std::string what = "glTF file " + path.string();
+  const tinygltf::Model model = gltf::read_model(path, what);
+  SceneReader reader(model, what, options);
+  GltfScene scene;
+  scene.objects = reader.read_objects();
+  if (!scene.objects.empty()) scene.warnings = std::move(scene.objects.front().mesh.warnings);
+  scene.lights = reader.lights(scene.warnings);
+  for (GltfObject& o : scene.objects) finish_mesh(o.mesh, what + " node '" + o.node + "'");
+  return scene;
+}
 
 Mesh load_gltf(const std::filesystem::path& path, const MeshOptions& options) {
   const std::string what = "glTF file " + path.string();

@@ -6,7 +6,8 @@ add_library(stylc_style_runtime STATIC
   src/style_renderer.cpp
   src/validation.cpp
   src/image_passes.cpp
-  src/view_json.cpp)
+  src/view_json.cpp
+  src/scene_renderer.cpp)
 target_include_directories(stylc_style_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stylc_style_runtime
   PUBLIC stylc_runtime stylc_compiler stylc_reference
@@ -37,7 +38,8 @@ add_executable(stylc_style_tests
   tests/corpus_test.cpp
   tests/distance_test.cpp
   tests/hard_cases_distance_test.cpp
-  tests/shadow_test.cpp)
+  tests/shadow_test.cpp
+  tests/scene_test.cpp)
 target_link_libraries(stylc_style_tests PRIVATE stylc_style_runtime stylc_runtime_test_support GTest::gtest_main
                       nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_include_directories(stylc_style_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../tests)

@@ -34,23 +34,64 @@ struct ShadowAgreement {
   int worst_x = -1, worst_y = -1;
 };
 
-// stylrun's shadow(key) on `mesh` with the light at (azimuth, elevation) against the rays, on
-// every covered pixel that is not near a shadow boundary: where the rays from the points of its
-// tangent plane kBoundaryTexels map texels away across the light (8 of them) all agree with its
-// own. The rest are bracketed by [0, 1] (finite, in range) only.
-ShadowAgreement compare_shadow(const std::string& mesh, double azimuth, double elevation, const std::string& camera = "30,20") {
-  ShadowAgreement a;
-  const fs::path dir = fs::temp_directory_path() / ("shadow-reference-" + std::to_string(getpid()));
+// What one stylrun run gives the comparison: its folder (views/, mesh.gltf), the view holding
+// shadow(key), and, for a scene, the object whose pixels are compared (views/objects.exr).
+struct ShadowRun {
+  fs::path dir, shadow_view;
+  float object = 0;  // 0: every covered pixel
+};
+
+// stylrun's shadow(key) with the light at (azimuth, elevation) against the rays, on every covered
+// pixel (of `run.object`, in a scene) that is not near a shadow boundary: where the rays from the
+// points of its tangent plane kBoundaryTexels map texels away across the light (8 of them) all
+// agree with its own. The rest are bracketed by [0, 1] (finite, in range) only. The map's texel is
+// the framed sphere's (view.json "object": the mesh's, or the whole scene's) over kMap.
+ShadowAgreement compare_views(const ShadowRun& run, double azimuth, double elevation);
+
+// A style of one layer, shadow(key), with the light at (azimuth, elevation).
+fs::path shadow_style(const fs::path& dir, double azimuth, double elevation) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path style = dir / "shadow.yaml";
   std::ofstream(style) << "stylc: 1\nname: shadow\nlights:\n  key: { azimuth: " << azimuth << ", elevation: " << elevation
                        << " }\nlayers:\n  - behavior: shadow(key)\n";
+  return style;
+}
+
+ShadowAgreement compare_shadow(const std::string& mesh, double azimuth, double elevation, const std::string& camera = "30,20") {
+  const fs::path dir = fs::temp_directory_path() / ("shadow-reference-" + std::to_string(getpid()));
+  const fs::path style = shadow_style(dir, azimuth, elevation);
   const std::string failed = run_ok(std::string(STYLRUN_BINARY) + " " + style.string() + " --mesh " + mesh + " --size " +
                                     std::to_string(kSize) + "x" + std::to_string(kSize) + " --camera " + camera +
                                     " --debug-views " + (dir / "views").string() + " --export-mesh " +
                                     (dir / "mesh.gltf").string() + " -o " + (dir / "out.png").string());
   EXPECT_EQ(failed, "");
+  const ShadowAgreement a = compare_views({dir, dir / "views" / "param_shadow_key.exr"}, azimuth, elevation);
+  fs::remove_all(dir);
+  return a;
+}
+
+// A scene (docs/scenes.md): box-on-floor.gltf's floor drawn with shadow(key), the box with a style
+// that has no shadow; the rays are cast against the whole scene's triangles, the floor's pixels compared.
+ShadowAgreement compare_scene_shadow(double azimuth, double elevation, const std::string& camera) {
+  const fs::path dir = fs::temp_directory_path() / ("shadow-scene-reference-" + std::to_string(getpid()));
+  const fs::path style = shadow_style(dir, azimuth, elevation), plain = dir / "plain.yaml";
+  std::ofstream(plain) << "stylc: 1\nname: plain\nlights:\n  key: { azimuth: 0, elevation: 90 }\nlayers:\n  - behavior: diffuse(key)\n";
+  const std::string failed =
+      run_ok(std::string(STYLRUN_BINARY) + " --scene examples/scenes/box-on-floor.gltf --bind Floor=" + style.string() + " --bind Box=" +
+             plain.string() + " --size " + std::to_string(kSize) + "x" + std::to_string(kSize) + " --camera " + camera +
+             " --debug-views " + (dir / "views").string() + " --export-mesh " + (dir / "mesh.gltf").string() + " -o " +
+             (dir / "out.png").string());
+  EXPECT_EQ(failed, "");
+  const ShadowAgreement a = compare_views({dir, dir / "views" / "style_0" / "param_shadow_key.exr", 1}, azimuth, elevation);
+  fs::remove_all(dir);
+  return a;
+}
+
+ShadowAgreement compare_views(const ShadowRun& run, double azimuth, double elevation) {
+  ShadowAgreement a;
+  const fs::path& dir = run.dir;
+  const std::string mesh = dir.string();
   const Triangles triangles = read_gltf_triangles(dir / "mesh.gltf");
   EXPECT_FALSE(triangles.indices.empty()) << mesh;
   if (triangles.indices.empty()) return a;
@@ -58,9 +99,12 @@ ShadowAgreement compare_shadow(const std::string& mesh, double azimuth, double e
   const nlohmann::json view = nlohmann::json::parse(std::ifstream(dir / "views" / "view.json"));
   const Image normal = read_image(dir / "views" / "gbuffer_normal.exr");
   const Image position = read_image(dir / "views" / "gbuffer_position.exr");
-  const Image shadow = read_image(dir / "views" / "param_shadow_key.exr");
+  const Image shadow = read_image(run.shadow_view);
+  const Image objects = run.object > 0 ? read_image(dir / "views" / "objects.exr") : Image{};
   EXPECT_TRUE(normal.width == kSize && position.width == kSize && shadow.width == kSize) << mesh;
   if (normal.width != kSize || position.width != kSize || shadow.width != kSize) return a;
+  EXPECT_TRUE(run.object == 0 || objects.width == kSize) << mesh;
+  if (run.object > 0 && objects.width != kSize) return a;
   // The format's light direction (docs/style-format.md, "Lights") and axes across it.
   const double az = azimuth * M_PI / 180, el = elevation * M_PI / 180;
   const Vec3 l{std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)};
@@ -71,7 +115,7 @@ ShadowAgreement compare_shadow(const std::string& mesh, double azimuth, double e
     for (int c = 0; c < 3; ++c) rotation[3 * r + c] = view["view_matrix"][r][c];
   for (int py = 0; py < kSize; ++py)
     for (int px = 0; px < kSize; ++px) {
-      if (!(normal.at(px, py)[3] > 0.5f)) continue;
+      if (!(normal.at(px, py)[3] > 0.5f) || (run.object > 0 && objects.at(px, py)[0] != run.object)) continue;
       ++a.covered;
       const float* nv = normal.at(px, py);
       const Vec3 n = unit({rotation[0] * nv[0] + rotation[3] * nv[1] + rotation[6] * nv[2],
@@ -103,7 +147,6 @@ ShadowAgreement compare_shadow(const std::string& mesh, double azimuth, double e
       if (std::abs(got - want) <= 1.0 / 255) ++a.agree;
       else if (a.worst_x < 0) a.worst_x = px, a.worst_y = py;
     }
-  fs::remove_all(dir);
   return a;
 }
 
@@ -127,6 +170,12 @@ TEST(Shadow, AgreesWithRaysOnSuzanneAwayFromBoundaries) {
 
 TEST(Shadow, AgreesWithRaysOnTheBunnyAwayFromBoundaries) {
   expect_agreement(compare_shadow("../shared/meshes/stanford-bunny.gltf", -60, 50), "bunny, light -60,50", 0.999);
+}
+
+// The box casts on the floor (shadows between objects): the shadow pass draws every object of the
+// scene, fitted to the scene's sphere (docs/scenes.md, "Shadows").
+TEST(Shadow, AgreesWithRaysOnASceneFloorShadowedByABox) {
+  expect_agreement(compare_scene_shadow(60, 35, "200,40"), "box on floor, light 60,35", 0.999);
 }
 
 }  // namespace

@@ -13,6 +13,9 @@ class GpuMesh {
  public:
   // The mesh must be finished (see finish_mesh): normals and tangents for every vertex.
   GpuMesh(const Context& ctx, const Mesh& mesh);
+  // With `vertex_values` (one per vertex) in the mean-curvature attribute instead of the estimate:
+  // the scene's object pass draws each object's number through the curvature channel.
+  GpuMesh(const Context& ctx, const Mesh& mesh, const std::vector<float>& vertex_values);
 
   VkBuffer positions() const { return positions_.get(); }  // vec3 per vertex
   VkBuffer normals() const { return normals_.get(); }      // vec3 per vertex

@@ -66,6 +66,26 @@ Mesh load_mesh(const std::string& source, const MeshOptions& options = {});
 // primitive without NORMAL gets flat normals (the spec), or smooth ones on request.
 // docs/gltf.md lists the loader's conformance feature by feature.
 Mesh load_gltf(const std::filesystem::path& path, const MeshOptions& options = {});
+// The same scene as load_gltf, one object per triangle primitive of each node (in world space,
+// finished), with the node's name (or "node N") and the primitive's material, and the scene's
+// directional lights (KHR_lights_punctual): for scenes, whose materials are bound to styles and
+// whose lights replace the styles' lights of the same name (docs/scenes.md).
+struct GltfObject {
+  std::string node;
+  std::string material;     // the glTF material's name ("" when unnamed or none)
+  int material_index = -1;  // -1: the primitive has no material
+  Mesh mesh;
+};
+struct GltfLight {
+  std::string name;       // the light's name, or "light N"
+  glm::vec3 toward{0.0f}; // world-space unit direction toward the light (its node's +Z)
+};
+struct GltfScene {
+  std::vector<GltfObject> objects;
+  std::vector<GltfLight> lights;
+  std::vector<std::string> warnings;
+};
+GltfScene load_gltf_scene(const std::filesystem::path& path, const MeshOptions& options = {});
 // Wavefront OBJ: v/vt/vn and polygonal f (fan-triangulated), negative indices allowed;
 // normals are kept only when every face corner has one, likewise uvs; without them the
 // normals are smooth (standard) or flat.

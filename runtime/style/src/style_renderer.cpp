@@ -78,10 +78,12 @@ std::map<std::string, glm::vec3> world_lights(const StylePlan& plan, const ViewS
 }
 
 StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent, RowOrder rows,
-                             GBufferPrecision precision, std::shared_ptr<GBuffer> reuse)
+                             GBufferPrecision precision, std::shared_ptr<GBuffer> reuse, GBufferReuse reuse_rule)
     : ctx_(ctx), plan_(plan), extent_(extent), uniform_bytes_(plan.uniform_size), rows_(rows) {
   if (plan.forward && rows == RowOrder::up) throw Error("style '" + plan.name + "': a forward style runs with Vulkan's row order only");
-  const bool fits = reuse && precision == GBufferPrecision::manifest && reuse->channels().bits() == plan.gbuffer.bits() &&
+  const uint32_t have = reuse ? reuse->channels().bits() : 0, want = plan.gbuffer.bits();
+  const bool channels_fit = reuse_rule == GBufferReuse::exact ? have == want : (have & want) == want;
+  const bool fits = reuse && precision == GBufferPrecision::manifest && channels_fit &&
                     reuse->extent().width == extent.width && reuse->extent().height == extent.height;
   if (!plan.forward) gbuffer_ = fits ? std::move(reuse) : std::make_shared<GBuffer>(ctx, plan.gbuffer, extent, precision);
   // The whole image: the object's screen rectangle is computed for rows going down.
@@ -140,10 +142,11 @@ const GBuffer& StyleRenderer::gbuffer() const {
 }
 
 FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view,
-                                    bool draw_gbuffer) {
+                                    bool draw_gbuffer, const SceneScope* scene) {
   const VkExtent2D e = extent_;
+  const BoundingSphere& framed = scene ? scene->scene : bounds;
   FrameUniforms u;
-  u.camera = orbit_camera(view.orbit, bounds, static_cast<float>(e.width) / static_cast<float>(e.height));
+  u.camera = orbit_camera(view.orbit, framed, static_cast<float>(e.width) / static_cast<float>(e.height));
   u.view = u.camera.view_uniform();
   u.object = {bounds.center, 1.0f / bounds.radius};
   const auto lights = world_lights(plan_, view);
@@ -158,7 +161,7 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
     } else if (m.semantic == "object") {
       std::memcpy(v, &u.object, sizeof v);
     } else if (m.semantic == "shadow_matrix") {
-      const glm::mat4& s = u.shadow_matrices[m.light] = shadow_transform(lights.at(m.light), bounds);
+      const glm::mat4& s = u.shadow_matrices[m.light] = shadow_transform(lights.at(m.light), framed);
       std::memcpy(uniform_bytes_.data() + m.offset, glm::value_ptr(s), 64);
       continue;
     } else if (m.semantic == "viewport") {
@@ -174,12 +177,14 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
     for (const auto& [binding, resource] : plan_.passes[p].inputs)
       if (resource == "uniforms") passes_[p]->set_uniform(binding, uniform_bytes_);
   // lavapipe shades masked-off pixels at full cost: draw only where the object can be.
-  scissor_ = scissor_enabled_ ? std::optional<VkRect2D>(screen_bounds(u.camera, bounds, e.width, e.height)) : std::nullopt;
+  scissor_ = !scissor_enabled_ ? std::nullopt
+             : scene           ? std::optional<VkRect2D>(scene->rect)
+                               : std::optional<VkRect2D>(screen_bounds(u.camera, bounds, e.width, e.height));
   // A layer drawn beyond the silhouette reaches `extend` pixels at 1080 lines past the object.
   if (scissor_ && plan_.extend > 0) scissor_ = grown(*scissor_, static_cast<int32_t>(std::ceil(plan_.extend * e.height / 1080.0)) + 1, e);
   // A shadow pass draws the mesh from its light, its matrix as the vertex stage's transform.
   for (size_t p = 0; p < passes_.size(); ++p)
-    if (plan_.passes[p].role == "shadow") passes_[p]->set_mesh(mesh, {shadow_transform(lights.at(plan_.passes[p].light), bounds), glm::mat4(1.0f)});
+    if (plan_.passes[p].role == "shadow") passes_[p]->set_mesh(mesh, {shadow_transform(lights.at(plan_.passes[p].light), framed), glm::mat4(1.0f)});
   if (plan_.forward) {
     const MeshTransforms transforms{u.camera.projection * u.camera.view, u.camera.view};
     gbuffer_ms_ = 0.0;

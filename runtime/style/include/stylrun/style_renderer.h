@@ -43,19 +43,35 @@ enum class RowOrder { down, up };
 // direction toward the light and the mesh's bounding sphere.
 glm::mat4 shadow_transform(const glm::vec3& toward_light, const BoundingSphere& bounds);
 
+// A style's share of a scene's frame (docs/scenes.md): the camera and the shadow maps are framed
+// on the whole scene's sphere, while the `object` uniform stays the style's objects' sphere (the
+// `bounds` given to render()) and its passes run over `rect`, where its objects are on screen.
+struct SceneScope {
+  BoundingSphere scene;
+  VkRect2D rect{};
+};
+
+// Which G-buffer a renderer may take from another: one with exactly the style's channels (the
+// live server's), or one holding at least them (a scene's, the union of its styles').
+enum class GBufferReuse { exact, superset };
+
 class StyleRenderer {
  public:
   // `reuse`: another renderer's G-buffer (shared_gbuffer()), taken instead of a new one where it
   // has this deferred style's channels and extent at the manifest's precision; otherwise ignored.
   // The live server keeps one across edits of a style, so that an edit need not draw the mesh.
   StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent, RowOrder rows = RowOrder::down,
-                GBufferPrecision precision = GBufferPrecision::manifest, std::shared_ptr<GBuffer> reuse = nullptr);
+                GBufferPrecision precision = GBufferPrecision::manifest, std::shared_ptr<GBuffer> reuse = nullptr,
+                GBufferReuse reuse_rule = GBufferReuse::exact);
   ~StyleRenderer();
 
   // Renders the G-buffer and the style; returns the uniforms it used. draw_gbuffer false skips
   // the G-buffer, for a caller that knows it already holds this mesh from this view (a shared
   // one, drawn by another renderer with the same view): only the style's passes run.
-  FrameUniforms render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view, bool draw_gbuffer = true);
+  // `scene`: this style is one of a scene's (the mesh is then the whole scene, every object a
+  // caster in the shadow maps).
+  FrameUniforms render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view, bool draw_gbuffer = true,
+                       const SceneScope* scene = nullptr);
   std::shared_ptr<GBuffer> shared_gbuffer() const { return gbuffer_; }
   // Uploads the plan's atlas again, into the same texture: for a caller that changed the plan's
   // atlas texels in place (same size and format), a map edit that leaves every shader as it was.
