@@ -40,3 +40,10 @@ done
 oiiotool "${shadows[@]}" --mosaic 2x1 --ch R,G,B -o docs/images/shadows.png
 rm -f "${shadows[@]}"
 echo "docs/images/shadows.png"
+# A scene (docs/scenes.md): a toon Suzanne, a steel box and a clay floor, one key light, shadows
+# cast between the objects. Suzanne comes from the shared meshes.
+if [ -f ../shared/meshes/suzanne.gltf ]; then
+  "$BUILD/bin/stylrun" --scene examples/scenes/three-objects.yaml --size 480x320 --camera 20,25,7.5 --background '#26262e' \
+    -o docs/images/scenes.png
+  echo "docs/images/scenes.png"
+fi

@@ -6,8 +6,8 @@ objects:                             # more meshes, placed: scale, then rotation
   - mesh: ../../../shared/meshes/suzanne.gltf
     material: Suzanne
     scale: 0.6
-    rotation: [0, 30, 0]
-    translation: [-1.24, -0.12, -2.68]
+    rotation: [0, 10, 0]
+    translation: [-0.26, -0.12, -2.38]
 materials:
   Suzanne: ../../styles/toon-shadow.yaml
   Box: steel-prop.yaml

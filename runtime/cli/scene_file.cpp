@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <sstream>
 
@@ -115,6 +116,7 @@ class FileReader {
       } else if (key == "objects") {
         objects = &e.second;
       } else if (key == "materials") {
+        materials_span_ = e.first.span;
         materials(e.second);
       } else if (key == "default") {
         if (const std::string* s = string(e.second, "default")) binder_.default_style = dir_ / *s;
@@ -139,8 +141,11 @@ class FileReader {
   }
 
  private:
+  // The diagnostics go to stderr as a style's do; the error says only that there were some.
   void finish() {
-    if (diags_.has_errors()) throw Error(diags_.format(source_));
+    if (!diags_.has_errors()) return;
+    std::cerr << diags_.format(source_);
+    throw Error("the scene file has errors");
   }
 
   const std::string* string(const SNode& n, const std::string& what) {
@@ -182,7 +187,6 @@ class FileReader {
   }
 
   void materials(const SNode& n) {
-    materials_span_ = n.span;
     if (!n.is_map()) {
       diags_.error(n.span, "materials: expected a mapping of material names to style files, got " + n.describe());
       return;
@@ -302,7 +306,10 @@ SceneSpec load_scene_file(const fs::path& path, const MeshOptions& options) {
   const stylc::Source source(path.string(), text.str());
   stylc::Diagnostics diags;
   const std::optional<SNode> root = stylc::read_yaml(source, diags);
-  if (!root || diags.has_errors()) throw Error(diags.format(source));
+  if (!root || diags.has_errors()) {
+    std::cerr << diags.format(source);
+    throw Error("the scene file has errors");
+  }
   return FileReader(path, source, options).read(*root);
 }
 

@@ -123,19 +123,30 @@ void write_scene_views(const fs::path& dir, SceneRenderer& r, const SceneFrame& 
 }
 
 void print_timing(SceneRenderer& r, const ViewSettings& view, const Options& o, const Context& ctx) {
-  std::vector<double> gbuffer, objects, total;
-  std::vector<std::vector<double>> style(r.style_count());
+  std::vector<double> gbuffer, objects, total, shadow_total;
+  std::vector<std::vector<double>> style(r.style_count()), shadow(r.style_count());
   for (int k = 0; k < o.repeat; ++k) {
     const SceneFrame& f = r.render(view);
-    double sum = r.gbuffer_ms().value_or(0) + r.objects_ms().value_or(0);
+    double sum = r.gbuffer_ms().value_or(0) + r.objects_ms().value_or(0), shadows = 0;
     if (r.gbuffer_ms()) gbuffer.push_back(*r.gbuffer_ms());
     if (r.objects_ms()) objects.push_back(*r.objects_ms());
     for (size_t s = 0; s < r.style_count(); ++s)
       if (f.styles[s] && r.style(s).style_ms()) {
         style[s].push_back(*r.style(s).style_ms());
         sum += *r.style(s).style_ms();
+        // Its shadow maps' share (the style's time includes them).
+        double maps = 0;
+        bool any = false;
+        for (size_t p = 0; p < r.style(s).plan().passes.size(); ++p)
+          if (r.style(s).plan().passes[p].role == "shadow" && r.style(s).pass_ms()[p]) {
+            maps += *r.style(s).pass_ms()[p];
+            any = true;
+          }
+        if (any) shadow[s].push_back(maps);
+        shadows += maps;
       }
     total.push_back(sum);
+    shadow_total.push_back(shadows);
   }
   auto line = [](const std::string& what, std::vector<double> ms) {
     if (ms.empty()) return;
@@ -145,8 +156,12 @@ void print_timing(SceneRenderer& r, const ViewSettings& view, const Options& o, 
   std::printf("timing: %d frames at %ux%u on %s\n", o.repeat, o.width, o.height, ctx.driver_description().c_str());
   line("gbuffer", gbuffer);
   line("objects", objects);
-  for (size_t s = 0; s < r.style_count(); ++s) line("style " + std::to_string(s) + " '" + r.style(s).plan().name + "'", style[s]);
+  for (size_t s = 0; s < r.style_count(); ++s) {
+    line("style " + std::to_string(s) + " '" + r.style(s).plan().name + "'", style[s]);
+    line("  of which its shadow maps", shadow[s]);
+  }
   line("frame", total);
+  line("  of which shadow maps", shadow_total);
 }
 
 }  // namespace
