@@ -22,6 +22,19 @@ bool contains(const VkRect2D& r, uint32_t x, uint32_t y) {
          int64_t{y} < int64_t{r.offset.y} + r.extent.height;
 }
 
+// Whether the sphere lies wholly behind the eye or beyond one side plane of the view: nowhere on
+// screen. screen_bounds() cannot say: its rectangle keeps a pixel of slack at the image's border,
+// and is the whole image for a sphere reaching behind the near plane.
+bool outside_view(const Camera& camera, const BoundingSphere& sphere) {
+  const glm::vec3 c = glm::vec3(camera.view * glm::vec4(sphere.center, 1.0f));
+  const float r = sphere.radius;
+  if (c.z - r > 0.0f) return true;
+  const glm::vec4 t = camera.view_uniform();  // tan of the half angles, x and y
+  // The plane x = -z tan_x has the outward normal (1, 0, tan_x) / |.|; likewise the others.
+  const float nx = std::sqrt(1.0f + t.x * t.x), ny = std::sqrt(1.0f + t.y * t.y);
+  return (c.x + c.z * t.x) / nx > r || (-c.x + c.z * t.x) / nx > r || (c.y + c.z * t.y) / ny > r || (-c.y + c.z * t.y) / ny > r;
+}
+
 // The overrides naming lights this style has (a scene's light reaches the styles that have one of its name).
 ViewSettings view_for(const StylePlan& plan, const ViewSettings& view) {
   ViewSettings v = view;
@@ -78,10 +91,7 @@ const SceneFrame& SceneRenderer::render(const ViewSettings& view) {
   frame_.camera = orbit_camera(view.orbit, bounds_, static_cast<float>(e.width) / static_cast<float>(e.height));
   std::vector<VkRect2D> rects(styles_.size(), VkRect2D{});
   for (size_t k = 0; k < object_bounds_.size(); ++k) {
-    // screen_bounds() answers the whole image for a sphere reaching behind the near plane; one
-    // wholly behind the eye is nowhere on screen.
-    const glm::vec3 c = glm::vec3(frame_.camera.view * glm::vec4(object_bounds_[k].center, 1.0f));
-    if (c.z - object_bounds_[k].radius > 0.0f) continue;
+    if (outside_view(frame_.camera, object_bounds_[k])) continue;
     rects[style_of_object_[k]] = join(rects[style_of_object_[k]], screen_bounds(frame_.camera, object_bounds_[k], e.width, e.height));
   }
   const auto on_screen = [&](size_t s) { return rects[s].extent.width > 0 && rects[s].extent.height > 0; };

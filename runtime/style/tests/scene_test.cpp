@@ -32,7 +32,7 @@ nlohmann::json read_json(const fs::path& path) { return nlohmann::json::parse(st
 
 TEST(Scene, EachObjectTakesItsMaterialsStyleAndEveryStyleValidates) {
   TempDir dir;
-  const fs::path red = flat_style(dir, "red", "#ff0000"), blue = flat_style(dir, "blue", "#0000ff");
+  const fs::path red = flat_style(dir.path(), "red", "#ff0000"), blue = flat_style(dir.path(), "blue", "#0000ff");
   const Result r = run("--scene " + kBoxOnFloor + " --bind Floor=" + red.string() + " --bind Box=" + blue.string() +
                        " --size 96x96 --validate --validation --debug-views " + (dir / "views").string() + " -o " +
                        (dir / "scene.png").string());
@@ -49,11 +49,12 @@ TEST(Scene, EachObjectTakesItsMaterialsStyleAndEveryStyleValidates) {
   size_t count[3] = {0, 0, 0};
   for (uint32_t y = 0; y < 96; ++y)
     for (uint32_t x = 0; x < 96; ++x) {
-      const float k = objects.at(x, y);
-      ASSERT_TRUE(k == 0 || k == 1 || k == 2) << x << "," << y << ": " << k;
-      ++count[static_cast<int>(k)];
+      // Interpolated from equal vertex values, so within rounding of a whole number.
+      const long k = std::lround(objects.at(x, y));
+      ASSERT_TRUE((k == 0 || k == 1 || k == 2) && std::abs(objects.at(x, y) - k) < 1e-3f) << x << "," << y << ": " << objects.at(x, y);
+      ++count[k];
       const float want[3][4] = {{0, 0, 0, 0}, {1, 0, 0, 1}, {0, 0, 1, 1}};
-      for (uint32_t c = 0; c < 4; ++c) ASSERT_EQ(image.at(x, y, c), want[static_cast<int>(k)][c]) << x << "," << y << " object " << k;
+      for (uint32_t c = 0; c < 4; ++c) ASSERT_EQ(image.at(x, y, c), want[k][c]) << x << "," << y << " object " << k;
     }
   EXPECT_GT(count[1], 1000u);  // the floor
   EXPECT_GT(count[2], 200u);   // the box in front of it
@@ -66,7 +67,7 @@ TEST(Scene, EachObjectTakesItsMaterialsStyleAndEveryStyleValidates) {
 
 TEST(Scene, AMaterialWithoutAStyleOrABindingWithoutAMaterialIsNamed) {
   TempDir dir;
-  const fs::path red = flat_style(dir, "red", "#ff0000");
+  const fs::path red = flat_style(dir.path(), "red", "#ff0000");
   const std::string out = (dir / "x.png").string();
   Result r = run("--scene " + kBoxOnFloor + " --bind Floor=" + red.string() + " --size 32x32 -o " + out);
   EXPECT_EQ(r.status, 1) << r.out;
@@ -87,7 +88,7 @@ TEST(Scene, AMaterialWithoutAStyleOrABindingWithoutAMaterialIsNamed) {
 
 TEST(Scene, SceneFileErrorsAreLocated) {
   TempDir dir;
-  flat_style(dir, "red", "#ff0000");
+  flat_style(dir.path(), "red", "#ff0000");
   const fs::path scene = dir / "scene.yaml";
   std::ofstream(scene) << "gltf: " << fs::absolute(kBoxOnFloor).string() << "\n"  // 1
                        << "materials:\n"                                            // 2
@@ -118,8 +119,8 @@ TEST(Scene, SceneFileErrorsAreLocated) {
 // its name.
 TEST(Scene, PlacedMeshesOffScreenStylesAndSceneLights) {
   TempDir dir;
-  flat_style(dir, "red", "#ff0000");
-  flat_style(dir, "blue", "#0000ff");
+  flat_style(dir.path(), "red", "#ff0000");
+  flat_style(dir.path(), "blue", "#0000ff");
   const fs::path scene = dir / "scene.yaml";
   std::ofstream(scene) << "objects:\n  - { mesh: builtin:sphere, material: Near }\n"
                        << "  - { mesh: builtin:sphere, material: Far, translation: [100, 0, 0], scale: 2 }\n"
@@ -146,8 +147,8 @@ TEST(Scene, PlacedMeshesOffScreenStylesAndSceneLights) {
 // its node's -Z) replaces the style's light "sun"; a turntable turns the camera about the scene.
 TEST(Scene, GltfLightsReplaceTheStylesLightOfTheirNameAndTurntablesTurn) {
   TempDir dir;
-  const fs::path sunny = flat_style(dir, "sunny", "#ffffff", "sun");
-  const Result r = run("--scene " + kBoxOnFloor + " --default-style " + sunny.string() + " --camera 0,0 --size 40x40 --frames 2 --export-view " +
+  const fs::path sunny = flat_style(dir.path(), "sunny", "#ffffff", "sun");
+  const Result r = run("--scene " + kBoxOnFloor + " --default-style " + sunny.string() + " --camera 0,0 --size 40x40 --frames 3 --export-view " +
                        (dir / "view.json").string() + " -o " + (dir / "spin.png").string());
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json view = read_json(dir / "view.json");
@@ -158,7 +159,8 @@ TEST(Scene, GltfLightsReplaceTheStylesLightOfTheirNameAndTurntablesTurn) {
     for (int c = 0; c < 3; ++c) v += view["view_matrix"][row][c].get<double>() * w[c];
     EXPECT_NEAR(view["lights"]["sun"]["view_direction"][row].get<double>(), v, 1e-5) << row;
   }
-  for (const char* f : {"spin_0000.png", "spin_0001.png", "spin_sheet.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  // Frames at 0, 120 and 240 degrees (the square floor and the box look the same from opposite sides).
+  for (const char* f : {"spin_0000.png", "spin_0001.png", "spin_0002.png", "spin_sheet.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
   EXPECT_NE(read_image(dir / "spin_0000.png").pixels, read_image(dir / "spin_0001.png").pixels);
 }
 
