@@ -220,6 +220,10 @@ class FileReader {
   }
 
   void read_objects(const SNode& n) {
+    for (const SceneObject& o : spec_.objects) {  // the glTF file's, read first
+      vertices_ += o.mesh.vertex_count();
+      triangles_ += o.mesh.triangle_count();
+    }
     if (!n.is_sequence()) {
       diags_.error(n.span, "objects: expected a list of { mesh, material, ... }, got " + n.describe());
       return;
@@ -274,6 +278,15 @@ class FileReader {
         m.warnings.clear();
         place_mesh(m, scale, rotation, translation);
         spec_.objects.push_back({what + " (" + *file + ")", material, -1, std::move(m)});
+        // Checked as each mesh is read: a thousand large meshes must fail at the first one too many.
+        vertices_ += spec_.objects.back().mesh.vertex_count();
+        triangles_ += spec_.objects.back().mesh.triangle_count();
+        if (vertices_ > kMaxMeshVertices || triangles_ > kMaxMeshTriangles) {
+          diags_.error(mesh->span, what + ": the scene's meshes now hold " + std::to_string(vertices_) + " vertices and " +
+                                       std::to_string(triangles_) + " triangles, more than the " + std::to_string(kMaxMeshVertices) +
+                                       " of each a scene may have");
+          return;
+        }
       } catch (const Error& e) {
         diags_.error(mesh->span, e.what());
       }
@@ -288,6 +301,7 @@ class FileReader {
   Binder binder_;
   Span materials_span_;
   std::map<std::string, glm::vec3> file_lights_;
+  size_t vertices_ = 0, triangles_ = 0;
 };
 
 }  // namespace

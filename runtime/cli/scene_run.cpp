@@ -146,7 +146,7 @@ void print_timing(SceneRenderer& r, const ViewSettings& view, const Options& o, 
         shadows += maps;
       }
     total.push_back(sum);
-    shadow_total.push_back(shadows);
+    if (std::any_of(shadow.begin(), shadow.end(), [](const std::vector<double>& v) { return !v.empty(); })) shadow_total.push_back(shadows);
   }
   auto line = [](const std::string& what, std::vector<double> ms) {
     if (ms.empty()) return;

@@ -61,7 +61,8 @@ TEST(Scene, EachObjectTakesItsMaterialsStyleAndEveryStyleValidates) {
   EXPECT_GT(count[0], 500u);
   // The G-buffer once, at the top; each style's own views in its folder.
   EXPECT_TRUE(fs::exists(dir / "views" / "gbuffer_normal.exr"));
-  EXPECT_TRUE(fs::exists(dir / "views" / "style_1" / "layer_layer0.exr") || fs::exists(dir / "views" / "style_1" / "param_diffuse_key.exr"));
+  EXPECT_TRUE(fs::exists(dir / "views" / "style_1" / "param_diffuse_key.exr"));
+  EXPECT_TRUE(fs::exists(dir / "views" / "style_1" / "view.json"));
   EXPECT_FALSE(fs::exists(dir / "views" / "style_1" / "gbuffer_normal.exr"));
 }
 
@@ -132,6 +133,7 @@ TEST(Scene, PlacedMeshesOffScreenStylesAndSceneLights) {
   EXPECT_NE(r.out.find("style 1 'blue' (" + (dir / "blue.yaml").string() + "): no object on screen, not drawn"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("style 0 'red' ms:"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("style 1 'blue' ms:"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("shadow maps"), std::string::npos) << r.out;  // no style reads shadow(L): no map, no time
   const nlohmann::json view = read_json(dir / "view.json");
   // Camera at azimuth 0 looks down -Z: world +X is view +X.
   const auto& d = view["lights"]["key"]["view_direction"];
@@ -162,6 +164,18 @@ TEST(Scene, GltfLightsReplaceTheStylesLightOfTheirNameAndTurntablesTurn) {
   // Frames at 0, 120 and 240 degrees (the square floor and the box look the same from opposite sides).
   for (const char* f : {"spin_0000.png", "spin_0001.png", "spin_0002.png", "spin_sheet.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
   EXPECT_NE(read_image(dir / "spin_0000.png").pixels, read_image(dir / "spin_0001.png").pixels);
+}
+
+// The example scene: three styles reading different G-buffer channels from the one union G-buffer,
+// two of them with shadow maps of every object, each validated against the CPU reference (the
+// shadow twin on its read-back map) under the Vulkan validation layers.
+TEST(Scene, TheExampleSceneValidatesEveryStyleWithShadows) {
+  if (!fs::exists("../shared/meshes/suzanne.gltf")) GTEST_SKIP() << "no shared meshes";
+  const Result r = run("--scene examples/scenes/three-objects.yaml --size 96x64 --camera 20,25,7.5 --validate --validation --repeat 1");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* s : {"style 0 'clay-floor'", "style 1 'steel-prop'", "style 2 'toon-shadow'"}) EXPECT_NE(r.out.find(s), std::string::npos) << s;
+  EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  of which shadow maps ms:"), std::string::npos) << r.out;
 }
 
 }  // namespace
