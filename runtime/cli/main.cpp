@@ -145,6 +145,22 @@ ViewSettings turntable_view(const Options& o, int i) {
   return view;
 }
 
+void refuse_overwriting_inputs(const Options& o, const std::vector<fs::path>& inputs) {
+  const auto same = [](const fs::path& a, const fs::path& b) {
+    std::error_code ec;
+    if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+    return fs::absolute(a, ec).lexically_normal() == fs::absolute(b, ec).lexically_normal();
+  };
+  for (const auto& [option, output] : {std::pair<const char*, const std::string*>{"-o", &o.output},
+                                       {"--export-mesh", &o.export_mesh}, {"--export-view", &o.export_view}}) {
+    if (output->empty()) continue;
+    for (const fs::path& input : inputs)
+      if (same(*output, input))
+        throw Failure(std::string(option) + " " + *output + " is an input of this run (" + input.string() +
+                      "): refused, nothing written");
+  }
+}
+
 std::optional<ContactSheet> turntable_sheet(const Options& o) {
   // Cells of at most 256 pixels, the sheet at most 2048 a side (1024 frames: 64-pixel cells).
   const auto columns = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(o.frames))));
@@ -264,6 +280,7 @@ int run(const cli::Options& o) {
     }
   }
   check_frame_memory(plan, o);
+  refuse_overwriting_inputs(o, {o.mesh, o.style.empty() ? o.manifest : o.style});
   Mesh mesh = load_mesh(o.mesh, o.mesh_options);
   for (const std::string& w : mesh.warnings) std::cerr << "stylrun: warning: " << o.mesh << ": " << w << "\n";
   const BoundingSphere bounds = bounding_sphere(mesh);

@@ -29,6 +29,9 @@ void write_debug_views(const std::filesystem::path& dir, StyleRenderer& renderer
 void write_view_json(const std::filesystem::path& path, const FrameUniforms& frame, StagedFiles& staged);
 // Frame i of o.frames: the camera or the lights turned by i / frames of a full turn.
 ViewSettings turntable_view(const Options& o, int i);
+// Throws Failure when -o, --export-mesh or --export-view names one of `inputs` (the mesh, a
+// style, a scene's files): checked before anything is read or written.
+void refuse_overwriting_inputs(const Options& o, const std::vector<std::filesystem::path>& inputs);
 // The contact sheet of a turntable with -o (none for one frame).
 std::optional<ContactSheet> turntable_sheet(const Options& o);
 

@@ -80,6 +80,7 @@ struct Binder {
 };
 
 void add_gltf(SceneSpec& spec, const fs::path& gltf, const MeshOptions& options) {
+  spec.inputs.push_back(gltf);
   GltfScene scene = load_gltf_scene(gltf, options);
   for (GltfObject& g : scene.objects) spec.objects.push_back({g.node, g.material, g.material_index, std::move(g.mesh)});
   for (const GltfLight& l : scene.lights) spec.lights[l.name] = l.toward;
@@ -273,6 +274,7 @@ class FileReader {
       if (!file || !ok || material.empty()) continue;
       try {
         const std::string source = file->rfind("builtin:", 0) == 0 ? *file : (dir_ / *file).string();
+        if (file->rfind("builtin:", 0) != 0) spec_.inputs.push_back(source);
         Mesh m = load_mesh(source, options_);
         for (const std::string& w : m.warnings) spec_.warnings.push_back(source + ": " + w);
         m.warnings.clear();

@@ -171,6 +171,10 @@ int run_scene(const Options& o) {
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   SceneSpec spec = ext == ".gltf" || ext == ".glb" ? load_scene_gltf(o.scene, o.bindings, o.default_style, o.mesh_options)
                                                    : load_scene_file(o.scene, o.mesh_options);
+  std::vector<fs::path> inputs = spec.inputs;
+  inputs.push_back(o.scene);
+  inputs.insert(inputs.end(), spec.styles.begin(), spec.styles.end());
+  refuse_overwriting_inputs(o, inputs);
   for (const std::string& w : spec.warnings) std::cerr << "stylrun: warning: " << w << "\n";
   std::vector<std::unique_ptr<CompiledStyle>> styles;
   for (const std::string& file : spec.styles) {

@@ -164,6 +164,23 @@ TEST(Stylrun, PrecompiledQualitySettingsAndHalfResolutionPasses) {
   EXPECT_FALSE(fs::exists(dir / "q.png"));
 }
 
+// --export-mesh or --export-view onto the mesh (or the style) read is refused before anything is
+// written: the input stays as it was.
+TEST(Stylrun, AnExportOntoAnInputIsRefusedAndTheInputKept) {
+  TempDir dir;
+  const fs::path mesh = dir / "box.gltf";
+  fs::copy_file("examples/scenes/box-on-floor.gltf", mesh);
+  const auto text = [](const fs::path& p) { return std::string(std::istreambuf_iterator<char>(std::ifstream(p).rdbuf()), {}); };
+  const std::string before = text(mesh);
+  Result r = run("styles/toon.yaml --mesh " + mesh.string() + " --size 16x16 --export-mesh " + mesh.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("--export-mesh " + mesh.string() + " is an input of this run"), std::string::npos) << r.out;
+  r = run("--scene " + mesh.string() + " --default-style styles/toon.yaml --size 16x16 --export-view " + mesh.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("--export-view " + mesh.string() + " is an input of this run"), std::string::npos) << r.out;
+  EXPECT_EQ(text(mesh), before);
+}
+
 TEST(Stylrun, BadInputIsAMessageExitOneAndNoFile) {
   TempDir dir;
   write_file(dir / "corrupt.gltf", "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ { \"primitives\": [ { \"attributes\": { \"POSITION\": 7 } } ] } ] ");
