@@ -8,7 +8,8 @@ with one style or with a style each. Prints a markdown table; lavapipe unless --
 import argparse, os, re, shutil, subprocess, tempfile
 
 def medians(out):
-    return {m.group(1): float(m.group(2)) for m in re.finditer(r"^(.*?) ms: min [\d.]+ median ([\d.]+)", out, re.M)}
+    """(what, median ms) of each timing line, in order (the shadow-map lines repeat their name)."""
+    return [(m.group(1), float(m.group(2))) for m in re.finditer(r"^(.*?) ms: min [\d.]+ median ([\d.]+)", out, re.M)]
 
 def run(stylrun, scene, args):
     out = subprocess.run([stylrun, "--scene", scene, *args], check=True, capture_output=True, text=True).stdout
@@ -42,17 +43,20 @@ def main():
     t = run(a.stylrun, "examples/scenes/three-objects.yaml", common + ["--camera", "20,25,7.5"])
     print(f"three-objects.yaml at {a.size}, medians of {a.repeat} frames (ms):\n")
     print("| part | ms |\n|---|---|")
-    for k, v in t.items():
-        print(f"| {k.strip()} | {v:.3f} |")
+    for k, v in t:
+        print(f"| {k.replace('  of which', '&nbsp;&nbsp;of which')} | {v:.3f} |")
     print(f"\nframe against objects ({a.style} copies, spheres in a grid) at {a.size}, median ms:\n")
-    print("| objects | one style: frame | G-buffer | object pass | a style each: frame | G-buffer | object pass |")
-    print("|---|---|---|---|---|---|---|")
+    print("| objects | one style: frame | G-buffer | object pass | style passes | a style each: frame | G-buffer | object pass | style passes |")
+    print("|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as folder:
         for n in (1, 4, 16, 64):
-            one = run(a.stylrun, grid_scene(folder, n, 1, a.style), common)
-            each = run(a.stylrun, grid_scene(folder, n, n, a.style), common)
-            print(f"| {n} | {one['frame']:.2f} | {one['gbuffer']:.2f} | {one['objects']:.2f} | {each['frame']:.2f} | "
-                  f"{each['gbuffer']:.2f} | {each['objects']:.2f} |")
+            cells = []
+            for styles in (1, n):
+                t = run(a.stylrun, grid_scene(folder, n, styles, a.style), common)
+                d = dict(t)
+                passes = sum(v for k, v in t if k.startswith("style "))
+                cells += [f"{d['frame']:.2f}", f"{d['gbuffer']:.2f}", f"{d['objects']:.2f}", f"{passes:.2f}"]
+            print(f"| {n} | " + " | ".join(cells) + " |")
 
 if __name__ == "__main__":
     main()

@@ -102,10 +102,34 @@ const SceneFrame& SceneRenderer::render(const ViewSettings& view) {
   objects_drawn_ = visible > 1;
   objects_ms_ = objects_drawn_ ? objects_->render(*gpu_numbered_, frame_.camera) : std::optional<double>(0.0);
   frame_.styles.assign(styles_.size(), std::nullopt);
+  // The shadow maps drawn so far this frame: a later style whose map would be the same reads that
+  // one instead of drawing it. docs/manifest.md fixes a map's texels (1 - z of the light's
+  // shadow_matrix, nearest front face) whatever the style: the same light direction and size over
+  // the same scene (and sphere) give the same map, though the shaders differ in their uniform layout.
+  struct Drawn {
+    glm::vec3 toward;
+    const PassPlan* pass;
+    const GpuImage* map;
+  };
+  std::vector<Drawn> drawn;
   for (size_t s = 0; s < styles_.size(); ++s) {
     if (!on_screen(s)) continue;
+    const StylePlan& plan = *styles_[s].plan;
+    const ViewSettings v = view_for(plan, view);
+    const auto lights = world_lights(plan, v);
+    std::vector<size_t> own;
+    for (size_t p = 0; p < plan.passes.size(); ++p) {
+      const PassPlan& pass = plan.passes[p];
+      if (pass.role != "shadow") continue;
+      const auto same = std::find_if(drawn.begin(), drawn.end(), [&](const Drawn& d) {
+        return d.toward == lights.at(pass.light) && d.pass->size == pass.size && d.pass->back_faces == pass.back_faces;
+      });
+      renderers_[s]->share_shadow_map(p, same != drawn.end() ? same->map : nullptr);
+      if (same == drawn.end()) own.push_back(p);
+    }
     const SceneScope scope{bounds_, rects[s]};
-    frame_.styles[s] = renderers_[s]->render(*gpu_mesh_, style_bounds_[s], view_for(*styles_[s].plan, view), false, &scope);
+    frame_.styles[s] = renderers_[s]->render(*gpu_mesh_, style_bounds_[s], v, false, &scope);
+    for (size_t p : own) drawn.push_back({lights.at(plan.passes[p].light), &plan.passes[p], &renderers_[s]->pass_output(p)});
   }
   return frame_;
 }

@@ -109,11 +109,26 @@ StyleRenderer::~StyleRenderer() = default;
 const GpuImage& StyleRenderer::output_image(const std::string& name) const {
   for (size_t p = 0; p < passes_.size(); ++p)
     for (size_t o = 0; o < plan_.passes[p].outputs.size(); ++o)
-      if (plan_.passes[p].outputs[o].first == name) return passes_[p]->output(o);
+      if (plan_.passes[p].outputs[o].first == name) return p < shared_maps_.size() && shared_maps_[p] ? *shared_maps_[p] : passes_[p]->output(o);
   throw Error("style '" + plan_.name + "': no pass writes \"" + name + "\" before it is read");
 }
 
 FloatImage StyleRenderer::read_output(const std::string& name) const { return output_image(name).read_back(); }
+
+const GpuImage& StyleRenderer::pass_output(size_t pass) const { return passes_.at(pass)->output(0); }
+
+void StyleRenderer::bind_pass_inputs(FullscreenPass& pass, const PassPlan& plan) {
+  for (const auto& [binding, resource] : plan.inputs)
+    if (resource.rfind("pass:", 0) == 0) pass.set_image(binding, output_image(resource.substr(5)));
+}
+
+void StyleRenderer::share_shadow_map(size_t pass, const GpuImage* map) {
+  if (pass >= passes_.size() || plan_.passes[pass].role != "shadow") throw Error("style '" + plan_.name + "': pass " + std::to_string(pass) + " is no shadow pass");
+  shared_maps_.resize(passes_.size(), nullptr);
+  if (shared_maps_[pass] == map) return;
+  shared_maps_[pass] = map;
+  for (size_t p = 0; p < passes_.size(); ++p) bind_pass_inputs(*passes_[p], plan_.passes[p]);
+}
 
 // A forward style's G-buffer image: an output of one of its surface passes (load_plan checked it).
 const GpuImage& StyleRenderer::surface_image(const std::string& channel) const {
@@ -215,6 +230,7 @@ std::optional<double> StyleRenderer::rerun_style() {
   pass_ms_.assign(passes_.size(), std::nullopt);
   for (size_t p = 0; p < passes_.size(); ++p) {
     if (plan_.passes[p].role == "surface") continue;  // render() drew the G-buffer
+    if (p < shared_maps_.size() && shared_maps_[p]) continue;  // another style drew this map
     const bool half = plan_.passes[p].half_resolution;
     // A shadow map covers the object's bounding sphere as the light sees it, not the image.
     const auto ms = plan_.passes[p].role == "shadow" ? passes_[p]->run(std::nullopt) : passes_[p]->run(half && scissor_ ? std::optional<VkRect2D>(half_rect(*scissor_)) : scissor_);
@@ -251,6 +267,7 @@ FloatImage StyleRenderer::run_with(const std::vector<uint32_t>& spirv, const std
     desc.extent = extent_;
     pass = std::make_unique<FullscreenPass>(ctx_, desc);
   }
+  bind_pass_inputs(*pass, plan_.passes.back());  // a shadow map shared since it was made
   pass->run(scissor_);
   return pass->read_back();
 }

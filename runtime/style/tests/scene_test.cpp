@@ -169,6 +169,8 @@ TEST(Scene, GltfLightsReplaceTheStylesLightOfTheirNameAndTurntablesTurn) {
 // The example scene: three styles reading different G-buffer channels from the one union G-buffer,
 // two of them with shadow maps of every object, each validated against the CPU reference (the
 // shadow twin on its read-back map) under the Vulkan validation layers.
+size_t shadow_maps_drawn(const std::string& out);
+
 TEST(Scene, TheExampleSceneValidatesEveryStyleWithShadows) {
   if (!fs::exists("../shared/meshes/suzanne.gltf")) GTEST_SKIP() << "no shared meshes";
   const Result r = run("--scene examples/scenes/three-objects.yaml --size 96x64 --camera 20,25,7.5 --validate --validation --repeat 1");
@@ -176,6 +178,53 @@ TEST(Scene, TheExampleSceneValidatesEveryStyleWithShadows) {
   for (const char* s : {"style 0 'clay-floor'", "style 1 'steel-prop'", "style 2 'toon-shadow'"}) EXPECT_NE(r.out.find(s), std::string::npos) << s;
   EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("  of which shadow maps ms:"), std::string::npos) << r.out;
+  EXPECT_EQ(shadow_maps_drawn(r.out), 1u) << r.out;  // the scene file's key light is every style's: one map, read by all three
+}
+
+size_t shadow_maps_drawn(const std::string& out) {
+  size_t maps = 0;
+  for (size_t at = out.find("of which its shadow maps"); at != std::string::npos; at = out.find("of which its shadow maps", at + 1)) ++maps;
+  return maps;
+}
+
+// Two styles reading shadow(key): with their own key directions each draws its map; with one
+// direction for both (--light), the second reads the first's, and both still validate.
+TEST(Scene, StylesOfOneLightShareItsShadowMap) {
+  TempDir dir;
+  for (const auto& [name, azimuth] : {std::pair<const char*, int>{"a", 30}, {"b", 120}})
+    std::ofstream(dir / (std::string(name) + ".yaml")) << "stylc: 1\nname: " << name << "\nlights:\n  key: { azimuth: " << azimuth
+                                                       << ", elevation: 40 }\nlayers:\n  - behavior: shadow(key)\n";
+  const std::string args = "--scene " + kBoxOnFloor + " --bind Floor=" + (dir / "a.yaml").string() + " --bind Box=" +
+                           (dir / "b.yaml").string() + " --size 64x64 --validate --repeat 1 --quality shadow_resolution=256";
+  const Result apart = run(args);
+  ASSERT_EQ(apart.status, 0) << apart.out;
+  EXPECT_EQ(shadow_maps_drawn(apart.out), 2u) << apart.out;
+  const Result shared = run(args + " --light key=60,40");
+  ASSERT_EQ(shared.status, 0) << shared.out;
+  EXPECT_EQ(shadow_maps_drawn(shared.out), 1u) << shared.out;
+  EXPECT_EQ(shared.out.find("FAIL"), std::string::npos) << shared.out;
+}
+
+// A style drawing beyond its silhouette (glow's `extend`) keeps its halo over the background in the
+// composite; a style without `extend` leaves the background transparent.
+TEST(Scene, AHaloBeyondTheSilhouetteStaysOverTheBackground) {
+  TempDir dir;
+  flat_style(dir.path(), "red", "#ff0000");
+  fs::copy_file("styles/glow.yaml", dir / "glow.yaml");
+  const fs::path scene = dir / "scene.yaml";
+  std::ofstream(scene) << "objects:\n  - { mesh: builtin:sphere, material: Glow, translation: [-1.5, 0, 0] }\n"
+                       << "  - { mesh: builtin:sphere, material: Red, translation: [1.5, 0, 0] }\n"
+                       << "materials: { Glow: glow.yaml, Red: red.yaml }\n";
+  const Result r = run("--scene " + scene.string() + " --camera 0,0 --size 128x64 --validate --debug-views " + (dir / "views").string() +
+                       " -o " + (dir / "out.png").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const FloatImage objects = read_image(dir / "views" / "objects.exr"), image = read_image(dir / "out.png");
+  size_t halo_left = 0, halo_right = 0;
+  for (uint32_t y = 0; y < 64; ++y)
+    for (uint32_t x = 0; x < 128; ++x)
+      if (std::lround(objects.at(x, y)) == 0 && image.at(x, y, 3) > 0) ++(x < 64 ? halo_left : halo_right);
+  EXPECT_GT(halo_left, 40u);     // around the glowing sphere, on the left
+  EXPECT_EQ(halo_right, 0u);     // none around the red one
 }
 
 }  // namespace

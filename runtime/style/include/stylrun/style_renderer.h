@@ -101,6 +101,12 @@ class StyleRenderer {
   std::optional<VkRect2D> scissor() const { return scissor_; }
   // The uniform block of the last render(), std140, as the passes read it.
   const std::vector<std::byte>& uniform_bytes() const { return uniform_bytes_; }
+  // A scene draws a light's shadow map once for the styles that would draw the same one
+  // (docs/scenes.md): shadow pass `pass` is then not run, and what reads its map (the passes,
+  // the debug views, read_output) reads `map` instead, until called again with nullptr.
+  void share_shadow_map(size_t pass, const GpuImage* map);
+  // Pass `pass`'s first output as last run (a shadow pass's map, for another style to share).
+  const GpuImage& pass_output(size_t pass) const;
 
  private:
   std::vector<PassBinding> bindings(const PassPlan& pass) const;
@@ -118,6 +124,8 @@ class StyleRenderer {
   bool scissor_enabled_ = true;
   std::optional<double> gbuffer_ms_, style_ms_;
   std::vector<std::optional<double>> pass_ms_;
+  std::vector<const GpuImage*> shared_maps_;  // per pass: another style's shadow map, or nullptr
+  void bind_pass_inputs(FullscreenPass& pass, const PassPlan& plan);
   RowOrder rows_ = RowOrder::down;
   std::map<GBufferChannel, GpuImage> upside_down_;  // RowOrder::up: the G-buffer as GL stores it
 };
