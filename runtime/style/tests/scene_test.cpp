@@ -115,6 +115,34 @@ TEST(Scene, SceneFileErrorsAreLocated) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// More bad scene files: each a specific message at its place, exit 1, no image.
+TEST(Scene, BadScenePartsAreLocated) {
+  TempDir dir;
+  flat_style(dir.path(), "red", "#ff0000");
+  const fs::path scene = dir / "scene.yaml";
+  const std::string out = (dir / "x.png").string();
+  std::ofstream(scene) << "gltf: missing.gltf\n"                                                 // 1
+                       << "objects:\n  - { mesh: nowhere.obj, material: M }\n"                  // 2-3
+                       << "lights:\n  key: { azimuth: 0, elevation: 100 }\n  rim: 3\n"         // 4-6
+                       << "default: red.yaml\n";
+  Result r = run("--scene " + scene.string() + " --size 16x16 -o " + out);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("scene.yaml:1:7: error: glTF file " + (dir / "missing.gltf").string() + ": no such file"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("scene.yaml:3:13: error: OBJ file " + (dir / "nowhere.obj").string() + ": no such file"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("scene.yaml:5:8: error: lights: 'key': the elevation must be in [-90, 90] degrees"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("scene.yaml:6:8: error: lights: 'rim': expected { azimuth: DEG, elevation: DEG }"), std::string::npos) << r.out;
+  fs::create_directory(dir / "folder.yaml");
+  r = run("--scene " + (dir / "folder.yaml").string() + " --size 16x16 -o " + out);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("folder.yaml: not a regular file"), std::string::npos) << r.out;
+  std::ofstream(scene) << "materials: [a, b]\n";
+  r = run("--scene " + scene.string() + " --size 16x16 -o " + out);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("scene.yaml:1:12: error: materials: expected a mapping of material names to style files"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the scene has no gltf: and no objects:"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // Placed meshes with styles named relative to the scene file; a style whose objects are off
 // screen (the camera, at the scene's centre's distance 6, sees only the middle sphere) is not run (no time, no validation); the scene file's light turns every style's light of
 // its name.
