@@ -50,7 +50,9 @@ struct Binder {
     for (size_t k = 0; k < spec.objects.size(); ++k) {
       const SceneObject& o = spec.objects[k];
       auto it = materials.find(o.material);
-      const fs::path* style = it != materials.end() ? &it->second.style : default_style ? &*default_style : nullptr;
+      const fs::path* style = it != materials.end() ? &it->second.style
+                              : default_style       ? &*default_style
+                                                    : nullptr;
       if (it != materials.end()) it->second.used = true;
       if (!style) {
         missing.push_back(material_label(o) + " has no style: bind it, or give a default style");
@@ -73,7 +75,8 @@ struct Binder {
     for (const SceneObject& o : spec.objects)
       if (!seen[o.material]) {
         seen[o.material] = true;
-        s += (s.empty() ? "" : ", ") + (o.material.empty() ? std::string("an unnamed one") : "'" + o.material + "'");
+        s += (s.empty() ? "" : ", ") +
+             (o.material.empty() ? std::string("an unnamed one") : "'" + o.material + "'");
       }
     return s.empty() ? "none" : s;
   }
@@ -82,7 +85,8 @@ struct Binder {
 void add_gltf(SceneSpec& spec, const fs::path& gltf, const MeshOptions& options) {
   spec.inputs.push_back(gltf);
   GltfScene scene = load_gltf_scene(gltf, options);
-  for (GltfObject& g : scene.objects) spec.objects.push_back({g.node, g.material, g.material_index, std::move(g.mesh)});
+  for (GltfObject& g : scene.objects)
+    spec.objects.push_back({g.node, g.material, g.material_index, std::move(g.mesh)});
   for (const GltfLight& l : scene.lights) spec.lights[l.name] = l.toward;
   for (std::string& w : scene.warnings) spec.warnings.push_back(gltf.string() + ": " + w);
 }
@@ -92,8 +96,9 @@ void check_styles(const SceneSpec& spec, const std::string& what) {
     throw Error(what + ": the scene has " + std::to_string(spec.objects.size()) + " objects, more than the " +
                 std::to_string(kMaxSceneObjects) + " stylrun draws");
   if (spec.styles.size() > kMaxSceneStyles)
-    throw Error(what + ": the scene binds " + std::to_string(spec.styles.size()) + " style files, more than the " +
-                std::to_string(kMaxSceneStyles) + " stylrun draws in one frame");
+    throw Error(what + ": the scene binds " + std::to_string(spec.styles.size()) +
+                " style files, more than the " + std::to_string(kMaxSceneStyles) +
+                " stylrun draws in one frame");
 }
 
 // The scene file, node by node, every error located and all of them reported.
@@ -104,7 +109,9 @@ class FileReader {
 
   SceneSpec read(const SNode& root) {
     if (!root.is_map()) {
-      diags_.error(root.span, "a scene file is a mapping (gltf:, objects:, materials:, default:, lights:), got " + root.describe());
+      diags_.error(root.span,
+                   "a scene file is a mapping (gltf:, objects:, materials:, default:, lights:), got " +
+                       root.describe());
       finish();
     }
     std::map<std::string, Span> seen;
@@ -124,18 +131,22 @@ class FileReader {
       } else if (key == "lights") {
         lights(e.second);
       } else {
-        diags_.error(e.first.span, "unknown key '" + key + "' (a scene file has gltf, objects, materials, default and lights)");
+        diags_.error(e.first.span, "unknown key '" + key +
+                                       "' (a scene file has gltf, objects, materials, default and lights)");
       }
     }
     if (objects) read_objects(*objects);
-    if (!seen.count("gltf") && !seen.count("objects")) diags_.error(root.span, "the scene has no gltf: and no objects:");
+    if (!seen.count("gltf") && !seen.count("objects"))
+      diags_.error(root.span, "the scene has no gltf: and no objects:");
     finish();
     // Scene-file lights win over the glTF file's of the same name.
     for (const auto& [name, d] : file_lights_) spec_.lights[name] = d;
     const std::vector<std::string> missing = binder_.bind(spec_);
     for (const std::string& m : missing) diags_.error(materials_span_, m + " (materials: or default:)");
     for (const auto& [name, b] : binder_.materials)
-      if (!b.used) diags_.error(b.where, "materials: '" + name + "' is no material of the scene (it has: " + binder_.materials_list(spec_) + ")");
+      if (!b.used)
+        diags_.error(b.where, "materials: '" + name + "' is no material of the scene (it has: " +
+                                  binder_.materials_list(spec_) + ")");
     finish();
     check_styles(spec_, source_.path());
     return std::move(spec_);
@@ -159,7 +170,9 @@ class FileReader {
     float v = 0;
     if (n.is_scalar() && !n.quoted) {
       const auto [p, ec] = std::from_chars(n.scalar.data(), n.scalar.data() + n.scalar.size(), v);
-      if (ec == std::errc() && p == n.scalar.data() + n.scalar.size() && std::isfinite(v) && std::abs(v) <= 1e12f) return v;
+      if (ec == std::errc() && p == n.scalar.data() + n.scalar.size() && std::isfinite(v) &&
+          std::abs(v) <= 1e12f)
+        return v;
     }
     diags_.error(n.span, what + ": expected a number (at most 1e12 in size), got " + n.describe());
     return std::nullopt;
@@ -189,34 +202,46 @@ class FileReader {
 
   void materials(const SNode& n) {
     if (!n.is_map()) {
-      diags_.error(n.span, "materials: expected a mapping of material names to style files, got " + n.describe());
+      diags_.error(n.span,
+                   "materials: expected a mapping of material names to style files, got " + n.describe());
       return;
     }
     for (const auto& e : n.entries) {
       const std::string* s = string(e.second, "materials: '" + e.first.scalar + "'");
       if (!s) continue;
-      if (binder_.materials.count(e.first.scalar)) diags_.error(e.first.span, "materials: '" + e.first.scalar + "' is given twice");
+      if (binder_.materials.count(e.first.scalar))
+        diags_.error(e.first.span, "materials: '" + e.first.scalar + "' is given twice");
       binder_.materials[e.first.scalar] = {dir_ / *s, e.first.span};
     }
   }
 
   void lights(const SNode& n) {
     if (!n.is_map()) {
-      diags_.error(n.span, "lights: expected a mapping of light names to { azimuth, elevation }, got " + n.describe());
+      diags_.error(
+          n.span, "lights: expected a mapping of light names to { azimuth, elevation }, got " + n.describe());
       return;
     }
     for (const auto& e : n.entries) {
       const std::string what = "lights: '" + e.first.scalar + "'";
       std::optional<float> az, el;
-      if (!e.second.is_map()) diags_.error(e.second.span, what + ": expected { azimuth: DEG, elevation: DEG }, got " + e.second.describe());
+      if (!e.second.is_map())
+        diags_.error(e.second.span,
+                     what + ": expected { azimuth: DEG, elevation: DEG }, got " + e.second.describe());
       for (const auto& f : e.second.entries) {
-        if (f.first.scalar == "azimuth") az = number(f.second, what + " azimuth");
-        else if (f.first.scalar == "elevation") el = number(f.second, what + " elevation");
-        else diags_.error(f.first.span, what + ": unknown key '" + f.first.scalar + "' (a light has azimuth and elevation)");
+        if (f.first.scalar == "azimuth")
+          az = number(f.second, what + " azimuth");
+        else if (f.first.scalar == "elevation")
+          el = number(f.second, what + " elevation");
+        else
+          diags_.error(f.first.span,
+                       what + ": unknown key '" + f.first.scalar + "' (a light has azimuth and elevation)");
       }
-      if (el && std::abs(*el) > 90) diags_.error(e.second.span, what + ": the elevation must be in [-90, 90] degrees");
-      else if (az && el) file_lights_[e.first.scalar] = toward(*az, *el);
-      else if (e.second.is_map()) diags_.error(e.second.span, what + ": needs both azimuth and elevation");
+      if (el && std::abs(*el) > 90)
+        diags_.error(e.second.span, what + ": the elevation must be in [-90, 90] degrees");
+      else if (az && el)
+        file_lights_[e.first.scalar] = toward(*az, *el);
+      else if (e.second.is_map())
+        diags_.error(e.second.span, what + ": needs both azimuth and elevation");
     }
   }
 
@@ -237,7 +262,8 @@ class FileReader {
       const SNode& item = n.items[i];
       const std::string what = "objects[" + std::to_string(i) + "]";
       if (!item.is_map()) {
-        diags_.error(item.span, what + ": expected { mesh, material, translation, rotation, scale }, got " + item.describe());
+        diags_.error(item.span, what + ": expected { mesh, material, translation, rotation, scale }, got " +
+                                    item.describe());
         continue;
       }
       const SNode* mesh = nullptr;
@@ -247,14 +273,20 @@ class FileReader {
       bool ok = true;
       for (const auto& f : item.entries) {
         const std::string& key = f.first.scalar;
-        if (key == "mesh") mesh = &f.second;
+        if (key == "mesh")
+          mesh = &f.second;
         else if (key == "material") {
           const std::string* s = f.second.is_scalar() ? &f.second.scalar : nullptr;
-          if (s && !s->empty()) material = *s;
-          else ok = false, diags_.error(f.second.span, what + " material: expected a name, got " + f.second.describe());
+          if (s && !s->empty())
+            material = *s;
+          else
+            ok = false,
+            diags_.error(f.second.span, what + " material: expected a name, got " + f.second.describe());
         } else if (key == "scale") {
           const auto v = number(f.second, what + " scale");
-          if (v && !(*v > 0)) diags_.error(f.second.span, what + " scale: must be positive (a mirror would turn faces inside out)");
+          if (v && !(*v > 0))
+            diags_.error(f.second.span,
+                         what + " scale: must be positive (a mirror would turn faces inside out)");
           ok = ok && v && *v > 0;
           if (v) scale = *v;
         } else if (key == "rotation" || key == "translation") {
@@ -262,7 +294,8 @@ class FileReader {
           ok = ok && v;
           if (v) (key == "rotation" ? rotation : translation) = *v;
         } else {
-          diags_.error(f.first.span, what + ": unknown key '" + key + "' (an object has mesh, material, translation, rotation, scale)");
+          diags_.error(f.first.span, what + ": unknown key '" + key +
+                                         "' (an object has mesh, material, translation, rotation, scale)");
         }
       }
       if (!mesh) {
@@ -270,7 +303,8 @@ class FileReader {
         continue;
       }
       const std::string* file = string(*mesh, what + " mesh");
-      if (material.empty()) diags_.error(item.span, what + ": needs material: (the name materials: binds to a style)");
+      if (material.empty())
+        diags_.error(item.span, what + ": needs material: (the name materials: binds to a style)");
       if (!file || !ok || material.empty()) continue;
       try {
         const std::string source = file->rfind("builtin:", 0) == 0 ? *file : (dir_ / *file).string();
@@ -284,8 +318,9 @@ class FileReader {
         vertices_ += spec_.objects.back().mesh.vertex_count();
         triangles_ += spec_.objects.back().mesh.triangle_count();
         if (vertices_ > kMaxMeshVertices || triangles_ > kMaxMeshTriangles) {
-          diags_.error(mesh->span, what + ": the scene's meshes now hold " + std::to_string(vertices_) + " vertices and " +
-                                       std::to_string(triangles_) + " triangles, more than the " + std::to_string(kMaxMeshVertices) +
+          diags_.error(mesh->span, what + ": the scene's meshes now hold " + std::to_string(vertices_) +
+                                       " vertices and " + std::to_string(triangles_) +
+                                       " triangles, more than the " + std::to_string(kMaxMeshVertices) +
                                        " of each a scene may have");
           return;
         }
@@ -314,7 +349,8 @@ SceneSpec load_scene_file(const fs::path& path, const MeshOptions& options) {
   if (ec || !fs::is_regular_file(status)) throw Error("scene file " + path.string() + ": not a regular file");
   const auto size = fs::file_size(path, ec);
   if (ec || size > kMaxSceneFileBytes)
-    throw Error("scene file " + path.string() + ": larger than " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB");
+    throw Error("scene file " + path.string() + ": larger than " + std::to_string(kMaxSceneFileBytes >> 20) +
+                " MiB");
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
@@ -329,8 +365,8 @@ SceneSpec load_scene_file(const fs::path& path, const MeshOptions& options) {
   return FileReader(path, source, options).read(*root);
 }
 
-SceneSpec load_scene_gltf(const fs::path& gltf, const std::vector<std::string>& bindings, const std::string& default_style,
-                          const MeshOptions& options) {
+SceneSpec load_scene_gltf(const fs::path& gltf, const std::vector<std::string>& bindings,
+                          const std::string& default_style, const MeshOptions& options) {
   SceneSpec spec;
   add_gltf(spec, gltf, options);
   Binder binder;
@@ -340,11 +376,14 @@ SceneSpec load_scene_gltf(const fs::path& gltf, const std::vector<std::string>& 
   }
   if (!default_style.empty()) binder.default_style = default_style;
   std::string errors;
-  for (const std::string& m : binder.bind(spec)) errors += (errors.empty() ? "" : "\nstylrun: error: ") + gltf.string() + ": " + m + " (--bind MATERIAL=STYLE or --default-style)";
+  for (const std::string& m : binder.bind(spec))
+    errors += (errors.empty() ? "" : "\nstylrun: error: ") + gltf.string() + ": " + m +
+              " (--bind MATERIAL=STYLE or --default-style)";
   for (const auto& [name, b] : binder.materials)
     if (!b.used)
-      errors += (errors.empty() ? "" : "\nstylrun: error: ") + std::string("--bind ") + name + "=...: '" + name +
-                "' is no material of " + gltf.string() + " (it has: " + binder.materials_list(spec) + ")";
+      errors += (errors.empty() ? "" : "\nstylrun: error: ") + std::string("--bind ") + name + "=...: '" +
+                name + "' is no material of " + gltf.string() + " (it has: " + binder.materials_list(spec) +
+                ")";
   if (!errors.empty()) throw Error(errors);
   check_styles(spec, gltf.string());
   return spec;

@@ -19,11 +19,11 @@ constexpr size_t kMaxSceneStyles = 64;
 
 struct SceneSpec {
   std::vector<SceneObject> objects;
-  std::vector<std::string> styles;                // style files, in the order first bound
-  std::vector<std::vector<size_t>> style_objects; // the objects of each style
-  std::map<std::string, glm::vec3> lights;        // world direction toward each named light
+  std::vector<std::string> styles;                 // style files, in the order first bound
+  std::vector<std::vector<size_t>> style_objects;  // the objects of each style
+  std::map<std::string, glm::vec3> lights;         // world direction toward each named light
   std::vector<std::string> warnings;
-  std::vector<std::filesystem::path> inputs;      // the glTF and mesh files read (not the styles)
+  std::vector<std::filesystem::path> inputs;  // the glTF and mesh files read (not the styles)
 };
 
 // Throws stylrun::Error: for the scene file, its located diagnostics (all of them).

@@ -42,18 +42,22 @@ void check_frame_memory(const std::vector<std::unique_ptr<CompiledStyle>>& style
   images += channels.size();
   const uint64_t bytes = uint64_t{o.width} * o.height * 16 * images;
   if (bytes > kSceneFrameMemoryBudget)
-    throw Failure("--size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " needs about " + std::to_string(bytes >> 20) +
-                  " MiB for this scene's " + std::to_string(images) + " images, more than the " +
-                  std::to_string(kSceneFrameMemoryBudget >> 20) + " MiB stylrun allows");
+    throw Failure("--size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " needs about " +
+                  std::to_string(bytes >> 20) + " MiB for this scene's " + std::to_string(images) +
+                  " images, more than the " + std::to_string(kSceneFrameMemoryBudget >> 20) +
+                  " MiB stylrun allows");
 }
 
 // A --light must name a light some style of the scene has (a typo would be silently ignored).
-void check_light_overrides(const std::vector<std::unique_ptr<CompiledStyle>>& styles, const ViewSettings& view) {
+void check_light_overrides(const std::vector<std::unique_ptr<CompiledStyle>>& styles,
+                           const ViewSettings& view) {
   for (const auto& [name, d] : view.light_overrides) {
     bool found = false;
     for (const auto& s : styles)
-      for (const UniformMember& m : s->plan.uniforms) found = found || (m.semantic == "light" && m.light == name);
-    if (!found) throw Failure("--light " + name + "=...: no style of the scene uses a light named '" + name + "'");
+      for (const UniformMember& m : s->plan.uniforms)
+        found = found || (m.semantic == "light" && m.light == name);
+    if (!found)
+      throw Failure("--light " + name + "=...: no style of the scene uses a light named '" + name + "'");
   }
 }
 
@@ -72,7 +76,8 @@ FrameUniforms scene_uniforms(const SceneFrame& frame) {
   return u;
 }
 
-std::string scene_json(const SceneRenderer& r, const SceneFrame& frame, const std::vector<std::unique_ptr<CompiledStyle>>& styles,
+std::string scene_json(const SceneRenderer& r, const SceneFrame& frame,
+                       const std::vector<std::unique_ptr<CompiledStyle>>& styles,
                        const std::vector<SceneObject>& objects) {
   nlohmann::json j{{"objects", nlohmann::json::array()}, {"styles", nlohmann::json::array()}};
   std::vector<size_t> style_of(objects.size(), 0);
@@ -82,14 +87,23 @@ std::string scene_json(const SceneRenderer& r, const SceneFrame& frame, const st
       objs.push_back(k);
       style_of[k] = s;
     }
-    j["styles"].push_back({{"index", s}, {"file", styles[s]->file}, {"name", styles[s]->plan.name}, {"objects", objs},
-                           {"drawn", frame.styles[s].has_value()}, {"views", "style_" + std::to_string(s)}});
+    j["styles"].push_back({{"index", s},
+                           {"file", styles[s]->file},
+                           {"name", styles[s]->plan.name},
+                           {"objects", objs},
+                           {"drawn", frame.styles[s].has_value()},
+                           {"views", "style_" + std::to_string(s)}});
   }
   size_t first = 0;  // the objects' triangles follow one another in the exported mesh
   for (size_t k = 0; k < objects.size(); ++k) {
     const size_t n = objects[k].mesh.triangle_count();
-    j["objects"].push_back({{"index", k}, {"number", k + 1}, {"name", objects[k].name}, {"material", objects[k].material},
-                            {"style", style_of[k]}, {"first_triangle", first}, {"triangles", n}});
+    j["objects"].push_back({{"index", k},
+                            {"number", k + 1},
+                            {"name", objects[k].name},
+                            {"material", objects[k].material},
+                            {"style", style_of[k]},
+                            {"first_triangle", first},
+                            {"triangles", n}});
     first += n;
   }
   j["object_image"] = "objects.exr: r = object index + 1, 0 in the background";
@@ -97,15 +111,16 @@ std::string scene_json(const SceneRenderer& r, const SceneFrame& frame, const st
 }
 
 void write_scene_views(const fs::path& dir, SceneRenderer& r, const SceneFrame& frame,
-                       const std::vector<std::unique_ptr<CompiledStyle>>& styles, const std::vector<SceneObject>& objects,
-                       StagedFiles& staged) {
+                       const std::vector<std::unique_ptr<CompiledStyle>>& styles,
+                       const std::vector<SceneObject>& objects, StagedFiles& staged) {
   bool top = false;
   for (size_t s = 0; s < r.style_count(); ++s) {
     if (!frame.styles[s]) continue;
     // The G-buffer is the scene's, written once at the top with the scene's view.json.
     if (!top) write_debug_views(dir, r.style(s), nullptr, scene_uniforms(frame), staged, true);
     top = true;
-    write_debug_views(dir / ("style_" + std::to_string(s)), r.style(s), &styles[s]->compiled, *frame.styles[s], staged, false);
+    write_debug_views(dir / ("style_" + std::to_string(s)), r.style(s), &styles[s]->compiled,
+                      *frame.styles[s], staged, false);
   }
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -146,14 +161,17 @@ void print_timing(SceneRenderer& r, const ViewSettings& view, const Options& o, 
         shadows += maps;
       }
     total.push_back(sum);
-    if (std::any_of(shadow.begin(), shadow.end(), [](const std::vector<double>& v) { return !v.empty(); })) shadow_total.push_back(shadows);
+    if (std::any_of(shadow.begin(), shadow.end(), [](const std::vector<double>& v) { return !v.empty(); }))
+      shadow_total.push_back(shadows);
   }
   auto line = [](const std::string& what, std::vector<double> ms) {
     if (ms.empty()) return;
     std::sort(ms.begin(), ms.end());
-    std::printf("%s ms: min %.3f median %.3f max %.3f\n", what.c_str(), ms.front(), ms[ms.size() / 2], ms.back());
+    std::printf("%s ms: min %.3f median %.3f max %.3f\n", what.c_str(), ms.front(), ms[ms.size() / 2],
+                ms.back());
   };
-  std::printf("timing: %d frames at %ux%u on %s\n", o.repeat, o.width, o.height, ctx.driver_description().c_str());
+  std::printf("timing: %d frames at %ux%u on %s\n", o.repeat, o.width, o.height,
+              ctx.driver_description().c_str());
   line("gbuffer", gbuffer);
   line("objects", objects);
   for (size_t s = 0; s < r.style_count(); ++s) {
@@ -169,8 +187,9 @@ void print_timing(SceneRenderer& r, const ViewSettings& view, const Options& o, 
 int run_scene(const Options& o) {
   std::string ext = fs::path(o.scene).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  SceneSpec spec = ext == ".gltf" || ext == ".glb" ? load_scene_gltf(o.scene, o.bindings, o.default_style, o.mesh_options)
-                                                   : load_scene_file(o.scene, o.mesh_options);
+  SceneSpec spec = ext == ".gltf" || ext == ".glb"
+                       ? load_scene_gltf(o.scene, o.bindings, o.default_style, o.mesh_options)
+                       : load_scene_file(o.scene, o.mesh_options);
   std::vector<fs::path> inputs = spec.inputs;
   inputs.push_back(o.scene);
   inputs.insert(inputs.end(), spec.styles.begin(), spec.styles.end());
@@ -208,12 +227,14 @@ int run_scene(const Options& o) {
           std::cout << "no object on screen, not drawn\n";
           continue;
         }
-        const ValidationReport report = validate(renderer.style(s), styles[s]->compiled, *frame.styles[s], o.tolerance);
+        const ValidationReport report =
+            validate(renderer.style(s), styles[s]->compiled, *frame.styles[s], o.tolerance);
         std::cout << "\n" << report.text();
         all_valid = all_valid && report.passed();
       }
     }
-    if (!o.debug_views.empty() && i == 0) write_scene_views(o.debug_views, renderer, frame, styles, spec.objects, staged);
+    if (!o.debug_views.empty() && i == 0)
+      write_scene_views(o.debug_views, renderer, frame, styles, spec.objects, staged);
     if (!o.export_view.empty() && i == 0) write_view_json(o.export_view, scene_uniforms(frame), staged);
     if (o.repeat > 0 && i == 0) print_timing(renderer, view, o, ctx);
     if (!o.output.empty()) {
@@ -224,7 +245,8 @@ int run_scene(const Options& o) {
       if (sheet) sheet->add(static_cast<size_t>(i), img);
     }
   }
-  if (sheet) write_image(staged.stage(numbered(o.output, 0, "_sheet")), over_background(sheet->image(), o.background));
+  if (sheet)
+    write_image(staged.stage(numbered(o.output, 0, "_sheet")), over_background(sheet->image(), o.background));
   if (ctx.validation_message_count() > 0)
     throw Failure(std::to_string(ctx.validation_message_count()) + " Vulkan validation message(s)");
   staged.commit();

@@ -15,9 +15,9 @@ Mesh merge_objects(const std::vector<SceneObject>& objects, std::vector<float>* 
     triangles += o.mesh.triangle_count();
   }
   if (vertices > kMaxMeshVertices || triangles > kMaxMeshTriangles)
-    throw Error("the scene's " + std::to_string(objects.size()) + " objects hold " + std::to_string(vertices) + " vertices and " +
-                std::to_string(triangles) + " triangles, more than the " + std::to_string(kMaxMeshVertices) +
-                " of each a mesh may have");
+    throw Error("the scene's " + std::to_string(objects.size()) + " objects hold " +
+                std::to_string(vertices) + " vertices and " + std::to_string(triangles) +
+                " triangles, more than the " + std::to_string(kMaxMeshVertices) + " of each a mesh may have");
   Mesh out;
   out.positions.reserve(vertices);
   out.normals.reserve(vertices);
@@ -31,7 +31,8 @@ Mesh merge_objects(const std::vector<SceneObject>& objects, std::vector<float>* 
     out.normals.insert(out.normals.end(), m.normals.begin(), m.normals.end());
     out.tangents.insert(out.tangents.end(), m.tangents.begin(), m.tangents.end());
     for (uint32_t i : m.indices) out.indices.push_back(base + i);
-    if (vertex_objects) vertex_objects->insert(vertex_objects->end(), m.vertex_count(), static_cast<float>(k + 1));
+    if (vertex_objects)
+      vertex_objects->insert(vertex_objects->end(), m.vertex_count(), static_cast<float>(k + 1));
   }
   return out;
 }
@@ -47,7 +48,8 @@ BoundingSphere bounding_sphere(const std::vector<const Mesh*>& meshes) {
     }
   BoundingSphere sphere{(lo + hi) * 0.5f, 0.0f};
   for (const Mesh* m : meshes)
-    for (const glm::vec3& p : m->positions) sphere.radius = std::max(sphere.radius, glm::distance(p, sphere.center));
+    for (const glm::vec3& p : m->positions)
+      sphere.radius = std::max(sphere.radius, glm::distance(p, sphere.center));
   return sphere;
 }
 

@@ -18,10 +18,10 @@ namespace stylrun {
 constexpr size_t kMaxSceneObjects = 1024;
 
 struct SceneObject {
-  std::string name;        // for messages: the glTF node, or the scene file's object
-  std::string material;    // what the scene binds to a style
-  int material_index = -1; // the glTF material's index (-1: none, or not from glTF)
-  Mesh mesh;               // world space, finished
+  std::string name;         // for messages: the glTF node, or the scene file's object
+  std::string material;     // what the scene binds to a style
+  int material_index = -1;  // the glTF material's index (-1: none, or not from glTF)
+  Mesh mesh;                // world space, finished
 };
 
 // The objects as one mesh (texture coordinates dropped: styles read none) and, when asked, each

@@ -18,8 +18,8 @@ VkRect2D join(const VkRect2D& a, const VkRect2D& b) {
 }
 
 bool contains(const VkRect2D& r, uint32_t x, uint32_t y) {
-  return int64_t{x} >= r.offset.x && int64_t{x} < int64_t{r.offset.x} + r.extent.width && int64_t{y} >= r.offset.y &&
-         int64_t{y} < int64_t{r.offset.y} + r.extent.height;
+  return int64_t{x} >= r.offset.x && int64_t{x} < int64_t{r.offset.x} + r.extent.width &&
+         int64_t{y} >= r.offset.y && int64_t{y} < int64_t{r.offset.y} + r.extent.height;
 }
 
 // Whether the sphere lies wholly behind the eye or beyond one side plane of the view: nowhere on
@@ -32,7 +32,8 @@ bool outside_view(const Camera& camera, const BoundingSphere& sphere) {
   const glm::vec4 t = camera.view_uniform();  // tan of the half angles, x and y
   // The plane x = -z tan_x has the outward normal (1, 0, tan_x) / |.|; likewise the others.
   const float nx = std::sqrt(1.0f + t.x * t.x), ny = std::sqrt(1.0f + t.y * t.y);
-  return (c.x + c.z * t.x) / nx > r || (-c.x + c.z * t.x) / nx > r || (c.y + c.z * t.y) / ny > r || (-c.y + c.z * t.y) / ny > r;
+  return (c.x + c.z * t.x) / nx > r || (-c.x + c.z * t.x) / nx > r || (c.y + c.z * t.y) / ny > r ||
+         (-c.y + c.z * t.y) / ny > r;
 }
 
 // The overrides naming lights this style has (a scene's light reaches the styles that have one of its name).
@@ -41,23 +42,25 @@ ViewSettings view_for(const StylePlan& plan, const ViewSettings& view) {
   v.light_overrides.clear();
   for (const UniformMember& m : plan.uniforms)
     if (m.semantic == "light")
-      if (auto it = view.light_overrides.find(m.light); it != view.light_overrides.end()) v.light_overrides[m.light] = it->second;
+      if (auto it = view.light_overrides.find(m.light); it != view.light_overrides.end())
+        v.light_overrides[m.light] = it->second;
   return v;
 }
 
 }  // namespace
 
-SceneRenderer::SceneRenderer(const Context& ctx, const std::vector<SceneObject>& objects, std::vector<SceneStyle> styles,
-                             VkExtent2D extent)
+SceneRenderer::SceneRenderer(const Context& ctx, const std::vector<SceneObject>& objects,
+                             std::vector<SceneStyle> styles, VkExtent2D extent)
     : styles_(std::move(styles)), style_of_object_(objects.size(), UINT32_MAX) {
   if (objects.empty()) throw Error("the scene has no objects");
   if (objects.size() > kMaxSceneObjects)
-    throw Error("the scene has " + std::to_string(objects.size()) + " objects, more than the " + std::to_string(kMaxSceneObjects) +
-                " stylrun draws");
+    throw Error("the scene has " + std::to_string(objects.size()) + " objects, more than the " +
+                std::to_string(kMaxSceneObjects) + " stylrun draws");
   GBufferChannels channels{GBufferChannel::normal};  // coverage, for the composite and the debug views
   for (size_t s = 0; s < styles_.size(); ++s) {
     const StylePlan& plan = *styles_[s].plan;
-    if (plan.forward) throw Error("style '" + plan.name + "' is forward: a scene is drawn deferred (docs/scenes.md)");
+    if (plan.forward)
+      throw Error("style '" + plan.name + "' is forward: a scene is drawn deferred (docs/scenes.md)");
     for (GBufferChannel c : plan.gbuffer.list()) channels.insert(c);
     std::vector<const Mesh*> meshes;
     for (size_t k : styles_[s].objects) {
@@ -79,8 +82,8 @@ SceneRenderer::SceneRenderer(const Context& ctx, const std::vector<SceneObject>&
   gbuffer_ = std::make_shared<GBuffer>(ctx, channels, extent);
   objects_ = std::make_unique<GBuffer>(ctx, GBufferChannels{GBufferChannel::mean_curvature}, extent);
   for (const SceneStyle& s : styles_)
-    renderers_.push_back(std::make_unique<StyleRenderer>(ctx, *s.plan, extent, RowOrder::down, GBufferPrecision::manifest, gbuffer_,
-                                                         GBufferReuse::superset));
+    renderers_.push_back(std::make_unique<StyleRenderer>(
+        ctx, *s.plan, extent, RowOrder::down, GBufferPrecision::manifest, gbuffer_, GBufferReuse::superset));
 }
 
 SceneRenderer::~SceneRenderer() = default;
@@ -88,11 +91,13 @@ SceneRenderer::~SceneRenderer() = default;
 const SceneFrame& SceneRenderer::render(const ViewSettings& view) {
   const VkExtent2D e = gbuffer_->extent();
   frame_.scene = bounds_;
-  frame_.camera = orbit_camera(view.orbit, bounds_, static_cast<float>(e.width) / static_cast<float>(e.height));
+  frame_.camera =
+      orbit_camera(view.orbit, bounds_, static_cast<float>(e.width) / static_cast<float>(e.height));
   std::vector<VkRect2D> rects(styles_.size(), VkRect2D{});
   for (size_t k = 0; k < object_bounds_.size(); ++k) {
     if (outside_view(frame_.camera, object_bounds_[k])) continue;
-    rects[style_of_object_[k]] = join(rects[style_of_object_[k]], screen_bounds(frame_.camera, object_bounds_[k], e.width, e.height));
+    rects[style_of_object_[k]] =
+        join(rects[style_of_object_[k]], screen_bounds(frame_.camera, object_bounds_[k], e.width, e.height));
   }
   const auto on_screen = [&](size_t s) { return rects[s].extent.width > 0 && rects[s].extent.height > 0; };
   const auto visible = static_cast<size_t>(std::count_if(rects.begin(), rects.end(), [](const VkRect2D& r) {
@@ -122,14 +127,16 @@ const SceneFrame& SceneRenderer::render(const ViewSettings& view) {
       const PassPlan& pass = plan.passes[p];
       if (pass.role != "shadow") continue;
       const auto same = std::find_if(drawn.begin(), drawn.end(), [&](const Drawn& d) {
-        return d.toward == lights.at(pass.light) && d.pass->size == pass.size && d.pass->back_faces == pass.back_faces;
+        return d.toward == lights.at(pass.light) && d.pass->size == pass.size &&
+               d.pass->back_faces == pass.back_faces;
       });
       renderers_[s]->share_shadow_map(p, same != drawn.end() ? same->map : nullptr);
       if (same == drawn.end()) own.push_back(p);
     }
     const SceneScope scope{bounds_, rects[s]};
     frame_.styles[s] = renderers_[s]->render(*gpu_mesh_, style_bounds_[s], v, false, &scope);
-    for (size_t p : own) drawn.push_back({lights.at(plan.passes[p].light), &plan.passes[p], &renderers_[s]->pass_output(p)});
+    for (size_t p : own)
+      drawn.push_back({lights.at(plan.passes[p].light), &plan.passes[p], &renderers_[s]->pass_output(p)});
   }
   return frame_;
 }
@@ -172,8 +179,8 @@ FloatImage SceneRenderer::color() const {
         from = colors[style_of_object_[k - 1]] ? &*colors[style_of_object_[k - 1]] : nullptr;
       } else {
         for (size_t s = 0; s < styles_.size() && !from; ++s)
-          if (colors[s] && styles_[s].plan->extend > 0 && renderers_[s]->scissor() && contains(*renderers_[s]->scissor(), x, y) &&
-              colors[s]->at(x, y, 3) > 0.0f)
+          if (colors[s] && styles_[s].plan->extend > 0 && renderers_[s]->scissor() &&
+              contains(*renderers_[s]->scissor(), x, y) && colors[s]->at(x, y, 3) > 0.0f)
             from = &*colors[s];
       }
       if (from)

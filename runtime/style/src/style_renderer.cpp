@@ -109,7 +109,8 @@ StyleRenderer::~StyleRenderer() = default;
 const GpuImage& StyleRenderer::output_image(const std::string& name) const {
   for (size_t p = 0; p < passes_.size(); ++p)
     for (size_t o = 0; o < plan_.passes[p].outputs.size(); ++o)
-      if (plan_.passes[p].outputs[o].first == name) return p < shared_maps_.size() && shared_maps_[p] ? *shared_maps_[p] : passes_[p]->output(o);
+      if (plan_.passes[p].outputs[o].first == name)
+        return p < shared_maps_.size() && shared_maps_[p] ? *shared_maps_[p] : passes_[p]->output(o);
   throw Error("style '" + plan_.name + "': no pass writes \"" + name + "\" before it is read");
 }
 
@@ -123,7 +124,8 @@ void StyleRenderer::bind_pass_inputs(FullscreenPass& pass, const PassPlan& plan)
 }
 
 void StyleRenderer::share_shadow_map(size_t pass, const GpuImage* map) {
-  if (pass >= passes_.size() || plan_.passes[pass].role != "shadow") throw Error("style '" + plan_.name + "': pass " + std::to_string(pass) + " is no shadow pass");
+  if (pass >= passes_.size() || plan_.passes[pass].role != "shadow")
+    throw Error("style '" + plan_.name + "': pass " + std::to_string(pass) + " is no shadow pass");
   shared_maps_.resize(passes_.size(), nullptr);
   if (shared_maps_[pass] == map) return;
   shared_maps_[pass] = map;

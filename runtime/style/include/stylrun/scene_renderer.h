@@ -27,7 +27,8 @@ struct SceneFrame {
 class SceneRenderer {
  public:
   // Throws when a style is forward (a scene is drawn deferred) or an object has no style.
-  SceneRenderer(const Context& ctx, const std::vector<SceneObject>& objects, std::vector<SceneStyle> styles, VkExtent2D extent);
+  SceneRenderer(const Context& ctx, const std::vector<SceneObject>& objects, std::vector<SceneStyle> styles,
+                VkExtent2D extent);
   ~SceneRenderer();
 
   // `view.light_overrides` may name lights of any style: each style takes those it has.
