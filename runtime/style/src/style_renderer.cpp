@@ -78,10 +78,12 @@ std::map<std::string, glm::vec3> world_lights(const StylePlan& plan, const ViewS
 }
 
 StyleRenderer::StyleRenderer(const Context& ctx, const StylePlan& plan, VkExtent2D extent, RowOrder rows,
-                             GBufferPrecision precision, std::shared_ptr<GBuffer> reuse)
+                             GBufferPrecision precision, std::shared_ptr<GBuffer> reuse, GBufferReuse reuse_rule)
     : ctx_(ctx), plan_(plan), extent_(extent), uniform_bytes_(plan.uniform_size), rows_(rows) {
   if (plan.forward && rows == RowOrder::up) throw Error("style '" + plan.name + "': a forward style runs with Vulkan's row order only");
-  const bool fits = reuse && precision == GBufferPrecision::manifest && reuse->channels().bits() == plan.gbuffer.bits() &&
+  const uint32_t have = reuse ? reuse->channels().bits() : 0, want = plan.gbuffer.bits();
+  const bool channels_fit = reuse_rule == GBufferReuse::exact ? have == want : (have & want) == want;
+  const bool fits = reuse && precision == GBufferPrecision::manifest && channels_fit &&
                     reuse->extent().width == extent.width && reuse->extent().height == extent.height;
   if (!plan.forward) gbuffer_ = fits ? std::move(reuse) : std::make_shared<GBuffer>(ctx, plan.gbuffer, extent, precision);
   // The whole image: the object's screen rectangle is computed for rows going down.
@@ -107,11 +109,28 @@ StyleRenderer::~StyleRenderer() = default;
 const GpuImage& StyleRenderer::output_image(const std::string& name) const {
   for (size_t p = 0; p < passes_.size(); ++p)
     for (size_t o = 0; o < plan_.passes[p].outputs.size(); ++o)
-      if (plan_.passes[p].outputs[o].first == name) return passes_[p]->output(o);
+      if (plan_.passes[p].outputs[o].first == name)
+        return p < shared_maps_.size() && shared_maps_[p] ? *shared_maps_[p] : passes_[p]->output(o);
   throw Error("style '" + plan_.name + "': no pass writes \"" + name + "\" before it is read");
 }
 
 FloatImage StyleRenderer::read_output(const std::string& name) const { return output_image(name).read_back(); }
+
+const GpuImage& StyleRenderer::pass_output(size_t pass) const { return passes_.at(pass)->output(0); }
+
+void StyleRenderer::bind_pass_inputs(FullscreenPass& pass, const PassPlan& plan) {
+  for (const auto& [binding, resource] : plan.inputs)
+    if (resource.rfind("pass:", 0) == 0) pass.set_image(binding, output_image(resource.substr(5)));
+}
+
+void StyleRenderer::share_shadow_map(size_t pass, const GpuImage* map) {
+  if (pass >= passes_.size() || plan_.passes[pass].role != "shadow")
+    throw Error("style '" + plan_.name + "': pass " + std::to_string(pass) + " is no shadow pass");
+  shared_maps_.resize(passes_.size(), nullptr);
+  if (shared_maps_[pass] == map) return;
+  shared_maps_[pass] = map;
+  for (size_t p = 0; p < passes_.size(); ++p) bind_pass_inputs(*passes_[p], plan_.passes[p]);
+}
 
 // A forward style's G-buffer image: an output of one of its surface passes (load_plan checked it).
 const GpuImage& StyleRenderer::surface_image(const std::string& channel) const {
@@ -140,10 +159,11 @@ const GBuffer& StyleRenderer::gbuffer() const {
 }
 
 FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& bounds, const ViewSettings& view,
-                                    bool draw_gbuffer) {
+                                    bool draw_gbuffer, const SceneScope* scene) {
   const VkExtent2D e = extent_;
+  const BoundingSphere& framed = scene ? scene->scene : bounds;
   FrameUniforms u;
-  u.camera = orbit_camera(view.orbit, bounds, static_cast<float>(e.width) / static_cast<float>(e.height));
+  u.camera = orbit_camera(view.orbit, framed, static_cast<float>(e.width) / static_cast<float>(e.height));
   u.view = u.camera.view_uniform();
   u.object = {bounds.center, 1.0f / bounds.radius};
   const auto lights = world_lights(plan_, view);
@@ -158,7 +178,7 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
     } else if (m.semantic == "object") {
       std::memcpy(v, &u.object, sizeof v);
     } else if (m.semantic == "shadow_matrix") {
-      const glm::mat4& s = u.shadow_matrices[m.light] = shadow_transform(lights.at(m.light), bounds);
+      const glm::mat4& s = u.shadow_matrices[m.light] = shadow_transform(lights.at(m.light), framed);
       std::memcpy(uniform_bytes_.data() + m.offset, glm::value_ptr(s), 64);
       continue;
     } else if (m.semantic == "viewport") {
@@ -174,12 +194,14 @@ FrameUniforms StyleRenderer::render(const GpuMesh& mesh, const BoundingSphere& b
     for (const auto& [binding, resource] : plan_.passes[p].inputs)
       if (resource == "uniforms") passes_[p]->set_uniform(binding, uniform_bytes_);
   // lavapipe shades masked-off pixels at full cost: draw only where the object can be.
-  scissor_ = scissor_enabled_ ? std::optional<VkRect2D>(screen_bounds(u.camera, bounds, e.width, e.height)) : std::nullopt;
+  scissor_ = !scissor_enabled_ ? std::nullopt
+             : scene           ? std::optional<VkRect2D>(scene->rect)
+                               : std::optional<VkRect2D>(screen_bounds(u.camera, bounds, e.width, e.height));
   // A layer drawn beyond the silhouette reaches `extend` pixels at 1080 lines past the object.
   if (scissor_ && plan_.extend > 0) scissor_ = grown(*scissor_, static_cast<int32_t>(std::ceil(plan_.extend * e.height / 1080.0)) + 1, e);
   // A shadow pass draws the mesh from its light, its matrix as the vertex stage's transform.
   for (size_t p = 0; p < passes_.size(); ++p)
-    if (plan_.passes[p].role == "shadow") passes_[p]->set_mesh(mesh, {shadow_transform(lights.at(plan_.passes[p].light), bounds), glm::mat4(1.0f)});
+    if (plan_.passes[p].role == "shadow") passes_[p]->set_mesh(mesh, {shadow_transform(lights.at(plan_.passes[p].light), framed), glm::mat4(1.0f)});
   if (plan_.forward) {
     const MeshTransforms transforms{u.camera.projection * u.camera.view, u.camera.view};
     gbuffer_ms_ = 0.0;
@@ -210,6 +232,7 @@ std::optional<double> StyleRenderer::rerun_style() {
   pass_ms_.assign(passes_.size(), std::nullopt);
   for (size_t p = 0; p < passes_.size(); ++p) {
     if (plan_.passes[p].role == "surface") continue;  // render() drew the G-buffer
+    if (p < shared_maps_.size() && shared_maps_[p]) continue;  // another style drew this map
     const bool half = plan_.passes[p].half_resolution;
     // A shadow map covers the object's bounding sphere as the light sees it, not the image.
     const auto ms = plan_.passes[p].role == "shadow" ? passes_[p]->run(std::nullopt) : passes_[p]->run(half && scissor_ ? std::optional<VkRect2D>(half_rect(*scissor_)) : scissor_);
@@ -246,6 +269,7 @@ FloatImage StyleRenderer::run_with(const std::vector<uint32_t>& spirv, const std
     desc.extent = extent_;
     pass = std::make_unique<FullscreenPass>(ctx_, desc);
   }
+  bind_pass_inputs(*pass, plan_.passes.back());  // a shadow map shared since it was made
   pass->run(scissor_);
   return pass->read_back();
 }
