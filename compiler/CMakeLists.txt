@@ -76,6 +76,7 @@ add_library(stylc_compiler STATIC
   src/backend/godot_target.cpp
   src/backend/targets.cpp
   src/noise/solid_noise.cpp
+  src/noise/zoom_noise.cpp
   src/lic/lic_kernel.cpp
   src/distance/jump_flood.cpp
   src/shadow/shadow_matrix.cpp

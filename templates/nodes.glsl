@@ -12,6 +12,7 @@
 @sculpt: stylc_sculpt(contour_d, centre_d, {{reach}})
 @shadow: stylc_shadow({{map}}, {{matrix}}, position, n, {{light}}.xyz, {{radius}}, {{bias}})
 @noise_gradient: stylc_noise_gradient({{p}}, {{frequency}}, {{octaves}}, {{lacunarity}}, {{gain}}, {{amplitude}}, {{seed}}, {{footprint}})
+@noise_zoom: stylc_noise_zoom(noise_p, noise_h, {{frequency}}, {{octaves}}, {{gain}}, {{amplitude}}, {{seed}})
 @noise_cellular: stylc_noise_cellular({{p}}, {{frequency}}, {{regularity}}, {{amplitude}}, {{seed}})
 @invert: 1.0 - {{a}}
 @map_linear: stylc_map_linear({{row}}, {{res}}, {{a}}).r
@@ -50,6 +51,8 @@
 @input_footprint: float footprint = stylc_noise_footprint(px, size, position);
 // Noise space: object (the bounding sphere's, u.object = centre, 1 / radius) or model.
 @input_noise_p: vec3 noise_p = (position - u.object.xyz) * u.object.w;
+// Noise space: screen: the view's height in object units at this pixel's depth.
+@input_noise_view_height: float noise_h = stylc_noise_view_height(depth, u.view, u.object.w);
 @input_v: vec3 v = stylc_view_vector(px, size, depth, u.view);
 // Debug views (stylrun --debug-views, per-layer validation): one value as opaque grey.
 @debug_view: out_color = vec4(vec3({{a}}), 1.0); return;

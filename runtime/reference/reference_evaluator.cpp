@@ -132,6 +132,13 @@ class PixelEvaluator {
                       p.type == stylc::NoiseParams::Type::Gradient && p.octaves > 1;
     // Object space: (p - centre) / radius in float, as the shader's noise_p (u.object).
     const stylc::Noise& nz = c_.style.noises[noise];
+    if (nz.space == stylc::Noise::Space::Screen) {
+      // As the shader's noise_p and noise_h (templates/lib/noise_zoom.glsl), in float.
+      const std::array<float, 4>& o = u_.object;
+      const float h = stylc::noise_detail::zoom_view_height(static_cast<float>(depth_), u_.view[1], u_.view[2], o[3]);
+      return stylc::evaluate_zoom_noise(p, (g_.position[q] - o[0]) * o[3], (g_.position[q + 1] - o[1]) * o[3],
+                                        (g_.position[q + 2] - o[2]) * o[3], h);
+    }
     const bool object = nz.space == stylc::Noise::Space::Object;
     const std::array<float, 4> o = object ? u_.object : std::array<float, 4>{0, 0, 0, 1};
     const float x = object ? (g_.position[q] - o[0]) * o[3] : g_.position[q];

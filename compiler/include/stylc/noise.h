@@ -29,6 +29,13 @@ struct NoiseParams {
 // octaves fade out as their frequency times it goes from 0.25 to 0.5, and finer ones are skipped.
 double evaluate_noise(const NoiseParams& p, float x, float y, float z, float footprint = 0);
 
+// space: screen: gradient noise at object-space (x, y, z) whose octaves follow the zoom, so that
+// it keeps `frequency` cycles per view height on screen (docs/noise.md, "Zoom-coherent noise").
+// view_height: zoom_view_height() of the pixel. Octaves are independent and their weights are
+// normalized by the root of their energy, so the variance is that of one octave at every zoom.
+// lacunarity is 2 in this space; a cellular `p` is evaluated as gradient noise.
+double evaluate_zoom_noise(const NoiseParams& p, float x, float y, float z, float view_height);
+
 // The building blocks, exposed for tests and for documentation of what the GLSL must reproduce.
 namespace noise_detail {
 
@@ -79,6 +86,25 @@ float worley_f1(const std::array<uint32_t, 3>& cell, const std::array<float, 3>&
                 uint32_t key);
 // fBm sum / sum of amplitudes, in about [-1, 1], before the mapping to [0, 1].
 float fbm(const NoiseParams& p, float x, float y, float z);
+// n in [0, 1] to d: clamp(0.5 + amplitude (n - 0.5), 0, 1), amplitude clamped to [0, 16] (NaN: 0).
+float amplitude_map(float n, float amplitude);
+
+// space: screen (docs/noise.md, "Zoom-coherent noise"). s = log2(frequency / view_height) in
+// octaves picks the levels: level j (object-space frequency 2^(j/2), key octave_key(seed, j)) sits
+// at r = j - 2s + octaves + 1 half-octave steps into the band (0, 2 octaves + 2), whose energy weight
+// ramps up over its first octave and down over its last with smoothstep (ramps one step apart sum
+// to 1), so the blend is continuous in s and its spectrum keeps its shape.
+struct ZoomBand {
+  int first;  // the levels are first + i for i = 1 .. 2 octaves + 2
+  float t;    // fract: level first + i sits at r = i - t
+};
+ZoomBand zoom_band(float frequency, float view_height, int octaves);
+float zoom_energy(float r, int octaves);
+// The gain in this space: an amplitude ratio per octave, clamped to [1/16, 1] (NaN: 1/16).
+float zoom_gain(float gain);
+// The view's height in object units at a pixel of view-space depth `depth`: 2 view.y depth (a
+// perspective view) or 2 view.y (orthographic, view.z > 0.5), times 1 / radius.
+float zoom_view_height(float depth, float view_y, float view_z, float inv_radius);
 
 }  // namespace noise_detail
 // A style's noise as the float parameters both the shader and the CPU reference use, with

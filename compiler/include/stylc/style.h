@@ -81,8 +81,9 @@ struct Noise {
   // Where the noise is evaluated. Object: the model-space position relative to the object's
   // bounding sphere, (p - centre) / radius, so frequency counts features across the object and a
   // style transfers between meshes of any size (the engine passes the sphere as the "object"
-  // uniform). Model: raw model units.
-  enum class Space { Object, Model } space = Space::Object;
+  // uniform). Model: raw model units. Screen: at the object-space position, with octaves picked by
+  // the pixel's view depth so the noise keeps its size on screen under zoom (docs/noise.md).
+  enum class Space { Object, Model, Screen } space = Space::Object;
   std::optional<Lic> lic;
 };
 

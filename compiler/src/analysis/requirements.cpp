@@ -66,6 +66,12 @@ Requirements analyze_live(const ir::Module& m, std::vector<bool> live) {
   r.shadows.assign(shadows.begin(), shadows.end());
   r.maps.assign(maps.begin(), maps.end());
   r.noises.assign(noises.begin(), noises.end());
+  // space: screen picks its octaves by the view's height at the pixel's depth.
+  for (int ni : r.noises)
+    if (m.noises[ni].space == Noise::Space::Screen) {
+      r.gbuffer.insert(GBuffer::Depth);
+      r.view_uniform = true;
+    }
   r.params.assign(params.begin(), params.end());
   return r;
 }

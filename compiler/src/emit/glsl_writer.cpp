@@ -226,6 +226,10 @@ class Writer {
     if (g.count(GBuffer::Position)) lines.push_back(tpl("forward_position", {}));
     if (g.count(GBuffer::MeanCurvature)) lines.push_back(tpl("forward_mean_curvature", {}));
     if (g.count(GBuffer::Position) && object_space()) lines.push_back(tpl("input_noise_p", {}));
+    if (screen_space()) {
+      lines.push_back(tpl("input_noise_view_height", {}));
+      functions_.insert("noise_zoom");
+    }
     if (footprint_) {
       lines.push_back(tpl("forward_footprint", {}));
       functions_.insert("noise_footprint_quad");
@@ -302,6 +306,10 @@ class Writer {
     if (g.count(GBuffer::Position)) lines.push_back("input_position");
     if (g.count(GBuffer::MeanCurvature)) lines.push_back("input_mean_curvature");
     if (g.count(GBuffer::Position) && object_space()) lines.push_back("input_noise_p");
+    if (screen_space()) {
+      lines.push_back("input_noise_view_height");
+      functions_.insert("noise_zoom");
+    }
     if (footprint_) {
       lines.push_back("input_footprint");
       functions_.insert("noise_footprint");
@@ -343,6 +351,7 @@ class Writer {
   bool needs_footprint() const {
     if (in_.module.quality.noise_subpixel != Quality::NoiseSubpixel::Drop) return false;
     for (int i : in_.requirements.noises) {
+      if (in_.module.noises[i].space == Noise::Space::Screen) continue;  // its octaves follow the pixel already
       const NoiseParams p = noise_params(in_.module.noises[i], in_.module.quality);
       if (p.type == NoiseParams::Type::Gradient && p.octaves > 1) return true;
     }
@@ -357,6 +366,10 @@ class Writer {
     // In object space the position and the footprint are both scaled by 1 / radius.
     const bool object = nz.space == Noise::Space::Object;
     const std::string position = object ? "noise_p" : "position";
+    if (nz.space == Noise::Space::Screen) {
+      return tpl("noise_zoom", {{"frequency", glsl_float(p.frequency)}, {"octaves", std::to_string(p.octaves)},
+                                {"gain", glsl_float(p.gain)}, {"amplitude", glsl_float(p.amplitude)}, {"seed", seed}});
+    }
     if (p.type == NoiseParams::Type::Cellular) {
       functions_.insert("noise_cellular");
       return tpl("noise_cellular", {{"p", position}, {"frequency", glsl_float(p.frequency)}, {"regularity", glsl_float(p.regularity)},
@@ -369,9 +382,16 @@ class Writer {
                                   {"footprint", footprint_ && p.octaves > 1 ? (object ? "footprint * u.object.w" : "footprint") : "0.0"}});
   }
 
+  // Object and screen space both read the position over the bounding sphere (noise_p).
   bool object_space() const {
     for (int i : in_.requirements.noises)
-      if (in_.module.noises[i].space == Noise::Space::Object) return true;
+      if (in_.module.noises[i].space != Noise::Space::Model) return true;
+    return false;
+  }
+
+  bool screen_space() const {
+    for (int i : in_.requirements.noises)
+      if (in_.module.noises[i].space == Noise::Space::Screen) return true;
     return false;
   }
 

@@ -55,12 +55,12 @@ float clamp_or(float x, float lo, float hi, float otherwise) {
   return x >= lo ? (x <= hi ? x : hi) : (x < lo ? lo : otherwise);
 }
 
+}  // namespace
+
 float amplitude_map(float n, float amplitude) {
   float a = clamp_or(amplitude, 0.0f, 16.0f, 0.0f);
   return std::clamp(0.5f + a * (n - 0.5f), 0.0f, 1.0f);
 }
-
-}  // namespace
 
 std::array<uint32_t, 4> pcg4d(std::array<uint32_t, 4> v) {
   // Four scalars rather than a loop over the array: GCC's SSE2 vectorization of the multiplies

@@ -83,7 +83,7 @@ ResourcePlan plan_resources(const ir::Module& module, const Requirements& req, c
     semantics.push_back(s);
   }
   bool object_space = false;
-  for (int ni : req.noises) object_space = object_space || module.noises[ni].space == Noise::Space::Object;
+  for (int ni : req.noises) object_space = object_space || module.noises[ni].space != Noise::Space::Model;
   if (object_space) {
     members.push_back(BlockMember{"object", GlslType::Vec4});
     UniformSemantic s;

@@ -12,6 +12,8 @@ struct NoiseDraft {
   bool type_set = false;
   std::vector<const SNode*> gradient_only;  // octaves, lacunarity, gain
   const SNode* regularity = nullptr;
+  const SNode* lacunarity = nullptr;
+  const SNode* space = nullptr;
 };
 
 const KeyRule<Lic> kLicKeys[] = {
@@ -61,6 +63,7 @@ const KeyRule<NoiseDraft> kNoiseKeys[] = {
     {"lacunarity", false,
      [](ResolveContext& ctx, const SNode& v, NoiseDraft& d) {
        d.gradient_only.push_back(&v);
+       d.lacunarity = &v;
        if (auto x = read_number(ctx, v, "noise lacunarity", Range{1, 16})) d.noise.lacunarity = *x;
      }},
     {"gain", false,
@@ -79,7 +82,8 @@ const KeyRule<NoiseDraft> kNoiseKeys[] = {
      }},
     {"space", false,
      [](ResolveContext& ctx, const SNode& v, NoiseDraft& d) {
-       if (auto i = read_enum(ctx, v, "noise space", {"object", "model"})) d.noise.space = static_cast<Noise::Space>(*i);
+       d.space = &v;
+       if (auto i = read_enum(ctx, v, "noise space", {"object", "model", "screen"})) d.noise.space = static_cast<Noise::Space>(*i);
      }},
     {"seed", false,
      [](ResolveContext& ctx, const SNode& v, NoiseDraft& d) {
@@ -92,6 +96,17 @@ const KeyRule<NoiseDraft> kNoiseKeys[] = {
        if (process_keys<Lic>(ctx, v, "'lic'", kLicKeys, lic)) d.noise.lic = lic;
      }},
 };
+
+// space: screen blends gradient octaves half an octave apart by the pixel's zoom (docs/noise.md).
+void check_screen_space(ResolveContext& ctx, const NoiseDraft& d) {
+  const std::string name = "noise '" + d.noise.name + "'";
+  if (d.type_set && d.noise.type == Noise::Type::Cellular)
+    ctx.diags.error(d.space->span, "space: screen needs a gradient noise; cellular " + name + " has no zoom-coherent form");
+  if (d.noise.lic)
+    ctx.diags.error(d.noise.lic->span, "'lic' cannot smear " + name + " in space: screen (the LIC pre-pass has no depth to zoom by)");
+  if (d.lacunarity && d.noise.type == Noise::Type::Gradient)
+    ctx.diags.warning(d.lacunarity->span, "'lacunarity' has no effect on " + name + " in space: screen (its levels are half an octave apart)");
+}
 
 }  // namespace
 
@@ -107,6 +122,7 @@ void resolve_noise(ResolveContext& ctx, const SNode& node) {
         ctx.diags.warning(v->span, "this key has no effect on cellular noise '" + d.noise.name + "'");
     if (d.type_set && d.noise.type == Noise::Type::Gradient && d.regularity)
       ctx.diags.warning(d.regularity->span, "'regularity' has no effect on gradient noise '" + d.noise.name + "'");
+    if (d.noise.space == Noise::Space::Screen) check_screen_space(ctx, d);
     ctx.style.noises.push_back(std::move(d.noise));
   });
 }
