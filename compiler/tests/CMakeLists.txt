@@ -20,6 +20,7 @@ add_executable(stylc_unit_tests
   glsl_writer_test.cpp
   spirv_test.cpp
   solid_noise_test.cpp
+  zoom_noise_test.cpp
   output_test.cpp
   lic_kernel_test.cpp
   distance_kernel_test.cpp
@@ -34,7 +35,9 @@ add_executable(stylc_unit_tests
   target_test.cpp
   godot_target_test.cpp
   style_edit_test.cpp)
-target_link_libraries(stylc_unit_tests PRIVATE stylc_compiler GTest::gtest_main PkgConfig::OIIO)
+# Eigen's FFT: the zoom-coherent noise's spectrum (zoom_noise_test.cpp).
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+target_link_libraries(stylc_unit_tests PRIVATE stylc_compiler GTest::gtest_main PkgConfig::OIIO Eigen3::Eigen)
 # The stages' own tests see the stages' headers; nothing else outside src/ does.
 target_include_directories(stylc_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_compile_definitions(stylc_unit_tests PRIVATE STYLC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
