@@ -85,7 +85,8 @@ NoiseDef parse_noise(const YAML::Node& node, int octaves_max) {
   NoiseDef n;
   const auto num = [&](const char* key, double fallback) { return node[key] ? node[key].as<double>() : fallback; };
   n.cellular = node["type"].as<std::string>() == "cellular";
-  n.object_space = !node["space"] || node["space"].as<std::string>() == "object";
+  n.object_space = !node["space"] || node["space"].as<std::string>() != "model";
+  n.screen_space = node["space"] && node["space"].as<std::string>() == "screen";
   // float32 on both sides (docs/noise.md): the style's numbers as the floats the shaders hold.
   n.frequency = static_cast<float>(num("frequency", 1));
   n.lacunarity = static_cast<float>(num("lacunarity", 2));
@@ -112,6 +113,26 @@ double noise_at(const NoiseDef& n, const std::array<double, 3>& p) {
     value = 0.5 + 0.5 * sum / weights;
   }
   return std::clamp(0.5 + n.amplitude * (value - 0.5), 0.0, 1.0);
+}
+
+double zoom_noise_at(const NoiseDef& n, const std::array<double, 3>& p, double view_height) {
+  const int bands = 2 * n.octaves + 2;  // half-octave steps across the band
+  const double s = std::log2(n.frequency / view_height);
+  const double u = 2 * s - (n.octaves + 1), first = std::floor(u), t = u - first;
+  const double gain = std::clamp(n.gain, 1.0 / 16, 1.0);
+  const double sqrt2 = static_cast<float>(std::sqrt(2.0));  // the float the text names
+  double sum = 0, energy = 0;
+  for (int i = 1; i <= bands; ++i) {
+    const double r = i - t;
+    const double x = std::clamp(std::min(r, bands - r) / 2, 0.0, 1.0);
+    const double e = x * x * (3 - 2 * x);
+    const int j = static_cast<int>(first) + i;
+    const double f = std::ldexp(j % 2 != 0 ? sqrt2 : 1.0, static_cast<int>(std::floor(j / 2.0)));
+    const double a = std::sqrt(e) * std::pow(gain, r / 2);
+    sum += a * perlin(p, f, static_cast<uint32_t>(n.seed) + static_cast<uint32_t>(j) * 0x9E3779B9u);
+    energy += a * a;
+  }
+  return std::clamp(0.5 + n.amplitude * (0.5 * sum / std::sqrt(energy)), 0.0, 1.0);
 }
 
 }  // namespace independent

@@ -17,6 +17,7 @@ namespace independent {
 struct NoiseDef {
   bool cellular = false;
   bool object_space = true;
+  bool screen_space = false;  // space: screen (object space, octaves by the zoom)
   double frequency = 1, lacunarity = 2, gain = 0.5, amplitude = 1, regularity = 0.5;
   int octaves = 1;
   int32_t seed = 0;
@@ -28,5 +29,9 @@ NoiseDef parse_noise(const YAML::Node& node, int octaves_max);
 
 // d in [0, 1] at position p (already in the noise's space).
 double noise_at(const NoiseDef& n, const std::array<double, 3>& p);
+
+// space: screen, from docs/noise.md "Zoom-coherent noise": d at object-space p where the view is
+// `view_height` object units high at the pixel's depth.
+double zoom_noise_at(const NoiseDef& n, const std::array<double, 3>& p, double view_height);
 
 }  // namespace independent

@@ -298,7 +298,9 @@ double StyleReference::noise_value(const std::string& name, const Expr& guide, c
         Vec3 q{m[0], m[1], m[2]};
         if (n.def.object_space)
           for (int i = 0; i < 3; ++i) q[i] = (q[i] - centre_[i]) / radius_;
-        image[static_cast<size_t>(y) * w + x] = noise_at(n.def, q);
+        // The view's height at this depth, in object units (the depth from the view-space position).
+        const double height = 2 * tan_half_fov_ * -g.view_position.at(x, y)[2] / radius_;
+        image[static_cast<size_t>(y) * w + x] = n.def.screen_space ? zoom_noise_at(n.def, q, height) : noise_at(n.def, q);
       }
   }
   if (!n.lic) return image[at];

@@ -65,6 +65,8 @@ class StyleReference {
   // parameter: at a hard step of a map, a parameter that float32 and double compute an ulp
   // apart takes either side's colour, and both are right; evaluating at +-1e-4 brackets that.
   void set_frame(const GBufferImages& g, const Vec3& centre, double radius, double map_bias = 0);
+  // The camera's tan(fov_y / 2), for noise in space: screen (view.json's fov_y_degrees).
+  void set_tan_half_fov(double t) { tan_half_fov_ = t; }
   // Straight RGBA at covered pixel (x, y) of the frame (perspective view); for a style that
   // draws_outside(), at any pixel: outside the object what its extending layers leave there.
   Value shade(int x, int y) const;
@@ -126,6 +128,7 @@ class StyleReference {
   const GBufferImages* frame_ = nullptr;
   Vec3 centre_{0, 0, 0};
   double radius_ = 1, map_bias_ = 0;
+  double tan_half_fov_ = 0.2679491924311227;  // stylrun's default 30 degrees
   mutable std::map<std::string, std::vector<double>> noise_images_;
   mutable std::map<const Expr*, std::vector<double>> expr_images_;   // a LIC guide over the frame
   mutable std::map<std::pair<std::string, const Expr*>, std::vector<double>> lic_images_;  // NaN: not yet

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -53,6 +54,7 @@ Agreement compare(const fs::path& style, const std::string& mesh, const fs::path
   const auto& object = view["object"];
   const Vec3 centre{object["center"][0], object["center"][1], object["center"][2]};
   std::vector<Value> low(static_cast<size_t>(out.width) * out.height), high = low;
+  reference->set_tan_half_fov(std::tan(view["fov_y_degrees"].get<double>() * 3.14159265358979323846 / 360));
   for (double bias : {0.0, -1e-4, 1e-4}) {
     reference->set_frame(g, centre, object["radius"], bias);
     size_t i = 0;
