@@ -10,7 +10,11 @@
 #include <numbers>
 #include <vector>
 
+#include "emit/template_library.h"
+#include "stylc/compiler.h"
 #include "stylc/noise.h"
+#include "stylc/spirv.h"
+#include "test_util.h"
 
 namespace stylc {
 namespace {
@@ -256,6 +260,50 @@ TEST(ZoomNoise, IsFiniteForHostileInputs) {
   p.gain = NAN;
   p.octaves = 99;
   EXPECT_TRUE(evaluate_zoom_noise(p, 0.3f, 0.5f, 0.25f, 1.0f) >= 0);
+}
+
+// No GPU here: the GLSL is the same algorithm, so it must carry the CPU's constants; it compiles,
+// validates and keeps its split `precise` through the optimizer.
+TEST(ZoomNoiseGlsl, CompilesAndUsesTheCpuConstants) {
+  TemplateLibrary lib;
+  const std::string body = lib.functions({"noise_zoom"});
+  for (const char* needle : {"uint((j >> 1) + 127) << 23u", "1.41421356", "gain >= 0.0625 ? min(gain, 1.0) : 0.0625",
+                             "clamp(log2(f / h), -48.0, 48.0)", "2.0 * s - float(count + 1)", "float(2 * count + 2) - r",
+                             "e * e * (3.0 - 2.0 * e)", "exp2((0.5 * r) * log_gain)", "sum / sqrt(energy)",
+                             "2.0 * view.y * (view.z > 0.5 ? 1.0 : depth) * inv_radius", "stylc_noise_octave_key(seed, j)"})
+    EXPECT_NE(body.find(needle), std::string::npos) << needle;
+  EXPECT_EQ(0x1.6a09e6p0f, 1.41421356f) << "the float nearest sqrt(2), as the GLSL literal parses";
+  const std::string glsl = "#version 450\n" + body +
+                           "layout(location = 0) in vec3 p;\nlayout(location = 1) in float depth;\n"
+                           "layout(location = 0) out vec4 o;\n"
+                           "void main() { o = vec4(stylc_noise_zoom(p, stylc_noise_view_height(depth, vec4(0.27, 0.27, 0.0, 0.0), 0.5),"
+                           " 90.0, 2, 0.7, 1.0, 11u)); }\n";
+  std::string log;
+  auto words = compile_glsl_fragment(glsl, log);
+  ASSERT_TRUE(words) << log;
+  EXPECT_EQ(validate_spirv(*words), "");
+  auto opt = optimize_spirv(*words, log);
+  ASSERT_TRUE(opt) << log;
+  EXPECT_NE(disassemble_spirv(*opt).find("NoContraction"), std::string::npos);
+}
+
+// A style without space: screen pays nothing for it; one with it reads the depth and the view.
+TEST(ZoomNoiseGlsl, OnlyAScreenSpaceNoiseReadsTheDepthAndTheView) {
+  const char* base = "stylc: 1\nlights: { key: { azimuth: 30, elevation: 40 } }\nnoise: { g: { type: gradient, frequency: 30%s } }\n"
+                     "layers:\n  - behavior: diffuse(key)\n    perturb: [ { offset: { noise: g, scale: 0.3 } } ]\n";
+  char object[512], screen[512];
+  std::snprintf(object, sizeof object, base, "");
+  std::snprintf(screen, sizeof screen, base, ", space: screen");
+  const CompileResult o = test::compile_text(object, "object.yaml");
+  const CompileResult s = test::compile_text(screen, "screen.yaml");
+  ASSERT_TRUE(o.ok && s.ok) << o.diagnostics_text << s.diagnostics_text;
+  EXPECT_EQ(o.glsl.find("noise_h"), std::string::npos);
+  EXPECT_EQ(o.glsl.find("g_depth"), std::string::npos);
+  EXPECT_NE(s.glsl.find("float noise_h = stylc_noise_view_height(depth, u.view, u.object.w);"), std::string::npos);
+  EXPECT_NE(s.glsl.find("stylc_noise_zoom(noise_p, noise_h, 30.0, 1, 0.5, 1.0, 0u)"), std::string::npos);
+  EXPECT_NE(s.manifest.find("\"semantic\": \"view\""), std::string::npos);
+  EXPECT_NE(s.manifest.find("\"semantic\": \"object\""), std::string::npos);
+  EXPECT_NE(s.ir_text.find("seed 0 space screen"), std::string::npos) << "the IR text keeps the space";
 }
 
 }  // namespace

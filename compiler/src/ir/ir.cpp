@@ -101,6 +101,8 @@ std::string noise_line(const Noise& n) {
                      " lacunarity " + format_number(n.lacunarity) + " gain " + format_number(n.gain) + " amplitude " +
                      format_number(n.amplitude) + " regularity " + format_number(n.regularity) + " seed " +
                      std::to_string(n.seed);
+  // Only screen is written: object and model print as they did, so their IR text is unchanged.
+  if (n.space == Noise::Space::Screen) line += " space screen";
   if (n.lic) {
     line += std::string(" lic ") + (n.lic->field == Lic::Field::Tangent ? "tangent" : "gradient") + " rotate " +
             std::to_string(n.lic->rotate) + " length " + format_number(n.lic->length) + " steps " +

@@ -335,6 +335,10 @@ class Parser {
     n.regularity = line.number();
     line.expect("seed");
     n.seed = line.integer();
+    if (line.accept("space")) {
+      static const char* const kSpaces[] = {"object", "model", "screen"};
+      n.space = static_cast<Noise::Space>(keyword(line, kSpaces, "noise space"));
+    }
     if (line.accept("lic")) {
       Lic lic;
       static const char* const kFields[] = {"gradient", "tangent"};
