@@ -27,7 +27,7 @@ TEST(Generator, TheSampleUsesEveryFeature) {
       "azimuth:", "elevation:", "direction:", "intensity:",
       "interpolation: linear", "interpolation: smooth", "interpolation: constant", "tool: flat", "tool: gradient",
       "tool: blur", "resolution:", "\"#", "type: gradient", "type: cellular", "frequency:", "octaves:", "lacunarity:",
-      "gain:", "amplitude:", "regularity:", "seed:", "lic:", "field: gradient", "field: tangent", "rotate: 90",
+      "gain:", "amplitude:", "regularity:", "seed:", "space: screen", "lic:", "field: gradient", "field: tangent", "rotate: 90",
       "rotate: 0", "length:", "steps:", "map_resolution:", "atlas_format: unorm8", "atlas_format: unorm16",
       "atlas_format: float32", "acos: approx", "acos: exact", "acos_degree:", "precision: medium",
       "noise_octaves_max:", "lic_steps_scale:", "lic_field: half", "noise_subpixel: drop",

@@ -197,6 +197,8 @@ class Generator {
         lic_noises_.push_back(d.name);
       } else {
         plain_noises_.push_back(d.name);
+        // Zoom-coherent gradient noise (no LIC, no cellular: both are errors there).
+        if (!d.cellular && r_.chance(0.15)) d.space = "screen";
       }
       s_.noises.push_back(std::move(d));
     }

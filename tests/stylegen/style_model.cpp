@@ -146,6 +146,7 @@ void write_noise(std::string& y, const NoiseDef& n) {
   if (n.amplitude) y += ", amplitude: " + num(*n.amplitude);
   if (n.regularity) y += ", regularity: " + num(*n.regularity);
   if (n.seed) y += ", seed: " + std::to_string(*n.seed);
+  if (n.space) y += ", space: " + *n.space;
   if (n.lic) {
     std::vector<std::string> kv;
     if (n.lic->field) kv.push_back("field: " + *n.lic->field);

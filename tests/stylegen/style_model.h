@@ -77,6 +77,7 @@ struct NoiseDef {
   std::optional<double> frequency, lacunarity, gain, amplitude, regularity;
   std::optional<int> octaves;
   std::optional<int64_t> seed;
+  std::optional<std::string> space;  // only "screen" is generated (object is the default)
   std::optional<Lic> lic;
 };
 
