@@ -195,3 +195,40 @@ TEST_F(Noise, ObjectSpaceNoiseTransfersAcrossScaleAndPlacementModelSpaceDoesNot)
 }
 
 }  // namespace stylrun::test
+
+namespace stylrun::test {
+
+// space: screen on the GPU: at two zooms of the plane, every pixel equals the CPU twin of the
+// shader's noise (evaluate_zoom_noise at noise_p, from the G-buffer's position and depth and the
+// frame's view and object uniforms), so the zoom measurements of compiler/tests/zoom_noise_test.cpp
+// hold for what is drawn.
+TEST_F(Noise, ScreenSpaceAgreesWithTheCpuAtEveryZoom) {
+  const std::string style =
+      "stylc: 1\nnoise: { n: { type: gradient, frequency: 40, octaves: 2, gain: 0.7, seed: 5, space: screen } }\n"
+      "layers:\n  - behavior: texture(0.9, n)\n";
+  for (const float distance : {3.6f, 1.8f}) {
+    ViewSettings v;
+    v.orbit.azimuth_deg = 10;
+    v.orbit.elevation_deg = 20;
+    v.orbit.distance = distance;
+    Rendered r = render(compile_text(style), "builtin:plane", 64, v);
+    const FloatImage gpu = node_view(r, stylc::ir::Op::Noise);
+    const FloatImage pos = r.renderer->gbuffer().read_back(GBufferChannel::position);
+    const FloatImage depth = r.renderer->gbuffer().read_back(GBufferChannel::depth);
+    const stylc::NoiseParams p = stylc::noise_params(r.compiled.style.noises[0], r.compiled.style.quality);
+    const glm::vec4 o = r.frame.object, view = r.frame.view;
+    int covered = 0;
+    for (uint32_t y = 0; y < 64; ++y)
+      for (uint32_t x = 0; x < 64; ++x) {
+        if (pos.at(x, y, 3) < 0.5f) continue;
+        const float h = stylc::noise_detail::zoom_view_height(depth.at(x, y, 0), view.y, view.z, o.w);
+        const double cpu = stylc::evaluate_zoom_noise(p, (pos.at(x, y, 0) - o.x) * o.w, (pos.at(x, y, 1) - o.y) * o.w,
+                                                      (pos.at(x, y, 2) - o.z) * o.w, h);
+        ASSERT_NEAR(gpu.at(x, y, 0), cpu, 1e-5) << "distance " << distance << ", pixel " << x << "," << y;
+        ++covered;
+      }
+    EXPECT_GT(covered, 2000) << distance;
+  }
+}
+
+}  // namespace stylrun::test
