@@ -69,6 +69,7 @@ Requirements analyze_live(const ir::Module& m, std::vector<bool> live) {
   // space: screen picks its octaves by the view's height at the pixel's depth.
   for (int ni : r.noises)
     if (m.noises[ni].space == Noise::Space::Screen) {
+      r.needs |= ir::kNeedDepth;  // a forward material's depth comes from the view-position varying
       r.gbuffer.insert(GBuffer::Depth);
       r.view_uniform = true;
     }
