@@ -213,6 +213,12 @@ INSTANTIATE_TEST_SUITE_P(DistancesThree, ClientTest,
                          testing::Combine(testing::Values(1), testing::Values("sculptural-light", "glow"),
                                           testing::Values("deferred")),
                          kName);
+// Noise in space: screen reads the depth and the view and object uniforms, which every client
+// already fills from the manifest. OpenGL only, to spare three.js's 45 s a style.
+INSTANTIATE_TEST_SUITE_P(ZoomNoise, ClientTest,
+                         testing::Combine(testing::Values(0), testing::Values("paper-grain"),
+                                          testing::Values("deferred", "forward")),
+                         kName);
 INSTANTIATE_TEST_SUITE_P(Beyond, ClientTest,
                          testing::Combine(testing::Values(0), testing::Values("glow"), testing::Values("deferred")),
                          kName);
@@ -254,7 +260,8 @@ TEST(GodotShaders, EveryExampleStyleItCanDrawCompilesInGodot) {
 // Godot: its material, forward, on the styles it can draw (no LIC, no thickness).
 INSTANTIATE_TEST_SUITE_P(Materials, ClientTest,
                          testing::Combine(testing::Values(2),
-                                          testing::Values("toon", "edge-light", "two-lights", "gooch", "toon-jitter"),
+                                          testing::Values("toon", "edge-light", "two-lights", "gooch", "toon-jitter",
+                                                          "paper-grain"),
                                           testing::Values("forward")),
                          kName);
 #endif
