@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # docs/images/noise-zoom.png: one gradient noise on builtin:plane seen from 3.6, 1.8 and 0.9 units
-# (zoom 1, 2, 4), above in space: object, below in space: screen. Object space's grain grows with
+# (zoom 1, 2, 4), above in space: object, below in space: screen (grey: one channel). Object space's grain grows with
 # the zoom; screen space keeps its size on screen. Usage: bench/noise_zoom/render-figure.sh [BUILD]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -22,4 +22,4 @@ STYLE
     "$bin/stylrun" "$tmp/$space.yaml" --mesh builtin:plane --camera 0,0,$d --size 160x160 -o "$tmp/$space-$d.png"
   done
 done
-oiiotool "$tmp"/object-{3.6,1.8,0.9}.png "$tmp"/screen-{3.6,1.8,0.9}.png --mosaic:pad=4 3x2 -o "$root/docs/images/noise-zoom.png"
+oiiotool "$tmp"/object-{3.6,1.8,0.9}.png "$tmp"/screen-{3.6,1.8,0.9}.png --mosaic:pad=4 3x2 --ch R -o "$root/docs/images/noise-zoom.png"
