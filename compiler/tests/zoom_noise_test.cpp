@@ -276,7 +276,8 @@ TEST(ZoomNoiseGlsl, CompilesAndUsesTheCpuConstants) {
   const std::string glsl = "#version 450\n" + body +
                            "layout(location = 0) in vec3 p;\nlayout(location = 1) in float depth;\n"
                            "layout(location = 0) out vec4 o;\n"
-                           "void main() { o = vec4(stylc_noise_zoom(p, stylc_noise_view_height(depth, vec4(0.27, 0.27, 0.0, 0.0), 0.5),"
+                           "void main() { float h = stylc_noise_view_height(depth, vec4(0.27, 0.27, 0.0, 0.0), 0.5);\n"
+                           "  o = vec4(stylc_noise_zoom(p, h,"
                            " 90.0, 2, 0.7, 1.0, 11u)); }\n";
   std::string log;
   auto words = compile_glsl_fragment(glsl, log);
@@ -289,7 +290,8 @@ TEST(ZoomNoiseGlsl, CompilesAndUsesTheCpuConstants) {
 
 // A style without space: screen pays nothing for it; one with it reads the depth and the view.
 TEST(ZoomNoiseGlsl, OnlyAScreenSpaceNoiseReadsTheDepthAndTheView) {
-  const char* base = "stylc: 1\nlights: { key: { azimuth: 30, elevation: 40 } }\nnoise: { g: { type: gradient, frequency: 30%s } }\n"
+  const char* base = "stylc: 1\nlights: { key: { azimuth: 30, elevation: 40 } }\n"
+                     "noise: { g: { type: gradient, frequency: 30%s } }\n"
                      "layers:\n  - behavior: diffuse(key)\n    perturb: [ { offset: { noise: g, scale: 0.3 } } ]\n";
   char object[512], screen[512];
   std::snprintf(object, sizeof object, base, "");

@@ -83,7 +83,8 @@ const KeyRule<NoiseDraft> kNoiseKeys[] = {
     {"space", false,
      [](ResolveContext& ctx, const SNode& v, NoiseDraft& d) {
        d.space = &v;
-       if (auto i = read_enum(ctx, v, "noise space", {"object", "model", "screen"})) d.noise.space = static_cast<Noise::Space>(*i);
+       if (auto i = read_enum(ctx, v, "noise space", {"object", "model", "screen"}))
+         d.noise.space = static_cast<Noise::Space>(*i);
      }},
     {"seed", false,
      [](ResolveContext& ctx, const SNode& v, NoiseDraft& d) {
@@ -101,11 +102,14 @@ const KeyRule<NoiseDraft> kNoiseKeys[] = {
 void check_screen_space(ResolveContext& ctx, const NoiseDraft& d) {
   const std::string name = "noise '" + d.noise.name + "'";
   if (d.type_set && d.noise.type == Noise::Type::Cellular)
-    ctx.diags.error(d.space->span, "space: screen needs a gradient noise; cellular " + name + " has no zoom-coherent form");
+    ctx.diags.error(d.space->span,
+                    "space: screen needs a gradient noise; cellular " + name + " has no zoom-coherent form");
   if (d.noise.lic)
-    ctx.diags.error(d.noise.lic->span, "'lic' cannot smear " + name + " in space: screen (the LIC pre-pass has no depth to zoom by)");
+    ctx.diags.error(d.noise.lic->span,
+                    "'lic' cannot smear " + name + " in space: screen (the LIC pre-pass has no depth to zoom by)");
   if (d.lacunarity && d.noise.type == Noise::Type::Gradient)
-    ctx.diags.warning(d.lacunarity->span, "'lacunarity' has no effect on " + name + " in space: screen (its levels are half an octave apart)");
+    ctx.diags.warning(d.lacunarity->span,
+                      "'lacunarity' has no effect on " + name + " in space: screen (its levels are half an octave apart)");
 }
 
 }  // namespace
