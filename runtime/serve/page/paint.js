@@ -4,7 +4,7 @@
 // STYLE.yaml~), and the page then shows it like any save. window.stylcPaint is what the tests read.
 "use strict";
 
-const paint = window.stylcPaint = { fitted: 0, answer: null, error: null };
+const paint = window.stylcPaint = { fitted: 0, answer: null, error: null, progress: null };
 const strokes = document.getElementById("strokes");
 const brush = strokes.getContext("2d");
 const paintMode = document.getElementById("paint-mode");
@@ -59,6 +59,16 @@ fitButton.onclick = async () => {
   fitStatus.textContent = "fitting...";
   const q = query();  // the view the strokes were painted over (live.js)
   q.set("base", source.base);
+  // While the fit runs, its stage and the candidates it tries, as stylfit --progress prints them.
+  let waiting = true;
+  const poll = async () => {
+    try {
+      const p = await (await fetch("/fit-progress")).json();
+      if (waiting && p.running) fitStatus.textContent = paint.progress = "fitting: " + p.stage;
+    } catch (e) { /* the answer to /fit says what went wrong */ }
+    if (waiting) setTimeout(poll, 500);
+  };
+  setTimeout(poll, 200);
   try {
     const pixels = brush.getImageData(0, 0, strokes.width, strokes.height).data;
     const res = await fetch("/fit?" + q, { method: "POST", headers: { "Content-Type": "application/octet-stream" }, body: pixels });
@@ -72,5 +82,7 @@ fitButton.onclick = async () => {
   } catch (e) {
     paint.error = String(e.message || e);
     fitStatus.textContent = "not fitted: " + paint.error;
+  } finally {
+    waiting = false;
   }
 };

@@ -18,7 +18,8 @@ extern char** environ;
 
 namespace stylrun::live {
 
-ChildResult run_child(const std::vector<std::string>& argv, std::chrono::seconds limit) {
+ChildResult run_child(const std::vector<std::string>& argv, std::chrono::seconds limit,
+                      const std::function<bool(const std::string&)>& on_error_line) {
   constexpr size_t kMaxCapture = 64 << 10;
   ChildResult r;
   int out[2], err[2];
@@ -65,6 +66,8 @@ ChildResult run_child(const std::vector<std::string>& argv, std::chrono::seconds
     std::array<pollfd, 2> fds{pollfd{out[0], POLLIN, 0}, pollfd{err[0], POLLIN, 0}};
     std::array<std::string*, 2> into{&r.out, &r.err};
     int open_pipes = 2;
+    constexpr size_t kMaxLine = 4096;  // a longer line is cut there for on_error_line
+    std::string line;
     while (open_pipes > 0) {
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (left.count() <= 0) {
@@ -80,11 +83,22 @@ ChildResult run_child(const std::vector<std::string>& argv, std::chrono::seconds
         if (n <= 0) {
           fds[i].fd = -1;  // poll ignores it from now on; closed below
           --open_pipes;
+        } else if (i == 1 && on_error_line) {
+          for (ssize_t k = 0; k < n; ++k) {
+            if (buf[k] != '\n') {
+              if (line.size() < kMaxLine) line += buf[k];
+              continue;
+            }
+            if (on_error_line(line) && r.err.size() < kMaxCapture) r.err += line.substr(0, kMaxCapture - r.err.size()) + "\n";
+            line.clear();
+          }
         } else if (into[i]->size() < kMaxCapture) {
           into[i]->append(buf, std::min(static_cast<size_t>(n), kMaxCapture - into[i]->size()));
         }
       }
     }
+    if (!line.empty() && on_error_line && on_error_line(line) && r.err.size() < kMaxCapture)
+      r.err += line.substr(0, kMaxCapture - r.err.size());
     // Its end waited for, but it is not reaped until its group is killed (what it started and left
     // running goes with it) and unregistered: until then no other group can take its number.
     siginfo_t info{};

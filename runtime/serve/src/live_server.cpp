@@ -174,6 +174,8 @@ class LiveServer {
       for (size_t i = 0; i < req.body.size(); ++i) painting.pixels[i] = static_cast<unsigned char>(req.body[i]) / 255.0f;
       answer(res, live::fit_painting(o_.style, req.get_param_value("base"), o_.mesh, *frame, painting));
     });
+    // The running fit's stage, polled by the page while its POST /fit waits (page_fit.h).
+    svr.Get("/fit-progress", [](const httplib::Request&, httplib::Response& res) { answer(res, {200, live::fit_progress()}); });
     svr.set_error_handler([](const httplib::Request&, httplib::Response& res) {
       if (res.body.empty()) res.set_content(std::to_string(res.status) + "\n", "text/plain");
     });

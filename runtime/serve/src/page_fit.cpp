@@ -5,6 +5,7 @@
 #include <fstream>
 #include <mutex>
 #include <random>
+#include <regex>
 #include <sstream>
 
 #include "child_process.h"
@@ -65,7 +66,35 @@ std::string page_words(std::string text, const WorkDir& dir, const std::string& 
   return text;
 }
 
+// The running fit's last --progress line, for GET /fit-progress while POST /fit waits.
+std::mutex progress_mutex;
+bool fit_running = false;
+std::string fit_stage;
+
+void set_progress(bool running, const std::string& stage) {
+  std::lock_guard<std::mutex> lock(progress_mutex);
+  fit_running = running;
+  fit_stage = stage;
+}
+
+// stylfit --progress on a pipe: "stylfit: STAGE (N), at S s", a line per stage.
+bool is_progress_line(const std::string& line) {
+  static const std::regex progress(R"(^stylfit: .* \(\d+\), at \d+(\.\d+)? s$)");
+  return std::regex_match(line, progress);
+}
+
+// Running stays set while this lives, whatever way the fit ends.
+struct ProgressScope {
+  ProgressScope() { set_progress(true, "starting stylfit"); }
+  ~ProgressScope() { set_progress(false, ""); }
+};
+
 }  // namespace
+
+nlohmann::json fit_progress() {
+  std::lock_guard<std::mutex> lock(progress_mutex);
+  return json{{"running", fit_running}, {"stage", fit_stage}};
+}
 
 EditAnswer fit_painting(const std::string& style_path, const std::string& base, const std::string& mesh,
                         const FrameUniforms& frame, const FloatImage& painting) {
@@ -85,10 +114,15 @@ EditAnswer fit_painting(const std::string& style_path, const std::string& base, 
     }
     write_png(dir.path / "painting.png", painting);
     const std::string fitted = (dir.path / "fitted.yaml").string(), report = (dir.path / "report.md").string();
+    const ProgressScope progress;
     const ChildResult r = run_child({stylfit_program(), "--mesh", mesh, "--sample",
                                      (dir.path / "view.json").string() + "=" + (dir.path / "painting.png").string(), "-o",
-                                     fitted, "--report", report},
-                                    kFitLimit);
+                                     fitted, "--report", report, "--progress"},
+                                    kFitLimit, [](const std::string& line) {
+                                      if (!is_progress_line(line)) return true;
+                                      set_progress(true, line.substr(std::string("stylfit: ").size()));
+                                      return false;
+                                    });
     if (!r.started) return {500, json{{"error", "cannot run stylfit (it is built beside stylrun)"}}};
     if (r.timed_out) return {500, json{{"error", "stylfit took more than 120 s: stopped"}}};
     if (r.exit_code != 0)

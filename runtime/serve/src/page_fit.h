@@ -18,4 +18,9 @@ namespace stylrun::live {
 EditAnswer fit_painting(const std::string& style_path, const std::string& base, const std::string& mesh,
                         const FrameUniforms& frame, const FloatImage& painting);
 
+// GET /fit-progress: {running, stage} of the fit running now, from stylfit's --progress lines
+// ("layer 2: screening candidates and blends (350), at 4.1 s": the stage, the candidates it
+// tries, the time so far); {running: false, stage: ""} when none runs.
+nlohmann::json fit_progress();
+
 }  // namespace stylrun::live

@@ -52,9 +52,9 @@ fs::path fake_stylfit(const fs::path& dir, const std::string& fitted, const std:
   std::ofstream(text) << fitted;
   std::ofstream(script) << "#!/bin/sh\n"
                            "echo run >> '" << (dir / "ran").string() << "'\n"
-                           "sample=; out=; report=\n"
+                           "sample=; out=; report=; progress=\n"
                            "while [ $# -gt 0 ]; do case \"$1\" in --sample) sample=$2; shift;; -o) out=$2; shift;; "
-                           "--report) report=$2; shift;; esac; shift; done\n"
+                           "--report) report=$2; shift;; --progress) progress=1;; esac; shift; done\n"
                         << extra
                         << "cp '" << text.string() << "' \"$out\"\n"
                            "echo \"# Fit of $sample into $out\" > \"$report\"\n"
@@ -76,7 +76,7 @@ TEST(LiveServerHostile, RequestsFromOtherSitesAreRefusedAndThePageIsNeverFramed)
   Server s({"--serve", style.string(), "--size", "32x32"});
   ASSERT_GT(s.port(), 0) << s.url();
   for (const char* site : {"cross-site", "same-site"})
-    for (const char* path : {"/probe?x=3&y=3", "/state", "/state?after=0", "/frame", "/view?node=0", "/panels", "/source", "/live.js"})
+    for (const char* path : {"/probe?x=3&y=3", "/state", "/state?after=0", "/frame", "/view?node=0", "/panels", "/source", "/live.js", "/fit-progress"})
       EXPECT_EQ(status_of(s, path, {{"Sec-Fetch-Site", site}}), 403) << site << " " << path;
   EXPECT_EQ(status_of(s, "/probe?x=3&y=3", {{"Sec-Fetch-Site", "same-origin"}}), 200);
   EXPECT_EQ(status_of(s, "/state", {{"Sec-Fetch-Site", "none"}}), 200);
@@ -278,6 +278,38 @@ TEST(LiveServerHostile, AFitKeepsEveryBackupAndNamesNoTemporaryPath) {
   EXPECT_NE(body.find("changed since the page read it"), std::string::npos) << body;
   EXPECT_EQ(read_file(dir.path / "ran"), "run\nrun\n");
   EXPECT_TRUE(fs::is_empty(tmp));
+}
+
+// While stylfit runs, GET /fit-progress says its stage as its --progress lines give it (the page
+// polls it); those lines are not in the answer's error, stylfit's message is.
+TEST(LiveServerHostile, AFitsProgressIsShownWhileItRuns) {
+  TempDir dir;
+  const fs::path style = dir.path / "toon.yaml";
+  save(style, kToon);
+  const fs::path seen = dir.path / "seen";
+  const std::string progress_then_wait =
+      "[ -n \"$progress\" ] || { echo 'stylfit: error: no --progress' >&2; exit 2; }\n"
+      "echo 'stylfit: layer 1: screening candidates and blends (350), at 0.2 s' >&2\n"
+      "i=0; while [ ! -e '" + seen.string() + "' ] && [ $i -lt 200 ]; do sleep 0.05; i=$((i+1)); done\n"
+      "echo \"${sample#*=}: error: no painted pixel lies on the mesh\" >&2; exit 1\n";
+  Server s({"--serve", style.string(), "--size", "16x16"},
+           {"STYLRUN_STYLFIT=" + fake_stylfit(dir.path, kFitted, progress_then_wait).string()});
+  ASSERT_GT(s.port(), 0) << s.url();
+  auto progress = [&] { return nlohmann::json::parse(s.client().Get("/fit-progress")->body); };
+  EXPECT_EQ(progress(), nlohmann::json({{"running", false}, {"stage", ""}}));
+  const std::string base = source_base(s);
+  std::pair<int, std::string> answer;
+  std::thread fit([&] { answer = post(s, "/fit?az=30&el=20&base=" + base, std::string(16 * 16 * 4, '\xff'), "application/octet-stream"); });
+  nlohmann::json p;
+  for (int i = 0; i < 200 && (p = progress())["stage"] != "layer 1: screening candidates and blends (350), at 0.2 s"; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  save(seen, "");
+  fit.join();
+  EXPECT_EQ(p, nlohmann::json({{"running", true}, {"stage", "layer 1: screening candidates and blends (350), at 0.2 s"}}));
+  EXPECT_EQ(answer.first, 400) << answer.second;
+  EXPECT_EQ(nlohmann::json::parse(answer.second)["error"], "the page's strokes: error: no painted pixel lies on the mesh");
+  EXPECT_EQ(progress(), nlohmann::json({{"running", false}, {"stage", ""}}));
+  EXPECT_EQ(read_file(style), kToon);
 }
 
 // SIGTERM while stylfit runs: the server ends by it, and leaves neither stylfit, nor what stylfit
