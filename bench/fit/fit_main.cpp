@@ -1,4 +1,4 @@
-// bench/fit: stylfit against ground truth (docs/fit.md, cases A-F of issue #17).
+// bench/fit: stylfit against ground truth (docs/fit.md, cases A-F of issue #17, G and H of #30).
 //
 // Ground truth comes from the example styles and from generated noise-free styles, rendered by
 // the runtime (StyleRenderer, as stylrun -o draws them) on four meshes; stylfit fits from one and
@@ -303,7 +303,7 @@ FloatImage side_by_side(const std::vector<FloatImage>& images) {
 
 int main(int argc, char** argv) {
   std::string out_path, images_dir, only, mesh_dir = STYLRUN_TEST_MESH_DIR;
-  const char* usage = "usage: stylc_bench_fit --out FILE.md [--images DIR] [--meshes DIR] [--only MESH] [--cases ADG]\n";
+  const char* usage = "usage: stylc_bench_fit --out FILE.md [--images DIR] [--meshes DIR] [--only MESH] [--cases ADGH]\n";
   CLI::App app("", "stylc_bench_fit");
   app.set_help_flag();
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
@@ -313,8 +313,8 @@ int main(int argc, char** argv) {
   app.add_option("--images", images_dir);
   app.add_option("--meshes", mesh_dir);
   app.add_option("--only", only);
-  std::string cases = "ABCDEFG";
-  app.add_option("--cases", cases);  // letters: A (with B, C, E and F, fitted from the same paintings), D, G
+  std::string cases = "ABCDEFGH";
+  app.add_option("--cases", cases);  // letters: A (with B, C, E and F, fitted from the same paintings), D, G, H
   try {
     app.parse(argc, argv);
     if (!help && out_path.empty()) throw CLI::RequiredError("--out");
@@ -329,8 +329,8 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const char* meshes[] = {"spot", "stanford-bunny", "suzanne", "teapot"};
   const Truth toon{"styles/toon.yaml", read(fs::path(STYLC_SOURCE_DIR) / "styles/toon.yaml"), {"diffuse(key)"}};
-  std::vector<std::vector<std::string>> rows_a, rows_b, rows_c, rows_d, rows_e, rows_f, rows_g;
-  int met[6] = {0}, total[6] = {0}, false_flags = 0, clean_fits = 0;
+  std::vector<std::vector<std::string>> rows_a, rows_b, rows_c, rows_d, rows_e, rows_f, rows_g, rows_h;
+  int met[7] = {0}, total[7] = {0}, false_flags = 0, clean_fits = 0;
   std::string machine, example;
   for (int m = 0; m < 4; ++m) {
     if (!only.empty() && only != meshes[m]) continue;
@@ -456,6 +456,31 @@ int main(int argc, char** argv) {
       rows_d.push_back({meshes[m], two.name, std::to_string(count), behaviors(r) + (r.flags.empty() ? "" : " (flagged)"), db(views),
                         db(lights), verdict});
     }
+    // H: the mesh's own cast shadows (styles/toon-shadow.yaml) from two views, fitted with
+    // shadow(key), not flagged, and held out under other views and lights (the shadows move).
+    if (cases.find('H') != std::string::npos) {
+      const std::string text = read(fs::path(STYLC_SOURCE_DIR) / "styles/toon-shadow.yaml");
+      const stylc::CompileResult gt = stylfit::compile_text(text, "toon-shadow.yaml");
+      b.truth_text = text;
+      const auto samples = b.samples(gt, 2);
+      stylc::CompileResult fitted;
+      const stylfit::FitResult r = b.fit(samples, &fitted);
+      const auto [views, lights] = b.held_out(gt, fitted);
+      bool shadow = false;
+      for (size_t j = 0; j < r.selection.layers.size(); ++j) shadow = shadow || r.behavior(j).find("shadow(key)") != std::string::npos;
+      // The pixels the shadows darken in the two paintings: toon.yaml's render differs there.
+      const stylc::CompileResult plain = stylfit::compile_text(toon.text, "toon.yaml");
+      size_t shadowed = 0;
+      for (int i = 0; i < 2; ++i) {
+        const FloatImage a = b.render(plain, settings(kTrain[i])), c = b.render(gt, settings(kTrain[i]));
+        for (size_t p = 0; p < size_t{a.width} * a.height; ++p)
+          shadowed += a.pixels[p * 4 + 3] > 0.5f && std::abs(a.pixels[p * 4] - c.pixels[p * 4]) > 0.05f;
+      }
+      const bool ok = shadow && r.flags.empty() && std::min(views, lights) >= 30;
+      met[6] += ok, ++total[6];
+      rows_h.push_back({meshes[m], std::to_string(shadowed), behaviors(r) + (r.flags.empty() ? "" : " (flagged)"), db(views), db(lights),
+                        ok ? "met" : "**not met**"});
+    }
     // G: every example style without noise or LIC (the fitter infers neither), on two meshes
     // from two views, refitted and compared from the held-out views.
     if (cases.find('G') != std::string::npos && (std::string(meshes[m]) == "spot" || std::string(meshes[m]) == "teapot")) {
@@ -521,8 +546,10 @@ int main(int argc, char** argv) {
   md << "| C | strokes over 5 % of the object: >= 32 dB (one sample: or reported under-determined) | " << verdict(2) << " |\n";
   md << "| D | two-layer ground truth: >= 30 dB (one sample: or reported under-determined) | " << verdict(3) << " |\n";
   md << "| E | >= 3 dB better than a MatCap on held-out lights | " << verdict(4) << " |\n";
-  md << "| F | a cast shadow flagged by the report | " << verdict(5) << "; false flags on the " << clean_fits
-     << " clean fits of A and D: " << false_flags << " (marked in their tables) |\n\n";
+  md << "| F | a cast shadow of a separate occluder flagged by the report | " << verdict(5) << "; false flags on the " << clean_fits
+     << " clean fits of A and D: " << false_flags << " (marked in their tables) |\n";
+  md << "| H | the mesh's own cast shadows (styles/toon-shadow.yaml, two samples): `shadow(key)` in the layers, nothing flagged, >= 30 dB | "
+     << verdict(6) << " |\n\n";
   const std::vector<std::string> head = {"mesh", "ground truth", "samples", "layers found", "held-out views dB", "held-out lights dB", "goal"};
   md << "**A. Noise-free, one layer** (goal: the ground truth's behavior, >= 40 dB)\n\n" << bench::markdown_table(head, rows_a) << "\n";
   md << "**B. Noise sigma 0.03, 1-pixel blur** (>= 32 dB against the clean render)\n\n" << bench::markdown_table(head, rows_b) << "\n";
@@ -531,8 +558,13 @@ int main(int argc, char** argv) {
   md << "**E. Against a MatCap on held-out lights** (toon; the MatCap: a 24x24 bilinear lit sphere by view-space normal, "
         "second-difference penalty by cross-validation, the same folds)\n\n"
      << bench::markdown_table({"mesh", "samples", "stylfit dB", "MatCap dB", "gain dB", "goal"}, rows_e) << "\n";
-  md << "**F. A cast shadow** (toon, a sphere between the object and the key light; shadowed pixels painted in the shadow tone)\n\n"
+  md << "**F. A cast shadow** (toon, a sphere between the object and the key light, not part of the mesh, so that "
+        "shadow(key) does not draw its shadow; shadowed pixels painted in the shadow tone)\n\n"
      << bench::markdown_table({"mesh", "samples", "shadowed pixels", "flagged", "regions", "goal"}, rows_f);
+  if (!rows_h.empty())
+    md << "\n**H. The mesh's own cast shadows** (styles/toon-shadow.yaml from the first two training views; shadowed pixels: "
+          "where toon.yaml's render of those views differs)\n\n"
+       << bench::markdown_table({"mesh", "shadowed pixels", "layers found", "held-out views dB", "held-out lights dB", "goal"}, rows_h);
   if (!rows_g.empty())
     md << "\n**G. The example styles** (every one of `styles/` without noise or LIC, painted from the first two training views, "
           "refitted; the worst of the two held-out views)\n\n"

@@ -1,6 +1,8 @@
 #include "stylfit/candidates.h"
 
+#include <cstdio>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <sstream>
 #include <string_view>
@@ -60,6 +62,9 @@ CandidateSet make_candidates(const std::vector<std::string>& lights, double obje
   for (const auto& l : lights) {
     bases.push_back({"diffuse(" + l + ")", "diffuse " + l});
     bases.push_back({"specular(" + l + ")", "specular " + l});
+    // Self-shadowing only: the maps are of the fitted mesh alone (a separate occluder's shadow
+    // is not drawn by it and stays a flag).
+    bases.push_back({"shadow(" + l + ")", "shadow " + l});
   }
   bases.push_back({"silhouette", "silhouette"});
   bases.push_back({"sculpt", "sculpt"});
@@ -88,11 +93,53 @@ CandidateSet make_candidates(const std::vector<std::string>& lights, double obje
         set.list.push_back({x + " * " + y, params, 2});
       }
     }
+  // Masked to where a light does not reach (mask_maps()).
+  for (const Base& b : bases)
+    for (const auto& l : lights) {
+      // Diffuse is the mask's own behavior; specular and shadow are 0 where it is 1 anyway.
+      if (b.type == "diffuse " + l || b.type == "specular " + l || b.type == "shadow " + l) continue;
+      for (const MaskMap& m : mask_maps())
+        for (int inv = 0; inv < 2; ++inv)
+          set.list.push_back({(inv ? "invert(" + b.expr + ")" : b.expr) + " * map(diffuse(" + l + "), " + m.name + ")",
+                              b.params, 3, {m.name}});
+    }
   return set;
 }
 
+const std::vector<MaskMap>& mask_maps() {
+  static const std::vector<MaskMap> list = [] {
+    std::vector<MaskMap> out;
+    for (int edge : {35, 45, 55}) {
+      char yaml[96];
+      std::snprintf(yaml, sizeof yaml, "{ stops: [[0, 1], [%.2f, 1], [%.2f, 0], [1, 0]] }", edge / 100.0 - 0.05,
+                    edge / 100.0 + 0.05);
+      out.push_back({"unlit" + std::to_string(edge), yaml});
+    }
+    return out;
+  }();
+  return list;
+}
+
+std::string candidates_style(const CandidateSet& set, const std::vector<size_t>& which, const std::vector<std::string>& lights) {
+  std::ostringstream text;
+  text << "stylc: 1\n";
+  if (!lights.empty()) {
+    text << "lights:\n";
+    for (const auto& l : lights) text << "  " << l << ": { direction: [0, 0, 1] }\n";
+  }
+  std::set<std::string> maps;
+  for (size_t c : which) maps.insert(set.list[c].maps.begin(), set.list[c].maps.end());
+  if (!maps.empty()) text << "maps:\n";
+  for (const MaskMap& m : mask_maps())
+    if (maps.count(m.name)) text << "  " << m.name << ": " << m.yaml << "\n";
+  text << "layers:\n";
+  // Opacity below 1 keeps every layer alive: the compiler drops layers under an opaque one.
+  for (size_t c : which) text << "  - { behavior: \"" << set.list[c].behavior << "\", opacity: 0.5 }\n";
+  return text.str();
+}
+
 std::vector<std::vector<float>> evaluate_candidates(const CandidateSet& set, const SampleView& view,
-                                                    const stylrun::GBufferImages& g,
+                                                    const SampleGBuffer& g,
                                                     const std::vector<uint32_t>& pixels) {
   std::vector<std::vector<float>> values(set.list.size());
   // One uniform block per choice of param values: group the candidates by them.
@@ -101,30 +148,38 @@ std::vector<std::vector<float>> evaluate_candidates(const CandidateSet& set, con
   for (const auto& [key, members] : groups) {
     for (size_t start = 0; start < members.size(); start += kBatch) {
       const size_t end = std::min(members.size(), start + kBatch);
-      std::ostringstream text;
-      text << "stylc: 1\n";
-      if (!view.lights.empty()) {
-        text << "lights:\n";
-        for (const auto& l : view.lights) text << "  " << l.name << ": { direction: [0, 0, 1] }\n";
-      }
-      text << "layers:\n";
-      // Opacity below 1 keeps every layer alive: the compiler drops layers under an opaque one.
-      for (size_t k = start; k < end; ++k) text << "  - { behavior: \"" << set.list[members[k]].behavior << "\", opacity: 0.5 }\n";
-      const stylc::CompileResult compiled = compile_text(text.str(), "stylfit-candidates.yaml", true);
+      std::vector<size_t> which(members.begin() + static_cast<long>(start), members.begin() + static_cast<long>(end));
+      std::vector<std::string> names;
+      for (const auto& l : view.lights) names.push_back(l.name);
+      const stylc::CompileResult compiled = compile_text(candidates_style(set, which, names), "stylfit-candidates.yaml", true);
       if (compiled.module.layers.size() != end - start)
         throw std::runtime_error("internal error: the candidate style lost layers in the optimizer");
       stylrun::UniformValues u;
-      for (const stylc::Light& l : compiled.style.lights) {
+      // The shadow maps and matrices by the view's light index, taken to the style's.
+      stylrun::GBufferImages images = g;
+      images.shadows.clear();
+      for (size_t i = 0; i < compiled.style.lights.size(); ++i) {
+        const stylc::Light& l = compiled.style.lights[i];
         glm::vec4 d(0, 0, 1, 1);
-        for (const auto& s : view.lights)
-          if (s.name == l.name) d = glm::vec4(s.view_direction, s.intensity);
+        std::array<float, 16> m{};
+        for (size_t s = 0; s < view.lights.size(); ++s) {
+          if (view.lights[s].name != l.name) continue;
+          d = glm::vec4(view.lights[s].view_direction, view.lights[s].intensity);
+          if (s < g.shadow_matrices.size()) m = g.shadow_matrices[s];
+          for (const stylrun::ShadowMapImage& map : g.shadows)
+            if (map.light == static_cast<int>(s)) {
+              images.shadows.push_back(map);
+              images.shadows.back().light = static_cast<int>(i);
+            }
+        }
         u.lights.push_back({d.x, d.y, d.z, d.w});
+        u.shadow_matrices.push_back(m);
       }
       u.view = {view.view_uniform.x, view.view_uniform.y, view.view_uniform.z, view.view_uniform.w};
       u.object = {view.object_center.x, view.object_center.y, view.object_center.z, 1.0f / view.object_radius};
       for (size_t p = 0; p < key.size(); ++p)
         if (key[p] >= 0) u.params[p] = static_cast<float>(set.param_values[p][key[p]]);
-      const stylrun::ReferenceImage ref = stylrun::evaluate_reference(compiled, g, u);
+      const stylrun::ReferenceImage ref = stylrun::evaluate_reference(compiled, images, u);
       for (size_t k = start; k < end; ++k) {
         const std::vector<double>& b = ref.behaviors[k - start];
         std::vector<float>& out = values[members[k]];
@@ -140,14 +195,11 @@ const std::vector<NotACandidate>& ops_not_candidates() {
   static const std::vector<NotACandidate> list = {
       {"const", "a constant layer is what any candidate's fitted value map can be: it adds nothing to choose from"},
       {"screen", "layers are merged by their blend modes (screen among them), which the fit chooses per layer"},
-      {"map", "not a candidate: each layer's value and colour maps are solved for (map_smooth.cpp, map_banded.cpp)"},
       {"noise", "a painted example's texture is not a function of the G-buffer the fit could solve for"},
       {"offset", "it jitters with a noise, which the fit does not infer (see noise)"},
       {"lic", "it smears a noise, which the fit does not infer (see noise)"},
       {"outside", "0 on the object, the only pixels the fit reads (the painted, covered ones: fit.cpp), and allowed "
                   "only in a layer with extend, which the fit does not write"},
-      {"shadow", "the fit evaluates candidates on the painted frame's G-buffer alone (fit.cpp), with no shadow map to "
-                 "read: issue #28 item 4 makes shadow(L) a candidate"},
   };
   return list;
 }

@@ -17,7 +17,7 @@ FitResult fit_style(const Scene& scene, const std::vector<Sample>& samples, cons
   result.folds = spatial ? 4 : static_cast<int>(samples.size());
 
   // Painted pixels on the mesh, per sample.
-  std::vector<stylrun::GBufferImages> gbuffers;
+  std::vector<SampleGBuffer> gbuffers;
   std::vector<std::vector<uint32_t>> painted(samples.size());
   size_t total = 0;
   for (size_t i = 0; i < samples.size(); ++i) {

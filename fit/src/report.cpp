@@ -110,9 +110,9 @@ std::string report_text(const FitResult& fit, const std::vector<Sample>& samples
         << " pixels in x " << f.x0 << ".." << f.x1 << ", y " << f.y0 << ".." << f.y1 << ", mean error "
         << fmt("%.3f", f.mean_error)
         << ": no layer stylfit fits reproduces it. It depends on more than the surface at the pixel and "
-           "the lights (a cast shadow, an occluder, a painted detail), or on a product of remapped behaviors (a rim "
-           "only where the surface is unlit, `map(silhouette, m) * map(diffuse(L), n)`), which stylfit does not fit; "
-           "the style leaves it out.\n";
+           "the lights (a cast shadow by another object, an occluder, a painted detail), or on a product of remapped "
+           "behaviors that stylfit fits only as one behavior masked to where a light does not reach (a rim in the unlit "
+           "part, and only when more than one sample shows it); the style leaves it out.\n";
   }
   return r.str();
 }

@@ -1,8 +1,11 @@
 #include "stylfit/scene.h"
 
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <thread>
+
+#include <glm/gtc/type_ptr.hpp>
 
 #include "stylrun/style_plan.h"
 #include "stylrun/style_renderer.h"
@@ -33,13 +36,32 @@ stylc::CompileResult compile_text(const std::string& text, const std::string& na
   return r;
 }
 
-stylrun::GBufferImages Scene::gbuffer(const SampleView& view, uint32_t width, uint32_t height) const {
-  // A style that reads every G-buffer image a candidate can read; its colour is not used.
-  std::string text = "stylc: 1\nlights:\n  probe: { direction: [0, 0, 1] }\nlayers:\n"
-                     "  - behavior: \"screen(diffuse(probe), silhouette, curvature, thickness)\"\n";
-  static const stylc::CompileResult probe = compile_text(text, "stylfit-probe.yaml");
-  stylrun::GBufferImages g;
-  render(probe, view_settings(view, bounds_), width, height, nullptr, &g);
+SampleGBuffer Scene::gbuffer(const SampleView& view, uint32_t width, uint32_t height) const {
+  // A style that reads every G-buffer image and shadow map a candidate can read; its colour is
+  // not used. Its lights are the view's, in their order, so that each has its shadow pass.
+  std::string lights, shadows;
+  for (const auto& l : view.lights) {
+    lights += "  " + l.name + ": { direction: [0, 0, 1] }\n";
+    shadows += ", shadow(" + l.name + ")";
+  }
+  if (lights.empty()) lights = "  probe: { direction: [0, 0, 1] }\n";
+  const std::string first = view.lights.empty() ? "probe" : view.lights[0].name;
+  const stylc::CompileResult probe =
+      compile_text("stylc: 1\nlights:\n" + lights + "layers:\n  - behavior: \"screen(diffuse(" + first +
+                       "), silhouette, curvature, thickness" + shadows + ")\"\n",
+                   "stylfit-probe.yaml");
+  SampleGBuffer g;
+  stylrun::FrameUniforms frame;
+  render(probe, view_settings(view, bounds_), width, height, &frame, &g);
+  for (stylrun::ShadowMapImage& map : g.shadows) {
+    const std::string& name = probe.style.lights.at(static_cast<size_t>(map.light)).name;
+    for (size_t i = 0; i < view.lights.size(); ++i)
+      if (view.lights[i].name == name) map.light = static_cast<int>(i);
+  }
+  g.shadow_matrices.assign(view.lights.size(), {});
+  for (size_t i = 0; i < view.lights.size(); ++i)
+    if (auto it = frame.shadow_matrices.find(view.lights[i].name); it != frame.shadow_matrices.end())
+      std::memcpy(g.shadow_matrices[i].data(), glm::value_ptr(it->second), sizeof g.shadow_matrices[i]);
   return g;
 }
 
@@ -57,7 +79,10 @@ stylrun::FloatImage Scene::render(const stylc::CompileResult& compiled, const st
   }
   const stylrun::FrameUniforms frame = renderer.render(*gpu_mesh_, bounds_, used);
   if (uniforms) *uniforms = frame;
-  if (gbuffer) *gbuffer = stylrun::read_gbuffer(renderer.gbuffer());
+  if (gbuffer) {
+    *gbuffer = stylrun::read_gbuffer(renderer.gbuffer());
+    stylrun::read_shadow_maps(renderer, compiled.style, *gbuffer);
+  }
   return renderer.color();
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <sstream>
 
 #include "stylfit/fit.h"
@@ -85,6 +86,10 @@ std::string style_text(const FitResult& fit, const std::vector<Sample>& samples,
     y << "    interpolation: " << (l.map.banded ? "constant" : "linear") << "\n";
     if (l.map.banded) y << "    resolution: " << kBandedResolution << "\n";
   }
+  std::set<std::string> masks;
+  for (const FittedLayer& l : s.layers) masks.insert(fit.candidates.list[l.candidate].maps.begin(), fit.candidates.list[l.candidate].maps.end());
+  for (const MaskMap& m : mask_maps())
+    if (masks.count(m.name)) y << "  " << m.name << ": " << m.yaml << "\n";
   y << "layers:\n";
   for (size_t j = 0; j < s.layers.size(); ++j) {
     const FittedLayer& l = s.layers[j];

@@ -49,6 +49,8 @@ struct TwoViewFit {
   std::string style, report;
 };
 
+double psnr(const fs::path& a, const fs::path& b);
+
 class FitRender : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -81,6 +83,17 @@ class FitRender : public ::testing::Test {
     TwoViewFit f{fit(sample("a") + sample("b") + " -o " + style.string() + " --report " + report.string()), "", ""};
     if (f.run.status == 0) f.style = read(style), f.report = read(report);
     return f;
+  }
+  // stylrun --validate of a fitted style.
+  Result validate(const fs::path& style) const {
+    return run(std::string(STYLRUN_BIN) + " " + style.string() + " --mesh " + kMesh.string() + " --size 96x96 --validate");
+  }
+  // The PSNR of `style` against `truth`, both drawn by stylrun with `view` (--camera, --light).
+  double held_out_psnr(const std::string& truth, const fs::path& style, const std::string& view) const {
+    const std::string held = " --mesh " + kMesh.string() + " --size 160x160 " + view + " -o ";
+    EXPECT_EQ(run(std::string(STYLRUN_BIN) + " " + truth + held + (dir / "want.png").string()).status, 0);
+    EXPECT_EQ(run(std::string(STYLRUN_BIN) + " " + style.string() + held + (dir / "got.png").string()).status, 0);
+    return psnr(dir / "want.png", dir / "got.png");
   }
   fs::path dir;
 };
@@ -119,13 +132,10 @@ TEST_F(FitRender, ToonFromOneViewPredictsAHeldOutView) {
   EXPECT_NE(read(report).find("No region"), std::string::npos) << read(report);
   // The style is valid as stylc and stylrun see it.
   EXPECT_EQ(run(std::string(STYLC_BIN) + " " + style.string() + " --check").status, 0);
-  const Result v = run(std::string(STYLRUN_BIN) + " " + style.string() + " --mesh " + kMesh.string() + " --size 96x96 --validate");
+  const Result v = validate(style);
   EXPECT_EQ(v.status, 0) << v.out;
   // A view 80 degrees away, the light moved too: rendered by stylrun from both styles.
-  const std::string held = " --mesh " + kMesh.string() + " --size 160x160 --camera 110,35 --light key=-20,50 -o ";
-  ASSERT_EQ(run(std::string(STYLRUN_BIN) + " " + kToon + held + (dir / "want.png").string()).status, 0);
-  ASSERT_EQ(run(std::string(STYLRUN_BIN) + " " + style.string() + held + (dir / "got.png").string()).status, 0);
-  EXPECT_GT(psnr(dir / "want.png", dir / "got.png"), 35.0);
+  EXPECT_GT(held_out_psnr(kToon, style, "--camera 110,35 --light key=-20,50"), 35.0);
 }
 
 TEST_F(FitRender, CastShadowIsFlagged) {
@@ -197,6 +207,32 @@ TEST_F(FitRender, RimIsALayerNotAFlag) {
   EXPECT_NE(f.report.find("No region"), std::string::npos) << f.report;
   EXPECT_NE(f.run.out.find("layer 1: diffuse(key) (base"), std::string::npos) << f.run.out;
   EXPECT_NE(f.run.out.find("layer 2: silhouette (normal"), std::string::npos) << f.run.out;
+}
+
+// styles/toon-shadow.yaml: the toon bands with the mesh's own cast shadows in the shadow tone.
+// shadow(key) is a candidate, so the shadows are fitted, not flagged, and move with the light.
+TEST_F(FitRender, SelfShadowIsFittedWithShadow) {
+  const std::string truth = std::string(STYLC_SOURCE_DIR) + "/styles/toon-shadow.yaml";
+  const TwoViewFit f = fit_two_views(read(truth));
+  ASSERT_EQ(f.run.status, 0) << f.run.out;
+  EXPECT_EQ(f.run.out.find("no style reproduces"), std::string::npos) << f.run.out;
+  EXPECT_NE(f.report.find("No region"), std::string::npos) << f.report;
+  EXPECT_NE(f.style.find("shadow(key)"), std::string::npos) << f.run.out;
+  const Result v = validate(dir / "fit.yaml");
+  EXPECT_EQ(v.status, 0) << v.out;
+  // A held-out view under a moved light: the shadows fall elsewhere, drawn by shadow(key).
+  EXPECT_GT(held_out_psnr(truth, dir / "fit.yaml", "--camera 70,30 --light key=60,35"), 30.0);
+}
+
+// styles/rim-in-shadow.yaml: a rim only where the surface is unlit, a product of two remapped
+// behaviors; it is a layer masked by map(diffuse(key), unlitNN), not a flag.
+TEST_F(FitRender, RimInShadowIsAMaskedLayer) {
+  const TwoViewFit f = fit_two_views(read(std::string(STYLC_SOURCE_DIR) + "/styles/rim-in-shadow.yaml"));
+  ASSERT_EQ(f.run.status, 0) << f.run.out;
+  EXPECT_EQ(f.run.out.find("no style reproduces"), std::string::npos) << f.run.out;
+  EXPECT_NE(f.report.find("No region"), std::string::npos) << f.report;
+  EXPECT_NE(f.style.find("* map(diffuse(key), unlit"), std::string::npos) << f.run.out;
+  EXPECT_EQ(run(std::string(STYLC_BIN) + " " + (dir / "fit.yaml").string() + " --check").status, 0);
 }
 
 TEST_F(FitRender, BadInputsAreLocatedAndWriteNothing) {

@@ -335,9 +335,9 @@ TEST(OpChecklist, StylfitsCandidatesUseEveryOp) {
   const stylfit::CandidateSet set = stylfit::make_candidates({"key"}, 1.0, true);
   std::set<std::string> used;
   for (size_t start = 0; start < set.list.size(); start += 60) {
-    std::string yaml = "stylc: 1\nlights: { key: { direction: [0, 0, 1] } }\nlayers:\n";
-    for (size_t k = start; k < std::min(set.list.size(), start + 60); ++k)
-      yaml += "  - { behavior: \"" + set.list[k].behavior + "\", opacity: 0.5 }\n";
+    std::vector<size_t> which;
+    for (size_t k = start; k < std::min(set.list.size(), start + 60); ++k) which.push_back(k);
+    const std::string yaml = stylfit::candidates_style(set, which, {"key"});
     const stylc::CompileResult r = compile(yaml, "glsl", stylc::ShadingMode::Deferred, true);
     ASSERT_TRUE(r.ok) << r.diagnostics_text;
     for (const std::string& op : ops_in(r.module)) used.insert(op);

@@ -1,6 +1,7 @@
 #pragma once
 // The mesh on headless Vulkan (the runtime library, as stylrun draws it): the G-buffer of a
 // sample's view for the candidates, and a compiled style rendered from any view.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +14,11 @@
 
 namespace stylfit {
 
+// A sample's G-buffer with what shadow(L) reads beside it: `shadows[i].light` and
+// `shadow_matrices[i]` index the view's lights (SampleView::lights), by name, not a style's.
+struct SampleGBuffer : stylrun::GBufferImages {
+  std::vector<std::array<float, 16>> shadow_matrices;  // column-major, as the renderer drew each map
+};
 
 class Scene {
  public:
@@ -24,8 +30,9 @@ class Scene {
   const stylrun::Context& context() const { return *ctx_; }
   const std::string& mesh_name() const { return mesh_name_; }
 
-  // The G-buffer every candidate reads (normal, depth, back depth) of `view` at width x height.
-  stylrun::GBufferImages gbuffer(const SampleView& view, uint32_t width, uint32_t height) const;
+  // The G-buffer every candidate reads (normal, depth, back depth, position) of `view` at
+  // width x height, and each of the view's lights' shadow map.
+  SampleGBuffer gbuffer(const SampleView& view, uint32_t width, uint32_t height) const;
   // `compiled` (a deferred style) drawn from `view`, as stylrun -o draws it.
   stylrun::FloatImage render(const stylc::CompileResult& compiled, const stylrun::ViewSettings& view, uint32_t width,
                              uint32_t height, stylrun::FrameUniforms* uniforms = nullptr,
