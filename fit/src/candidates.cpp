@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <sstream>
@@ -59,12 +60,13 @@ bool not_a_candidate(const char* behavior) {
 CandidateSet make_candidates(const std::vector<std::string>& lights, double object_radius, bool products) {
   CandidateSet set;
   std::vector<Base> bases;
-  for (const auto& l : lights) {
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const std::string& l = lights[i];
     bases.push_back({"diffuse(" + l + ")", "diffuse " + l});
     bases.push_back({"specular(" + l + ")", "specular " + l});
     // Self-shadowing only: the maps are of the fitted mesh alone (a separate occluder's shadow
     // is not drawn by it and stays a flag).
-    bases.push_back({"shadow(" + l + ")", "shadow " + l});
+    if (i < kMaxShadowLights) bases.push_back({"shadow(" + l + ")", "shadow " + l});
   }
   bases.push_back({"silhouette", "silhouette"});
   bases.push_back({"sculpt", "sculpt"});
@@ -155,31 +157,38 @@ std::vector<std::vector<float>> evaluate_candidates(const CandidateSet& set, con
       if (compiled.module.layers.size() != end - start)
         throw std::runtime_error("internal error: the candidate style lost layers in the optimizer");
       stylrun::UniformValues u;
-      // The shadow maps and matrices by the view's light index, taken to the style's.
-      stylrun::GBufferImages images = g;
-      images.shadows.clear();
+      // The shadow maps and matrices index the view's lights, which the style declares in their
+      // order; a copy of the G-buffer with the maps renumbered only if the compiler kept another.
+      bool same_order = compiled.style.lights.size() == view.lights.size();
       for (size_t i = 0; i < compiled.style.lights.size(); ++i) {
         const stylc::Light& l = compiled.style.lights[i];
         glm::vec4 d(0, 0, 1, 1);
         std::array<float, 16> m{};
         for (size_t s = 0; s < view.lights.size(); ++s) {
           if (view.lights[s].name != l.name) continue;
+          same_order = same_order && s == i;
           d = glm::vec4(view.lights[s].view_direction, view.lights[s].intensity);
           if (s < g.shadow_matrices.size()) m = g.shadow_matrices[s];
-          for (const stylrun::ShadowMapImage& map : g.shadows)
-            if (map.light == static_cast<int>(s)) {
-              images.shadows.push_back(map);
-              images.shadows.back().light = static_cast<int>(i);
-            }
         }
         u.lights.push_back({d.x, d.y, d.z, d.w});
         u.shadow_matrices.push_back(m);
+      }
+      std::optional<stylrun::GBufferImages> renumbered;
+      if (!same_order) {
+        renumbered = static_cast<const stylrun::GBufferImages&>(g);
+        for (stylrun::ShadowMapImage& map : renumbered->shadows) {
+          const std::string& name = view.lights.at(static_cast<size_t>(map.light)).name;
+          map.light = -1;
+          for (size_t i = 0; i < compiled.style.lights.size(); ++i)
+            if (compiled.style.lights[i].name == name) map.light = static_cast<int>(i);
+        }
       }
       u.view = {view.view_uniform.x, view.view_uniform.y, view.view_uniform.z, view.view_uniform.w};
       u.object = {view.object_center.x, view.object_center.y, view.object_center.z, 1.0f / view.object_radius};
       for (size_t p = 0; p < key.size(); ++p)
         if (key[p] >= 0) u.params[p] = static_cast<float>(set.param_values[p][key[p]]);
-      const stylrun::ReferenceImage ref = stylrun::evaluate_reference(compiled, images, u);
+      const stylrun::ReferenceImage ref = stylrun::evaluate_reference(
+          compiled, renumbered ? *renumbered : static_cast<const stylrun::GBufferImages&>(g), u);
       for (size_t k = start; k < end; ++k) {
         const std::vector<double>& b = ref.behaviors[k - start];
         std::vector<float>& out = values[members[k]];

@@ -40,9 +40,9 @@ SampleGBuffer Scene::gbuffer(const SampleView& view, uint32_t width, uint32_t he
   // A style that reads every G-buffer image and shadow map a candidate can read; its colour is
   // not used. Its lights are the view's, in their order, so that each has its shadow pass.
   std::string lights, shadows;
-  for (const auto& l : view.lights) {
-    lights += "  " + l.name + ": { direction: [0, 0, 1] }\n";
-    shadows += ", shadow(" + l.name + ")";
+  for (size_t i = 0; i < view.lights.size(); ++i) {
+    lights += "  " + view.lights[i].name + ": { direction: [0, 0, 1] }\n";
+    if (i < kMaxShadowLights) shadows += ", shadow(" + view.lights[i].name + ")";
   }
   if (lights.empty()) lights = "  probe: { direction: [0, 0, 1] }\n";
   const std::string first = view.lights.empty() ? "probe" : view.lights[0].name;

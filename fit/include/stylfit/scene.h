@@ -14,6 +14,10 @@
 
 namespace stylfit {
 
+// shadow(L) is a candidate for the first this many of the samples' lights (by name): each has a
+// shadow map per sample of 2048 x 2048 floats (16 MiB, the format's default resolution).
+inline constexpr size_t kMaxShadowLights = 4;
+
 // A sample's G-buffer with what shadow(L) reads beside it: `shadows[i].light` and
 // `shadow_matrices[i]` index the view's lights (SampleView::lights), by name, not a style's.
 struct SampleGBuffer : stylrun::GBufferImages {
