@@ -9,6 +9,8 @@ namespace stylfit {
 namespace {
 
 constexpr size_t kScreenPixels = 12000;
+// The mean squared error of rounding to 8 bits, (1/255)^2 / 12: a PNG painting's floor.
+constexpr double kRoundingMse = 1.0 / (255.0 * 255.0 * 12.0);
 
 std::vector<size_t> stride_indices(size_t n, size_t at_most) {
   std::vector<size_t> idx;
@@ -210,8 +212,10 @@ Selection grow(const CandidateSet& set, const Observations& obs, const SelectOpt
       const MapData d = layer_data(obs, t.candidate, t.blend, below, {}, {});
       t.fit = fit_map(d);
       // A product must beat a single parametrization by 10 %: over the few views of a fit a
-      // product can match a base parametrization closely and then part from it elsewhere.
-      t.score = t.fit.cv_mse() * (1 + 0.1 * (set.list[t.candidate].factors - 1));
+      // product can match a base parametrization closely and then part from it elsewhere. And by
+      // the paint's 8-bit rounding at least: errors below it tell no candidate from another.
+      const int more = set.list[t.candidate].factors - 1;
+      t.score = t.fit.cv_mse() * (1 + 0.1 * more) + kRoundingMse * more;
     }
     std::sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.score < b.score; });
     if (trials.empty()) break;
@@ -353,7 +357,7 @@ Selection select_layers(const CandidateSet& set, const Observations& obs, const 
       };
     Selection other = grow(set, obs, again, single, nullptr);
     refine(set, obs, again, other);
-    if (held_out_mse(other) <= 1.1 * held_out_mse(sel)) sel = std::move(other);
+    if (held_out_mse(other) <= 1.1 * held_out_mse(sel) + kRoundingMse) sel = std::move(other);
   }
   return sel;
 }
