@@ -1,6 +1,7 @@
 // The map fitters on synthetic data with known answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -135,6 +136,34 @@ TEST(MapFit, ScreeningRanksTheTrueParameterFirst) {
   const double right = screen_error(layer_data(obs, 1, Blend::base, {}, {}, {}), 64, 8);
   // 64 bins: the bins that hold a band edge mix two colours, so `right` is not zero.
   EXPECT_LT(right * 20, wrong);
+}
+
+// Paint rounded to 8 bits, drawn by a ramp over candidate 1 (a product) exactly and over
+// candidate 0 (a base parametrization) within 0.001: the product's held-out error is 20 % lower,
+// but both are at the rounding's floor, where it tells nothing: the simpler is chosen.
+TEST(MapFit, AtThe8BitFloorTheSimplerCandidateWins) {
+  CandidateSet set;
+  set.list = {{"diffuse(key)", kNoParams, 1}, {"diffuse(key) * shadow(key)", kNoParams, 2}};
+  Observations obs;
+  obs.folds = 2;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> jitter(0, 0.001);
+  obs.values.resize(2);
+  for (uint32_t k = 0; k < 6000; ++k) {
+    const double t = u(rng);
+    obs.values[0].push_back(static_cast<float>(std::clamp(t + jitter(rng), 0.0, 1.0)));
+    obs.values[1].push_back(static_cast<float>(t));
+    obs.fold.push_back(k % 2);
+    obs.block.push_back(static_cast<uint8_t>(k % 4));
+    obs.sample.push_back(k % 2);
+    obs.pixel.push_back(k);
+    for (double c : {0.2 + 0.6 * t, 0.7 - 0.5 * t, 0.1 + 0.3 * t}) obs.paint.push_back(static_cast<float>(std::round(c * 255) / 255));
+  }
+  obs.usable.assign(2, 1);
+  const Selection s = select_layers(set, obs, {});
+  ASSERT_FALSE(s.layers.empty());
+  EXPECT_EQ(s.layers[0].candidate, 0u);
 }
 
 // add and overlay over a varying backdrop: the paint made by the format's own formulas
