@@ -35,7 +35,7 @@ bench-live: build
 	@node bench/live/latency.mjs --out $(BUILD)/live-latency.md
 	@python3 scripts/replace-doc-section.py docs/live.md '<!-- latency:begin -->' '<!-- latency:end -->' "$$(cat $(BUILD)/live-latency.md)"
 
-# stylfit against ground truth (cases A-F of docs/fit.md), a few minutes on lavapipe.
+# stylfit against ground truth (cases A-H of docs/fit.md), 8 to 20 minutes on lavapipe (2 shared cores).
 bench-fit: build
 	@$(BUILD)/bin/stylc_bench_fit --out $(BUILD)/fit-bench.md --images docs/images
 	@python3 scripts/replace-doc-section.py docs/fit.md '<!-- fit:begin -->' '<!-- fit:end -->' "$$(cat $(BUILD)/fit-bench.md)"
