@@ -5,7 +5,6 @@
 #include <fstream>
 #include <mutex>
 #include <random>
-#include <regex>
 #include <sstream>
 
 #include "child_process.h"
@@ -77,10 +76,29 @@ void set_progress(bool running, const std::string& stage) {
   fit_stage = stage;
 }
 
-// stylfit --progress on a pipe: "stylfit: STAGE (N), at S s", a line per stage.
+// stylfit --progress on a pipe: "stylfit: STAGE (N), at S s", a line per stage. Read by hand:
+// std::regex recurses per character, and a line may be 4 KiB.
 bool is_progress_line(const std::string& line) {
-  static const std::regex progress(R"(^stylfit: .* \(\d+\), at \d+(\.\d+)? s$)");
-  return std::regex_match(line, progress);
+  const std::string prefix = "stylfit: ";
+  if (line.compare(0, prefix.size(), prefix) != 0 || line.size() < prefix.size() + 2 ||
+      line.compare(line.size() - 2, 2, " s") != 0)
+    return false;
+  const size_t at = line.rfind("), at ");
+  const size_t open = at == std::string::npos ? at : line.rfind(" (", at);
+  if (open == std::string::npos || open < prefix.size()) return false;
+  auto digits = [&](size_t from, size_t to, bool point) {
+    bool any = false;
+    for (size_t i = from; i < to; ++i) {
+      if (point && line[i] == '.') {
+        point = false;
+        continue;
+      }
+      if (line[i] < '0' || line[i] > '9') return false;
+      any = true;
+    }
+    return any;
+  };
+  return digits(open + 2, at, false) && digits(at + 6, line.size() - 2, true);
 }
 
 // Running stays set while this lives, whatever way the fit ends.
