@@ -65,7 +65,54 @@ std::string page_words(std::string text, const WorkDir& dir, const std::string& 
   return text;
 }
 
+// The running fit's last --progress line, for GET /fit-progress while POST /fit waits.
+std::mutex progress_mutex;
+bool fit_running = false;
+std::string fit_stage;
+
+void set_progress(bool running, const std::string& stage) {
+  std::lock_guard<std::mutex> lock(progress_mutex);
+  fit_running = running;
+  fit_stage = stage;
+}
+
+// stylfit --progress on a pipe: "stylfit: STAGE (N), at S s", a line per stage. Read by hand:
+// std::regex recurses per character, and a line may be 4 KiB.
+bool is_progress_line(const std::string& line) {
+  const std::string prefix = "stylfit: ";
+  if (line.compare(0, prefix.size(), prefix) != 0 || line.size() < prefix.size() + 2 ||
+      line.compare(line.size() - 2, 2, " s") != 0)
+    return false;
+  const size_t at = line.rfind("), at ");
+  const size_t open = at == std::string::npos ? at : line.rfind(" (", at);
+  if (open == std::string::npos || open < prefix.size()) return false;
+  auto digits = [&](size_t from, size_t to, bool point) {
+    bool any = false;
+    for (size_t i = from; i < to; ++i) {
+      if (point && line[i] == '.') {
+        point = false;
+        continue;
+      }
+      if (line[i] < '0' || line[i] > '9') return false;
+      any = true;
+    }
+    return any;
+  };
+  return digits(open + 2, at, false) && digits(at + 6, line.size() - 2, true);
+}
+
+// Running stays set while this lives, whatever way the fit ends.
+struct ProgressScope {
+  ProgressScope() { set_progress(true, "starting stylfit"); }
+  ~ProgressScope() { set_progress(false, ""); }
+};
+
 }  // namespace
+
+nlohmann::json fit_progress() {
+  std::lock_guard<std::mutex> lock(progress_mutex);
+  return json{{"running", fit_running}, {"stage", fit_stage}};
+}
 
 EditAnswer fit_painting(const std::string& style_path, const std::string& base, const std::string& mesh,
                         const FrameUniforms& frame, const FloatImage& painting) {
@@ -85,10 +132,15 @@ EditAnswer fit_painting(const std::string& style_path, const std::string& base, 
     }
     write_png(dir.path / "painting.png", painting);
     const std::string fitted = (dir.path / "fitted.yaml").string(), report = (dir.path / "report.md").string();
+    const ProgressScope progress;
     const ChildResult r = run_child({stylfit_program(), "--mesh", mesh, "--sample",
                                      (dir.path / "view.json").string() + "=" + (dir.path / "painting.png").string(), "-o",
-                                     fitted, "--report", report},
-                                    kFitLimit);
+                                     fitted, "--report", report, "--progress"},
+                                    kFitLimit, [](const std::string& line) {
+                                      if (!is_progress_line(line)) return true;
+                                      set_progress(true, line.substr(std::string("stylfit: ").size()));
+                                      return false;
+                                    });
     if (!r.started) return {500, json{{"error", "cannot run stylfit (it is built beside stylrun)"}}};
     if (r.timed_out) return {500, json{{"error", "stylfit took more than 120 s: stopped"}}};
     if (r.exit_code != 0)
