@@ -109,6 +109,8 @@ add_library(stylc_runtime
   src/gltf/gltf_writer.cpp
   src/mesh_normals.cpp
   src/mesh_curvature.cpp
+  src/mesh_smoothing.cpp
+  src/mesh_weld.cpp
   src/mesh_obj.cpp
   src/pixel_format.cpp
   ${gbuffer_shader_headers}
@@ -117,7 +119,9 @@ add_library(stylc_runtime
 target_include_directories(stylc_runtime
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${STYLRUN_GENERATED})
-target_link_libraries(stylc_runtime PUBLIC Vulkan::Vulkan glm::glm PRIVATE stylc_compiler)
+# Eigen: the sparse solve of the surface smoothing (mesh_smoothing.cpp).
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+target_link_libraries(stylc_runtime PUBLIC Vulkan::Vulkan glm::glm PRIVATE stylc_compiler Eigen3::Eigen)
 # `VkFooCreateInfo info{VK_STRUCTURE_TYPE_FOO_CREATE_INFO};` value-initialises every other member,
 # which is the point of the idiom; -Wextra's missing-initializer warning about it is noise.
 set(STYLRUN_WARNING_OPTIONS -Wno-missing-field-initializers)
@@ -145,10 +149,14 @@ add_executable(stylc_runtime_tests
   tests/mesh_file_test.cpp
   tests/mesh_processing_test.cpp
   tests/mesh_curvature_test.cpp
+  tests/mesh_smoothing_test.cpp
   tests/pixel_format_test.cpp
   ${test_style_frag}
   ${test_chain_frag})
 target_link_options(stylc_runtime_tests PRIVATE -Wl,--as-needed)
+# meshoptimizer: the simplified bunny of the tessellation-independence test (mesh_smoothing_test.cpp).
+find_package(meshoptimizer CONFIG REQUIRED)
+target_link_libraries(stylc_runtime_tests PRIVATE meshoptimizer::meshoptimizer)
 add_executable(stylc_runtime_io_tests tests/image_io_test.cpp)
 add_library(stylc_runtime_test_support STATIC tests/test_support.cpp)
 target_link_libraries(stylc_runtime_test_support PUBLIC stylc_runtime GTest::gtest)

@@ -14,8 +14,10 @@ packages=(
   libcli11-dev
   # stylrun --serve's HTTP server (runtime/serve), and zlib for its frames.
   libcpp-httplib-dev zlib1g-dev
-  # stylfit's least-squares solves (fit/).
+  # stylfit's least-squares solves (fit/), the surface smoothing's sparse solve (runtime/src).
   libeigen3-dev
+  # The simplified bunny of the surface smoothing's tessellation test (runtime/tests).
+  libmeshoptimizer-dev
   # shadow(L)'s independent reference: rays against the mesh's triangles (tests/independent).
   libembree-dev
   # Command-line parsing (CLI11): stylrun, stylfit, the bench programs.

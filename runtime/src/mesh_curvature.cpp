@@ -1,26 +1,15 @@
 #include "stylrun/mesh_curvature.h"
 
+#include "mesh_smoothing_solve.h"
+#include "mesh_weld.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 
 namespace stylrun {
 namespace {
-
-// Positions on a grid of 1e-6 of the mesh's extent: a seam's two copies of a vertex, computed
-// from angles 0 and 2 pi, differ in their last bits.
-struct Cell {
-  int64_t x, y, z;
-  bool operator==(const Cell&) const = default;
-};
-
-struct CellHash {
-  size_t operator()(const Cell& c) const {
-    return static_cast<size_t>(c.x * 73856093) ^ static_cast<size_t>(c.y * 19349663) ^ static_cast<size_t>(c.z * 83492791);
-  }
-};
 
 // The symmetric 3x3 system A x = b by Cramer's rule; false when it is singular (a degenerate
 // face), which then counts as flat.
@@ -40,40 +29,12 @@ bool solve3(const std::array<double, 9>& a, const std::array<double, 3>& b, std:
 
 }  // namespace
 
-std::vector<float> mean_curvature(const Mesh& mesh) {
-  // Weld: one id per occupied grid cell.
-  glm::dvec3 lo(mesh.positions.empty() ? glm::vec3(0) : mesh.positions[0]), hi = lo;
-  for (const glm::vec3& p : mesh.positions) {
-    lo = glm::min(lo, glm::dvec3(p));
-    hi = glm::max(hi, glm::dvec3(p));
-  }
-  const double cell = std::max(glm::length(hi - lo), 1e-30) * 1e-6;
-  std::unordered_map<Cell, uint32_t, CellHash> ids;
-  std::vector<uint32_t> weld(mesh.vertex_count());
-  std::vector<glm::dvec3> points;
-  for (size_t i = 0; i < mesh.vertex_count(); ++i) {
-    const glm::dvec3 q = (glm::dvec3(mesh.positions[i]) - lo) / cell;
-    const Cell key{std::llround(q.x), std::llround(q.y), std::llround(q.z)};
-    auto [it, added] = ids.emplace(key, static_cast<uint32_t>(points.size()));
-    if (added) points.emplace_back(mesh.positions[i]);
-    weld[i] = it->second;
-  }
-  // Normals of the welded mesh: the sum of its faces' area vectors.
-  std::vector<glm::dvec3> normals(points.size(), glm::dvec3(0.0));
-  for (size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
-    const uint32_t a = weld[mesh.indices[f]], b = weld[mesh.indices[f + 1]], c = weld[mesh.indices[f + 2]];
-    const glm::dvec3 area = glm::cross(points[b] - points[a], points[c] - points[a]);
-    normals[a] += area;
-    normals[b] += area;
-    normals[c] += area;
-  }
-  for (glm::dvec3& n : normals) {
-    const double len = glm::length(n);
-    n = len > 0 ? n / len : glm::dvec3(0.0);
-  }
+std::vector<float> mean_curvature(const Mesh& mesh, double scale) {
+  const WeldedMesh w = weld_mesh(mesh);
+  const std::vector<glm::dvec3> normals = scale > 0 ? smoothed_welded_normals(w, scale) : area_weighted_normals(w);
+  const std::vector<glm::dvec3>& points = w.points;
   std::vector<double> sum(points.size(), 0.0), weight(points.size(), 0.0);
-  for (size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
-    const uint32_t v[3] = {weld[mesh.indices[f]], weld[mesh.indices[f + 1]], weld[mesh.indices[f + 2]]};
+  for (const std::array<uint32_t, 3>& v : w.faces) {
     const glm::dvec3 area = glm::cross(points[v[1]] - points[v[0]], points[v[2]] - points[v[0]]);
     const double twice_area = glm::length(area);
     if (!(twice_area > 0)) continue;
@@ -107,10 +68,12 @@ std::vector<float> mean_curvature(const Mesh& mesh) {
   }
   std::vector<float> out(mesh.vertex_count(), 0.0f);
   for (size_t i = 0; i < out.size(); ++i) {
-    const uint32_t id = weld[i];
+    const uint32_t id = w.weld[i];
     out[i] = weight[id] > 0 ? static_cast<float>(sum[id] / weight[id]) : 0.0f;
   }
   return out;
 }
+
+std::vector<float> mean_curvature(const Mesh& mesh) { return mean_curvature(mesh, mesh.surface_scale); }
 
 }  // namespace stylrun

@@ -27,6 +27,9 @@ struct Mesh {
   // What the loader left out or changed, for the user to hear (lines and points it cannot
   // shade, say); never an error: those throw.
   std::vector<std::string> warnings;
+  // The scale apply_surface_scale smoothed the normals at (mesh_smoothing.h), which the mean
+  // curvature then reads too; 0: the mesh's own.
+  double surface_scale = 0;
 
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return indices.size() / 3; }
