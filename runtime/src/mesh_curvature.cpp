@@ -31,7 +31,7 @@ bool solve3(const std::array<double, 9>& a, const std::array<double, 3>& b, std:
 
 std::vector<float> mean_curvature(const Mesh& mesh, double scale) {
   const WeldedMesh w = weld_mesh(mesh);
-  const std::vector<glm::dvec3> normals = scale > 0 ? smoothed_welded_normals(w, scale) : area_weighted_normals(w);
+  const std::vector<glm::dvec3> normals = area_weighted_normals(w);
   const std::vector<glm::dvec3>& points = w.points;
   std::vector<double> sum(points.size(), 0.0), weight(points.size(), 0.0);
   for (const std::array<uint32_t, 3>& v : w.faces) {
@@ -66,11 +66,14 @@ std::vector<float> mean_curvature(const Mesh& mesh, double scale) {
       weight[i] += twice_area;
     }
   }
+  std::vector<double> h(points.size());
+  for (size_t i = 0; i < h.size(); ++i) h[i] = weight[i] > 0 ? sum[i] / weight[i] : 0.0;
+  // At a scale, the field filtered as the normals are: to first order the mean curvature of the
+  // smoothed normals (H = -div n / 2, and the filter commutes with div), without the bumps that
+  // the edges of the unsmoothed positions would put back into a fit against smoothed normals.
+  if (scale > 0) smooth_welded_fields(w, scale, 1, h);
   std::vector<float> out(mesh.vertex_count(), 0.0f);
-  for (size_t i = 0; i < out.size(); ++i) {
-    const uint32_t id = w.weld[i];
-    out[i] = weight[id] > 0 ? static_cast<float>(sum[id] / weight[id]) : 0.0f;
-  }
+  for (size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(h[w.weld[i]]);
   return out;
 }
 

@@ -10,12 +10,11 @@
 
 namespace stylrun {
 
-std::vector<glm::dvec3> smoothed_welded_normals(const WeldedMesh& w, double scale, const SmoothingOptions& options,
-                                                SmoothingReport* report) {
+void smooth_welded_fields(const WeldedMesh& w, double scale, int columns, std::vector<double>& fields,
+                          const SmoothingOptions& options, SmoothingReport* report) {
   if (!(scale > 0 && scale <= kMaxSurfaceScale))
     throw Error("surface scale " + std::to_string(scale) + " is outside (0, " + std::to_string(kMaxSurfaceScale) + "]");
   const size_t n = w.points.size();
-  const std::vector<glm::dvec3> n0 = area_weighted_normals(w);
   glm::dvec3 lo(0.0), hi(0.0);
   if (n > 0) lo = hi = w.points[0];
   for (const glm::dvec3& p : w.points) {
@@ -44,8 +43,10 @@ std::vector<glm::dvec3> smoothed_welded_normals(const WeldedMesh& w, double scal
       entries.emplace_back(b, b, wab);
     }
   }
-  // A vertex on no face of positive area keeps its normal: its row is the identity.
-  for (size_t i = 0; i < n; ++i) entries.emplace_back(i, i, mass[i] > 0 ? mass[i] : 1.0);
+  // A vertex on no face of positive area keeps its value: its row is the identity.
+  for (double& m : mass)
+    if (!(m > 0)) m = 1.0;
+  for (size_t i = 0; i < n; ++i) entries.emplace_back(i, i, mass[i]);
   Eigen::SparseMatrix<double> a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   a.setFromTriplets(entries.begin(), entries.end());
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
@@ -53,24 +54,34 @@ std::vector<glm::dvec3> smoothed_welded_normals(const WeldedMesh& w, double scal
   cg.setMaxIterations(options.max_iterations);
   cg.compute(a);
 
-  std::vector<glm::dvec3> out(n0);
   SmoothingReport r;
-  for (int axis = 0; axis < 3; ++axis) {
+  for (int c = 0; c < columns; ++c) {
     Eigen::VectorXd rhs(n), guess(n);
     for (size_t i = 0; i < n; ++i) {
-      guess[i] = n0[i][axis];
-      rhs[i] = (mass[i] > 0 ? mass[i] : 1.0) * n0[i][axis];
+      guess[i] = fields[i * columns + c];
+      rhs[i] = mass[i] * guess[i];
     }
     const Eigen::VectorXd x = cg.solveWithGuess(rhs, guess);
     r.iterations = std::max(r.iterations, static_cast<int>(cg.iterations()));
     r.residual = std::max(r.residual, cg.error());
-    for (size_t i = 0; i < n; ++i) out[i][axis] = x[i];
-  }
-  for (size_t i = 0; i < n; ++i) {
-    const double len = glm::length(out[i]);
-    out[i] = len > 1e-12 ? out[i] / len : n0[i];
+    for (size_t i = 0; i < n; ++i) fields[i * columns + c] = x[i];
   }
   if (report) *report = r;
+}
+
+std::vector<glm::dvec3> smoothed_welded_normals(const WeldedMesh& w, double scale, const SmoothingOptions& options,
+                                                SmoothingReport* report) {
+  const std::vector<glm::dvec3> n0 = area_weighted_normals(w);
+  std::vector<double> fields(n0.size() * 3);
+  for (size_t i = 0; i < n0.size(); ++i)
+    for (int c = 0; c < 3; ++c) fields[i * 3 + c] = n0[i][c];
+  smooth_welded_fields(w, scale, 3, fields, options, report);
+  std::vector<glm::dvec3> out(n0.size());
+  for (size_t i = 0; i < n0.size(); ++i) {
+    const glm::dvec3 v(fields[i * 3], fields[i * 3 + 1], fields[i * 3 + 2]);
+    const double len = glm::length(v);
+    out[i] = len > 1e-12 ? v / len : n0[i];
+  }
   return out;
 }
 
