@@ -140,4 +140,26 @@ TEST(QualityKnobs, LicResolutionTakesFullOrHalf) {
   EXPECT_NE(c.diagnostics_text.find(":3:19: error:"), std::string::npos) << c.diagnostics_text;
 }
 
+
+// issue #31: the surface scale changes no generated code, only the manifest's "surface_scale"
+// (the engine smooths the mesh's normals), and it is checked like every knob.
+TEST(QualityKnobs, SurfaceScaleIsInTheManifestAloneAndInItsRange) {
+  const std::string style =
+      "stylc: 1\nlights: { key: { azimuth: 35, elevation: 40 } }\nlayers: [ { behavior: \"diffuse * silhouette\" } ]\n";
+  CompileResult own = compile_with(style, {}), smooth = compile_with(style, {"surface_scale=0.05"});
+  ASSERT_TRUE(own.ok && smooth.ok) << smooth.diagnostics_text;
+  EXPECT_EQ(own.glsl, smooth.glsl);
+  EXPECT_EQ(own.manifest.find("surface_scale"), std::string::npos) << "a style without it is as before";
+  EXPECT_NE(smooth.manifest.find("\"surface_scale\": 0.05"), std::string::npos) << smooth.manifest;
+  EXPECT_NE(smooth.ir_text.find("quality surface_scale=0.05"), std::string::npos) << smooth.ir_text;
+  Quality q;
+  std::string error;
+  EXPECT_FALSE(apply_quality_setting("surface_scale=1.5", q, error));
+  EXPECT_NE(error.find("quality.surface_scale must be in [0, 1], got 1.5"), std::string::npos) << error;
+  CompileResult bad = compile_with("stylc: 1\nquality:\n  surface_scale: -0.1\nlayers: [ { behavior: silhouette } ]\n", {});
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.diagnostics_text.find(":3:18: error: quality.surface_scale must be in [0, 1]"), std::string::npos)
+      << bad.diagnostics_text;
+}
+
 }  // namespace stylc::test

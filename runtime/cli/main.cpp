@@ -18,6 +18,7 @@
 #include "stylrun/error.h"
 #include "stylrun/image_io.h"
 #include "stylrun/mesh.h"
+#include "stylrun/mesh_smoothing.h"
 #include "stylrun/style_renderer.h"
 #include "stylrun/validation.h"
 #include "stylrun/view_json.h"
@@ -250,6 +251,7 @@ int run(const cli::Options& o) {
   check_frame_memory(plan, o);
   Mesh mesh = load_mesh(o.mesh, o.mesh_options);
   for (const std::string& w : mesh.warnings) std::cerr << "stylrun: warning: " << o.mesh << ": " << w << "\n";
+  apply_surface_scale(mesh, plan.surface_scale);  // before the upload and --export-mesh: both carry it
   const BoundingSphere bounds = bounding_sphere(mesh);
   check_visible(bounds, o);
   ContextOptions copts;

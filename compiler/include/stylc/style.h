@@ -125,6 +125,10 @@ struct Quality {
   int shadow_resolution = 2048;
   double shadow_bias = 1.0;
   enum class ShadowFilter { None, Pcf3, Pcf5 } shadow_filter = ShadowFilter::Pcf3;
+  // The surface the normal-reading parametrizations see: the mesh's normals smoothed at this
+  // scale, in bounding radii, where the mesh is loaded (0: the mesh's own). Only the manifest
+  // carries it (its "surface_scale"): the generated code does not change.
+  double surface_scale = 0;
 };
 
 // A resolved behavior expression (still a tree; lowering makes it a DAG).

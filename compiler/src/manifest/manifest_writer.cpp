@@ -174,6 +174,8 @@ std::string write_manifest(const ManifestInput& in) {
            {"bindings", bindings}};
   // A layer drawn beyond the silhouette: how far, so an engine grows its scissor or bounds by it.
   if (const double w = in.module.widest_extend(); w > 0) out["extend"] = w;
+  // The surface's scale: the engine smooths the mesh's normals (and its mean curvature) at it.
+  if (in.module.quality.surface_scale > 0) out["surface_scale"] = in.module.quality.surface_scale;
   return out.dump(2) + "\n";
 }
 

@@ -119,6 +119,11 @@ const KeyRule<Quality> kQualityKeys[] = {
      [](ResolveContext& ctx, const SNode& v, Q& q) {
        if (auto i = read_enum(ctx, v, "shadow filter", kShadowFilters)) q.shadow_filter = static_cast<Q::ShadowFilter>(*i);
      }},
+    // stylrun's kMaxSurfaceScale (runtime/include/stylrun/mesh_smoothing.h).
+    {"surface_scale", false,
+     [](ResolveContext& ctx, const SNode& v, Q& q) {
+       if (auto x = read_number(ctx, v, "quality.surface_scale", Range{0, 1})) q.surface_scale = *x;
+     }},
 };
 
 // One key rule per row of the param table, each reading into its own slot.
@@ -196,6 +201,7 @@ std::vector<std::string> quality_settings(const Quality& q) {
   number("shadow_resolution", q.shadow_resolution, d.shadow_resolution);
   number("shadow_bias", q.shadow_bias, d.shadow_bias);
   choice("shadow_filter", q.shadow_filter, d.shadow_filter, kShadowFilters);
+  number("surface_scale", q.surface_scale, d.surface_scale);
   return out;
 }
 

@@ -29,6 +29,7 @@
 #include "stylrun/context.h"
 #include "stylrun/error.h"
 #include "stylrun/gpu_mesh.h"
+#include "stylrun/mesh_smoothing.h"
 #include "stylrun/pixel_format.h"
 #include "stylrun/style_plan.h"
 #include "stylrun/style_renderer.h"
@@ -77,7 +78,7 @@ bool same_code(const StylePlan& a, const StylePlan& b) {
   if (a.forward != b.forward || a.gbuffer.bits() != b.gbuffer.bits() || a.uniform_size != b.uniform_size ||
       a.uniforms.size() != b.uniforms.size() || a.passes.size() != b.passes.size() || a.light_names != b.light_names ||
       a.atlas.width != b.atlas.width || a.atlas.height != b.atlas.height || a.atlas.channels != b.atlas.channels ||
-      a.atlas_format != b.atlas_format)
+      a.atlas_format != b.atlas_format || a.surface_scale != b.surface_scale)
     return false;
   for (size_t i = 0; i < a.uniforms.size(); ++i) {
     const UniformMember &x = a.uniforms[i], &y = b.uniforms[i];
@@ -112,12 +113,12 @@ nlohmann::json light_json(const std::string& name, const glm::vec3& d) {
 class LiveServer {
  public:
   explicit LiveServer(const LiveOptions& o) : o_(o) {
-    const Mesh mesh = load_mesh(o.mesh, o.mesh_options);
-    bounds_ = bounding_sphere(mesh);
+    mesh_ = load_mesh(o.mesh, o.mesh_options);
+    bounds_ = bounding_sphere(mesh_);
     ContextOptions copts;
     copts.device = o.device;
     ctx_ = std::make_unique<Context>(copts);
-    gpu_mesh_ = std::make_unique<GpuMesh>(*ctx_, mesh);
+    gpu_mesh_ = std::make_unique<GpuMesh>(*ctx_, mesh_);
     view_.orbit.azimuth_deg = 30;  // stylrun's default camera
     view_.orbit.elevation_deg = 20;
     recompile(0);
@@ -222,6 +223,7 @@ class LiveServer {
     const auto t1 = Clock::now();
     std::unique_ptr<StylePlan> plan;
     std::unique_ptr<StyleRenderer> renderer;
+    std::unique_ptr<GpuMesh> mesh;  // the mesh at the new style's surface_scale, where that changed
     std::unique_ptr<stylc::CompileResult> compiled;  // kept for the panels and the probe
     bool atlas_only = false;  // the same code as the current renderer's: only the atlas is uploaded
     std::string diagnostics = r.diagnostics_text;
@@ -235,6 +237,11 @@ class LiveServer {
         atlas_only = renderer_ && same_code(*plan_, *plan);
         // Otherwise the last renderer's G-buffer where it has this style's channels: an edit that
         // keeps them (most shader edits) then draws no mesh for its first frame.
+        if (!atlas_only && plan->surface_scale != mesh_scale_) {
+          Mesh m = mesh_;
+          apply_surface_scale(m, plan->surface_scale);
+          mesh = std::make_unique<GpuMesh>(*ctx_, m);
+        }
         if (!atlas_only)
           renderer = std::make_unique<StyleRenderer>(*ctx_, *plan, VkExtent2D{o_.width, o_.height}, RowOrder::down,
                                                      GBufferPrecision::manifest, renderer_ ? renderer_->shared_gbuffer() : nullptr);
@@ -272,6 +279,11 @@ class LiveServer {
     } else if (renderer) {
       compiled_ = std::move(compiled);
       if (!renderer_ || renderer->shared_gbuffer() != renderer_->shared_gbuffer()) gbuffer_view_.reset();
+      if (mesh) {  // other normals: the G-buffer is drawn again
+        gpu_mesh_ = std::move(mesh);
+        mesh_scale_ = plan->surface_scale;
+        gbuffer_view_.reset();
+      }
       renderer_.reset();  // before the plan it refers to
       plan_ = std::move(plan);
       renderer_ = std::move(renderer);
@@ -616,7 +628,9 @@ class LiveServer {
 
   LiveOptions o_;
   std::unique_ptr<Context> ctx_;
+  Mesh mesh_;                 // as loaded; gpu_mesh_ holds it at mesh_scale_ (a style's surface_scale)
   std::unique_ptr<GpuMesh> gpu_mesh_;
+  double mesh_scale_ = 0;
   BoundingSphere bounds_;
   int port_ = 0;
   std::atomic<bool> stop_{false};

@@ -9,6 +9,7 @@
 #include "stylc/params.h"
 #include "stylc/spirv.h"
 #include "stylrun/error.h"
+#include "stylrun/mesh_smoothing.h"
 #include "spirv_reflection.h"
 #include "stylrun/image_io.h"
 
@@ -190,6 +191,11 @@ StylePlan parse(const json& m, const std::string& where, const Loaders& load) {
   if (m.contains("extend")) {
     plan.extend = get<double>(m, "extend", where);
     if (!(plan.extend > 0 && plan.extend <= 256)) throw Error(where + ": \"extend\" must be in (0, 256]");
+  }
+  if (m.contains("surface_scale")) {
+    plan.surface_scale = get<double>(m, "surface_scale", where);
+    if (!(plan.surface_scale > 0 && plan.surface_scale <= kMaxSurfaceScale))
+      throw Error(where + ": \"surface_scale\" must be in (0, 1]");
   }
   for (const json& l : field(m, "lights", where)) plan.light_names.push_back(get<std::string>(l, "name", where + " lights"));
 

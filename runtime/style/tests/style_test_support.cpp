@@ -9,6 +9,7 @@
 
 #include "stylrun/gpu_mesh.h"
 #include "stylrun/mesh.h"
+#include "stylrun/mesh_smoothing.h"
 
 namespace stylrun::test {
 
@@ -54,7 +55,8 @@ Rendered render(stylc::CompileResult compiled, const std::string& mesh_name, VkE
   r.compiled = std::move(compiled);
   r.plan = std::make_unique<StylePlan>(plan_from(r.compiled));
   r.renderer = std::make_unique<StyleRenderer>(gpu(), *r.plan, size, rows, precision);
-  const Mesh mesh = load_mesh(mesh_name);
+  Mesh mesh = load_mesh(mesh_name);
+  apply_surface_scale(mesh, r.plan->surface_scale);
   GpuMesh gpu_mesh(gpu(), mesh);
   ViewSettings v = view;
   if (view.orbit.azimuth_deg == 0 && view.orbit.elevation_deg == 0 && !view.orbit.distance) {

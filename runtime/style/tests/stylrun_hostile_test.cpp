@@ -162,6 +162,25 @@ TEST(StylrunHostile, HandEditedShadowPassesAreChecked) {
   EXPECT_NE(r.out.find("passed"), std::string::npos) << r.out;
 }
 
+// A surface-scale style's manifest (issue #31): its "surface_scale" is refused, named, outside
+// (0, 1] (a larger one would blur the object away, a smaller one is no scale) or not a number;
+// the good one runs and validates on the smoothed normals.
+TEST(StylrunHostile, HandEditedSurfaceScalesAreChecked) {
+  TempDir dir;
+  ASSERT_EQ(std::system((std::string(STYLC_BINARY) + " styles/toon-smooth.yaml --target spirv -o " + (dir / "t.spv").string()).c_str()), 0);
+  const json good = read_json(dir / "t.json");
+  ASSERT_EQ(good["surface_scale"], 0.05);
+  const char* range = "\"surface_scale\" must be in (0, 1]";
+  expect_refused(dir.path(), good,
+                 {{"a scale of 0", [](json& m) { m["surface_scale"] = 0; }, range},
+                  {"a scale of 2", [](json& m) { m["surface_scale"] = 2; }, range},
+                  {"a negative scale", [](json& m) { m["surface_scale"] = -0.05; }, range},
+                  {"a scale as a string", [](json& m) { m["surface_scale"] = "0.05"; }, "surface_scale"}});
+  const Result r = run("--manifest " + (dir / "t.json").string() + " --mesh builtin:knot --size 48x48 --validate");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("passed"), std::string::npos) << r.out;
+}
+
 // A forward manifest (docs/forward.md): its mesh passes' raster state, varyings and G-buffer
 // producers are checked as the full-screen passes' bindings are.
 TEST(StylrunHostile, HandEditedForwardManifestsAreChecked) {

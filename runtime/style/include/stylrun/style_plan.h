@@ -60,6 +60,7 @@ struct StylePlan {
   VkFormat atlas_format = VK_FORMAT_R8G8B8A8_UNORM;
   std::vector<std::string> light_names;  // every light of the manifest, in its order
   double extend = 0;  // "extend": drawn this many pixels at 1080 lines beyond the silhouette
+  double surface_scale = 0;  // "surface_scale": the mesh's normals smoothed at it (mesh_smoothing.h); 0 its own
 };
 
 // Reads a manifest and the shader (SPIR-V, or GLSL compiled in-process) and atlas it names.
