@@ -36,7 +36,7 @@ TEST(Generator, TheSampleUsesEveryFeature) {
       "offset: { noise", "texture: { noise", "color_map:", "diffuse(", "specular(", "silhouette", "curvature",
       "thickness", "multiply(", " * ", "screen(", "invert(", "map(", "offset(", "texture(", "name:",
       "description:", "  - {", "    behavior:", "outside", "sculpt", "extend:", "distance_max:",
-      "distance_passes: jfa+1", "distance_passes: 1+jfa", "distance_resolution: half"};
+      "distance_passes: jfa+1", "distance_passes: 1+jfa", "distance_resolution: half", "surface_scale:"};
   for (const std::string& f : features) EXPECT_NE(all.find(f), std::string::npos) << "no generated style has " << f;
   size_t contour = 0, contour_width = 0;  // "contour" as a behavior, not only in contour_width
   for (size_t at = all.find("contour"); at != std::string::npos; at = all.find("contour", at + 1))

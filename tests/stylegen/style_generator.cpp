@@ -54,7 +54,8 @@ double extend_width(Rng& r) { return r.chance(0.1) ? 256.0 : std::round(r.log_un
 
 class Generator {
  public:
-  Generator(uint64_t seed, const GeneratorOptions& o) : r_(seed), later_(seed ^ 0x6a09e667f3bcc909ull), o_(o) {}
+  Generator(uint64_t seed, const GeneratorOptions& o)
+      : r_(seed), later_(seed ^ 0x6a09e667f3bcc909ull), surface_(seed ^ 0xbb67ae8584caa73bull), o_(o) {}
 
   StyleModel run() {
     if (r_.chance(0.3)) s_.name = "gen-style " + std::to_string(r_.integer(0, 99999));
@@ -67,6 +68,7 @@ class Generator {
     const int layers = r_.integer(1, o_.max_layers);
     for (int i = 0; i < layers; ++i) s_.layers.push_back(layer(i));
     distance_quality();
+    surface_quality();
     return std::move(s_);
   }
 
@@ -231,6 +233,13 @@ class Generator {
     if (later_.chance(0.5)) q.distance_resolution = later_.chance(0.5) ? "half" : "full";
   }
 
+  // quality.surface_scale, from a stream of its own: the styles drawn before it stay as they were.
+  void surface_quality() {
+    if (!surface_.chance(0.1)) return;
+    Quality& q = s_.quality ? *s_.quality : s_.quality.emplace();
+    q.surface_scale = pick(surface_, std::vector<double>{0.01, 0.05, 0.2, 1});
+  }
+
   std::string constant_text(double v) {
     // The grammar's number forms: sign, leading/trailing dot, exponent.
     char buf[32];
@@ -357,6 +366,7 @@ class Generator {
   // parametrizations, extend, their param and knobs) draw from a stream of their own, as
   // generate_scene does: a style that draws none of them is the one it was before.
   Rng later_;
+  Rng surface_;
   GeneratorOptions o_;
   bool extend_ = false;  // the layer being drawn has `extend`: `outside` may appear in it
   StyleModel s_;

@@ -255,6 +255,7 @@ std::string to_yaml(const StyleModel& s) {
     if (q.distance_max) body += "  distance_max: " + num(*q.distance_max) + "\n";
     if (q.distance_passes) body += "  distance_passes: " + *q.distance_passes + "\n";
     if (q.distance_resolution) body += "  distance_resolution: " + *q.distance_resolution + "\n";
+    if (q.surface_scale) body += "  surface_scale: " + num(*q.surface_scale) + "\n";
     y += body.empty() ? "quality: {}\n" : "quality:\n" + body;
   }
   y += "layers:\n";

@@ -89,6 +89,7 @@ struct Quality {
   std::optional<int> curvature_width;
   std::optional<double> distance_max;
   std::optional<std::string> distance_passes, distance_resolution;
+  std::optional<double> surface_scale;
 };
 
 struct Perturb {
