@@ -20,17 +20,19 @@ add_dependencies(stylc_exact_atlas_tests stylc)
 gtest_discover_tests(stylc_exact_atlas_tests TEST_PREFIX "independent." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 if(STYLC_WITH_RUNTIME)
-  add_executable(stylc_style_reference_tests style_reference_test.cpp distance_reference_test.cpp shadow_reference_test.cpp)
-  target_link_libraries(stylc_style_reference_tests PRIVATE stylc_independent stylc_independent_mesh GTest::gtest_main)
+  find_package(Eigen3 3.4 CONFIG REQUIRED)
+  add_library(stylc_independent_smoothing STATIC smoothing_reference.cpp)
+  target_link_libraries(stylc_independent_smoothing PUBLIC Eigen3::Eigen)
+  add_executable(stylc_style_reference_tests style_reference_test.cpp distance_reference_test.cpp shadow_reference_test.cpp
+                                             surface_scale_reference_test.cpp)
+  target_link_libraries(stylc_style_reference_tests PRIVATE stylc_independent stylc_independent_mesh
+                                                            stylc_independent_smoothing GTest::gtest_main)
   target_compile_definitions(stylc_style_reference_tests PRIVATE STYLRUN_BINARY="$<TARGET_FILE:stylrun>")
   add_dependencies(stylc_style_reference_tests stylrun)
   gtest_discover_tests(stylc_style_reference_tests TEST_PREFIX "independent." WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60)
 
   # The surface smoothing's exact solve, against stylrun's library called in-process.
-  find_package(Eigen3 3.4 CONFIG REQUIRED)
-  add_library(stylc_independent_smoothing STATIC smoothing_reference.cpp)
-  target_link_libraries(stylc_independent_smoothing PUBLIC Eigen3::Eigen)
   add_executable(stylc_smoothing_reference_tests smoothing_reference_test.cpp)
   target_link_libraries(stylc_smoothing_reference_tests PRIVATE stylc_independent_smoothing stylc_runtime GTest::gtest_main)
   target_compile_definitions(stylc_smoothing_reference_tests PRIVATE STYLRUN_TEST_MESH_DIR="${STYLRUN_TEST_MESH_DIR}")

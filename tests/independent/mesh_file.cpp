@@ -43,6 +43,15 @@ Triangles read_gltf_triangles(const std::filesystem::path& path) {
       std::memcpy(v.data(), element(model, pos, i, sizeof v), sizeof v);
       t.vertices.push_back(v);
     }
+    if (prim.attributes.count("NORMAL")) {
+      const tinygltf::Accessor& nor = model.accessors.at(prim.attributes.at("NORMAL"));
+      if (nor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || nor.type != TINYGLTF_TYPE_VEC3 || nor.count != pos.count) return {};
+      for (size_t i = 0; i < nor.count; ++i) {
+        std::array<float, 3> n;
+        std::memcpy(n.data(), element(model, nor, i, sizeof n), sizeof n);
+        t.normals.push_back(n);
+      }
+    }
     const tinygltf::Accessor& ind = model.accessors.at(prim.indices);
     for (size_t i = 0; i < ind.count; ++i) {
       uint32_t k = 0;

@@ -13,6 +13,7 @@ namespace independent {
 struct Triangles {
   std::vector<std::array<float, 3>> vertices;  // model space
   std::vector<uint32_t> indices;               // three per triangle
+  std::vector<std::array<float, 3>> normals;   // NORMAL, one per vertex; empty when the file has none
 };
 
 // The triangles of a glTF file as stylrun --export-mesh writes it (one mesh, one primitive of
