@@ -129,6 +129,38 @@ TEST(LiveServer, AnEditShowsAndABrokenFileShowsItsDiagnosticsOverTheLastGoodImag
   EXPECT_NE(inverted, before);
 }
 
+// quality.surface_scale (issue #31): an edit that sets it draws the mesh smoothed at the scale
+// (stylrun's image of the edited file), and removing it brings the mesh's own normals back.
+TEST(LiveServer, ASurfaceScaleEditRedrawsTheMeshSmoothed) {
+  TempDir dir;
+  const fs::path style = dir.path / "toon.yaml";
+  save(style, kToon);
+  Server s({"--serve", style.string(), "--mesh", "builtin:knot", "--size", "64x64"});
+  const nlohmann::json first = state(s);
+  ASSERT_FALSE(first.is_null()) << s.url();
+  const std::string before = frame(s);
+  save(style, kToon + "quality: { surface_scale: 0.2 }\n");
+  const nlohmann::json second = next_state(s, first["version"].get<uint64_t>());
+  ASSERT_FALSE(second.is_null());
+  ASSERT_TRUE(second["ok"].get<bool>()) << second["diagnostics"];
+  const std::string smooth = frame(s);
+  EXPECT_NE(smooth, before);
+  const fs::path ref = dir.path / "ref.png";
+  run(std::string(STYLRUN_BIN) + " " + style.string() + " --mesh builtin:knot --size 64x64 -o " + ref.string());
+  std::string error;
+  auto img = stylc::image::read(ref.string(), size_t{1} << 24, error);
+  ASSERT_TRUE(img) << error;
+  ASSERT_EQ(img->data.size(), smooth.size());
+  int differ = 0;
+  for (size_t i = 0; i < smooth.size(); ++i)
+    differ += std::abs(static_cast<unsigned char>(smooth[i]) - static_cast<int>(std::lround(img->data[i] * 255))) > 1;
+  EXPECT_EQ(differ, 0);
+  save(style, kToon);
+  const nlohmann::json third = next_state(s, second["version"].get<uint64_t>());
+  ASSERT_FALSE(third.is_null());
+  EXPECT_EQ(frame(s), before);
+}
+
 TEST(LiveServer, ServesNoFileRefusesOtherHostsAndListensOnLoopbackOnly) {
   TempDir dir;
   const fs::path style = dir.path / "toon.yaml";
