@@ -11,6 +11,11 @@
 namespace stylrun {
 namespace {
 
+// The filter passes of the mean curvature at a scale. One step, 1 / (1 + t k^2) on a wave of
+// number k, leaves a second derivative's fine noise (k^2 times the bump's height) at a level
+// that no longer falls with k; each more pass divides it by t k^2 again.
+constexpr int kCurvaturePasses = 2;
+
 // The symmetric 3x3 system A x = b by Cramer's rule; false when it is singular (a degenerate
 // face), which then counts as flat.
 bool solve3(const std::array<double, 9>& a, const std::array<double, 3>& b, std::array<double, 3>& x) {
@@ -68,10 +73,10 @@ std::vector<float> mean_curvature(const Mesh& mesh, double scale) {
   }
   std::vector<double> h(points.size());
   for (size_t i = 0; i < h.size(); ++i) h[i] = weight[i] > 0 ? sum[i] / weight[i] : 0.0;
-  // At a scale, the field filtered as the normals are: to first order the mean curvature of the
-  // smoothed normals (H = -div n / 2, and the filter commutes with div), without the bumps that
-  // the edges of the unsmoothed positions would put back into a fit against smoothed normals.
-  if (scale > 0) smooth_welded_fields(w, scale, 1, h);
+  // At a scale, the field filtered as the normals are (twice, kCurvaturePasses): the mean
+  // curvature of the smoothed normals (H = -div n / 2, and the filter commutes with div), without
+  // the bumps that the edges of the unsmoothed positions would put back into a fit against them.
+  for (int pass = 0; scale > 0 && pass < kCurvaturePasses; ++pass) smooth_welded_fields(w, scale, 1, h);
   std::vector<float> out(mesh.vertex_count(), 0.0f);
   for (size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(h[w.weld[i]]);
   return out;

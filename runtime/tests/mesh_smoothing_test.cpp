@@ -71,10 +71,9 @@ TEST(MeshSmoothing, TheMeanCurvatureAtAScaleReadsTheShapeUnderTheBumps) {
   };
   const std::vector<float> raw = mean_curvature(bumpy), smooth = mean_curvature(bumpy, 0.1);
   std::printf("mean |H - 1|: %.3f raw, %.3f at scale 0.1\n", deviation(raw), deviation(smooth));
-  // Measured 1.62 and 0.17: the bumps' own curvature is mostly gone (the positions, which the
-  // estimate's edges still follow, are not smoothed).
+  // Measured 1.62 and 0.028 (one filter pass instead of two left 0.17).
   EXPECT_GT(deviation(raw), 1.0);
-  EXPECT_LT(deviation(smooth), 0.25);
+  EXPECT_LT(deviation(smooth), 0.1);
 }
 
 TEST(MeshSmoothing, AScaleOutsideItsRangeIsRefused) {

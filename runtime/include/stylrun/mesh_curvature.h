@@ -17,8 +17,8 @@ namespace stylrun {
 // 1e-6 of its extent) and
 // its normals recomputed from the welded faces, so split vertices (UV seams, flat-shaded glTF)
 // do not break the estimate. Positive where the surface bends away from its normal (a sphere of
-// radius r: 1 / r), in 1 / model units. `scale` > 0 filters that field as the normals are
-// smoothed at the scale (mesh_smoothing.h): the mean curvature of the surface at that scale.
+// radius r: 1 / r), in 1 / model units. `scale` > 0 filters that field twice by the step that
+// smooths the normals at the scale (mesh_smoothing.h): the mean curvature of the surface there.
 std::vector<float> mean_curvature(const Mesh& mesh, double scale);
 // At the mesh's own surface_scale: what the G-buffer and the exported mesh carry.
 std::vector<float> mean_curvature(const Mesh& mesh);
