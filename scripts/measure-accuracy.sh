@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates docs/accuracy-vs-time.md and docs/images/bench/: builds every bench program (the
 # executables named stylc_bench_*, the harness stylc_bench_common aside), runs each with --out into
-# a scratch directory, and assembles the fragments they write (knobs.md, fusion.md, lic.md, distance.md, ladder.md,
+# a scratch directory, and assembles the fragments they write (knobs.md, fusion.md, lic.md, distance.md, smoothing.md, ladder.md,
 # coverage.md, compile.md, artist-loop.md) under a header describing the machine. Figures are
 # measured here and now, never typed in.
 #
@@ -78,7 +78,7 @@ doc=$doc_dir/accuracy-vs-time.md
   echo "  measured within one run, not absolute times across runs."
   if [[ -n $failed ]]; then echo "- **Failed programs** (their sections are missing): $failed"; fi
   echo
-  for fragment in knobs fusion lic distance ladder coverage compile artist-loop; do
+  for fragment in knobs fusion lic distance smoothing ladder coverage compile artist-loop; do
     if [[ -f $scratch/$fragment.md ]]; then
       cat "$scratch/$fragment.md"
       echo
