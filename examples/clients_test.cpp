@@ -213,6 +213,11 @@ INSTANTIATE_TEST_SUITE_P(DistancesThree, ClientTest,
                          testing::Combine(testing::Values(1), testing::Values("sculptural-light", "glow"),
                                           testing::Values("deferred")),
                          kName);
+// quality.surface_scale: the client draws the mesh stylrun exports, whose normals are smoothed.
+INSTANTIATE_TEST_SUITE_P(SurfaceScale, ClientTest,
+                         testing::Combine(testing::Values(0), testing::Values("toon-smooth"),
+                                          testing::Values("deferred", "forward")),
+                         kName);
 INSTANTIATE_TEST_SUITE_P(Beyond, ClientTest,
                          testing::Combine(testing::Values(0), testing::Values("glow"), testing::Values("deferred")),
                          kName);
