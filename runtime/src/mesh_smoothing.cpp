@@ -25,9 +25,11 @@ void smooth_welded_fields(const WeldedMesh& w, double scale, int columns, std::v
   for (const glm::dvec3& p : w.points) radius = std::max(radius, glm::length(p - 0.5 * (lo + hi)));
   const double t = 0.5 * (scale * radius) * (scale * radius);
 
+  // Off-diagonal entries as triplets (six a face), the diagonal summed apart: the assembly's
+  // memory is what docs/limits.md states.
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(w.faces.size() * 12 + n);
-  std::vector<double> mass(n, 0.0);
+  entries.reserve(w.faces.size() * 6 + n);
+  std::vector<double> mass(n, 0.0), diagonal(n, 0.0);
   for (const std::array<uint32_t, 3>& f : w.faces) {
     const double twice_area = glm::length(glm::cross(w.points[f[1]] - w.points[f[0]], w.points[f[2]] - w.points[f[0]]));
     if (!(twice_area > 0)) continue;
@@ -39,14 +41,14 @@ void smooth_welded_fields(const WeldedMesh& w, double scale, int columns, std::v
       const double wab = 0.5 * t * glm::dot(ea, eb) / twice_area;
       entries.emplace_back(a, b, -wab);
       entries.emplace_back(b, a, -wab);
-      entries.emplace_back(a, a, wab);
-      entries.emplace_back(b, b, wab);
+      diagonal[a] += wab;
+      diagonal[b] += wab;
     }
   }
   // A vertex on no face of positive area keeps its value: its row is the identity.
   for (double& m : mass)
     if (!(m > 0)) m = 1.0;
-  for (size_t i = 0; i < n; ++i) entries.emplace_back(i, i, mass[i]);
+  for (size_t i = 0; i < n; ++i) entries.emplace_back(i, i, mass[i] + diagonal[i]);
   Eigen::SparseMatrix<double> a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   a.setFromTriplets(entries.begin(), entries.end());
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
