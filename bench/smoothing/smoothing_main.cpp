@@ -142,13 +142,15 @@ int main(int argc, char** argv) {
       << "the angle between the normals, mean / worst in degrees, with stylrun's stopping rule and stopped\n"
       << "after 10 to 80 iterations, and the time in ms (the whole smoothing: weld, assembly, solve). 1/255 of\n"
       << "`diffuse` is 0.7°.\n\n"
-      << "| mesh (vertices) | scale | exact solve ms | stylrun: iterations, ms, mean / worst ° | 10 iterations | 20 | 40 | 80 |\n"
+      << "| mesh (vertices) | scale | exact solve ms | stylrun: iterations, ms, mean / worst ° | 10 iterations | 20 | "
+         "40 | 80 |\n"
       << "|---|---|---|---|---|---|---|---|\n"
       << table.str() << "\n"
       << "What the smoothing adds to a load (ms): the mesh's load, its mean curvature (as every upload\n"
       << "computes it), and the smoothing at each scale (the mean curvature at a scale costs two more solves,\n"
       << "of one column, where the style reads it).\n\n"
-      << "| mesh (vertices) | load | mean curvature | smoothing at 0.02 | 0.05 | 0.1 | 0.2 |\n|---|---|---|---|---|---|---|\n"
+      << "| mesh (vertices) | load | mean curvature | smoothing at 0.02 | 0.05 | 0.1 | 0.2 "
+         "|\n|---|---|---|---|---|---|---|\n"
       << loads.str() << "\n";
   if (fs::exists(dir / "stanford-bunny.obj")) {
     doc << "Tessellation: the bunny against a copy simplified to a quarter of its triangles (meshoptimizer's\n"

@@ -14,7 +14,8 @@ struct Cell {
 
 struct CellHash {
   size_t operator()(const Cell& c) const {
-    return static_cast<size_t>(c.x * 73856093) ^ static_cast<size_t>(c.y * 19349663) ^ static_cast<size_t>(c.z * 83492791);
+    return static_cast<size_t>(c.x * 73856093) ^ static_cast<size_t>(c.y * 19349663) ^
+           static_cast<size_t>(c.z * 83492791);
   }
 };
 

@@ -12,8 +12,8 @@
 namespace stylrun {
 
 struct WeldedMesh {
-  std::vector<uint32_t> weld;                 // per mesh vertex: its welded vertex
-  std::vector<glm::dvec3> points;             // per welded vertex
+  std::vector<uint32_t> weld;                  // per mesh vertex: its welded vertex
+  std::vector<glm::dvec3> points;              // per welded vertex
   std::vector<std::array<uint32_t, 3>> faces;  // the mesh's triangles over welded vertices
 };
 

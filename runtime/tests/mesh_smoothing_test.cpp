@@ -19,7 +19,8 @@ namespace stylrun {
 namespace {
 
 double degrees_between(glm::vec3 a, glm::vec3 b) {
-  return glm::degrees(std::acos(std::clamp(static_cast<double>(glm::dot(glm::normalize(a), glm::normalize(b))), -1.0, 1.0)));
+  return glm::degrees(
+      std::acos(std::clamp(static_cast<double>(glm::dot(glm::normalize(a), glm::normalize(b))), -1.0, 1.0)));
 }
 
 // A UV sphere of radius 1 whose radius is 1 + amplitude * sin(k x) sin(k y) sin(k z).
@@ -27,7 +28,8 @@ Mesh bumpy_sphere(float amplitude, float k, int rings = 96, int segments = 192) 
   Mesh m;
   for (int j = 0; j <= rings; ++j)
     for (int i = 0; i <= segments; ++i) {
-      const float theta = 3.14159265f * static_cast<float>(j) / rings, phi = 6.2831853f * static_cast<float>(i) / segments;
+      const float theta = 3.14159265f * static_cast<float>(j) / rings,
+                  phi = 6.2831853f * static_cast<float>(i) / segments;
       const glm::vec3 d(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
       m.positions.push_back(d * (1.0f + amplitude * std::sin(k * d.x) * std::sin(k * d.y) * std::sin(k * d.z)));
     }
@@ -48,7 +50,8 @@ double worst_radial_error(const Mesh& m, const std::vector<glm::vec3>& normals) 
 
 TEST(MeshSmoothing, ASphereKeepsItsRadialNormalsAtEveryScale) {
   const Mesh sphere = bumpy_sphere(0.0f, 0.0f);
-  for (double s : {0.01, 0.1, 1.0}) EXPECT_LT(worst_radial_error(sphere, smoothed_normals(sphere, s)), 0.5) << "scale " << s;
+  for (double s : {0.01, 0.1, 1.0})
+    EXPECT_LT(worst_radial_error(sphere, smoothed_normals(sphere, s)), 0.5) << "scale " << s;
 }
 
 TEST(MeshSmoothing, BumpsNarrowerThanTheScaleAreSmoothedAway) {
@@ -106,9 +109,7 @@ TEST(MeshSmoothing, TheBunnyAndASimplifiedCopyAgreeAtTheSameScale) {
   // Measured (mean, 99th percentile, worst in degrees): 0.02: 1.47, 6.5, 17.7; 0.05: 0.69, 3.7, 10.2;
   // 0.1: 0.36, 2.1, 6.0. The worst are a few vertices beside the bunny's holes, whose rims the
   // simplifier moves.
-  const struct {
-    double scale, mean, p99;
-  } bounds[] = {{0.02, 2.0, 8.0}, {0.05, 1.0, 4.5}, {0.1, 0.5, 2.5}};
+  const struct { double scale, mean, p99; } bounds[] = {{0.02, 2.0, 8.0}, {0.05, 1.0, 4.5}, {0.1, 0.5, 2.5}};
   for (const auto& b : bounds) {
     const std::vector<glm::vec3> fine = smoothed_normals(bunny, b.scale), rough = smoothed_normals(coarse, b.scale);
     std::vector<double> e;
@@ -118,7 +119,8 @@ TEST(MeshSmoothing, TheBunnyAndASimplifiedCopyAgreeAtTheSameScale) {
     double mean = 0;
     for (double x : e) mean += x / static_cast<double>(e.size());
     const double p99 = e[e.size() * 99 / 100];
-    std::printf("scale %.2f: %zu kept vertices, mean %.3f deg, p99 %.3f deg, worst %.3f deg\n", b.scale, e.size(), mean, p99, e.back());
+    std::printf("scale %.2f: %zu kept vertices, mean %.3f deg, p99 %.3f deg, worst %.3f deg\n", b.scale, e.size(), mean,
+                p99, e.back());
     EXPECT_LT(mean, b.mean) << "scale " << b.scale;
     EXPECT_LT(p99, b.p99) << "scale " << b.scale;
   }

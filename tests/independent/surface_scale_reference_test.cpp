@@ -25,8 +25,9 @@ Angles exported_against_reference(const std::string& style, double scale) {
   const fs::path dir = fs::temp_directory_path() / ("surface-scale-" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string failed = run_ok(std::string(STYLRUN_BINARY) + " " + style + " --mesh builtin:knot --size 16x16" +
-                                    " --export-mesh " + (dir / "mesh.gltf").string() + " -o " + (dir / "out.png").string());
+  const std::string failed =
+      run_ok(std::string(STYLRUN_BINARY) + " " + style + " --mesh builtin:knot --size 16x16" + " --export-mesh " +
+             (dir / "mesh.gltf").string() + " -o " + (dir / "out.png").string());
   EXPECT_EQ(failed, "");
   const Triangles t = read_gltf_triangles(dir / "mesh.gltf");
   fs::remove_all(dir);
@@ -50,8 +51,8 @@ Angles exported_against_reference(const std::string& style, double scale) {
 TEST(SurfaceScaleReference, TheExportedNormalsAreTheFormatsSmoothingAtTheStylesScale) {
   const Angles smooth = exported_against_reference("styles/toon-smooth.yaml", 0.05);  // surface_scale: 0.05
   const Angles own = exported_against_reference("styles/toon.yaml", 0.05);
-  std::printf("toon-smooth: mean %.4f deg, worst %.4f deg; toon (no scale): mean %.4f deg, worst %.4f deg\n", smooth.mean,
-              smooth.worst, own.mean, own.worst);
+  std::printf("toon-smooth: mean %.4f deg, worst %.4f deg; toon (no scale): mean %.4f deg, worst %.4f deg\n",
+              smooth.mean, smooth.worst, own.mean, own.worst);
   // Float export and CG's tolerance: measured 0.0025 deg mean, 0.016 worst on the knot in-process.
   EXPECT_LT(smooth.mean, 0.01);
   EXPECT_LT(smooth.worst, 0.25);
