@@ -156,7 +156,8 @@ TEST(QualityKnobs, SurfaceScaleIsInTheManifestAloneAndInItsRange) {
   std::string error;
   EXPECT_FALSE(apply_quality_setting("surface_scale=1.5", q, error));
   EXPECT_NE(error.find("quality.surface_scale must be in [0, 1], got 1.5"), std::string::npos) << error;
-  CompileResult bad = compile_with("stylc: 1\nquality:\n  surface_scale: -0.1\nlayers: [ { behavior: silhouette } ]\n", {});
+  CompileResult bad =
+      compile_with("stylc: 1\nquality:\n  surface_scale: -0.1\nlayers: [ { behavior: silhouette } ]\n", {});
   EXPECT_FALSE(bad.ok);
   EXPECT_NE(bad.diagnostics_text.find(":3:18: error: quality.surface_scale must be in [0, 1]"), std::string::npos)
       << bad.diagnostics_text;

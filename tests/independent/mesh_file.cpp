@@ -45,7 +45,8 @@ Triangles read_gltf_triangles(const std::filesystem::path& path) {
     }
     if (prim.attributes.count("NORMAL")) {
       const tinygltf::Accessor& nor = model.accessors.at(prim.attributes.at("NORMAL"));
-      if (nor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || nor.type != TINYGLTF_TYPE_VEC3 || nor.count != pos.count) return {};
+      if (nor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || nor.type != TINYGLTF_TYPE_VEC3 || nor.count != pos.count)
+        return {};
       for (size_t i = 0; i < nor.count; ++i) {
         std::array<float, 3> n;
         std::memcpy(n.data(), element(model, nor, i, sizeof n), sizeof n);
