@@ -20,6 +20,7 @@
 #include "stylrun/error.h"
 #include "stylrun/image_io.h"
 #include "stylrun/mesh.h"
+#include "stylrun/mesh_smoothing.h"
 #include "stylrun/style_renderer.h"
 #include "stylrun/validation.h"
 #include "stylrun/view_json.h"
@@ -283,6 +284,7 @@ int run(const cli::Options& o) {
   refuse_overwriting_inputs(o, {o.mesh, o.style.empty() ? o.manifest : o.style});
   Mesh mesh = load_mesh(o.mesh, o.mesh_options);
   for (const std::string& w : mesh.warnings) std::cerr << "stylrun: warning: " << o.mesh << ": " << w << "\n";
+  apply_surface_scale(mesh, plan.surface_scale);  // before the upload and --export-mesh: both carry it
   const BoundingSphere bounds = bounding_sphere(mesh);
   check_visible(bounds, o);
   ContextOptions copts;
