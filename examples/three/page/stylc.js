@@ -95,7 +95,7 @@ export function setObject(group, manifest, geometry) {
 export function setSpheres(group, manifest, object, shadow = object) {
   const [c, r] = object;
   for (const [, u] of members(group, manifest, "object")) u.value.set(c.x, c.y, c.z, 1 / r);
-  spheres.set(group, shadow);  // with or without the uniform
+  if (group) spheres.set(group, shadow);  // with or without the uniform (a style without uniforms has no group)
 }
 const spheres = new WeakMap();
 
