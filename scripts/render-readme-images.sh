@@ -13,8 +13,9 @@ for style in styles/*.yaml tests/golden/good/spec_example.yaml; do
     -o "docs/images/$name.png"
   images+=("docs/images/$name.png")
 done
-# Opaque RGB: an empty cell of the grid is then dark, not transparent.
-oiiotool "${images[@]}" --mosaic 12x2 --ch R,G,B -o docs/images/styles.png
+# Two rows, as many columns as they take. Opaque RGB: an empty cell of the grid is then dark, not
+# transparent.
+oiiotool "${images[@]}" --mosaic $(( (${#images[@]} + 1) / 2 ))x2 --ch R,G,B -o docs/images/styles.png
 rm -f "${images[@]}"
 echo "docs/images/styles.png"
 # The distance parametrizations (RR-9225 sec. 10.1) on a shared mesh: ink outlines of constant
