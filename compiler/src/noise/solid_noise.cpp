@@ -3,15 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-// The lattice split below relies on hi = x * f being rounded on its own and lo = fma(x, f, -hi)
-// being its exact error: a compiler that fused x * f into a later addition (GCC does by default
-// in C++ when the target has FMA) would silently break the agreement with the GLSL, where the
-// same variables are `precise`.
-#if defined(__clang__)
-#pragma STDC FP_CONTRACT OFF
-#elif defined(__GNUC__)
-#pragma GCC optimize("fp-contract=off")
-#endif
+#include "no_fp_contract.h"
 
 namespace stylc {
 namespace noise_detail {

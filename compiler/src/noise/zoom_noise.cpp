@@ -5,12 +5,7 @@
 
 #include "stylc/noise.h"
 
-// As in solid_noise.cpp: the split must not be fused with what follows it.
-#if defined(__clang__)
-#pragma STDC FP_CONTRACT OFF
-#elif defined(__GNUC__)
-#pragma GCC optimize("fp-contract=off")
-#endif
+#include "no_fp_contract.h"
 
 namespace stylc {
 namespace noise_detail {
