@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stylc/spirv.h"
+#include "test_util.h"
 #include "emit/template_library.h"
 
 namespace stylc {
@@ -521,15 +522,7 @@ TEST(SolidNoiseGlsl, SnippetsCompileAndValidate) {
   TemplateLibrary lib;
   std::string glsl = "#version 450\n" + lib_file(lib, "noise_common") + lib_file(lib, "noise_gradient") +
                      lib_file(lib, "noise_cellular") + kTestMain;
-  std::string log;
-  auto words = compile_glsl_fragment(glsl, log);
-  ASSERT_TRUE(words) << log;
-  EXPECT_EQ(validate_spirv(*words), "");
-  // `precise` must reach SPIR-V and survive the optimizer, or a driver may fuse the split.
-  auto opt = optimize_spirv(*words, log);
-  ASSERT_TRUE(opt) << log;
-  EXPECT_EQ(validate_spirv(*opt), "");
-  EXPECT_NE(disassemble_spirv(*opt).find("NoContraction"), std::string::npos);
+  test::expect_spirv_keeps_precise(glsl);
 }
 
 TEST(SolidNoiseGlsl, RequiresLinesPullInTheCommonPart) {

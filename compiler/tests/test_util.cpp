@@ -5,6 +5,7 @@
 #include "lower/lower.h"
 #include "reader/yaml_reader.h"
 #include "resolve/resolver.h"
+#include "stylc/spirv.h"
 
 namespace stylc::test {
 
@@ -62,6 +63,17 @@ std::string style_with(const std::string& behavior, const std::string& extra) {
          "  warm: { stops: [[0, \"#000000\"], [1, \"#ffffff\"]] }\n"
          "layers:\n"
          "  - behavior: \"" + behavior + "\"\n" + extra;
+}
+
+void expect_spirv_keeps_precise(const std::string& glsl) {
+  std::string log;
+  auto words = compile_glsl_fragment(glsl, log);
+  ASSERT_TRUE(words) << log;
+  EXPECT_EQ(validate_spirv(*words), "");
+  auto opt = optimize_spirv(*words, log);
+  ASSERT_TRUE(opt) << log;
+  EXPECT_EQ(validate_spirv(*opt), "");
+  EXPECT_NE(disassemble_spirv(*opt).find("NoContraction"), std::string::npos);
 }
 
 }  // namespace stylc::test

@@ -24,4 +24,8 @@ ir::Module parse_ir(const std::string& text);
 // A minimal valid style around one layer's behavior (light `key`, value map `toon`, color map `warm`).
 std::string style_with(const std::string& behavior, const std::string& extra_layer_keys = "");
 
+// A GLSL 450 fragment shader compiles to valid SPIR-V, optimizes to valid SPIR-V, and keeps its
+// `precise` (NoContraction) through the optimizer, or a driver may fuse the noise's lattice split.
+void expect_spirv_keeps_precise(const std::string& glsl);
+
 }  // namespace stylc::test

@@ -279,13 +279,7 @@ TEST(ZoomNoiseGlsl, CompilesAndUsesTheCpuConstants) {
                            "void main() { float h = stylc_noise_view_height(depth, vec4(0.27, 0.27, 0.0, 0.0), 0.5);\n"
                            "  o = vec4(stylc_noise_zoom(p, h,"
                            " 90.0, 2, 0.7, 1.0, 11u)); }\n";
-  std::string log;
-  auto words = compile_glsl_fragment(glsl, log);
-  ASSERT_TRUE(words) << log;
-  EXPECT_EQ(validate_spirv(*words), "");
-  auto opt = optimize_spirv(*words, log);
-  ASSERT_TRUE(opt) << log;
-  EXPECT_NE(disassemble_spirv(*opt).find("NoContraction"), std::string::npos);
+  test::expect_spirv_keeps_precise(glsl);
 }
 
 // A style without space: screen pays nothing for it; one with it reads the depth and the view.

@@ -158,14 +158,7 @@ TEST(LiveServer, AnEditShowsAndABrokenFileShowsItsDiagnosticsOverTheLastGoodImag
   const std::string inverted = frame(s);
   const fs::path ref = dir.path / "ref.png";
   run(std::string(STYLRUN_BIN) + " " + style.string() + " --mesh builtin:sphere --size 64x64 -o " + ref.string());
-  std::string error;
-  auto img = stylc::image::read(ref.string(), size_t{1} << 24, error);
-  ASSERT_TRUE(img) << error;
-  ASSERT_EQ(img->data.size(), inverted.size());
-  int differ = 0;
-  for (size_t i = 0; i < inverted.size(); ++i)
-    differ += std::abs(static_cast<unsigned char>(inverted[i]) - static_cast<int>(std::lround(img->data[i] * 255))) > 1;
-  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(compare_frame(inverted, ref).differ, 0);  // -1: not stylrun's size
   EXPECT_NE(inverted, before);
 }
 
@@ -187,14 +180,7 @@ TEST(LiveServer, ASurfaceScaleEditRedrawsTheMeshSmoothed) {
   EXPECT_NE(smooth, before);
   const fs::path ref = dir.path / "ref.png";
   run(std::string(STYLRUN_BIN) + " " + style.string() + " --mesh builtin:knot --size 64x64 -o " + ref.string());
-  std::string error;
-  auto img = stylc::image::read(ref.string(), size_t{1} << 24, error);
-  ASSERT_TRUE(img) << error;
-  ASSERT_EQ(img->data.size(), smooth.size());
-  int differ = 0;
-  for (size_t i = 0; i < smooth.size(); ++i)
-    differ += std::abs(static_cast<unsigned char>(smooth[i]) - static_cast<int>(std::lround(img->data[i] * 255))) > 1;
-  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(compare_frame(smooth, ref).differ, 0);  // -1: not stylrun's size
   save(style, kToon);
   const nlohmann::json third = next_state(s, second["version"].get<uint64_t>());
   ASSERT_FALSE(third.is_null());
